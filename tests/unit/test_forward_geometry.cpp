@@ -8,6 +8,7 @@
 #include <random>
 
 #include "peptkit/error.hpp"
+#include "peptkit/forward/direction_sampler.hpp"
 #include "peptkit/forward/simulator.hpp"
 
 namespace {
@@ -236,6 +237,76 @@ TEST(ForwardGeometry, EventLoopAgreesWithABruteForceMonteCarlo) {
         const auto e = forte.engine().efficiency(c.p, c.kind, 1'200'000, 18);
         EXPECT_NEAR(e.efficiency, bf, 4.0 * std::hypot(se_bf, e.standard_error))
             << (scattered ? "scattered" : "true") << " at " << c.p.transpose();
+    }
+}
+
+// The sampler draws directions from the tracer position p, but photons leave the annihilation
+// point a = p + o, |o| <= R along each axis (direction_sampler.hpp). Its region must still hold
+// every direction in which a photon from a crosses the face within the blur-widened active
+// area (and, for a true pair, in which the partner crosses the other face there too). Checked
+// at the worst offsets, the corners of the cube of side 2R, for tracer boxes all over the
+// field of view.
+TEST(ForwardGeometry, DirectionsFromTheTracerCoverEveryReachableDirection) {
+    const ParallelPlates g{ParallelPlates::Params{}};
+    const double S = g.params().separation, blur = 18.4;
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    for (const double R : {0.0, 6.5, 30.0}) {
+        SamplerParams sp;
+        sp.blur_margin = blur;
+        sp.point_margin = R;
+        sp.tabulate_flat(g.crystal());
+        int missed = 0, checked = 0;
+        for (int trial = 0; trial < 60; ++trial) {
+            const Eigen::Vector3d c(20 + 340 * U(rng), 20 + 470 * U(rng), 120 + 360 * U(rng));
+            Box3 box;
+            box.add(c);
+            box.add(c + Eigen::Vector3d(12 * U(rng), 12 * U(rng), 12 * U(rng)));
+            PlaneGridSampler s;
+            s.prepare(g, box, sp);
+            for (int k = 0; k < 4000; ++k) {
+                const Eigen::Vector3d p =
+                    box.lo +
+                    (box.hi - box.lo).cwiseProduct(Eigen::Vector3d(U(rng), U(rng), U(rng)));
+                const Eigen::Vector3d o(U(rng) < 0.5 ? -R : R, U(rng) < 0.5 ? -R : R,
+                                        U(rng) < 0.5 ? -R : R);
+                const Eigen::Vector3d a = p + o;
+                const bool up = k % 2 == 1;
+                const Eigen::Vector3d x(-blur + (380 + 2 * blur) * U(rng),
+                                        -blur + (510 + 2 * blur) * U(rng), up ? S : 0.0);
+                const Eigen::Vector3d d = (x - a).normalized();
+                ++checked;
+                if (!s.covers(p, d, false)) ++missed;
+                // The partner along -d from a, on the other face.
+                const double t = (up ? a.z() : S - a.z()) / std::abs(d.z());
+                const Eigen::Vector3d y = a - t * d;
+                const bool pair =
+                    y.x() >= -blur && y.x() <= 380 + blur && y.y() >= -blur && y.y() <= 510 + blur;
+                if (pair && !s.covers(p, d, true)) ++missed;
+            }
+        }
+        EXPECT_EQ(missed, 0) << "of " << checked << " directions, R = " << R << " mm";
+    }
+}
+
+// Directions are drawn from the tracer position and the region of directions is widened for
+// the positron range (direction_sampler.hpp): with a range ten times that of water (6 sigma is
+// 65 mm) and no blur to hide it, a margin too small loses LORs near the edges and the corner.
+TEST(ForwardGeometry, EventLoopAgreesWithABruteForceMonteCarloForALongPositronRange) {
+    Physics ph;
+    ph.positron_range.density = 0.1;
+    ph.blur.enabled = false;
+    const Scanner forte = Scanner::adac_forte(600.0, ph, kCal);
+    const Eigen::Vector3d centre(190, 255, 300), edge(15, 255, 300), corner(40, 40, 120);
+    for (const auto& [p, kind] :
+         {std::pair{centre, LorKind::true_coincidence}, std::pair{edge, LorKind::true_coincidence},
+          std::pair{corner, LorKind::true_coincidence}, std::pair{edge, LorKind::scattered}}) {
+        const bool scattered = kind == LorKind::scattered;
+        double se_bf = 0.0;
+        const double bf = brute_force_efficiency(p, ph, 600.0, scattered, 800'000, 23, se_bf);
+        const auto e = forte.engine().efficiency(p, kind, 800'000, 24);
+        EXPECT_NEAR(e.efficiency, bf, 4.0 * std::hypot(se_bf, e.standard_error))
+            << (scattered ? "scattered" : "true") << " at " << p.transpose();
     }
 }
 

@@ -153,3 +153,33 @@ TEST(ForwardRandom, FastLogAgreesWithTheLibrary) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every one of fast_log's 128 table slices, at their ends and inside, over many binades; and
+// relative accuracy next to 1, where the result is small.
+TEST(ForwardRandom, FastLogIsAccurateInEverySliceAndNextToOne) {
+    double worst = 0.0;
+    for (int binade = -60; binade <= 60; binade += 3) {
+        for (int i = 0; i <= 128 * 8; ++i) {
+            const double x = std::ldexp(0.6875 * (1.0 + i / 1024.0), binade);
+            for (double y : {std::nextafter(x, 0.0), x, std::nextafter(x, 2.0 * x)}) {
+                const double ref = std::log(y);
+                worst = std::max(worst, std::abs(fast_log(y) - ref) / std::max(1.0, std::abs(ref)));
+            }
+        }
+    }
+    EXPECT_LT(worst, 6e-16);  // a few units in the last place
+    double worst_rel = 0.0;
+    for (int k = 1; k <= 4096; ++k) {
+        for (double y :
+             {1.0 + k * 0x1.0p-52, 1.0 - k * 0x1.0p-53, 1.0 + k * 0x1.0p-20, 1.0 - k * 0x1.0p-21}) {
+            const double ref = std::log(y);
+            worst_rel = std::max(worst_rel, std::abs(fast_log(y) - ref) / std::abs(ref));
+        }
+    }
+    EXPECT_LT(worst_rel, 1e-15);
+    EXPECT_EQ(fast_log(0.5), -std::log(2.0));
+}
+
+}  // namespace

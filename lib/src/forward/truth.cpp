@@ -26,6 +26,12 @@ void TruthBlock::reserve(std::size_t n) {
     for (auto* c : {&ax, &ay, &az, &px, &py, &pz}) c->reserve(n);
 }
 
+void TruthBlock::resize(std::size_t n) {
+    kind.resize(n);
+    tracer.resize(n);
+    for (auto* c : {&ax, &ay, &az, &px, &py, &pz}) c->resize(n);
+}
+
 void TruthBlock::append(const TruthBlock& o) {
     kind.insert(kind.end(), o.kind.begin(), o.kind.end());
     tracer.insert(tracer.end(), o.tracer.begin(), o.tracer.end());

@@ -21,7 +21,7 @@
 // cells; a direction towards plane point q from annihilation point a has density per unit plane
 // area f(q; a) = h / (4 pi r^3) (h the height of a above the plane, r = |q - a|). For each cell
 // the bound f_max = max over the cell and the box of f gives its weight w = area f_max (times
-// the cell's free-path truncation factors); a candidate picks a cell by weight (alias table), a
+// the cell's free-path truncation factors); a candidate picks a cell by weight (guide table), a
 // point q
 // uniform in it, and is kept with probability f(q; a) / f_max. Nothing is approximated: the
 // kept directions have exactly the isotropic density over R.
@@ -42,9 +42,12 @@
 namespace peptkit::forward {
 
 struct SamplerParams {
-    double blur_margin = 0.0;  // mm: the largest blur excursion (6 sigma)
-    double acol_slack = 0.0;   // rad: the largest acollinearity tilt (6 sigma)
-    bool doi = true;           // free paths truncated at the crystal-path bounds
+    double blur_margin = 0.0;   // mm: the largest blur excursion (6 sigma)
+    double acol_slack = 0.0;    // rad: the largest acollinearity tilt (6 sigma)
+    bool doi = true;            // free paths truncated at the crystal-path bounds
+    bool scatter = true;        // scattered candidates are drawn (else share(false) is not used)
+    double point_margin = 0.0;  // mm: the largest offset of an annihilation point from the
+                                // tracer along each axis (positron range, 6 sigma)
 
     // Upper bounds of the interaction probability 1 - exp(-mu T / c) of a flat crystal for
     // incidence cosines c >= j / levels: table[j] (so a lookup at floor(c levels) bounds it).
@@ -69,44 +72,46 @@ inline std::size_t pick(It first, It last, double u) {
     return static_cast<std::size_t>(std::upper_bound(first, last, u) - first);
 }
 
-// Walker's alias method (A. J. Walker, ACM Trans. Math. Softw. 3 (1977) 253; built as in
-// M. D. Vose, IEEE Trans. Softw. Eng. 17 (1991) 972): picks index i with probability w_i / sum
-// in O(1) from one uniform.
+// Picks index i with probability w_i / sum w from one uniform, by a guide table (H.-C. Chen &
+// Y. Asau, "On generating random variates from an empirical distribution", AIIE Trans. 6 (1974)
+// 163): the cumulative weights, and for each of N equal slices of [0, sum) the first index
+// whose cumulative weight reaches into it, so a pick starts there and steps on about once.
+// Built in O(N) without branches on the weights (it is rebuilt for every chunk of time).
 template <std::size_t N>
-class AliasTable {
+class GuideTable {
   public:
     void build(const std::array<double, N>& w) {
-        total_ = 0.0;
-        for (double x : w) total_ += x;
-        std::array<double, N> p{};
-        std::array<std::uint16_t, N> small{}, large{};
-        std::size_t ns = 0, nl = 0;
+        double s = 0.0;
+        last_ = 0;
         for (std::size_t i = 0; i < N; ++i) {
-            p[i] = total_ > 0.0 ? w[i] * static_cast<double>(N) / total_ : 1.0;
-            alias_[i] = static_cast<std::uint16_t>(i);
-            (p[i] < 1.0 ? small[ns++] : large[nl++]) = static_cast<std::uint16_t>(i);
+            s += w[i];
+            cum_[i] = s;
+            last_ = w[i] > 0.0 ? i : last_;
         }
-        while (ns > 0 && nl > 0) {
-            const std::uint16_t s = small[--ns], l = large[--nl];
-            prob_[s] = p[s];
-            alias_[s] = l;
-            p[l] = (p[l] + p[s]) - 1.0;
-            (p[l] < 1.0 ? small[ns++] : large[nl++]) = l;
+        total_ = s;
+        std::size_t i = 0;
+        for (std::size_t g = 0; g < N; ++g) {
+            const double x = total_ * static_cast<double>(g) / static_cast<double>(N);
+            while (i < last_ && !(cum_[i] > x)) ++i;
+            guide_[g] = static_cast<std::uint16_t>(i);
         }
-        while (nl > 0) prob_[large[--nl]] = 1.0;
-        while (ns > 0) prob_[small[--ns]] = 1.0;  // rounding leftovers
     }
     double total() const { return total_; }
-    // u uniform on [0, 1).
+    double weight(std::size_t i) const { return i == 0 ? cum_[0] : cum_[i] - cum_[i - 1]; }
+    // u uniform on [0, 1): the first index whose cumulative weight exceeds u * total (never
+    // one of weight zero).
     std::size_t pick(double u) const {
-        const double x = u * static_cast<double>(N);
-        const std::size_t j = std::min(static_cast<std::size_t>(x), N - 1);
-        return x - static_cast<double>(j) < prob_[j] ? j : alias_[j];
+        const double x = u * total_;
+        const std::size_t g = std::min(static_cast<std::size_t>(u * static_cast<double>(N)), N - 1);
+        std::size_t i = guide_[g];
+        while (i < last_ && !(cum_[i] > x)) ++i;
+        return i;
     }
 
   private:
-    std::array<double, N> prob_{};
-    std::array<std::uint16_t, N> alias_{};
+    std::array<double, N> cum_{};
+    std::array<std::uint16_t, N> guide_{};
+    std::size_t last_ = 0;
     double total_ = 0.0;
 };
 
@@ -115,7 +120,10 @@ class BandSampler {
   public:
     static constexpr int sub_bands = 4;
 
-    void prepare(const G& g, const Box3& box, const SamplerParams& sp) {
+    // `box` holds the tracer positions; the annihilation points lie within sp.point_margin.
+    void prepare(const G& g, const Box3& tracer_box, const SamplerParams& sp) {
+        Box3 box = tracer_box;
+        box.grow(sp.point_margin);
         const DirectionBand whole = g.band(box, sp.blur_margin);
         const double width = (whole.hi - whole.lo) / sub_bands;
         double with_a = 0.0, without_a = 0.0;
@@ -165,38 +173,52 @@ class PlaneGridSampler {
         const auto& p = g.params();
         const double T = p.crystal.thickness;
         const double S = p.separation;
-        fallback_ = !(box.lo.z() > 1e-3 && box.hi.z() < S - 1e-3);
+        // The annihilation points lie within point_margin of the box (of tracer positions).
+        Box3 ga = box;
+        ga.grow(sp.point_margin);
+        fallback_ = !(ga.lo.z() > 1e-3 && ga.hi.z() < S - 1e-3);
         if (fallback_) {
             band_.prepare(g, box, sp);
             return;
         }
         // The area widened by the blur; and by the parallax bound T tan(theta_max) only if the
-        // box's foot print leaves it: from a foot point inside that convex region, parallax
-        // moves an interaction away from the foot, so a line crossing the face outside the
-        // region is never recorded.
+        // foot print of the annihilation points leaves it: from a foot point inside that convex
+        // region, parallax moves an interaction away from the foot, so a line crossing the face
+        // outside the region is never recorded.
         const double bx0 = p.x0 - sp.blur_margin, bx1 = p.x0 + p.width + sp.blur_margin;
         const double by0 = p.y0 - sp.blur_margin, by1 = p.y0 + p.height + sp.blur_margin;
         const bool foot_inside =
-            box.lo.x() >= bx0 && box.hi.x() <= bx1 && box.lo.y() >= by0 && box.hi.y() <= by1;
-        double margin[2];
+            ga.lo.x() >= bx0 && ga.hi.x() <= bx1 && ga.lo.y() >= by0 && ga.hi.y() <= by1;
+        // Directions are drawn from the tracer position p, not from the annihilation point
+        // a = p + o (|o| <= R = point_margin along each axis): the direction is independent of
+        // o, so it is still isotropic from a. A line from a crossing the face at X crosses it
+        // from p within R (1 + |d_x / d_z|) of X along x (and so for y), so the region is
+        // widened by that along each axis, the slope bounded by the farthest point of the
+        // region from the annihilation box over its lowest height.
+        const double R = sp.point_margin;
+        double margin_x[2], margin_y[2];
         for (int plane = 0; plane < 2; ++plane) {
-            const double hmin = plane == 0 ? box.lo.z() : S - box.hi.z();
-            const double far_x = std::max(bx1 - box.lo.x(), box.hi.x() - bx0);
-            const double far_y = std::max(by1 - box.lo.y(), box.hi.y() - by0);
-            margin[plane] = foot_inside ? 0.0 : T * std::sqrt(far_x * far_x + far_y * far_y) / hmin;
+            const double hmin = plane == 0 ? ga.lo.z() : S - ga.hi.z();
+            const double far_x = std::max(bx1 - ga.lo.x(), ga.hi.x() - bx0);
+            const double far_y = std::max(by1 - ga.lo.y(), ga.hi.y() - by0);
+            const double parallax =
+                foot_inside ? 0.0 : T * std::sqrt(far_x * far_x + far_y * far_y) / hmin;
+            const double slope_x = (far_x + parallax) / hmin, slope_y = (far_y + parallax) / hmin;
+            margin_x[plane] = parallax + (R > 0.0 ? R * (1.0 + slope_x) : 0.0);
+            margin_y[plane] = parallax + (R > 0.0 ? R * (1.0 + slope_y) : 0.0);
         }
         std::array<double, 2 * cells> w_with{}, w_without{};
         for (int plane = 0; plane < 2; ++plane) {
             const double z = plane == 0 ? 0.0 : S;
             const double hmin = plane == 0 ? box.lo.z() : S - box.hi.z();
             const double hmax = plane == 0 ? box.hi.z() : S - box.lo.z();
-            const double m = margin[plane];
+            const double mx = margin_x[plane], my = margin_y[plane];
             PlaneGrid& pg = grid_[plane];
             pg.z = z;
-            pg.x0 = bx0 - m;
-            pg.y0 = by0 - m;
-            pg.dx = (bx1 - bx0 + 2 * m) / nx;
-            pg.dy = (by1 - by0 + 2 * m) / ny;
+            pg.x0 = bx0 - mx;
+            pg.y0 = by0 - my;
+            pg.dx = (bx1 - bx0 + 2 * mx) / nx;
+            pg.dy = (by1 - by0 + 2 * my) / ny;
             // Photon A crosses the other face at a + k (a - q), k = h_other / h in [kmin, kmax]
             // if exactly back to back; a tilt by at most delta moves that crossing by at most
             // h_other delta / cos^2 (cos >= the cell's smallest |cos theta| - delta). Cells
@@ -218,9 +240,8 @@ class PlaneGridSampler {
                         const double q = h * h + rho2;
                         return h / (q * std::sqrt(q));
                     };
-                    const double hstar = std::sqrt(0.5 * rho2);
-                    double fmax = std::max(f(hmin), f(hmax));
-                    if (hstar > hmin && hstar < hmax) fmax = std::max(fmax, f(hstar));
+                    const double hstar = std::clamp(std::sqrt(0.5 * rho2), hmin, hmax);
+                    const double fmax = std::max({f(hmin), f(hmax), f(hstar)});
                     pg.fmax[c] = fmax;
                     const double cmin = hmin / std::sqrt(hmin * hmin + fx * fx + fy * fy);
                     const double pb = sp.flat_pmax_at(cmin);
@@ -228,13 +249,14 @@ class PlaneGridSampler {
                     pg.pmax_b[c] = pb;
                     pg.pmax_a[c] = pa;
                     const double ct = cmin - sp.acol_slack;
-                    const double mo =
-                        margin[1 - plane] + (ct > 0.0 ? (S - hmin) * sp.acol_slack / (ct * ct)
-                                                      : std::numeric_limits<double>::infinity());
+                    const double tilt = ct > 0.0 ? (S - hmin) * sp.acol_slack / (ct * ct)
+                                                 : std::numeric_limits<double>::infinity();
+                    const double mox = margin_x[1 - plane] + tilt;
+                    const double moy = margin_y[1 - plane] + tilt;
                     const bool pair = image_meets(box.lo.x(), box.hi.x(), cx0, cx1, kmin, kmax,
-                                                  bx0 - mo, bx1 + mo) &&
+                                                  bx0 - mox, bx1 + mox) &&
                                       image_meets(box.lo.y(), box.hi.y(), cy0, cy1, kmin, kmax,
-                                                  by0 - mo, by1 + mo);
+                                                  by0 - moy, by1 + moy);
                     const double w = pg.dx * pg.dy * fmax / (4.0 * M_PI);
                     w_without[plane * cells + c] = w * pb;
                     w_with[plane * cells + c] = pair ? w * pb * pa : 0.0;
@@ -242,11 +264,26 @@ class PlaneGridSampler {
             }
         }
         with_.build(w_with);
-        without_.build(w_without);
+        if (sp.scatter) without_.build(w_without);
     }
     double share(bool with_a) const {
         if (fallback_) return band_.share(with_a);
         return with_a ? with_.total() : without_.total();
+    }
+    // Whether direction d from tracer position p can be drawn (its cell has weight), for tests.
+    bool covers(const Eigen::Vector3d& p, const Eigen::Vector3d& d, bool with_a) const {
+        if (fallback_) return true;
+        if (d.z() == 0.0) return false;
+        const int plane = d.z() > 0.0 ? 1 : 0;
+        const PlaneGrid& pg = grid_[plane];
+        const double s = (pg.z - p.z()) / d.z();
+        if (!(s > 0.0)) return false;
+        const double i = std::floor((p.x() + s * d.x() - pg.x0) / pg.dx);
+        const double j = std::floor((p.y() + s * d.y() - pg.y0) / pg.dy);
+        if (!(i >= 0 && i < nx && j >= 0 && j < ny)) return false;
+        const auto k = static_cast<std::size_t>(plane * cells + static_cast<int>(j) * nx +
+                                                static_cast<int>(i));
+        return (with_a ? with_ : without_).weight(k) > 0.0;
     }
     template <class Rng>
     bool sample(Rng& rng, const Eigen::Vector3d& a, bool with_a, Eigen::Vector3d& d, double& pmax_b,
@@ -266,7 +303,7 @@ class PlaneGridSampler {
         const double h = std::abs(v.z());
         // Keep with probability f(q; a) / f_max = (h / r^3) / f_max.
         if (!(keep * pg.fmax[c] * r2 * r < h)) return false;
-        d = v / r;
+        d = v * (1.0 / r);
         pmax_b = pg.pmax_b[c];
         pmax_a = pg.pmax_a[c];
         return true;
@@ -288,7 +325,7 @@ class PlaneGridSampler {
         std::array<double, cells> fmax{}, pmax_b{}, pmax_a{};
     };
     std::array<PlaneGrid, 2> grid_{};
-    AliasTable<2 * cells> with_, without_;
+    GuideTable<2 * cells> with_, without_;
     bool fallback_ = false;
     BandSampler<ParallelPlates> band_;
 };

@@ -78,13 +78,10 @@ struct Acollinearity {
     void validate() const;
 };
 
-// The second photon's direction: -d tilted by (sigma n1, sigma n2) about two axes normal to d.
-template <class Rng>
-inline Eigen::Vector3d acollinear_partner(const Eigen::Vector3d& d, double sigma, Rng& rng) {
+// -d tilted by the angles (a, b) (rad) about two axes normal to d: the second photon's direction.
+inline Eigen::Vector3d acollinear_tilt(const Eigen::Vector3d& d, double a, double b) {
     Eigen::Vector3d e1, e2;
     orthonormal_basis(d, e1, e2);
-    const double a = sigma * rng.normal();
-    const double b = sigma * rng.normal();
     // Exact for the tilt angle theta = sqrt(a^2 + b^2): cos(theta) (-d) + sin(theta) (axis).
     // (Taylor series below 0.05 rad, where their error is under 1e-11.)
     const double t2 = a * a + b * b;
@@ -98,6 +95,14 @@ inline Eigen::Vector3d acollinear_partner(const Eigen::Vector3d& d, double sigma
         k = std::sin(theta) / theta;
     }
     return -c * d + k * (a * e1 + b * e2);
+}
+
+// The second photon's direction: -d tilted by (sigma n1, sigma n2), n1, n2 ~ N(0, 1).
+template <class Rng>
+inline Eigen::Vector3d acollinear_partner(const Eigen::Vector3d& d, double sigma, Rng& rng) {
+    const double a = sigma * rng.normal();
+    const double b = sigma * rng.normal();
+    return acollinear_tilt(d, a, b);
 }
 
 }  // namespace peptkit::forward

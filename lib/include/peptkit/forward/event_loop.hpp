@@ -17,13 +17,26 @@
 //     detector. A random: two uniform endpoints.
 //  Recorded pairs are appended in time order with their truth.
 //
+// Batches. Candidates are not followed one by one: up to `Lanes::capacity` of them at a time go
+// through each stage together (range, direction, partner, scatter, depth of A, depth of B, blur
+// and acceptance of A, then of B, pairing), each stage over the list of the candidates still
+// alive, which it shortens without branching on the outcome. The random numbers of a stage are
+// drawn first, in one tight loop, from that stage's own stream. This keeps the processor's
+// pipelines full (the outcome of one candidate no longer stalls the next) and the stages that
+// reject most (photon A's interaction, for scattered photons) run before the costly ones. The
+// order of the stages is a choice of the implementation: every candidate meets the same tests
+// with draws from the same independent streams, so the process simulated is the same.
+//
 // The Gaussian terms (blur, positron range, acollinearity) are truncated at 6 standard
 // deviations (a draw beyond is redrawn: 2e-9 of them), which makes every bound exact. Nothing
-// else is approximated, and nothing here allocates per event.
+// else is approximated, and nothing here allocates per event (each thread keeps its batch).
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "peptkit/forward/direction_sampler.hpp"
@@ -45,6 +58,13 @@ inline double truncated_normal(Rng& rng) {
     }
 }
 
+// Fills out[0..n) with normal deviates truncated at +-6 from `rng`, two per draw; out must
+// have room for n + 1 values (the last pair may spill one).
+inline void fill_truncated_normals(Rng& rng, std::size_t n, double* out) {
+    for (std::size_t k = 0; k < n; k += 2)
+        rng.truncated_normal_pair(tail_sigmas, out[k], out[k + 1]);
+}
+
 // The streams of one chunk, one per term.
 struct ChunkStreams {
     Rng decay, range, emission, acollinearity, depth, blur, scatter, randoms;
@@ -59,10 +79,25 @@ struct ChunkStreams {
           randoms(seed, Stream::randoms, chunk) {}
 };
 
-// The truncated-normal view of a stream, for the positron range's sampler.
-struct TruncatedNormals {
-    Rng& rng;
-    double normal() { return truncated_normal(rng); }
+// One batch of candidates, by slot j (structure of arrays), and the list of live slots.
+struct Lanes {
+    static constexpr std::size_t capacity = 256;
+    using V = Eigen::Vector3d;
+    std::array<double, capacity> t{};
+    std::array<std::uint32_t, capacity> category{};
+    std::array<std::uint8_t, capacity> recorded{};
+    std::array<V, capacity> p, a;           // tracer position, annihilation point
+    std::array<V, capacity> db, da, oa;     // photon B's direction; photon A's direction, origin
+    std::array<double, capacity> pmb, pma;  // free-path truncation factors of B and A
+    std::array<PhotonEntry, capacity> eb, ea;
+    std::array<double, capacity> lb, la;  // path lengths past the entries
+    std::array<V, capacity> r1, r2;       // recorded endpoints (1 on the lower-numbered head)
+    // Live slots of the stage running, and the candidates of each category (counting sort).
+    std::array<std::uint32_t, capacity> live{}, order{};
+    std::size_t n_live = 0;
+    std::vector<std::size_t> first;  // first[c] .. first[c + 1]: category c in `order`
+    // Random numbers of one stage (up to 4 per live slot, and one spare).
+    std::array<double, 4 * capacity + 1> draws{};
 };
 
 template <class G>
@@ -87,6 +122,8 @@ class EngineFor final : public EventEngine {
         sp_.blur_margin = tail_sigmas * blur_sigma_;
         sp_.acol_slack = tail_sigmas * acol_sigma_;
         sp_.doi = doi_;
+        sp_.scatter = scatter_on_;
+        sp_.point_margin = range_margin_;
         sp_.tabulate_flat(c);
     }
 
@@ -101,9 +138,7 @@ class EngineFor final : public EventEngine {
         std::vector<double> cumulative(2 * ntr + 1);
         double total = 0.0;
         for (std::size_t k = 0; k < ntr; ++k) {
-            Box3 box = window_box(tw, k, job.t0, job.t1);
-            box.grow(range_margin_);
-            samplers[k].prepare(g_, box, sp_);
+            samplers[k].prepare(g_, window_box(tw, k, job.t0, job.t1), sp_);
             total += rates.true_per_ms[k] * samplers[k].share(true);
             cumulative[2 * k] = total;
             if (scatter_on_) total += rates.scattered_per_ms[k] * samplers[k].share(false);
@@ -115,31 +150,78 @@ class EngineFor final : public EventEngine {
         if (!(total > 0.0)) return;
 
         ChunkStreams st(job.seed, job.chunk);
+        Lanes& w = lanes();
         const double inv_total = 1.0 / total;
         double t = job.t0;
-        std::size_t i = 0;  // tw.t[i] <= t < tw.t[i + 1]
-        Event ev;
-        for (;;) {
-            t += st.decay.exponential() * inv_total;
-            if (!(t < job.t1)) break;
-            ++out.counts.candidates;
-            const double u = st.decay.uniform() * total;
-            std::size_t c = 0;
-            while (c < last && u >= cumulative[c]) ++c;
-            if (c == last) {
-                random_event(st, ev);
-                push(out, t, ev, LorKind::random, -1);
-                continue;
-            }
-            const std::size_t k = c / 2;
-            while (i + 2 < tw.samples && tw.t[i + 1] <= t) ++i;
-            const Eigen::Vector3d p = interpolate(tw, i, k, t);
-            if (c % 2 == 0) {
-                if (true_event(p, samplers[k], st, ev)) {
-                    push(out, t, ev, LorKind::true_coincidence, static_cast<int>(k));
+        std::size_t seg = 0;  // tw.t[seg] <= t < tw.t[seg + 1]
+        bool more = true;
+        while (more) {
+            // The next batch of candidates: times and categories.
+            std::size_t n = 0;
+            while (n < Lanes::capacity) {
+                t += st.decay.exponential() * inv_total;
+                if (!(t < job.t1)) {
+                    more = false;
+                    break;
                 }
-            } else if (scattered_event(p, samplers[k], st, ev)) {
-                push(out, t, ev, LorKind::scattered, static_cast<int>(k));
+                const double u = st.decay.uniform() * total;
+                // The first category whose cumulative rate exceeds u (counted without branches
+                // for a few tracers).
+                std::size_t c = 0;
+                if (last <= 16) {
+                    for (std::size_t k = 0; k < last; ++k) c += u >= cumulative[k] ? 1 : 0;
+                } else {
+                    c = std::min(last, pick(cumulative.begin(), cumulative.end(), u));
+                }
+                w.t[n] = t;
+                w.category[n] = static_cast<std::uint32_t>(c);
+                ++n;
+            }
+            if (n == 0) break;
+            out.counts.candidates += n;
+            // Tracer positions, and the candidates sorted by category (in time order within).
+            w.first.assign(last + 2, 0);
+            for (std::size_t j = 0; j < n; ++j) {
+                w.recorded[j] = 0;
+                const std::uint32_t c = w.category[j];
+                ++w.first[c + 1];
+                if (c == last) continue;
+                while (seg + 2 < tw.samples && tw.t[seg + 1] <= w.t[j]) ++seg;
+                w.p[j] = interpolate(tw, seg, c / 2, w.t[j]);
+            }
+            for (std::size_t c = 0; c <= last; ++c) w.first[c + 1] += w.first[c];
+            {
+                std::vector<std::size_t> fill(w.first.begin(), w.first.end() - 1);
+                for (std::size_t j = 0; j < n; ++j) {
+                    w.order[fill[w.category[j]]++] = static_cast<std::uint32_t>(j);
+                }
+            }
+            for (std::size_t c = 0; c < last; ++c) {
+                w.n_live = w.first[c + 1] - w.first[c];
+                std::copy_n(w.order.begin() + static_cast<std::ptrdiff_t>(w.first[c]), w.n_live,
+                            w.live.begin());
+                follow(w, samplers[c / 2], c % 2 == 1, st);
+            }
+            // In time order: recorded pairs, and the randoms' endpoints.
+            std::size_t m = 0;
+            for (std::size_t j = 0; j < n; ++j) {
+                m += w.category[j] == last || w.recorded[j] ? 1 : 0;
+            }
+            std::size_t row = out.lors.size();
+            out.lors.resize(row + m);
+            out.truth.resize(row + m);
+            for (std::size_t j = 0; j < n; ++j) {
+                const std::uint32_t c = w.category[j];
+                if (c == last) {
+                    const V r1 = g_.random_endpoint(0, st.randoms);
+                    const V r2 = g_.random_endpoint(1, st.randoms);
+                    const V none = V::Constant(std::numeric_limits<double>::quiet_NaN());
+                    put(out, row++, w.t[j], r1, r2, LorKind::random, -1, none, none);
+                } else if (w.recorded[j]) {
+                    put(out, row++, w.t[j], w.r1[j], w.r2[j],
+                        c % 2 == 0 ? LorKind::true_coincidence : LorKind::scattered,
+                        static_cast<int>(c / 2), w.a[j], w.p[j]);
+                }
             }
         }
     }
@@ -148,7 +230,6 @@ class EngineFor final : public EventEngine {
                                   std::uint64_t candidates, std::uint64_t seed) const override {
         Box3 box;
         box.add(point);
-        box.grow(range_margin_);
         Sampler s;
         s.prepare(g_, box, sp_);
         const bool scattered = kind == LorKind::scattered;
@@ -157,12 +238,20 @@ class EngineFor final : public EventEngine {
         e.candidates = candidates;
         if (candidates == 0 || !(share > 0.0) || (scattered && !scatter_on_)) return e;
         ChunkStreams st(seed, 0);
-        Event ev;
+        Lanes& w = lanes();
         std::uint64_t hits = 0;
-        for (std::uint64_t n = 0; n < candidates; ++n) {
-            const bool ok =
-                scattered ? scattered_event(point, s, st, ev) : true_event(point, s, st, ev);
-            hits += ok ? 1 : 0;
+        for (std::uint64_t done = 0; done < candidates;) {
+            const auto n = static_cast<std::size_t>(
+                std::min<std::uint64_t>(Lanes::capacity, candidates - done));
+            for (std::size_t j = 0; j < n; ++j) {
+                w.p[j] = point;
+                w.recorded[j] = 0;
+                w.live[j] = static_cast<std::uint32_t>(j);
+            }
+            w.n_live = n;
+            follow(w, s, scattered, st);
+            for (std::size_t j = 0; j < n; ++j) hits += w.recorded[j];
+            done += n;
         }
         const double p = static_cast<double>(hits) / static_cast<double>(candidates);
         e.efficiency = p * share;
@@ -171,19 +260,19 @@ class EngineFor final : public EventEngine {
     }
 
   private:
-    struct Event {
-        Eigen::Vector3d r1, r2;  // recorded endpoints (1 on the lower-numbered head)
-        Eigen::Vector3d annihilation;
-        Eigen::Vector3d tracer;
-    };
+    using V = Eigen::Vector3d;
 
-    static Eigen::Vector3d sample(const TrackWindow& tw, std::size_t i, std::size_t k) {
+    static Lanes& lanes() {
+        thread_local Lanes w;
+        return w;
+    }
+
+    static V sample(const TrackWindow& tw, std::size_t i, std::size_t k) {
         const std::size_t j = i * tw.tracers + k;
         return {tw.x[j], tw.y[j], tw.z[j]};
     }
 
-    static Eigen::Vector3d interpolate(const TrackWindow& tw, std::size_t i, std::size_t k,
-                                       double t) {
+    static V interpolate(const TrackWindow& tw, std::size_t i, std::size_t k, double t) {
         if (tw.samples == 1) return sample(tw, 0, k);
         const double t0 = tw.t[i], t1 = tw.t[i + 1];
         double w = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
@@ -209,118 +298,168 @@ class EngineFor final : public EventEngine {
         return box;
     }
 
-    // One photon from a along d: interaction (free path truncated with factor pmax), blur,
-    // acceptance.
-    bool detect(const Eigen::Vector3d& a, const Eigen::Vector3d& d, double pmax, ChunkStreams& st,
-                Eigen::Vector3d& rec, int& head) const {
-        PhotonEntry e;
-        if (!g_.enter(a, d, e)) return false;
-        double l = 0.0;
-        if (doi_) {
-            l = -fast_log(1.0 - st.depth.uniform() * pmax) * inv_mu_;
-            if (!(l < e.path)) return false;
+    // Keeps the live slots for which keep(i, j) holds (i: position in the list, j: slot), in
+    // order, without branching on the outcome.
+    template <class Keep>
+    static void keep_if(Lanes& w, Keep keep) {
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < w.n_live; ++i) {
+            const std::uint32_t j = w.live[i];
+            const bool ok = keep(i, j);
+            w.live[m] = j;
+            m += ok ? 1 : 0;
+        }
+        w.n_live = m;
+    }
+
+    // The candidates w.live[0 .. n_live) (tracer positions set) of one kind through every
+    // stage; sets w.recorded and the endpoints of those recorded.
+    void follow(Lanes& w, const Sampler& s, bool scattered, ChunkStreams& st) const {
+        if (w.n_live == 0) return;
+        // Directions are drawn from the tracer position (direction_sampler.hpp), so the
+        // positron range is drawn only for the candidates kept.
+        keep_if(w, [&](std::size_t, std::uint32_t j) {
+            return s.sample(st.emission, w.p[j], !scattered, w.db[j], w.pmb[j], w.pma[j]);
+        });
+        annihilate(w, st);
+        partner(w, st);
+        if (scattered) {
+            // Photon B first: the scatter of A is the costlier stage.
+            interact(w, w.a, w.db, w.pmb, w.eb, w.lb, st);
+            record(w, w.db, w.eb, w.lb, w.r2, st);
+            scatter(w, st);
+            interact(w, w.oa, w.da, w.pma, w.ea, w.la, st);
+            record(w, w.da, w.ea, w.la, w.r1, st);
         } else {
-            l = g_.path_to_depth(e, d, recorded_depth_);
+            keep_if(w, [&](std::size_t, std::uint32_t j) {
+                w.oa[j] = w.a[j];
+                return g_.may_record(w.a[j], w.da[j], sp_.blur_margin);
+            });
+            interact(w, w.oa, w.da, w.pma, w.ea, w.la, st);
+            interact(w, w.a, w.db, w.pmb, w.eb, w.lb, st);
+            record(w, w.da, w.ea, w.la, w.r1, st);
+            record(w, w.db, w.eb, w.lb, w.r2, st);
         }
-        double b1 = 0.0, b2 = 0.0;
-        if (blur_sigma_ > 0.0) {
-            b1 = blur_sigma_ * truncated_normal(st.blur);
-            b2 = blur_sigma_ * truncated_normal(st.blur);
+        for (std::size_t i = 0; i < w.n_live; ++i) {
+            const std::uint32_t j = w.live[i];
+            const int ha = w.ea[j].head, hb = w.eb[j].head;
+            if (!G::valid_pair(ha, hb)) continue;
+            // r1 holds A's point and r2 B's; endpoint 1 is on the lower-numbered head.
+            if (ha > hb) std::swap(w.r1[j], w.r2[j]);
+            w.recorded[j] = 1;
         }
-        head = e.head;
-        return g_.record(e, d, l, b1, b2, rec);
     }
 
-    Eigen::Vector3d annihilation_point(const Eigen::Vector3d& p, ChunkStreams& st) const {
-        if (!range_on_) return p;
-        TruncatedNormals n{st.range};
-        return p + range_.offset(n);
+    // Annihilation points: the tracer position plus the positron range (4 normals each).
+    void annihilate(Lanes& w, ChunkStreams& st) const {
+        if (!range_on_) {
+            for (std::size_t i = 0; i < w.n_live; ++i) w.a[w.live[i]] = w.p[w.live[i]];
+            return;
+        }
+        double* z = w.draws.data();
+        fill_truncated_normals(st.range, 4 * w.n_live, z);
+        for (std::size_t i = 0; i < w.n_live; ++i) {
+            const std::uint32_t j = w.live[i];
+            w.a[j] = w.p[j] + range_.offset_from(z + 4 * i);
+        }
     }
 
-    Eigen::Vector3d partner(const Eigen::Vector3d& d, ChunkStreams& st) const {
-        if (!(acol_sigma_ > 0.0)) return -d;
-        TruncatedNormals n{st.acollinearity};
-        return acollinear_partner(d, acol_sigma_, n);
+    // Photon A's direction: back to back with B but for the acollinearity (2 normals each).
+    void partner(Lanes& w, ChunkStreams& st) const {
+        if (!(acol_sigma_ > 0.0)) {
+            for (std::size_t i = 0; i < w.n_live; ++i) w.da[w.live[i]] = -w.db[w.live[i]];
+            return;
+        }
+        double* z = w.draws.data();
+        fill_truncated_normals(st.acollinearity, 2 * w.n_live, z);
+        for (std::size_t i = 0; i < w.n_live; ++i) {
+            const std::uint32_t j = w.live[i];
+            w.da[j] = acollinear_tilt(w.db[j], acol_sigma_ * z[2 * i], acol_sigma_ * z[2 * i + 1]);
+        }
     }
 
-    void finish(Event& ev, const Eigen::Vector3d& ra, int ha, const Eigen::Vector3d& rb, int hb,
-                const Eigen::Vector3d& a, const Eigen::Vector3d& p) const {
-        if (ha <= hb) {
-            ev.r1 = ra;
-            ev.r2 = rb;
+    // Photon A of a scattered candidate: a free path to the scatter point (a photon reaching
+    // the detector's face first is not scattered: that decay is counted among the trues), then
+    // a Klein-Nishina deflection with a uniform azimuth. Its free path in the crystal is not
+    // truncated (pma = 1).
+    void scatter(Lanes& w, ChunkStreams& st) const {
+        keep_if(w, [&](std::size_t, std::uint32_t j) {
+            const V& a = w.a[j];
+            const V& da = w.da[j];
+            const double s_free = mean_free_path_ * st.scatter.exponential();
+            if (!(s_free < g_.distance_to_surface(a, da))) return false;
+            const double c = ScatterModel::sample_cos(st.scatter, scatter_cos_min_);
+            const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
+            // A uniform azimuth: the direction of two independent normal deviates.
+            double ca = 0.0, sa = 0.0;
+            st.scatter.normal_pair(ca, sa);
+            const double inv = 1.0 / std::sqrt(ca * ca + sa * sa);
+            ca *= inv;
+            sa *= inv;
+            V e1, e2;
+            orthonormal_basis(da, e1, e2);
+            const V ds = c * da + sn * (ca * e1 + sa * e2);  // a unit vector
+            w.oa[j] = a + s_free * da;
+            w.da[j] = ds;
+            w.pma[j] = 1.0;
+            return g_.may_record(w.oa[j], ds, sp_.blur_margin);
+        });
+    }
+
+    // Each live photon (origin o, direction d) must reach a front face and interact in the
+    // crystal: a free path truncated with factor pmax (depth stream), shorter than the path
+    // through the crystal. Without depth of interaction, the path to the recorded depth.
+    void interact(Lanes& w, const std::array<V, Lanes::capacity>& o,
+                  const std::array<V, Lanes::capacity>& d,
+                  const std::array<double, Lanes::capacity>& pmax,
+                  std::array<PhotonEntry, Lanes::capacity>& e,
+                  std::array<double, Lanes::capacity>& l, ChunkStreams& st) const {
+        keep_if(w, [&](std::size_t, std::uint32_t j) { return g_.enter(o[j], d[j], e[j]); });
+        if (!doi_) {
+            for (std::size_t i = 0; i < w.n_live; ++i) {
+                const std::uint32_t j = w.live[i];
+                l[j] = g_.path_to_depth(e[j], d[j], recorded_depth_);
+            }
+            return;
+        }
+        double* u = w.draws.data();
+        for (std::size_t i = 0; i < w.n_live; ++i) u[i] = st.depth.uniform();
+        keep_if(w, [&](std::size_t i, std::uint32_t j) {
+            l[j] = -fast_log(1.0 - u[i] * pmax[j]) * inv_mu_;
+            return l[j] < e[j].path;
+        });
+    }
+
+    // The recorded position of each live photon after blur (2 normals each, blur stream), kept
+    // if it falls on an active area.
+    void record(Lanes& w, const std::array<V, Lanes::capacity>& d,
+                const std::array<PhotonEntry, Lanes::capacity>& e,
+                const std::array<double, Lanes::capacity>& l, std::array<V, Lanes::capacity>& r,
+                ChunkStreams& st) const {
+        double* z = w.draws.data();
+        const double sigma = blur_sigma_;
+        if (sigma > 0.0) {
+            fill_truncated_normals(st.blur, 2 * w.n_live, z);
         } else {
-            ev.r1 = rb;
-            ev.r2 = ra;
+            std::fill_n(z, 2 * w.n_live, 0.0);
         }
-        ev.annihilation = a;
-        ev.tracer = p;
+        keep_if(w, [&](std::size_t i, std::uint32_t j) {
+            return g_.record(e[j], d[j], l[j], sigma * z[2 * i], sigma * z[2 * i + 1], r[j]);
+        });
     }
 
-    bool true_event(const Eigen::Vector3d& p, const Sampler& s, ChunkStreams& st, Event& ev) const {
-        const Eigen::Vector3d a = annihilation_point(p, st);
-        Eigen::Vector3d db;
-        double pmax_b = 1.0, pmax_a = 1.0;
-        if (!s.sample(st.emission, a, true, db, pmax_b, pmax_a)) return false;
-        const Eigen::Vector3d da = partner(db, st);
-        if (!g_.may_record(a, da, sp_.blur_margin, 0.0, 0.0)) return false;
-        Eigen::Vector3d rb, ra;
-        int hb = 0, ha = 0;
-        if (!detect(a, db, pmax_b, st, rb, hb)) return false;
-        if (!detect(a, da, pmax_a, st, ra, ha)) return false;
-        if (!G::valid_pair(ha, hb)) return false;
-        finish(ev, ra, ha, rb, hb, a, p);
-        return true;
-    }
-
-    bool scattered_event(const Eigen::Vector3d& p, const Sampler& s, ChunkStreams& st,
-                         Event& ev) const {
-        const Eigen::Vector3d a = annihilation_point(p, st);
-        Eigen::Vector3d db;
-        double pmax_b = 1.0, pmax_a = 1.0;
-        if (!s.sample(st.emission, a, false, db, pmax_b, pmax_a)) return false;
-        const Eigen::Vector3d da = partner(db, st);
-        // Free path to the scatter point; a photon reaching the detector's face first is not
-        // scattered (that decay is counted among the trues).
-        const double s_free = mean_free_path_ * st.scatter.exponential();
-        if (!(s_free < g_.distance_to_surface(a, da))) return false;
-        const Eigen::Vector3d q = a + s_free * da;
-        // Klein-Nishina deflection with a uniform azimuth.
-        const double c = ScatterModel::sample_cos(st.scatter, scatter_cos_min_);
-        const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
-        double ca = 0.0, sa = 0.0;
-        random_azimuth(st.scatter, ca, sa);
-        Eigen::Vector3d e1, e2;
-        orthonormal_basis(da, e1, e2);
-        Eigen::Vector3d ds = c * da + sn * (ca * e1 + sa * e2);
-        ds.normalize();
-        if (!g_.may_record(q, ds, sp_.blur_margin, 0.0, 0.0)) return false;
-        Eigen::Vector3d rb, ra;
-        int hb = 0, ha = 0;
-        if (!detect(a, db, pmax_b, st, rb, hb)) return false;
-        if (!detect(q, ds, 1.0, st, ra, ha)) return false;
-        if (!G::valid_pair(ha, hb)) return false;
-        finish(ev, ra, ha, rb, hb, a, p);
-        return true;
-    }
-
-    void random_event(ChunkStreams& st, Event& ev) const {
-        ev.r1 = g_.random_endpoint(0, st.randoms);
-        ev.r2 = g_.random_endpoint(1, st.randoms);
-        ev.annihilation.setConstant(std::numeric_limits<double>::quiet_NaN());
-        ev.tracer = ev.annihilation;
-    }
-
-    static void push(ChunkResult& out, double t, const Event& ev, LorKind kind, int tracer) {
+    // Writes row `row` (already allocated) of the output.
+    static void put(ChunkResult& out, std::size_t row, double t, const V& r1, const V& r2,
+                    LorKind kind, int tracer, const V& a, const V& p) {
         LorBlock& l = out.lors;
-        l.t.push_back(t);
-        l.x1.push_back(ev.r1.x());
-        l.y1.push_back(ev.r1.y());
-        l.z1.push_back(ev.r1.z());
-        l.x2.push_back(ev.r2.x());
-        l.y2.push_back(ev.r2.y());
-        l.z2.push_back(ev.r2.z());
-        out.truth.push_back(kind, tracer, ev.annihilation.x(), ev.annihilation.y(),
-                            ev.annihilation.z(), ev.tracer.x(), ev.tracer.y(), ev.tracer.z());
+        l.t[row] = t;
+        l.x1[row] = r1.x();
+        l.y1[row] = r1.y();
+        l.z1[row] = r1.z();
+        l.x2[row] = r2.x();
+        l.y2[row] = r2.y();
+        l.z2[row] = r2.z();
+        out.truth.set(row, kind, tracer, a.x(), a.y(), a.z(), p.x(), p.y(), p.z());
         ++out.counts.recorded[static_cast<int>(kind)];
     }
 

@@ -13,11 +13,10 @@
 //                          in which a photon from the box can be recorded (margin: how far, in
 //                          mm across the face, blur may carry a position), for sampling;
 //   max_path(band)         an upper bound of the crystal path for directions in the band;
-//   may_record(p, d, lateral, point, tilt)
-//                          a cheap necessary condition for recording a photon from near p
-//                          along about d (annihilation within `point` mm of p, direction
-//                          within `tilt` rad of d, blur within `lateral` mm): lets the event
-//                          loop drop most misses before drawing the other terms;
+//   may_record(p, d, lateral)
+//                          a cheap necessary condition for recording a photon from p along d
+//                          (blur within `lateral` mm): lets the event loop drop most misses
+//                          before drawing the other terms;
 //   distance_to_surface(a, d), random_endpoint(head, rng), valid_pair(head1, head2).
 // The ratio of recorded to emitted pairs, the geometric efficiency, follows from these alone:
 // nothing is tabulated, so it varies with position as it really does.
@@ -127,18 +126,12 @@ class ParallelPlates final : public Geometry {
     // --- the inline interface of the event loop (see the file comment) ---
     bool enter(const Eigen::Vector3d& a, const Eigen::Vector3d& d, PhotonEntry& e) const {
         const double dz = d.z();
-        double s = 0.0;
-        if (dz > 0.0) {
-            s = (p_.separation - a.z()) / dz;
-            e.path = p_.crystal.thickness / dz;
-            e.head = 1;
-        } else if (dz < 0.0) {
-            s = -a.z() / dz;
-            e.path = -p_.crystal.thickness / dz;
-            e.head = 0;
-        } else {
-            return false;
-        }
+        if (dz == 0.0) return false;
+        const double inv = 1.0 / std::abs(dz);
+        const bool up = dz > 0.0;
+        const double s = (up ? p_.separation - a.z() : a.z()) * inv;
+        e.path = p_.crystal.thickness * inv;
+        e.head = up ? 1 : 0;
         if (!(s >= 0.0)) return false;
         e.point = a + s * d;
         return true;
@@ -167,27 +160,23 @@ class ParallelPlates final : public Geometry {
         return b.lo > 0.0 ? p_.crystal.thickness / b.lo : std::numeric_limits<double>::infinity();
     }
     // Where the line from p along d crosses the face; the recorded point can differ by the
-    // blur, by the parallax in the crystal (T tan theta), by the annihilation offset (its
-    // lateral part plus its depth part times tan theta) and by a tilt of the direction (the face
-    // crossing at depth h + T moves by at most (h + T) tilt / cos^2).
-    bool may_record(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double lateral,
-                    double point, double tilt) const {
-        const double adz = std::abs(d.z()) - tilt;
+    // blur (`lateral`) and by the parallax in the crystal (T tan theta), which only moves it
+    // away from the foot point of p: if that lies within the widened area (convex), a line
+    // crossing the face outside it is never recorded.
+    bool may_record(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double lateral) const {
+        const double adz = std::abs(d.z());
         if (!(adz > 1e-6)) return true;
         const double h = d.z() > 0.0 ? p_.separation - p.z() : p.z();
         if (!(h > 0.0)) return true;
-        const double inv = 1.0 / std::abs(d.z());
+        const double inv = 1.0 / adz;
         const double x = p.x() + h * d.x() * inv;
         const double y = p.y() + h * d.y() * inv;
-        const double tan = std::sqrt(std::max(0.0, 1.0 - d.z() * d.z())) / adz;
-        // Parallax moves the interaction away from the foot point of p: if that lies within
-        // the widened area (convex), a line crossing the face outside it is never recorded.
-        const double reach = lateral + point;
-        const bool foot_inside = p.x() >= p_.x0 - reach && p.x() <= x1_ + reach &&
-                                 p.y() >= p_.y0 - reach && p.y() <= y1_ + reach;
-        const double parallax = foot_inside && point == 0.0 ? 0.0 : p_.crystal.thickness * tan;
-        const double m = lateral + point * (1.0 + tan) + parallax +
-                         tilt * (h + p_.crystal.thickness) / (adz * adz);
+        const bool foot_inside = p.x() >= p_.x0 - lateral && p.x() <= x1_ + lateral &&
+                                 p.y() >= p_.y0 - lateral && p.y() <= y1_ + lateral;
+        const double m =
+            lateral + (foot_inside ? 0.0
+                                   : p_.crystal.thickness *
+                                         std::sqrt(std::max(0.0, 1.0 - d.z() * d.z())) * inv);
         return x >= p_.x0 - m && x <= x1_ + m && y >= p_.y0 - m && y <= y1_ + m;
     }
     double distance_to_surface(const Eigen::Vector3d& a, const Eigen::Vector3d& d) const {
@@ -282,9 +271,7 @@ class Cylinder final : public Geometry {
         return max_chord_ / std::sqrt(1.0 - b.hi * b.hi);
     }
     // No cheap bound is used for rings (every candidate goes through the full test).
-    static bool may_record(const Eigen::Vector3d&, const Eigen::Vector3d&, double, double, double) {
-        return true;
-    }
+    static bool may_record(const Eigen::Vector3d&, const Eigen::Vector3d&, double) { return true; }
     double distance_to_surface(const Eigen::Vector3d& a, const Eigen::Vector3d& d) const {
         return std::max(0.0, ray_to_radius(a, d, p_.radius));
     }

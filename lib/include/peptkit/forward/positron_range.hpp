@@ -47,11 +47,15 @@ struct PositronRange {
         // Draws one offset (mm) from the stream `rng` (4 normal deviates).
         template <class Rng>
         Eigen::Vector3d offset(Rng& rng) const {
-            double e = e_max * (0.5 + rng.normal() / 6.0);
+            const double z[4] = {rng.normal(), rng.normal(), rng.normal(), rng.normal()};
+            return offset_from(z);
+        }
+        // The offset from four standard normal deviates z[0..3] (energy, then x, y, z).
+        Eigen::Vector3d offset_from(const double* z) const {
+            double e = e_max * (0.5 + z[0] / 6.0);
             e = e < 0.0 ? 0.0 : (e > e_max ? e_max : e);
             const double half_range = 0.5 * b1 * e * e / (b2 + e) * inv_density;
-            return {half_range * rng.normal(), half_range * rng.normal(),
-                    half_range * rng.normal()};
+            return {half_range * z[1], half_range * z[2], half_range * z[3]};
         }
     };
     Sampler sampler() const { return {e_max_mev, b1(), b2(), 1.0 / density}; }

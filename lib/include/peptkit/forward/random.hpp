@@ -27,23 +27,20 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace peptkit::forward {
 
 // ln(x) for a finite normal x > 0, to within 2e-16 relative: x = m 2^e with m in
 // [sqrt(1/2), sqrt(2)), ln x = e ln 2 + 2 atanh(s), s = (m - 1) / (m + 1) (|s| <= 0.172), by
-// the series 2 (s + s^3/3 + ... + s^17/17). Faster than the C library's and the same on every
-// platform, which keeps the streams' results identical everywhere.
-inline double fast_log(double x) {
-    std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
-    int e = static_cast<int>((bits >> 52) & 0x7ff) - 1023;
-    bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
-    double m = std::bit_cast<double>(bits);
-    if (m > 1.4142135623730951) {
-        m *= 0.5;
-        ++e;
-    }
+// the series 2 (s + s^3/3 + ... + s^17/17). It builds the table of fast_log below.
+inline double log_series(double x) {
+    // Without a branch: counting exponents from the bits of sqrt(1/2) puts the mantissa in
+    // [sqrt(1/2), sqrt(2)) directly.
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+    const std::int64_t e = static_cast<std::int64_t>(bits - 0x3fe6a09e667f3bcdULL) >> 52;
+    const double m = std::bit_cast<double>(bits - (static_cast<std::uint64_t>(e) << 52));
     const double s = (m - 1.0) / (m + 1.0);
     const double s2 = s * s;
     // 1 + s2/3 + s2^2/5 + ... + s2^8/17, by Estrin's scheme (short dependency chains).
@@ -52,6 +49,35 @@ inline double fast_log(double x) {
     const double p45 = 1.0 / 9.0 + s2 * (1.0 / 11.0), p67 = 1.0 / 13.0 + s2 * (1.0 / 15.0);
     const double p = (p01 + s4 * p23) + s8 * ((p45 + s4 * p67) + s8 * (1.0 / 17.0));
     return static_cast<double>(e) * 0.6931471805599453 + 2.0 * s * p;
+}
+
+// The table of fast_log: for each of 128 slices of mantissas, 1 / c and ln c of a point c in
+// it (c = 1 for the two slices beside 1, so that ln x keeps its relative accuracy there).
+struct LogTable {
+    static constexpr int size = 128;
+    std::array<double, size> inv_c{}, log_c{};
+};
+extern const LogTable log_table;
+
+// ln(x) for a finite normal x > 0, to within 5e-16 absolute (1e-15 relative near 1), with
+// no division and no branch: x = z 2^e with z in [0.6875, 1.375) (the offset-exponent split
+// of the musl C library's log), z in one of 128 slices by its top mantissa bits, and
+// ln x = e ln 2 + ln c + ln(1 + r), r = z / c - 1 (|r| < 2^-7), by the series to r^8.
+// Faster than the C library's and the same on every platform, which keeps the streams'
+// results identical everywhere.
+inline double fast_log(double x) {
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+    const std::uint64_t tmp = bits - 0x3fe6000000000000ULL;
+    const std::int64_t e = static_cast<std::int64_t>(tmp) >> 52;
+    const std::size_t i = (tmp >> 45) & (LogTable::size - 1);
+    const double z = std::bit_cast<double>(bits - (tmp & (0xfffULL << 52)));
+    const double r = z * log_table.inv_c[i] - 1.0;
+    // ln(1 + r) = r + r^2 (-1/2 + r/3 - r^2/4 + r^3/5 - r^4/6 + r^5/7 - r^6/8), Estrin's scheme.
+    const double r2 = r * r, r4 = r2 * r2;
+    const double q01 = -0.5 + r * (1.0 / 3.0), q23 = -0.25 + r * 0.2;
+    const double q45 = -1.0 / 6.0 + r * (1.0 / 7.0);
+    const double q = (q01 + r2 * q23) + r4 * (q45 - r2 * 0.125);
+    return (static_cast<double>(e) * 0.6931471805599453 + log_table.log_c[i]) + (r + r2 * q);
 }
 
 // One step of splitmix64: advances `state` and returns a well-mixed 64-bit value.
@@ -150,19 +176,34 @@ class Rng {
         return first;
     }
 
+    // Two N(0, 1) deviates from one draw, past the spare of normal() (for filling buffers).
+    void normal_pair(double& a, double& b) {
+        const std::uint64_t bits = (*this)();
+        a = normal_from(static_cast<std::uint32_t>(bits));
+        b = normal_from(static_cast<std::uint32_t>(bits >> 32));
+    }
+    // Two deviates of N(0, 1) truncated to |x| <= limit (limit >= the ziggurat's tail start
+    // 3.44, so only the tail is affected: it is redrawn beyond the limit).
+    void truncated_normal_pair(double limit, double& a, double& b) {
+        const std::uint64_t bits = (*this)();
+        a = normal_from(static_cast<std::uint32_t>(bits), limit);
+        b = normal_from(static_cast<std::uint32_t>(bits >> 32), limit);
+    }
+
   private:
     static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-    double normal_from(std::uint32_t h) {
+    double normal_from(std::uint32_t h, double limit = HUGE_VAL) {
         const ZigguratTables& z = ziggurat_tables;
         const unsigned i = h & 0x7F;
         const double u = (static_cast<double>(h >> 8) + 0.5) * 0x1.0p-23 - 1.0;
         if (std::abs(u) < z.r[i]) return u * z.x[i];
-        return normal_slow(i, u);
+        return normal_slow(i, u, limit);
     }
-    // The rare cases of the ziggurat (a wedge or the tail), drawing again when rejected.
-    double normal_slow(unsigned i, double u);
+    // The rare cases of the ziggurat (a wedge or the tail, the tail cut at `limit`), drawing
+    // again when rejected.
+    double normal_slow(unsigned i, double u, double limit);
     // One case of a wedge or the tail; false means "draw again".
-    bool normal_edge(unsigned i, double u, double& x);
+    bool normal_edge(unsigned i, double u, double limit, double& x);
 
     std::array<std::uint64_t, 4> s_{};
     double spare_ = 0.0;

@@ -43,8 +43,8 @@ struct ScatterModel {
     static double sample_cos(Rng& rng, double cos_min) {
         for (;;) {
             const double c = cos_min + (1.0 - cos_min) * rng.uniform();
-            const double p = 1.0 / (2.0 - c);
-            const double f = p * p * (p + 1.0 / p - (1.0 - c * c));
+            const double p = 1.0 / (2.0 - c);  // and 1 / p = 2 - c
+            const double f = p * p * (p + (2.0 - c) - (1.0 - c * c));
             if (2.0 * rng.uniform() < f) return c;
         }
     }

@@ -38,6 +38,19 @@ class TruthBlock {
         py.push_back(py_);
         pz.push_back(pz_);
     }
+    void resize(std::size_t n);
+    // Sets row i (< size()).
+    void set(std::size_t i, LorKind k, std::int32_t tracer_index, double ax_, double ay_,
+             double az_, double px_, double py_, double pz_) {
+        kind[i] = static_cast<std::int8_t>(k);
+        tracer[i] = tracer_index;
+        ax[i] = ax_;
+        ay[i] = ay_;
+        az[i] = az_;
+        px[i] = px_;
+        py[i] = py_;
+        pz[i] = pz_;
+    }
     void append(const TruthBlock& other);
     LorKind kind_at(std::size_t i) const { return static_cast<LorKind>(kind[i]); }
 };
