@@ -333,3 +333,29 @@ TEST(ForwardGeometry, ForteSeparationRangeAndParameters) {
 }
 
 }  // namespace
+
+namespace {
+
+// The guide table of the direction sampler picks each index with its share of the weights and
+// never one of weight zero, whatever the uniform (its ends included).
+TEST(ForwardSampler, GuideTablePicksByWeight) {
+    std::array<double, 12> w{0.0, 3.0, 0.0, 0.0, 1.0, 0.5, 0.0, 7.5, 2.0, 0.0, 1.0, 0.0};
+    GuideTable<12> table;
+    table.build(w);
+    EXPECT_DOUBLE_EQ(table.total(), 15.0);
+    std::array<int, 12> count{};
+    const int n = 600'000;
+    std::mt19937_64 g(3);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    for (int i = 0; i < n; ++i) ++count[table.pick(U(g))];
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        const double p = w[i] / 15.0;
+        EXPECT_NEAR(static_cast<double>(count[i]) / n, p, 5 * std::sqrt(p * (1 - p) / n) + 1e-12)
+            << i;
+    }
+    for (double u : {0.0, std::nextafter(1.0, 0.0), 0.2, 0.2 + 1e-17, 11.0 / 15.0}) {
+        EXPECT_GT(w[table.pick(u)], 0.0) << u;
+    }
+}
+
+}  // namespace

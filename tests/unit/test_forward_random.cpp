@@ -183,3 +183,30 @@ TEST(ForwardRandom, FastLogIsAccurateInEverySliceAndNextToOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// The truncated pairs only redraw the ziggurat's tail: no deviate beyond the limit, and the
+// share inside (3, 4] is that of a normal truncated at 4, P(3 < |x| <= 4) / P(|x| <= 4).
+TEST(ForwardRandom, TruncatedNormalPairsStayWithinTheLimit) {
+    Rng rng(77);
+    const int n = 2'000'000;
+    int beyond = 0, band = 0;
+    double sum2 = 0.0;
+    for (int i = 0; i < n / 2; ++i) {
+        double a = 0.0, b = 0.0;
+        rng.truncated_normal_pair(4.0, a, b);
+        for (double x : {a, b}) {
+            beyond += std::abs(x) > 4.0;
+            band += std::abs(x) > 3.0;
+            sum2 += x * x;
+        }
+    }
+    EXPECT_EQ(beyond, 0);
+    const double p4 = std::erf(4.0 / std::sqrt(2.0)), p3 = std::erf(3.0 / std::sqrt(2.0));
+    const double p = (p4 - p3) / p4;
+    EXPECT_NEAR(static_cast<double>(band) / n, p, 5 * std::sqrt(p * (1 - p) / n));
+    EXPECT_NEAR(sum2 / n, 1.0, 0.005);
+}
+
+}  // namespace

@@ -235,13 +235,11 @@ class PlaneGridSampler {
                     const double fx = std::max(cx1 - box.lo.x(), box.hi.x() - cx0);
                     const double fy = std::max(cy1 - box.lo.y(), box.hi.y() - cy0);
                     const double rho2 = gx * gx + gy * gy;
-                    // max of h / (h^2 + rho^2)^(3/2) over h in [hmin, hmax]: at rho / sqrt(2).
-                    auto f = [rho2](double h) {
-                        const double q = h * h + rho2;
-                        return h / (q * std::sqrt(q));
-                    };
-                    const double hstar = std::clamp(std::sqrt(0.5 * rho2), hmin, hmax);
-                    const double fmax = std::max({f(hmin), f(hmax), f(hstar)});
+                    // h / (h^2 + rho^2)^(3/2) rises up to h = rho / sqrt(2) and falls after
+                    // it, so its largest value over [hmin, hmax] is at that h clamped.
+                    const double h = std::clamp(std::sqrt(0.5 * rho2), hmin, hmax);
+                    const double q = h * h + rho2;
+                    const double fmax = h / (q * std::sqrt(q));
                     pg.fmax[c] = fmax;
                     const double cmin = hmin / std::sqrt(hmin * hmin + fx * fx + fy * fy);
                     const double pb = sp.flat_pmax_at(cmin);

@@ -49,15 +49,6 @@ namespace peptkit::forward {
 
 inline constexpr double tail_sigmas = 6.0;
 
-// A normal deviate truncated at +-6: the Gaussian terms of the model.
-template <class Rng>
-inline double truncated_normal(Rng& rng) {
-    for (;;) {
-        const double x = rng.normal();
-        if (std::abs(x) <= tail_sigmas) return x;
-    }
-}
-
 // Fills out[0..n) with normal deviates truncated at +-6 from `rng`, two per draw; out must
 // have room for n + 1 values (the last pair may spill one).
 inline void fill_truncated_normals(Rng& rng, std::size_t n, double* out) {
@@ -153,7 +144,9 @@ class EngineFor final : public EventEngine {
         Lanes& w = lanes();
         const double inv_total = 1.0 / total;
         double t = job.t0;
-        std::size_t seg = 0;  // tw.t[seg] <= t < tw.t[seg + 1]
+        std::size_t seg = 0;                    // tw.t[seg] <= t < tw.t[seg + 1]
+        std::size_t seg_of_slope = tw.samples;  // the segment inv_dt belongs to
+        double inv_dt = 0.0;
         bool more = true;
         while (more) {
             // The next batch of candidates: times and categories.
@@ -187,7 +180,12 @@ class EngineFor final : public EventEngine {
                 ++w.first[c + 1];
                 if (c == last) continue;
                 while (seg + 2 < tw.samples && tw.t[seg + 1] <= w.t[j]) ++seg;
-                w.p[j] = interpolate(tw, seg, c / 2, w.t[j]);
+                if (seg != seg_of_slope) {
+                    seg_of_slope = seg;
+                    const double dt = tw.samples > 1 ? tw.t[seg + 1] - tw.t[seg] : 0.0;
+                    inv_dt = dt > 0.0 ? 1.0 / dt : 0.0;
+                }
+                w.p[j] = interpolate(tw, seg, c / 2, w.t[j], inv_dt);
             }
             for (std::size_t c = 0; c <= last; ++c) w.first[c + 1] += w.first[c];
             {
@@ -202,26 +200,32 @@ class EngineFor final : public EventEngine {
                             w.live.begin());
                 follow(w, samplers[c / 2], c % 2 == 1, st);
             }
-            // In time order: recorded pairs, and the randoms' endpoints.
+            // The randoms' endpoints (in time order: the counting sort keeps it).
+            const V none = V::Constant(std::numeric_limits<double>::quiet_NaN());
+            for (std::size_t k = w.first[last]; k < w.first[last + 1]; ++k) {
+                const std::uint32_t j = w.order[k];
+                w.r1[j] = g_.random_endpoint(0, st.randoms);
+                w.r2[j] = g_.random_endpoint(1, st.randoms);
+                w.a[j] = none;
+                w.p[j] = none;
+                w.recorded[j] = 1;
+            }
+            // The recorded LORs in time order.
             std::size_t m = 0;
             for (std::size_t j = 0; j < n; ++j) {
-                m += w.category[j] == last || w.recorded[j] ? 1 : 0;
+                w.live[m] = static_cast<std::uint32_t>(j);
+                m += w.recorded[j];
             }
             std::size_t row = out.lors.size();
             out.lors.resize(row + m);
             out.truth.resize(row + m);
-            for (std::size_t j = 0; j < n; ++j) {
+            for (std::size_t k = 0; k < m; ++k, ++row) {
+                const std::uint32_t j = w.live[k];
                 const std::uint32_t c = w.category[j];
-                if (c == last) {
-                    const V r1 = g_.random_endpoint(0, st.randoms);
-                    const V r2 = g_.random_endpoint(1, st.randoms);
-                    const V none = V::Constant(std::numeric_limits<double>::quiet_NaN());
-                    put(out, row++, w.t[j], r1, r2, LorKind::random, -1, none, none);
-                } else if (w.recorded[j]) {
-                    put(out, row++, w.t[j], w.r1[j], w.r2[j],
-                        c % 2 == 0 ? LorKind::true_coincidence : LorKind::scattered,
-                        static_cast<int>(c / 2), w.a[j], w.p[j]);
-                }
+                const bool random = c == last;
+                const auto kind = static_cast<LorKind>(random ? 2 : c % 2);
+                put(out, row, w.t[j], w.r1[j], w.r2[j], kind, random ? -1 : static_cast<int>(c / 2),
+                    w.a[j], w.p[j]);
             }
         }
     }
@@ -274,9 +278,14 @@ class EngineFor final : public EventEngine {
 
     static V interpolate(const TrackWindow& tw, std::size_t i, std::size_t k, double t) {
         if (tw.samples == 1) return sample(tw, 0, k);
-        const double t0 = tw.t[i], t1 = tw.t[i + 1];
-        double w = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
-        w = std::clamp(w, 0.0, 1.0);
+        const double dt = tw.t[i + 1] - tw.t[i];
+        return interpolate(tw, i, k, t, dt > 0.0 ? 1.0 / dt : 0.0);
+    }
+    // The same with inv_dt = 1 / (t[i + 1] - t[i]) given (0 if the samples share a time).
+    static V interpolate(const TrackWindow& tw, std::size_t i, std::size_t k, double t,
+                         double inv_dt) {
+        if (tw.samples == 1) return sample(tw, 0, k);
+        const double w = inv_dt > 0.0 ? std::clamp((t - tw.t[i]) * inv_dt, 0.0, 1.0) : 1.0;
         return (1.0 - w) * sample(tw, i, k) + w * sample(tw, i + 1, k);
     }
 
