@@ -87,8 +87,8 @@ struct Lanes {
     std::array<std::uint32_t, capacity> live{}, order{};
     std::size_t n_live = 0;
     std::vector<std::size_t> first;  // first[c] .. first[c + 1]: category c in `order`
-    // Random numbers of one stage (up to 4 per live slot, and one spare).
-    std::array<double, 4 * capacity + 1> draws{};
+    // Random numbers of one stage (up to 6 per live slot, and spares).
+    std::array<double, 6 * capacity + 2> draws{};
 };
 
 template <class G>
@@ -331,7 +331,6 @@ class EngineFor final : public EventEngine {
             return s.sample(st.emission, w.p[j], !scattered, w.db[j], w.pmb[j], w.pma[j]);
         });
         annihilate(w, st);
-        partner(w, st);
         if (scattered) {
             // Photon B first: the scatter of A is the costlier stage.
             interact(w, w.a, w.db, w.pmb, w.eb, w.lb, st);
@@ -359,31 +358,20 @@ class EngineFor final : public EventEngine {
         }
     }
 
-    // Annihilation points: the tracer position plus the positron range (4 normals each).
+    // Annihilation points, the tracer position plus the positron range (4 normals each), and
+    // photon A's direction, back to back with B but for the acollinearity (2 normals each).
     void annihilate(Lanes& w, ChunkStreams& st) const {
-        if (!range_on_) {
-            for (std::size_t i = 0; i < w.n_live; ++i) w.a[w.live[i]] = w.p[w.live[i]];
-            return;
-        }
-        double* z = w.draws.data();
-        fill_truncated_normals(st.range, 4 * w.n_live, z);
+        double* zr = w.draws.data();
+        double* za = zr + 4 * Lanes::capacity;
+        if (range_on_) fill_truncated_normals(st.range, 4 * w.n_live, zr);
+        const bool acol = acol_sigma_ > 0.0;
+        if (acol) fill_truncated_normals(st.acollinearity, 2 * w.n_live, za);
         for (std::size_t i = 0; i < w.n_live; ++i) {
             const std::uint32_t j = w.live[i];
-            w.a[j] = w.p[j] + range_.offset_from(z + 4 * i);
-        }
-    }
-
-    // Photon A's direction: back to back with B but for the acollinearity (2 normals each).
-    void partner(Lanes& w, ChunkStreams& st) const {
-        if (!(acol_sigma_ > 0.0)) {
-            for (std::size_t i = 0; i < w.n_live; ++i) w.da[w.live[i]] = -w.db[w.live[i]];
-            return;
-        }
-        double* z = w.draws.data();
-        fill_truncated_normals(st.acollinearity, 2 * w.n_live, z);
-        for (std::size_t i = 0; i < w.n_live; ++i) {
-            const std::uint32_t j = w.live[i];
-            w.da[j] = acollinear_tilt(w.db[j], acol_sigma_ * z[2 * i], acol_sigma_ * z[2 * i + 1]);
+            w.a[j] = range_on_ ? V(w.p[j] + range_.offset_from(zr + 4 * i)) : w.p[j];
+            w.da[j] = acol ? acollinear_tilt(w.db[j], acol_sigma_ * za[2 * i],
+                                             acol_sigma_ * za[2 * i + 1])
+                           : V(-w.db[j]);
         }
     }
 
@@ -423,19 +411,20 @@ class EngineFor final : public EventEngine {
                   const std::array<double, Lanes::capacity>& pmax,
                   std::array<PhotonEntry, Lanes::capacity>& e,
                   std::array<double, Lanes::capacity>& l, ChunkStreams& st) const {
-        keep_if(w, [&](std::size_t, std::uint32_t j) { return g_.enter(o[j], d[j], e[j]); });
         if (!doi_) {
-            for (std::size_t i = 0; i < w.n_live; ++i) {
-                const std::uint32_t j = w.live[i];
+            keep_if(w, [&](std::size_t, std::uint32_t j) {
+                if (!g_.enter(o[j], d[j], e[j])) return false;
                 l[j] = g_.path_to_depth(e[j], d[j], recorded_depth_);
-            }
+                return true;
+            });
             return;
         }
         double* u = w.draws.data();
         for (std::size_t i = 0; i < w.n_live; ++i) u[i] = st.depth.uniform();
         keep_if(w, [&](std::size_t i, std::uint32_t j) {
+            const bool entered = g_.enter(o[j], d[j], e[j]);
             l[j] = -fast_log(1.0 - u[i] * pmax[j]) * inv_mu_;
-            return l[j] < e[j].path;
+            return entered && l[j] < e[j].path;
         });
     }
 
