@@ -240,6 +240,32 @@ TEST(ForwardGeometry, EventLoopAgreesWithABruteForceMonteCarlo) {
     }
 }
 
+// Calls check(sampler, p, a, k, rng) for 3000 tracer positions p in each of 60 random tracer
+// boxes over the field of view, each with an annihilation point a at one of the worst offsets
+// from p: a corner of the cube of side 2 R (R = sp.point_margin).
+template <class Check>
+void probe_sampler(const ParallelPlates& g, const SamplerParams& sp, std::uint64_t seed,
+                   Check check) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const double R = sp.point_margin;
+    for (int trial = 0; trial < 60; ++trial) {
+        const Eigen::Vector3d c(20 + 340 * U(rng), 20 + 470 * U(rng), 120 + 360 * U(rng));
+        Box3 box;
+        box.add(c);
+        box.add(c + Eigen::Vector3d(12 * U(rng), 12 * U(rng), 12 * U(rng)));
+        PlaneGridSampler s;
+        s.prepare(g, box, sp);
+        for (int k = 0; k < 3000; ++k) {
+            const Eigen::Vector3d p =
+                box.lo + (box.hi - box.lo).cwiseProduct(Eigen::Vector3d(U(rng), U(rng), U(rng)));
+            const Eigen::Vector3d o(U(rng) < 0.5 ? -R : R, U(rng) < 0.5 ? -R : R,
+                                    U(rng) < 0.5 ? -R : R);
+            check(s, p, Eigen::Vector3d(p + o), k, rng);
+        }
+    }
+}
+
 // The sampler draws directions from the tracer position p, but photons leave the annihilation
 // point a = p + o, |o| <= R along each axis (direction_sampler.hpp). Its region must still hold
 // every direction in which a photon from a crosses the face within the blur-widened active
@@ -249,7 +275,6 @@ TEST(ForwardGeometry, EventLoopAgreesWithABruteForceMonteCarlo) {
 TEST(ForwardGeometry, DirectionsFromTheTracerCoverEveryReachableDirection) {
     const ParallelPlates g{ParallelPlates::Params{}};
     const double S = g.params().separation, blur = 18.4;
-    std::mt19937_64 rng(31);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     for (const double R : {0.0, 6.5, 30.0}) {
         SamplerParams sp;
@@ -257,35 +282,85 @@ TEST(ForwardGeometry, DirectionsFromTheTracerCoverEveryReachableDirection) {
         sp.point_margin = R;
         sp.tabulate_flat(g.crystal());
         int missed = 0, checked = 0;
-        for (int trial = 0; trial < 60; ++trial) {
-            const Eigen::Vector3d c(20 + 340 * U(rng), 20 + 470 * U(rng), 120 + 360 * U(rng));
-            Box3 box;
-            box.add(c);
-            box.add(c + Eigen::Vector3d(12 * U(rng), 12 * U(rng), 12 * U(rng)));
-            PlaneGridSampler s;
-            s.prepare(g, box, sp);
-            for (int k = 0; k < 4000; ++k) {
-                const Eigen::Vector3d p =
-                    box.lo +
-                    (box.hi - box.lo).cwiseProduct(Eigen::Vector3d(U(rng), U(rng), U(rng)));
-                const Eigen::Vector3d o(U(rng) < 0.5 ? -R : R, U(rng) < 0.5 ? -R : R,
-                                        U(rng) < 0.5 ? -R : R);
-                const Eigen::Vector3d a = p + o;
-                const bool up = k % 2 == 1;
-                const Eigen::Vector3d x(-blur + (380 + 2 * blur) * U(rng),
-                                        -blur + (510 + 2 * blur) * U(rng), up ? S : 0.0);
-                const Eigen::Vector3d d = (x - a).normalized();
-                ++checked;
-                if (!s.covers(p, d, false)) ++missed;
-                // The partner along -d from a, on the other face.
-                const double t = (up ? a.z() : S - a.z()) / std::abs(d.z());
-                const Eigen::Vector3d y = a - t * d;
-                const bool pair =
-                    y.x() >= -blur && y.x() <= 380 + blur && y.y() >= -blur && y.y() <= 510 + blur;
-                if (pair && !s.covers(p, d, true)) ++missed;
-            }
-        }
+        probe_sampler(g, sp, 31,
+                      [&](const PlaneGridSampler& s, const Eigen::Vector3d& p,
+                          const Eigen::Vector3d& a, int k, std::mt19937_64& rng) {
+                          const bool up = k % 2 == 1;
+                          const Eigen::Vector3d x(-blur + (380 + 2 * blur) * U(rng),
+                                                  -blur + (510 + 2 * blur) * U(rng), up ? S : 0.0);
+                          const Eigen::Vector3d d = (x - a).normalized();
+                          ++checked;
+                          if (!s.covers(p, d, false)) ++missed;
+                          // The partner along -d from a, on the other face.
+                          const double t = (up ? a.z() : S - a.z()) / std::abs(d.z());
+                          const Eigen::Vector3d y = a - t * d;
+                          const bool pair = y.x() >= -blur && y.x() <= 380 + blur &&
+                                            y.y() >= -blur && y.y() <= 510 + blur;
+                          if (pair && !s.covers(p, d, true)) ++missed;
+                      });
         EXPECT_EQ(missed, 0) << "of " << checked << " directions, R = " << R << " mm";
+    }
+}
+
+// A blur window (direction_sampler.hpp) may only exclude deviates that could never bring the
+// photon onto the active area: wherever the annihilation point lies (up to R from the tracer,
+// along each axis) and wherever the photon interacts in the crystal, a deviate below the window
+// leaves the recorded point off the area. Checked at the worst offsets, with the interaction
+// anywhere along the photon's path through the crystal.
+TEST(ForwardGeometry, BlurWindowsOnlyExcludeDeviatesThatCannotBeRecorded) {
+    const ParallelPlates g{ParallelPlates::Params{}};
+    const double S = g.params().separation, T = g.params().crystal.thickness;
+    const double sigma = 3.06, blur = 6 * sigma;
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    for (const double R : {0.0, 6.5}) {
+        SamplerParams sp;
+        sp.blur_margin = blur;
+        sp.blur_sigma = sigma;
+        sp.point_margin = R;
+        sp.tabulate_flat(g.crystal());
+        int windowed = 0, wrong = 0;
+        probe_sampler(
+            g, sp, 41,
+            [&](const PlaneGridSampler& s, const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                int k, std::mt19937_64& rng) {
+                const bool up = k % 2 == 1;
+                // A crossing near an edge (of x or of y), inside or out.
+                auto near_edge = [&](double width) {
+                    return U(rng) < 0.5 ? -blur - 15 + (blur + 30) * U(rng)
+                                        : width - 15 + (blur + 30) * U(rng);
+                };
+                auto across = [&](double width) { return -blur + (width + 2 * blur) * U(rng); };
+                const bool x_edge = k % 4 < 2;
+                const Eigen::Vector3d q(x_edge ? near_edge(380) : across(380),
+                                        x_edge ? across(510) : near_edge(510), up ? S : 0.0);
+                const Eigen::Vector3d d = (q - a).normalized();
+                const BlurWindow w = s.window(p, d);
+                if (w.lo_x == -HUGE_VAL && w.hi_x == HUGE_VAL && w.lo_y == -HUGE_VAL &&
+                    w.hi_y == HUGE_VAL) {
+                    return;
+                }
+                ++windowed;
+                // The interaction point, anywhere along the path through the crystal.
+                const double l = U(rng) * T / std::abs(d.z());
+                const double h = up ? S - a.z() : a.z();
+                const Eigen::Vector3d hit = a + (h / std::abs(d.z()) + l) * d;
+                // The deviates that would put it on the area must lie in the window.
+                const double need_lo_x = (0.0 - hit.x()) / sigma,
+                             need_hi_x = (380 - hit.x()) / sigma;
+                const double need_lo_y = (0.0 - hit.y()) / sigma,
+                             need_hi_y = (510 - hit.y()) / sigma;
+                // Every deviate that records it (within the 6-sigma truncation) is in the window.
+                const bool recordable =
+                    need_lo_x <= 6 && need_hi_x >= -6 && need_lo_y <= 6 && need_hi_y >= -6;
+                if (recordable && (std::max(need_lo_x, -6.0) < w.lo_x - 1e-9 ||
+                                   std::min(need_hi_x, 6.0) > w.hi_x + 1e-9 ||
+                                   std::max(need_lo_y, -6.0) < w.lo_y - 1e-9 ||
+                                   std::min(need_hi_y, 6.0) > w.hi_y + 1e-9)) {
+                    ++wrong;
+                }
+            });
+        EXPECT_GT(windowed, 1000) << "R = " << R;
+        EXPECT_EQ(wrong, 0) << "of " << windowed << " photons in windows, R = " << R << " mm";
     }
 }
 

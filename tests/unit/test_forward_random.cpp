@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "peptkit/forward/event_loop.hpp"
 #include "peptkit/forward/random.hpp"
 
 namespace {
@@ -207,6 +208,41 @@ TEST(ForwardRandom, TruncatedNormalPairsStayWithinTheLimit) {
     const double p = (p4 - p3) / p4;
     EXPECT_NEAR(static_cast<double>(band) / n, p, 5 * std::sqrt(p * (1 - p) / n));
     EXPECT_NEAR(sum2 / n, 1.0, 0.005);
+}
+
+}  // namespace
+
+namespace {
+
+// The tail of the blur windows: N(0, 1) restricted to [3, 6], against its closed-form share
+// beyond 3.5 and mean; and the window's sides (a window from 0 is the half-normal).
+TEST(ForwardRandom, NormalTailAndWindowedDeviates) {
+    using peptkit::forward::normal_tail;
+    using peptkit::forward::windowed_deviate;
+    Rng rng(91);
+    const int n = 400'000;
+    auto Q = [](double x) { return 0.5 * std::erfc(x / std::sqrt(2.0)); };
+    auto phi = [](double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * M_PI); };
+    int above = 0, outside = 0;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double x = normal_tail(rng, 3.0, 6.0);
+        outside += x < 3.0 || x > 6.0;
+        above += x > 3.5;
+        sum += x;
+    }
+    EXPECT_EQ(outside, 0);
+    const double mass = Q(3.0) - Q(6.0);
+    const double p = (Q(3.5) - Q(6.0)) / mass;
+    EXPECT_NEAR(static_cast<double>(above) / n, p, 5 * std::sqrt(p * (1 - p) / n));
+    EXPECT_NEAR(sum / n, (phi(3.0) - phi(6.0)) / mass, 0.002);
+    EXPECT_EQ(windowed_deviate(-1.25, -HUGE_VAL, HUGE_VAL, rng), -1.25);
+    EXPECT_EQ(windowed_deviate(-1.25, 0.0, HUGE_VAL, rng), 1.25);
+    EXPECT_EQ(windowed_deviate(1.25, -HUGE_VAL, 0.0, rng), -1.25);
+    for (int i = 0; i < 1000; ++i) {
+        const double x = windowed_deviate(0.3, -HUGE_VAL, -3.0, rng);
+        ASSERT_TRUE(x <= -3.0 && x >= -6.0) << x;
+    }
 }
 
 }  // namespace

@@ -48,6 +48,7 @@ struct SamplerParams {
     bool scatter = true;        // scattered candidates are drawn (else share(false) is not used)
     double point_margin = 0.0;  // mm: the largest offset of an annihilation point from the
                                 // tracer along each axis (positron range, 6 sigma)
+    double blur_sigma = 0.0;    // mm: the blur's standard deviation (blur_margin = its tail)
 
     // Upper bounds of the interaction probability 1 - exp(-mu T / c) of a flat crystal for
     // incidence cosines c >= j / levels: table[j] (so a lookup at floor(c levels) bounds it).
@@ -64,6 +65,15 @@ struct SamplerParams {
         if (!(c > 0.0)) return 1.0;
         return flat_pmax[std::min(static_cast<int>(c * levels), levels - 1)];
     }
+};
+
+// The blur deviates (in standard deviations, along the face's x and y) with which photon B of
+// a candidate can still be recorded: a candidate whose line crosses the face outside the active
+// area can only be recorded if the blur brings it back, so its deviate is drawn from the normal
+// restricted to the window (and the candidate's rate carries the window's probability).
+// Unbounded sides are infinite; a bounded side is 0 or positive (lo) or 0 or negative (hi).
+struct BlurWindow {
+    double lo_x = -HUGE_VAL, hi_x = HUGE_VAL, lo_y = -HUGE_VAL, hi_y = HUGE_VAL;
 };
 
 // Index of the first cumulative weight above u (u < cumulative.back()).
@@ -150,7 +160,8 @@ class BandSampler {
     }
     template <class Rng>
     bool sample(Rng& rng, const Eigen::Vector3d&, bool with_a, Eigen::Vector3d& d, double& pmax_b,
-                double& pmax_a) const {
+                double& pmax_a, BlurWindow& window) const {
+        window = BlurWindow{};
         const auto& cum = with_a ? cum_with_ : cum_without_;
         const double u = rng.uniform() * cum[sub_bands - 1];
         const std::size_t b = std::min<std::size_t>(pick(cum.begin(), cum.end(), u), sub_bands - 1);
@@ -167,7 +178,10 @@ class BandSampler {
 
 class PlaneGridSampler {
   public:
-    static constexpr int nx = 12, ny = 15, cells = nx * ny;
+    // Columns (x) and rows (y) of each face's grid: `rim` narrow ones on each side for the
+    // band outside the active area that only blur can bring back, and the rest across it.
+    static constexpr int rim = 2;
+    static constexpr int nx = 10 + 2 * rim, ny = 13 + 2 * rim, cells = nx * ny;
 
     void prepare(const ParallelPlates& g, const Box3& box, const SamplerParams& sp) {
         const auto& p = g.params();
@@ -181,12 +195,13 @@ class PlaneGridSampler {
             band_.prepare(g, box, sp);
             return;
         }
+        const double ax0 = p.x0, ax1 = p.x0 + p.width, ay0 = p.y0, ay1 = p.y0 + p.height;
         // The area widened by the blur; and by the parallax bound T tan(theta_max) only if the
         // foot print of the annihilation points leaves it: from a foot point inside that convex
         // region, parallax moves an interaction away from the foot, so a line crossing the face
         // outside the region is never recorded.
-        const double bx0 = p.x0 - sp.blur_margin, bx1 = p.x0 + p.width + sp.blur_margin;
-        const double by0 = p.y0 - sp.blur_margin, by1 = p.y0 + p.height + sp.blur_margin;
+        const double bx0 = ax0 - sp.blur_margin, bx1 = ax1 + sp.blur_margin;
+        const double by0 = ay0 - sp.blur_margin, by1 = ay1 + sp.blur_margin;
         const bool foot_inside =
             ga.lo.x() >= bx0 && ga.hi.x() <= bx1 && ga.lo.y() >= by0 && ga.hi.y() <= by1;
         // Directions are drawn from the tracer position p, not from the annihilation point
@@ -207,6 +222,15 @@ class PlaneGridSampler {
             margin_x[plane] = parallax + (R > 0.0 ? R * (1.0 + slope_x) : 0.0);
             margin_y[plane] = parallax + (R > 0.0 ? R * (1.0 + slope_y) : 0.0);
         }
+        // Blur windows. If every annihilation point lies over the active area itself, parallax
+        // moves an interaction outwards from its crossing, so a line crossing a face at least
+        // delta beyond an edge (from the annihilation point: delta less the range widening
+        // from p) is only recorded if the blur along that axis brings it back by delta or more.
+        // The rim columns span the blur band beyond the widened edge, so delta is known for
+        // each; the others get no window.
+        const bool windows = sp.blur_sigma > 0.0 && ga.lo.x() >= ax0 && ga.hi.x() <= ax1 &&
+                             ga.lo.y() >= ay0 && ga.hi.y() <= ay1;
+        const double tail = sp.blur_sigma > 0.0 ? sp.blur_margin / sp.blur_sigma : 0.0;
         std::array<double, 2 * cells> w_with{}, w_without{};
         for (int plane = 0; plane < 2; ++plane) {
             const double z = plane == 0 ? 0.0 : S;
@@ -215,25 +239,25 @@ class PlaneGridSampler {
             const double mx = margin_x[plane], my = margin_y[plane];
             PlaneGrid& pg = grid_[plane];
             pg.z = z;
-            pg.x0 = bx0 - mx;
-            pg.y0 = by0 - my;
-            pg.dx = (bx1 - bx0 + 2 * mx) / nx;
-            pg.dy = (by1 - by0 + 2 * my) / ny;
+            lay_out(pg.xs, pg.wx, pg.phix, ax0 - mx, ax1 + mx, sp.blur_margin, windows,
+                    sp.blur_sigma, tail);
+            lay_out(pg.ys, pg.wy, pg.phiy, ay0 - my, ay1 + my, sp.blur_margin, windows,
+                    sp.blur_sigma, tail);
             // Photon A crosses the other face at a + k (a - q), k = h_other / h in [kmin, kmax]
             // if exactly back to back; a tilt by at most delta moves that crossing by at most
             // h_other delta / cos^2 (cos >= the cell's smallest |cos theta| - delta). Cells
             // whose image misses the other face's widened area get no weight for trues.
             const double kmin = (S - hmax) / hmax, kmax = (S - hmin) / hmin;
             for (int j = 0; j < ny; ++j) {
+                const double cy0 = pg.ys[j], cy1 = pg.ys[j + 1];
+                // Nearest and farthest lateral distances between the cell and the box.
+                const double gy = std::max({0.0, cy0 - box.hi.y(), box.lo.y() - cy1});
+                const double fy = std::max(cy1 - box.lo.y(), box.hi.y() - cy0);
                 for (int i = 0; i < nx; ++i) {
                     const int c = j * nx + i;
-                    const double cx0 = pg.x0 + i * pg.dx, cx1 = cx0 + pg.dx;
-                    const double cy0 = pg.y0 + j * pg.dy, cy1 = cy0 + pg.dy;
-                    // Nearest and farthest lateral distances between the cell and the box.
+                    const double cx0 = pg.xs[i], cx1 = pg.xs[i + 1];
                     const double gx = std::max({0.0, cx0 - box.hi.x(), box.lo.x() - cx1});
-                    const double gy = std::max({0.0, cy0 - box.hi.y(), box.lo.y() - cy1});
                     const double fx = std::max(cx1 - box.lo.x(), box.hi.x() - cx0);
-                    const double fy = std::max(cy1 - box.lo.y(), box.hi.y() - cy0);
                     const double rho2 = gx * gx + gy * gy;
                     // h / (h^2 + rho^2)^(3/2) rises up to h = rho / sqrt(2) and falls after
                     // it, so its largest value over [hmin, hmax] is at that h clamped.
@@ -255,7 +279,8 @@ class PlaneGridSampler {
                                                   bx0 - mox, bx1 + mox) &&
                                       image_meets(box.lo.y(), box.hi.y(), cy0, cy1, kmin, kmax,
                                                   by0 - moy, by1 + moy);
-                    const double w = pg.dx * pg.dy * fmax / (4.0 * M_PI);
+                    const double w =
+                        (cx1 - cx0) * (cy1 - cy0) * fmax / (4.0 * M_PI) * pg.phix[i] * pg.phiy[j];
                     w_without[plane * cells + c] = w * pb;
                     w_with[plane * cells + c] = pair ? w * pb * pa : 0.0;
                 }
@@ -276,25 +301,42 @@ class PlaneGridSampler {
         const PlaneGrid& pg = grid_[plane];
         const double s = (pg.z - p.z()) / d.z();
         if (!(s > 0.0)) return false;
-        const double i = std::floor((p.x() + s * d.x() - pg.x0) / pg.dx);
-        const double j = std::floor((p.y() + s * d.y() - pg.y0) / pg.dy);
+        const double x = p.x() + s * d.x(), y = p.y() + s * d.y();
+        const auto i = std::upper_bound(pg.xs.begin(), pg.xs.end(), x) - pg.xs.begin() - 1;
+        const auto j = std::upper_bound(pg.ys.begin(), pg.ys.end(), y) - pg.ys.begin() - 1;
         if (!(i >= 0 && i < nx && j >= 0 && j < ny)) return false;
-        const auto k = static_cast<std::size_t>(plane * cells + static_cast<int>(j) * nx +
-                                                static_cast<int>(i));
+        const auto k = static_cast<std::size_t>(plane * cells + j * nx + i);
         return (with_a ? with_ : without_).weight(k) > 0.0;
+    }
+    // The blur window given to direction d from tracer position p (for tests).
+    BlurWindow window(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const {
+        BlurWindow w;
+        if (fallback_ || d.z() == 0.0) return w;
+        const PlaneGrid& pg = grid_[d.z() > 0.0 ? 1 : 0];
+        const double s = (pg.z - p.z()) / d.z();
+        const double x = p.x() + s * d.x(), y = p.y() + s * d.y();
+        const auto i = std::upper_bound(pg.xs.begin(), pg.xs.end(), x) - pg.xs.begin() - 1;
+        const auto j = std::upper_bound(pg.ys.begin(), pg.ys.end(), y) - pg.ys.begin() - 1;
+        if (!(s > 0.0 && i >= 0 && i < nx && j >= 0 && j < ny)) return w;
+        w.lo_x = pg.wx[static_cast<std::size_t>(i)].lo;
+        w.hi_x = pg.wx[static_cast<std::size_t>(i)].hi;
+        w.lo_y = pg.wy[static_cast<std::size_t>(j)].lo;
+        w.hi_y = pg.wy[static_cast<std::size_t>(j)].hi;
+        return w;
     }
     template <class Rng>
     bool sample(Rng& rng, const Eigen::Vector3d& a, bool with_a, Eigen::Vector3d& d, double& pmax_b,
-                double& pmax_a) const {
-        if (fallback_) return band_.sample(rng, a, with_a, d, pmax_b, pmax_a);
+                double& pmax_a, BlurWindow& window) const {
+        if (fallback_) return band_.sample(rng, a, with_a, d, pmax_b, pmax_a, window);
         double u = 0.0, keep = 0.0, ux = 0.0, uy = 0.0;
         rng.uniform2(u, keep);
         rng.uniform2(ux, uy);
         const std::size_t k = (with_a ? with_ : without_).pick(u);
         const PlaneGrid& pg = grid_[k / cells];
         const int c = static_cast<int>(k % cells);
-        const double qx = pg.x0 + (c % nx + ux) * pg.dx;
-        const double qy = pg.y0 + (c / nx + uy) * pg.dy;
+        const int i = c % nx, j = c / nx;
+        const double qx = pg.xs[i] + ux * (pg.xs[i + 1] - pg.xs[i]);
+        const double qy = pg.ys[j] + uy * (pg.ys[j + 1] - pg.ys[j]);
         const Eigen::Vector3d v(qx - a.x(), qy - a.y(), pg.z - a.z());
         const double r2 = v.squaredNorm();
         const double r = std::sqrt(r2);
@@ -304,10 +346,50 @@ class PlaneGridSampler {
         d = v * (1.0 / r);
         pmax_b = pg.pmax_b[c];
         pmax_a = pg.pmax_a[c];
+        window.lo_x = pg.wx[i].lo;
+        window.hi_x = pg.wx[i].hi;
+        window.lo_y = pg.wy[j].lo;
+        window.hi_y = pg.wy[j].hi;
         return true;
     }
 
   private:
+    struct Window {
+        double lo = -HUGE_VAL, hi = HUGE_VAL;
+    };
+    template <std::size_t N>
+    using Edges = std::array<double, N + 1>;
+
+    // The edges of the columns over [e0, e1] (the area widened by the range margins), with
+    // `rim` columns over each blur band beyond it, their windows and window probabilities
+    // (of the normal truncated at `tail`).
+    template <std::size_t N>
+    static void lay_out(Edges<N>& e, std::array<Window, N>& win, std::array<double, N>& phi,
+                        double e0, double e1, double band, bool windows, double sigma,
+                        double tail) {
+        constexpr int inner = static_cast<int>(N) - 2 * rim;
+        const double step = band / rim;
+        for (int k = 0; k <= rim; ++k) {
+            e[k] = e0 - band + k * step;
+            e[N - k] = e1 + band - k * step;
+        }
+        for (int k = 1; k < inner; ++k) e[rim + k] = e0 + (e1 - e0) * k / inner;
+        const double norm = std::erf(tail / M_SQRT2);
+        for (std::size_t k = 0; k < N; ++k) {
+            win[k] = Window{};
+            phi[k] = 1.0;
+        }
+        if (!windows) return;
+        for (int k = 0; k < rim; ++k) {
+            // Column k lies at least delta = e0 - (its upper edge) beyond the edge.
+            const double lo = (e0 - e[k + 1]) / sigma;
+            win[k].lo = lo;
+            win[N - 1 - k].hi = -lo;
+            const double p = 0.5 * (std::erf(tail / M_SQRT2) - std::erf(lo / M_SQRT2)) / norm;
+            phi[k] = phi[N - 1 - k] = p;
+        }
+    }
+
     // Whether a + k (a - q) for a in [a0, a1], q in [q0, q1], k in [k0, k1] >= 0 can fall in
     // [lo, hi]: it increases with a, decreases with q and is linear in k, so its extremes are
     // at (a0, q1) and (a1, q0) with k at an end.
@@ -319,7 +401,13 @@ class PlaneGridSampler {
     }
 
     struct PlaneGrid {
-        double z = 0.0, x0 = 0.0, y0 = 0.0, dx = 0.0, dy = 0.0;
+        double z = 0.0;
+        Edges<nx> xs{};
+        Edges<ny> ys{};
+        std::array<Window, nx> wx{};
+        std::array<Window, ny> wy{};
+        std::array<double, nx> phix{};
+        std::array<double, ny> phiy{};
         std::array<double, cells> fmax{}, pmax_b{}, pmax_a{};
     };
     std::array<PlaneGrid, 2> grid_{};

@@ -56,6 +56,30 @@ inline void fill_truncated_normals(Rng& rng, std::size_t n, double* out) {
         rng.truncated_normal_pair(tail_sigmas, out[k], out[k + 1]);
 }
 
+// N(0, 1) restricted to [a, limit], 0 < a < limit: exponential proposals of rate
+// alpha = (a + sqrt(a^2 + 4)) / 2 above a, kept with probability exp(-(z - alpha)^2 / 2)
+// (C. P. Robert, "Simulation of truncated normal variables", Stat. Comput. 5 (1995) 121).
+inline double normal_tail(Rng& rng, double a, double limit) {
+    const double alpha = 0.5 * (a + std::sqrt(a * a + 4.0));
+    for (;;) {
+        const double z = a + rng.exponential() / alpha;
+        const double t = z - alpha;
+        if (rng.uniform() <= std::exp(-0.5 * t * t) && z <= limit) return z;
+    }
+}
+
+// A blur deviate in the window [lo, hi] (direction_sampler.hpp: lo is -inf or >= 0, hi is
+// +inf or <= 0) of the normal truncated at +-tail_sigmas, from z, a deviate of that truncated
+// normal: z itself without a window, |z| or -|z| for a window from 0 (the half-normal), else
+// a draw of the tail beyond the window's edge from `rng`.
+inline double windowed_deviate(double z, double lo, double hi, Rng& rng) {
+    if (lo == -HUGE_VAL && hi == HUGE_VAL) return z;
+    const bool upper = lo > -HUGE_VAL;  // the window lies above its edge
+    const double edge = upper ? lo : -hi;
+    const double x = edge == 0.0 ? std::abs(z) : normal_tail(rng, edge, tail_sigmas);
+    return upper ? x : -x;
+}
+
 // The streams of one chunk, one per term.
 struct ChunkStreams {
     Rng decay, range, emission, acollinearity, depth, blur, scatter, randoms;
@@ -80,6 +104,7 @@ struct Lanes {
     std::array<V, capacity> p, a;           // tracer position, annihilation point
     std::array<V, capacity> db, da, oa;     // photon B's direction; photon A's direction, origin
     std::array<double, capacity> pmb, pma;  // free-path truncation factors of B and A
+    std::array<BlurWindow, capacity> wb;    // the blur window of B
     std::array<PhotonEntry, capacity> eb, ea;
     std::array<double, capacity> lb, la;  // path lengths past the entries
     std::array<V, capacity> r1, r2;       // recorded endpoints (1 on the lower-numbered head)
@@ -115,6 +140,7 @@ class EngineFor final : public EventEngine {
         sp_.doi = doi_;
         sp_.scatter = scatter_on_;
         sp_.point_margin = range_margin_;
+        sp_.blur_sigma = blur_sigma_;
         sp_.tabulate_flat(c);
     }
 
@@ -328,16 +354,16 @@ class EngineFor final : public EventEngine {
         // Directions are drawn from the tracer position (direction_sampler.hpp), so the
         // positron range is drawn only for the candidates kept.
         keep_if(w, [&](std::size_t, std::uint32_t j) {
-            return s.sample(st.emission, w.p[j], !scattered, w.db[j], w.pmb[j], w.pma[j]);
+            return s.sample(st.emission, w.p[j], !scattered, w.db[j], w.pmb[j], w.pma[j], w.wb[j]);
         });
         annihilate(w, st);
         if (scattered) {
             // Photon B first: the scatter of A is the costlier stage.
             interact(w, w.a, w.db, w.pmb, w.eb, w.lb, st);
-            record(w, w.db, w.eb, w.lb, w.r2, st);
+            record(w, w.db, w.eb, w.lb, &w.wb, w.r2, st);
             scatter(w, st);
             interact(w, w.oa, w.da, w.pma, w.ea, w.la, st);
-            record(w, w.da, w.ea, w.la, w.r1, st);
+            record(w, w.da, w.ea, w.la, nullptr, w.r1, st);
         } else {
             keep_if(w, [&](std::size_t, std::uint32_t j) {
                 w.oa[j] = w.a[j];
@@ -345,8 +371,8 @@ class EngineFor final : public EventEngine {
             });
             interact(w, w.oa, w.da, w.pma, w.ea, w.la, st);
             interact(w, w.a, w.db, w.pmb, w.eb, w.lb, st);
-            record(w, w.da, w.ea, w.la, w.r1, st);
-            record(w, w.db, w.eb, w.lb, w.r2, st);
+            record(w, w.da, w.ea, w.la, nullptr, w.r1, st);
+            record(w, w.db, w.eb, w.lb, &w.wb, w.r2, st);
         }
         for (std::size_t i = 0; i < w.n_live; ++i) {
             const std::uint32_t j = w.live[i];
@@ -428,12 +454,13 @@ class EngineFor final : public EventEngine {
         });
     }
 
-    // The recorded position of each live photon after blur (2 normals each, blur stream), kept
-    // if it falls on an active area.
+    // The recorded position of each live photon after blur (2 normals each, blur stream; in
+    // its blur window if it has one), kept if it falls on an active area.
     void record(Lanes& w, const std::array<V, Lanes::capacity>& d,
                 const std::array<PhotonEntry, Lanes::capacity>& e,
-                const std::array<double, Lanes::capacity>& l, std::array<V, Lanes::capacity>& r,
-                ChunkStreams& st) const {
+                const std::array<double, Lanes::capacity>& l,
+                const std::array<BlurWindow, Lanes::capacity>* windows,
+                std::array<V, Lanes::capacity>& r, ChunkStreams& st) const {
         double* z = w.draws.data();
         const double sigma = blur_sigma_;
         if (sigma > 0.0) {
@@ -442,7 +469,13 @@ class EngineFor final : public EventEngine {
             std::fill_n(z, 2 * w.n_live, 0.0);
         }
         keep_if(w, [&](std::size_t i, std::uint32_t j) {
-            return g_.record(e[j], d[j], l[j], sigma * z[2 * i], sigma * z[2 * i + 1], r[j]);
+            double bx = z[2 * i], by = z[2 * i + 1];
+            if (windows && sigma > 0.0) {
+                const BlurWindow& win = (*windows)[j];
+                bx = windowed_deviate(bx, win.lo_x, win.hi_x, st.blur);
+                by = windowed_deviate(by, win.lo_y, win.hi_y, st.blur);
+            }
+            return g_.record(e[j], d[j], l[j], sigma * bx, sigma * by, r[j]);
         });
     }
 
