@@ -434,3 +434,39 @@ TEST(ForwardSampler, GuideTablePicksByWeight) {
 }
 
 }  // namespace
+
+namespace {
+
+// The bound on a scattered photon's crystal path (geometry.hpp): from any point between the
+// heads, towards any point of interaction in the opposite head's crystal under the active area
+// widened by the margin, the path T / |cos| through the crystal is within it. The corners of
+// that area are the worst case, so they are always among the points tried.
+TEST(ForwardGeometry, ScatterPathBoundHoldsForEveryReachablePoint) {
+    const ParallelPlates g{ParallelPlates::Params{}};
+    const double S = g.params().separation, T = g.params().crystal.thickness, m = 18.4;
+    std::mt19937_64 rng(53);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    double tightest = 0.0;
+    int violations = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const Eigen::Vector3d q(-50 + 480 * U(rng), -50 + 610 * U(rng), 1 + (S - 2) * U(rng));
+        const bool b_up = i % 2 == 0;  // photon B towards head 1: the partner ends on head 0
+        const Eigen::Vector3d db(0.1, -0.2, b_up ? 1.0 : -1.0);
+        const double bound = g.scatter_path_bound(q, db, m);
+        const double corner_x[2] = {-m, 380 + m}, corner_y[2] = {-m, 510 + m};
+        for (int k = 0; k < 8; ++k) {
+            const double x = k < 4 ? corner_x[k % 2] : -m + (380 + 2 * m) * U(rng);
+            const double y = k < 4 ? corner_y[k / 2] : -m + (510 + 2 * m) * U(rng);
+            const double depth = T * U(rng);
+            const double z = b_up ? -depth : S + depth;
+            const Eigen::Vector3d d = (Eigen::Vector3d(x, y, z) - q).normalized();
+            const double path = T / std::abs(d.z());
+            violations += path > bound * (1 + 1e-12);
+            tightest = std::max(tightest, path / bound);
+        }
+    }
+    EXPECT_EQ(violations, 0);
+    EXPECT_GT(tightest, 0.95);  // the bound is reached (towards a corner, at the face)
+}
+
+}  // namespace

@@ -358,10 +358,12 @@ class EngineFor final : public EventEngine {
         });
         annihilate(w, st);
         if (scattered) {
-            // Photon B first: the scatter of A is the costlier stage.
+            // The cheap tests of A's scatter point first, then photon B, then A's deflection,
+            // the costliest stage.
+            scatter_point(w, st);
             interact(w, w.a, w.db, w.pmb, w.eb, w.lb, st);
             record(w, w.db, w.eb, w.lb, &w.wb, w.r2, st);
-            scatter(w, st);
+            deflect(w, st);
             interact(w, w.oa, w.da, w.pma, w.ea, w.la, st);
             record(w, w.da, w.ea, w.la, nullptr, w.r1, st);
         } else {
@@ -401,16 +403,32 @@ class EngineFor final : public EventEngine {
         }
     }
 
-    // Photon A of a scattered candidate: a free path to the scatter point (a photon reaching
-    // the detector's face first is not scattered: that decay is counted among the trues), then
-    // a Klein-Nishina deflection with a uniform azimuth. Its free path in the crystal is not
-    // truncated (pma = 1).
-    void scatter(Lanes& w, ChunkStreams& st) const {
-        keep_if(w, [&](std::size_t, std::uint32_t j) {
+    // Photon A of a scattered candidate, first its scatter point: a free path along its
+    // direction (a photon reaching the detector's face first is not scattered: that decay is
+    // counted among the trues). From there it can only be recorded on the face opposite B's
+    // head, at no more than the crystal path the geometry bounds (scatter_path_bound); the
+    // chance that it interacts is at most pmax, the interaction probability of that path. So
+    // it goes on with probability pmax (depth stream), its free path in the crystal then drawn
+    // truncated by pmax: the same as an untruncated draw, but most photons that would pass
+    // through the crystal are dropped before their deflection is computed.
+    void scatter_point(Lanes& w, ChunkStreams& st) const {
+        double* u = w.draws.data();
+        for (std::size_t i = 0; i < w.n_live; ++i) u[i] = st.depth.uniform();
+        keep_if(w, [&](std::size_t i, std::uint32_t j) {
             const V& a = w.a[j];
             const V& da = w.da[j];
             const double s_free = mean_free_path_ * st.scatter.exponential();
-            if (!(s_free < g_.distance_to_surface(a, da))) return false;
+            w.oa[j] = a + s_free * da;
+            const double bound = g_.scatter_path_bound(w.oa[j], w.db[j], sp_.blur_margin);
+            w.pma[j] = doi_ ? g_.crystal().interaction_probability(bound) : 1.0;
+            return s_free < g_.distance_to_surface(a, da) && u[i] < w.pma[j];
+        });
+    }
+
+    // Then its Klein-Nishina deflection at the scatter point, with a uniform azimuth.
+    void deflect(Lanes& w, ChunkStreams& st) const {
+        keep_if(w, [&](std::size_t, std::uint32_t j) {
+            const V& da = w.da[j];
             const double c = ScatterModel::sample_cos(st.scatter, scatter_cos_min_);
             const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
             // A uniform azimuth: the direction of two independent normal deviates.
@@ -422,9 +440,7 @@ class EngineFor final : public EventEngine {
             V e1, e2;
             orthonormal_basis(da, e1, e2);
             const V ds = c * da + sn * (ca * e1 + sa * e2);  // a unit vector
-            w.oa[j] = a + s_free * da;
             w.da[j] = ds;
-            w.pma[j] = 1.0;
             return g_.may_record(w.oa[j], ds, sp_.blur_margin);
         });
     }

@@ -17,6 +17,9 @@
 //                          a cheap necessary condition for recording a photon from p along d
 //                          (blur within `lateral` mm): lets the event loop drop most misses
 //                          before drawing the other terms;
+//   scatter_path_bound(q, db, margin)
+//                          an upper bound of the crystal path of a photon from q recorded as
+//                          the partner of one along db (infinite if none is known);
 //   distance_to_surface(a, d), random_endpoint(head, rng), valid_pair(head1, head2).
 // The ratio of recorded to emitted pairs, the geometric efficiency, follows from these alone:
 // nothing is tabulated, so it varies with position as it really does.
@@ -179,6 +182,18 @@ class ParallelPlates final : public Geometry {
                                          std::sqrt(std::max(0.0, 1.0 - d.z() * d.z())) * inv);
         return x >= p_.x0 - m && x <= x1_ + m && y >= p_.y0 - m && y <= y1_ + m;
     }
+    // An upper bound of the crystal path of a photon from q recorded as the partner of a
+    // photon along db: it must interact on the other head under a point of the active area
+    // widened by `margin` (the blur), at least as steeply as towards the farthest corner of
+    // that area at the face's height (deeper points are steeper still).
+    double scatter_path_bound(const Eigen::Vector3d& q, const Eigen::Vector3d& db,
+                              double margin) const {
+        const double h = db.z() > 0.0 ? q.z() : p_.separation - q.z();
+        if (!(h > 0.0)) return std::numeric_limits<double>::infinity();
+        const double fx = std::max(x1_ + margin - q.x(), q.x() - (p_.x0 - margin));
+        const double fy = std::max(y1_ + margin - q.y(), q.y() - (p_.y0 - margin));
+        return p_.crystal.thickness * std::sqrt(h * h + fx * fx + fy * fy) / h;
+    }
     double distance_to_surface(const Eigen::Vector3d& a, const Eigen::Vector3d& d) const {
         if (d.z() > 0.0) return std::max(0.0, (p_.separation - a.z()) / d.z());
         if (d.z() < 0.0) return std::max(0.0, -a.z() / d.z());
@@ -274,6 +289,10 @@ class Cylinder final : public Geometry {
     static bool may_record(const Eigen::Vector3d&, const Eigen::Vector3d&, double) { return true; }
     double distance_to_surface(const Eigen::Vector3d& a, const Eigen::Vector3d& d) const {
         return std::max(0.0, ray_to_radius(a, d, p_.radius));
+    }
+    // No bound is used for rings.
+    static double scatter_path_bound(const Eigen::Vector3d&, const Eigen::Vector3d&, double) {
+        return std::numeric_limits<double>::infinity();
     }
     template <class Rng>
     Eigen::Vector3d random_endpoint(int, Rng& rng) const {
