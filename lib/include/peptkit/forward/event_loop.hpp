@@ -420,7 +420,8 @@ class EngineFor final : public EventEngine {
             const double s_free = mean_free_path_ * st.scatter.exponential();
             w.oa[j] = a + s_free * da;
             const double bound = g_.scatter_path_bound(w.oa[j], w.db[j], sp_.blur_margin);
-            w.pma[j] = doi_ ? g_.crystal().interaction_probability(bound) : 1.0;
+            // The interaction probability of that path, bounded from the table (no exp).
+            w.pma[j] = sp_.flat_pmax_at(g_.crystal().thickness / bound);
             return s_free < g_.distance_to_surface(a, da) && u[i] < w.pma[j];
         });
     }
