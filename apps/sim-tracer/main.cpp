@@ -202,7 +202,7 @@ struct LorsCommand {
     std::uint64_t seed = 1;
     std::optional<double> duration_s;
     std::optional<std::size_t> tracer;
-    double chunk_ms = 10.0;
+    double chunk_ms = fw::SimulationOptions{}.chunk_ms;
     int threads = 0;
     bool quiet = false;
     bool print_scanner = false;

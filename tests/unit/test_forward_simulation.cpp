@@ -274,7 +274,8 @@ TEST(ForwardSimulation, DurationAndTimeSpan) {
     EXPECT_LT(lors.t.back(), 5250.0);
     EXPECT_EQ(sum.t_begin, 5000.0);
     EXPECT_EQ(sum.t_end, 5250.0);
-    EXPECT_EQ(sum.chunks, 25u);
+    EXPECT_EQ(sum.chunks,
+              static_cast<std::uint64_t>(std::ceil(250.0 / o.chunk_ms)));  // 13 of 20 ms
     // A one-sample track spans no time.
     TrackSamples one;
     one.push_back(0, 0, 0, 0);

@@ -1,7 +1,7 @@
 // The streaming driver of the scanner model: a track in, a synthetic LOR file (with its truth)
 // out.
 //
-// Time is cut into chunks of fixed length (10 ms by default) counted from the track's first
+// Time is cut into chunks of fixed length (20 ms by default) counted from the track's first
 // sample; chunk k is simulated from its own random streams (seed, term, k) by the scanner's
 // event loop, so the result depends on the seed and the chunk length only, never on the number
 // of threads or on how chunks are batched. The track is read in pieces and the placement
@@ -26,7 +26,7 @@ namespace peptkit::forward {
 struct SimulationOptions {
     double activity_mbq = 10.0;  // per tracer
     std::uint64_t seed = 1;
-    double chunk_ms = 10.0;             // changes the random numbers, like the seed
+    double chunk_ms = 20.0;             // changes the random numbers, like the seed
     std::optional<double> duration_ms;  // simulate at most this long from the first sample
     Placement placement;
     std::size_t batch_chunks = 0;        // chunks per parallel batch (0: 8 per thread)
