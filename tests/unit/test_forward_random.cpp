@@ -246,3 +246,23 @@ TEST(ForwardRandom, NormalTailAndWindowedDeviates) {
 }
 
 }  // namespace
+
+namespace {
+
+// The ziggurat's layers all have the area V (a rectangle x[i] wide between the density's
+// heights at x[i] and x[i+1]), the top one closing at the density's peak, and the base layer
+// (rectangle plus tail) has it too: the tables are those of the normal density.
+TEST(ForwardRandom, ZigguratLayersHaveEqualAreas) {
+    using peptkit::forward::ziggurat_tables;
+    using peptkit::forward::ZigguratTables;
+    const auto& z = ziggurat_tables;
+    constexpr double V = ZigguratTables::layer_area, R = ZigguratTables::tail_start;
+    for (int i = 1; i < ZigguratTables::layers; ++i) {
+        ASSERT_NEAR(z.x[i] * (z.f[i + 1] - z.f[i]), V, 1e-9 * V) << i;
+    }
+    EXPECT_NEAR(z.f[ZigguratTables::layers], 1.0, 1e-15);
+    const double tail = std::sqrt(M_PI / 2.0) * std::erfc(R / std::sqrt(2.0));
+    EXPECT_NEAR(R * std::exp(-0.5 * R * R) + tail, V, 1e-9 * V);
+}
+
+}  // namespace

@@ -18,6 +18,7 @@ ZigguratTables make_ziggurat_tables() {
         f = std::exp(-0.5 * z.x[i] * z.x[i]);
     }
     for (int i = 0; i < c; ++i) z.r[i] = z.x[i + 1] / z.x[i];
+    for (int i = 0; i <= c; ++i) z.f[i] = std::exp(-0.5 * z.x[i] * z.x[i]);
     return z;
 }
 
@@ -53,7 +54,7 @@ double Rng::normal_slow(unsigned i, double u, double limit) {
         if (normal_edge(i, u, limit, x)) return x;
         // Rejected: a fresh deviate at full resolution.
         const std::uint64_t bits = (*this)();
-        i = static_cast<unsigned>(bits & 0x7F);
+        i = static_cast<unsigned>(bits & (ZigguratTables::layers - 1));
         u = 2.0 * (static_cast<double>(bits >> 11) * 0x1.0p-53) - 1.0;
         if (std::abs(u) < ziggurat_tables.r[i]) return u * ziggurat_tables.x[i];
     }
@@ -76,9 +77,7 @@ bool Rng::normal_edge(unsigned i, double u, double limit, double& x) {
     // Wedge of layer i: accept x = u x[i] if a uniform height between f(x[i]) and f(x[i+1])
     // lies under f(x); both divided by f(x).
     x = u * z.x[i];
-    const double f0 = std::exp(-0.5 * (z.x[i] * z.x[i] - x * x));
-    const double f1 = std::exp(-0.5 * (z.x[i + 1] * z.x[i + 1] - x * x));
-    return f0 + uniform() * (f1 - f0) < 1.0;
+    return z.f[i] + uniform() * (z.f[i + 1] - z.f[i]) < std::exp(-0.5 * x * x);
 }
 
 }  // namespace peptkit::forward

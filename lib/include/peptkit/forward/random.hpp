@@ -16,7 +16,7 @@
 //   uniform()      U[0, 1) from the top 53 bits;  uniform_open() U(0, 1]
 //   exponential()  -ln U, U in (0, 1]: mean 1 (ln by fast_log below)
 //   uniform2()     two U(0, 1) of 32 bits from one draw
-//   normal()       N(0, 1) by the ziggurat method with 128 layers (G. Marsaglia & W. W. Tsang,
+//   normal()       N(0, 1) by the ziggurat method with 256 layers (G. Marsaglia & W. W. Tsang,
 //                  "The ziggurat method for generating random variables", J. Stat. Softw. 5
 //                  (2000) 8), in J. A. Doornik's ZIGNOR form ("An improved ziggurat method to
 //                  generate normal random samples", 2005): the layer index and the uniform come
@@ -101,12 +101,14 @@ enum class Stream : std::uint64_t {
     calibration,     // the efficiency calibration of a scanner (fixed seed, not the user's)
 };
 
-// The ziggurat's layer edges x[0..128] and ratios r[i] = x[i+1] / x[i] (Doornik 2005).
+// The ziggurat's layer edges x[0..256], the density there, and ratios r[i] = x[i+1] / x[i]
+// (Doornik 2005; R and V for 256 layers from Marsaglia & Tsang 2000).
 struct ZigguratTables {
-    static constexpr int layers = 128;
-    static constexpr double tail_start = 3.442619855899;       // R: start of the tail
-    static constexpr double layer_area = 9.91256303526217e-3;  // V: area of every layer
+    static constexpr int layers = 256;
+    static constexpr double tail_start = 3.6541528853610088;  // R: start of the tail
+    static constexpr double layer_area = 4.92867323399e-3;    // V: area of every layer
     std::array<double, layers + 1> x{};
+    std::array<double, layers + 1> f{};  // exp(-x^2 / 2) at the edges
     std::array<double, layers> r{};
 };
 extern const ZigguratTables ziggurat_tables;
@@ -161,7 +163,7 @@ class Rng {
         b = (static_cast<double>(bits >> 32) + 0.5) * 0x1.0p-32;
     }
 
-    // N(0, 1): two deviates per 64-bit draw, each from 32 bits (7 for the layer, 24 for the
+    // N(0, 1): two deviates per 64-bit draw, each from 32 bits (8 for the layer, 24 for the
     // abscissa, centred: a resolution of 1e-7 standard deviations); the rare wedge and tail
     // cases draw more.
     double normal() {
@@ -194,7 +196,7 @@ class Rng {
     static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     double normal_from(std::uint32_t h, double limit = HUGE_VAL) {
         const ZigguratTables& z = ziggurat_tables;
-        const unsigned i = h & 0x7F;
+        const unsigned i = h & (ZigguratTables::layers - 1);
         const double u = (static_cast<double>(h >> 8) + 0.5) * 0x1.0p-23 - 1.0;
         if (std::abs(u) < z.r[i]) return u * z.x[i];
         return normal_slow(i, u, limit);
