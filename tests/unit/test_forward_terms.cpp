@@ -174,20 +174,36 @@ TEST(ForwardScatter, KleinNishinaAngles) {
         expected[b] = (c - a) / 6.0 * (f(a) + 4 * f(0.5 * (a + c)) + f(c));
         total += expected[b];
     }
-    std::vector<int> h(bins, 0);
-    Rng rng(15);
-    for (int i = 0; i < n; ++i) {
-        const double c = ScatterModel::sample_cos(rng, cmin);
-        ASSERT_GE(c, cmin);
-        ASSERT_LE(c, 1.0);
-        ++h[std::min(bins - 1, static_cast<int>((c - cmin) / (1 - cmin) * bins))];
+    // Both samplers: the flat envelope and the event loop's step envelope.
+    const ComptonSampler stepped(cmin);
+    for (int which = 0; which < 2; ++which) {
+        std::vector<int> h(bins, 0);
+        Rng rng(15);
+        for (int i = 0; i < n; ++i) {
+            const double c = which == 0 ? ScatterModel::sample_cos(rng, cmin) : stepped.sample(rng);
+            ASSERT_GE(c, cmin);
+            ASSERT_LE(c, 1.0);
+            ++h[std::min(bins - 1, static_cast<int>((c - cmin) / (1 - cmin) * bins))];
+        }
+        double chi2 = 0;
+        for (int b = 0; b < bins; ++b) {
+            const double e = n * expected[b] / total;
+            chi2 += (h[b] - e) * (h[b] - e) / e;
+        }
+        EXPECT_LT(chi2, 43.8) << which;  // 19 degrees of freedom, 99.9 %
     }
-    double chi2 = 0;
-    for (int b = 0; b < bins; ++b) {
-        const double e = n * expected[b] / total;
-        chi2 += (h[b] - e) * (h[b] - e) / e;
+    // The density falls from backscatter to a minimum and rises after it: no interior
+    // maximum, so the step envelope's height, the larger end of a slice, bounds it there.
+    int falls = 0;
+    for (int k = 0; k < 2000; ++k) {
+        const bool falling = f(-1.0 + k / 1000.0) > f(-1.0 + (k + 1) / 1000.0);
+        if (falling) {
+            EXPECT_EQ(falls, k) << "the density falls again after rising, at " << k;
+            ++falls;
+        }
     }
-    EXPECT_LT(chi2, 43.8);  // 19 degrees of freedom, 99.9 %
+    EXPECT_GT(falls, 0);
+    EXPECT_LT(falls, 1000);
     // Scattered photons lose energy: E' = 511 / (2 - cos) >= the threshold.
     EXPECT_NEAR(511.0 / (2.0 - cmin), 350.0, 1e-9);
 }

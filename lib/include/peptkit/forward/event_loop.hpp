@@ -132,7 +132,7 @@ class EngineFor final : public EventEngine {
         inv_mu_ = 1.0 / c.mu;
         recorded_depth_ = c.recorded_depth;
         scatter_on_ = ph_.scatter.enabled;
-        scatter_cos_min_ = ph_.scatter.cos_max_angle();
+        compton_ = ComptonSampler(ph_.scatter.cos_max_angle());
         mean_free_path_ = ph_.scatter.mean_free_path;
         range_margin_ = tail_sigmas * ph_.positron_range.max_sigma();
         sp_.blur_margin = tail_sigmas * blur_sigma_;
@@ -430,7 +430,7 @@ class EngineFor final : public EventEngine {
     void deflect(Lanes& w, ChunkStreams& st) const {
         keep_if(w, [&](std::size_t, std::uint32_t j) {
             const V& da = w.da[j];
-            const double c = ScatterModel::sample_cos(st.scatter, scatter_cos_min_);
+            const double c = compton_.sample(st.scatter);
             const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
             // A uniform azimuth: the direction of two independent normal deviates.
             double ca = 0.0, sa = 0.0;
@@ -520,7 +520,8 @@ class EngineFor final : public EventEngine {
     double blur_sigma_ = 0.0;
     double inv_mu_ = 0.0, recorded_depth_ = 0.0;
     bool scatter_on_ = true;
-    double scatter_cos_min_ = 0.0, mean_free_path_ = 0.0;
+    ComptonSampler compton_;
+    double mean_free_path_ = 0.0;
     double range_margin_ = 0.0;
     SamplerParams sp_;
 };

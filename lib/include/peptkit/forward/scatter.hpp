@@ -19,11 +19,20 @@
 // uniform azimuth. cos theta is drawn uniformly on [cos theta_max, 1] and kept with probability
 // f(cos theta) / f(1) (f(1) = 2). The photon then goes on to the detector and is recorded like a
 // true one (depth of interaction, blur, acceptance); photon B is unscattered.
+// The event loop draws cos theta with ComptonSampler: rejection under a step envelope of 32
+// slices (each at the larger of the density's values at its ends: the density has no interior
+// maximum, it falls from backscatter to a minimum and rises to forward scatter),
+// which keeps 98 % of the draws at the default threshold where the flat envelope of sample_cos
+// keeps 58 %.
 // The mean free path stands for the material around the tracer (drum, beads, water): 50 mm by
 // default (the mean free path of 511 keV photons is 104 mm in water and about 45 mm in glass).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+
+#include "peptkit/forward/guide_table.hpp"
 
 namespace peptkit::forward {
 
@@ -38,16 +47,50 @@ struct ScatterModel {
     // cos of the largest accepted angle: 2 - 511 / E_threshold (clamped to [-1, 1]).
     double cos_max_angle() const;
 
-    // Draws cos(theta) by rejection from Klein-Nishina on [cos_min, 1].
+    // The Klein-Nishina density of cos(theta) at 511 keV, up to a constant (2 at c = 1).
+    static double density(double c) {
+        const double p = 1.0 / (2.0 - c);  // and 1 / p = 2 - c
+        return p * p * (p + (2.0 - c) - (1.0 - c * c));
+    }
+    // Draws cos(theta) by rejection from Klein-Nishina on [cos_min, 1] (a flat envelope).
     template <class Rng>
     static double sample_cos(Rng& rng, double cos_min) {
         for (;;) {
             const double c = cos_min + (1.0 - cos_min) * rng.uniform();
-            const double p = 1.0 / (2.0 - c);  // and 1 / p = 2 - c
-            const double f = p * p * (p + (2.0 - c) - (1.0 - c * c));
-            if (2.0 * rng.uniform() < f) return c;
+            if (2.0 * rng.uniform() < density(c)) return c;
         }
     }
+};
+
+// The same distribution under a step envelope (see the file comment).
+class ComptonSampler {
+  public:
+    static constexpr int slices = 32;
+    explicit ComptonSampler(double cos_min = -1.0) : lo_(cos_min) {
+        width_ = (1.0 - lo_) / slices;
+        std::array<double, slices> w{};
+        for (int k = 0; k < slices; ++k) {
+            top_[k] = std::max(ScatterModel::density(lo_ + k * width_),
+                               ScatterModel::density(lo_ + (k + 1) * width_));
+            w[k] = top_[k];  // equal widths
+        }
+        table_.build(w);
+    }
+    template <class Rng>
+    double sample(Rng& rng) const {
+        for (;;) {
+            double u = 0.0, v = 0.0;
+            rng.uniform2(u, v);
+            const std::size_t k = table_.pick(u);
+            const double c = lo_ + (static_cast<double>(k) + v) * width_;
+            if (rng.uniform() * top_[k] < ScatterModel::density(c)) return std::min(c, 1.0);
+        }
+    }
+
+  private:
+    double lo_ = -1.0, width_ = 0.0;
+    std::array<double, slices> top_{};
+    GuideTable<slices> table_;
 };
 
 }  // namespace peptkit::forward
