@@ -12,20 +12,29 @@
 // no thinning is needed) and the crystal path of photon B is bounded by the sub-band's own
 // max_path, which tightens the free-path truncation of detection.hpp.
 //
-// PlaneGridSampler (two flat heads): R is the set of directions whose line crosses a head's
-// face plane within the active area widened by a margin (blur beyond 6 sigma is excluded by
-// truncation; parallax in the crystal adds at most T tan theta, and nothing when the box's foot
-// print lies within the widened area, since parallax then only moves points outwards). For true
-// coincidences, cells whose image through the box (where photon A would cross the other face)
-// misses the other head's widened area get no weight. Each face is cut into 8 x 10
-// cells; a direction towards plane point q from annihilation point a has density per unit plane
-// area f(q; a) = h / (4 pi r^3) (h the height of a above the plane, r = |q - a|). For each cell
-// the bound f_max = max over the cell and the box of f gives its weight w = area f_max (times
-// the cell's free-path truncation factors); a candidate picks a cell by weight (guide table), a
-// point q
-// uniform in it, and is kept with probability f(q; a) / f_max. Nothing is approximated: the
-// kept directions have exactly the isotropic density over R.
-// If the box reaches a face plane the sampler falls back to the whole sphere.
+// PlaneGridSampler (two flat heads): directions are drawn from the tracer position p (the
+// direction of a decay does not depend on where its positron annihilates, so it is isotropic
+// from the annihilation point too). R is the set of directions whose line from p crosses a
+// head's face plane within the active area widened by a margin: the blur (beyond 6 sigma it is
+// excluded by truncation), parallax in the crystal (at most T tan theta, and nothing when the
+// foot print of the annihilation points lies within the widened area, since parallax then only
+// moves points outwards), and the positron range (a line from a = p + o crossing the face at X
+// crosses it from p within R (1 + slope) of X along each axis). For true coincidences, cells
+// whose image through the box (where photon A would cross the other face) misses the other
+// head's widened area get no weight. Each face is cut into 14 x 17 cells: 10 x 13 over the
+// area widened by the range margins and 2 narrow rim columns (rows) on each side over the blur
+// band. A direction towards plane point q from p has density per unit plane area
+// f(q; p) = h / (4 pi r^3) (h the height of p above the plane, r = |q - p|). For each cell the
+// bound f_max = max over the cell and the box of f gives its weight w = area f_max (times the
+// cell's free-path truncation factors and blur-window probability); a candidate picks a cell by
+// weight (guide table), a point q uniform in it, and is kept with probability f(q; p) / f_max.
+// Rim cells are wholly beyond an edge by a known distance when every annihilation point lies
+// over the active area (parallax then moves interactions outwards): their photon B is only
+// recorded if its blur deviate brings it back, so the cell's weight carries the probability of
+// that window and the deviate is drawn within it (BlurWindow). Nothing is approximated: the
+// kept directions have exactly the isotropic density over R and the recorded LORs exactly the
+// distribution of untruncated, unwindowed drawing.
+// If the annihilation points can reach a face plane the sampler falls back to the whole sphere.
 #pragma once
 
 #include <Eigen/Core>

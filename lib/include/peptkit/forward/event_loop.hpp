@@ -1,31 +1,32 @@
 // The event loop of the scanner model, written once and templated on the geometry.
 //
 // For one chunk of time [t0, t1):
-//  1. For each tracer, the box its track spans in the chunk, grown by the largest positron-range
-//     offset, prepares the geometry's direction sampler (direction_sampler.hpp): a region of
+//  1. For each tracer, the box its track spans in the chunk (and the largest positron-range
+//     offset) prepares the geometry's direction sampler (direction_sampler.hpp): a region of
 //     directions holding every recordable one, with a bound of its probability. The candidate
 //     rate of each kind is the decay rate times that bound times the free-path truncation
-//     factors (detection.hpp). Random coincidences need no bound.
+//     factors (detection.hpp) and blur-window probabilities. Random coincidences need no bound.
 //  2. Candidates are a Poisson process at the summed rate (exponential gaps, `decay` stream);
 //     each is marked true / scattered (and its tracer) or random in proportion to the rates.
-//  3. A true candidate: the annihilation point (tracer position interpolated at the candidate's
-//     time, plus the positron range); photon B's direction from the sampler (emission stream;
-//     thinned to the isotropic density); photon A back to back with B but for the acollinearity;
-//     a cheap test of A's line (may_record) drops most misses; then each photon must interact
-//     (depth stream) and be recorded on an active area after blur (blur stream). A scattered
-//     candidate: the same, but photon A is deflected (scatter stream) before it reaches a
-//     detector. A random: two uniform endpoints.
+//  3. A true candidate: photon B's direction from the sampler, from the tracer position
+//     interpolated at the candidate's time (emission stream; thinned to the isotropic density);
+//     the annihilation point (plus the positron range); photon A back to back with B but for
+//     the acollinearity; a cheap test of A's line (may_record) drops most misses; then each
+//     photon must interact (depth stream) and be recorded on an active area after blur (blur
+//     stream; B's deviate in its blur window). A scattered candidate: the same, but photon A is
+//     deflected (scatter stream) before it reaches a detector: its scatter point and a bound of
+//     its chance to interact first, then photon B, then the deflection. A random: two uniform
+//     endpoints.
 //  Recorded pairs are appended in time order with their truth.
 //
 // Batches. Candidates are not followed one by one: up to `Lanes::capacity` of them at a time go
-// through each stage together (range, direction, partner, scatter, depth of A, depth of B, blur
-// and acceptance of A, then of B, pairing), each stage over the list of the candidates still
-// alive, which it shortens without branching on the outcome. The random numbers of a stage are
-// drawn first, in one tight loop, from that stage's own stream. This keeps the processor's
-// pipelines full (the outcome of one candidate no longer stalls the next) and the stages that
-// reject most (photon A's interaction, for scattered photons) run before the costly ones. The
-// order of the stages is a choice of the implementation: every candidate meets the same tests
-// with draws from the same independent streams, so the process simulated is the same.
+// through each stage together, each stage over the list of the candidates still alive, which it
+// shortens without branching on the outcome. The random numbers of a stage are drawn first, in
+// one tight loop, from that stage's own stream. This keeps the processor's pipelines full (the
+// outcome of one candidate no longer stalls the next) and lets the cheap stages that reject
+// most run before the costly ones. The order of the stages is a choice of the implementation:
+// every candidate meets the same tests with draws from the same independent streams, so the
+// process simulated is the same.
 //
 // The Gaussian terms (blur, positron range, acollinearity) are truncated at 6 standard
 // deviations (a draw beyond is redrawn: 2e-9 of them), which makes every bound exact. Nothing
