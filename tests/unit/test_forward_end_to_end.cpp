@@ -38,7 +38,7 @@ TEST(ForwardEndToEnd, CircleAt10MBqIsLocatedToWithin1Point2MmRms) {
     std::printf("circle, 10 MBq, default Forte: %zu locations, RMS %.3f mm, median %.3f mm\n",
                 e.compared, e.rms, e.median);
     EXPECT_GT(e.compared, 200u);
-    EXPECT_LT(e.rms, 1.2);  // measured 0.94 mm (docs/scanner-model.md)
+    EXPECT_LT(e.rms, 1.2);  // measured 0.98 mm (docs/scanner-model.md)
     for (double b : e.bias) EXPECT_LT(std::abs(b), 0.3);
 }
 
@@ -47,7 +47,7 @@ TEST(ForwardEndToEnd, TenfoldBlurIsMuchWorse) {
     blurred.blur.fwhm *= 10.0;
     const TrackError e = circle_error(blurred, 1);
     std::printf("circle, 10 MBq, blur x10: %zu locations, RMS %.3f mm\n", e.compared, e.rms);
-    EXPECT_GT(e.rms, 4.0);  // measured 7.5 mm
+    EXPECT_GT(e.rms, 4.0);  // measured 7.2 mm
 }
 
 TEST(ForwardEndToEnd, AccuracyStudyGivesTheSameFigure) {
