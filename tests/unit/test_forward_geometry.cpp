@@ -335,8 +335,7 @@ TEST(ForwardGeometry, BlurWindowsOnlyExcludeDeviatesThatCannotBeRecorded) {
                                         x_edge ? across(510) : near_edge(510), up ? S : 0.0);
                 const Eigen::Vector3d d = (q - a).normalized();
                 const BlurWindow w = s.window(p, d);
-                if (w.lo_x == -HUGE_VAL && w.hi_x == HUGE_VAL && w.lo_y == -HUGE_VAL &&
-                    w.hi_y == HUGE_VAL) {
+                if (!w.x.bounded() && !w.y.bounded()) {
                     return;
                 }
                 ++windowed;
@@ -352,10 +351,10 @@ TEST(ForwardGeometry, BlurWindowsOnlyExcludeDeviatesThatCannotBeRecorded) {
                 // Every deviate that records it (within the 6-sigma truncation) is in the window.
                 const bool recordable =
                     need_lo_x <= 6 && need_hi_x >= -6 && need_lo_y <= 6 && need_hi_y >= -6;
-                if (recordable && (std::max(need_lo_x, -6.0) < w.lo_x - 1e-9 ||
-                                   std::min(need_hi_x, 6.0) > w.hi_x + 1e-9 ||
-                                   std::max(need_lo_y, -6.0) < w.lo_y - 1e-9 ||
-                                   std::min(need_hi_y, 6.0) > w.hi_y + 1e-9)) {
+                if (recordable && (std::max(need_lo_x, -6.0) < w.x.lo - 1e-9 ||
+                                   std::min(need_hi_x, 6.0) > w.x.hi + 1e-9 ||
+                                   std::max(need_lo_y, -6.0) < w.y.lo - 1e-9 ||
+                                   std::min(need_hi_y, 6.0) > w.y.hi + 1e-9)) {
                     ++wrong;
                 }
             });

@@ -217,6 +217,7 @@ namespace {
 // The tail of the blur windows: N(0, 1) restricted to [3, 6], against its closed-form share
 // beyond 3.5 and mean; and the window's sides (a window from 0 is the half-normal).
 TEST(ForwardRandom, NormalTailAndWindowedDeviates) {
+    using peptkit::forward::DeviateWindow;
     using peptkit::forward::normal_tail;
     using peptkit::forward::windowed_deviate;
     Rng rng(91);
@@ -236,11 +237,11 @@ TEST(ForwardRandom, NormalTailAndWindowedDeviates) {
     const double p = (Q(3.5) - Q(6.0)) / mass;
     EXPECT_NEAR(static_cast<double>(above) / n, p, 5 * std::sqrt(p * (1 - p) / n));
     EXPECT_NEAR(sum / n, (phi(3.0) - phi(6.0)) / mass, 0.002);
-    EXPECT_EQ(windowed_deviate(-1.25, -HUGE_VAL, HUGE_VAL, rng), -1.25);
-    EXPECT_EQ(windowed_deviate(-1.25, 0.0, HUGE_VAL, rng), 1.25);
-    EXPECT_EQ(windowed_deviate(1.25, -HUGE_VAL, 0.0, rng), -1.25);
+    EXPECT_EQ(windowed_deviate(-1.25, DeviateWindow{}, rng), -1.25);
+    EXPECT_EQ(windowed_deviate(-1.25, DeviateWindow{0.0, HUGE_VAL}, rng), 1.25);
+    EXPECT_EQ(windowed_deviate(1.25, DeviateWindow{-HUGE_VAL, 0.0}, rng), -1.25);
     for (int i = 0; i < 1000; ++i) {
-        const double x = windowed_deviate(0.3, -HUGE_VAL, -3.0, rng);
+        const double x = windowed_deviate(0.3, DeviateWindow{-HUGE_VAL, -3.0}, rng);
         ASSERT_TRUE(x <= -3.0 && x >= -6.0) << x;
     }
 }

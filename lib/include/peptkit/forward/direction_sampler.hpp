@@ -81,9 +81,14 @@ struct SamplerParams {
 // a candidate can still be recorded: a candidate whose line crosses the face outside the active
 // area can only be recorded if the blur brings it back, so its deviate is drawn from the normal
 // restricted to the window (and the candidate's rate carries the window's probability).
-// Unbounded sides are infinite; a bounded side is 0 or positive (lo) or 0 or negative (hi).
+// One axis: unbounded sides are infinite; a bounded side is 0 or positive (lo) or 0 or
+// negative (hi).
+struct DeviateWindow {
+    double lo = -HUGE_VAL, hi = HUGE_VAL;
+    bool bounded() const { return lo > -HUGE_VAL || hi < HUGE_VAL; }
+};
 struct BlurWindow {
-    double lo_x = -HUGE_VAL, hi_x = HUGE_VAL, lo_y = -HUGE_VAL, hi_y = HUGE_VAL;
+    DeviateWindow x, y;  // along the face's x and y
 };
 
 // Index of the first cumulative weight above u (u < cumulative.back()).
@@ -285,10 +290,8 @@ class PlaneGridSampler {
         const auto i = std::upper_bound(pg.xs.begin(), pg.xs.end(), x) - pg.xs.begin() - 1;
         const auto j = std::upper_bound(pg.ys.begin(), pg.ys.end(), y) - pg.ys.begin() - 1;
         if (!(s > 0.0 && i >= 0 && i < nx && j >= 0 && j < ny)) return w;
-        w.lo_x = pg.wx[static_cast<std::size_t>(i)].lo;
-        w.hi_x = pg.wx[static_cast<std::size_t>(i)].hi;
-        w.lo_y = pg.wy[static_cast<std::size_t>(j)].lo;
-        w.hi_y = pg.wy[static_cast<std::size_t>(j)].hi;
+        w.x = pg.wx[static_cast<std::size_t>(i)];
+        w.y = pg.wy[static_cast<std::size_t>(j)];
         return w;
     }
     template <class Rng>
@@ -313,17 +316,12 @@ class PlaneGridSampler {
         d = v * (1.0 / r);
         pmax_b = pg.pmax_b[c];
         pmax_a = pg.pmax_a[c];
-        window.lo_x = pg.wx[i].lo;
-        window.hi_x = pg.wx[i].hi;
-        window.lo_y = pg.wy[j].lo;
-        window.hi_y = pg.wy[j].hi;
+        window.x = pg.wx[i];
+        window.y = pg.wy[j];
         return true;
     }
 
   private:
-    struct Window {
-        double lo = -HUGE_VAL, hi = HUGE_VAL;
-    };
     template <std::size_t N>
     using Edges = std::array<double, N + 1>;
 
@@ -331,7 +329,7 @@ class PlaneGridSampler {
     // `rim` columns over each blur band beyond it, their windows and window probabilities
     // (of the normal truncated at `tail`).
     template <std::size_t N>
-    static void lay_out(Edges<N>& e, std::array<Window, N>& win, std::array<double, N>& phi,
+    static void lay_out(Edges<N>& e, std::array<DeviateWindow, N>& win, std::array<double, N>& phi,
                         double e0, double e1, double band, bool windows, double sigma,
                         double tail) {
         constexpr int inner = static_cast<int>(N) - 2 * rim;
@@ -343,7 +341,7 @@ class PlaneGridSampler {
         for (int k = 1; k < inner; ++k) e[rim + k] = e0 + (e1 - e0) * k / inner;
         const double norm = std::erf(tail / M_SQRT2);
         for (std::size_t k = 0; k < N; ++k) {
-            win[k] = Window{};
+            win[k] = DeviateWindow{};
             phi[k] = 1.0;
         }
         if (!windows) return;
@@ -352,7 +350,7 @@ class PlaneGridSampler {
             const double lo = (e0 - e[k + 1]) / sigma;
             win[k].lo = lo;
             win[N - 1 - k].hi = -lo;
-            const double p = 0.5 * (std::erf(tail / M_SQRT2) - std::erf(lo / M_SQRT2)) / norm;
+            const double p = 0.5 * (norm - std::erf(lo / M_SQRT2)) / norm;
             phi[k] = phi[N - 1 - k] = p;
         }
     }
@@ -371,8 +369,8 @@ class PlaneGridSampler {
         double z = 0.0;
         Edges<nx> xs{};
         Edges<ny> ys{};
-        std::array<Window, nx> wx{};
-        std::array<Window, ny> wy{};
+        std::array<DeviateWindow, nx> wx{};
+        std::array<DeviateWindow, ny> wy{};
         std::array<double, nx> phix{};
         std::array<double, ny> phiy{};
         std::array<double, cells> fmax{}, pmax_b{}, pmax_a{};

@@ -73,10 +73,10 @@ inline double normal_tail(Rng& rng, double a, double limit) {
 // +inf or <= 0) of the normal truncated at +-tail_sigmas, from z, a deviate of that truncated
 // normal: z itself without a window, |z| or -|z| for a window from 0 (the half-normal), else
 // a draw of the tail beyond the window's edge from `rng`.
-inline double windowed_deviate(double z, double lo, double hi, Rng& rng) {
-    if (lo == -HUGE_VAL && hi == HUGE_VAL) return z;
-    const bool upper = lo > -HUGE_VAL;  // the window lies above its edge
-    const double edge = upper ? lo : -hi;
+inline double windowed_deviate(double z, const DeviateWindow& w, Rng& rng) {
+    if (!w.bounded()) return z;
+    const bool upper = w.lo > -HUGE_VAL;  // the window lies above its edge
+    const double edge = upper ? w.lo : -w.hi;
     const double x = edge == 0.0 ? std::abs(z) : normal_tail(rng, edge, tail_sigmas);
     return upper ? x : -x;
 }
@@ -490,8 +490,8 @@ class EngineFor final : public EventEngine {
             double bx = z[2 * i], by = z[2 * i + 1];
             if (windows && sigma > 0.0) {
                 const BlurWindow& win = (*windows)[j];
-                bx = windowed_deviate(bx, win.lo_x, win.hi_x, st.blur);
-                by = windowed_deviate(by, win.lo_y, win.hi_y, st.blur);
+                bx = windowed_deviate(bx, win.x, st.blur);
+                by = windowed_deviate(by, win.y, st.blur);
             }
             return g_.record(e[j], d[j], l[j], sigma * bx, sigma * by, r[j]);
         });
