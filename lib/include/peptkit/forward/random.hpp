@@ -171,19 +171,14 @@ class Rng {
             has_spare_ = false;
             return spare_;
         }
-        const std::uint64_t bits = (*this)();
-        const double first = normal_from(static_cast<std::uint32_t>(bits));
-        spare_ = normal_from(static_cast<std::uint32_t>(bits >> 32));
+        double first = 0.0;
+        normal_pair(first, spare_);
         has_spare_ = true;
         return first;
     }
 
     // Two N(0, 1) deviates from one draw, past the spare of normal() (for filling buffers).
-    void normal_pair(double& a, double& b) {
-        const std::uint64_t bits = (*this)();
-        a = normal_from(static_cast<std::uint32_t>(bits));
-        b = normal_from(static_cast<std::uint32_t>(bits >> 32));
-    }
+    void normal_pair(double& a, double& b) { truncated_normal_pair(HUGE_VAL, a, b); }
     // Two deviates of N(0, 1) truncated to |x| <= limit (limit >= the ziggurat's tail start
     // 3.44, so only the tail is affected: it is redrawn beyond the limit).
     void truncated_normal_pair(double limit, double& a, double& b) {
@@ -194,7 +189,7 @@ class Rng {
 
   private:
     static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-    double normal_from(std::uint32_t h, double limit = HUGE_VAL) {
+    double normal_from(std::uint32_t h, double limit) {
         const ZigguratTables& z = ziggurat_tables;
         const unsigned i = h & (ZigguratTables::layers - 1);
         const double u = (static_cast<double>(h >> 8) + 0.5) * 0x1.0p-23 - 1.0;

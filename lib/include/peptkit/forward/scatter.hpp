@@ -68,13 +68,11 @@ class ComptonSampler {
     static constexpr int slices = 32;
     explicit ComptonSampler(double cos_min = -1.0) : lo_(cos_min) {
         width_ = (1.0 - lo_) / slices;
-        std::array<double, slices> w{};
         for (int k = 0; k < slices; ++k) {
             top_[k] = std::max(ScatterModel::density(lo_ + k * width_),
                                ScatterModel::density(lo_ + (k + 1) * width_));
-            w[k] = top_[k];  // equal widths
         }
-        table_.build(w);
+        table_.build(top_);  // the slices' weights: equal widths, so their heights
     }
     template <class Rng>
     double sample(Rng& rng) const {
