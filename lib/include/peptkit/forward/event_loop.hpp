@@ -103,7 +103,7 @@ struct Lanes {
     std::array<std::uint32_t, capacity> category{};
     std::array<std::uint8_t, capacity> recorded{};
     std::array<V, capacity> p, a;           // tracer position, annihilation point
-    std::array<V, capacity> db, da, oa;     // photon B's direction; photon A's direction, origin
+    std::array<V, capacity> db, da, oa;     // photon B's direction; A's direction, scatter point
     std::array<double, capacity> pmb, pma;  // free-path truncation factors of B and A
     std::array<BlurWindow, capacity> wb;    // the blur window of B
     std::array<PhotonEntry, capacity> eb, ea;
@@ -113,6 +113,7 @@ struct Lanes {
     std::array<std::uint32_t, capacity> live{}, order{};
     std::size_t n_live = 0;
     std::vector<std::size_t> first;  // first[c] .. first[c + 1]: category c in `order`
+    std::vector<std::size_t> next;   // the next free place of each category while sorting
     // Random numbers of one stage (up to 6 per live slot, and spares).
     std::array<double, 6 * capacity + 2> draws{};
 };
@@ -199,12 +200,10 @@ class EngineFor final : public EventEngine {
             }
             if (n == 0) break;
             out.counts.candidates += n;
-            // Tracer positions, and the candidates sorted by category (in time order within).
-            w.first.assign(last + 2, 0);
+            // Tracer positions.
             for (std::size_t j = 0; j < n; ++j) {
                 w.recorded[j] = 0;
                 const std::uint32_t c = w.category[j];
-                ++w.first[c + 1];
                 if (c == last) continue;
                 while (seg + 2 < tw.samples && tw.t[seg + 1] <= w.t[j]) ++seg;
                 if (seg != seg_of_slope) {
@@ -214,46 +213,14 @@ class EngineFor final : public EventEngine {
                 }
                 w.p[j] = interpolate(tw, seg, c / 2, w.t[j], inv_dt);
             }
-            for (std::size_t c = 0; c <= last; ++c) w.first[c + 1] += w.first[c];
-            {
-                std::vector<std::size_t> fill(w.first.begin(), w.first.end() - 1);
-                for (std::size_t j = 0; j < n; ++j) {
-                    w.order[fill[w.category[j]]++] = static_cast<std::uint32_t>(j);
-                }
-            }
+            sort_by_category(w, n, last + 1);
             for (std::size_t c = 0; c < last; ++c) {
                 w.n_live = w.first[c + 1] - w.first[c];
                 std::copy_n(w.order.begin() + static_cast<std::ptrdiff_t>(w.first[c]), w.n_live,
                             w.live.begin());
                 follow(w, samplers[c / 2], c % 2 == 1, st);
             }
-            // The randoms' endpoints (in time order: the counting sort keeps it).
-            const V none = V::Constant(std::numeric_limits<double>::quiet_NaN());
-            for (std::size_t k = w.first[last]; k < w.first[last + 1]; ++k) {
-                const std::uint32_t j = w.order[k];
-                w.r1[j] = g_.random_endpoint(0, st.randoms);
-                w.r2[j] = g_.random_endpoint(1, st.randoms);
-                w.a[j] = none;
-                w.p[j] = none;
-                w.recorded[j] = 1;
-            }
-            // The recorded LORs in time order.
-            std::size_t m = 0;
-            for (std::size_t j = 0; j < n; ++j) {
-                w.live[m] = static_cast<std::uint32_t>(j);
-                m += w.recorded[j];
-            }
-            std::size_t row = out.lors.size();
-            out.lors.resize(row + m);
-            out.truth.resize(row + m);
-            for (std::size_t k = 0; k < m; ++k, ++row) {
-                const std::uint32_t j = w.live[k];
-                const std::uint32_t c = w.category[j];
-                const bool random = c == last;
-                const auto kind = static_cast<LorKind>(random ? 2 : c % 2);
-                put(out, row, w.t[j], w.r1[j], w.r2[j], kind, random ? -1 : static_cast<int>(c / 2),
-                    w.a[j], w.p[j]);
-            }
+            write_batch(out, w, n, last, st);
         }
     }
 
@@ -334,6 +301,51 @@ class EngineFor final : public EventEngine {
         return box;
     }
 
+    // The batch's randoms get their endpoints (in time order: the counting sort keeps it), and
+    // its recorded LORs (randoms included) are appended to `out` in time order.
+    void write_batch(ChunkResult& out, Lanes& w, std::size_t n, std::size_t last,
+                     ChunkStreams& st) const {
+        // The randoms' endpoints (in time order: the counting sort keeps it).
+        const V none = V::Constant(std::numeric_limits<double>::quiet_NaN());
+        for (std::size_t k = w.first[last]; k < w.first[last + 1]; ++k) {
+            const std::uint32_t j = w.order[k];
+            w.r1[j] = g_.random_endpoint(0, st.randoms);
+            w.r2[j] = g_.random_endpoint(1, st.randoms);
+            w.a[j] = none;
+            w.p[j] = none;
+            w.recorded[j] = 1;
+        }
+        // The recorded LORs in time order.
+        std::size_t m = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            w.live[m] = static_cast<std::uint32_t>(j);
+            m += w.recorded[j];
+        }
+        std::size_t row = out.lors.size();
+        out.lors.resize(row + m);
+        out.truth.resize(row + m);
+        for (std::size_t k = 0; k < m; ++k, ++row) {
+            const std::uint32_t j = w.live[k];
+            const std::uint32_t c = w.category[j];
+            const bool random = c == last;
+            const auto kind = static_cast<LorKind>(random ? 2 : c % 2);
+            put(out, row, w.t[j], w.r1[j], w.r2[j], kind, random ? -1 : static_cast<int>(c / 2),
+                w.a[j], w.p[j]);
+        }
+    }
+
+    // Slots 0..n sorted by category into w.order, category c at w.first[c] .. w.first[c + 1]
+    // (counting sort: time order is kept within a category).
+    static void sort_by_category(Lanes& w, std::size_t n, std::size_t categories) {
+        w.first.assign(categories + 1, 0);
+        for (std::size_t j = 0; j < n; ++j) ++w.first[w.category[j] + 1];
+        for (std::size_t c = 0; c < categories; ++c) w.first[c + 1] += w.first[c];
+        w.next.assign(w.first.begin(), w.first.end() - 1);
+        for (std::size_t j = 0; j < n; ++j) {
+            w.order[w.next[w.category[j]]++] = static_cast<std::uint32_t>(j);
+        }
+    }
+
     // Keeps the live slots for which keep(i, j) holds (i: position in the list, j: slot), in
     // order, without branching on the outcome.
     template <class Keep>
@@ -369,10 +381,9 @@ class EngineFor final : public EventEngine {
             record(w, w.da, w.ea, w.la, nullptr, w.r1, st);
         } else {
             keep_if(w, [&](std::size_t, std::uint32_t j) {
-                w.oa[j] = w.a[j];
                 return g_.may_record(w.a[j], w.da[j], sp_.blur_margin);
             });
-            interact(w, w.oa, w.da, w.pma, w.ea, w.la, st);
+            interact(w, w.a, w.da, w.pma, w.ea, w.la, st);
             interact(w, w.a, w.db, w.pmb, w.eb, w.lb, st);
             record(w, w.da, w.ea, w.la, nullptr, w.r1, st);
             record(w, w.db, w.eb, w.lb, &w.wb, w.r2, st);
