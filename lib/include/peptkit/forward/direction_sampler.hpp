@@ -311,14 +311,14 @@ class PlaneGridSampler {
         const double r2 = v.squaredNorm();
         const double r = std::sqrt(r2);
         const double h = std::abs(v.z());
-        // Keep with probability f(q; a) / f_max = (h / r^3) / f_max.
-        if (!(keep * pg.fmax[c] * r2 * r < h)) return false;
+        // Keep with probability f(q; a) / f_max = (h / r^3) / f_max. The outputs are written
+        // either way, so that the outcome is not a branch of the caller's loop.
         d = v * (1.0 / r);
         pmax_b = pg.pmax_b[c];
         pmax_a = pg.pmax_a[c];
         window.x = pg.wx[i];
         window.y = pg.wy[j];
-        return true;
+        return keep * pg.fmax[c] * r2 * r < h;
     }
 
   private:

@@ -388,13 +388,18 @@ class EngineFor final : public EventEngine {
             record(w, w.da, w.ea, w.la, nullptr, w.r1, st);
             record(w, w.db, w.eb, w.lb, &w.wb, w.r2, st);
         }
+        // r1 holds A's point and r2 B's; endpoint 1 is on the lower-numbered head (the
+        // exchange is a selection, not a branch: which head B reached is a coin toss).
         for (std::size_t i = 0; i < w.n_live; ++i) {
             const std::uint32_t j = w.live[i];
             const int ha = w.ea[j].head, hb = w.eb[j].head;
-            if (!G::valid_pair(ha, hb)) continue;
-            // r1 holds A's point and r2 B's; endpoint 1 is on the lower-numbered head.
-            if (ha > hb) std::swap(w.r1[j], w.r2[j]);
-            w.recorded[j] = 1;
+            const bool exchange = ha > hb;
+            const V p1 = w.r1[j], p2 = w.r2[j];
+            for (int k = 0; k < 3; ++k) {
+                w.r1[j][k] = exchange ? p2[k] : p1[k];
+                w.r2[j][k] = exchange ? p1[k] : p2[k];
+            }
+            w.recorded[j] = G::valid_pair(ha, hb) ? 1 : 0;
         }
     }
 
@@ -479,7 +484,7 @@ class EngineFor final : public EventEngine {
         keep_if(w, [&](std::size_t i, std::uint32_t j) {
             const bool entered = g_.enter(o[j], d[j], e[j]);
             l[j] = -fast_log(1.0 - u[i] * pmax[j]) * inv_mu_;
-            return entered && l[j] < e[j].path;
+            return entered & (l[j] < e[j].path);
         });
     }
 

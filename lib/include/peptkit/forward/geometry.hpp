@@ -146,9 +146,8 @@ class ParallelPlates final : public Geometry {
                 Eigen::Vector3d& out) const {
         const double x = e.point.x() + l * d.x() + b1;
         const double y = e.point.y() + l * d.y() + b2;
-        if (!(x >= p_.x0 && x <= x1_ && y >= p_.y0 && y <= y1_)) return false;
-        out = {x, y, e.head == 1 ? z_rec1_ : z_rec0_};
-        return true;
+        out = {x, y, e.head == 1 ? z_rec1_ : z_rec0_};  // written either way (no branch)
+        return (x >= p_.x0) & (x <= x1_) & (y >= p_.y0) & (y <= y1_);
     }
     // Directions from the box that can reach an active area widened by `margin`: the smallest
     // |cos theta| is that towards the farthest corner from the lowest height above a face.
