@@ -43,7 +43,9 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -55,6 +57,14 @@ namespace peptkit::forward {
 
 struct Physics;
 class EventEngine;
+
+// c ? a : b without a branch (bit masks), for the choices the event loop makes on a photon's
+// direction: which side it goes is a coin toss, which the processor cannot predict.
+inline double select_if(bool c, double a, double b) {
+    const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
+    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
+                                 (std::bit_cast<std::uint64_t>(b) & ~m));
+}
 
 // An axis-aligned box (empty until a point is added).
 struct Box3 {
@@ -132,7 +142,7 @@ class ParallelPlates final : public Geometry {
         if (dz == 0.0) return false;
         const double inv = 1.0 / std::abs(dz);
         const bool up = dz > 0.0;
-        const double s = (up ? p_.separation - a.z() : a.z()) * inv;
+        const double s = select_if(up, p_.separation - a.z(), a.z()) * inv;
         e.path = p_.crystal.thickness * inv;
         e.head = up ? 1 : 0;
         if (!(s >= 0.0)) return false;
@@ -146,7 +156,7 @@ class ParallelPlates final : public Geometry {
                 Eigen::Vector3d& out) const {
         const double x = e.point.x() + l * d.x() + b1;
         const double y = e.point.y() + l * d.y() + b2;
-        out = {x, y, e.head == 1 ? z_rec1_ : z_rec0_};  // written either way (no branch)
+        out = {x, y, select_if(e.head == 1, z_rec1_, z_rec0_)};  // written either way
         return (x >= p_.x0) & (x <= x1_) & (y >= p_.y0) & (y <= y1_);
     }
     // Directions from the box that can reach an active area widened by `margin`: the smallest
@@ -168,7 +178,7 @@ class ParallelPlates final : public Geometry {
     bool may_record(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double lateral) const {
         const double adz = std::abs(d.z());
         if (!(adz > 1e-6)) return true;
-        const double h = d.z() > 0.0 ? p_.separation - p.z() : p.z();
+        const double h = select_if(d.z() > 0.0, p_.separation - p.z(), p.z());
         if (!(h > 0.0)) return true;
         const double inv = 1.0 / adz;
         const double x = p.x() + h * d.x() * inv;
@@ -179,7 +189,7 @@ class ParallelPlates final : public Geometry {
             lateral + (foot_inside ? 0.0
                                    : p_.crystal.thickness *
                                          std::sqrt(std::max(0.0, 1.0 - d.z() * d.z())) * inv);
-        return x >= p_.x0 - m && x <= x1_ + m && y >= p_.y0 - m && y <= y1_ + m;
+        return (x >= p_.x0 - m) & (x <= x1_ + m) & (y >= p_.y0 - m) & (y <= y1_ + m);
     }
     // An upper bound of the crystal path of a photon from q recorded as the partner of a
     // photon along db: it must interact on the other head under a point of the active area
@@ -187,16 +197,17 @@ class ParallelPlates final : public Geometry {
     // that area at the face's height (deeper points are steeper still).
     double scatter_path_bound(const Eigen::Vector3d& q, const Eigen::Vector3d& db,
                               double margin) const {
-        const double h = db.z() > 0.0 ? q.z() : p_.separation - q.z();
+        const double h = select_if(db.z() > 0.0, q.z(), p_.separation - q.z());
         if (!(h > 0.0)) return std::numeric_limits<double>::infinity();
         const double fx = std::max(x1_ + margin - q.x(), q.x() - (p_.x0 - margin));
         const double fy = std::max(y1_ + margin - q.y(), q.y() - (p_.y0 - margin));
         return p_.crystal.thickness * std::sqrt(h * h + fx * fx + fy * fy) / h;
     }
+    // (Without a branch on the direction's side: d.z = 0 gives infinity.)
     double distance_to_surface(const Eigen::Vector3d& a, const Eigen::Vector3d& d) const {
-        if (d.z() > 0.0) return std::max(0.0, (p_.separation - a.z()) / d.z());
-        if (d.z() < 0.0) return std::max(0.0, -a.z() / d.z());
-        return std::numeric_limits<double>::infinity();
+        const double h = select_if(d.z() > 0.0, p_.separation - a.z(), a.z());
+        const double s = std::max(0.0, h) / std::abs(d.z());
+        return s == s ? s : std::numeric_limits<double>::infinity();
     }
     template <class Rng>
     Eigen::Vector3d random_endpoint(int head, Rng& rng) const {
