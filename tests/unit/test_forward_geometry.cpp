@@ -440,6 +440,55 @@ namespace {
 // heads, towards any point of interaction in the opposite head's crystal under the active area
 // widened by the margin, the path T / |cos| through the crystal is within it. The corners of
 // that area are the worst case, so they are always among the points tried.
+// The ring's line test (may_record) is a necessary condition: a photon it drops is never
+// recorded, whatever its depth in the crystal and its blur; and it drops most of the photons
+// that cross the inner face beyond the active length. The recorded point is the interaction
+// point moved by the tangential blur along the ring and by the axial blur along z, at the
+// recorded radius.
+TEST(ForwardGeometry, RingLineTestOnlyDropsPhotonsThatCannotBeRecorded) {
+    const Cylinder g{Cylinder::Params{}};  // radius 412, length 155, crystal 30 mm
+    const double m = 15.0, r_rec = 412.0 + g.crystal().recorded_depth;
+    std::mt19937_64 rng(61);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    std::normal_distribution<double> N(0.0, 1.0);
+    int violations = 0, unrecordable = 0, dropped = 0, recordable = 0;
+    for (int i = 0; i < 40000; ++i) {
+        // Points inside the ring, some beyond the active length (a tracer outside the field
+        // of view), and isotropic directions.
+        const double rho = 350.0 * std::sqrt(U(rng)), phi = 2 * M_PI * U(rng);
+        const Eigen::Vector3d p(rho * std::cos(phi), rho * std::sin(phi), -250 + 500 * U(rng));
+        const Eigen::Vector3d d = Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized();
+        PhotonEntry e;
+        if (!g.enter(p, d, e)) continue;
+        bool can = false;
+        for (int k = 0; k < 12; ++k) {
+            const double l = e.path * (k < 2 ? k : U(rng));
+            const double b1 = m * (2 * U(rng) - 1);
+            const double b2 = k % 3 == 0 ? -m : (k % 3 == 1 ? m : m * (2 * U(rng) - 1));
+            Eigen::Vector3d out;
+            if (!g.record(e, d, l, b1, b2, out)) continue;
+            can = true;
+            // At the recorded radius, displaced along the ring by atan(b1 / rho_i) and along
+            // z by b2 from the interaction point q.
+            const Eigen::Vector3d q = e.point + l * d;
+            ASSERT_NEAR(std::hypot(out.x(), out.y()), r_rec, 1e-9);
+            ASSERT_NEAR(out.z(), q.z() + b2, 1e-9);
+            const double turn =
+                std::atan2(q.x() * out.y() - q.y() * out.x(), q.x() * out.x() + q.y() * out.y());
+            ASSERT_NEAR(turn, std::atan(b1 / std::hypot(q.x(), q.y())), 1e-12);
+        }
+        const bool may = g.may_record(p, d, m);
+        violations += can && !may;
+        recordable += can;
+        unrecordable += !can;
+        dropped += !can && !may;
+    }
+    EXPECT_EQ(violations, 0);
+    EXPECT_GT(recordable, 2000);
+    // Most lines that miss are dropped (the rest cross the face within the widened length).
+    EXPECT_GT(dropped, 0.8 * unrecordable);
+}
+
 TEST(ForwardGeometry, ScatterPathBoundHoldsForEveryReachablePoint) {
     const ParallelPlates g{ParallelPlates::Params{}};
     const double S = g.params().separation, T = g.params().crystal.thickness, m = 18.4;

@@ -136,7 +136,8 @@ class BandSampler {
         window = BlurWindow{};
         const auto& cum = with_a ? cum_with_ : cum_without_;
         const double u = rng.uniform() * cum[sub_bands - 1];
-        const std::size_t b = std::min<std::size_t>(pick(cum.begin(), cum.end(), u), sub_bands - 1);
+        std::size_t b = 0;  // the first sub-band whose cumulative weight exceeds u (no branch)
+        for (int k = 0; k + 1 < sub_bands; ++k) b += u >= cum[k] ? 1 : 0;
         d = isotropic_in_band(rng, band_[b]);
         pmax_b = pmax_b_[b];
         pmax_a = pmax_a_[b];

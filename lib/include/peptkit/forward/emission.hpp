@@ -5,9 +5,11 @@
 // directions in a band lo <= |cos theta| <= hi (DirectionBand, from the geometry), so we draw
 // |cos theta| uniformly in the band (a random sign for the hemisphere) and count the candidate
 // rate as the full rate times the band's share of the sphere, hi - lo: that is the same
-// Poisson process restricted to the directions that can matter, exactly. The azimuth comes
-// from a point of the unit disk by rejection (cos phi = (a^2 - b^2) / s, sin phi = 2ab / s,
-// s = a^2 + b^2; von Neumann 1951), which avoids trigonometric calls.
+// Poisson process restricted to the directions that can matter, exactly. The azimuth is the
+// direction of two independent normal deviates (normal_azimuth: no trigonometric call and no
+// rejection loop, whose random outcome would stall the event loop's stages); random_azimuth,
+// a point of the unit disk by rejection (cos phi = (a^2 - b^2) / s, sin phi = 2ab / s,
+// s = a^2 + b^2; von Neumann 1951), serves the random coincidences of rings.
 //
 // Acollinearity. The positron and electron are not at rest when they annihilate, so the photons
 // are not exactly back to back: the second photon's direction is -d tilted by two independent
@@ -56,17 +58,30 @@ inline void random_azimuth(Rng& rng, double& c, double& s) {
     s = 2.0 * a * b / r2;
 }
 
+// A uniform azimuth as (cos phi, sin phi): the direction of two independent normal deviates
+// (one draw of the ziggurat, no rejection loop: the event loop's stages avoid branches whose
+// outcome is random).
+template <class Rng>
+inline void normal_azimuth(Rng& rng, double& c, double& s) {
+    rng.normal_pair(c, s);
+    const double inv = 1.0 / std::sqrt(c * c + s * s);
+    c *= inv;
+    s *= inv;
+}
+
 // An isotropic unit direction restricted to the band (sign of cos theta at random).
 template <class Rng>
 inline Eigen::Vector3d isotropic_in_band(Rng& rng, const DirectionBand& band) {
     const double u = rng.uniform();
-    // One uniform gives both the hemisphere and |cos theta|: u < 1/2 -> +z, else -z.
-    const double w = u < 0.5 ? 2.0 * u : 2.0 * u - 1.0;
+    // One uniform gives both the hemisphere and |cos theta|: u < 1/2 -> +z, else -z (as
+    // arithmetic, not a branch).
+    const double down = static_cast<double>(u >= 0.5);
+    const double w = 2.0 * u - down;
     const double cz = band.lo + w * (band.hi - band.lo);
-    const double z = u < 0.5 ? cz : -cz;
+    const double z = (1.0 - 2.0 * down) * cz;
     const double sz = std::sqrt(std::max(0.0, 1.0 - z * z));
     double c = 0.0, s = 0.0;
-    random_azimuth(rng, c, s);
+    normal_azimuth(rng, c, s);
     return {sz * c, sz * s, z};
 }
 

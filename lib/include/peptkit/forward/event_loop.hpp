@@ -449,12 +449,8 @@ class EngineFor final : public EventEngine {
             const V& da = w.da[j];
             const double c = compton_.sample(st.scatter);
             const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
-            // A uniform azimuth: the direction of two independent normal deviates.
             double ca = 0.0, sa = 0.0;
-            st.scatter.normal_pair(ca, sa);
-            const double inv = 1.0 / std::sqrt(ca * ca + sa * sa);
-            ca *= inv;
-            sa *= inv;
+            normal_azimuth(st.scatter, ca, sa);
             V e1, e2;
             orthonormal_basis(da, e1, e2);
             const V ds = c * da + sn * (ca * e1 + sa * e2);  // a unit vector

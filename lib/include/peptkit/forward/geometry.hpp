@@ -253,14 +253,16 @@ class Cylinder final : public Geometry {
         const double c = a.x() * a.x() + a.y() * a.y() - r * r;
         return (-b + std::sqrt(std::max(0.0, b * b - q * c))) / q;
     }
+    // (The entry is written either way, so that the outcome is not a branch of the caller.)
     bool enter(const Eigen::Vector3d& a, const Eigen::Vector3d& d, PhotonEntry& e) const {
-        if (!(a.x() * a.x() + a.y() * a.y() < p_.radius * p_.radius)) return false;
+        const bool inside = a.x() * a.x() + a.y() * a.y() < p_.radius * p_.radius;
         const double s = ray_to_radius(a, d, p_.radius);
-        if (!std::isfinite(s)) return false;
         e.point = a + s * d;
-        e.path = ray_to_radius(e.point, d, outer_);
+        // The path through the shell, from a (independent of s, so both square roots run at
+        // once).
+        e.path = ray_to_radius(a, d, outer_) - s;
         e.head = 0;
-        return true;
+        return inside & (s < HUGE_VAL);
     }
     double path_to_depth(const PhotonEntry& e, const Eigen::Vector3d& d, double depth) const {
         return ray_to_radius(e.point, d, p_.radius + depth);
@@ -269,14 +271,13 @@ class Cylinder final : public Geometry {
                 Eigen::Vector3d& out) const {
         const Eigen::Vector3d p = e.point + l * d;
         const double z = p.z() + b2;
-        if (!(std::abs(z) <= half_length_)) return false;
-        const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
-        // Tangential blur, then back to the recorded radius.
-        const double qx = p.x() - b1 * p.y() / rho;
-        const double qy = p.y() + b1 * p.x() / rho;
-        const double k = r_rec_ / std::sqrt(qx * qx + qy * qy);
-        out = {k * qx, k * qy, z};
-        return true;
+        // Tangential blur b1 (perpendicular to (x, y), so the blurred point lies at radius
+        // sqrt(rho^2 + b1^2)), then back to the recorded radius; written either way (no branch).
+        const double rho2 = p.x() * p.x() + p.y() * p.y();
+        const double t = b1 / std::sqrt(rho2);
+        const double k = r_rec_ / std::sqrt(rho2 + b1 * b1);
+        out = {k * (p.x() - t * p.y()), k * (p.y() + t * p.x()), z};
+        return std::abs(z) <= half_length_;
     }
     // A photon reaching radius >= R from within rho_max travels at least R - rho_max across the
     // axis, so |cot theta| <= (L/2 + margin + |z|max) / (R - rho_max).
@@ -295,8 +296,15 @@ class Cylinder final : public Geometry {
         if (!(b.hi < 1.0)) return std::numeric_limits<double>::infinity();
         return max_chord_ / std::sqrt(1.0 - b.hi * b.hi);
     }
-    // No cheap bound is used for rings (every candidate goes through the full test).
-    static bool may_record(const Eigen::Vector3d&, const Eigen::Vector3d&, double) { return true; }
+    // Where the line from p along d crosses the inner face, axially: beyond the active length
+    // widened by the blur (`lateral`) and going further out, the photon is never recorded
+    // (parallax in the crystal only carries it further along d).
+    bool may_record(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double lateral) const {
+        const double z = p.z() + ray_to_radius(p, d, p_.radius) * d.z();
+        const double edge = half_length_ + lateral;
+        const bool away = ((z > edge) & (d.z() >= 0.0)) | ((z < -edge) & (d.z() <= 0.0));
+        return !away;
+    }
     double distance_to_surface(const Eigen::Vector3d& a, const Eigen::Vector3d& d) const {
         return std::max(0.0, ray_to_radius(a, d, p_.radius));
     }
