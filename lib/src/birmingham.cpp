@@ -187,47 +187,112 @@ struct Sums {
 //   distance are broken as the reference does (the first in index order is dropped first,
 //   and added back first).
 // - The per-pass loops are small kernels that vectorise (see PEPTKIT_KERNEL).
-Location BirminghamWorkspace::locate(const LorView& s, double fopt) {
-    const std::size_t n = s.size;
-    for (auto* v : {&ax_, &ay_, &az_, &ux_, &uy_, &uz_, &mxx_, &myy_, &mzz_, &mxy_, &mxz_, &myz_,
-                    &bx_, &by_, &bz_}) {
-        v->resize(n);
+//
+// One call of BirminghamWorkspace::locate is one BirminghamLocator: its state is that of the
+// iteration (the working set, the sums, the point), its stages are the steps of a pass.
+class BirminghamLocator {
+  public:
+    BirminghamLocator(BirminghamWorkspace& w, const LorView& s, double fopt);
+    Location run();
+
+  private:
+    struct Point {
+        double x = 0.0, y = 0.0, z = 0.0;
+    };
+    // What a pass decided about the next set (its flags are in next_).
+    struct Plan {
+        std::size_t want = 0;      // LORs in use in the next pass
+        double flips = 0.0;        // LORs whose flag changes
+        bool flips_known = false;  // ... and they are exactly those in dropped_
+        std::size_t ndropped = 0;  // positions dropped (in dropped_)
+        bool may_narrow = true;    // W may be narrowed after the pass
+        double keep_r2 = 0.0;      // squared radius W may be narrowed to
+    };
+    enum class Step { done, next, redo };
+
+    void load();
+    void add_terms(Sums& sum, std::size_t j, double w) const {
+        sum.xx += w * mxx_[j], sum.yy += w * myy_[j], sum.zz += w * mzz_[j];
+        sum.xy += w * mxy_[j], sum.xz += w * mxz_[j], sum.yz += w * myz_[j];
+        sum.bx += w * bx_[j], sum.by += w * by_[j], sum.bz += w * bz_[j];
+        sum.t += w * (s_.t[j] - t0_);
+    }
+    bool solve(Point& p) const;
+    void restore_all();
+    Step pass(const Point& p, double tmean, Plan& plan, Location& loc);
+    bool add_back(std::size_t k, double lim2, double reach, Plan& plan);
+    void drop_farthest(Threshold th, std::size_t k, double lim2, Plan& plan);
+    void drop_by_scan(std::size_t r, double lim2, Plan& plan);
+    void drop_by_selection(std::size_t r, std::size_t k, double lim2, Plan& plan);
+    void update_sums(const Plan& plan);
+    void narrow(double keep_r2, const Point& p);
+
+    const LorView& s_;
+    const std::size_t n_, nfin_;
+    const double t0_;
+    // The workspace's arrays (see load()).
+    double *d2_, *use_, *next_, *fux_, *fuy_, *fuz_, *vals_;
+    std::size_t *idx_, *sel_, *dropped_;
+    double *ax_, *ay_, *az_, *ux_, *uy_, *uz_;
+    double *mxx_, *myy_, *mzz_, *mxy_, *mxz_, *myz_, *bx_, *by_, *bz_;
+    WorkingSet wset_;
+    Sums sum_;
+    std::size_t m_;             // LORs in the working set
+    std::size_t nused_;         // LORs in use
+    double reach_r_;            // LORs outside W were farther than this from pref_
+    Point pref_, q_;            // where W was last narrowed; the previous pass's point
+    double step_ = 0.0;         // how far the point moved in the previous pass
+    double since_fresh_ = 0.0;  // LORs added or removed by difference since the last fresh sum
+    double guess_ = 2.0;        // candidates sought, relative to the uniform-density share
+};
+
+BirminghamLocator::BirminghamLocator(BirminghamWorkspace& w, const LorView& s, double fopt)
+    : s_(s),
+      n_(s.size),
+      nfin_(birmingham_nfin(s.size, fopt)),
+      t0_(s.size > 0 ? s.t[0] : 0.0),
+      m_(s.size),
+      nused_(s.size),
+      reach_r_(std::numeric_limits<double>::infinity()) {
+    for (auto* v : {&w.ax_, &w.ay_, &w.az_, &w.ux_, &w.uy_, &w.uz_, &w.mxx_, &w.myy_, &w.mzz_,
+                    &w.mxy_, &w.mxz_, &w.myz_, &w.bx_, &w.by_, &w.bz_}) {
+        v->resize(n_);
     }
     // d2_ holds seven arrays: over W, the squared distances, the flags in use (1.0 or 0.0),
     // the next pass's flags; over all LORs, the unit directions; selection scratch. order_ holds
-    // W's original indices and selection scratch.
-    d2_.resize(7 * n);
-    order_.resize(2 * n);
-    double* const d2 = d2_.data();
-    double* use = d2 + n;
-    double* next = d2 + 2 * n;
-    double* const fux = d2 + 3 * n;
-    double* const fuy = d2 + 4 * n;
-    double* const fuz = d2 + 5 * n;
-    double* const vals = d2 + 6 * n;
-    std::size_t* const idx = order_.data();
-    std::size_t* const sel = idx + n;
-    double* const ax = ax_.data();
-    double* const ay = ay_.data();
-    double* const az = az_.data();
-    double* const ux = ux_.data();
-    double* const uy = uy_.data();
-    double* const uz = uz_.data();
-    const WorkingSet wset{ax, ay, az, ux, uy, uz};
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    const double inf = std::numeric_limits<double>::infinity();
-    const double t0 = n > 0 ? s.t[0] : 0.0;
+    // W's original indices and selection scratch (also the positions dropped in a pass).
+    w.d2_.resize(7 * n_);
+    w.order_.resize(2 * n_);
+    d2_ = w.d2_.data();
+    use_ = d2_ + n_;
+    next_ = d2_ + 2 * n_;
+    fux_ = d2_ + 3 * n_;
+    fuy_ = d2_ + 4 * n_;
+    fuz_ = d2_ + 5 * n_;
+    vals_ = d2_ + 6 * n_;
+    idx_ = w.order_.data();
+    sel_ = idx_ + n_;
+    dropped_ = sel_;
+    ax_ = w.ax_.data(), ay_ = w.ay_.data(), az_ = w.az_.data();
+    ux_ = w.ux_.data(), uy_ = w.uy_.data(), uz_ = w.uz_.data();
+    mxx_ = w.mxx_.data(), myy_ = w.myy_.data(), mzz_ = w.mzz_.data();
+    mxy_ = w.mxy_.data(), mxz_ = w.mxz_.data(), myz_ = w.myz_.data();
+    bx_ = w.bx_.data(), by_ = w.by_.data(), bz_ = w.bz_.data();
+    wset_ = WorkingSet{ax_, ay_, az_, ux_, uy_, uz_};
+}
 
-    // Per-LOR terms: P_i = I - u u^T (the projector across the line) and P_i a_i.
-    for (std::size_t i = 0; i < n; ++i) {
-        double x = s.x1[i], y = s.y1[i], z = s.z1[i];
-        double dx = s.x2[i] - x, dy = s.y2[i] - y, dz = s.z2[i] - z;
+// Per-LOR terms: P_i = I - u u^T (the projector across the line) and P_i a_i; every LOR in
+// use and in W; the sums over all.
+void BirminghamLocator::load() {
+    for (std::size_t i = 0; i < n_; ++i) {
+        double x = s_.x1[i], y = s_.y1[i], z = s_.z1[i];
+        double dx = s_.x2[i] - x, dy = s_.y2[i] - y, dz = s_.z2[i] - z;
         double len = std::sqrt(dx * dx + dy * dy + dz * dz);
         double inv = len > 0.0 ? 1.0 / len : 0.0;
         double vx = dx * inv, vy = dy * inv, vz = dz * inv;
-        ax[i] = x, ay[i] = y, az[i] = z;
-        ux[i] = vx, uy[i] = vy, uz[i] = vz;
-        fux[i] = vx, fuy[i] = vy, fuz[i] = vz;
+        ax_[i] = x, ay_[i] = y, az_[i] = z;
+        ux_[i] = vx, uy_[i] = vy, uz_[i] = vz;
+        fux_[i] = vx, fuy_[i] = vy, fuz_[i] = vz;
         double mxx = 1.0 - vx * vx, myy = 1.0 - vy * vy, mzz = 1.0 - vz * vz;
         double mxy = -vx * vy, mxz = -vx * vz, myz = -vy * vz;
         mxx_[i] = mxx, myy_[i] = myy, mzz_[i] = mzz;
@@ -235,299 +300,315 @@ Location BirminghamWorkspace::locate(const LorView& s, double fopt) {
         bx_[i] = mxx * x + mxy * y + mxz * z;
         by_[i] = mxy * x + myy * y + myz * z;
         bz_[i] = mxz * x + myz * y + mzz * z;
-        use[i] = 1.0;
-        idx[i] = i;
+        use_[i] = 1.0;
+        idx_[i] = i;
     }
-    auto add_terms = [&](Sums& sum, std::size_t j, double w) {
-        sum.xx += w * mxx_[j], sum.yy += w * myy_[j], sum.zz += w * mzz_[j];
-        sum.xy += w * mxy_[j], sum.xz += w * mxz_[j], sum.yz += w * myz_[j];
-        sum.bx += w * bx_[j], sum.by += w * by_[j], sum.bz += w * bz_[j];
-        sum.t += w * (s.t[j] - t0);
-    };
-    Sums sum;
-    for (std::size_t i = 0; i < n; ++i) add_terms(sum, i, 1.0);
+    for (std::size_t i = 0; i < n_; ++i) add_terms(sum_, i, 1.0);
+}
 
-    std::size_t m = n;     // LORs in the working set
-    double reach_r = inf;  // LORs outside it were farther than this from pref
-    double prx = 0.0, pry = 0.0, prz = 0.0;
-    // Brings every LOR back into the working set, in index order, keeping the flags in use.
-    auto restore_all = [&] {
-        std::fill(next, next + n, 0.0);
-        for (std::size_t i = 0; i < m; ++i) next[idx[i]] = use[i];
-        std::swap(use, next);
-        for (std::size_t i = 0; i < n; ++i) {
-            ax[i] = s.x1[i], ay[i] = s.y1[i], az[i] = s.z1[i];
-            ux[i] = fux[i], uy[i] = fuy[i], uz[i] = fuz[i];
-            idx[i] = i;
+// The point closest (least squares) to the LORs in use: Cramer's rule on the symmetric 3x3
+// system; false if it is singular (all LORs parallel).
+bool BirminghamLocator::solve(Point& p) const {
+    const Sums& s = sum_;
+    double c00 = s.yy * s.zz - s.yz * s.yz;
+    double c01 = s.xz * s.yz - s.xy * s.zz;
+    double c02 = s.xy * s.yz - s.xz * s.yy;
+    double det = s.xx * c00 + s.xy * c01 + s.xz * c02;
+    double scale = s.xx + s.yy + s.zz;
+    if (!(std::abs(det) > 1e-12 * scale * scale * scale)) return false;
+    double c11 = s.xx * s.zz - s.xz * s.xz;
+    double c12 = s.xy * s.xz - s.xx * s.yz;
+    double c22 = s.xx * s.yy - s.xy * s.xy;
+    p.x = (c00 * s.bx + c01 * s.by + c02 * s.bz) / det;
+    p.y = (c01 * s.bx + c11 * s.by + c12 * s.bz) / det;
+    p.z = (c02 * s.bx + c12 * s.by + c22 * s.bz) / det;
+    return true;
+}
+
+// Brings every LOR back into the working set, in index order, keeping the flags in use.
+void BirminghamLocator::restore_all() {
+    std::fill(next_, next_ + n_, 0.0);
+    for (std::size_t i = 0; i < m_; ++i) next_[idx_[i]] = use_[i];
+    std::swap(use_, next_);
+    for (std::size_t i = 0; i < n_; ++i) {
+        ax_[i] = s_.x1[i], ay_[i] = s_.y1[i], az_[i] = s_.z1[i];
+        ux_[i] = fux_[i], uy_[i] = fuy_[i], uz_[i] = fuz_[i];
+        idx_[i] = i;
+    }
+    m_ = n_;
+    reach_r_ = std::numeric_limits<double>::infinity();
+}
+
+// One pass at point p: the distances and the location (loc), then the next set (in next_, as
+// `plan` says). Step::done when exactly nfin LORs are in use; Step::redo when the working set
+// could not hold the LORs the pass needs (it has been restored: the pass is done again).
+BirminghamLocator::Step BirminghamLocator::pass(const Point& p, double tmean, Plan& plan,
+                                                Location& loc) {
+    double reach = std::numeric_limits<double>::infinity();  // LORs outside W are farther
+    if (m_ < n_) {
+        double dx = p.x - pref_.x, dy = p.y - pref_.y, dz = p.z - pref_.z;
+        reach = reach_r_ * (1.0 - 1e-9) - std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    // Distances over W (all LORs that can matter); RMS over those in use.
+    double sum_d2 = distances(wset_, m_, p.x, p.y, p.z, use_, d2_);
+    double error = std::sqrt(sum_d2 / static_cast<double>(nused_));
+    loc = {tmean, p.x, p.y, p.z, error, nused_};
+    if (nused_ == nfin_) return Step::done;
+
+    // The LORs within 1.5 error, clamped to the [nfin, nprev - 1] closest.
+    const double limit = kCut * error;
+    const double lim2 = limit * limit;
+    if (!(limit < reach)) {
+        restore_all();
+        return Step::redo;
+    }
+    const double rk = std::min(kReach * limit + kDrift * step_, reach);
+    // next = within and in use, for now (see below).
+    Threshold th;
+    threshold(d2_, m_, lim2, use_, next_, th);
+    const auto k = static_cast<std::size_t>(th.within);
+    plan = Plan{};
+    plan.keep_r2 = std::max(rk * rk, lim2);
+    plan.want = k;
+    plan.flips = th.entered + th.left;
+    plan.flips_known = plan.flips == 0.0;
+    if (k < nfin_) {
+        if (add_back(k, lim2, reach, plan)) return Step::next;
+        restore_all();
+        return Step::redo;
+    }
+    if (k >= nused_) {
+        drop_farthest(th, k, lim2, plan);
+    } else if (th.entered > 0.0) {
+        flag_within(d2_, m_, lim2, next_);  // the next set is all those within
+    }
+    return Step::next;
+}
+
+// Fewer than nfin within the threshold: the next set is the nfin closest in all (ties: first
+// index), those within plus the closest others, found by selection over the distances beyond
+// the threshold. False if W cannot be known to hold them.
+bool BirminghamLocator::add_back(std::size_t k, double lim2, double reach, Plan& plan) {
+    if (m_ < nfin_) return false;
+    const std::size_t need = nfin_ - k;
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < m_; ++i) {
+        sel_[c] = i;
+        c += static_cast<std::size_t>(d2_[i] > lim2);
+    }
+    for (std::size_t j = 0; j < c; ++j) vals_[j] = d2_[sel_[j]];
+    std::nth_element(vals_, vals_ + (need - 1), vals_ + c);
+    const double cut = vals_[need - 1];
+    if (!(std::sqrt(cut) < reach)) return false;
+    // Those below the cut and the first ones at it.
+    std::size_t at_cut = need;
+    for (std::size_t j = 0; j + 1 < need; ++j) at_cut -= vals_[j] < cut ? 1 : 0;
+    flag_within(d2_, m_, lim2, next_);
+    for (std::size_t j = 0; j < c; ++j) {
+        double dd = d2_[sel_[j]];
+        bool add = dd < cut;
+        if (dd == cut && at_cut > 0) add = true, --at_cut;
+        if (add) next_[sel_[j]] = 1.0;
+    }
+    plan.want = nfin_;
+    plan.flips = static_cast<double>(m_);  // unknown: scan them all
+    plan.flips_known = false;
+    plan.may_narrow = false;
+    return true;
+}
+
+// The threshold drops none: drop the farthest until one fewer than before (ties: first index
+// first).
+void BirminghamLocator::drop_farthest(Threshold th, std::size_t k, double lim2, Plan& plan) {
+    plan.want = nused_ - 1;
+    const std::size_t r = k - plan.want;
+    bool entered_farthest = th.entered + 1.0 == static_cast<double>(r);
+    if (entered_farthest) {
+        extremes(d2_, m_, lim2, use_, th);
+        entered_farthest = th.nearest_entered > th.farthest_kept;
+    }
+    if (entered_farthest) {
+        // The r farthest are those that entered (they stay out: next already says so) and
+        // the farthest in use, the first of them on a tie.
+        std::size_t i = 0;
+        while (!(d2_[i] == th.farthest_kept && use_[i] != 0.0)) ++i;
+        next_[i] = 0.0;
+        dropped_[0] = i;
+        plan.ndropped = 1;
+        plan.flips = th.left + 1.0;
+        plan.flips_known = th.left == 0.0;
+        return;
+    }
+    if (th.entered > 0.0) flag_within(d2_, m_, lim2, next_);
+    if (r == 1) {
+        // The farthest within the threshold: the first with the largest distance.
+        const double vmax = largest_within(d2_, m_, lim2);
+        std::size_t i = 0;
+        while (!(d2_[i] == vmax && next_[i] != 0.0)) ++i;
+        dropped_[0] = i;
+        plan.ndropped = 1;
+    } else if (r <= kTopMax) {
+        drop_by_scan(r, lim2, plan);
+    } else {
+        drop_by_selection(r, k, lim2, plan);
+    }
+    for (std::size_t j = 0; j < plan.ndropped; ++j) {
+        next_[dropped_[j]] = 0.0;
+        plan.flips += use_[dropped_[j]] != 0.0 ? 1.0 : -1.0;
+    }
+}
+
+// The r farthest within the threshold in one scan, kept in a small buffer ordered by
+// distance (descending) and then position (ascending): the reference's order.
+void BirminghamLocator::drop_by_scan(std::size_t r, double lim2, Plan& plan) {
+    std::size_t c = 0;
+    double floor2 = -1.0;  // the smallest distance in a full buffer
+    for (std::size_t i = 0; i < m_; ++i) {
+        double v = d2_[i] <= lim2 ? d2_[i] : -1.0;  // only those within
+        if (!(v > floor2)) continue;
+        std::size_t j = c < r ? c++ : r - 1;
+        while (j > 0 && d2_[dropped_[j - 1]] < v) {
+            dropped_[j] = dropped_[j - 1];
+            --j;
         }
-        m = n;
-        reach_r = inf;
-    };
+        dropped_[j] = i;
+        if (c == r) floor2 = d2_[dropped_[r - 1]];
+    }
+    plan.ndropped = r;
+}
 
-    const std::size_t nfin = birmingham_nfin(n, fopt);
-    std::size_t nused = n;
-    double qx = 0.0, qy = 0.0, qz = 0.0;  // the previous pass's point
-    double step = 0.0;                    // how far the point moved in the previous pass
-    // LORs added or removed by difference since the sums were last summed afresh: kept below
-    // the number in use, so the rounding of the sums stays that of a fresh sum.
-    double since_fresh = 0.0;
-    double guess = 2.0;  // candidates sought, relative to the uniform-density share
+// The r farthest of the k within the threshold, for larger r. Candidates: those beyond a
+// guessed distance that leaves at least r of them (widened until it does); then the r
+// farthest of the candidates by selection, in the same order as drop_by_scan.
+void BirminghamLocator::drop_by_selection(std::size_t r, std::size_t k, double lim2, Plan& plan) {
+    double frac = guess_ * static_cast<double>(r) / static_cast<double>(k);
+    double from = lim2 * (1.0 - frac);
+    for (int tries = 0; tries < 4; ++tries) {
+        std::size_t cnt = count_between(d2_, m_, from, lim2);
+        if (cnt >= r && cnt <= 3 * r) break;
+        frac *= cnt == 0 ? 4.0
+                         : std::clamp(1.5 * static_cast<double>(r) / static_cast<double>(cnt), 0.25,
+                                      4.0);
+        from = frac < 1.0 ? lim2 * (1.0 - frac) : -1.0;
+    }
+    guess_ = std::clamp(frac * static_cast<double>(k) / static_cast<double>(r), 0.5, 8.0);
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < m_; ++i) {
+        dropped_[c] = i;
+        c += static_cast<std::size_t>((d2_[i] > from) & (d2_[i] <= lim2));
+    }
+    if (c < r) {  // the guess left too few: take all within
+        c = 0;
+        for (std::size_t i = 0; i < m_; ++i) {
+            dropped_[c] = i;
+            c += static_cast<std::size_t>(d2_[i] <= lim2);
+        }
+    }
+    // The r-th largest candidate distance, by selection over their values; all beyond it are
+    // dropped, and of those at it the first ones.
+    for (std::size_t j = 0; j < c; ++j) vals_[j] = d2_[dropped_[j]];
+    std::nth_element(vals_, vals_ + (c - r), vals_ + c);
+    const double cut = vals_[c - r];
+    std::size_t at_cut = r;
+    for (std::size_t j = c - r; j < c; ++j) at_cut -= vals_[j] > cut ? 1 : 0;
+    std::size_t nd = 0;
+    for (std::size_t j = 0; j < c; ++j) {
+        double dd = d2_[dropped_[j]];
+        bool drop = dd > cut;
+        if (dd == cut && at_cut > 0) drop = true, --at_cut;
+        if (drop) dropped_[nd++] = dropped_[j];
+    }
+    plan.ndropped = r;
+}
+
+// The sums over the next set: by difference when few change, else summed again.
+void BirminghamLocator::update_sums(const Plan& plan) {
+    const double flips = plan.flips;
+    if (flips == 0.0) return;
+    const auto want = static_cast<double>(plan.want);
+    if (2.0 * flips > want || since_fresh_ + flips > want) {
+        since_fresh_ = 0.0;
+        sum_ = Sums{};
+        for (std::size_t i = 0; i < m_; ++i) {
+            if (next_[i] != 0.0) add_terms(sum_, idx_[i], 1.0);
+        }
+        return;
+    }
+    Sums delta;
+    if (plan.flips_known) {
+        for (std::size_t j = 0; j < plan.ndropped; ++j) add_terms(delta, idx_[dropped_[j]], -1.0);
+    } else {
+        // Blocks of 8 without a change are skipped on one test.
+        auto left = static_cast<std::size_t>(flips);
+        for (std::size_t b = 0; left > 0; b += 8) {
+            std::size_t e = std::min(b + 8, m_);
+            double any = 0.0;
+            for (std::size_t i = b; i < e; ++i) any += std::abs(next_[i] - use_[i]);
+            if (any == 0.0) continue;
+            for (std::size_t i = b; i < e; ++i) {
+                if (next_[i] != use_[i]) {
+                    add_terms(delta, idx_[i], next_[i] - use_[i]);
+                    --left;
+                }
+            }
+        }
+    }
+    sum_.xx += delta.xx, sum_.yy += delta.yy, sum_.zz += delta.zz;
+    sum_.xy += delta.xy, sum_.xz += delta.xz, sum_.yz += delta.yz;
+    sum_.bx += delta.bx, sum_.by += delta.by, sum_.bz += delta.bz;
+    sum_.t += delta.t;
+    since_fresh_ += flips;
+}
+
+// Narrows W to the LORs within sqrt(keep_r2) of p.
+void BirminghamLocator::narrow(double keep_r2, const Point& p) {
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < m_; ++i) {
+        ax_[j] = ax_[i], ay_[j] = ay_[i], az_[j] = az_[i];
+        ux_[j] = ux_[i], uy_[j] = uy_[i], uz_[j] = uz_[i];
+        use_[j] = use_[i];
+        idx_[j] = idx_[i];
+        j += d2_[i] <= keep_r2 ? 1 : 0;
+    }
+    m_ = j;
+    reach_r_ = std::sqrt(keep_r2);
+    pref_ = p;
+}
+
+Location BirminghamLocator::run() {
+    load();
     Location loc;
-    while (true) {
-        // 1. The point closest (least squares) to the LORs in use: Cramer's rule on the
-        // symmetric 3x3 system.
-        double c00 = sum.yy * sum.zz - sum.yz * sum.yz;
-        double c01 = sum.xz * sum.yz - sum.xy * sum.zz;
-        double c02 = sum.xy * sum.yz - sum.xz * sum.yy;
-        double det = sum.xx * c00 + sum.xy * c01 + sum.xz * c02;
-        double scale = sum.xx + sum.yy + sum.zz;
-        double tmean = t0 + sum.t / static_cast<double>(nused);
-        if (!(std::abs(det) > 1e-12 * scale * scale * scale)) {
+    for (;;) {
+        const double tmean = t0_ + sum_.t / static_cast<double>(nused_);
+        Point p;
+        if (!solve(p)) {
+            const double nan = std::numeric_limits<double>::quiet_NaN();
             loc.x = loc.y = loc.z = loc.error = nan;
             loc.t = tmean;
-            loc.used = nused;
+            loc.used = nused_;
             return loc;
         }
-        double c11 = sum.xx * sum.zz - sum.xz * sum.xz;
-        double c12 = sum.xy * sum.xz - sum.xx * sum.yz;
-        double c22 = sum.xx * sum.yy - sum.xy * sum.xy;
-        const double px = (c00 * sum.bx + c01 * sum.by + c02 * sum.bz) / det;
-        const double py = (c01 * sum.bx + c11 * sum.by + c12 * sum.bz) / det;
-        const double pz = (c02 * sum.bx + c12 * sum.by + c22 * sum.bz) / det;
-
-        std::size_t want = 0;              // LORs in use in the next pass
-        double flips = 0.0;                // LORs whose flag changes
-        bool flips_known = false;          // ... and they are exactly those in `dropped`
-        std::size_t* const dropped = sel;  // positions dropped this pass
-        std::size_t ndropped = 0;
-        bool may_narrow = true;
-        double keep_r2 = 0.0;  // squared radius W may be narrowed to
-        for (bool redo = true; redo;) {
-            redo = false;
-            double reach = inf;  // LORs outside W are farther than this from p
-            if (m < n) {
-                double dx = px - prx, dy = py - pry, dz = pz - prz;
-                reach = reach_r * (1.0 - 1e-9) - std::sqrt(dx * dx + dy * dy + dz * dz);
-            }
-            // 2. Distances over W (all LORs that can matter); RMS over those in use.
-            double sum_d2 = distances(wset, m, px, py, pz, use, d2);
-            double error = std::sqrt(sum_d2 / static_cast<double>(nused));
-            loc = {tmean, px, py, pz, error, nused};
-
-            // 3. Done when exactly nfin LORs are in use.
-            if (nused == nfin) return loc;
-
-            // 4. The LORs within 1.5 error, clamped to the [nfin, nprev - 1] closest.
-            const double limit = kCut * error;
-            const double lim2 = limit * limit;
-            if (!(limit < reach)) {
-                restore_all();
-                redo = true;
-                continue;
-            }
-            const double rk = std::min(kReach * limit + kDrift * step, reach);
-            keep_r2 = std::max(rk * rk, lim2);
-            // next = within and in use, for now (see below).
-            Threshold th;
-            threshold(d2, m, lim2, use, next, th);
-            const auto k = static_cast<std::size_t>(th.within);
-            want = k;
-            flips = th.entered + th.left;
-            flips_known = flips == 0.0;
-            ndropped = 0;
-            may_narrow = true;
-            if (k < nfin) {
-                // Add back the closest others: the nfin closest in all (ties: first index).
-                if (m < nfin) {
-                    restore_all();
-                    redo = true;
-                    continue;
-                }
-                // The nfin - k closest beyond the threshold: by selection over their values,
-                // then those below the cut and the first ones at it.
-                const std::size_t need = nfin - k;
-                std::size_t c = 0;
-                for (std::size_t i = 0; i < m; ++i) {
-                    sel[c] = i;
-                    c += static_cast<std::size_t>(d2[i] > lim2);
-                }
-                for (std::size_t j = 0; j < c; ++j) vals[j] = d2[sel[j]];
-                std::nth_element(vals, vals + (need - 1), vals + c);
-                const double cut = vals[need - 1];
-                if (!(std::sqrt(cut) < reach)) {
-                    restore_all();
-                    redo = true;
-                    continue;
-                }
-                std::size_t at_cut = need;
-                for (std::size_t j = 0; j + 1 < need; ++j) at_cut -= vals[j] < cut ? 1 : 0;
-                flag_within(d2, m, lim2, next);
-                for (std::size_t j = 0; j < c; ++j) {
-                    double dd = d2[sel[j]];
-                    bool add = dd < cut;
-                    if (dd == cut && at_cut > 0) add = true, --at_cut;
-                    if (add) next[sel[j]] = 1.0;
-                }
-                want = nfin;
-                flips = static_cast<double>(m);  // unknown: scan them all
-                flips_known = false;
-                may_narrow = false;
-            } else if (k >= nused) {
-                // Drop the farthest until one fewer than before (ties: first index first).
-                want = nused - 1;
-                const std::size_t r = k - want;
-                bool entered_farthest = th.entered + 1.0 == static_cast<double>(r);
-                if (entered_farthest) {
-                    extremes(d2, m, lim2, use, th);
-                    entered_farthest = th.nearest_entered > th.farthest_kept;
-                }
-                if (entered_farthest) {
-                    // The r farthest are those that entered (they stay out: next already
-                    // says so) and the farthest in use, the first of them on a tie.
-                    std::size_t i = 0;
-                    while (!(d2[i] == th.farthest_kept && use[i] != 0.0)) ++i;
-                    next[i] = 0.0;
-                    dropped[0] = i;
-                    ndropped = 1;
-                    flips = th.left + 1.0;
-                    flips_known = th.left == 0.0;
-                } else {
-                    if (th.entered > 0.0) flag_within(d2, m, lim2, next);
-                    if (r == 1) {
-                        // The farthest within the threshold: the first with the largest distance.
-                        const double vmax = largest_within(d2, m, lim2);
-                        std::size_t i = 0;
-                        while (!(d2[i] == vmax && next[i] != 0.0)) ++i;
-                        dropped[0] = i;
-                        ndropped = 1;
-                    } else if (r <= kTopMax) {
-                        // One scan keeps the r farthest in a small buffer, ordered by distance
-                        // (descending) and then position (ascending): the reference's order.
-                        std::size_t c = 0;
-                        double floor2 = -1.0;  // the smallest distance in a full buffer
-                        for (std::size_t i = 0; i < m; ++i) {
-                            double v = d2[i] <= lim2 ? d2[i] : -1.0;  // only those within
-                            if (!(v > floor2)) continue;
-                            std::size_t j = c < r ? c++ : r - 1;
-                            while (j > 0 && d2[dropped[j - 1]] < v) {
-                                dropped[j] = dropped[j - 1];
-                                --j;
-                            }
-                            dropped[j] = i;
-                            if (c == r) floor2 = d2[dropped[r - 1]];
-                        }
-                        ndropped = r;
-                    } else {
-                        // Candidates: those within the threshold beyond a guessed distance that
-                        // leaves at least r of them (widened until it does); then the r farthest
-                        // of the candidates by selection, in the same order.
-                        double frac = guess * static_cast<double>(r) / static_cast<double>(k);
-                        double from = lim2 * (1.0 - frac);
-                        for (int tries = 0; tries < 4; ++tries) {
-                            std::size_t cnt = count_between(d2, m, from, lim2);
-                            if (cnt >= r && cnt <= 3 * r) break;
-                            frac *= cnt == 0 ? 4.0
-                                             : std::clamp(1.5 * static_cast<double>(r) /
-                                                              static_cast<double>(cnt),
-                                                          0.25, 4.0);
-                            from = frac < 1.0 ? lim2 * (1.0 - frac) : -1.0;
-                        }
-                        guess = std::clamp(frac * static_cast<double>(k) / static_cast<double>(r),
-                                           0.5, 8.0);
-                        std::size_t c = 0;
-                        for (std::size_t i = 0; i < m; ++i) {
-                            dropped[c] = i;
-                            c += static_cast<std::size_t>((d2[i] > from) & (d2[i] <= lim2));
-                        }
-                        if (c < r) {  // the guess left too few: take all within
-                            c = 0;
-                            for (std::size_t i = 0; i < m; ++i) {
-                                dropped[c] = i;
-                                c += static_cast<std::size_t>(d2[i] <= lim2);
-                            }
-                        }
-                        // The r-th largest candidate distance, by selection over their values;
-                        // all beyond it are dropped, and of those at it the first ones.
-                        for (std::size_t j = 0; j < c; ++j) vals[j] = d2[dropped[j]];
-                        std::nth_element(vals, vals + (c - r), vals + c);
-                        const double cut = vals[c - r];
-                        std::size_t at_cut = r;
-                        for (std::size_t j = c - r; j < c; ++j) at_cut -= vals[j] > cut ? 1 : 0;
-                        std::size_t nd = 0;
-                        for (std::size_t j = 0; j < c; ++j) {
-                            double dd = d2[dropped[j]];
-                            bool drop = dd > cut;
-                            if (dd == cut && at_cut > 0) drop = true, --at_cut;
-                            if (drop) dropped[nd++] = dropped[j];
-                        }
-                        ndropped = r;
-                    }
-                    for (std::size_t j = 0; j < ndropped; ++j) {
-                        next[dropped[j]] = 0.0;
-                        flips += use[dropped[j]] != 0.0 ? 1.0 : -1.0;
-                    }
-                }
-            } else if (th.entered > 0.0) {
-                flag_within(d2, m, lim2, next);  // the next set is all those within
-            }
-        }
-
-        // The sums over the next set: by difference when few change, else summed again.
-        if (flips == 0.0) {
-        } else if (2.0 * flips > static_cast<double>(want) ||
-                   since_fresh + flips > static_cast<double>(want)) {
-            since_fresh = 0.0;
-            sum = Sums{};
-            for (std::size_t i = 0; i < m; ++i) {
-                if (next[i] != 0.0) add_terms(sum, idx[i], 1.0);
-            }
-        } else {
-            Sums delta;
-            if (flips_known) {
-                for (std::size_t j = 0; j < ndropped; ++j) add_terms(delta, idx[dropped[j]], -1.0);
-            } else {
-                // Blocks of 8 without a change are skipped on one test.
-                auto left = static_cast<std::size_t>(flips);
-                for (std::size_t b = 0; left > 0; b += 8) {
-                    std::size_t e = std::min(b + 8, m);
-                    double any = 0.0;
-                    for (std::size_t i = b; i < e; ++i) any += std::abs(next[i] - use[i]);
-                    if (any == 0.0) continue;
-                    for (std::size_t i = b; i < e; ++i) {
-                        if (next[i] != use[i]) {
-                            add_terms(delta, idx[i], next[i] - use[i]);
-                            --left;
-                        }
-                    }
-                }
-            }
-            sum.xx += delta.xx, sum.yy += delta.yy, sum.zz += delta.zz;
-            sum.xy += delta.xy, sum.xz += delta.xz, sum.yz += delta.yz;
-            sum.bx += delta.bx, sum.by += delta.by, sum.bz += delta.bz;
-            sum.t += delta.t;
-            since_fresh += flips;
-        }
-        std::swap(use, next);
-
+        Plan plan;
+        Step step = Step::redo;
+        while (step == Step::redo) step = pass(p, tmean, plan, loc);
+        if (step == Step::done) return loc;
+        update_sums(plan);
+        std::swap(use_, next_);
         // Narrow W to the LORs within the keep radius when that drops enough of it.
-        if (may_narrow && static_cast<double>(want) <= kShrink * static_cast<double>(m)) {
-            std::size_t j = 0;
-            for (std::size_t i = 0; i < m; ++i) {
-                ax[j] = ax[i], ay[j] = ay[i], az[j] = az[i];
-                ux[j] = ux[i], uy[j] = uy[i], uz[j] = uz[i];
-                use[j] = use[i];
-                idx[j] = idx[i];
-                j += d2[i] <= keep_r2 ? 1 : 0;
-            }
-            m = j;
-            reach_r = std::sqrt(keep_r2);
-            prx = px, pry = py, prz = pz;
+        if (plan.may_narrow &&
+            static_cast<double>(plan.want) <= kShrink * static_cast<double>(m_)) {
+            narrow(plan.keep_r2, p);
         }
-        double dx = px - qx, dy = py - qy, dz = pz - qz;
-        step = nused == n ? 0.0 : std::sqrt(dx * dx + dy * dy + dz * dz);
-        qx = px, qy = py, qz = pz;
-        nused = want;
+        double dx = p.x - q_.x, dy = p.y - q_.y, dz = p.z - q_.z;
+        step_ = nused_ == n_ ? 0.0 : std::sqrt(dx * dx + dy * dy + dz * dz);
+        q_ = p;
+        nused_ = plan.want;
     }
+}
+
+Location BirminghamWorkspace::locate(const LorView& s, double fopt) {
+    BirminghamLocator locator(*this, s, fopt);
+    return locator.run();
 }
 
 Location birmingham_locate(const LorView& sample, double fopt) {

@@ -15,7 +15,7 @@
 //      others until nfin; if not fewer than before, drop the farthest until it is; go to 1.
 //   Output: t = mean time of the LORs in use, p, error.
 //
-// Our formulation (details in docs/algorithms.md and above BirminghamWorkspace::locate):
+// Our formulation (details in docs/algorithms.md and above BirminghamLocator in birmingham.cpp):
 // - every pass uses the k closest LORs, k = the count within the threshold clamped to
 //   [nfin, previous - 1], so a pass needs a count, not a sort; the LORs to drop or add back are
 //   found in one vectorised scan or by selection, never by the reference's one-line-at-a-time
@@ -53,6 +53,8 @@ struct BirminghamOptions {
 // floor(fopt * n) as the reference computes it.
 std::size_t birmingham_nfin(std::size_t n, double fopt);
 
+class BirminghamLocator;  // one call of locate (birmingham.cpp)
+
 // Scratch memory for one thread, reused from sample to sample.
 class BirminghamWorkspace {
   public:
@@ -61,6 +63,7 @@ class BirminghamWorkspace {
     Location locate(const LorView& sample, double fopt);
 
   private:
+    friend class BirminghamLocator;
     std::vector<double> ax_, ay_, az_, ux_, uy_, uz_;  // point and unit direction per LOR
     std::vector<double> mxx_, myy_, mzz_, mxy_, mxz_, myz_, bx_, by_, bz_;
     std::vector<double> d2_;          // scratch: distances, flags, directions, selection
