@@ -45,7 +45,7 @@ for ((r = 1; r <= rounds; r++)); do
         bin=$theirs
         [ "$side" = ours ] && bin=$ours
         "${pin[@]}" "$bin" --benchmark_filter="$filter" --benchmark_min_time=1 2>/dev/null |
-            awk -v side="$side" '/^BM_/ { for (i = 1; i <= NF; i++) if ($i ~ /^items_per_second=/) {
+            awk -v side="$side" '/items_per_second=/ && !/_(mean|median|stddev|cv) / { for (i = 1; i <= NF; i++) if ($i ~ /^items_per_second=/) {
                 v = substr($i, 18); f = 1; if (v ~ /k\/s$/) f = 1e-3; if (v ~ /G\/s$/) f = 1e3;
                 sub(/[kMG]?\/s$/, "", v); print side, $1, v * f } }' >>"$results"
     done

@@ -439,7 +439,8 @@ class EngineFor final : public EventEngine {
             const double bound = g_.scatter_path_bound(w.oa[j], w.db[j], sp_.blur_margin);
             // The interaction probability of that path, bounded from the table (no exp).
             w.pma[j] = sp_.flat_pmax_at(g_.crystal().thickness / bound);
-            return (s_free < g_.distance_to_surface(a, da)) & (u[i] < w.pma[j]);
+            const double reach = g_.distance_to_surface(a, da);
+            return (s_free < reach) & (u[i] < w.pma[j]);
         });
     }
 

@@ -300,10 +300,11 @@ class Cylinder final : public Geometry {
     // widened by the blur (`lateral`) and going further out, the photon is never recorded
     // (parallax in the crystal only carries it further along d).
     bool may_record(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double lateral) const {
-        const double z = p.z() + ray_to_radius(p, d, p_.radius) * d.z();
+        const double dz = d.z();
+        const double z = p.z() + ray_to_radius(p, d, p_.radius) * dz;
         const double edge = half_length_ + lateral;
-        const bool away = ((z > edge) & (d.z() >= 0.0)) | ((z < -edge) & (d.z() <= 0.0));
-        return !away;
+        const bool above = (z > edge) & (dz >= 0.0), below = (z < -edge) & (dz <= 0.0);
+        return !(above | below);
     }
     double distance_to_surface(const Eigen::Vector3d& a, const Eigen::Vector3d& d) const {
         return std::max(0.0, ray_to_radius(a, d, p_.radius));
