@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
                               static_cast<unsigned long long>(p.locations));
                 progress.update(p.bytes_done, p.bytes_total, text);
             },
-            &g_stop);
+            &g_stop, std::size_t{1} << 18, peptkit::read_ahead_is_safe());
         writer->commit();
         progress.finish();
         double secs =

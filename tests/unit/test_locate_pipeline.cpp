@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "peptkit/error.hpp"
 #include "synthetic_lors.hpp"
 
 using peptkit::LorBlock;
@@ -65,17 +66,20 @@ TEST(LocateStream, ChunkedEqualsWholeBlockForAnyChunkAndOverlap) {
         peptkit::birmingham_locate_samples(lors.view(), opt, whole);
         ASSERT_EQ(whole.size(), peptkit::birmingham_sample_count(lors.size(), opt));
         for (std::size_t chunk : {250u, 251u, 777u, 4096u, 1u << 20}) {
-            BlockReader reader(lors, 1000);
-            MemoryWriter writer;
-            auto sum = peptkit::locate_stream(reader, opt, writer, {}, nullptr, chunk);
-            EXPECT_EQ(sum.lors_read, lors.size());
-            EXPECT_EQ(sum.samples, whole.size());
-            ASSERT_EQ(writer.all.size(), whole.size())
-                << "chunk " << chunk << " overlap " << overlap;
-            for (std::size_t i = 0; i < whole.size(); ++i) {
-                ASSERT_EQ(writer.all[i].t, whole[i].t);
-                ASSERT_EQ(writer.all[i].x, whole[i].x);
-                ASSERT_EQ(writer.all[i].error, whole[i].error);
+            for (bool ahead : {false, true}) {
+                if (ahead && chunk != 251 && chunk != 4096) continue;  // (a few suffice)
+                BlockReader reader(lors, 1000);
+                MemoryWriter writer;
+                auto sum = peptkit::locate_stream(reader, opt, writer, {}, nullptr, chunk, ahead);
+                EXPECT_EQ(sum.lors_read, lors.size());
+                EXPECT_EQ(sum.samples, whole.size());
+                ASSERT_EQ(writer.all.size(), whole.size())
+                    << "chunk " << chunk << " overlap " << overlap;
+                for (std::size_t i = 0; i < whole.size(); ++i) {
+                    ASSERT_EQ(writer.all[i].t, whole[i].t);
+                    ASSERT_EQ(writer.all[i].x, whole[i].x);
+                    ASSERT_EQ(writer.all[i].error, whole[i].error);
+                }
             }
         }
     }
@@ -116,4 +120,51 @@ TEST(LocateStream, StopFlagInterrupts) {
     std::atomic<bool> stop{true};
     EXPECT_THROW(peptkit::locate_stream(reader, {}, writer, {}, &stop), peptkit::Interrupted);
     EXPECT_FALSE(writer.committed);
+}
+
+// A reader that fails on its n-th call, as a file cut off or corrupt mid-way does.
+class FailingReader final : public peptkit::LorReader {
+  public:
+    FailingReader(const LorBlock& b, int fail_at) : inner_(b, 500), fail_at_(fail_at) {}
+    std::size_t read(LorBlock& out, std::size_t max_lors) override {
+        if (++calls_ == fail_at_)
+            throw peptkit::InputError("lors.csv:1234: column 3: 'x' is not a number");
+        return inner_.read(out, max_lors);
+    }
+    std::uint64_t bytes_done() const override { return inner_.bytes_done(); }
+    std::uint64_t bytes_total() const override { return inner_.bytes_total(); }
+
+  private:
+    BlockReader inner_;
+    int fail_at_;
+    int calls_ = 0;
+};
+
+// The reader's error reaches the caller as it was thrown, with or without reading ahead (the
+// read then runs on another thread), after the locations of the chunks before it, and
+// nothing is committed; progress is reported from the reader's state after each chunk.
+TEST(LocateStream, ReaderErrorsReachTheCallerFromTheReadAheadThread) {
+    LorBlock lors = moving_source(40, 250);  // 10,000 LORs: 20 reads of 500
+    for (bool ahead : {false, true}) {
+        FailingReader reader(lors, 9);  // the 9th read: in the third chunk of 2000
+        MemoryWriter writer;
+        std::vector<peptkit::LocateProgress> seen;
+        peptkit::BirminghamOptions opt{.sample_size = 250, .overlap = 0, .fopt = 0.2};
+        try {
+            peptkit::locate_stream(
+                reader, opt, writer, [&](const peptkit::LocateProgress& p) { seen.push_back(p); },
+                nullptr, 2000, ahead);
+            ADD_FAILURE() << "no error";
+        } catch (const peptkit::InputError& e) {
+            EXPECT_STREQ(e.what(), "lors.csv:1234: column 3: 'x' is not a number");
+        }
+        EXPECT_FALSE(writer.committed);
+        // The two chunks read before the failure were located (8 samples each) with their
+        // progress; when reading ahead the error surfaces when the third chunk is needed.
+        ASSERT_EQ(seen.size(), 2u) << ahead;
+        EXPECT_EQ(seen[0].bytes_done, 2000u);
+        EXPECT_EQ(seen[1].bytes_done, 4000u);
+        EXPECT_EQ(seen[1].lors_read, 4000u);
+        EXPECT_EQ(writer.all.size(), 16u);
+    }
 }
