@@ -190,21 +190,204 @@ void draw_marker(cairo_t* cr, double x, double y, std::size_t shape) {
     cairo_fill(cr);
 }
 
+// A straight line in the colour set last.
+void stroke_line(cairo_t* cr, double x0, double y0, double x1, double y1) {
+    cairo_move_to(cr, x0, y0);
+    cairo_line_to(cr, x1, y1);
+    cairo_stroke(cr);
+}
+
+// Where the plot area lies in the image, and how data values map onto it.
+struct Frame {
+    Range rx, ry;
+    bool xlog = false, ylog = false;
+    double left = 0.0, right = 0.0, top = 0.0, bottom = 0.0;
+
+    static double map(double v, const Range& r, bool log, double a, double b) {
+        const double f =
+            log ? (std::log10(v) - std::log10(r.lo)) / (std::log10(r.hi) - std::log10(r.lo))
+                : (v - r.lo) / (r.hi - r.lo);
+        return a + f * (b - a);
+    }
+    double px(double v) const { return map(v, rx, xlog, left, right); }
+    double py(double v) const { return map(v, ry, ylog, bottom, top); }
+};
+
+// The plot area: room on the left for the widest y tick label and the y label, below for the
+// x labels, above for the title.
+Frame lay_out(const Painter& p, const Chart& c, const Range& rx, const Range& ry,
+              const std::vector<double>& ty, int width, int height) {
+    double ylabel_w = 0.0;
+    for (double v : ty) ylabel_w = std::max(ylabel_w, p.text_width(tick_label(v)));
+    Frame f;
+    f.rx = rx;
+    f.ry = ry;
+    f.xlog = c.x.log;
+    f.ylog = c.y.log;
+    f.left = 30.0 + ylabel_w + (c.y.label.empty() ? 0.0 : 22.0);
+    f.right = width - 20.0;
+    f.top = c.title.empty() ? 20.0 : 44.0;
+    f.bottom = height - (c.x.label.empty() ? 36.0 : 58.0);
+    return f;
+}
+
+// Grid lines, ticks with their labels, and the frame of the plot area.
+void draw_axes(const Painter& p, const Frame& f, const std::vector<double>& tx,
+               const std::vector<double>& ty) {
+    cairo_t* cr = p.cr();
+    cairo_set_line_width(cr, 1.0);
+    for (double v : tx) {
+        const double X = std::round(f.px(v)) + 0.5;
+        cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+        stroke_line(cr, X, f.top, X, f.bottom);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        stroke_line(cr, X, f.bottom, X, f.bottom + 5);
+        p.text(tick_label(v), X, f.bottom + 8, 0.5, 0.0);
+    }
+    for (double v : ty) {
+        const double Y = std::round(f.py(v)) + 0.5;
+        cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+        stroke_line(cr, f.left, Y, f.right, Y);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        stroke_line(cr, f.left - 5, Y, f.left, Y);
+        p.text(tick_label(v), f.left - 8, Y, 1.0, 0.5);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_rectangle(cr, f.left + 0.5, f.top + 0.5, f.right - f.left, f.bottom - f.top);
+    cairo_stroke(cr);
+}
+
+// The axis labels (y rotated) and the title, a little larger.
+void draw_labels(const Painter& p, const Chart& c, const Frame& f, int height, double fs) {
+    cairo_t* cr = p.cr();
+    if (!c.x.label.empty()) p.text(c.x.label, 0.5 * (f.left + f.right), height - 26.0, 0.5, 0.0);
+    if (!c.y.label.empty()) {
+        cairo_save(cr);
+        cairo_translate(cr, 16.0, 0.5 * (f.top + f.bottom));
+        cairo_rotate(cr, -M_PI / 2);
+        p.text(c.y.label, 0.0, 0.0, 0.5, 0.5);
+        cairo_restore(cr);
+    }
+    if (!c.title.empty()) {
+        cairo_set_font_size(cr, fs + 3);
+        p.text(c.title, 0.5 * (f.left + f.right), 14.0, 0.5, 0.0);
+        cairo_set_font_size(cr, fs);
+    }
+}
+
+// The series, clipped to the plot area: lines broken at non-finite points, then markers.
+void draw_series(const Painter& p, const Chart& c, const Frame& f) {
+    cairo_t* cr = p.cr();
+    cairo_save(cr);
+    cairo_rectangle(cr, f.left, f.top, f.right - f.left, f.bottom - f.top);
+    cairo_clip(cr);
+    for (std::size_t k = 0; k < c.series.size(); ++k) {
+        const Series& s = c.series[k];
+        const Rgb col = kPalette[k % kPalette.size()];
+        cairo_set_source_rgb(cr, col.r, col.g, col.b);
+        if (s.lines && s.x.size() > 1) {
+            cairo_set_line_width(cr, 2.0);
+            bool pen = false;
+            for (std::size_t i = 0; i < s.x.size(); ++i) {
+                if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+                    pen = false;
+                    continue;
+                }
+                if (pen) {
+                    cairo_line_to(cr, f.px(s.x[i]), f.py(s.y[i]));
+                } else {
+                    cairo_move_to(cr, f.px(s.x[i]), f.py(s.y[i]));
+                }
+                pen = true;
+            }
+            cairo_stroke(cr);
+        }
+        if (s.markers) {
+            for (std::size_t i = 0; i < s.x.size(); ++i) {
+                if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+                    draw_marker(cr, f.px(s.x[i]), f.py(s.y[i]), k);
+                }
+            }
+        }
+    }
+    cairo_restore(cr);
+}
+
+// How much of the series a box at (cx, cy) of size bw x bh would hide: the markers (20 each)
+// and the lines sampled at 20 points per segment (1 each).
+int hidden_by_box(const Chart& c, const Frame& f, double cx, double cy, double bw, double bh) {
+    int hidden = 0;
+    for (const auto& s : c.series) {
+        for (std::size_t i = 0; i < s.x.size(); ++i) {
+            const bool segment = s.lines && i + 1 < s.x.size();
+            const int steps = segment ? 20 : 1;
+            for (int k = 0; k < steps; ++k) {
+                const double t = static_cast<double>(k) / steps;
+                const double X =
+                    segment ? f.px(s.x[i]) + t * (f.px(s.x[i + 1]) - f.px(s.x[i])) : f.px(s.x[i]);
+                const double Y =
+                    segment ? f.py(s.y[i]) + t * (f.py(s.y[i + 1]) - f.py(s.y[i])) : f.py(s.y[i]);
+                if (X > cx - 6 && X < cx + bw + 6 && Y > cy - 6 && Y < cy + bh + 6) {
+                    hidden += k == 0 ? 20 : 1;  // a marker counts more than a line
+                }
+            }
+        }
+    }
+    return hidden;
+}
+
+// The legend inside the plot, in the corner that hides the fewest points of the series.
+void draw_legend(const Painter& p, const Chart& c, const Frame& f, double fs) {
+    cairo_t* cr = p.cr();
+    double lw = 0.0;
+    for (const auto& s : c.series) lw = std::max(lw, p.text_width(s.label));
+    const double row = fs + 6.0;
+    const double bw = lw + 46.0, bh = row * static_cast<double>(c.series.size()) + 8.0;
+    double bx = f.left + 10.0, by = f.top + 10.0;
+    int fewest = std::numeric_limits<int>::max();
+    for (int corner = 0; corner < 4; ++corner) {
+        const double cx = corner % 2 == 0 ? f.left + 10.0 : f.right - 10.0 - bw;
+        const double cy = corner < 2 ? f.top + 10.0 : f.bottom - 10.0 - bh;
+        const int hidden = hidden_by_box(c, f, cx, cy, bw, bh);
+        if (hidden < fewest) {
+            fewest = hidden;
+            bx = cx;
+            by = cy;
+        }
+    }
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+    cairo_rectangle(cr, bx, by, bw, bh);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    for (std::size_t k = 0; k < c.series.size(); ++k) {
+        const Rgb col = kPalette[k % kPalette.size()];
+        const double yk = by + 4.0 + row * (static_cast<double>(k) + 0.5);
+        cairo_set_source_rgb(cr, col.r, col.g, col.b);
+        if (c.series[k].lines) {
+            cairo_set_line_width(cr, 2.0);
+            stroke_line(cr, bx + 6.0, yk, bx + 32.0, yk);
+        }
+        if (c.series[k].markers) draw_marker(cr, bx + 19.0, yk, k);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        p.text(c.series[k].label, bx + 40.0, yk, 0.0, 0.5);
+    }
+}
+
 #endif
 
-}  // namespace
-
-void Chart::write_png(const std::string& path, int width, int height) const {
-    if (series.empty()) throw ParameterError("plot: no series to draw");
-    std::vector<double> xs, ys;
-    for (const auto& s : series) {
+// Checks that the series can be drawn, and collects all their x and y values.
+void collect_values(const Chart& c, std::vector<double>& xs, std::vector<double>& ys) {
+    if (c.series.empty()) throw ParameterError("plot: no series to draw");
+    for (const auto& s : c.series) {
         if (s.x.size() != s.y.size()) {
             throw ParameterError("plot: series '" + s.label + "' has " +
                                  std::to_string(s.x.size()) + " x values and " +
                                  std::to_string(s.y.size()) + " y values");
         }
         for (std::size_t i = 0; i < s.x.size(); ++i) {
-            if ((x.log && !(s.x[i] > 0.0)) || (y.log && !(s.y[i] > 0.0))) {
+            if ((c.x.log && !(s.x[i] > 0.0)) || (c.y.log && !(s.y[i] > 0.0))) {
                 throw ParameterError("plot: series '" + s.label +
                                      "' has a value <= 0 on a logarithmic axis");
             }
@@ -212,6 +395,13 @@ void Chart::write_png(const std::string& path, int width, int height) const {
         xs.insert(xs.end(), s.x.begin(), s.x.end());
         ys.insert(ys.end(), s.y.begin(), s.y.end());
     }
+}
+
+}  // namespace
+
+void Chart::write_png(const std::string& path, int width, int height) const {
+    std::vector<double> xs, ys;
+    collect_values(*this, xs, ys);
     if (width < 200 || height < 150) throw ParameterError("plot: image too small");
     const Range rx = axis_range(x, xs);
     const Range ry = axis_range(y, ys);
@@ -230,157 +420,11 @@ void Chart::write_png(const std::string& path, int width, int height) const {
 
     const std::vector<double> tx = x.log ? log_ticks(rx.lo, rx.hi) : nice_ticks(rx.lo, rx.hi);
     const std::vector<double> ty = y.log ? log_ticks(ry.lo, ry.hi) : nice_ticks(ry.lo, ry.hi);
-    double ylabel_w = 0.0;
-    for (double v : ty) ylabel_w = std::max(ylabel_w, p.text_width(tick_label(v)));
-
-    const double left = 30.0 + ylabel_w + (y.label.empty() ? 0.0 : 22.0);
-    const double right = width - 20.0;
-    const double top = title.empty() ? 20.0 : 44.0;
-    const double bottom = height - (x.label.empty() ? 36.0 : 58.0);
-    auto map = [](double v, const Range& r, bool log, double a, double b) {
-        const double f =
-            log ? (std::log10(v) - std::log10(r.lo)) / (std::log10(r.hi) - std::log10(r.lo))
-                : (v - r.lo) / (r.hi - r.lo);
-        return a + f * (b - a);
-    };
-    auto px = [&](double v) { return map(v, rx, x.log, left, right); };
-    auto py = [&](double v) { return map(v, ry, y.log, bottom, top); };
-
-    // Grid and ticks.
-    cairo_set_line_width(cr, 1.0);
-    for (double v : tx) {
-        const double X = std::round(px(v)) + 0.5;
-        cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-        cairo_move_to(cr, X, top);
-        cairo_line_to(cr, X, bottom);
-        cairo_stroke(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        cairo_move_to(cr, X, bottom);
-        cairo_line_to(cr, X, bottom + 5);
-        cairo_stroke(cr);
-        p.text(tick_label(v), X, bottom + 8, 0.5, 0.0);
-    }
-    for (double v : ty) {
-        const double Y = std::round(py(v)) + 0.5;
-        cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-        cairo_move_to(cr, left, Y);
-        cairo_line_to(cr, right, Y);
-        cairo_stroke(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        cairo_move_to(cr, left - 5, Y);
-        cairo_line_to(cr, left, Y);
-        cairo_stroke(cr);
-        p.text(tick_label(v), left - 8, Y, 1.0, 0.5);
-    }
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_rectangle(cr, left + 0.5, top + 0.5, right - left, bottom - top);
-    cairo_stroke(cr);
-
-    // Labels and title.
-    if (!x.label.empty()) p.text(x.label, 0.5 * (left + right), height - 26.0, 0.5, 0.0);
-    if (!y.label.empty()) {
-        cairo_save(cr);
-        cairo_translate(cr, 16.0, 0.5 * (top + bottom));
-        cairo_rotate(cr, -M_PI / 2);
-        p.text(y.label, 0.0, 0.0, 0.5, 0.5);
-        cairo_restore(cr);
-    }
-    if (!title.empty()) {
-        cairo_set_font_size(cr, fs + 3);
-        p.text(title, 0.5 * (left + right), 14.0, 0.5, 0.0);
-        cairo_set_font_size(cr, fs);
-    }
-
-    // Series, clipped to the plot area.
-    cairo_save(cr);
-    cairo_rectangle(cr, left, top, right - left, bottom - top);
-    cairo_clip(cr);
-    for (std::size_t k = 0; k < series.size(); ++k) {
-        const Series& s = series[k];
-        const Rgb c = kPalette[k % kPalette.size()];
-        cairo_set_source_rgb(cr, c.r, c.g, c.b);
-        if (s.lines && s.x.size() > 1) {
-            cairo_set_line_width(cr, 2.0);
-            bool pen = false;
-            for (std::size_t i = 0; i < s.x.size(); ++i) {
-                if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-                    pen = false;
-                    continue;
-                }
-                if (pen) {
-                    cairo_line_to(cr, px(s.x[i]), py(s.y[i]));
-                } else {
-                    cairo_move_to(cr, px(s.x[i]), py(s.y[i]));
-                }
-                pen = true;
-            }
-            cairo_stroke(cr);
-        }
-        if (s.markers) {
-            for (std::size_t i = 0; i < s.x.size(); ++i) {
-                if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
-                    draw_marker(cr, px(s.x[i]), py(s.y[i]), k);
-                }
-            }
-        }
-    }
-    cairo_restore(cr);
-
-    // Legend inside the plot, in the corner that hides the fewest points of the series (the
-    // lines sampled along their segments).
-    double lw = 0.0;
-    for (const auto& s : series) lw = std::max(lw, p.text_width(s.label));
-    const double row = fs + 6.0;
-    const double bw = lw + 46.0, bh = row * static_cast<double>(series.size()) + 8.0;
-    double bx = left + 10.0, by = top + 10.0;
-    int fewest = std::numeric_limits<int>::max();
-    for (int corner = 0; corner < 4; ++corner) {
-        const double cx = corner % 2 == 0 ? left + 10.0 : right - 10.0 - bw;
-        const double cy = corner < 2 ? top + 10.0 : bottom - 10.0 - bh;
-        int hidden = 0;
-        for (const auto& s : series) {
-            for (std::size_t i = 0; i < s.x.size(); ++i) {
-                const int steps = s.lines && i + 1 < s.x.size() ? 20 : 1;
-                for (int k = 0; k < steps; ++k) {
-                    const double f = static_cast<double>(k) / steps;
-                    const double X = i + 1 < s.x.size() && s.lines
-                                         ? px(s.x[i]) + f * (px(s.x[i + 1]) - px(s.x[i]))
-                                         : px(s.x[i]);
-                    const double Y = i + 1 < s.x.size() && s.lines
-                                         ? py(s.y[i]) + f * (py(s.y[i + 1]) - py(s.y[i]))
-                                         : py(s.y[i]);
-                    if (X > cx - 6 && X < cx + bw + 6 && Y > cy - 6 && Y < cy + bh + 6) {
-                        hidden += k == 0 ? 20 : 1;  // a marker counts more than a line
-                    }
-                }
-            }
-        }
-        if (hidden < fewest) {
-            fewest = hidden;
-            bx = cx;
-            by = cy;
-        }
-    }
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-    cairo_rectangle(cr, bx, by, bw, bh);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
-    cairo_set_line_width(cr, 1.0);
-    cairo_stroke(cr);
-    for (std::size_t k = 0; k < series.size(); ++k) {
-        const Rgb c = kPalette[k % kPalette.size()];
-        const double yk = by + 4.0 + row * (static_cast<double>(k) + 0.5);
-        cairo_set_source_rgb(cr, c.r, c.g, c.b);
-        if (series[k].lines) {
-            cairo_set_line_width(cr, 2.0);
-            cairo_move_to(cr, bx + 6.0, yk);
-            cairo_line_to(cr, bx + 32.0, yk);
-            cairo_stroke(cr);
-        }
-        if (series[k].markers) draw_marker(cr, bx + 19.0, yk, k);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        p.text(series[k].label, bx + 40.0, yk, 0.0, 0.5);
-    }
+    const Frame f = lay_out(p, *this, rx, ry, ty, width, height);
+    draw_axes(p, f, tx, ty);
+    draw_labels(p, *this, f, height, fs);
+    draw_series(p, *this, f);
+    draw_legend(p, *this, f, fs);
 
     cairo_surface_flush(p.surface());
     AtomicFile file(path);
