@@ -4,6 +4,7 @@
 
 #include "peptkit/error.hpp"
 #include "peptkit/forward/event_loop.hpp"
+#include "peptkit/number_format.hpp"
 
 namespace peptkit::forward {
 
@@ -13,13 +14,6 @@ void require_positive(double v, const std::string& what) {
     if (!(v > 0.0) || !std::isfinite(v)) {
         throw ParameterError(what + " must be > 0 mm, got " + std::to_string(v));
     }
-}
-
-// A number in the shortest %g form.
-std::string g(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
 }
 
 }  // namespace
@@ -39,8 +33,9 @@ ParallelPlates::ParallelPlates(const Params& p) : p_(p) {
 }
 
 std::string ParallelPlates::describe() const {
-    return "parallel plates: active area " + g(p_.width) + " x " + g(p_.height) + " mm, " +
-           g(p_.separation) + " mm apart, crystals " + g(p_.crystal.thickness) + " mm";
+    return "parallel plates: active area " + format_g(p_.width) + " x " + format_g(p_.height) +
+           " mm, " + format_g(p_.separation) + " mm apart, crystals " +
+           format_g(p_.crystal.thickness) + " mm";
 }
 
 bool ParallelPlates::on_active_area(const Eigen::Vector3d& p, double tol) const {
@@ -64,8 +59,8 @@ Cylinder::Cylinder(const Params& p) : p_(p) {
 }
 
 std::string Cylinder::describe() const {
-    return "cylinder: ring radius " + g(p_.radius) + " mm, axial length " + g(p_.length) +
-           " mm, crystals " + g(p_.crystal.thickness) + " mm";
+    return "cylinder: ring radius " + format_g(p_.radius) + " mm, axial length " +
+           format_g(p_.length) + " mm, crystals " + format_g(p_.crystal.thickness) + " mm";
 }
 
 bool Cylinder::on_active_area(const Eigen::Vector3d& p, double tol) const {

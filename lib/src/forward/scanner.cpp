@@ -6,16 +6,11 @@
 #include <utility>
 
 #include "peptkit/error.hpp"
+#include "peptkit/number_format.hpp"
 
 namespace peptkit::forward {
 
 namespace {
-
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
 
 std::string on_off(bool on) {
     return on ? "on" : "off";
@@ -78,7 +73,7 @@ Scanner::Scanner(std::shared_ptr<const Geometry> geometry, const Physics& physic
 ParallelPlates::Params Scanner::adac_forte_params(double separation) {
     if (!(separation >= 250.0 && separation <= 800.0)) {
         throw ParameterError("ADAC Forte: head separation must be 250-800 mm, got " +
-                             num(separation) + " (use --scanner plates for other values)");
+                             format_g(separation) + " (use --scanner plates for other values)");
     }
     ParallelPlates::Params p;
     p.separation = separation;
@@ -102,7 +97,7 @@ Rates Scanner::table_rates(double total_activity_mbq) const {
 EmissionRates Scanner::emission_rates(double activity_mbq, std::size_t tracers) const {
     if (tracers == 0) throw ParameterError("no tracers to simulate");
     if (!(activity_mbq > 0.0)) {
-        throw ParameterError("activity must be > 0 MBq, got " + num(activity_mbq));
+        throw ParameterError("activity must be > 0 MBq, got " + format_g(activity_mbq));
     }
     const Rates r = table_rates(activity_mbq * static_cast<double>(tracers));
     const double n = static_cast<double>(tracers);
@@ -122,20 +117,21 @@ std::string Scanner::describe() const {
     std::string s;
     s += "geometry: " + geometry_->describe() + "\n";
     s += "calibration: " + table_.source + "; at the centre of " + calibration_->describe() + ": " +
-         num(eff_true_.efficiency) + " true and " + num(eff_scattered_.efficiency) +
+         format_g(eff_true_.efficiency) + " true and " + format_g(eff_scattered_.efficiency) +
          " scattered LORs per decay\n";
     s += "positron range: " + on_off(p.positron_range.enabled) + " (E_max " +
-         num(p.positron_range.e_max_mev) + " MeV, Z " + num(p.positron_range.z_eff) + ", A " +
-         num(p.positron_range.a_eff) + ", density " + num(p.positron_range.density) + " g/cm3)\n";
+         format_g(p.positron_range.e_max_mev) + " MeV, Z " + format_g(p.positron_range.z_eff) +
+         ", A " + format_g(p.positron_range.a_eff) + ", density " +
+         format_g(p.positron_range.density) + " g/cm3)\n";
     s += "acollinearity: " + on_off(p.acollinearity.enabled) + " (" +
-         num(p.acollinearity.fwhm_deg) + " deg FWHM)\n";
-    s += "depth of interaction: " + on_off(p.depth.enabled) + " (crystal " + num(c.thickness) +
-         " mm, mu " + num(c.mu) + " /mm, recorded at " + num(c.recorded_depth) + " mm)\n";
-    s += "detector blur: " + on_off(p.blur.enabled) + " (" + num(p.blur.fwhm) +
+         format_g(p.acollinearity.fwhm_deg) + " deg FWHM)\n";
+    s += "depth of interaction: " + on_off(p.depth.enabled) + " (crystal " + format_g(c.thickness) +
+         " mm, mu " + format_g(c.mu) + " /mm, recorded at " + format_g(c.recorded_depth) + " mm)\n";
+    s += "detector blur: " + on_off(p.blur.enabled) + " (" + format_g(p.blur.fwhm) +
          " mm FWHM per hit)\n";
-    s += "scatter: " + on_off(p.scatter.enabled) + " (" + num(p.scatter.per_true) +
-         " per true LOR, mean free path " + num(p.scatter.mean_free_path) +
-         " mm, energy threshold " + num(p.scatter.energy_threshold_kev) + " keV)\n";
+    s += "scatter: " + on_off(p.scatter.enabled) + " (" + format_g(p.scatter.per_true) +
+         " per true LOR, mean free path " + format_g(p.scatter.mean_free_path) +
+         " mm, energy threshold " + format_g(p.scatter.energy_threshold_kev) + " keV)\n";
     s += "randoms: " + on_off(p.randoms.enabled) + "\n";
     return s;
 }

@@ -10,29 +10,20 @@
 
 #include "peptkit/error.hpp"
 #include "peptkit/locate_pipeline.hpp"
+#include "peptkit/number_format.hpp"
 #include "peptkit/version.hpp"
 
 namespace peptkit::forward {
 
-namespace {
-
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
-
-}  // namespace
-
 void SimulationOptions::validate() const {
     if (!(activity_mbq > 0.0) || !std::isfinite(activity_mbq)) {
-        throw ParameterError("activity must be > 0 MBq, got " + num(activity_mbq));
+        throw ParameterError("activity must be > 0 MBq, got " + format_g(activity_mbq, 10));
     }
     if (!(chunk_ms > 0.0) || !std::isfinite(chunk_ms)) {
-        throw ParameterError("chunk length must be > 0 ms, got " + num(chunk_ms));
+        throw ParameterError("chunk length must be > 0 ms, got " + format_g(chunk_ms, 10));
     }
     if (duration_ms && !(*duration_ms > 0.0)) {
-        throw ParameterError("duration must be > 0, got " + num(*duration_ms) + " ms");
+        throw ParameterError("duration must be > 0, got " + format_g(*duration_ms, 10) + " ms");
     }
     if (read_samples == 0) throw ParameterError("read_samples must be > 0");
 }
@@ -177,11 +168,13 @@ std::string provenance(const Scanner& scanner, const SimulationOptions& options,
     std::string s;
     s += std::string("sim-tracer lors (peptkit ") + version_string + ")\n";
     s += "track: " + track_name + " (" + std::to_string(tracers) + " tracer(s))\n";
-    s += "seed: " + std::to_string(options.seed) + "; chunk: " + num(options.chunk_ms) + " ms\n";
-    s += "activity: " + num(options.activity_mbq) + " MBq per tracer\n";
+    s += "seed: " + std::to_string(options.seed) + "; chunk: " + format_g(options.chunk_ms, 10) +
+         " ms\n";
+    s += "activity: " + format_g(options.activity_mbq, 10) + " MBq per tracer\n";
     const Rates r = scanner.table_rates(options.activity_mbq * static_cast<double>(tracers));
-    s += "table rates at the calibration point: " + num(r.true_per_s) + " true, " +
-         num(r.scattered_per_s) + " scattered, " + num(r.random_per_s) + " random LOR/s\n";
+    s += "table rates at the calibration point: " + format_g(r.true_per_s, 10) + " true, " +
+         format_g(r.scattered_per_s, 10) + " scattered, " + format_g(r.random_per_s, 10) +
+         " random LOR/s\n";
     s += "placement: " + options.placement.describe() + "\n";
     s += "frame: scanner coordinates (mm), times as in the track (ms)\n";
     s += scanner.describe();
