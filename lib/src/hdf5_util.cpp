@@ -147,22 +147,30 @@ void write_attribute(hid_t obj, const std::string& name, const std::string& valu
     H5Awrite(attr, type, padded.data());
 }
 
-void write_attribute(hid_t obj, const std::string& name, const std::vector<double>& values) {
-    hsize_t n = values.size();
+namespace {
+
+// A 1-D numeric attribute: stored as file_type, written from memory as mem_type.
+void write_numeric_attribute(hid_t obj, const std::string& name, const void* data, hsize_t n,
+                             hid_t file_type, hid_t mem_type) {
     Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-    Handle attr(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT),
+    Handle attr(H5Acreate2(obj, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT),
                 H5Aclose);
     if (!attr.valid()) throw OutputError("cannot create HDF5 attribute " + name);
-    H5Awrite(attr, H5T_NATIVE_DOUBLE, values.data());
+    if (H5Awrite(attr, mem_type, data) < 0) {
+        throw OutputError("cannot write HDF5 attribute " + name);
+    }
+}
+
+}  // namespace
+
+void write_attribute(hid_t obj, const std::string& name, const std::vector<double>& values) {
+    write_numeric_attribute(obj, name, values.data(), values.size(), H5T_IEEE_F64LE,
+                            H5T_NATIVE_DOUBLE);
 }
 
 void write_attribute(hid_t obj, const std::string& name, const std::vector<std::int64_t>& values) {
-    hsize_t n = values.size();
-    Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-    Handle attr(H5Acreate2(obj, name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT),
-                H5Aclose);
-    if (!attr.valid()) throw OutputError("cannot create HDF5 attribute " + name);
-    H5Awrite(attr, H5T_NATIVE_INT64, values.data());
+    write_numeric_attribute(obj, name, values.data(), values.size(), H5T_STD_I64LE,
+                            H5T_NATIVE_INT64);
 }
 
 std::string read_string_attribute(hid_t obj, const std::string& name) {

@@ -33,14 +33,19 @@ const Scanner& forte() {
     return s;
 }
 
+// Simulates the 300 ms circle with the default options into `out` (format by its name).
+auto simulate_circle_to(const std::string& out, const std::string& provenance) {
+    auto reader = make_memory_track_reader(circle(300.0), "circle");
+    auto w = open_forward_writer(out, provenance);
+    const auto sum = simulate_stream(forte(), *reader, SimulationOptions{}, *w);
+    w->commit();
+    return sum;
+}
+
 TEST(ForwardIo, CsvLorsAndTruthReadBack) {
     peptkit::testing::TempDir dir;
     const std::string out = dir.file("syn.csv");
-    SimulationOptions o;
-    auto reader = make_memory_track_reader(circle(300.0), "circle");
-    auto w = open_forward_writer(out, "line one\nline two");
-    const auto sum = simulate_stream(forte(), *reader, o, *w);
-    w->commit();
+    const auto sum = simulate_circle_to(out, "line one\nline two");
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"syn.csv", "syn.truth.csv"}));
 
     // The LORs, through pept-locate's own reader.
@@ -48,7 +53,7 @@ TEST(ForwardIo, CsvLorsAndTruthReadBack) {
     ASSERT_EQ(lors.size(), sum.lors);
     LorBlock mem;
     TruthBlock truth;
-    simulate_track(forte(), circle(300.0), o, mem, truth);
+    simulate_track(forte(), circle(300.0), SimulationOptions{}, mem, truth);
     EXPECT_EQ(lors.t, mem.t);  // shortest round-trip text: exactly the same numbers
     EXPECT_EQ(lors.y2, mem.y2);
 
@@ -88,11 +93,7 @@ TEST(ForwardIo, CsvLorsAndTruthReadBack) {
 TEST(ForwardIo, Hdf5LorsWithTruthInTheSameFile) {
     peptkit::testing::TempDir dir;
     const std::string out = dir.file("syn.h5");
-    SimulationOptions o;
-    auto reader = make_memory_track_reader(circle(300.0), "circle");
-    auto w = open_forward_writer(out, "provenance text");
-    const auto sum = simulate_stream(forte(), *reader, o, *w);
-    w->commit();
+    const auto sum = simulate_circle_to(out, "provenance text");
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"syn.h5"}));
     LorBlock lors = read_all_lors(out);  // /lors, as pept-locate reads it
     ASSERT_EQ(lors.size(), sum.lors);
