@@ -174,24 +174,22 @@ TEST(ForwardScatter, KleinNishinaAngles) {
         expected[b] = (c - a) / 6.0 * (f(a) + 4 * f(0.5 * (a + c)) + f(c));
         total += expected[b];
     }
-    // Both samplers: the flat envelope and the event loop's step envelope.
+    // The event loop's sampler (step envelope) against the binned density.
     const ComptonSampler stepped(cmin);
-    for (int which = 0; which < 2; ++which) {
-        std::vector<int> h(bins, 0);
-        Rng rng(15);
-        for (int i = 0; i < n; ++i) {
-            const double c = which == 0 ? ScatterModel::sample_cos(rng, cmin) : stepped.sample(rng);
-            ASSERT_GE(c, cmin);
-            ASSERT_LE(c, 1.0);
-            ++h[std::min(bins - 1, static_cast<int>((c - cmin) / (1 - cmin) * bins))];
-        }
-        double chi2 = 0;
-        for (int b = 0; b < bins; ++b) {
-            const double e = n * expected[b] / total;
-            chi2 += (h[b] - e) * (h[b] - e) / e;
-        }
-        EXPECT_LT(chi2, 43.8) << which;  // 19 degrees of freedom, 99.9 %
+    std::vector<int> h(bins, 0);
+    Rng rng(15);
+    for (int i = 0; i < n; ++i) {
+        const double c = stepped.sample(rng);
+        ASSERT_GE(c, cmin);
+        ASSERT_LE(c, 1.0);
+        ++h[std::min(bins - 1, static_cast<int>((c - cmin) / (1 - cmin) * bins))];
     }
+    double chi2 = 0;
+    for (int b = 0; b < bins; ++b) {
+        const double e = n * expected[b] / total;
+        chi2 += (h[b] - e) * (h[b] - e) / e;
+    }
+    EXPECT_LT(chi2, 43.8);  // 19 degrees of freedom, 99.9 %
     // The density falls from backscatter to a minimum and rises after it: no interior
     // maximum, so the step envelope's height, the larger end of a slice, bounds it there.
     int falls = 0;

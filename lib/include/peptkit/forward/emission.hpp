@@ -7,9 +7,7 @@
 // rate as the full rate times the band's share of the sphere, hi - lo: that is the same
 // Poisson process restricted to the directions that can matter, exactly. The azimuth is the
 // direction of two independent normal deviates (normal_azimuth: no trigonometric call and no
-// rejection loop, whose random outcome would stall the event loop's stages); random_azimuth,
-// a point of the unit disk by rejection (cos phi = (a^2 - b^2) / s, sin phi = 2ab / s,
-// s = a^2 + b^2; von Neumann 1951), serves the random coincidences of rings.
+// rejection loop, whose random outcome would stall the event loop's stages).
 //
 // Acollinearity. The positron and electron are not at rest when they annihilate, so the photons
 // are not exactly back to back: the second photon's direction is -d tilted by two independent
@@ -43,19 +41,6 @@ inline void orthonormal_basis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eig
     const double b = n.x() * n.y() * a;
     e1 = {1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x()};
     e2 = {b, sign + n.y() * n.y() * a, -n.y()};
-}
-
-// A uniform azimuth as (cos phi, sin phi), by rejection in the unit disk.
-template <class Rng>
-inline void random_azimuth(Rng& rng, double& c, double& s) {
-    double a = 0.0, b = 0.0, r2 = 0.0;
-    do {
-        a = 2.0 * rng.uniform() - 1.0;
-        b = 2.0 * rng.uniform() - 1.0;
-        r2 = a * a + b * b;
-    } while (r2 > 1.0 || r2 == 0.0);
-    c = (a * a - b * b) / r2;
-    s = 2.0 * a * b / r2;
 }
 
 // A uniform azimuth as (cos phi, sin phi): the direction of two independent normal deviates

@@ -316,7 +316,7 @@ class Cylinder final : public Geometry {
     template <class Rng>
     Eigen::Vector3d random_endpoint(int, Rng& rng) const {
         double c = 0.0, s = 0.0;
-        random_azimuth(rng, c, s);
+        normal_azimuth(rng, c, s);
         return {r_rec_ * c, r_rec_ * s, half_length_ * (2.0 * rng.uniform() - 1.0)};
     }
     static bool valid_pair(int, int) { return true; }

@@ -16,14 +16,13 @@
 //     dsigma/dOmega ~ P^2 (P + 1/P - sin^2 theta),   P = E'/E = 1 / (2 - cos theta),
 // restricted to scattered energies E' = 511 keV / (2 - cos theta) above the lower energy
 // threshold (default 350 keV, so theta <= 57 deg: larger angles leave the energy window), with a
-// uniform azimuth. cos theta is drawn uniformly on [cos theta_max, 1] and kept with probability
-// f(cos theta) / f(1) (f(1) = 2). The photon then goes on to the detector and is recorded like a
-// true one (depth of interaction, blur, acceptance); photon B is unscattered.
-// The event loop draws cos theta with ComptonSampler: rejection under a step envelope of 32
-// slices (each at the larger of the density's values at its ends: the density has no interior
-// maximum, it falls from backscatter to a minimum and rises to forward scatter),
-// which keeps 98 % of the draws at the default threshold where the flat envelope of sample_cos
-// keeps 58 %.
+// uniform azimuth. The photon then goes on to the detector and is recorded like a true one
+// (depth of interaction, blur, acceptance); photon B is unscattered.
+// cos theta is drawn by ComptonSampler: rejection under a step envelope of 32 slices of
+// [cos theta_max, 1] (each at the larger of the density's values at its ends: the density has
+// no interior maximum, it falls from backscatter to a minimum and rises to forward scatter),
+// which keeps 98 % of the draws at the default threshold (a flat envelope at f(1) = 2 would
+// keep 58 %).
 // The mean free path stands for the material around the tracer (drum, beads, water): 50 mm by
 // default (the mean free path of 511 keV photons is 104 mm in water and about 45 mm in glass).
 #pragma once
@@ -51,14 +50,6 @@ struct ScatterModel {
     static double density(double c) {
         const double p = 1.0 / (2.0 - c);  // and 1 / p = 2 - c
         return p * p * (p + (2.0 - c) - (1.0 - c * c));
-    }
-    // Draws cos(theta) by rejection from Klein-Nishina on [cos_min, 1] (a flat envelope).
-    template <class Rng>
-    static double sample_cos(Rng& rng, double cos_min) {
-        for (;;) {
-            const double c = cos_min + (1.0 - cos_min) * rng.uniform();
-            if (2.0 * rng.uniform() < density(c)) return c;
-        }
     }
 };
 
