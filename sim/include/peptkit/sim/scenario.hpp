@@ -1,0 +1,97 @@
+// A DEM scenario: the drum, the particles, the contact law, the run and its output, as read from
+// a TOML file (docs/scenarios.md lists every key, its unit, default and range). SI units
+// throughout, as in the file.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace peptkit::sim {
+
+enum class SectionShape { circle, polygon, star, mesh };
+enum class RotationMode { gravity, walls };
+enum class AxialBoundary { walls, periodic };
+
+struct SectionSpec {
+    SectionShape shape = SectionShape::circle;
+    int n = 0;                    // polygon, star: vertices (points)
+    int m = 0;                    // star: connect every m-th point, 2 <= m < n/2
+    double circumradius = 0.0;    // m, centre to vertex (tip)
+    double angle = 0.0;           // rad, first vertex from +y, counter-clockwise about +z
+    double width = 0.0;           // m, axial length (mesh: ignored, the mesh's own extent)
+    std::string file;             // mesh: the STL file, resolved against the scenario's folder
+};
+
+struct DrumSpec {
+    double omega = 0.0;    // rad/s, about +z
+    double gravity = 9.81; // m/s^2, along -y at time 0
+    RotationMode rotation = RotationMode::gravity;
+    AxialBoundary axial = AxialBoundary::walls;
+    std::vector<SectionSpec> sections;  // placed one after another along +z from z = 0
+};
+
+struct SpeciesSpec {
+    std::string name;
+    double diameter = 0.0;         // m
+    double spread = 0.0;           // relative half-width of a uniform spread of diameters
+    double volume_fraction = 1.0;  // share of the solid volume
+    int tracers = 0;
+    std::optional<std::int64_t> count;  // exact number, instead of fill and volume_fraction
+};
+
+struct ParticlesSpec {
+    double fill = 0.5;
+    double packing = 0.6;
+    double density = 2500.0;  // kg/m^3
+    std::vector<SpeciesSpec> species;
+};
+
+struct ContactSpec {
+    double contact_time = 1e-4;  // s
+    double restitution = 0.8;
+    double friction = 0.5;
+    double rolling_friction = 0.0;
+    double wall_friction = 0.5;
+};
+
+struct RunSpec {
+    double settle = 1.0;    // s
+    double duration = 8.0;  // s
+    double dt = 0.0;        // s; 0: contact_time / 50 (effective_dt())
+    std::uint64_t seed = 1;
+};
+
+struct OutputSpec {
+    double tracer_interval = 1e-3;      // s
+    double snapshot_interval = 0.05;    // s, 0: none
+    double observable_interval = 5e-3;  // s
+};
+
+struct Scenario {
+    DrumSpec drum;
+    ParticlesSpec particles;
+    ContactSpec contact;
+    RunSpec run;
+    OutputSpec output;
+    std::string source_path;  // the file it was read from ("" if built in code)
+    std::string source_text;  // its full text, for provenance
+
+    double effective_dt() const { return run.dt > 0.0 ? run.dt : contact.contact_time / 50.0; }
+};
+
+// Reads and checks a scenario. Throws InputError for a file that cannot be read or is not TOML
+// ("FILE:LINE: ..."), ParameterError naming the file and the key for an unknown key, a wrong
+// type or an impossible value (negative diameter, fill above 1, m >= n/2, zero width, a missing
+// STL file, dt above contact_time / 10, ...).
+Scenario read_scenario(const std::string& path);
+// The same from text (path used in messages and to resolve mesh files).
+Scenario parse_scenario(const std::string& text, const std::string& path);
+// Checks every value (read_scenario calls it); for scenarios built in code.
+void validate(const Scenario& s, const std::string& where);
+// The scenario as TOML with every default filled in (`sim-tracer run --print`); reading it
+// back gives the same scenario.
+std::string to_toml(const Scenario& s);
+
+}  // namespace peptkit::sim
