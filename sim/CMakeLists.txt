@@ -1,8 +1,19 @@
-# peptkit_sim: the embedded DEM (to come: particles, contact laws, walls, neighbour search,
-# integrator, scenario, observables) and its H5MD output. Depends on peptkit_core only: it
+# peptkit_sim: the embedded DEM (particles, the contact law, wall shapes, neighbour search, the
+# engine, scenarios, observables, runs) and its H5MD output. Depends on peptkit_core only: it
 # writes tracks, the forward model reads them, sim-tracer chains the two.
 peptkit_library(sim
     SOURCES
+        src/bed_filling.cpp
+        src/checkpoint.cpp
+        src/box_walls.cpp
+        src/contact_law.cpp
+        src/dem.cpp
         src/h5md_file.cpp
         src/h5md_series.cpp
-    PUBLIC peptkit::core)
+        src/observables.cpp
+        src/particles.cpp
+        src/run.cpp
+        src/simulation.cpp
+        src/wall_contact.cpp
+    PUBLIC peptkit::core Eigen3::Eigen
+    PRIVATE OpenMP::OpenMP_CXX)

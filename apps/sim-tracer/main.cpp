@@ -4,10 +4,12 @@
 //              [--seed S] [scanner, placement and physics options]
 //   sim-tracer score LOCATIONS TRACKS [scanner and placement options]
 //   sim-tracer accuracy [--activities 1,10,30] [--speeds 0.1,1] [--png FIG] [--table FILE]
-//   sim-tracer run ...   (the DEM; not in this build yet)
+//   sim-tracer run SCENARIO.toml -o SIM.h5 [--lors LORS] [--seed S] [--duration SECONDS]
+//              [--checkpoint FILE] [--resume FILE] [--print] [scanner options for --lors]
 //
-// A thin front end: each subcommand (lors_command, score_command, accuracy_command) reads its
-// options and calls peptkit::forward and peptkit::studies; peptkit::app runs it and gives the
+// A thin front end: each subcommand (run_command, lors_command, score_command,
+// accuracy_command) reads its options and calls peptkit::sim, peptkit::forward and
+// peptkit::studies; peptkit::app runs it and gives the
 // exit codes (exit_codes.hpp). See docs/scanner-model.md and docs/formats.md.
 #include <CLI/CLI.hpp>
 #include <string>
@@ -16,6 +18,7 @@
 #include "lors_command.hpp"
 #include "peptkit/app/run_program.hpp"
 #include "peptkit/core/version.hpp"
+#include "run_command.hpp"
 #include "score_command.hpp"
 
 // Cairo's text (figures of `accuracy --png`) loads fontconfig's configuration once for the
@@ -41,14 +44,13 @@ int main(int argc, char** argv) {
     const CLI::App* score = add_score_command(app, sc);
     AccuracyCommand ac;
     const CLI::App* accuracy = add_accuracy_command(app, ac);
-    app.add_subcommand("run", "run a DEM scenario (not in this build yet)")->allow_extras();
+    RunCommand rc;
+    const CLI::App* run = add_run_command(app, rc);
 
     return peptkit::app::run_program(app, argc, argv, [&] {
         if (*lors) return run_lors(lc);
         if (*score) return run_score(sc);
         if (*accuracy) return run_accuracy(ac);
-        throw peptkit::app::UsageError(
-            "the DEM simulation is not part of this build yet; `sim-tracer lors` turns existing "
-            "tracks into LOR files");
+        if (*run) return run_run(rc);
     });
 }

@@ -34,6 +34,24 @@ void H5mdSeries::append(std::int64_t step, double time_s, std::span<const double
     step_.append(std::span<const std::int64_t>(&step, 1));
 }
 
+H5mdSeries::Records H5mdSeries::records_so_far() const {
+    Records r;
+    r.values = value_.read_all<double>();
+    r.times_ms = time_.read_all<double>();
+    r.steps = step_.read_all<std::int64_t>();
+    return r;
+}
+
+void H5mdSeries::append_stored(const Records& r) {
+    if (r.times_ms.size() != r.steps.size() || r.values.size() != r.steps.size() * row_size_) {
+        throw ParameterError("H5MD series " + value_.path() + ": stored records of another shape");
+    }
+    if (r.steps.empty()) return;
+    value_.append(std::span<const double>(r.values));
+    time_.append(std::span<const double>(r.times_ms));
+    step_.append(std::span<const std::int64_t>(r.steps));
+}
+
 void H5mdSeries::close() {
     value_.close();
     time_.close();

@@ -7,7 +7,9 @@
 // For a contact of overlap delta > 0, unit normal n (from the partner to the particle), relative
 // velocity v of the particle's surface against the partner's at the contact point, reduced mass
 // m = m_i m_j / (m_i + m_j) (m_i for a wall):
-//   normal      f_n = max(0, k_n delta - gamma_n v_n),  v_n = -v.n (approaching positive),
+//   normal      f_n = max(0, k_n delta + gamma_n v_n),  v_n = -v.n = d(delta)/dt, the speed of
+//               approach (PHYSICS.md writes -gamma_n v_n with v_n the separating speed: the
+//               dashpot always resists the relative motion),
 //               k_n = m (pi^2 + ln^2 e) / t_c^2,  gamma_n = -2 m ln(e) / t_c,
 //               so that a binary collision lasts t_c and rebounds with restitution e;
 //   tangential  xi += v_t dt (v_t = v - (v.n) n), xi kept in the tangent plane (rotated with n,
@@ -64,12 +66,12 @@ concept ContactLaw = requires(const L& law, const ContactInput& in, ContactHisto
     { law(in, h) } -> std::same_as<ContactForce>;
 };
 
-// f_n = max(0, k_n delta - gamma_n v_n); returns f_n >= 0 (the magnitude along n).
+// f_n = max(0, k_n delta + gamma_n v_n), v_n the speed of approach; returns f_n >= 0.
 struct NormalSpringDashpot {
     double stiffness_per_mass;  // (pi^2 + ln^2 e) / t_c^2, 1/s^2
     double damping_per_mass;    // -2 ln(e) / t_c, 1/s
     double magnitude(const ContactInput& in, double v_n) const {
-        const double f = in.reduced_mass * (stiffness_per_mass * in.overlap -
+        const double f = in.reduced_mass * (stiffness_per_mass * in.overlap +
                                             damping_per_mass * v_n);
         return f > 0.0 ? f : 0.0;
     }

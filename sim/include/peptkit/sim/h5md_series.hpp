@@ -24,6 +24,15 @@ class H5mdSeries {
     void append(std::int64_t step, double time_s, std::span<const double> values);
     std::size_t row_size() const { return row_size_; }
     hsize_t records() const { return value_.rows(); }
+    // Every record so far, as stored (values in the file's units, times in ms): for checkpoints,
+    // which carry a run's records to the process that resumes it.
+    struct Records {
+        std::vector<double> values, times_ms;
+        std::vector<std::int64_t> steps;
+    };
+    Records records_so_far() const;
+    // Appends records as stored (from records_so_far() of an earlier process).
+    void append_stored(const Records& r);
     // Closes the three datasets (checked).
     void close();
 

@@ -1,0 +1,111 @@
+#include "run_command.hpp"
+
+#include <cstdio>
+
+#include "peptkit/app/number_checks.hpp"
+#include "peptkit/app/run_program.hpp"
+#include "peptkit/app/run_report.hpp"
+#include "peptkit/app/stop_signals.hpp"
+#include "peptkit/app/threads_option.hpp"
+#include "peptkit/core/same_file.hpp"
+#include "peptkit/sim/checkpoint.hpp"
+#include "peptkit/sim/run.hpp"
+#include "peptkit/sim/scenario.hpp"
+
+namespace peptkit::sim_tracer {
+
+CLI::App* add_run_command(CLI::App& app, RunCommand& c) {
+    auto* run = app.add_subcommand(
+        "run",
+        "run a DEM scenario (TOML, SI units; docs/scenarios.md): glass beads settle in the drum, "
+        "then it turns; writes the tracers' tracks, snapshots of every particle and the "
+        "observables in H5MD (docs/formats.md), read by `sim-tracer lors` and pept-fields");
+    run->add_option("SCENARIO", c.scenario, "scenario file (.toml)")->check(CLI::ExistingFile);
+    run->add_option("-o,--output", c.output, "output H5MD file (.h5)");
+    run->add_option("--lors", c.lors,
+                    "also write the tracers' synthetic LOR file (.csv or .h5) through the "
+                    "scanner model, as `sim-tracer lors SIM.h5 -o LORS` would");
+    run->add_option("--seed", c.seed, "random seed of the filling (overrides run.seed)");
+    run->add_option("--duration", c.duration_s,
+                    "seconds recorded after settling (overrides run.duration)")
+        ->transform(app::positive());
+    run->add_option("--checkpoint", c.checkpoint,
+                    "write the run's state to this file periodically and on SIGINT/SIGTERM");
+    run->add_option("--checkpoint-every", c.checkpoint_minutes,
+                    "minutes of wall-clock time between periodic checkpoints")
+        ->capture_default_str()
+        ->transform(app::positive());
+    run->add_option("--resume", c.resume,
+                    "continue the run saved in this checkpoint (the same result, bit for bit, "
+                    "as an uninterrupted run)")
+        ->check(CLI::ExistingFile);
+    run->add_flag("--print", c.print,
+                  "print the scenario with every default filled in, and exit");
+    app::add_threads_option(*run, c.threads,
+                            "threads (0: all cores); the result is the same on any number");
+    run->add_flag("-q,--quiet", c.quiet, "no progress or summary on stderr");
+    run->add_option("--activity", c.lors_options.activity,
+                    "with --lors: tracer activity (MBq)")
+        ->capture_default_str()
+        ->transform(app::positive());
+    add_scanner_options(*run, c.lors_options.scanner);
+    add_physics_options(*run, c.lors_options.physics);
+    return run;
+}
+
+void run_run(RunCommand& c) {
+    if (c.scenario.empty() && c.resume.empty()) {
+        throw app::UsageError("sim-tracer run needs a SCENARIO file (or --resume CHECKPOINT)");
+    }
+    // A resumed run is the checkpoint's scenario, with the overrides it was started with.
+    sim::Scenario scenario = c.resume.empty() ? sim::read_scenario(c.scenario)
+                                              : sim::checkpoint_scenario(c.resume);
+    if (c.seed) scenario.run.seed = *c.seed;
+    if (c.duration_s) scenario.run.duration = *c.duration_s;
+    sim::validate(scenario, c.resume.empty() ? c.scenario : c.resume);
+    if (c.print) {
+        std::fputs(sim::to_toml(scenario).c_str(), stdout);
+        return;
+    }
+    if (c.output.empty()) throw app::UsageError("sim-tracer run needs -o SIM.h5");
+    std::vector<std::string> outputs{c.output};
+    if (!c.lors.empty()) outputs.push_back(c.lors);
+    std::vector<std::string> inputs;
+    for (const std::string& in : {c.scenario, c.resume}) {
+        if (!in.empty()) inputs.push_back(in);
+    }
+    refuse_outputs_over_inputs(inputs, outputs);
+    // The checkpoint may be the one resumed (read whole at the start, then replaced).
+    if (!c.checkpoint.empty() && !c.scenario.empty()) {
+        refuse_outputs_over_inputs({c.scenario}, {c.checkpoint});
+    }
+
+    const app::StopSignals stop;
+    app::use_threads(c.threads);
+    app::RunReport report("sim-tracer run", c.quiet);
+    sim::RunOptions options;
+    options.output = c.output;
+    options.checkpoint = c.checkpoint;
+    options.checkpoint_interval_s = c.checkpoint_minutes * 60.0;
+    options.resume = c.resume;
+    options.stop = stop.flag();
+    options.progress = !c.quiet;
+    const sim::RunSummary sum = sim::run_scenario(scenario, options);
+    report.summary("%lld particles, %lld steps (%.2f M particle-steps/s); %lld tracer records, "
+                   "%lld snapshots written to %s in %.1f s",
+                   static_cast<long long>(sum.particles), static_cast<long long>(sum.steps),
+                   sum.particle_steps_per_second * 1e-6,
+                   static_cast<long long>(sum.tracer_records),
+                   static_cast<long long>(sum.snapshots), c.output.c_str(), report.seconds());
+    if (!c.lors.empty()) {
+        LorsCommand& l = c.lors_options;
+        l.tracks = c.output;
+        l.output = c.lors;
+        l.seed = scenario.run.seed;
+        l.threads = c.threads;
+        l.quiet = c.quiet;
+        run_lors(l);
+    }
+}
+
+}  // namespace peptkit::sim_tracer

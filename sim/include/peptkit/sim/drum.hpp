@@ -1,0 +1,18 @@
+// The drum of a scenario: its analytic sections (section_drum.hpp) or its triangle mesh
+// (mesh_walls.hpp). The engine is compiled for each; a run chooses once, at its start.
+#pragma once
+
+#include <variant>
+
+#include "peptkit/sim/mesh_walls.hpp"
+#include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/section_drum.hpp"
+
+namespace peptkit::sim {
+
+using Drum = std::variant<SectionDrum, MeshWalls>;
+
+// Throws ParameterError or InputError (a mesh file that cannot be read).
+Drum make_drum(const DrumSpec& spec);
+
+}  // namespace peptkit::sim

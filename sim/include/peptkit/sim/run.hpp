@@ -1,0 +1,44 @@
+// `sim-tracer run`: a scenario from the start of settling to the end of its duration, recorded
+// in H5MD (FORMATS.md, "Simulation output"; h5md_file.hpp), written in chunks as it goes and
+// committed atomically at the end.
+//
+// Records, at time 0 and every interval after it (intervals rounded to whole steps):
+//   tracers    /particles/tracers/{position,velocity}  every output.tracer_interval, lab frame
+//   snapshots  /particles/all/position                 every output.snapshot_interval (0: none)
+//   observables (observables.hpp)                      every output.observable_interval
+// The stop flag is polled between blocks of steps: when set, a checkpoint is written if one was
+// asked for, and Interrupted is thrown (nothing is left under the output's name).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "peptkit/sim/scenario.hpp"
+
+namespace peptkit::sim {
+
+struct RunOptions {
+    std::string output;                   // the H5MD file
+    std::string checkpoint;               // "" : none; else written periodically and on a stop
+    double checkpoint_interval_s = 600.0; // wall-clock seconds between periodic checkpoints
+    std::string resume;                   // "" : a fresh run; else continue this checkpoint
+    const std::atomic<bool>* stop = nullptr;
+    bool progress = false;                // a progress line on stderr (if it is a terminal)
+    std::string author = "peptkit";
+    // Called after every block of steps (a few hundred at most), before the stop flag is read.
+    std::function<void(std::int64_t step, std::int64_t total_steps)> after_block;
+};
+
+struct RunSummary {
+    std::int64_t particles = 0;
+    std::int64_t steps = 0;               // steps simulated by this process
+    std::int64_t tracer_records = 0, snapshots = 0, observable_records = 0;
+    double wall_seconds = 0.0;
+    double particle_steps_per_second = 0.0;
+};
+
+RunSummary run_scenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace peptkit::sim

@@ -1,0 +1,47 @@
+// A scenario made ready to run: its drum built, its bed filled (bed_filling.hpp), the engine
+// (dem.hpp) set at the start of settling, t = -settle; time 0 is the end of settling, when the
+// drum starts turning and recording starts. Steps are counted from the start of settling:
+// step k is at t = (k - settle_steps()) dt.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "peptkit/sim/drum_motion.hpp"
+#include "peptkit/sim/particles.hpp"
+#include "peptkit/sim/scenario.hpp"
+
+namespace peptkit::sim {
+
+class Simulation {
+  public:
+    explicit Simulation(const Scenario& scenario);
+    ~Simulation();
+
+    const Scenario& scenario() const;
+    void advance(std::int64_t steps);
+    std::int64_t step() const;
+    double time() const;
+    double dt() const;
+    std::int64_t settle_steps() const;
+    std::int64_t total_steps() const;  // settling and recording
+
+    const Particles& particles() const;
+    const std::vector<std::int64_t>& tracers() const;
+    const DrumMotion& motion() const;
+    double drum_volume() const;       // m^3
+    int section_count() const;
+    int section_of(const Vec3& drum_position) const;
+    double periodic_length() const;   // m, 0 if not periodic
+    std::uint64_t neighbour_builds() const;
+
+    // Checkpoints (checkpoint.hpp) reach the engine's whole state through these.
+    struct Impl;
+    Impl& impl() { return *impl_; }
+
+  private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace peptkit::sim

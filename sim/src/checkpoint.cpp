@@ -1,0 +1,250 @@
+#include "peptkit/sim/checkpoint.hpp"
+
+#include <string>
+#include <variant>
+
+#include "peptkit/core/error.hpp"
+#include "peptkit/core/hdf5/dataset.hpp"
+#include "peptkit/core/hdf5/file.hpp"
+#include "peptkit/core/hdf5_output.hpp"
+#include "simulation_impl.hpp"
+
+namespace peptkit::sim {
+
+namespace {
+
+constexpr const char* format_name = "peptkit DEM checkpoint";
+constexpr std::int32_t format_version = 1;
+
+void put(h5::File& f, const std::string& path, const Eigen::Matrix3Xd& m) {
+    const auto n = static_cast<hsize_t>(m.cols());
+    std::vector<double> v(m.data(), m.data() + m.size());
+    h5::Dataset::write(f, path, {n, 3}, v).close();
+}
+void put(h5::File& f, const std::string& path, const Eigen::VectorXd& m) {
+    std::vector<double> v(m.data(), m.data() + m.size());
+    h5::Dataset::write(f, path, {static_cast<hsize_t>(v.size())}, v).close();
+}
+template <class T>
+void put(h5::File& f, const std::string& path, const std::vector<T>& v) {
+    h5::Dataset::write(f, path, {static_cast<hsize_t>(v.size())}, v).close();
+}
+void put_u32(h5::File& f, const std::string& path, std::span<const std::uint32_t> v) {
+    put(f, path, std::vector<std::int64_t>(v.begin(), v.end()));
+}
+
+template <class T>
+std::vector<T> get(const h5::File& f, const std::string& path) {
+    return h5::Dataset::open(f, path).read_all<T>();
+}
+Eigen::Matrix3Xd get3(const h5::File& f, const std::string& path, std::size_t n) {
+    const std::vector<double> v = get<double>(f, path);
+    if (v.size() != 3 * n) {
+        throw InputError::in_file(f.path(), path + ": " + std::to_string(v.size()) +
+                                                " values, expected " + std::to_string(3 * n));
+    }
+    return Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, static_cast<Eigen::Index>(n));
+}
+Eigen::VectorXd get1(const h5::File& f, const std::string& path, std::size_t n) {
+    const std::vector<double> v = get<double>(f, path);
+    if (v.size() != n) {
+        throw InputError::in_file(f.path(), path + ": " + std::to_string(v.size()) +
+                                                " values, expected " + std::to_string(n));
+    }
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(n));
+}
+std::vector<std::uint32_t> get_u32(const h5::File& f, const std::string& path) {
+    const std::vector<std::int64_t> v = get<std::int64_t>(f, path);
+    return {v.begin(), v.end()};
+}
+
+std::string series_group(const std::string& series_path) {
+    std::string g = series_path;
+    for (char& c : g) {
+        if (c == '/') c = '.';
+    }
+    return "/records/" + g;
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, Simulation& sim, const SeriesRecords& records) {
+    Hdf5Output out(path);
+    h5::File& f = out.file();
+    {
+        h5::Group root = f.open_group("/");
+        root.set_attribute("format", format_name);
+        root.set_attribute("version", std::vector<std::int32_t>{format_version});
+        root.set_attribute("scenario", to_toml(sim.scenario()));
+        root.set_attribute("scenario_path", sim.scenario().source_path);
+        root.set_attribute("scenario_text", sim.scenario().source_text);
+    }
+    std::visit(
+        [&](auto& dem) {
+            const Particles& p = dem.particles();
+            const DemState& s = dem.state();
+            put(f, "/state/step", std::vector<std::int64_t>{s.step});
+            put(f, "/state/start_time", std::vector<double>{s.start_time});
+            put(f, "/state/growth", std::vector<double>{s.growth_start, s.growth_end,
+                                                        s.grown_since_build});
+            put(f, "/state/grown_radius", s.grown_radius);
+            put(f, "/state/start_radius", s.start_radius);
+            put(f, "/state/position", p.position);
+            put(f, "/state/velocity", p.velocity);
+            put(f, "/state/angular_velocity", p.angular_velocity);
+            put(f, "/state/force", p.force);
+            put(f, "/state/torque", p.torque);
+            put(f, "/state/radius", p.radius);
+            put(f, "/state/mass", p.mass);
+            put(f, "/state/inv_mass", p.inv_mass);
+            put(f, "/state/inv_inertia", p.inv_inertia);
+            put(f, "/state/species", p.species);
+            put(f, "/state/tracers", sim.tracers());
+            std::vector<std::int64_t> feature, used;
+            std::vector<double> wall;  // normal (3) and spring (3) per slot
+            for (const WallMemory& m : s.wall_memory) {
+                used.push_back(m.used);
+                for (const WallMemory::Slot& slot : m.slot) {
+                    feature.push_back(slot.feature);
+                    wall.insert(wall.end(), {slot.normal.x(), slot.normal.y(), slot.normal.z(),
+                                             slot.history.xi.x(), slot.history.xi.y(),
+                                             slot.history.xi.z()});
+                }
+            }
+            put(f, "/state/wall_used", used);
+            put(f, "/state/wall_feature", feature);
+            put(f, "/state/wall_slots", wall);
+            const NeighbourList& list = dem.neighbours();
+            put_u32(f, "/state/list/offset", list.offset());
+            put_u32(f, "/state/list/partner", list.partner());
+            std::vector<double> xi;
+            for (const ContactHistory& h : list.history()) {
+                xi.insert(xi.end(), {h.xi.x(), h.xi.y(), h.xi.z()});
+            }
+            put(f, "/state/list/history", xi);
+            put(f, "/state/list/reference", list.reference_position());
+            put(f, "/state/list/period_builds",
+                std::vector<double>{list.period(), static_cast<double>(list.builds())});
+        },
+        *sim.impl().engine);
+    for (const auto& [series, r] : records) {
+        const std::string g = series_group(series);
+        put(f, g + "/value", r.values);
+        put(f, g + "/time", r.times_ms);
+        put(f, g + "/step", r.steps);
+    }
+    out.commit();
+}
+
+Scenario checkpoint_scenario(const std::string& path) {
+    const h5::File f = h5::File::open(path);
+    const h5::Group root = f.open_group("/");
+    if (root.string_attribute("format") != format_name) {
+        throw InputError::in_file(path, std::string("not a checkpoint of `sim-tracer run` (no ") +
+                                            "attribute format = \"" + format_name + "\")");
+    }
+    const std::vector<std::int32_t> version = root.numeric_attribute<std::int32_t>("version");
+    if (version.size() != 1 || version[0] != format_version) {
+        throw InputError::in_file(path, "a checkpoint of another version of peptkit (version " +
+                                            (version.empty() ? std::string("?")
+                                                             : std::to_string(version[0])) +
+                                            ", this build reads " +
+                                            std::to_string(format_version) + ")");
+    }
+    // Read as the run read it (mesh files resolved against the scenario's folder), with its
+    // text for the output's provenance.
+    Scenario s = parse_scenario(root.string_attribute("scenario"),
+                                root.string_attribute("scenario_path"));
+    s.source_text = root.string_attribute("scenario_text");
+    return s;
+}
+
+SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
+                              const std::vector<std::string>& series) {
+    const h5::File f = h5::File::open(path);
+    const std::size_t n = sim.particles().size();
+    std::visit(
+        [&](auto& dem) {
+            Particles p;
+            p.resize(n);
+            p.position = get3(f, "/state/position", n);
+            p.velocity = get3(f, "/state/velocity", n);
+            p.angular_velocity = get3(f, "/state/angular_velocity", n);
+            p.force = get3(f, "/state/force", n);
+            p.torque = get3(f, "/state/torque", n);
+            p.radius = get1(f, "/state/radius", n);
+            p.mass = get1(f, "/state/mass", n);
+            p.inv_mass = get1(f, "/state/inv_mass", n);
+            p.inv_inertia = get1(f, "/state/inv_inertia", n);
+            p.species = get<std::int32_t>(f, "/state/species");
+            if (p.species.size() != n) {
+                throw InputError::in_file(path, "/state/species: not one per particle");
+            }
+            DemState s;
+            const std::vector<std::int64_t> step = get<std::int64_t>(f, "/state/step");
+            const std::vector<double> start = get<double>(f, "/state/start_time");
+            const std::vector<double> growth = get<double>(f, "/state/growth");
+            if (step.size() != 1 || start.size() != 1 || growth.size() != 3) {
+                throw InputError::in_file(path, "/state: step, start_time or growth malformed");
+            }
+            s.step = step[0];
+            s.start_time = start[0];
+            s.time = s.start_time + static_cast<double>(s.step) * sim.dt();
+            s.growth_start = growth[0];
+            s.growth_end = growth[1];
+            s.grown_since_build = growth[2];
+            const std::vector<double> gr = get<double>(f, "/state/grown_radius");
+            const std::vector<double> sr = get<double>(f, "/state/start_radius");
+            s.grown_radius = Eigen::Map<const Eigen::VectorXd>(gr.data(),
+                                                               static_cast<Eigen::Index>(gr.size()));
+            s.start_radius = Eigen::Map<const Eigen::VectorXd>(sr.data(),
+                                                               static_cast<Eigen::Index>(sr.size()));
+            const std::vector<std::int64_t> used = get<std::int64_t>(f, "/state/wall_used");
+            const std::vector<std::int64_t> feature = get<std::int64_t>(f, "/state/wall_feature");
+            const std::vector<double> wall = get<double>(f, "/state/wall_slots");
+            constexpr auto slots = static_cast<std::size_t>(WallMemory::slots);
+            if (used.size() != n || feature.size() != n * slots || wall.size() != 6 * n * slots) {
+                throw InputError::in_file(path, "/state/wall_*: not one set per particle");
+            }
+            s.wall_memory.resize(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                s.wall_memory[i].used = static_cast<int>(used[i]);
+                for (std::size_t k = 0; k < slots; ++k) {
+                    WallMemory::Slot& slot = s.wall_memory[i].slot[k];
+                    const std::size_t q = i * slots + k;
+                    slot.feature = feature[q];
+                    slot.normal = Vec3(wall[6 * q], wall[6 * q + 1], wall[6 * q + 2]);
+                    slot.history.xi = Vec3(wall[6 * q + 3], wall[6 * q + 4], wall[6 * q + 5]);
+                }
+            }
+            std::vector<std::uint32_t> offset = get_u32(f, "/state/list/offset");
+            std::vector<std::uint32_t> partner = get_u32(f, "/state/list/partner");
+            const std::vector<double> xi = get<double>(f, "/state/list/history");
+            const std::vector<double> pb = get<double>(f, "/state/list/period_builds");
+            if (offset.size() != n + 1 || xi.size() != 3 * partner.size() || pb.size() != 2) {
+                throw InputError::in_file(path, "/state/list: malformed neighbour list");
+            }
+            std::vector<ContactHistory> history(partner.size());
+            for (std::size_t e = 0; e < history.size(); ++e) {
+                history[e].xi = Vec3(xi[3 * e], xi[3 * e + 1], xi[3 * e + 2]);
+            }
+            dem.neighbours().restore(std::move(offset), std::move(partner), std::move(history),
+                                     get3(f, "/state/list/reference", n), pb[0],
+                                     static_cast<std::uint64_t>(pb[1]));
+            dem.restore(std::move(p), std::move(s));
+        },
+        *sim.impl().engine);
+    sim.impl().tracers = get<std::int64_t>(f, "/state/tracers");
+    SeriesRecords records;
+    for (const std::string& name : series) {
+        const std::string g = series_group(name);
+        H5mdSeries::Records r;
+        r.values = get<double>(f, g + "/value");
+        r.times_ms = get<double>(f, g + "/time");
+        r.steps = get<std::int64_t>(f, g + "/step");
+        records.emplace_back(name, std::move(r));
+    }
+    return records;
+}
+
+}  // namespace peptkit::sim

@@ -1,0 +1,223 @@
+#include "peptkit/sim/dem.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "force_loop.hpp"
+#include "peptkit/core/error.hpp"
+#include "peptkit/core/number_format.hpp"
+#include "peptkit/sim/box_walls.hpp"
+
+namespace peptkit::sim {
+
+namespace {
+
+// Positions are checked this often, and at every rebuild of the neighbour list.
+constexpr std::int64_t check_interval = 64;
+
+std::string position_text(const Vec3& x) {
+    return "(" + format_g(x.x() * 1e3) + ", " + format_g(x.y() * 1e3) + ", " +
+           format_g(x.z() * 1e3) + ") mm";
+}
+
+}  // namespace
+
+template <WallShape W>
+struct Dem<W>::Impl {
+    W walls;
+    Particles p;
+    DemConfig config;
+    DrumMotion motion;
+    LinearSpringDashpot law;
+    NeighbourList list;
+    DemState state;
+    std::vector<PairSlot> slot;
+    double dt, period;
+
+    Impl(W w, Particles particles, const DemConfig& c, double t0)
+        : walls(std::move(w)),
+          p(std::move(particles)),
+          config(c),
+          motion(c.motion_spec),
+          law(c.contact),
+          list(c.skin > 0.0 ? c.skin : 0.2 * (p.size() ? p.radius.maxCoeff() : 1e-3)),
+          dt(c.contact.dt),
+          period(walls.periodic_length()) {
+        state.start_time = t0;
+        state.time = t0;
+        state.wall_memory.assign(p.size(), WallMemory{});
+        check_positions();
+        list.build(p.position, p.radius, period);
+        forces();
+    }
+
+    ForceLoop<LinearSpringDashpot, W> loop() const {
+        return {law, walls, motion, config.friction, config.wall_friction, period};
+    }
+
+    void forces() {
+        const auto l = loop();
+        l.pairs(p, list, slot);
+        l.gather(p, list, slot, state.wall_memory, state.time);
+    }
+
+    void kick() {
+        const auto n = static_cast<std::ptrdiff_t>(p.size());
+        const double h = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            p.velocity.col(i) += (h * p.inv_mass[i]) * p.force.col(i);
+            p.angular_velocity.col(i) += (h * p.inv_inertia[i]) * p.torque.col(i);
+        }
+    }
+
+    void drift() {
+        const auto n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            p.position.col(i) += dt * p.velocity.col(i);
+            if (period > 0.0) {
+                double& z = p.position(2, i);
+                z -= period * std::floor(z / period);
+                if (z >= period) z -= period;  // -tiny wraps to period exactly
+            }
+        }
+    }
+
+    void grow() {
+        if (state.grown_radius.size() == 0) return;
+        const double t = state.time;
+        const double span = state.growth_end - state.growth_start;
+        double s = span > 0.0 ? (t - state.growth_start) / span : 1.0;
+        s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+        const Eigen::VectorXd before = p.radius;
+        p.radius = state.start_radius + s * (state.grown_radius - state.start_radius);
+        state.grown_since_build += (p.radius - before).maxCoeff();
+        if (s >= 1.0) {
+            p.radius = state.grown_radius;
+            state.grown_radius.resize(0);
+            state.start_radius.resize(0);
+        }
+    }
+
+    void check_positions() const {
+        const auto n = static_cast<Eigen::Index>(p.size());
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const Vec3 x = p.position.col(i);
+            const Vec3 v = p.velocity.col(i);
+            if (!x.allFinite() || !v.allFinite() || !p.angular_velocity.col(i).allFinite()) {
+                throw ParameterError("particle " + std::to_string(i) + " at t = " +
+                                     format_g(state.time) +
+                                     " s has a non-finite position or velocity (position " +
+                                     position_text(x) + "); the time step may be too long for "
+                                     "the contact stiffness");
+            }
+            if (!walls.contains(motion.to_drum(state.time)(x))) {
+                throw ParameterError("particle " + std::to_string(i) + " left the drum at t = " +
+                                     format_g(state.time) + " s, at " + position_text(x) +
+                                     " (drum frame " +
+                                     position_text(motion.to_drum(state.time)(x)) +
+                                     "); a shorter time step or a stiffer contact keeps it in");
+            }
+        }
+    }
+
+    void step() {
+        kick();
+        drift();
+        ++state.step;
+        state.time = state.start_time + static_cast<double>(state.step) * dt;
+        grow();
+        if (state.grown_since_build > 0.25 * list.skin() || list.needs_rebuild(p.position)) {
+            check_positions();
+            list.build(p.position, p.radius, period);
+            state.grown_since_build = 0.0;
+        } else if (state.step % check_interval == 0) {
+            check_positions();
+        }
+        forces();
+        kick();
+    }
+};
+
+template <WallShape W>
+Dem<W>::Dem(W walls, Particles particles, const DemConfig& config, double t0)
+    : impl_(std::make_unique<Impl>(std::move(walls), std::move(particles), config, t0)) {}
+template <WallShape W>
+Dem<W>::~Dem() = default;
+template <WallShape W>
+Dem<W>::Dem(Dem&&) noexcept = default;
+template <WallShape W>
+Dem<W>& Dem<W>::operator=(Dem&&) noexcept = default;
+
+template <WallShape W>
+void Dem<W>::grow_radii(Eigen::VectorXd final_radius, double t0, double t1) {
+    if (final_radius.size() != impl_->p.radius.size()) {
+        throw ParameterError("grow_radii: one final radius per particle");
+    }
+    impl_->state.start_radius = impl_->p.radius;
+    impl_->state.grown_radius = std::move(final_radius);
+    impl_->state.growth_start = t0;
+    impl_->state.growth_end = t1;
+}
+
+template <WallShape W>
+void Dem<W>::step() {
+    impl_->step();
+}
+template <WallShape W>
+void Dem<W>::run(std::int64_t steps) {
+    for (std::int64_t s = 0; s < steps; ++s) impl_->step();
+}
+template <WallShape W>
+double Dem<W>::time() const {
+    return impl_->state.time;
+}
+template <WallShape W>
+std::int64_t Dem<W>::steps() const {
+    return impl_->state.step;
+}
+template <WallShape W>
+double Dem<W>::dt() const {
+    return impl_->dt;
+}
+template <WallShape W>
+const Particles& Dem<W>::particles() const {
+    return impl_->p;
+}
+template <WallShape W>
+Particles& Dem<W>::particles() {
+    return impl_->p;
+}
+template <WallShape W>
+const W& Dem<W>::walls() const {
+    return impl_->walls;
+}
+template <WallShape W>
+const DrumMotion& Dem<W>::motion() const {
+    return impl_->motion;
+}
+template <WallShape W>
+const NeighbourList& Dem<W>::neighbours() const {
+    return impl_->list;
+}
+template <WallShape W>
+NeighbourList& Dem<W>::neighbours() {
+    return impl_->list;
+}
+template <WallShape W>
+const DemState& Dem<W>::state() const {
+    return impl_->state;
+}
+template <WallShape W>
+void Dem<W>::restore(Particles particles, DemState state) {
+    impl_->p = std::move(particles);
+    impl_->state = std::move(state);
+    // The forces and torques were saved with the particles: recomputing them here would use
+    // the velocities of the full step, not of the half step they came from, and advance the
+    // springs twice.
+}
+
+template class Dem<BoxWalls>;
+
+}  // namespace peptkit::sim

@@ -1,0 +1,176 @@
+// The contact loop, written once over a contact law L and a wall shape W (dem.hpp gives the
+// scheme). Private to peptkit_sim.
+//
+// Pass 1, over the neighbour list's entries (parallel over rows): each pair in contact gets its
+// force F on i, and the torques on i and on j, into the entry's own slot; a pair no longer in
+// contact has its spring reset. Pass 2, per particle (parallel): gravity, the sum of its rows'
+// slots (+F) and of its transposed rows' (-F) in the list's order, then its wall contacts. No
+// two threads write the same memory, and every sum is taken in an order fixed by the list, so
+// any number of threads gives the same forces bit for bit.
+//
+// Contact geometry: n from j to i, overlap delta = r_i + r_j - |x_i - x_j|, lever arms
+// a = r - delta/2 to the middle of the overlap; the surfaces' relative velocity there is
+// v_i + w_i x (-a_i n) - v_j - w_j x (a_j n). The torque of F on i is (-a_i n) x F, on j
+// (a_j n) x (-F), plus the rolling torque (opposite on j).
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "peptkit/sim/contact_law.hpp"
+#include "peptkit/sim/dem.hpp"
+#include "peptkit/sim/drum_motion.hpp"
+#include "peptkit/sim/neighbour_list.hpp"
+#include "peptkit/sim/particles.hpp"
+#include "peptkit/sim/wall_contact.hpp"
+
+namespace peptkit::sim {
+
+struct PairSlot {
+    Vec3 force, torque_i, torque_j;
+};
+
+template <ContactLaw L, WallShape W>
+struct ForceLoop {
+    const L& law;
+    const W& walls;
+    const DrumMotion& motion;
+    double friction, wall_friction, period;
+
+    void pairs(const Particles& p, NeighbourList& list, std::vector<PairSlot>& slot) const {
+        const auto offset = list.offset();
+        const auto partner = list.partner();
+        const auto history = list.history();
+        slot.resize(partner.size());
+        const auto n = static_cast<std::ptrdiff_t>(p.size());
+        const double inv_period = period > 0.0 ? 1.0 / period : 0.0;
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            const Vec3 xi = p.position.col(i);
+            const double ri = p.radius[i], mi = p.mass[i];
+            for (std::uint32_t e = offset[static_cast<std::size_t>(i)];
+                 e < offset[static_cast<std::size_t>(i) + 1]; ++e) {
+                const auto j = static_cast<Eigen::Index>(partner[e]);
+                Vec3 d = xi - p.position.col(j);
+                if (period > 0.0) d.z() -= period * std::nearbyint(d.z() * inv_period);
+                const double rj = p.radius[j];
+                const double reach = ri + rj;
+                const double dist2 = d.squaredNorm();
+                PairSlot& s = slot[e];
+                if (dist2 >= reach * reach) {
+                    history[e].xi.setZero();
+                    s.force.setZero();
+                    s.torque_i.setZero();
+                    s.torque_j.setZero();
+                    continue;
+                }
+                const double dist = std::sqrt(dist2);
+                const Vec3 normal = d / dist;
+                const double overlap = reach - dist;
+                const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
+                const Vec3 wi = p.angular_velocity.col(i), wj = p.angular_velocity.col(j);
+                ContactInput in;
+                in.normal = normal;
+                in.overlap = overlap;
+                in.velocity = p.velocity.col(i) - ai * wi.cross(normal) - p.velocity.col(j) -
+                              aj * wj.cross(normal);
+                in.rolling_velocity = wi - wj;
+                const double mj = p.mass[j];
+                in.reduced_mass = mi * mj / (mi + mj);
+                in.radius = ri * rj / reach;
+                in.friction = friction;
+                const ContactForce f = law(in, history[e]);
+                const Vec3 nxf = normal.cross(f.force);
+                s.force = f.force;
+                s.torque_i = -ai * nxf + f.rolling_torque;
+                s.torque_j = -aj * nxf - f.rolling_torque;
+            }
+        }
+    }
+
+    // Forces and torques on every particle at time t.
+    void gather(Particles& p, const NeighbourList& list, const std::vector<PairSlot>& slot,
+                std::vector<WallMemory>& memory, double t) const {
+        const auto offset = list.offset();
+        const auto rev_offset = list.rev_offset();
+        const auto rev_entry = list.rev_entry();
+        const Vec3 g = motion.gravity(t);
+        const ZRotation to_drum = motion.to_drum(t);
+        const ZRotation from_drum = to_drum.inverse();
+        const Vec3 spin = motion.wall_spin(t);
+        const auto n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            Vec3 f = p.mass[i] * g;
+            Vec3 tq = Vec3::Zero();
+            for (std::uint32_t e = offset[k]; e < offset[k + 1]; ++e) {
+                f += slot[e].force;
+                tq += slot[e].torque_i;
+            }
+            for (std::uint32_t r = rev_offset[k]; r < rev_offset[k + 1]; ++r) {
+                const PairSlot& s = slot[rev_entry[r]];
+                f -= s.force;
+                tq += s.torque_j;
+            }
+            wall_forces(p, i, memory[k], t, to_drum, from_drum, spin, f, tq);
+            p.force.col(i) = f;
+            p.torque.col(i) = tq;
+        }
+    }
+
+    void wall_forces(const Particles& p, std::ptrdiff_t i, WallMemory& memory, double t,
+                     const ZRotation& to_drum, const ZRotation& from_drum, const Vec3& spin,
+                     Vec3& f, Vec3& tq) const {
+        const Vec3 x = p.position.col(i);
+        const double r = p.radius[i];
+        WallContacts found;
+        walls.contacts(to_drum(x), r, found);
+        if (found.size == 0) {
+            memory.used = 0;
+            return;
+        }
+        WallMemory next;
+        const Vec3 v = p.velocity.col(i), w = p.angular_velocity.col(i);
+        for (int c = 0; c < found.size; ++c) {
+            const WallContact& wc = found.items[static_cast<std::size_t>(c)];
+            const Vec3 normal = from_drum(wc.normal);
+            ContactHistory h = carried(memory, wc.feature, normal);
+            const double a = r - 0.5 * wc.overlap;
+            const Vec3 lever = -a * normal;
+            ContactInput in;
+            in.normal = normal;
+            in.overlap = wc.overlap;
+            in.velocity = v + w.cross(lever) - motion.wall_velocity(t, x + lever);
+            in.rolling_velocity = w - spin;
+            in.reduced_mass = p.mass[i];
+            in.radius = r;
+            in.friction = wall_friction;
+            const ContactForce cf = law(in, h);
+            f += cf.force;
+            tq += lever.cross(cf.force) + cf.rolling_torque;
+            if (next.used < WallMemory::slots) {
+                next.slot[static_cast<std::size_t>(next.used++)] = {wc.feature, normal, h};
+            }
+        }
+        memory = next;
+    }
+
+    static ContactHistory carried(const WallMemory& memory, std::int64_t feature,
+                                  const Vec3& normal) {
+        for (int s = 0; s < memory.used; ++s) {
+            if (memory.slot[static_cast<std::size_t>(s)].feature == feature) {
+                return memory.slot[static_cast<std::size_t>(s)].history;
+            }
+        }
+        constexpr double cos_25_degrees = 0.9063077870366499;
+        for (int s = 0; s < memory.used; ++s) {
+            if (memory.slot[static_cast<std::size_t>(s)].normal.dot(normal) > cos_25_degrees) {
+                return memory.slot[static_cast<std::size_t>(s)].history;
+            }
+        }
+        return {};
+    }
+};
+
+}  // namespace peptkit::sim

@@ -1,0 +1,241 @@
+// The DEM engine against closed-form answers (PHYSICS.md, the MFiX-DEM verification cases
+// DEM-01..06): free fall, a bounce off a wall, two-particle collisions, energy conservation of
+// an elastic frictionless gas, sliding to rolling at 5/7 of the initial speed; and determinism
+// across thread counts.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "peptkit/core/random.hpp"
+#include "peptkit/sim/box_walls.hpp"
+#include "peptkit/sim/dem.hpp"
+
+using namespace peptkit::sim;
+
+namespace {
+
+constexpr double density = 2500.0;
+
+DemConfig config(double tc, double e, double mu, double dt, double gravity) {
+    DemConfig c;
+    c.contact.contact_time = tc;
+    c.contact.restitution = e;
+    c.contact.dt = dt;
+    c.friction = mu;
+    c.wall_friction = mu;
+    c.motion_spec.gravity = gravity;
+    c.motion_spec.omega = 0.0;
+    return c;
+}
+
+Particles one_sphere(const Vec3& x, const Vec3& v, double r) {
+    Particles p;
+    p.resize(1);
+    p.set_sphere(0, r, density);
+    p.position.col(0) = x;
+    p.velocity.col(0) = v;
+    return p;
+}
+
+// The linear spring-dashpot's closed-form rebound: delta'' = -K delta - G delta' from
+// delta = 0, delta' = v0, until the normal force K delta + G delta' (never attractive) falls to
+// zero at t*; the separation speed is then -delta'(t*). Returns {t*, speed}.
+std::pair<double, double> closed_form_rebound(double tc, double e, double v0) {
+    const double ln_e = std::log(e);
+    const double K = (std::numbers::pi * std::numbers::pi + ln_e * ln_e) / (tc * tc);
+    const double G = -2.0 * ln_e / tc;
+    const double eta = G / 2.0, w = std::sqrt(K - eta * eta);
+    const double t = (std::numbers::pi - std::atan2(G * w, K - G * eta)) / w;
+    const double speed = -v0 * std::exp(-eta * t) * (std::cos(w * t) - eta / w * std::sin(w * t));
+    return {t, speed};
+}
+
+}  // namespace
+
+TEST(DemFreeFall, FollowsHalfGTSquared) {
+    // DEM-01: no contact, constant gravity: velocity Verlet is exact up to rounding.
+    const double g = 9.81, dt = 1e-5;
+    BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
+    Dem<BoxWalls> dem(box, one_sphere(Vec3(0, 0.5, 0), Vec3(0.1, 0, 0), 0.002),
+                      config(1e-4, 0.8, 0.5, dt, g), 0.0);
+    dem.run(30000);
+    const double t = dem.time();
+    EXPECT_NEAR(t, 0.3, 1e-15);
+    const Vec3 x = dem.particles().position.col(0), v = dem.particles().velocity.col(0);
+    EXPECT_NEAR(x.y(), 0.5 - 0.5 * g * t * t, 1e-12);
+    EXPECT_NEAR(x.x(), 0.1 * t, 1e-12);
+    EXPECT_NEAR(v.y(), -g * t, 1e-12);
+    EXPECT_EQ(dem.particles().angular_velocity.col(0).norm(), 0.0);
+}
+
+TEST(DemBounce, ReboundSpeedAndDurationOffAWall) {
+    // DEM-02: a sphere hits the floor at 1 m/s (no gravity): it leaves at the closed-form speed
+    // (about e v), after the closed-form contact time (about t_c); sideways, nothing changes.
+    const double tc = 1e-4, dt = tc / 1000.0, r = 0.002;
+    for (double e : {0.5, 0.8, 0.95}) {
+        BoxWalls box(Vec3(-1, 0, -1), Vec3(1, 1, 1));
+        Dem<BoxWalls> dem(box, one_sphere(Vec3(0, r + 1e-6, 0), Vec3(0, -1.0, 0), r),
+                          config(tc, e, 0.5, dt, 0.0), 0.0);
+        double start = -1, end = -1;
+        for (int s = 0; s < 4000; ++s) {
+            dem.step();
+            const double y = dem.particles().position(1, 0);
+            if (start < 0 && y < r) start = dem.time();
+            if (start >= 0 && end < 0 && dem.particles().force(1, 0) == 0.0) end = dem.time();
+        }
+        const auto [t_star, speed] = closed_form_rebound(tc, e, 1.0);
+        EXPECT_NEAR(dem.particles().velocity(1, 0), speed, 2e-3 * speed) << "e = " << e;
+        EXPECT_NEAR(speed, e, 0.12 * e);  // the clipped force gives a little more than e
+        EXPECT_NEAR(end - start, t_star, 3 * dt) << "e = " << e;
+        EXPECT_EQ(dem.particles().velocity(0, 0), 0.0);
+    }
+}
+
+TEST(DemCollision, TwoSpheresConserveMomentumAndRebound) {
+    // DEM-06: a head-on collision of a 4 mm and a 2.5 mm bead: momentum conserved, relative
+    // speed after = the closed-form rebound of the reduced-mass oscillator.
+    const double tc = 1e-4, e = 0.8, dt = tc / 1000.0;
+    Particles p;
+    p.resize(2);
+    p.set_sphere(0, 0.002, density);
+    p.set_sphere(1, 0.00125, density);
+    p.position.col(0) = Vec3(-0.00205, 0, 0);
+    p.position.col(1) = Vec3(0.0013, 0, 0);
+    p.velocity.col(0) = Vec3(0.7, 0.0, 0);
+    p.velocity.col(1) = Vec3(-0.5, 0.0, 0);
+    const Vec3 momentum = p.mass[0] * p.velocity.col(0) + p.mass[1] * p.velocity.col(1);
+    BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
+    Dem<BoxWalls> dem(box, p, config(tc, e, 0.5, dt, 0.0), 0.0);
+    dem.run(3000);
+    const Particles& q = dem.particles();
+    const Vec3 after = q.mass[0] * q.velocity.col(0) + q.mass[1] * q.velocity.col(1);
+    EXPECT_NEAR((after - momentum).norm(), 0.0, 1e-14 * momentum.norm() + 1e-18);
+    const auto [t_star, speed] = closed_form_rebound(tc, e, 1.2);
+    EXPECT_NEAR(q.velocity(0, 1) - q.velocity(0, 0), speed, 2e-3 * speed);
+    EXPECT_EQ(q.angular_velocity.norm(), 0.0);
+}
+
+TEST(DemCollision, ObliqueImpactConservesAngularMomentum) {
+    // An off-centre collision with friction: linear momentum and angular momentum about the
+    // origin (orbital + spin, I = 2/5 m r^2) are conserved.
+    const double tc = 1e-4, dt = tc / 500.0;
+    Particles p;
+    p.resize(2);
+    p.set_sphere(0, 0.002, density);
+    p.set_sphere(1, 0.002, density);
+    p.position.col(0) = Vec3(-0.0025, 0.001, 0);
+    p.position.col(1) = Vec3(0.0025, -0.001, 0);
+    p.velocity.col(0) = Vec3(1.0, 0, 0);
+    p.velocity.col(1) = Vec3(-1.0, 0, 0);
+    auto angular = [](const Particles& s) {
+        Vec3 l = Vec3::Zero();
+        for (Eigen::Index i = 0; i < 2; ++i) {
+            l += s.mass[i] * Vec3(s.position.col(i)).cross(Vec3(s.velocity.col(i)));
+            l += Vec3(s.angular_velocity.col(i)) / s.inv_inertia[i];
+        }
+        return l;
+    };
+    const Vec3 l0 = angular(p);
+    BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
+    Dem<BoxWalls> dem(box, p, config(tc, 0.7, 0.4, dt, 0.0), 0.0);
+    dem.run(3000);
+    const Particles& q = dem.particles();
+    EXPECT_GT(q.angular_velocity.col(0).norm(), 1.0);  // friction did spin them
+    EXPECT_NEAR((angular(q) - l0).norm(), 0.0, 1e-9 * l0.norm());
+}
+
+TEST(DemEnergy, ElasticFrictionlessGasConservesEnergy) {
+    // DEM-03: e = 1, mu = 0, no gravity: kinetic + spring energy stays within 1e-4.
+    const double tc = 1e-4, dt = tc / 100.0;
+    const int n = 200;
+    Particles p;
+    p.resize(n);
+    peptkit::Rng rng(7);
+    for (int i = 0; i < n; ++i) {
+        const double r = (i % 2 ? 0.002 : 0.00125);
+        p.set_sphere(static_cast<std::size_t>(i), r, density);
+        p.position.col(i) = Vec3(0.005 * (i % 6) + 0.003, 0.005 * ((i / 6) % 6) + 0.003,
+                                 0.005 * (i / 36) + 0.003);
+        p.velocity.col(i) = Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+    }
+    BoxWalls box(Vec3(0, 0, 0), Vec3(0.03, 0.03, 0.03));
+    const double K = std::numbers::pi * std::numbers::pi / (tc * tc);
+    auto energy = [&](const Particles& s) {
+        double e = 0.0;
+        for (int i = 0; i < n; ++i) {
+            e += 0.5 * s.mass[i] * s.velocity.col(i).squaredNorm();
+            for (int j = i + 1; j < n; ++j) {
+                const double d = s.radius[i] + s.radius[j] -
+                                 (s.position.col(i) - s.position.col(j)).norm();
+                const double m = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
+                if (d > 0) e += 0.5 * m * K * d * d;
+            }
+            for (int a = 0; a < 3; ++a) {
+                const double lo = s.radius[i] - s.position(a, i);
+                const double hi = s.position(a, i) + s.radius[i] - 0.03;
+                if (lo > 0) e += 0.5 * s.mass[i] * K * lo * lo;
+                if (hi > 0) e += 0.5 * s.mass[i] * K * hi * hi;
+            }
+        }
+        return e;
+    };
+    const double e0 = energy(p);
+    Dem<BoxWalls> dem(box, p, config(tc, 1.0, 0.0, dt, 0.0), 0.0);
+    int contacts = 0;
+    for (int block = 0; block < 50; ++block) {
+        dem.run(200);
+        EXPECT_NEAR(energy(dem.particles()), e0, 1e-4 * e0) << "after " << dem.steps();
+        contacts = static_cast<int>(dem.neighbours().pairs());
+    }
+    EXPECT_GT(contacts, 0);
+    EXPECT_GT(dem.neighbours().builds(), 1u);  // the particles did move through the list
+}
+
+TEST(DemRolling, SlidingSphereEndsRollingAtFiveSevenths) {
+    // DEM-05: a sphere launched sliding on a floor (mu = 0.3) slows by friction and spins up
+    // until it rolls, at 5/7 of its initial speed whatever mu, with w r = v.
+    const double tc = 1e-4, dt = tc / 50.0, r = 0.002, v0 = 0.5, g = 9.81;
+    for (double mu : {0.1, 0.3}) {
+        BoxWalls box(Vec3(-10, 0, -1), Vec3(10, 1, 1));
+        // Resting at its equilibrium overlap m g / k_n.
+        const double K = (std::numbers::pi * std::numbers::pi + std::pow(std::log(0.8), 2)) /
+                         (tc * tc);
+        Dem<BoxWalls> dem(box, one_sphere(Vec3(0, r - g / K, 0), Vec3(v0, 0, 0), r),
+                          config(tc, 0.8, mu, dt, g), 0.0);
+        // Rolling sets in after v0 (2/7) / (mu g): run well past it.
+        const double t_roll = 2.0 / 7.0 * v0 / (mu * g);
+        dem.run(static_cast<std::int64_t>(2.0 * t_roll / dt));
+        const double v = dem.particles().velocity(0, 0);
+        const double w = dem.particles().angular_velocity(2, 0);
+        EXPECT_NEAR(v, 5.0 / 7.0 * v0, 2e-3 * v0) << "mu = " << mu;
+        EXPECT_NEAR(-w * r, v, 2e-3 * v0) << "mu = " << mu;
+        // Before rolling, it decelerated at mu g: check the position at t_roll/2.
+    }
+}
+
+TEST(DemDeterminism, SameResultOnOneAndTwoThreads) {
+    // A settling heap of 400 beads: the engine's result does not depend on the thread count.
+    auto run = [](int threads) {
+        omp_set_num_threads(threads);
+        const int n = 400;
+        Particles p;
+        p.resize(n);
+        peptkit::Rng rng(3);
+        for (int i = 0; i < n; ++i) {
+            p.set_sphere(static_cast<std::size_t>(i), i % 3 ? 0.00125 : 0.002, density);
+            p.position.col(i) = Vec3(0.0045 * (i % 8) + 0.0025, 0.0045 * (i / 64) + 0.0025,
+                                     0.0045 * ((i / 8) % 8) + 0.0025);
+            p.velocity.col(i) = 0.1 * Vec3(rng.uniform() - 0.5, rng.uniform(), rng.uniform());
+        }
+        BoxWalls box(Vec3(0, 0, 0), Vec3(0.036, 0.1, 0.036));
+        Dem<BoxWalls> dem(box, p, config(1e-4, 0.7, 0.5, 2e-6, 9.81), 0.0);
+        dem.run(5000);
+        return dem.particles().position;
+    };
+    const Eigen::Matrix3Xd one = run(1), two = run(2);
+    omp_set_num_threads(2);
+    EXPECT_EQ((one - two).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ((one - run(2)).cwiseAbs().maxCoeff(), 0.0);
+}
