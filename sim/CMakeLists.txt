@@ -5,4 +5,7 @@ peptkit_library(sim
     SOURCES
         src/h5md_file.cpp
         src/h5md_series.cpp
-    PUBLIC peptkit::core)
+        src/scenario.cpp
+        src/species_counts.cpp
+    PUBLIC peptkit::core
+    PRIVATE tomlplusplus::tomlplusplus)

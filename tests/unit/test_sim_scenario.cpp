@@ -1,0 +1,641 @@
+// Scenario files: the documented example parses to its values, absent keys take their
+// defaults, every impossible input is refused with a message naming the file and the key,
+// to_toml() reads back to the same scenario, and the particle counts follow
+// N_s = round(F V p phi_s / V_s) checked against hand computations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "peptkit/core/error.hpp"
+#include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/species_counts.hpp"
+#include "temp_dir.hpp"
+
+namespace {
+
+namespace sim = peptkit::sim;
+using peptkit::InputError;
+using peptkit::ParameterError;
+
+// The example of the file format (FORMATS.md), comments and all.
+const char* const kFormatsExample = R"(
+[drum]
+omega = 1.5707963            # rotation rate, rad/s (0: no rotation)
+gravity = 9.81               # m/s^2
+rotation = "gravity"         # "gravity": gravity turns in the drum frame (as in the paper);
+                             # "walls": the walls turn in the lab frame (exact: no force neglected)
+axial = "walls"              # "walls": solid end walls; "periodic": periodic along the axis
+
+[[drum.section]]             # one or more sections, placed one after another along z
+shape = "star"               # "circle" | "polygon" | "star" | "mesh"
+n = 5                        # polygon/star: number of vertices (points)
+m = 2                        # star only: connect every m-th point ({5/2} is the pentagram)
+circumradius = 0.0595        # m, centre to tip
+angle = 0.0                  # rad, orientation of the first vertex from +y
+width = 0.011                # m, axial length of this section
+# file = "drum.stl"          # mesh only: a triangle mesh in metres
+
+[particles]
+fill = 0.5                   # fraction of the drum volume filled by the settled bed
+packing = 0.6                # solid fraction assumed for the bed when counting particles
+density = 2500.0             # kg/m^3
+
+[[particles.species]]
+name = "large"
+diameter = 0.004             # m
+spread = 0.0                 # relative uniform spread of diameters (0.3/3.5 for the paper's mono beads)
+volume_fraction = 0.5        # share of the solid volume
+tracers = 1                  # how many of these particles are recorded as tracers
+# count = 1                  # exact number of particles of this species, instead of fill and
+                             # volume_fraction (for tests and small experiments)
+
+[[particles.species]]
+name = "small"
+diameter = 0.0025
+volume_fraction = 0.5
+tracers = 1
+
+[contact]                    # linear spring-dashpot with Coulomb friction
+contact_time = 1.0e-4        # s
+restitution = 0.8
+friction = 0.5               # sliding, particle-particle and particle-wall
+rolling_friction = 0.0
+wall_friction = 0.5
+
+[run]
+settle = 1.0                 # s of settling before rotation starts (not recorded)
+duration = 8.0               # s recorded after settling
+dt = 0.0                     # s; 0 chooses contact_time / 50
+seed = 1
+
+[output]
+tracer_interval = 0.001      # s between tracer records
+snapshot_interval = 0.05     # s between all-particle snapshots (0: none)
+observable_interval = 0.005  # s between observable records
+)";
+
+// A small valid scenario that the error cases below alter one line at a time: the Letter's
+// composite drum (pentagon then pentagram, 1-based lines 3-7 and 8-13) with two species.
+const char* const kBase = R"([drum]
+omega = 0
+[[drum.section]]
+shape = "polygon"
+n = 5
+circumradius = 0.05
+width = 0.02
+[[drum.section]]
+shape = "star"
+n = 5
+m = 2
+circumradius = 0.05
+width = 0.02
+[particles]
+fill = 0.5
+[[particles.species]]
+name = "large"
+diameter = 0.004
+volume_fraction = 0.5
+tracers = 1
+[[particles.species]]
+name = "small"
+diameter = 0.0025
+volume_fraction = 0.5
+[contact]
+contact_time = 1e-4
+[run]
+dt = 0.0
+[output]
+tracer_interval = 0.001
+)";
+
+const char* const kMesh = R"([drum]
+[[drum.section]]
+shape = "mesh"
+file = "drum.stl"
+[[particles.species]]
+name = "beads"
+diameter = 0.003
+)";
+
+// `text` with its first `from` replaced by `to` (which must be there: a case that altered
+// nothing would test nothing).
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
+TEST(SimScenario, TheFormatExampleParsesToItsValues) {
+    const sim::Scenario s = sim::parse_scenario(kFormatsExample, "paper.toml");
+    EXPECT_EQ(s.source_path, "paper.toml");
+    EXPECT_EQ(s.source_text, kFormatsExample);
+    EXPECT_DOUBLE_EQ(s.drum.omega, 1.5707963);
+    EXPECT_DOUBLE_EQ(s.drum.gravity, 9.81);
+    EXPECT_EQ(s.drum.rotation, sim::RotationMode::gravity);
+    EXPECT_EQ(s.drum.axial, sim::AxialBoundary::walls);
+    ASSERT_EQ(s.drum.sections.size(), 1u);
+    const sim::SectionSpec& star = s.drum.sections[0];
+    EXPECT_EQ(star.shape, sim::SectionShape::star);
+    EXPECT_EQ(star.n, 5);
+    EXPECT_EQ(star.m, 2);
+    EXPECT_DOUBLE_EQ(star.circumradius, 0.0595);
+    EXPECT_DOUBLE_EQ(star.angle, 0.0);
+    EXPECT_DOUBLE_EQ(star.width, 0.011);
+    EXPECT_TRUE(star.file.empty());
+    EXPECT_DOUBLE_EQ(s.particles.fill, 0.5);
+    EXPECT_DOUBLE_EQ(s.particles.packing, 0.6);
+    EXPECT_DOUBLE_EQ(s.particles.density, 2500.0);
+    ASSERT_EQ(s.particles.species.size(), 2u);
+    const sim::SpeciesSpec& large = s.particles.species[0];
+    const sim::SpeciesSpec& small = s.particles.species[1];
+    EXPECT_EQ(large.name, "large");
+    EXPECT_DOUBLE_EQ(large.diameter, 0.004);
+    EXPECT_DOUBLE_EQ(large.spread, 0.0);
+    EXPECT_DOUBLE_EQ(large.volume_fraction, 0.5);
+    EXPECT_EQ(large.tracers, 1);
+    EXPECT_FALSE(large.count.has_value());
+    EXPECT_EQ(small.name, "small");
+    EXPECT_DOUBLE_EQ(small.diameter, 0.0025);
+    EXPECT_DOUBLE_EQ(small.volume_fraction, 0.5);
+    EXPECT_EQ(small.tracers, 1);
+    EXPECT_DOUBLE_EQ(s.contact.contact_time, 1e-4);
+    EXPECT_DOUBLE_EQ(s.contact.restitution, 0.8);
+    EXPECT_DOUBLE_EQ(s.contact.friction, 0.5);
+    EXPECT_DOUBLE_EQ(s.contact.rolling_friction, 0.0);
+    EXPECT_DOUBLE_EQ(s.contact.wall_friction, 0.5);
+    EXPECT_DOUBLE_EQ(s.run.settle, 1.0);
+    EXPECT_DOUBLE_EQ(s.run.duration, 8.0);
+    EXPECT_DOUBLE_EQ(s.run.dt, 0.0);
+    EXPECT_DOUBLE_EQ(s.effective_dt(), 2e-6);
+    EXPECT_EQ(s.run.seed, 1u);
+    EXPECT_DOUBLE_EQ(s.output.tracer_interval, 0.001);
+    EXPECT_DOUBLE_EQ(s.output.snapshot_interval, 0.05);
+    EXPECT_DOUBLE_EQ(s.output.observable_interval, 0.005);
+}
+
+// The complete example of docs/scenarios.md is a valid scenario of the Letter's composite drum.
+TEST(SimScenario, TheReferenceExampleParses) {
+    std::ifstream in(std::string(PEPTKIT_SOURCE_DIR) + "/docs/scenarios.md");
+    ASSERT_TRUE(in) << "docs/scenarios.md";
+    std::stringstream doc;
+    doc << in.rdbuf();
+    const std::string text = doc.str();
+    const auto begin = text.find("```toml\n");
+    ASSERT_NE(begin, std::string::npos);
+    const auto end = text.find("```\n", begin + 8);
+    ASSERT_NE(end, std::string::npos);
+    const sim::Scenario s = sim::parse_scenario(text.substr(begin + 8, end - begin - 8), "doc");
+    ASSERT_EQ(s.drum.sections.size(), 2u);
+    EXPECT_EQ(s.drum.sections[0].shape, sim::SectionShape::polygon);
+    EXPECT_EQ(s.drum.sections[1].shape, sim::SectionShape::star);
+    EXPECT_EQ(s.drum.axial, sim::AxialBoundary::periodic);
+    ASSERT_EQ(s.particles.species.size(), 2u);
+    EXPECT_DOUBLE_EQ(s.particles.species[0].spread + s.particles.species[1].spread, 0.0);
+}
+
+TEST(SimScenario, AbsentKeysTakeTheirDefaults) {
+    const char* const minimal = R"([drum]
+[[drum.section]]
+circumradius = 0.05
+width = 0.02
+[particles]
+[[particles.species]]
+name = "beads"
+diameter = 0.003
+)";
+    const sim::Scenario s = sim::parse_scenario(minimal, "minimal.toml");
+    const sim::Scenario defaults;
+    EXPECT_EQ(s.drum.omega, defaults.drum.omega);
+    EXPECT_EQ(s.drum.gravity, 9.81);
+    EXPECT_EQ(s.drum.rotation, sim::RotationMode::gravity);
+    EXPECT_EQ(s.drum.axial, sim::AxialBoundary::walls);
+    ASSERT_EQ(s.drum.sections.size(), 1u);
+    EXPECT_EQ(s.drum.sections[0].shape, sim::SectionShape::circle);
+    EXPECT_EQ(s.drum.sections[0].n, 0);
+    EXPECT_EQ(s.drum.sections[0].angle, 0.0);
+    EXPECT_EQ(s.particles.fill, 0.5);
+    EXPECT_EQ(s.particles.packing, 0.6);
+    EXPECT_EQ(s.particles.density, 2500.0);
+    ASSERT_EQ(s.particles.species.size(), 1u);
+    EXPECT_EQ(s.particles.species[0].spread, 0.0);
+    EXPECT_EQ(s.particles.species[0].volume_fraction, 1.0);
+    EXPECT_EQ(s.particles.species[0].tracers, 0);
+    EXPECT_FALSE(s.particles.species[0].count.has_value());
+    EXPECT_EQ(s.contact, defaults.contact);
+    EXPECT_EQ(s.run, defaults.run);
+    EXPECT_EQ(s.output, defaults.output);
+    EXPECT_EQ(s.contact.contact_time, 1e-4);
+    EXPECT_EQ(s.run.duration, 8.0);
+    EXPECT_EQ(s.output.snapshot_interval, 0.05);
+}
+
+TEST(SimScenario, IntegersAreAcceptedWhereNumbersAreExpected) {
+    const sim::Scenario s = sim::parse_scenario(
+        replaced(replaced(kBase, "omega = 0", "omega = 2\ngravity = 10"), "fill = 0.5", "fill = 1"),
+        "int.toml");
+    EXPECT_EQ(s.drum.omega, 2.0);
+    EXPECT_EQ(s.drum.gravity, 10.0);
+    EXPECT_EQ(s.particles.fill, 1.0);
+}
+
+struct BadCase {
+    const char* from;
+    const char* to;
+    const char* key;     // the key the message names
+    const char* phrase;  // and what it says about it
+};
+
+void expect_refused(const std::string& text, const std::string& path, const BadCase& c) {
+    SCOPED_TRACE(std::string(c.from) + " -> " + c.to);
+    try {
+        sim::parse_scenario(text, path);
+        ADD_FAILURE() << "accepted";
+    } catch (const ParameterError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
+        EXPECT_NE(what.find(std::string(c.key) + ":"), std::string::npos) << what;
+        EXPECT_NE(what.find(c.phrase), std::string::npos) << what;
+    }
+}
+
+TEST(SimScenario, ImpossibleInputsAreRefusedNamingTheFileAndTheKey) {
+    const BadCase cases[] = {
+        // Keys that do not exist, or that the shape does not use.
+        {"m = 2", "m = 2\nshapee = \"star\"", "drum.section[1].shapee", "unknown key"},
+        {"[run]", "[runn]\n[run]", "runn", "unknown key (allowed at the top: drum, particles"},
+        {"fill = 0.5", "fil = 0.5", "particles.fil", "unknown key"},
+        {"tracers = 1", "tracer = 1", "particles.species[0].tracer", "unknown key"},
+        {"dt = 0.0", "dt = 0.0\nsteps = 3", "run.steps", "unknown key"},
+        {"n = 5\ncirc", "n = 5\nm = 2\ncirc", "drum.section[0].m", "not used by a polygon"},
+        // Wrong types.
+        {"fill = 0.5", "fill = \"half\"", "particles.fill", "expected a number, got a string"},
+        {"n = 5", "n = 5.0", "drum.section[0].n", "expected an integer, got a number"},
+        {"tracers = 1", "tracers = true", "particles.species[0].tracers",
+         "expected an integer, got a boolean"},
+        {"name = \"large\"", "name = 4", "particles.species[0].name",
+         "expected a string, got an integer"},
+        // Unknown names.
+        {"shape = \"star\"", "shape = \"squre\"", "drum.section[1].shape",
+         "\"squre\" is not a shape (allowed: \"circle\", \"polygon\", \"star\", \"mesh\")"},
+        {"omega = 0", "omega = 0\nrotation = \"spin\"", "drum.rotation", "is not a rotation mode"},
+        {"omega = 0", "omega = 0\naxial = \"open\"", "drum.axial", "is not an axial boundary"},
+        // Missing keys.
+        {"circumradius = 0.05\nwidth = 0.02\n[[drum.section]]", "width = 0.02\n[[drum.section]]",
+         "drum.section[0].circumradius", "missing"},
+        {"m = 2\n", "", "drum.section[1].m", "missing"},
+        {"diameter = 0.004", "", "particles.species[0].diameter", "missing"},
+        // Values out of range.
+        {"diameter = 0.004", "diameter = -0.004", "particles.species[0].diameter",
+         "-0.004 m is out of range (allowed: diameter > 0 m)"},
+        {"diameter = 0.004", "diameter = 0", "particles.species[0].diameter", "out of range"},
+        {"diameter = 0.004", "diameter = 0.004\nspread = 1.0", "particles.species[0].spread",
+         "(allowed: 0 <= spread < 1"},
+        {"diameter = 0.004", "diameter = 0.004\nspread = -0.1", "particles.species[0].spread",
+         "out of range"},
+        {"fill = 0.5", "fill = 0", "particles.fill", "(allowed: 0 < fill <= 1"},
+        {"fill = 0.5", "fill = 1.5", "particles.fill", "1.5 is out of range"},
+        {"fill = 0.5", "fill = 0.5\npacking = 0.75", "particles.packing",
+         "(allowed: 0 < packing <= 0.74"},
+        {"fill = 0.5", "fill = 0.5\npacking = 0", "particles.packing", "out of range"},
+        {"fill = 0.5", "fill = 0.5\ndensity = -1", "particles.density", "out of range"},
+        {"volume_fraction = 0.5\ntracers", "volume_fraction = 0.4\ntracers", "particles.species",
+         "the volume fractions sum to 0.9 (allowed: a sum of 1"},
+        {"volume_fraction = 0.5\ntracers", "volume_fraction = 0.5000001\ntracers",
+         "particles.species", "sum to 1.0000001"},
+        {"volume_fraction = 0.5\ntracers", "count = 10\ntracers", "particles.species",
+         "sum to 0.5"},
+        {"volume_fraction = 0.5\ntracers", "count = 10\nvolume_fraction = 0.5\ntracers",
+         "particles.species[0].volume_fraction", "not used with count"},
+        {"tracers = 1", "tracers = -1", "particles.species[0].tracers", "out of range"},
+        {"volume_fraction = 0.5\ntracers = 1", "count = 3\ntracers = 4",
+         "particles.species[0].tracers", "4 is more than the 3 particles"},
+        {"volume_fraction = 0.5\ntracers = 1", "count = 0\ntracers = 0",
+         "particles.species[0].count", "(allowed: count >= 1)"},
+        {"name = \"small\"", "name = \"large\"", "particles.species[1].name",
+         "is already the name of another species"},
+        {"name = \"large\"", "name = \"\"", "particles.species[0].name", "empty"},
+        // Shapes.
+        {"m = 2", "m = 3", "drum.section[1].m",
+         "3 is out of range for n = 5 (allowed: 2 <= m < n/2"},
+        {"m = 2", "m = 1", "drum.section[1].m", "out of range"},
+        {"n = 5\ncirc", "n = 2\ncirc", "drum.section[0].n", "(allowed: n >= 3 for a polygon)"},
+        {"n = 5\nm = 2", "n = 4\nm = 2", "drum.section[1].n", "(allowed: n >= 5 for a star)"},
+        {"width = 0.02", "width = 0", "drum.section[0].width", "out of range"},
+        {"circumradius = 0.05", "circumradius = -1", "drum.section[0].circumradius",
+         "out of range"},
+        {"omega = 0", "omega = inf", "drum.omega", "inf rad/s is out of range (allowed: a finite"},
+        {"omega = 0", "omega = 0\ngravity = nan", "drum.gravity", "out of range"},
+        // Contact, run, output.
+        {"contact_time = 1e-4", "contact_time = 0", "contact.contact_time", "out of range"},
+        {"contact_time = 1e-4", "contact_time = 1e-4\nrestitution = 0", "contact.restitution",
+         "(allowed: 0 < restitution <= 1)"},
+        {"contact_time = 1e-4", "contact_time = 1e-4\nrestitution = 1.01", "contact.restitution",
+         "out of range"},
+        {"contact_time = 1e-4", "contact_time = 1e-4\nfriction = -0.1", "contact.friction",
+         "(allowed: friction >= 0)"},
+        {"contact_time = 1e-4", "contact_time = 1e-4\nrolling_friction = -1",
+         "contact.rolling_friction", "out of range"},
+        {"contact_time = 1e-4", "contact_time = 1e-4\nwall_friction = -1", "contact.wall_friction",
+         "out of range"},
+        {"dt = 0.0", "dt = -1e-6", "run.dt", "out of range"},
+        {"dt = 0.0", "dt = 2e-5", "run.dt",
+         "run.dt = 2e-05 s is above contact_time/10 = 1e-05 s: the contact would be integrated "
+         "in fewer than 10 steps"},
+        {"dt = 0.0", "dt = 0.0\nduration = 0", "run.duration", "(allowed: duration > 0 s)"},
+        {"dt = 0.0", "dt = 0.0\nsettle = -1", "run.settle", "(allowed: settle >= 0 s)"},
+        {"dt = 0.0", "dt = 0.0\nseed = -1", "run.seed", "(allowed: an integer from 0"},
+        {"tracer_interval = 0.001", "tracer_interval = 0", "output.tracer_interval",
+         "out of range"},
+        {"tracer_interval = 0.001", "tracer_interval = 0.001\nobservable_interval = -1",
+         "output.observable_interval", "out of range"},
+        {"tracer_interval = 0.001", "tracer_interval = 0.001\nsnapshot_interval = -1",
+         "output.snapshot_interval", "out of range"},
+        {"tracer_interval = 0.001", "tracer_interval = 1e-6", "output.tracer_interval",
+         "1e-06 s is below the time step dt = 2e-06 s"},
+        {"tracer_interval = 0.001", "tracer_interval = 0.001\nsnapshot_interval = 1e-6",
+         "output.snapshot_interval", "is below the time step"},
+    };
+    for (const BadCase& c : cases) expect_refused(replaced(kBase, c.from, c.to), "bad.toml", c);
+    expect_refused(replaced(replaced(kBase, "[contact]\ncontact_time = 1e-4\n", ""), "[drum]\n",
+                            "contact = 3\n[drum]\n"),
+                   "bad.toml", {"", "", "contact", "expected a table, got an integer"});
+    // The base itself is valid, and so is a snapshot interval of 0 (no snapshots).
+    EXPECT_NO_THROW(sim::parse_scenario(kBase, "bad.toml"));
+    EXPECT_NO_THROW(sim::parse_scenario(
+        replaced(kBase, "tracer_interval = 0.001", "snapshot_interval = 0"), "bad.toml"));
+}
+
+TEST(SimScenario, UnknownKeysAreNamedWithTheirLine) {
+    try {
+        sim::parse_scenario(replaced(kBase, "m = 2", "m = 2\nshapee = \"star\""), "f.toml");
+        FAIL() << "accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("f.toml:12: drum.section[1].shapee: unknown key", 0),
+                  0u)
+            << e.what();
+    }
+}
+
+TEST(SimScenario, EverySpeciesWithACountNeedsNoVolumeFractions) {
+    const std::string text =
+        replaced(replaced(kBase, "volume_fraction = 0.5\ntracers = 1", "count = 3\ntracers = 3"),
+                 "volume_fraction = 0.5", "count = 7");
+    const sim::Scenario s = sim::parse_scenario(text, "counts.toml");
+    EXPECT_EQ(s.particles.species[0].count, 3);
+    EXPECT_EQ(s.particles.species[1].count, 7);
+    // One species with a count, the others share the fill: their fractions sum to 1.
+    const sim::Scenario mixed = sim::parse_scenario(
+        replaced(replaced(kBase, "volume_fraction = 0.5\ntracers = 1", "count = 3\ntracers = 1"),
+                 "volume_fraction = 0.5", "volume_fraction = 1.0"),
+        "mixed.toml");
+    EXPECT_EQ(mixed.particles.species[0].count, 3);
+    EXPECT_FALSE(mixed.particles.species[1].count.has_value());
+}
+
+TEST(SimScenario, MeshSections) {
+    peptkit::testing::TempDir dir;
+    std::filesystem::create_directories(dir.file("scenarios/meshes"));
+    dir.write("scenarios/meshes/drum.stl", "solid drum\nendsolid drum\n");
+    const std::string path = dir.file("scenarios/mesh.toml");
+    const std::string text = replaced(kMesh, "\"drum.stl\"", "\"meshes/drum.stl\"");
+    // Resolved against the scenario's folder, whatever the working directory.
+    const sim::Scenario s = sim::parse_scenario(text, path);
+    ASSERT_EQ(s.drum.sections.size(), 1u);
+    EXPECT_EQ(
+        s.drum.sections[0].file,
+        std::filesystem::path(dir.file("scenarios/meshes/drum.stl")).lexically_normal().string());
+    EXPECT_EQ(sim::parse_scenario(sim::to_toml(s), path), s);
+
+    const BadCase cases[] = {
+        {"file = \"meshes/drum.stl\"", "file = \"meshes/drun.stl\"", "drum.section[0].file",
+         "drun.stl does not exist"},
+        {"file = \"meshes/drum.stl\"\n", "", "drum.section[0].file", "missing"},
+        {"file = \"meshes/drum.stl\"", "file = \"meshes/drum.stl\"\nwidth = 0.01",
+         "drum.section[0].width", "not used by a mesh"},
+        {"[drum]", "[drum]\naxial = \"periodic\"", "drum.axial", "\"periodic\" with a mesh"},
+        {"[[particles", "[[drum.section]]\ncircumradius = 0.05\nwidth = 0.01\n[[particles",
+         "drum.section[0].shape", "\"mesh\" together with other sections"},
+        {"shape = \"mesh\"", "shape = \"circle\"", "drum.section[0].file", "not used by a circle"},
+        {"[[drum.section]]", "[drum.section]", "drum.section", "expected an array of tables"},
+        {"[[particles.species]]", "[particles.species]", "particles.species",
+         "expected an array of tables"},
+    };
+    for (const BadCase& c : cases) expect_refused(replaced(text, c.from, c.to), path, c);
+}
+
+TEST(SimScenario, SyntaxErrorsGiveTheLineAndColumn) {
+    try {
+        sim::parse_scenario("[drum]\nomega = = 3\n", "syntax.toml");
+        FAIL() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("syntax.toml:2:", 0), 0u) << e.what();
+        EXPECT_NE(std::string(e.what()).find("syntax.toml:2:9: "), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(sim::parse_scenario("[drum]\n[drum]\n", "twice.toml"), InputError);
+}
+
+TEST(SimScenario, ReadScenarioReadsTheFileAndNamesItInErrors) {
+    peptkit::testing::TempDir dir;
+    const std::string path = dir.write("paper.toml", kFormatsExample);
+    const sim::Scenario s = sim::read_scenario(path);
+    EXPECT_EQ(s.source_path, path);
+    EXPECT_EQ(s.source_text, kFormatsExample);
+    EXPECT_EQ(s, sim::parse_scenario(kFormatsExample, "elsewhere.toml"));
+    try {
+        sim::read_scenario(dir.file("absent.toml"));
+        FAIL() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(dir.file("absent.toml") + ": cannot open", 0), 0u)
+            << e.what();
+    }
+    EXPECT_THROW(sim::read_scenario(dir.file("")), InputError);  // a folder
+    const std::string bad = dir.write("bad.toml", replaced(kBase, "fill = 0.5", "fill = 2"));
+    try {
+        sim::read_scenario(bad);
+        FAIL() << "accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(bad + ": particles.fill: 2 is out of range", 0), 0u)
+            << e.what();
+    }
+}
+
+TEST(SimScenario, ToTomlReadsBackToTheSameScenario) {
+    for (const char* text : {kFormatsExample, kBase}) {
+        const sim::Scenario s = sim::parse_scenario(text, "a.toml");
+        const std::string printed = sim::to_toml(s);
+        const sim::Scenario back = sim::parse_scenario(printed, "a.toml");
+        EXPECT_EQ(back, s) << printed;
+        EXPECT_EQ(sim::to_toml(back), printed);
+    }
+    // Every key printed, with its unit.
+    const std::string printed = sim::to_toml(sim::parse_scenario(kBase, "a.toml"));
+    for (const char* key : {"omega = 0.0",
+                            "gravity = 9.81",
+                            "rotation = \"gravity\"",
+                            "axial = \"walls\"",
+                            "angle = 0.0",
+                            "spread = 0.0",
+                            "packing = 0.6",
+                            "density = 2500.0",
+                            "restitution = 0.8",
+                            "rolling_friction = 0.0",
+                            "wall_friction = 0.5",
+                            "settle = 1.0",
+                            "duration = 8.0",
+                            "seed = 1",
+                            "snapshot_interval = 0.05",
+                            "observable_interval = 0.005",
+                            "# rad/s",
+                            "# m/s^2",
+                            "# kg/m^3",
+                            "# s between tracer records"}) {
+        EXPECT_NE(printed.find(key), std::string::npos) << key << "\n" << printed;
+    }
+
+    // A scenario built in code, with numbers that no short decimal represents, every mode
+    // and shape but the mesh, a count and a name that needs escaping.
+    sim::Scenario s;
+    s.drum.omega = std::numbers::pi / 3.0;
+    s.drum.gravity = 0.1 + 0.2;
+    s.drum.rotation = sim::RotationMode::walls;
+    s.drum.axial = sim::AxialBoundary::periodic;
+    s.drum.sections = {{sim::SectionShape::circle, 0, 0, 1.0 / 30.0, 0.0, 0.0123, ""},
+                       {sim::SectionShape::polygon, 7, 0, 0.05, -std::numbers::pi / 7.0, 0.01, ""},
+                       {sim::SectionShape::star, 7, 3, 0.0595, 1e-300, 2.0 / 300.0, ""}};
+    s.particles.fill = 0.42;
+    s.particles.packing = 0.74;
+    s.particles.density = 2456.5;
+    s.particles.species = {{"big \"4 mm\"\\ beads", 0.004, 0.3 / 3.5, 1.0, 2, 100},
+                           {"small\tbeads", 0.0025, 0.0, 1.0 / 3.0, 0, std::nullopt},
+                           {"medium", 0.003, 0.0, 2.0 / 3.0, 5, std::nullopt}};
+    s.contact = {7.5e-5, 0.91, 0.25, 0.001, 0.35};
+    s.run = {0.25, 3.0, 5e-6, 9007199254740993ULL};  // 2^53 + 1: not through a double
+    s.output = {7.5e-6, 0.0, 1e-2 / 3.0};
+    sim::validate(s, "code");
+    const std::string text = sim::to_toml(s);
+    const sim::Scenario back = sim::parse_scenario(text, "code.toml");
+    EXPECT_EQ(back, s) << text;
+    EXPECT_EQ(back.particles.species[0].name, "big \"4 mm\"\\ beads");
+    EXPECT_EQ(back.drum.gravity, 0.1 + 0.2);
+    // A change anywhere makes them differ: the comparison is not vacuous.
+    sim::Scenario changed = back;
+    changed.drum.sections[2].angle = 0.0;
+    EXPECT_FALSE(changed == s);
+    changed = back;
+    changed.particles.species[0].count = 101;
+    EXPECT_FALSE(changed == s);
+    changed = back;
+    changed.run.seed += 1;
+    EXPECT_FALSE(changed == s);
+}
+
+TEST(SimScenario, ValidateChecksScenariosBuiltInCode) {
+    sim::Scenario s = sim::parse_scenario(kBase, "a.toml");
+    EXPECT_NO_THROW(sim::validate(s, "code"));
+    s.drum.sections[0].m = 2;  // a polygon has no m
+    EXPECT_THROW(sim::validate(s, "code"), ParameterError);
+    s = sim::parse_scenario(kBase, "a.toml");
+    s.drum.sections.clear();
+    try {
+        sim::validate(s, "code");
+        FAIL() << "accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("code: drum.section: no section", 0), 0u) << e.what();
+    }
+    s = sim::parse_scenario(kBase, "a.toml");
+    s.run.seed = ~std::uint64_t{0};  // not a TOML integer
+    EXPECT_THROW(sim::validate(s, "code"), ParameterError);
+    s = sim::parse_scenario(kBase, "a.toml");
+    s.particles.species.clear();
+    EXPECT_THROW(sim::validate(s, "code"), ParameterError);
+}
+
+// The Letter's composite drum holds 610 beads of 4.0 mm and 2,499 of 2.5 mm in equal volumes. A
+// drum whose half-solid volume F V p / 2 is exactly that of 610 beads of 4 mm gives those
+// numbers: 610 (4 / 2.5)^3 = 2498.56, rounded to 2499.
+TEST(SimScenario, CountsOfTheLettersCompositeDrum) {
+    sim::Scenario s = sim::parse_scenario(kBase, "letter.toml");
+    s.particles.fill = 0.5;
+    s.particles.packing = 0.6;
+    const double bead_m3 = std::numbers::pi / 6.0 * 0.004 * 0.004 * 0.004;  // 3.3510e-8
+    const double drum_m3 = 2.0 * 610.0 * bead_m3 / (0.5 * 0.6);
+    EXPECT_NEAR(drum_m3, 1.362753e-4, 1e-10);
+    EXPECT_EQ(sim::species_counts(s, drum_m3), (std::vector<std::int64_t>{610, 2499}));
+
+    // Unequal shares, fill and packing on chosen numbers: V = 1e-3 m^3, F = 0.4, p = 0.62,
+    // solid 2.48e-4 m^3; 30 % of it in 4 mm beads: 7.44e-5 / 3.35103e-8 = 2220.21 -> 2220;
+    // 70 % in 2.5 mm beads: 1.736e-4 / 8.18123e-9 = 21219.24 -> 21219.
+    s.particles.fill = 0.4;
+    s.particles.packing = 0.62;
+    s.particles.species[0].volume_fraction = 0.3;
+    s.particles.species[1].volume_fraction = 0.7;
+    EXPECT_EQ(sim::species_counts(s, 1e-3), (std::vector<std::int64_t>{2220, 21219}));
+
+    // A count overrides the fill.
+    s.particles.species[0].count = 17;
+    s.particles.species[0].volume_fraction = 1.0;
+    s.particles.species[1].volume_fraction = 1.0;
+    // 2.48e-4 / 8.18123e-9 = 30313.2 -> 30313
+    EXPECT_EQ(sim::species_counts(s, 1e-3), (std::vector<std::int64_t>{17, 30313}));
+}
+
+// The mean volume of a uniform spread of diameters, (1 + spread^2) pi/6 d^3, against the mean of
+// d^3 over many diameters evenly spaced in d (1 +- spread) (midpoints).
+TEST(SimScenario, MeanSphereVolumeOfASpread) {
+    const double d = 0.0035, spread = 0.3 / 3.5;
+    const int n = 100000;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double di = d * (1.0 - spread + 2.0 * spread * (i + 0.5) / n);
+        sum += std::numbers::pi / 6.0 * di * di * di;
+    }
+    EXPECT_NEAR(sim::mean_sphere_volume(d, spread) / (sum / n), 1.0, 1e-9);
+    EXPECT_NEAR(sim::mean_sphere_volume(d, spread) / sim::mean_sphere_volume(d, 0.0),
+                1.0073469387755, 1e-12);
+    // The paper's mono beads: a 1 litre drum, F = 0.5, p = 0.6: 3e-4 / 2.26142e-8 = 13265.98.
+    sim::Scenario s = sim::parse_scenario(kBase, "mono.toml");
+    s.particles.species.resize(1);
+    s.particles.species[0] = {"mono", d, spread, 1.0, 1, std::nullopt};
+    EXPECT_EQ(sim::species_counts(s, 1e-3), (std::vector<std::int64_t>{13266}));
+}
+
+TEST(SimScenario, CountsThatCannotBeAreRefused) {
+    sim::Scenario s = sim::parse_scenario(kBase, "c.toml");
+    // Too small a drum for one bead of 4 mm at half the solid volume.
+    try {
+        sim::species_counts(s, 1e-7);
+        FAIL() << "accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("c.toml: particles.species[0]: ", 0), 0u) << e.what();
+        EXPECT_NE(std::string(e.what()).find("gives no particle"), std::string::npos);
+    }
+    // More tracers than particles: a drum of 4.5e-7 m^3 holds 0.15 of it, 6.75e-8 m^3, in beads
+    // of 4 mm: 2.01 -> 2.
+    s.particles.species[0].tracers = 3;
+    try {
+        sim::species_counts(s, 4.5e-7);
+        FAIL() << "accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_NE(std::string(e.what()).find("particles.species[0].tracers: 3 is more than the 2"),
+                  std::string::npos)
+            << e.what();
+    }
+    // Counts whose solid volume exceeds 0.74 of the drum.
+    s = sim::parse_scenario(kBase, "c.toml");
+    s.particles.species[0].count = 1000;
+    s.particles.species[0].volume_fraction = 1.0;
+    s.particles.species[1].volume_fraction = 1.0;
+    // 1000 beads of 4 mm: 3.35e-5 m^3, and the small ones 0.5 * 0.6 of the drum.
+    EXPECT_THROW(sim::species_counts(s, 4e-5), ParameterError);  // 4.55e-5 > 0.74 * 4e-5
+    EXPECT_NO_THROW(sim::species_counts(s, 1e-4));               // 6.35e-5 <= 0.74 * 1e-4
+    EXPECT_THROW(sim::species_counts(s, 0.0), ParameterError);
+    EXPECT_THROW(sim::species_counts(s, std::nan("")), ParameterError);
+}
+
+}  // namespace
