@@ -4,8 +4,8 @@
 peptkit_library(sim
     SOURCES
         src/bed_filling.cpp
-        src/checkpoint.cpp
         src/box_walls.cpp
+        src/checkpoint.cpp
         src/contact_law.cpp
         src/dem.cpp
         src/h5md_file.cpp
@@ -13,7 +13,9 @@ peptkit_library(sim
         src/observables.cpp
         src/particles.cpp
         src/run.cpp
+        src/scenario.cpp
         src/simulation.cpp
+        src/species_counts.cpp
         src/wall_contact.cpp
     PUBLIC peptkit::core Eigen3::Eigen
-    PRIVATE OpenMP::OpenMP_CXX)
+    PRIVATE OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)
