@@ -3,6 +3,9 @@
 # writes tracks, the forward model reads them, sim-tracer chains the two.
 peptkit_library(sim
     SOURCES
+        src/cross_section.cpp
         src/h5md_file.cpp
         src/h5md_series.cpp
-    PUBLIC peptkit::core)
+        src/section_drum.cpp
+        src/wall_contact.cpp
+    PUBLIC peptkit::core Eigen3::Eigen)

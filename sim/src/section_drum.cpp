@@ -1,0 +1,168 @@
+// The analytic drum of sections (contact rules and feature ids in section_drum.hpp).
+#include "peptkit/sim/section_drum.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "peptkit/core/error.hpp"
+#include "peptkit/core/number_format.hpp"
+
+namespace peptkit::sim {
+
+namespace {
+
+std::int64_t feature_id(std::int64_t slot, std::int64_t local) {
+    return (slot << 32) | local;
+}
+
+}  // namespace
+
+SectionDrum::SectionDrum(const DrumSpec& spec) {
+    if (spec.sections.empty()) throw ParameterError("drum: at least one section is needed");
+    periodic_ = spec.axial == AxialBoundary::periodic;
+    z_.push_back(0.0);
+    for (std::size_t i = 0; i < spec.sections.size(); ++i) {
+        const std::string where = "drum.section[" + std::to_string(i) + "]";
+        const SectionSpec& s = spec.sections[i];
+        section_.push_back(CrossSection::from_spec(s, where));
+        if (!(s.width > 0.0) || !std::isfinite(s.width)) {
+            throw ParameterError(where + ": width must be > 0 m, got " + format_g(s.width));
+        }
+        z_.push_back(z_.back() + s.width);
+        volume_ += section_.back().area() * s.width;
+    }
+    length_ = z_.back();
+    const std::size_t n = section_.size();
+
+    // Runs of the same outline share one side wall (one set of feature ids).
+    segment_.assign(n, 0);
+    wall_shape_.assign(n, 0);
+    for (std::size_t j = 1; j < n; ++j) {
+        const bool same = section_[j].same_outline(section_[j - 1]);
+        segment_[j] = same ? segment_[j - 1] : segment_[j - 1] + 1;
+        wall_shape_[j] = same ? wall_shape_[j - 1] : static_cast<int>(j);
+    }
+    const bool wrap_same = section_[n - 1].same_outline(section_[0]);
+    if (periodic_ && wrap_same && segment_[n - 1] != 0) {
+        const int last = segment_[n - 1];
+        for (std::size_t j = 0; j < n; ++j) {
+            if (segment_[j] == last) {
+                segment_[j] = 0;
+                wall_shape_[j] = 0;
+            }
+        }
+    }
+    wall_.assign(n + 1, 0);
+    for (std::size_t b = 1; b < n; ++b) wall_[b] = !section_[b].same_outline(section_[b - 1]);
+    wall_[0] = wall_[n] = periodic_ ? !wrap_same : 1;
+
+    Vec2 lo = section_[0].bounds_min(), hi = section_[0].bounds_max();
+    for (const CrossSection& s : section_) {
+        lo = lo.cwiseMin(s.bounds_min());
+        hi = hi.cwiseMax(s.bounds_max());
+    }
+    lo_ = Vec3(lo.x(), lo.y(), 0.0);
+    hi_ = Vec3(hi.x(), hi.y(), length_);
+}
+
+int SectionDrum::section_at(double z) const {
+    const int last = section_count() - 1;
+    int j = 0;
+    while (j < last && z >= z_[static_cast<std::size_t>(j + 1)]) ++j;
+    return j;
+}
+
+namespace {
+
+// z wrapped into [0, period).
+double wrap(double z, double period) {
+    double w = z - period * std::floor(z / period);
+    return w < period ? w : 0.0;
+}
+
+}  // namespace
+
+int SectionDrum::section_of(const Vec3& c) const {
+    return section_at(periodic_ ? wrap(c.z(), length_) : c.z());
+}
+
+bool SectionDrum::contains(const Vec3& c) const {
+    double z = c.z();
+    if (periodic_) {
+        z = wrap(z, length_);
+    } else if (!(z > 0.0 && z < length_)) {
+        return false;
+    }
+    return section_[static_cast<std::size_t>(section_at(z))].contains(Vec2(c.x(), c.y()));
+}
+
+int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
+    const double zw = periodic_ ? wrap(c.z(), length_) : c.z();
+    const int j = section_at(zw);
+    const auto ju = static_cast<std::size_t>(j);
+    const Vec2 p(c.x(), c.y());
+
+    // The side wall at the centre's height.
+    OutlinePoints side;
+    const NearestResult found =
+        section_[static_cast<std::size_t>(wall_shape_[ju])].nearest(p, r, side);
+    const std::int64_t slot = 2 * static_cast<std::int64_t>(segment_[ju]);
+    int added = 0;
+    for (int i = 0; i < side.size; ++i) {
+        const OutlinePoint& q = side.items[static_cast<std::size_t>(i)];
+        out.add({Vec3(q.point.x(), q.point.y(), c.z()), Vec3(q.normal.x(), q.normal.y(), 0.0),
+                 r - q.distance, feature_id(slot, q.feature)});
+        ++added;
+    }
+    if (!found.inside) return added;
+
+    // The planes below and above the section.
+    const int n = section_count();
+    if (wall_[ju]) {
+        const int across = j > 0 ? j - 1 : (periodic_ ? n - 1 : -1);
+        added += plane_contacts(c, zw, r, j, j, +1, across, out);
+    }
+    if (wall_[ju + 1]) {
+        const int across = j + 1 < n ? j + 1 : (periodic_ ? 0 : -1);
+        added += plane_contacts(c, zw, r, j, j + 1, -1, across, out);
+    }
+    return added;
+}
+
+int SectionDrum::plane_contacts(const Vec3& c, double zw, double r, int j, int b, int side,
+                                int across, WallContacts& out) const {
+    const double zb = z_[static_cast<std::size_t>(b)];
+    const double h = side * (zw - zb);  // height above the plane on the sphere's side
+    if (h >= r) return 0;
+    const double z_plane = c.z() + (zb - zw);  // the plane in the sphere's periodic image
+    const int n = section_count();
+    const std::int64_t slot = 2 * static_cast<std::int64_t>(periodic_ ? b % n : b) + 1;
+    const int from_above = side > 0 ? 1 : 0;
+    const Vec2 p(c.x(), c.y());
+    const auto plane = [&] {
+        out.add({Vec3(p.x(), p.y(), z_plane), Vec3(0.0, 0.0, side), r - h,
+                 feature_id(slot, from_above)});
+        return 1;
+    };
+    if (across < 0) return plane();
+
+    // A junction: the plane where p is outside the section across, else its ridge.
+    const CrossSection& own = section_[static_cast<std::size_t>(j)];
+    const CrossSection& other = section_[static_cast<std::size_t>(across)];
+    OutlinePoints ridge;
+    const NearestResult found = other.nearest(p, std::sqrt(r * r - h * h), ridge);
+    if (!found.inside) return plane();
+    int added = 0;
+    for (int i = 0; i < ridge.size; ++i) {
+        const OutlinePoint& q = ridge.items[static_cast<std::size_t>(i)];
+        if (!own.contains(q.point)) continue;
+        const Vec3 to_centre(p.x() - q.point.x(), p.y() - q.point.y(), zw - zb);
+        const double dist = to_centre.norm();
+        out.add({Vec3(q.point.x(), q.point.y(), z_plane), to_centre / dist, r - dist,
+                 feature_id(slot, 2 + 2 * static_cast<std::int64_t>(q.feature) + from_above)});
+        ++added;
+    }
+    return added;
+}
+
+}  // namespace peptkit::sim
