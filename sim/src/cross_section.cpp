@@ -212,11 +212,11 @@ NearestResult CrossSection::nearest(const Vec2& p, double reach, OutlinePoints& 
         const double e = surely_inside_ - reach;
         if (r2 < e * e) return {0, true};
     }
-    if (!contains(p)) {
-        out.add(closest(p));
-        return {1, false};
-    }
     if (kind_ == Kind::circle) {
+        if (!contains(p)) {
+            out.add(closest(p));
+            return {1, false};
+        }
         const double rho = std::sqrt(r2);
         const double d = circumradius_ - rho;
         if (d >= reach) return {0, true};
@@ -224,36 +224,56 @@ NearestResult CrossSection::nearest(const Vec2& p, double reach, OutlinePoints& 
         out.add({circumradius_ * u, -u, d, 0});
         return {1, true};
     }
+    if (r2 >= circumradius_ * circumradius_) {
+        out.add(closest(p));
+        return {1, false};
+    }
+    // One pass over the edges: the candidate minima, and the edge in whose angular range p lies
+    // (the same arithmetic as contains()).
     const int nv = vertex_count();
     const Vec2* v = vertex_.data();
     const Vec2* t = tangent_.data();
     const Vec2* in = inward_.data();
     const double* len = length_.data();
     const double reach2 = reach * reach;
-    int added = 0;
-    // u along the edge before vertex k, for the reflex-vertex test.
-    double u_prev = t[nv - 1].dot(p - v[nv - 1]);
+    OutlinePoints found;
+    const Vec2 d_last = p - v[nv - 1];
+    double u_prev = t[nv - 1].dot(d_last);  // along the edge before vertex k
+    double s_prev = in[nv - 1].dot(d_last);
+    double c_prev = cross(v[nv - 1], p);
     double l_prev = len[nv - 1];
+    bool sector_found = false;
+    double s_sector = 0.0;
     for (int k = 0; k < nv; ++k) {
         const Vec2 d = p - v[k];
         const double u = t[k].dot(d);
         const double s = in[k].dot(d);
-        if (s > 0.0 && s < reach && u >= 0.0 && u < len[k]) {
-            out.add({v[k] + u * t[k], in[k], s, k});
-            ++added;
+        const double c = cross(v[k], p);
+        if (!sector_found && c_prev >= 0.0 && c < 0.0) {
+            sector_found = true;
+            s_sector = s_prev;
         }
+        if (s > 0.0 && s < reach && u >= 0.0 && u < len[k])
+            found.add({v[k] + u * t[k], in[k], s, k});
         if (reflex_[static_cast<std::size_t>(k)] && u < 0.0 && u_prev >= l_prev) {
             const double dd = d.squaredNorm();
             if (dd < reach2 && dd > 0.0) {
                 const double dist = std::sqrt(dd);
-                out.add({v[k], d / dist, dist, nv + k});
-                ++added;
+                found.add({v[k], d / dist, dist, nv + k});
             }
         }
         u_prev = u;
+        s_prev = s;
+        c_prev = c;
         l_prev = len[k];
     }
-    return {added, true};
+    const bool inside = r2 < surely_inside_ * surely_inside_ || !sector_found || s_sector > 0.0;
+    if (!inside) {
+        out.add(closest(p));
+        return {1, false};
+    }
+    for (int i = 0; i < found.size; ++i) out.add(found.items[static_cast<std::size_t>(i)]);
+    return {found.size, true};
 }
 
 bool CrossSection::same_outline(const CrossSection& o) const {

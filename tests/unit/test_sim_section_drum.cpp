@@ -197,6 +197,20 @@ TEST(CrossSection, AreaMatchesAGridCountAndContainsMatchesCrossingNumber) {
         for (int i = 0; i < 20000; ++i) {
             const Vec2 p(u(rng), u(rng));
             ASSERT_EQ(cs.contains(p), inside_polygon(v, p)) << p.transpose();
+            sim::OutlinePoints o;
+            ASSERT_EQ(cs.nearest(p, 0.004, o).inside, cs.contains(p)) << p.transpose();
+        }
+        // Points a hair from the outline: contains() and nearest() decide alike.
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            const Vec2 a = v[k], b = v[(k + 1) % v.size()];
+            const Vec2 nrm = Vec2(-(b - a).y(), (b - a).x()).normalized();
+            for (double f : {0.0, 0.3, 0.999}) {
+                for (double e : {-1e-12, 0.0, 1e-12}) {
+                    const Vec2 q = a + f * (b - a) + e * R * nrm;
+                    sim::OutlinePoints o;
+                    ASSERT_EQ(cs.nearest(q, 0.004, o).inside, cs.contains(q)) << q.transpose();
+                }
+            }
         }
     }
     const CrossSection circle = CrossSection::circle(R);
