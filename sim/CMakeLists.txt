@@ -7,6 +7,7 @@ peptkit_library(sim
         src/box_walls.cpp
         src/checkpoint.cpp
         src/contact_law.cpp
+        src/cross_section.cpp
         src/dem.cpp
         src/h5md_file.cpp
         src/h5md_series.cpp
@@ -14,6 +15,7 @@ peptkit_library(sim
         src/particles.cpp
         src/run.cpp
         src/scenario.cpp
+        src/section_drum.cpp
         src/simulation.cpp
         src/species_counts.cpp
         src/wall_contact.cpp

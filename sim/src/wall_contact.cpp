@@ -1,3 +1,4 @@
+// The fixed-capacity list of wall contacts (wall_contact.hpp).
 #include "peptkit/sim/wall_contact.hpp"
 
 namespace peptkit::sim {
@@ -7,13 +8,11 @@ void WallContacts::add(const WallContact& c) {
         items[static_cast<std::size_t>(size++)] = c;
         return;
     }
-    // Full: replace the shallowest if this one is deeper (never in the drums of a scenario,
-    // where a sphere touches at most a few faces).
-    std::size_t k = 0;
+    std::size_t shallowest = 0;
     for (std::size_t i = 1; i < items.size(); ++i) {
-        if (items[i].overlap < items[k].overlap) k = i;
+        if (items[i].overlap < items[shallowest].overlap) shallowest = i;
     }
-    if (c.overlap > items[k].overlap) items[k] = c;
+    if (c.overlap > items[shallowest].overlap) items[shallowest] = c;
 }
 
 }  // namespace peptkit::sim
