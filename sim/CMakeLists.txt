@@ -5,4 +5,10 @@ peptkit_library(sim
     SOURCES
         src/h5md_file.cpp
         src/h5md_series.cpp
-    PUBLIC peptkit::core)
+        # Triangle-mesh walls (STL files, meshes of analytic drums).
+        src/drum_mesh.cpp
+        src/mesh_walls.cpp
+        src/stl_file.cpp
+        src/triangle_mesh.cpp
+        src/wall_contact.cpp
+    PUBLIC peptkit::core Eigen3::Eigen)
