@@ -9,8 +9,11 @@ peptkit_library(sim
         src/contact_law.cpp
         src/cross_section.cpp
         src/dem.cpp
+        src/drum.cpp
+        src/drum_mesh.cpp
         src/h5md_file.cpp
         src/h5md_series.cpp
+        src/mesh_walls.cpp
         src/observables.cpp
         src/particles.cpp
         src/run.cpp
@@ -18,6 +21,8 @@ peptkit_library(sim
         src/section_drum.cpp
         src/simulation.cpp
         src/species_counts.cpp
+        src/stl_file.cpp
+        src/triangle_mesh.cpp
         src/wall_contact.cpp
     PUBLIC peptkit::core Eigen3::Eigen
     PRIVATE OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)

@@ -1,5 +1,6 @@
 #include "peptkit/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <variant>
@@ -57,7 +58,11 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
     const double dt = scenario.effective_dt();
     m.settle_steps = std::llround(scenario.run.settle / dt);
     m.record_steps = std::llround(scenario.run.duration / dt);
-    Drum drum = make_drum(scenario.drum);
+    double max_radius = 0.0;
+    for (const SpeciesSpec& sp : scenario.particles.species) {
+        max_radius = std::max(max_radius, 0.5 * sp.diameter * (1.0 + sp.spread));
+    }
+    Drum drum = make_drum(scenario.drum, max_radius);
     m.volume = std::visit([](const auto& w) { return w.volume(); }, drum);
     m.engine = std::visit(
         [&](auto& w) -> Engine {

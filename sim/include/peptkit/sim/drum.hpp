@@ -13,6 +13,7 @@ namespace peptkit::sim {
 using Drum = std::variant<SectionDrum, MeshWalls>;
 
 // Throws ParameterError or InputError (a mesh file that cannot be read).
-Drum make_drum(const DrumSpec& spec);
+// max_radius (m): the largest particle radius (the mesh's search grid is sized by it).
+Drum make_drum(const DrumSpec& spec, double max_radius);
 
 }  // namespace peptkit::sim
