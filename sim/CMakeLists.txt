@@ -5,4 +5,6 @@ peptkit_library(sim
     SOURCES
         src/h5md_file.cpp
         src/h5md_series.cpp
-    PUBLIC peptkit::core)
+        src/neighbour_list.cpp
+    PUBLIC peptkit::core Eigen3::Eigen
+    PRIVATE OpenMP::OpenMP_CXX)

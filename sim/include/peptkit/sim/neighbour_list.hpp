@@ -12,8 +12,24 @@
 // The transposed rows (the entries in which j is the partner) let a contact loop compute each
 // pair once and gather the forces per particle in a fixed order, without races and with the
 // same result on any number of threads.
+//
+// Build: the particles are counting-sorted into cells of side >= 2 r_max + skin over the
+// positions' bounding box (along a periodic z: over [0, period), the cells wrapping around;
+// with fewer than three such cells, one cell spans the period and every z pair is tested with
+// the minimum image), and each row i is gathered from the 27 cells around i's, filtered to
+// j > i and sorted. Rows are built in parallel in fixed blocks of i and concatenated in order,
+// so the list is the same for any thread count. The history is carried over by merging each
+// new row with the old one (both sorted by j): O(pairs). Pairs are identified by particle
+// index, so a run that appends particles keeps its histories; one that reorders or removes
+// particles must map them itself.
+//
+// Periodic z: the integrator wraps positions into [0, period); the displacement that
+// needs_rebuild measures is taken with the minimum image along z, so a particle crossing the
+// seam has moved by its true (unwrapped) distance. The number of cells is capped at a few per
+// particle (larger cells for a sparse, spread-out cloud), so memory stays O(N).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -25,14 +41,16 @@ namespace peptkit::sim {
 
 class NeighbourList {
   public:
-    explicit NeighbourList(double skin);  // m, > 0
+    explicit NeighbourList(double skin);  // m, > 0; throws ParameterError otherwise
 
     // Builds the list for these positions (3 x N, m) and radii; period = 0: not periodic.
+    // Throws ParameterError for radii not matching the positions, a non-finite position, a
+    // negative or non-finite radius or period, or more than 2^32 - 1 particles or pairs.
     void build(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius, double period);
     // Whether some particle moved more than skin/2 since the last build (true before any).
     bool needs_rebuild(const Eigen::Matrix3Xd& position) const;
 
-    std::size_t particles() const;
+    std::size_t particles() const { return static_cast<std::size_t>(reference_.cols()); }
     std::size_t pairs() const { return partner_.size(); }
     std::span<const std::uint32_t> offset() const { return offset_; }    // N + 1
     std::span<const std::uint32_t> partner() const { return partner_; }  // pairs()
@@ -46,20 +64,47 @@ class NeighbourList {
     std::uint64_t builds() const { return builds_; }
 
     // For checkpoints: the whole state (list, history, positions at the last build), so a
-    // resumed run rebuilds exactly when the uninterrupted one would have.
+    // resumed run rebuilds exactly when the uninterrupted one would have. restore() checks the
+    // rows (offset of size N + 1 from 0 to pairs, partners in (i, N) increasing along a row,
+    // one history per pair, period >= 0) and throws ParameterError if they are not a list;
+    // the transposed rows are recomputed.
     const Eigen::Matrix3Xd& reference_position() const { return reference_; }
     void restore(std::vector<std::uint32_t> offset, std::vector<std::uint32_t> partner,
-                 std::vector<ContactHistory> history, Eigen::Matrix3Xd reference,
-                 double period, std::uint64_t builds);
+                 std::vector<ContactHistory> history, Eigen::Matrix3Xd reference, double period,
+                 std::uint64_t builds);
     double period() const { return period_; }
 
   private:
+    // The row of particle sorted_index_[k] (its partners j > i in the cells around its own,
+    // sorted), appended to `out`.
+    void gather_row(std::uint32_t k, std::vector<std::uint32_t>& out) const;
+    // history_ for the new rows from the old ones (merge of sorted rows).
+    void carry_history(std::span<const std::uint32_t> old_offset,
+                       std::span<const std::uint32_t> old_partner,
+                       std::span<const ContactHistory> old_history);
+    void build_transposed();
+
     double skin_;
     double period_ = 0.0;
     std::uint64_t builds_ = 0;
     std::vector<std::uint32_t> offset_, partner_, rev_offset_, rev_entry_;
     std::vector<ContactHistory> history_;
     Eigen::Matrix3Xd reference_;
+
+    // Scratch of build(), kept so that rebuilds do not allocate.
+    struct Sorted {  // a particle in cell order: its position, radius and index
+        double x, y, z, r;
+    };
+    std::vector<Sorted> sorted_;
+    std::vector<std::uint32_t> sorted_index_, rank_, sorted_cell_, cell_of_, cell_start_;
+    std::vector<std::uint32_t> row_begin_;  // where sorted particle k's row is in its block's
+    std::vector<std::vector<std::uint32_t>> block_rows_;
+    std::vector<std::uint32_t> old_offset_, old_partner_;
+    std::vector<ContactHistory> old_history_;
+    // The cell grid of the last build.
+    std::array<double, 3> origin_{}, inv_side_{};
+    std::array<std::int64_t, 3> cells_{};
+    bool wrap_z_ = false;  // periodic with >= 3 cells along z: neighbour cells wrap
 };
 
 }  // namespace peptkit::sim
