@@ -14,6 +14,7 @@ peptkit_library(sim
         src/h5md_file.cpp
         src/h5md_series.cpp
         src/mesh_walls.cpp
+        src/neighbour_list.cpp
         src/observables.cpp
         src/particles.cpp
         src/run.cpp
