@@ -569,6 +569,14 @@ TEST(SimMeshWalls, TwoContactsInTheCornerOfASideWallAndAnEndCapThreeInA3FaceCorn
         }
         EXPECT_EQ(caps, 1);  // the cap's contact is on the seam of two fan triangles: once
     }
+    {
+        // On the axis at the cap z = 0: the centre vertex of the cap's fan of five triangles.
+        const auto got = contacts_of(walls, Vec3(0, 0, r - 1e-4), r);
+        ASSERT_EQ(got.size(), 1u);
+        EXPECT_EQ(got[0].feature, walls.vertex_feature(0));  // the first vertex the mesh uses
+        EXPECT_NEAR(got[0].overlap, 1e-4, 1e-12);
+        EXPECT_NEAR((got[0].normal - Vec3::UnitZ()).norm(), 0.0, 1e-12);
+    }
 }
 
 TEST(SimMeshWalls, TheGridFindsWhatABruteForceSearchFinds) {
