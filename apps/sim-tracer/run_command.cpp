@@ -39,13 +39,11 @@ CLI::App* add_run_command(CLI::App& app, RunCommand& c) {
                     "continue the run saved in this checkpoint (the same result, bit for bit, "
                     "as an uninterrupted run)")
         ->check(CLI::ExistingFile);
-    run->add_flag("--print", c.print,
-                  "print the scenario with every default filled in, and exit");
+    run->add_flag("--print", c.print, "print the scenario with every default filled in, and exit");
     app::add_threads_option(*run, c.threads,
                             "threads (0: all cores); the result is the same on any number");
     run->add_flag("-q,--quiet", c.quiet, "no progress or summary on stderr");
-    run->add_option("--activity", c.lors_options.activity,
-                    "with --lors: tracer activity (MBq)")
+    run->add_option("--activity", c.lors_options.activity, "with --lors: tracer activity (MBq)")
         ->capture_default_str()
         ->transform(app::positive());
     add_scanner_options(*run, c.lors_options.scanner);
@@ -58,8 +56,8 @@ void run_run(RunCommand& c) {
         throw app::UsageError("sim-tracer run needs a SCENARIO file (or --resume CHECKPOINT)");
     }
     // A resumed run is the checkpoint's scenario, with the overrides it was started with.
-    sim::Scenario scenario = c.resume.empty() ? sim::read_scenario(c.scenario)
-                                              : sim::checkpoint_scenario(c.resume);
+    sim::Scenario scenario =
+        c.resume.empty() ? sim::read_scenario(c.scenario) : sim::checkpoint_scenario(c.resume);
     if (c.seed) scenario.run.seed = *c.seed;
     if (c.duration_s) scenario.run.duration = *c.duration_s;
     sim::validate(scenario, c.resume.empty() ? c.scenario : c.resume);
@@ -91,12 +89,12 @@ void run_run(RunCommand& c) {
     options.stop = stop.flag();
     options.progress = !c.quiet;
     const sim::RunSummary sum = sim::run_scenario(scenario, options);
-    report.summary("%lld particles, %lld steps (%.2f M particle-steps/s); %lld tracer records, "
-                   "%lld snapshots written to %s in %.1f s",
-                   static_cast<long long>(sum.particles), static_cast<long long>(sum.steps),
-                   sum.particle_steps_per_second * 1e-6,
-                   static_cast<long long>(sum.tracer_records),
-                   static_cast<long long>(sum.snapshots), c.output.c_str(), report.seconds());
+    report.summary(
+        "%lld particles, %lld steps (%.2f M particle-steps/s); %lld tracer records, "
+        "%lld snapshots written to %s in %.1f s",
+        static_cast<long long>(sum.particles), static_cast<long long>(sum.steps),
+        sum.particle_steps_per_second * 1e-6, static_cast<long long>(sum.tracer_records),
+        static_cast<long long>(sum.snapshots), c.output.c_str(), report.seconds());
     if (!c.lors.empty()) {
         LorsCommand& l = c.lors_options;
         l.tracks = c.output;

@@ -69,10 +69,9 @@ BedFilling fill_bed(const Scenario& s, const std::vector<std::int64_t>& counts,
     while (static_cast<std::int64_t>(lattice.sites.size()) < total) {
         spacing *= 0.97;
         if (spacing < 0.5 * full_spacing) {
-            throw ParameterError(
-                s.source_path + ": the drum cannot hold " + std::to_string(total) +
-                " particles (" + std::to_string(lattice.sites.size()) +
-                " places at half their size): lower particles.fill or the counts");
+            throw ParameterError(s.source_path + ": the drum cannot hold " + std::to_string(total) +
+                                 " particles (" + std::to_string(lattice.sites.size()) +
+                                 " places at half their size): lower particles.fill or the counts");
         }
         lattice = lattice_sites(spacing, bounds_min, bounds_max, period, fits);
     }
@@ -83,8 +82,8 @@ BedFilling fill_bed(const Scenario& s, const std::vector<std::int64_t>& counts,
     std::iota(order.begin(), order.end(), std::size_t{0});
     Rng site_rng(seed, Stream::sites, 0);
     for (std::size_t i = 0; i < static_cast<std::size_t>(total); ++i) {
-        const std::size_t k =
-            i + static_cast<std::size_t>(site_rng.uniform() * static_cast<double>(order.size() - i));
+        const std::size_t k = i + static_cast<std::size_t>(site_rng.uniform() *
+                                                           static_cast<double>(order.size() - i));
         std::swap(order[i], order[std::min(k, order.size() - 1)]);
     }
     order.resize(static_cast<std::size_t>(total));

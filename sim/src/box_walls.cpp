@@ -40,6 +40,8 @@ bool BoxWalls::contains(const Vec3& c) const {
     return true;
 }
 
-double BoxWalls::volume() const { return (hi_ - lo_).prod(); }
+double BoxWalls::volume() const {
+    return (hi_ - lo_).prod();
+}
 
 }  // namespace peptkit::sim

@@ -84,9 +84,9 @@ void write_checkpoint(const std::string& path, Simulation& sim, const SeriesReco
             const Particles& p = dem.particles();
             const DemState& s = dem.state();
             put(f, "/state/step", std::vector<std::int64_t>{s.step});
-            put(f, "/state/start_time", std::vector<double>{s.start_time});
-            put(f, "/state/growth", std::vector<double>{s.growth_start, s.growth_end,
-                                                        s.grown_since_build});
+            put(f, "/state/first_step", std::vector<std::int64_t>{s.first_step});
+            put(f, "/state/growth",
+                std::vector<double>{s.growth_start, s.growth_end, s.grown_since_build});
             put(f, "/state/grown_radius", s.grown_radius);
             put(f, "/state/start_radius", s.start_radius);
             put(f, "/state/position", p.position);
@@ -106,9 +106,9 @@ void write_checkpoint(const std::string& path, Simulation& sim, const SeriesReco
                 used.push_back(m.used);
                 for (const WallMemory::Slot& slot : m.slot) {
                     feature.push_back(slot.feature);
-                    wall.insert(wall.end(), {slot.normal.x(), slot.normal.y(), slot.normal.z(),
-                                             slot.history.xi.x(), slot.history.xi.y(),
-                                             slot.history.xi.z()});
+                    wall.insert(wall.end(),
+                                {slot.normal.x(), slot.normal.y(), slot.normal.z(),
+                                 slot.history.xi.x(), slot.history.xi.y(), slot.history.xi.z()});
                 }
             }
             put(f, "/state/wall_used", used);
@@ -145,16 +145,15 @@ Scenario checkpoint_scenario(const std::string& path) {
     }
     const std::vector<std::int32_t> version = root.numeric_attribute<std::int32_t>("version");
     if (version.size() != 1 || version[0] != format_version) {
-        throw InputError::in_file(path, "a checkpoint of another version of peptkit (version " +
-                                            (version.empty() ? std::string("?")
-                                                             : std::to_string(version[0])) +
-                                            ", this build reads " +
-                                            std::to_string(format_version) + ")");
+        throw InputError::in_file(
+            path, "a checkpoint of another version of peptkit (version " +
+                      (version.empty() ? std::string("?") : std::to_string(version[0])) +
+                      ", this build reads " + std::to_string(format_version) + ")");
     }
     // Read as the run read it (mesh files resolved against the scenario's folder), with its
     // text for the output's provenance.
-    Scenario s = parse_scenario(root.string_attribute("scenario"),
-                                root.string_attribute("scenario_path"));
+    Scenario s =
+        parse_scenario(root.string_attribute("scenario"), root.string_attribute("scenario_path"));
     s.source_text = root.string_attribute("scenario_text");
     return s;
 }
@@ -182,23 +181,23 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             }
             DemState s;
             const std::vector<std::int64_t> step = get<std::int64_t>(f, "/state/step");
-            const std::vector<double> start = get<double>(f, "/state/start_time");
+            const std::vector<std::int64_t> start = get<std::int64_t>(f, "/state/first_step");
             const std::vector<double> growth = get<double>(f, "/state/growth");
             if (step.size() != 1 || start.size() != 1 || growth.size() != 3) {
-                throw InputError::in_file(path, "/state: step, start_time or growth malformed");
+                throw InputError::in_file(path, "/state: step, first_step or growth malformed");
             }
             s.step = step[0];
-            s.start_time = start[0];
-            s.time = s.start_time + static_cast<double>(s.step) * sim.dt();
+            s.first_step = start[0];
+            s.time = static_cast<double>(s.first_step + s.step) * sim.dt();
             s.growth_start = growth[0];
             s.growth_end = growth[1];
             s.grown_since_build = growth[2];
             const std::vector<double> gr = get<double>(f, "/state/grown_radius");
             const std::vector<double> sr = get<double>(f, "/state/start_radius");
-            s.grown_radius = Eigen::Map<const Eigen::VectorXd>(gr.data(),
-                                                               static_cast<Eigen::Index>(gr.size()));
-            s.start_radius = Eigen::Map<const Eigen::VectorXd>(sr.data(),
-                                                               static_cast<Eigen::Index>(sr.size()));
+            s.grown_radius =
+                Eigen::Map<const Eigen::VectorXd>(gr.data(), static_cast<Eigen::Index>(gr.size()));
+            s.start_radius =
+                Eigen::Map<const Eigen::VectorXd>(sr.data(), static_cast<Eigen::Index>(sr.size()));
             const std::vector<std::int64_t> used = get<std::int64_t>(f, "/state/wall_used");
             const std::vector<std::int64_t> feature = get<std::int64_t>(f, "/state/wall_feature");
             const std::vector<double> wall = get<double>(f, "/state/wall_slots");

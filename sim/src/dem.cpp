@@ -7,6 +7,8 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/sim/box_walls.hpp"
+#include "peptkit/sim/mesh_walls.hpp"
+#include "peptkit/sim/section_drum.hpp"
 
 namespace peptkit::sim {
 
@@ -34,7 +36,7 @@ struct Dem<W>::Impl {
     std::vector<PairSlot> slot;
     double dt, period;
 
-    Impl(W w, Particles particles, const DemConfig& c, double t0)
+    Impl(W w, Particles particles, const DemConfig& c, std::int64_t first_step)
         : walls(std::move(w)),
           p(std::move(particles)),
           config(c),
@@ -43,8 +45,8 @@ struct Dem<W>::Impl {
           list(c.skin > 0.0 ? c.skin : 0.2 * (p.size() ? p.radius.maxCoeff() : 1e-3)),
           dt(c.contact.dt),
           period(walls.periodic_length()) {
-        state.start_time = t0;
-        state.time = t0;
+        state.first_step = first_step;
+        state.time = static_cast<double>(first_step) * dt;
         state.wall_memory.assign(p.size(), WallMemory{});
         check_positions();
         list.build(p.position, p.radius, period);
@@ -106,16 +108,16 @@ struct Dem<W>::Impl {
             const Vec3 x = p.position.col(i);
             const Vec3 v = p.velocity.col(i);
             if (!x.allFinite() || !v.allFinite() || !p.angular_velocity.col(i).allFinite()) {
-                throw ParameterError("particle " + std::to_string(i) + " at t = " +
-                                     format_g(state.time) +
-                                     " s has a non-finite position or velocity (position " +
-                                     position_text(x) + "); the time step may be too long for "
-                                     "the contact stiffness");
+                throw ParameterError(
+                    "particle " + std::to_string(i) + " at t = " + format_g(state.time) +
+                    " s has a non-finite position or velocity (position " + position_text(x) +
+                    "); the time step may be too long for "
+                    "the contact stiffness");
             }
             if (!walls.contains(motion.to_drum(state.time)(x))) {
-                throw ParameterError("particle " + std::to_string(i) + " left the drum at t = " +
-                                     format_g(state.time) + " s, at " + position_text(x) +
-                                     " (drum frame " +
+                throw ParameterError("particle " + std::to_string(i) +
+                                     " left the drum at t = " + format_g(state.time) + " s, at " +
+                                     position_text(x) + " (drum frame " +
                                      position_text(motion.to_drum(state.time)(x)) +
                                      "); a shorter time step or a stiffer contact keeps it in");
             }
@@ -126,7 +128,7 @@ struct Dem<W>::Impl {
         kick();
         drift();
         ++state.step;
-        state.time = state.start_time + static_cast<double>(state.step) * dt;
+        state.time = static_cast<double>(state.first_step + state.step) * dt;
         grow();
         if (state.grown_since_build > 0.25 * list.skin() || list.needs_rebuild(p.position)) {
             check_positions();
@@ -141,8 +143,8 @@ struct Dem<W>::Impl {
 };
 
 template <WallShape W>
-Dem<W>::Dem(W walls, Particles particles, const DemConfig& config, double t0)
-    : impl_(std::make_unique<Impl>(std::move(walls), std::move(particles), config, t0)) {}
+Dem<W>::Dem(W walls, Particles particles, const DemConfig& config, std::int64_t first_step)
+    : impl_(std::make_unique<Impl>(std::move(walls), std::move(particles), config, first_step)) {}
 template <WallShape W>
 Dem<W>::~Dem() = default;
 template <WallShape W>
@@ -219,5 +221,7 @@ void Dem<W>::restore(Particles particles, DemState state) {
 }
 
 template class Dem<BoxWalls>;
+template class Dem<SectionDrum>;
+template class Dem<MeshWalls>;
 
 }  // namespace peptkit::sim

@@ -22,9 +22,11 @@ Observables observe(const Simulation& sim) {
         const Vec3 v = motion.relative_velocity(t, x, p.velocity.col(k));
         const Vec3 w = motion.relative_spin(t, p.angular_velocity.col(k));
         const double inertia = 1.0 / p.inv_inertia[k];
-        o.kinetic_energy_by_species[s] += 0.5 * (p.mass[k] * v.squaredNorm() + inertia * w.squaredNorm());
+        o.kinetic_energy_by_species[s] +=
+            0.5 * (p.mass[k] * v.squaredNorm() + inertia * w.squaredNorm());
         const Vec3 xd = motion.drum_position(t, x);
-        for (int a = 0; a < 3; ++a) o.centre_of_mass[3 * s + static_cast<std::size_t>(a)] += p.mass[k] * xd[a];
+        for (int a = 0; a < 3; ++a)
+            o.centre_of_mass[3 * s + static_cast<std::size_t>(a)] += p.mass[k] * xd[a];
         mass[s] += p.mass[k];
         const auto c = static_cast<std::size_t>(sim.section_of(xd));
         if (c < sections) o.section_count[c * species + s] += 1.0;

@@ -42,9 +42,9 @@ class RunRecorder {
         }
         file_.add_particles("tracers", tracers);
         const auto nt = static_cast<hsize_t>(sim.tracers().size());
-        tracer_position_ = &add("/particles/tracers/position", {nt, 3}, "mm", mm_per_m);
+        tracer_position_ = add("/particles/tracers/position", {nt, 3}, "mm", mm_per_m);
         tracer_velocity_ =
-            &add("/particles/tracers/velocity", {nt, 3}, "mm ms-1", mm_per_ms_per_m_per_s);
+            add("/particles/tracers/velocity", {nt, 3}, "mm ms-1", mm_per_ms_per_m_per_s);
         const auto n = static_cast<hsize_t>(p.size());
         if (s.output.snapshot_interval > 0.0) {
             H5mdParticles all;
@@ -54,16 +54,16 @@ class RunRecorder {
                 all.diameter_m.push_back(2.0 * final_radius(sim, static_cast<std::int64_t>(i)));
             }
             file_.add_particles("all", all);
-            const hsize_t chunk = std::clamp<hsize_t>((1u << 20) / (24 * std::max<hsize_t>(n, 1)),
-                                                      1, 64);
-            snapshot_ = &add("/particles/all/position", {n, 3}, "mm", mm_per_m, chunk);
+            const hsize_t chunk =
+                std::clamp<hsize_t>((1u << 20) / (24 * std::max<hsize_t>(n, 1)), 1, 64);
+            snapshot_ = add("/particles/all/position", {n, 3}, "mm", mm_per_m, chunk);
         }
         const auto ns = static_cast<hsize_t>(s.particles.species.size());
         const auto nc = static_cast<hsize_t>(sim.section_count());
-        energy_ = &add("/observables/kinetic_energy", {}, "J", 1.0);
-        energy_by_species_ = &add("/observables/kinetic_energy_by_species", {ns}, "J", 1.0);
-        centre_ = &add("/observables/centre_of_mass", {ns, 3}, "mm", mm_per_m);
-        sections_ = &add("/observables/section_count", {nc, ns}, "", 1.0);
+        energy_ = add("/observables/kinetic_energy", {}, "J", 1.0);
+        energy_by_species_ = add("/observables/kinetic_energy_by_species", {ns}, "J", 1.0);
+        centre_ = add("/observables/centre_of_mass", {ns, 3}, "mm", mm_per_m);
+        sections_ = add("/observables/section_count", {nc, ns}, "", 1.0);
         std::vector<std::string> names;
         std::vector<double> diameters;
         for (const SpeciesSpec& sp : s.particles.species) {
@@ -140,7 +140,8 @@ class RunRecorder {
     static double final_radius(const Simulation& sim, std::int64_t i) {
         // Masses are those of the final size (bed_filling.hpp): r = (3 m / (4 pi rho))^(1/3).
         const double m = sim.particles().mass[i];
-        return std::cbrt(3.0 * m / (4.0 * 3.14159265358979323846 * sim.scenario().particles.density));
+        return std::cbrt(3.0 * m /
+                         (4.0 * 3.14159265358979323846 * sim.scenario().particles.density));
     }
 
     H5mdFile file_;
@@ -226,7 +227,8 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
             const double done = static_cast<double>(sim.step() - first);
             const double rate = done * static_cast<double>(summary.particles) / wall;
             const double left = wall / done * static_cast<double>(total - sim.step());
-            progress.update(static_cast<std::uint64_t>(sim.step()), static_cast<std::uint64_t>(total),
+            progress.update(static_cast<std::uint64_t>(sim.step()),
+                            static_cast<std::uint64_t>(total),
                             "t = " + format_g(sim.time(), 4) + " s, " + format_g(rate / 1e6, 3) +
                                 " M particle-steps/s, " + format_g(left, 3) + " s left");
         }
@@ -236,9 +238,9 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
     summary.steps = sim.step() - first;
     summary.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.particle_steps_per_second =
-        static_cast<double>(summary.steps) * static_cast<double>(summary.particles) /
-        summary.wall_seconds;
+    summary.particle_steps_per_second = static_cast<double>(summary.steps) *
+                                        static_cast<double>(summary.particles) /
+                                        summary.wall_seconds;
     return summary;
 }
 

@@ -24,8 +24,8 @@ Dem<W> start_engine(W walls, const Scenario& s, std::vector<std::int64_t>& trace
         WallContacts touching;
         return walls.contains(c) && walls.contacts(c, r, touching) == 0;
     };
-    BedFilling bed = fill_bed(s, counts, walls.bounds_min(), walls.bounds_max(),
-                              walls.periodic_length(), fits);
+    BedFilling bed =
+        fill_bed(s, counts, walls.bounds_min(), walls.bounds_max(), walls.periodic_length(), fits);
     tracers = bed.tracers;
     DemConfig config;
     config.contact.contact_time = s.contact.contact_time;
@@ -36,11 +36,10 @@ Dem<W> start_engine(W walls, const Scenario& s, std::vector<std::int64_t>& trace
     config.wall_friction = s.contact.wall_friction;
     config.motion_spec = s.drum;
     const double t0 = -static_cast<double>(settle_steps) * config.contact.dt;
-    Dem<W> dem(std::move(walls), std::move(bed.particles), config, t0);
+    Dem<W> dem(std::move(walls), std::move(bed.particles), config, -settle_steps);
     if (bed.start_scale < 1.0) {
         if (settle_steps == 0) {
-            throw ParameterError(s.source_path +
-                                 ": run.settle = 0, but the bed only fits at " +
+            throw ParameterError(s.source_path + ": run.settle = 0, but the bed only fits at " +
                                  std::to_string(bed.start_scale) +
                                  " of its size and must grow while settling: give it time");
         }
@@ -73,7 +72,9 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
 
 Simulation::~Simulation() = default;
 
-const Scenario& Simulation::scenario() const { return impl_->scenario; }
+const Scenario& Simulation::scenario() const {
+    return impl_->scenario;
+}
 
 void Simulation::advance(std::int64_t steps) {
     std::visit([steps](auto& dem) { dem.run(steps); }, *impl_->engine);
@@ -85,8 +86,12 @@ std::int64_t Simulation::step() const {
 double Simulation::time() const {
     return std::visit([](const auto& dem) { return dem.time(); }, *impl_->engine);
 }
-double Simulation::dt() const { return impl_->scenario.effective_dt(); }
-std::int64_t Simulation::settle_steps() const { return impl_->settle_steps; }
+double Simulation::dt() const {
+    return impl_->scenario.effective_dt();
+}
+std::int64_t Simulation::settle_steps() const {
+    return impl_->settle_steps;
+}
 std::int64_t Simulation::total_steps() const {
     return impl_->settle_steps + impl_->record_steps;
 }
@@ -94,12 +99,16 @@ const Particles& Simulation::particles() const {
     return std::visit([](const auto& dem) -> const Particles& { return dem.particles(); },
                       *impl_->engine);
 }
-const std::vector<std::int64_t>& Simulation::tracers() const { return impl_->tracers; }
+const std::vector<std::int64_t>& Simulation::tracers() const {
+    return impl_->tracers;
+}
 const DrumMotion& Simulation::motion() const {
     return std::visit([](const auto& dem) -> const DrumMotion& { return dem.motion(); },
                       *impl_->engine);
 }
-double Simulation::drum_volume() const { return impl_->volume; }
+double Simulation::drum_volume() const {
+    return impl_->volume;
+}
 int Simulation::section_count() const {
     return std::visit([](const auto& dem) { return dem.walls().section_count(); }, *impl_->engine);
 }

@@ -59,7 +59,7 @@ TEST(DemFreeFall, FollowsHalfGTSquared) {
     const double g = 9.81, dt = 1e-5;
     BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
     Dem<BoxWalls> dem(box, one_sphere(Vec3(0, 0.5, 0), Vec3(0.1, 0, 0), 0.002),
-                      config(1e-4, 0.8, 0.5, dt, g), 0.0);
+                      config(1e-4, 0.8, 0.5, dt, g));
     dem.run(30000);
     const double t = dem.time();
     EXPECT_NEAR(t, 0.3, 1e-15);
@@ -77,7 +77,7 @@ TEST(DemBounce, ReboundSpeedAndDurationOffAWall) {
     for (double e : {0.5, 0.8, 0.95}) {
         BoxWalls box(Vec3(-1, 0, -1), Vec3(1, 1, 1));
         Dem<BoxWalls> dem(box, one_sphere(Vec3(0, r + 1e-6, 0), Vec3(0, -1.0, 0), r),
-                          config(tc, e, 0.5, dt, 0.0), 0.0);
+                          config(tc, e, 0.5, dt, 0.0));
         double start = -1, end = -1;
         for (int s = 0; s < 4000; ++s) {
             dem.step();
@@ -107,7 +107,7 @@ TEST(DemCollision, TwoSpheresConserveMomentumAndRebound) {
     p.velocity.col(1) = Vec3(-0.5, 0.0, 0);
     const Vec3 momentum = p.mass[0] * p.velocity.col(0) + p.mass[1] * p.velocity.col(1);
     BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-    Dem<BoxWalls> dem(box, p, config(tc, e, 0.5, dt, 0.0), 0.0);
+    Dem<BoxWalls> dem(box, p, config(tc, e, 0.5, dt, 0.0));
     dem.run(3000);
     const Particles& q = dem.particles();
     const Vec3 after = q.mass[0] * q.velocity.col(0) + q.mass[1] * q.velocity.col(1);
@@ -139,8 +139,8 @@ TEST(DemCollision, ObliqueImpactConservesAngularMomentum) {
     };
     const Vec3 l0 = angular(p);
     BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-    Dem<BoxWalls> dem(box, p, config(tc, 0.7, 0.4, dt, 0.0), 0.0);
-    dem.run(3000);
+    Dem<BoxWalls> dem(box, p, config(tc, 0.7, 0.4, dt, 0.0));
+    dem.run(10000);
     const Particles& q = dem.particles();
     EXPECT_GT(q.angular_velocity.col(0).norm(), 1.0);  // friction did spin them
     EXPECT_NEAR((angular(q) - l0).norm(), 0.0, 1e-9 * l0.norm());
@@ -156,8 +156,8 @@ TEST(DemEnergy, ElasticFrictionlessGasConservesEnergy) {
     for (int i = 0; i < n; ++i) {
         const double r = (i % 2 ? 0.002 : 0.00125);
         p.set_sphere(static_cast<std::size_t>(i), r, density);
-        p.position.col(i) = Vec3(0.005 * (i % 6) + 0.003, 0.005 * ((i / 6) % 6) + 0.003,
-                                 0.005 * (i / 36) + 0.003);
+        p.position.col(i) =
+            Vec3(0.005 * (i % 6) + 0.003, 0.005 * ((i / 6) % 6) + 0.003, 0.005 * (i / 36) + 0.003);
         p.velocity.col(i) = Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
     }
     BoxWalls box(Vec3(0, 0, 0), Vec3(0.03, 0.03, 0.03));
@@ -167,8 +167,8 @@ TEST(DemEnergy, ElasticFrictionlessGasConservesEnergy) {
         for (int i = 0; i < n; ++i) {
             e += 0.5 * s.mass[i] * s.velocity.col(i).squaredNorm();
             for (int j = i + 1; j < n; ++j) {
-                const double d = s.radius[i] + s.radius[j] -
-                                 (s.position.col(i) - s.position.col(j)).norm();
+                const double d =
+                    s.radius[i] + s.radius[j] - (s.position.col(i) - s.position.col(j)).norm();
                 const double m = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
                 if (d > 0) e += 0.5 * m * K * d * d;
             }
@@ -182,7 +182,7 @@ TEST(DemEnergy, ElasticFrictionlessGasConservesEnergy) {
         return e;
     };
     const double e0 = energy(p);
-    Dem<BoxWalls> dem(box, p, config(tc, 1.0, 0.0, dt, 0.0), 0.0);
+    Dem<BoxWalls> dem(box, p, config(tc, 1.0, 0.0, dt, 0.0));
     int contacts = 0;
     for (int block = 0; block < 50; ++block) {
         dem.run(200);
@@ -196,14 +196,14 @@ TEST(DemEnergy, ElasticFrictionlessGasConservesEnergy) {
 TEST(DemRolling, SlidingSphereEndsRollingAtFiveSevenths) {
     // DEM-05: a sphere launched sliding on a floor (mu = 0.3) slows by friction and spins up
     // until it rolls, at 5/7 of its initial speed whatever mu, with w r = v.
-    const double tc = 1e-4, dt = tc / 50.0, r = 0.002, v0 = 0.5, g = 9.81;
-    for (double mu : {0.1, 0.3}) {
+    const double tc = 5e-4, dt = tc / 50.0, r = 0.002, v0 = 0.5, g = 9.81;
+    for (double mu : {0.3, 0.6}) {
         BoxWalls box(Vec3(-10, 0, -1), Vec3(10, 1, 1));
         // Resting at its equilibrium overlap m g / k_n.
-        const double K = (std::numbers::pi * std::numbers::pi + std::pow(std::log(0.8), 2)) /
-                         (tc * tc);
+        const double K =
+            (std::numbers::pi * std::numbers::pi + std::pow(std::log(0.8), 2)) / (tc * tc);
         Dem<BoxWalls> dem(box, one_sphere(Vec3(0, r - g / K, 0), Vec3(v0, 0, 0), r),
-                          config(tc, 0.8, mu, dt, g), 0.0);
+                          config(tc, 0.8, mu, dt, g));
         // Rolling sets in after v0 (2/7) / (mu g): run well past it.
         const double t_roll = 2.0 / 7.0 * v0 / (mu * g);
         dem.run(static_cast<std::int64_t>(2.0 * t_roll / dt));
@@ -230,7 +230,7 @@ TEST(DemDeterminism, SameResultOnOneAndTwoThreads) {
             p.velocity.col(i) = 0.1 * Vec3(rng.uniform() - 0.5, rng.uniform(), rng.uniform());
         }
         BoxWalls box(Vec3(0, 0, 0), Vec3(0.036, 0.1, 0.036));
-        Dem<BoxWalls> dem(box, p, config(1e-4, 0.7, 0.5, 2e-6, 9.81), 0.0);
+        Dem<BoxWalls> dem(box, p, config(1e-4, 0.7, 0.5, 2e-6, 9.81));
         dem.run(5000);
         return dem.particles().position;
     };

@@ -21,9 +21,9 @@
 namespace peptkit::sim {
 
 struct BedFilling {
-    Particles particles;           // at their starting size (masses of the final size)
-    Eigen::VectorXd final_radius;  // m
-    double start_scale = 1.0;      // starting size / final size
+    Particles particles;                // at their starting size (masses of the final size)
+    Eigen::VectorXd final_radius;       // m
+    double start_scale = 1.0;           // starting size / final size
     std::vector<std::int64_t> tracers;  // particle indices, by species then index
 };
 

@@ -71,8 +71,8 @@ struct NormalSpringDashpot {
     double stiffness_per_mass;  // (pi^2 + ln^2 e) / t_c^2, 1/s^2
     double damping_per_mass;    // -2 ln(e) / t_c, 1/s
     double magnitude(const ContactInput& in, double v_n) const {
-        const double f = in.reduced_mass * (stiffness_per_mass * in.overlap +
-                                            damping_per_mass * v_n);
+        const double f =
+            in.reduced_mass * (stiffness_per_mass * in.overlap + damping_per_mass * v_n);
         return f > 0.0 ? f : 0.0;
     }
 };

@@ -36,8 +36,8 @@ struct DemConfig {
     ContactParameters contact;  // includes dt
     double friction = 0.5;
     double wall_friction = 0.5;
-    DrumSpec motion_spec;       // omega, gravity, rotation mode
-    double skin = 0.0;          // m; 0: a tenth of the largest diameter
+    DrumSpec motion_spec;  // omega, gravity, rotation mode
+    double skin = 0.0;     // m; 0: a tenth of the largest diameter
 };
 
 // The tangential springs of one particle's wall contacts, kept by feature. A contact that moves
@@ -56,7 +56,7 @@ struct WallMemory {
 
 // The state a checkpoint needs beyond the particles.
 struct DemState {
-    double start_time = 0.0;  // s; time = start_time + step dt, never accumulated
+    std::int64_t first_step = 0;  // time = (first_step + step) dt, never accumulated
     double time = 0.0;
     std::int64_t step = 0;
     std::vector<WallMemory> wall_memory;
@@ -69,8 +69,8 @@ struct DemState {
 template <WallShape W>
 class Dem {
   public:
-    // The particles at time t0 (s); their forces are computed at once.
-    Dem(W walls, Particles particles, const DemConfig& config, double t0);
+    // The particles at time first_step dt; their forces are computed at once.
+    Dem(W walls, Particles particles, const DemConfig& config, std::int64_t first_step = 0);
     ~Dem();
     Dem(Dem&&) noexcept;
     Dem& operator=(Dem&&) noexcept;

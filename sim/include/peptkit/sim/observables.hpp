@@ -12,10 +12,10 @@
 namespace peptkit::sim {
 
 struct Observables {
-    double kinetic_energy = 0.0;             // J
+    double kinetic_energy = 0.0;                    // J
     std::vector<double> kinetic_energy_by_species;  // (S) J
-    std::vector<double> centre_of_mass;      // (S, 3) m, drum frame
-    std::vector<double> section_count;       // (C, S)
+    std::vector<double> centre_of_mass;             // (S, 3) m, drum frame
+    std::vector<double> section_count;              // (C, S)
 };
 
 Observables observe(const Simulation& sim);

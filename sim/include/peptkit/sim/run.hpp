@@ -20,12 +20,12 @@
 namespace peptkit::sim {
 
 struct RunOptions {
-    std::string output;                   // the H5MD file
-    std::string checkpoint;               // "" : none; else written periodically and on a stop
-    double checkpoint_interval_s = 600.0; // wall-clock seconds between periodic checkpoints
-    std::string resume;                   // "" : a fresh run; else continue this checkpoint
+    std::string output;                    // the H5MD file
+    std::string checkpoint;                // "" : none; else written periodically and on a stop
+    double checkpoint_interval_s = 600.0;  // wall-clock seconds between periodic checkpoints
+    std::string resume;                    // "" : a fresh run; else continue this checkpoint
     const std::atomic<bool>* stop = nullptr;
-    bool progress = false;                // a progress line on stderr (if it is a terminal)
+    bool progress = false;  // a progress line on stderr (if it is a terminal)
     std::string author = "peptkit";
     // Called after every block of steps (a few hundred at most), before the stop flag is read.
     std::function<void(std::int64_t step, std::int64_t total_steps)> after_block;
@@ -33,7 +33,7 @@ struct RunOptions {
 
 struct RunSummary {
     std::int64_t particles = 0;
-    std::int64_t steps = 0;               // steps simulated by this process
+    std::int64_t steps = 0;  // steps simulated by this process
     std::int64_t tracer_records = 0, snapshots = 0, observable_records = 0;
     double wall_seconds = 0.0;
     double particle_steps_per_second = 0.0;

@@ -30,10 +30,10 @@ class Simulation {
     const Particles& particles() const;
     const std::vector<std::int64_t>& tracers() const;
     const DrumMotion& motion() const;
-    double drum_volume() const;       // m^3
+    double drum_volume() const;  // m^3
     int section_count() const;
     int section_of(const Vec3& drum_position) const;
-    double periodic_length() const;   // m, 0 if not periodic
+    double periodic_length() const;  // m, 0 if not periodic
     std::uint64_t neighbour_builds() const;
 
     // Checkpoints (checkpoint.hpp) reach the engine's whole state through these.

@@ -26,9 +26,9 @@
 namespace peptkit::sim {
 
 struct WallContact {
-    Vec3 point;        // m, the closest point of the wall
-    Vec3 normal;       // unit, from the wall towards the sphere's centre
-    double overlap;    // m, r - |c - point| (> 0)
+    Vec3 point;            // m, the closest point of the wall
+    Vec3 normal;           // unit, from the wall towards the sphere's centre
+    double overlap;        // m, r - |c - point| (> 0)
     std::int64_t feature;  // identifies the face, edge or vertex (stable from step to step)
 };
 
