@@ -6,6 +6,7 @@
 //   sim-tracer accuracy [--activities 1,10,30] [--speeds 0.1,1] [--png FIG] [--table FILE]
 //   sim-tracer run SCENARIO.toml -o SIM.h5 [--lors LORS] [--seed S] [--duration SECONDS]
 //              [--checkpoint FILE] [--resume FILE] [--print] [scanner options for --lors]
+//   sim-tracer mesh SCENARIO.toml -o DRUM.stl [--ascii] [--circle-segments N]
 //
 // A thin front end: each subcommand (run_command, lors_command, score_command,
 // accuracy_command) reads its options and calls peptkit::sim, peptkit::forward and
@@ -16,6 +17,7 @@
 
 #include "accuracy_command.hpp"
 #include "lors_command.hpp"
+#include "mesh_command.hpp"
 #include "peptkit/app/run_program.hpp"
 #include "peptkit/core/version.hpp"
 #include "run_command.hpp"
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
     const CLI::App* score = add_score_command(app, sc);
     AccuracyCommand ac;
     const CLI::App* accuracy = add_accuracy_command(app, ac);
+    MeshCommand mc;
+    const CLI::App* mesh = add_mesh_command(app, mc);
     RunCommand rc;
     const CLI::App* run = add_run_command(app, rc);
 
@@ -52,5 +56,6 @@ int main(int argc, char** argv) {
         if (*score) return run_score(sc);
         if (*accuracy) return run_accuracy(ac);
         if (*run) return run_run(rc);
+        if (*mesh) return run_mesh(mc);
     });
 }

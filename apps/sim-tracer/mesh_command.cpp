@@ -1,0 +1,38 @@
+#include "mesh_command.hpp"
+
+#include <cstdio>
+
+#include "peptkit/core/same_file.hpp"
+#include "peptkit/sim/drum_mesh.hpp"
+#include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/stl_file.hpp"
+
+namespace peptkit::sim_tracer {
+
+CLI::App* add_mesh_command(CLI::App& app, MeshCommand& c) {
+    auto* mesh = app.add_subcommand(
+        "mesh",
+        "write the drum of a scenario (its analytic sections, with solid end walls) as a closed "
+        "triangle mesh in an STL file, in metres, normals pointing out of the free space");
+    mesh->add_option("SCENARIO", c.scenario, "scenario file (.toml)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    mesh->add_option("-o,--output", c.output, "output STL file")->required();
+    mesh->add_option("--circle-segments", c.circle_segments,
+                     "sides of the polygon a circle is meshed as (inscribed)")
+        ->capture_default_str()
+        ->check(CLI::Range(8, 100000));
+    mesh->add_flag("--ascii", c.ascii, "ASCII STL (default: binary, single precision)");
+    return mesh;
+}
+
+void run_mesh(const MeshCommand& c) {
+    const sim::Scenario s = sim::read_scenario(c.scenario);
+    refuse_outputs_over_inputs({c.scenario}, {c.output});
+    const sim::TriangleMesh mesh = sim::drum_mesh(s.drum, c.circle_segments);
+    sim::write_stl(c.output, mesh, c.ascii ? sim::StlEncoding::ascii : sim::StlEncoding::binary);
+    std::fprintf(stderr, "sim-tracer mesh: %zu triangles written to %s\n", mesh.triangles().size(),
+                 c.output.c_str());
+}
+
+}  // namespace peptkit::sim_tracer
