@@ -22,11 +22,13 @@ foreach(src IN LISTS unit_tests)
         PEPTKIT_SHARED_DATA="${PEPTKIT_SHARED_DATA}"
         PEPTKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    # Tests run two at a time on two cores: threads waiting at a barrier sleep instead of
+    # spinning, or they would take the cores from the threads with work (tests time nothing).
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-Slow*"
-        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
     # Test suites named Slow* take minutes: they carry the label slow (CI runs ctest -LE slow).
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "Slow*"
-        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" LABELS slow)
+        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive" LABELS slow)
 endforeach()
 if(CAIRO_FOUND AND TARGET test_plot)
     # The figure test reads the PNG back with Cairo.
@@ -40,7 +42,7 @@ foreach(script IN LISTS cli_tests)
     get_filename_component(name ${script} NAME_WE)
     add_test(NAME cli.${name}
              COMMAND bash ${script} ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PEPTKIT_SHARED_DATA})
-    set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
 
 if(PEPTKIT_BENCHMARKS AND NOT PEPTKIT_FUZZ)

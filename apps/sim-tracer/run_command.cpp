@@ -78,23 +78,26 @@ void run_run(RunCommand& c) {
         refuse_outputs_over_inputs({c.scenario}, {c.checkpoint});
     }
 
-    const app::StopSignals stop;
     app::use_threads(c.threads);
-    app::RunReport report("sim-tracer run", c.quiet);
-    sim::RunOptions options;
-    options.output = c.output;
-    options.checkpoint = c.checkpoint;
-    options.checkpoint_interval_s = c.checkpoint_minutes * 60.0;
-    options.resume = c.resume;
-    options.stop = stop.flag();
-    options.progress = !c.quiet;
-    const sim::RunSummary sum = sim::run_scenario(scenario, options);
-    report.summary(
-        "%lld particles, %lld steps (%.2f M particle-steps/s); %lld tracer records, "
-        "%lld snapshots written to %s in %.1f s",
-        static_cast<long long>(sum.particles), static_cast<long long>(sum.steps),
-        sum.particle_steps_per_second * 1e-6, static_cast<long long>(sum.tracer_records),
-        static_cast<long long>(sum.snapshots), c.output.c_str(), report.seconds());
+    {
+        // The signals are watched while the DEM runs; run_lors watches them itself.
+        const app::StopSignals stop;
+        app::RunReport report("sim-tracer run", c.quiet);
+        sim::RunOptions options;
+        options.output = c.output;
+        options.checkpoint = c.checkpoint;
+        options.checkpoint_interval_s = c.checkpoint_minutes * 60.0;
+        options.resume = c.resume;
+        options.stop = stop.flag();
+        options.progress = !c.quiet;
+        const sim::RunSummary sum = sim::run_scenario(scenario, options);
+        report.summary(
+            "%lld particles, %lld steps (%.2f M particle-steps/s); %lld tracer records, "
+            "%lld snapshots written to %s in %.1f s",
+            static_cast<long long>(sum.particles), static_cast<long long>(sum.steps),
+            sum.particle_steps_per_second * 1e-6, static_cast<long long>(sum.tracer_records),
+            static_cast<long long>(sum.snapshots), c.output.c_str(), report.seconds());
+    }
     if (!c.lors.empty()) {
         LorsCommand& l = c.lors_options;
         l.tracks = c.output;

@@ -6,11 +6,17 @@
 #include <omp.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
 
+#include "peptkit/core/error.hpp"
 #include "peptkit/core/random.hpp"
 #include "peptkit/sim/box_walls.hpp"
 #include "peptkit/sim/dem.hpp"
+#include "peptkit/sim/drum_mesh.hpp"
+#include "peptkit/sim/mesh_walls.hpp"
+#include "peptkit/sim/section_drum.hpp"
 
 using namespace peptkit::sim;
 
@@ -238,4 +244,52 @@ TEST(DemDeterminism, SameResultOnOneAndTwoThreads) {
     omp_set_num_threads(2);
     EXPECT_EQ((one - two).cwiseAbs().maxCoeff(), 0.0);
     EXPECT_EQ((one - run(2)).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(DemBounce, OffAPolygonFaceAndTheSameFaceAsAMesh) {
+    // DEM-02 on the drum's walls: a sphere dropped on the bottom face of a pentagon (the face
+    // at y = -R cos 36 deg), as an analytic section and as a triangle mesh: the same rebound as
+    // off a flat wall, along the face's normal.
+    const double tc = 1e-4, e = 0.8, dt = tc / 1000.0, r = 0.002, R = 0.0595;
+    DrumSpec spec;
+    SectionSpec pentagon;
+    pentagon.shape = SectionShape::polygon;
+    pentagon.n = 5;
+    pentagon.circumradius = R;
+    pentagon.width = 0.02;
+    spec.sections = {pentagon};
+    const double floor = -R * std::cos(std::numbers::pi / 5.0);
+    const Particles start = one_sphere(Vec3(0.01, floor + r + 1e-6, 0.01), Vec3(0, -1, 0), r);
+    const auto [t_star, speed] = closed_form_rebound(tc, e, 1.0);
+    (void)t_star;
+    Dem<SectionDrum> analytic(SectionDrum(spec), start, config(tc, e, 0.5, dt, 0.0));
+    analytic.run(3000);
+    EXPECT_NEAR(analytic.particles().velocity(1, 0), speed, 2e-3 * speed);
+    EXPECT_NEAR(analytic.particles().velocity(0, 0), 0.0, 1e-12);
+    Dem<MeshWalls> mesh(MeshWalls(drum_mesh(spec), r), start, config(tc, e, 0.5, dt, 0.0));
+    mesh.run(3000);
+    EXPECT_NEAR(mesh.particles().velocity(1, 0), speed, 2e-3 * speed);
+    EXPECT_NEAR(mesh.particles().velocity(1, 0), analytic.particles().velocity(1, 0), 1e-9);
+}
+
+TEST(DemChecks, AParticleOutsideTheDrumOrNotFiniteStopsTheRun) {
+    BoxWalls box(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.1));
+    const DemConfig c = config(1e-4, 0.8, 0.5, 1e-6, 9.81);
+    try {
+        Dem<BoxWalls> dem(box, one_sphere(Vec3(0.05, 0.2, 0.05), Vec3::Zero(), 0.002), c);
+        FAIL() << "a particle outside was accepted";
+    } catch (const peptkit::ParameterError& err) {
+        const std::string what = err.what();
+        EXPECT_NE(what.find("particle 0 left the drum at t = 0 s"), std::string::npos) << what;
+        EXPECT_NE(what.find("(50, 200, 50) mm"), std::string::npos) << what;
+    }
+    Dem<BoxWalls> dem(box, one_sphere(Vec3(0.05, 0.05, 0.05), Vec3::Zero(), 0.002), c);
+    dem.particles().velocity(0, 0) = std::numeric_limits<double>::quiet_NaN();
+    try {
+        dem.run(200);
+        FAIL() << "a NaN velocity went unnoticed";
+    } catch (const peptkit::ParameterError& err) {
+        EXPECT_NE(std::string(err.what()).find("particle 0 at t = "), std::string::npos);
+        EXPECT_NE(std::string(err.what()).find("non-finite"), std::string::npos);
+    }
 }
