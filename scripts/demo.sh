@@ -21,6 +21,12 @@ build/bin/pept-locate "$out/circle_lors.h5" -o "$out/circle_locations.csv"
 echo "== sim-tracer score: the located positions against the track"
 build/bin/sim-tracer score "$out/circle_locations.csv" data-samples/track_circle.csv
 echo
+echo "== sim-tracer run: a tiny rotating drum (data-samples/scenarios/tiny.toml), its tracer recorded by"
+echo "   the Forte in the same run, located, and scored against the simulated truth"
+build/bin/sim-tracer run data-samples/scenarios/tiny.toml -o "$out/tiny.h5" --lors "$out/tiny_lors.h5"
+build/bin/pept-locate "$out/tiny_lors.h5" -o "$out/tiny_locations.csv"
+build/bin/sim-tracer score "$out/tiny_locations.csv" "$out/tiny.h5"
+echo
 echo "demo: results in $out/:"
 ls -l "$out"
 echo "first locations of the moving tracer (t ms, x y z mm, error mm):"
