@@ -49,41 +49,40 @@ struct Dem<W>::Impl {
         state.time = static_cast<double>(first_step) * dt;
         state.wall_memory.assign(p.size(), WallMemory{});
         check_positions();
-        list.build(p.position, p.radius, period);
-        forces();
+        build_list();
+        forces(0.0);
     }
 
     ForceLoop<LinearSpringDashpot, W> loop() const {
         return {law, walls, motion, config.friction, config.wall_friction, period};
     }
 
-    void forces() {
-        const auto l = loop();
-        l.pairs(p, list, slot);
-        l.gather(p, list, slot, state.wall_memory, state.time);
+    // Forces and torques at the present time, then the half kick half_step (0: none).
+    void forces(double half_step) {
+        loop().forces(p, list, slot, state.wall_memory, {}, state.time, half_step);
     }
 
-    void kick() {
+    void build_list() { list.build(p.position, p.radius, period); }
+
+    // The opening half kick and the drift; whether some particle moved too far for the list.
+    bool kick_drift() {
         const auto n = static_cast<std::ptrdiff_t>(p.size());
         const double h = 0.5 * dt;
-#pragma omp parallel for schedule(static)
+        const bool listed = list.builds() > 0 && list.particles() == p.size();
+        int moved = listed ? 0 : 1;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= parallel_min_particles)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             p.velocity.col(i) += (h * p.inv_mass[i]) * p.force.col(i);
             p.angular_velocity.col(i) += (h * p.inv_inertia[i]) * p.torque.col(i);
-        }
-    }
-
-    void drift() {
-        const auto n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
             p.position.col(i) += dt * p.velocity.col(i);
             if (period > 0.0) {
                 double& z = p.position(2, i);
                 z -= period * std::floor(z / period);
                 if (z >= period) z -= period;  // -tiny wraps to period exactly
             }
+            if (listed) moved |= list.moved_too_far(i, p.position.col(i)) ? 1 : 0;
         }
+        return moved != 0;
     }
 
     void grow() {
@@ -125,20 +124,18 @@ struct Dem<W>::Impl {
     }
 
     void step() {
-        kick();
-        drift();
+        const bool moved = kick_drift();
         ++state.step;
         state.time = static_cast<double>(state.first_step + state.step) * dt;
         grow();
-        if (state.grown_since_build > 0.25 * list.skin() || list.needs_rebuild(p.position)) {
+        if (state.grown_since_build > 0.25 * list.skin() || moved) {
             check_positions();
-            list.build(p.position, p.radius, period);
+            build_list();
             state.grown_since_build = 0.0;
         } else if (state.step % check_interval == 0) {
             check_positions();
         }
-        forces();
-        kick();
+        forces(0.5 * dt);
     }
 };
 

@@ -1,12 +1,16 @@
 // The contact loop, written once over a contact law L and a wall shape W (dem.hpp gives the
 // scheme). Private to peptkit_sim.
 //
+// Both passes run in one parallel region (forces()); the second ends with the half kick of the
+// velocities that closes a step, so a step forks threads twice (dem.cpp). Fewer than
+// parallel_min_particles particles run on one thread: forking costs more than it saves.
 // Pass 1, over the neighbour list's entries (parallel over rows): each pair in contact gets its
 // force F on i, and the torques on i and on j, into the entry's own slot; a pair no longer in
 // contact has its spring reset. Pass 2, per particle (parallel): gravity, the sum of its rows'
-// slots (+F) and of its transposed rows' (-F) in the list's order, then its wall contacts. No
-// two threads write the same memory, and every sum is taken in an order fixed by the list, so
-// any number of threads gives the same forces bit for bit.
+// slots (+F) and of its transposed rows' (-F) in the list's order, then its wall contacts (skipped
+// for the particles that near_wall marks as out of the walls' reach). No two threads write the same
+// memory, and every sum is taken in an order fixed by the list, so any number of threads gives the
+// same forces bit for bit.
 //
 // Contact geometry: n from j to i, overlap delta = r_i + r_j - |x_i - x_j|, lever arms
 // a = r - delta/2 to the middle of the overlap; the surfaces' relative velocity there is
@@ -15,6 +19,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "peptkit/sim/contact_law.hpp"
@@ -25,6 +31,9 @@
 #include "peptkit/sim/wall_contact.hpp"
 
 namespace peptkit::sim {
+
+// Below this many particles the loops run on one thread.
+constexpr std::ptrdiff_t parallel_min_particles = 512;
 
 struct PairSlot {
     Vec3 force, torque_i, torque_j;
@@ -37,14 +46,29 @@ struct ForceLoop {
     const DrumMotion& motion;
     double friction, wall_friction, period;
 
+    // Forces and torques on every particle at time t: pass 1, then pass 2. near_wall: one flag
+    // per particle, 0 where no wall can be touched (empty: every particle may touch one).
+    // half_step > 0: then v += half_step F/m, w += half_step T/I (the closing half kick).
+    void forces(Particles& p, NeighbourList& list, std::vector<PairSlot>& slot,
+                std::vector<WallMemory>& memory, std::span<const std::uint8_t> near_wall, double t,
+                double half_step) const {
+        slot.resize(list.pairs());
+        const auto n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel if (n >= parallel_min_particles)
+        {
+            pairs(p, list, slot);
+            gather(p, list, slot, memory, near_wall, t, half_step);
+        }
+    }
+
+    // Pass 1 (an orphaned worksharing loop: parallel inside forces()'s region).
     void pairs(const Particles& p, NeighbourList& list, std::vector<PairSlot>& slot) const {
         const auto offset = list.offset();
         const auto partner = list.partner();
         const auto history = list.history();
-        slot.resize(partner.size());
         const auto n = static_cast<std::ptrdiff_t>(p.size());
         const double inv_period = period > 0.0 ? 1.0 / period : 0.0;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             const Vec3 xi = p.position.col(i);
             const double ri = p.radius[i], mi = p.mass[i];
@@ -88,9 +112,10 @@ struct ForceLoop {
         }
     }
 
-    // Forces and torques on every particle at time t.
+    // Pass 2 (orphaned, as pass 1).
     void gather(Particles& p, const NeighbourList& list, const std::vector<PairSlot>& slot,
-                std::vector<WallMemory>& memory, double t) const {
+                std::vector<WallMemory>& memory, std::span<const std::uint8_t> near_wall, double t,
+                double half_step) const {
         const auto offset = list.offset();
         const auto rev_offset = list.rev_offset();
         const auto rev_entry = list.rev_entry();
@@ -99,7 +124,7 @@ struct ForceLoop {
         const ZRotation from_drum = to_drum.inverse();
         const Vec3 spin = motion.wall_spin(t);
         const auto n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             const auto k = static_cast<std::size_t>(i);
             Vec3 f = p.mass[i] * g;
@@ -113,9 +138,17 @@ struct ForceLoop {
                 f -= s.force;
                 tq += s.torque_j;
             }
-            wall_forces(p, i, memory[k], t, to_drum, from_drum, spin, f, tq);
+            if (near_wall.empty() || near_wall[k]) {
+                wall_forces(p, i, memory[k], t, to_drum, from_drum, spin, f, tq);
+            } else {
+                memory[k].used = 0;
+            }
             p.force.col(i) = f;
             p.torque.col(i) = tq;
+            if (half_step > 0.0) {
+                p.velocity.col(i) += (half_step * p.inv_mass[i]) * f;
+                p.angular_velocity.col(i) += (half_step * p.inv_inertia[i]) * tq;
+            }
         }
     }
 

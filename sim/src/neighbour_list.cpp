@@ -16,12 +16,9 @@ namespace peptkit::sim {
 namespace {
 
 constexpr std::size_t block_size = 512;  // particles per block of rows built by one thread
+// Below this many particles the loops run on one thread: forking costs more than it saves.
+constexpr std::size_t parallel_min_particles = 512;
 constexpr std::size_t max_index = std::numeric_limits<std::uint32_t>::max();
-
-// The z separation reduced to the minimum image (period > 0) or left as it is.
-inline double minimum_image(double dz, double period, double inv_period) {
-    return period > 0.0 ? dz - period * std::nearbyint(dz * inv_period) : dz;
-}
 
 std::size_t particles_in(std::span<const std::uint32_t> offset) {
     return offset.empty() ? 0 : offset.size() - 1;
@@ -137,6 +134,7 @@ void NeighbourList::build(const Eigen::Matrix3Xd& position, const Eigen::VectorX
     std::swap(old_partner_, partner_);
     std::swap(old_history_, history_);
     period_ = period;
+    inv_period_ = period > 0.0 ? 1.0 / period : 0.0;
     // Rows are gathered in cell order (blocks of consecutive sorted particles, so that the
     // cells scanned are near each other in memory), each where its block's buffer puts it;
     // then copied into place by i.
@@ -144,7 +142,7 @@ void NeighbourList::build(const Eigen::Matrix3Xd& position, const Eigen::VectorX
     if (block_rows_.size() < blocks) block_rows_.resize(blocks);
     row_begin_.resize(n);
     offset_.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
     for (std::size_t b = 0; b < blocks; ++b) {
         std::vector<std::uint32_t>& rows = block_rows_[b];
         rows.clear();
@@ -161,7 +159,7 @@ void NeighbourList::build(const Eigen::Matrix3Xd& position, const Eigen::VectorX
     if (total >= max_index) fail("more than 2^32 - 2 pairs");
     for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
     partner_.resize(total);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t k = rank_[i];
         const std::uint32_t* row = block_rows_[k / block_size].data() + row_begin_[k];
@@ -244,7 +242,7 @@ void NeighbourList::carry_history(std::span<const std::uint32_t> old_offset,
     history_.resize(partner_.size());
     const std::size_t n = particles_in(offset_);
     const std::size_t n_old = particles_in(old_offset);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t a = i < n_old ? old_offset[i] : 0;
         const std::uint32_t a_end = i < n_old ? old_offset[i + 1] : 0;
@@ -275,14 +273,8 @@ void NeighbourList::build_transposed() {
 
 bool NeighbourList::needs_rebuild(const Eigen::Matrix3Xd& position) const {
     if (builds_ == 0 || position.cols() != reference_.cols()) return true;
-    const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
-    const double inv_period = period_ > 0.0 ? 1.0 / period_ : 0.0;
     for (Eigen::Index i = 0; i < position.cols(); ++i) {
-        const double dx = position(0, i) - reference_(0, i);
-        const double dy = position(1, i) - reference_(1, i);
-        const double dz = minimum_image(position(2, i) - reference_(2, i), period_, inv_period);
-        // Written so that a NaN position asks for a rebuild (where build() reports it).
-        if (!(dx * dx + dy * dy + dz * dz <= limit)) return true;
+        if (moved_too_far(i, position.col(i))) return true;
     }
     return false;
 }
@@ -326,6 +318,7 @@ void NeighbourList::restore(std::vector<std::uint32_t> offset, std::vector<std::
     history_ = std::move(history);
     reference_ = std::move(reference);
     period_ = period;
+    inv_period_ = period > 0.0 ? 1.0 / period : 0.0;
     builds_ = builds;
     build_transposed();
 }

@@ -30,6 +30,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -49,6 +50,16 @@ class NeighbourList {
     void build(const Eigen::Matrix3Xd& position, const Eigen::VectorXd& radius, double period);
     // Whether some particle moved more than skin/2 since the last build (true before any).
     bool needs_rebuild(const Eigen::Matrix3Xd& position) const;
+    // The same test for one particle i at x (a loop that moves the particles asks it as it
+    // goes); valid only after a build for the same number of particles (builds() > 0).
+    bool moved_too_far(Eigen::Index i, const Vec3& x) const {
+        const double dx = x.x() - reference_(0, i);
+        const double dy = x.y() - reference_(1, i);
+        double dz = x.z() - reference_(2, i);
+        if (period_ > 0.0) dz -= period_ * std::nearbyint(dz * inv_period_);
+        // Written so that a NaN position asks for a rebuild (where build() reports it).
+        return !(dx * dx + dy * dy + dz * dz <= 0.25 * skin_ * skin_);
+    }
 
     std::size_t particles() const { return static_cast<std::size_t>(reference_.cols()); }
     std::size_t pairs() const { return partner_.size(); }
@@ -85,7 +96,7 @@ class NeighbourList {
     void build_transposed();
 
     double skin_;
-    double period_ = 0.0;
+    double period_ = 0.0, inv_period_ = 0.0;
     std::uint64_t builds_ = 0;
     std::vector<std::uint32_t> offset_, partner_, rev_offset_, rev_entry_;
     std::vector<ContactHistory> history_;
