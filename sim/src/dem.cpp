@@ -1,7 +1,9 @@
 #include "peptkit/sim/dem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include "force_loop.hpp"
 #include "peptkit/core/error.hpp"
@@ -35,6 +37,9 @@ struct Dem<W>::Impl {
     DemState state;
     std::vector<PairSlot> slot;
     double dt, period;
+    // Which particles may touch a wall before the next rebuild (mark_near_walls()); empty: all.
+    std::vector<std::uint8_t> near_wall;
+    double near_angle = 0.0, near_angle_limit = 0.0;  // rad, the drum's angle at the marking
 
     Impl(W w, Particles particles, const DemConfig& c, std::int64_t first_step)
         : walls(std::move(w)),
@@ -59,10 +64,48 @@ struct Dem<W>::Impl {
 
     // Forces and torques at the present time, then the half kick half_step (0: none).
     void forces(double half_step) {
-        loop().forces(p, list, slot, state.wall_memory, {}, state.time, half_step);
+        if (!near_wall.empty() &&
+            std::abs(motion.angle(state.time) - near_angle) > near_angle_limit) {
+            near_wall.clear();  // the drum turned too far since the marking
+        }
+        loop().forces(p, list, slot, state.wall_memory, near_wall, state.time, half_step);
     }
 
-    void build_list() { list.build(p.position, p.radius, period); }
+    void build_list() {
+        list.build(p.position, p.radius, period);
+        mark_near_walls();
+    }
+
+    // Until the next rebuild a particle moves less than skin/2 from where it is now, and its
+    // radius grows by less than skin/4 (step()); the drum (walls mode) turns under it by less
+    // than skin/4 while near_angle_limit holds (forces()). So a particle with no wall contact
+    // at radius r + skin (and a hair more, for rounding) cannot touch a wall until then, and
+    // its wall query is skipped: the forces are the same as with every wall queried.
+    // A mesh answers queries quickly only up to the largest particle radius (its cell grid;
+    // mesh_walls.hpp): beyond it every triangle is scanned, so its particles are not marked.
+    void mark_near_walls() {
+        if constexpr (std::is_same_v<W, MeshWalls>) return;
+        const auto n = static_cast<std::ptrdiff_t>(p.size());
+        near_wall.resize(p.size());
+        const double reach = list.skin() * (1.0 + 1e-6);
+        const ZRotation to_drum = motion.to_drum(state.time);
+        double axis_distance = 0.0;
+#pragma omp parallel for schedule(static) \
+    reduction(max                         \
+              : axis_distance) if (n >= parallel_min_particles)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            const Vec3 x = p.position.col(i);
+            WallContacts found;
+            walls.contacts(to_drum(x), p.radius[i] + reach, found);
+            near_wall[static_cast<std::size_t>(i)] = found.size > 0 ? 1 : 0;
+            axis_distance = std::max(axis_distance, std::hypot(x.x(), x.y()));
+        }
+        near_angle = motion.angle(state.time);
+        // A turn by a moves a point at distance d from the axis by less than a d.
+        near_angle_limit = motion.mode() == RotationMode::walls && axis_distance > 0.0
+                               ? 0.25 * list.skin() / axis_distance * (1.0 - 1e-6)
+                               : HUGE_VAL;
+    }
 
     // The opening half kick and the drift; whether some particle moved too far for the list.
     bool kick_drift() {
@@ -212,6 +255,7 @@ template <WallShape W>
 void Dem<W>::restore(Particles particles, DemState state) {
     impl_->p = std::move(particles);
     impl_->state = std::move(state);
+    impl_->near_wall.clear();  // every wall queried until the next rebuild marks them again
     // The forces and torques were saved with the particles: recomputing them here would use
     // the velocities of the full step, not of the half step they came from, and advance the
     // springs twice.
