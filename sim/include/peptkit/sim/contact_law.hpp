@@ -22,9 +22,11 @@
 //               Technol. 206 (2011) 269 (their model A); off when mu_r = 0.
 // The three parts are separate types that combine (NormalSpringDashpot, TangentialSpring,
 // RollingResistance); LinearSpringDashpot is their sum and satisfies the ContactLaw concept
-// that the contact loop (force_loop.hpp) is written against.
+// that the contact loop (force_loop.hpp) is written against. The per-contact arithmetic is
+// inline here, so that the loop compiles it into its own body.
 #pragma once
 
+#include <cmath>
 #include <concepts>
 
 #include "peptkit/sim/particles.hpp"
@@ -82,19 +84,48 @@ struct TangentialSpring {
     double stiffness_per_mass;  // 2/7 of the normal one
     double damping_per_mass;
     double dt;
-    Vec3 force(const ContactInput& in, const Vec3& v_t, double f_n, ContactHistory& h) const;
+    Vec3 force(const ContactInput& in, const Vec3& v_t, double f_n, ContactHistory& h) const {
+        // Keep the spring in the tangent plane as the normal turns, with its length.
+        const double before = h.xi.squaredNorm();
+        h.xi -= in.normal * in.normal.dot(h.xi);
+        const double after = h.xi.squaredNorm();
+        if (after > 0.0) h.xi *= std::sqrt(before / after);
+        h.xi += v_t * dt;
+        const double k = in.reduced_mass * stiffness_per_mass;
+        const double g = in.reduced_mass * damping_per_mass;
+        Vec3 f = -k * h.xi - g * v_t;
+        const double cap = in.friction * f_n;
+        const double f2 = f.squaredNorm();
+        if (f2 > cap * cap) {
+            f *= cap / std::sqrt(f2);  // f2 > 0 here
+            h.xi = -(f + g * v_t) / k;
+        }
+        return f;
+    }
 };
 
 struct RollingResistance {
     double coefficient;  // mu_r, dimensionless
-    Vec3 torque(const ContactInput& in, double f_n) const;
+    Vec3 torque(const ContactInput& in, double f_n) const {
+        const double w2 = in.rolling_velocity.squaredNorm();
+        if (coefficient == 0.0 || w2 == 0.0) return Vec3::Zero();
+        return -coefficient * in.radius * f_n / std::sqrt(w2) * in.rolling_velocity;
+    }
 };
 
 class LinearSpringDashpot {
   public:
     // Throws ParameterError for t_c <= 0, e outside (0, 1], mu_r < 0, dt <= 0.
     explicit LinearSpringDashpot(const ContactParameters& p);
-    ContactForce operator()(const ContactInput& in, ContactHistory& h) const;
+    ContactForce operator()(const ContactInput& in, ContactHistory& h) const {
+        const double v_dot_n = in.velocity.dot(in.normal);
+        const double f_n = normal_.magnitude(in, -v_dot_n);
+        const Vec3 v_t = in.velocity - v_dot_n * in.normal;
+        ContactForce out;
+        out.force = f_n * in.normal + tangential_.force(in, v_t, f_n, h);
+        out.rolling_torque = rolling_.torque(in, f_n);
+        return out;
+    }
 
     const NormalSpringDashpot& normal() const { return normal_; }
     const TangentialSpring& tangential() const { return tangential_; }
