@@ -1,7 +1,9 @@
 #include "peptkit/sim/dem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include "force_loop.hpp"
 #include "peptkit/core/error.hpp"
@@ -35,6 +37,9 @@ struct Dem<W>::Impl {
     DemState state;
     std::vector<PairSlot> slot;
     double dt, period;
+    // Which particles may touch a wall before the next rebuild (mark_near_walls()); empty: all.
+    std::vector<std::uint8_t> near_wall;
+    double near_angle = 0.0, near_angle_limit = 0.0;  // rad, the drum's angle at the marking
 
     Impl(W w, Particles particles, const DemConfig& c, std::int64_t first_step)
         : walls(std::move(w)),
@@ -49,41 +54,78 @@ struct Dem<W>::Impl {
         state.time = static_cast<double>(first_step) * dt;
         state.wall_memory.assign(p.size(), WallMemory{});
         check_positions();
-        list.build(p.position, p.radius, period);
-        forces();
+        build_list();
+        forces(0.0);
     }
 
     ForceLoop<LinearSpringDashpot, W> loop() const {
         return {law, walls, motion, config.friction, config.wall_friction, period};
     }
 
-    void forces() {
-        const auto l = loop();
-        l.pairs(p, list, slot);
-        l.gather(p, list, slot, state.wall_memory, state.time);
+    // Forces and torques at the present time, then the half kick half_step (0: none).
+    void forces(double half_step) {
+        if (!near_wall.empty() &&
+            std::abs(motion.angle(state.time) - near_angle) > near_angle_limit) {
+            near_wall.clear();  // the drum turned too far since the marking
+        }
+        loop().forces(p, list, slot, state.wall_memory, near_wall, state.time, half_step);
     }
 
-    void kick() {
+    void build_list() {
+        list.build(p.position, p.radius, period);
+        mark_near_walls();
+    }
+
+    // Until the next rebuild a particle moves less than skin/2 from where it is now, and its
+    // radius grows by less than skin/4 (step()); the drum (walls mode) turns under it by less
+    // than skin/4 while near_angle_limit holds (forces()). So a particle with no wall contact
+    // at radius r + skin (and a hair more, for rounding) cannot touch a wall until then, and
+    // its wall query is skipped: the forces are the same as with every wall queried.
+    // A mesh answers queries quickly only up to the largest particle radius (its cell grid;
+    // mesh_walls.hpp): beyond it every triangle is scanned, so its particles are not marked.
+    void mark_near_walls() {
+        if constexpr (std::is_same_v<W, MeshWalls>) return;
+        const auto n = static_cast<std::ptrdiff_t>(p.size());
+        near_wall.resize(p.size());
+        const double reach = list.skin() * (1.0 + 1e-6);
+        const ZRotation to_drum = motion.to_drum(state.time);
+        double axis_distance = 0.0;
+#pragma omp parallel for schedule(static) \
+    reduction(max                         \
+              : axis_distance) if (n >= parallel_min_particles)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            const Vec3 x = p.position.col(i);
+            WallContacts found;
+            walls.contacts(to_drum(x), p.radius[i] + reach, found);
+            near_wall[static_cast<std::size_t>(i)] = found.size > 0 ? 1 : 0;
+            axis_distance = std::max(axis_distance, std::hypot(x.x(), x.y()));
+        }
+        near_angle = motion.angle(state.time);
+        // A turn by a moves a point at distance d from the axis by less than a d.
+        near_angle_limit = motion.mode() == RotationMode::walls && axis_distance > 0.0
+                               ? 0.25 * list.skin() / axis_distance * (1.0 - 1e-6)
+                               : HUGE_VAL;
+    }
+
+    // The opening half kick and the drift; whether some particle moved too far for the list.
+    bool kick_drift() {
         const auto n = static_cast<std::ptrdiff_t>(p.size());
         const double h = 0.5 * dt;
-#pragma omp parallel for schedule(static)
+        const bool listed = list.builds() > 0 && list.particles() == p.size();
+        int moved = listed ? 0 : 1;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= parallel_min_particles)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             p.velocity.col(i) += (h * p.inv_mass[i]) * p.force.col(i);
             p.angular_velocity.col(i) += (h * p.inv_inertia[i]) * p.torque.col(i);
-        }
-    }
-
-    void drift() {
-        const auto n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
             p.position.col(i) += dt * p.velocity.col(i);
             if (period > 0.0) {
                 double& z = p.position(2, i);
                 z -= period * std::floor(z / period);
                 if (z >= period) z -= period;  // -tiny wraps to period exactly
             }
+            if (listed) moved |= list.moved_too_far(i, p.position.col(i)) ? 1 : 0;
         }
+        return moved != 0;
     }
 
     void grow() {
@@ -125,20 +167,18 @@ struct Dem<W>::Impl {
     }
 
     void step() {
-        kick();
-        drift();
+        const bool moved = kick_drift();
         ++state.step;
         state.time = static_cast<double>(state.first_step + state.step) * dt;
         grow();
-        if (state.grown_since_build > 0.25 * list.skin() || list.needs_rebuild(p.position)) {
+        if (state.grown_since_build > 0.25 * list.skin() || moved) {
             check_positions();
-            list.build(p.position, p.radius, period);
+            build_list();
             state.grown_since_build = 0.0;
         } else if (state.step % check_interval == 0) {
             check_positions();
         }
-        forces();
-        kick();
+        forces(0.5 * dt);
     }
 };
 
@@ -215,6 +255,7 @@ template <WallShape W>
 void Dem<W>::restore(Particles particles, DemState state) {
     impl_->p = std::move(particles);
     impl_->state = std::move(state);
+    impl_->near_wall.clear();  // every wall queried until the next rebuild marks them again
     // The forces and torques were saved with the particles: recomputing them here would use
     // the velocities of the full step, not of the half step they came from, and advance the
     // springs twice.
