@@ -110,7 +110,6 @@ axial = "walls"
 shape = "circle"
 circumradius = )" +
            std::to_string(radius) + R"(
-angle = 0.0
 width = )" +
            std::to_string(width) +
            R"(
