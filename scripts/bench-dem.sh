@@ -18,7 +18,8 @@
 #
 #   BUILD_DIR  a build with sim-tracer (default build)
 #   RUNS       runs per case (default 3); the median is reported. One thread (one process) is
-#              pinned to one core.
+#              pinned to one core. On a loaded machine, OMP_WAIT_POLICY=passive in the
+#              environment keeps peptkit's waiting threads from spinning on a shared core.
 # Prints a Markdown table: case, median wall time, whole-process M particle-steps/s (particles
 # x 50,000 steps / wall time), the engine's own figure (peptkit's summary; LIGGGHTS's loop times
 # while settling / while turning), peak memory, and the wall time over peptkit's on 1 thread.
