@@ -1,6 +1,6 @@
 add_executable(sim-tracer main.cpp accuracy_command.cpp lors_command.cpp physics_options.cpp
                           mesh_command.cpp run_command.cpp
-                          scanner_options.cpp score_command.cpp)
+                          scanner_options.cpp score_command.cpp validate_command.cpp)
 target_link_libraries(sim-tracer PRIVATE peptkit::app peptkit::forward peptkit::studies
                                          peptkit::fields
                                          peptkit::sim)

@@ -4,6 +4,7 @@
 //              [--seed S] [scanner, placement and physics options]
 //   sim-tracer score LOCATIONS TRACKS [scanner and placement options]
 //   sim-tracer accuracy [--activities 1,10,30] [--speeds 0.1,1] [--png FIG] [--table FILE]
+//   sim-tracer validate [--png DIR] [--table FILE]
 //   sim-tracer run SCENARIO.toml -o SIM.h5 [--lors LORS] [--seed S] [--duration SECONDS]
 //              [--checkpoint FILE] [--resume FILE] [--print] [scanner options for --lors]
 //   sim-tracer mesh SCENARIO.toml -o DRUM.stl [--ascii] [--circle-segments N]
@@ -22,6 +23,7 @@
 #include "peptkit/core/version.hpp"
 #include "run_command.hpp"
 #include "score_command.hpp"
+#include "validate_command.hpp"
 
 // Cairo's text (figures of `accuracy --png`) loads fontconfig's configuration once for the
 // life of the process, which LeakSanitizer reports as a leak: suppressed (read only under LSan).
@@ -46,6 +48,8 @@ int main(int argc, char** argv) {
     const CLI::App* score = add_score_command(app, sc);
     AccuracyCommand ac;
     const CLI::App* accuracy = add_accuracy_command(app, ac);
+    ValidateCommand vc;
+    const CLI::App* validate = add_validate_command(app, vc);
     MeshCommand mc;
     const CLI::App* mesh = add_mesh_command(app, mc);
     RunCommand rc;
@@ -55,6 +59,7 @@ int main(int argc, char** argv) {
         if (*lors) return run_lors(lc);
         if (*score) return run_score(sc);
         if (*accuracy) return run_accuracy(ac);
+        if (*validate) return run_validate(vc);
         if (*run) return run_run(rc);
         if (*mesh) return run_mesh(mc);
     });

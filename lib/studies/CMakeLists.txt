@@ -1,6 +1,8 @@
-# peptkit_studies: studies that chain the stages (track -> scanner model -> locations -> error).
+# peptkit_studies: studies that chain the stages (track -> scanner model -> locations -> error;
+# the DEM against its closed forms).
 peptkit_library(studies
     SOURCES
         src/accuracy.cpp
         src/accuracy_report.cpp
-    PUBLIC peptkit::locate peptkit::forward peptkit::fields)
+        src/dem_validation.cpp
+    PUBLIC peptkit::locate peptkit::forward peptkit::fields peptkit::sim)

@@ -12,7 +12,7 @@ declare -A allowed=(
     [forward]="core"
     [fields]="core"
     [sim]="core"
-    [studies]="core locate forward fields"
+    [studies]="core locate forward fields sim"
 )
 bad=0
 for target in "${!allowed[@]}"; do

@@ -1,0 +1,45 @@
+#include "validate_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "peptkit/app/threads_option.hpp"
+#include "peptkit/core/error.hpp"
+#include "peptkit/core/write_text_file.hpp"
+#include "peptkit/studies/dem_validation.hpp"
+
+namespace peptkit::sim_tracer {
+
+CLI::App* add_validate_command(CLI::App& app, ValidateCommand& c) {
+    auto* validate = app.add_subcommand(
+        "validate",
+        "the DEM against closed-form answers (free fall, bounces off a floor, a pentagon face "
+        "and its mesh, rebound against restitution, sliding to rolling, an elastic gas, a "
+        "collision); prints a Markdown table (docs/dem.md)");
+    validate->add_option("--png", c.png, "write the figures into this folder (dem-*.png)");
+    validate->add_option("--table", c.table, "write the table to this file too");
+    app::add_threads_option(*validate, c.threads,
+                            "threads (0: all cores; default 1: the cases are small, and the "
+                            "result is the same on any number)");
+    return validate;
+}
+
+void run_validate(const ValidateCommand& c) {
+    app::use_threads(c.threads);
+    if (!c.png.empty() && !std::filesystem::is_directory(c.png))
+        throw OutputError(c.png + ": not a folder (--png takes the folder of the figures)");
+    const sim::DemValidation v = sim::run_dem_validation();
+    const std::string table = sim::dem_validation_table(v);
+    std::fputs(table.c_str(), stdout);
+    const std::string provenance = sim::dem_validation_provenance();
+    // In the table's file as a Markdown comment (not shown where the table is rendered).
+    if (!c.table.empty())
+        write_text_file(c.table, table + "\n<!-- provenance\n" + provenance + "-->\n");
+    if (!c.png.empty()) {
+        for (const sim::NamedChart& f : sim::dem_validation_charts(v))
+            f.chart.write_png((std::filesystem::path(c.png) / f.file).string(), 800, 560,
+                              provenance);
+    }
+}
+
+}  // namespace peptkit::sim_tracer

@@ -1,0 +1,610 @@
+#include "peptkit/studies/dem_validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdint>
+#include <cstdio>
+#include <numbers>
+#include <utility>
+
+#include "peptkit/core/markdown_table.hpp"
+#include "peptkit/core/number_format.hpp"
+#include "peptkit/core/provenance.hpp"
+#include "peptkit/core/random.hpp"
+#include "peptkit/sim/box_walls.hpp"
+#include "peptkit/sim/dem.hpp"
+#include "peptkit/sim/drum_mesh.hpp"
+#include "peptkit/sim/mesh_walls.hpp"
+#include "peptkit/sim/section_drum.hpp"
+
+namespace peptkit::sim {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double density = 2500.0;  // kg/m^3, glass
+constexpr double radius = 0.002;    // m
+// The bounces.
+constexpr double bounce_tc = 1e-4, bounce_dt = bounce_tc / 1000.0, bounce_speed = 1.0;
+constexpr double bounce_e = 0.8;
+// The Letter's pentagon.
+constexpr double pentagon_circumradius = 0.0595, pentagon_width = 0.011;
+// Sliding to rolling.
+constexpr double rolling_tc = 5e-4, rolling_dt = rolling_tc / 50.0, rolling_speed = 0.5;
+constexpr double rolling_mu = 0.3, gravity = 9.81;
+// The elastic gas.
+constexpr double gas_tc = 1e-4, gas_dt = gas_tc / 100.0, gas_box = 0.03;
+constexpr int gas_particles = 200, gas_steps = 10000, gas_record = 100;
+// Free fall.
+constexpr double fall_dt = 1e-5, fall_height = 0.5;
+constexpr int fall_steps = 30000;
+// The collision of a 4 mm and a 2.5 mm bead.
+constexpr double collision_tc = 1e-4, collision_dt = collision_tc / 1000.0, collision_e = 0.8;
+constexpr int collision_steps = 3000;
+
+[[gnu::format(printf, 1, 2)]] std::string text(const char* format, ...) {
+    char buffer[200];
+    std::va_list args;
+    va_start(args, format);
+    std::vsnprintf(buffer, sizeof buffer, format, args);
+    va_end(args);
+    return buffer;
+}
+
+DemConfig config(double tc, double e, double mu, double dt, double g) {
+    DemConfig c;
+    c.contact.contact_time = tc;
+    c.contact.restitution = e;
+    c.contact.dt = dt;
+    c.friction = mu;
+    c.wall_friction = mu;
+    c.motion_spec.gravity = g;
+    c.motion_spec.omega = 0.0;
+    return c;
+}
+
+Particles one_sphere(const Vec3& x, const Vec3& v) {
+    Particles p;
+    p.resize(1);
+    p.set_sphere(0, radius, density);
+    p.position.col(0) = x;
+    p.velocity.col(0) = v;
+    return p;
+}
+
+// The damped oscillator of a normal contact entered at v0 (the header comment), with the free
+// flight after the force vanishes at t*.
+class Oscillator {
+  public:
+    Oscillator(double tc, double e, double v0) : v0_(v0) {
+        const double ln_e = std::log(e);
+        K_ = (pi * pi + ln_e * ln_e) / (tc * tc);
+        G_ = -2.0 * ln_e / tc;
+        eta_ = G_ / 2.0;
+        w_ = pi / tc;
+        t_star_ = (pi - std::atan2(G_ * w_, K_ - G_ * eta_)) / w_;
+    }
+    double stiffness() const { return K_; }
+    double t_star() const { return t_star_; }
+    double rebound_speed() const { return -rate(t_star_); }
+    double overlap(double t) const {
+        if (t <= 0.0) return 0.0;
+        if (t < t_star_) return oscillation(t);
+        return std::max(0.0, oscillation(t_star_) + rate(t_star_) * (t - t_star_));
+    }
+    double rate(double t) const {
+        if (t <= 0.0) return v0_;
+        const double s = std::min(t, t_star_);
+        return v0_ * std::exp(-eta_ * s) * (std::cos(w_ * s) - eta_ / w_ * std::sin(w_ * s));
+    }
+    // f_n / m.
+    double force_per_mass(double t) const {
+        if (t <= 0.0 || t >= t_star_) return 0.0;
+        return std::max(0.0, K_ * overlap(t) + G_ * rate(t));
+    }
+
+  private:
+    double oscillation(double t) const { return v0_ / w_ * std::exp(-eta_ * t) * std::sin(w_ * t); }
+    double v0_, K_, G_, eta_, w_, t_star_;
+};
+
+double relative(double simulated, double expected) {
+    return std::abs(simulated - expected) / std::abs(expected);
+}
+
+// The largest deviation of a curve over its expected peak; the two peaks.
+ValidationRow curve_row(std::string name, const ValidationSeries& s, double scale) {
+    ValidationRow r;
+    r.name = std::move(name);
+    double deviation = 0.0;
+    for (std::size_t k = 0; k < s.t.size(); ++k) {
+        r.expected = std::max(r.expected, s.expected[k]);
+        r.simulated = std::max(r.simulated, s.simulated[k]);
+        deviation = std::max(deviation, std::abs(s.simulated[k] - s.expected[k]));
+    }
+    r.relative_error = deviation / r.expected;
+    r.expected *= scale;
+    r.simulated *= scale;
+    return r;
+}
+
+ValidationRow value_row(std::string name, double expected, double simulated) {
+    return {std::move(name), expected, simulated, relative(simulated, expected)};
+}
+
+struct Bounce {
+    double rebound = 0.0;   // m/s, along the wall's normal
+    double duration = 0.0;  // s, the middle of the step in which the force vanished
+    ValidationSeries overlap, force;
+};
+
+// A sphere touching the wall at face_point (normal: the wall's unit inward normal) at t = 0,
+// moving into it at bounce_speed, no gravity.
+template <WallShape W>
+Bounce bounce(W walls, const Vec3& face_point, const Vec3& normal, double e, bool record) {
+    Dem<W> dem(std::move(walls), one_sphere(face_point + radius * normal, -bounce_speed * normal),
+               config(bounce_tc, e, 0.5, bounce_dt, 0.0));
+    const Oscillator osc(bounce_tc, e, bounce_speed);
+    const double mass = dem.particles().mass[0];
+    const auto steps = static_cast<std::int64_t>(std::llround(1.2 * bounce_tc / bounce_dt));
+    Bounce b;
+    for (std::int64_t k = 0; k < steps; ++k) {
+        dem.step();
+        const double t = dem.time();
+        const Vec3 x = dem.particles().position.col(0);
+        const double f = Vec3(dem.particles().force.col(0)).dot(normal);
+        if (b.duration == 0.0 && f == 0.0) b.duration = t - 0.5 * bounce_dt;
+        if (record) {
+            b.overlap.t.push_back(t);
+            b.overlap.simulated.push_back(std::max(0.0, radius - (x - face_point).dot(normal)));
+            b.overlap.expected.push_back(osc.overlap(t));
+            b.force.t.push_back(t);
+            b.force.simulated.push_back(f);
+            b.force.expected.push_back(mass * osc.force_per_mass(t));
+        }
+    }
+    b.rebound = Vec3(dem.particles().velocity.col(0)).dot(normal);
+    return b;
+}
+
+// The Letter's pentagon drum between end walls, still, without gravity.
+DrumSpec pentagon_drum() {
+    DrumSpec spec;
+    spec.omega = 0.0;
+    spec.gravity = 0.0;
+    spec.axial = AxialBoundary::walls;
+    SectionSpec s;
+    s.shape = SectionShape::polygon;
+    s.n = 5;
+    s.circumradius = pentagon_circumradius;
+    s.width = pentagon_width;
+    spec.sections = {s};
+    return spec;
+}
+
+// The middle of the pentagon's edge 1 (its lower left face) at mid-width, and its inward normal.
+std::pair<Vec3, Vec3> pentagon_face(const SectionDrum& drum) {
+    const CrossSection& cs = drum.section(0);
+    const Vec2 a = cs.vertices()[1], b = cs.vertices()[2];
+    const Vec2 t = (b - a).normalized();
+    const Vec2 m = 0.5 * (a + b);
+    return {Vec3(m.x(), m.y(), 0.5 * pentagon_width), Vec3(-t.y(), t.x(), 0.0)};
+}
+
+struct Walls {
+    SectionDrum drum{pentagon_drum()};
+    std::pair<Vec3, Vec3> face = pentagon_face(drum);
+    BoxWalls box{Vec3(-0.05, 0.0, -0.05), Vec3(0.05, 0.05, 0.05)};
+    Bounce on_box(double e, bool record) const {
+        return bounce(box, Vec3::Zero(), Vec3::UnitY(), e, record);
+    }
+    Bounce on_pentagon(double e, bool record) const {
+        return bounce(drum, face.first, face.second, e, record);
+    }
+    Bounce on_mesh(double e, bool record) const {
+        return bounce(MeshWalls(drum_mesh(pentagon_drum()), radius), face.first, face.second, e,
+                      record);
+    }
+};
+
+void bounces(DemValidation& v) {
+    const Walls walls;
+    const Oscillator osc(bounce_tc, bounce_e, bounce_speed);
+    const Bounce box = walls.on_box(bounce_e, true);
+    const Bounce pentagon = walls.on_pentagon(bounce_e, true);
+    const Bounce mesh = walls.on_mesh(bounce_e, true);
+    v.overlap_box = box.overlap;
+    v.overlap_pentagon = pentagon.overlap;
+    v.overlap_mesh = mesh.overlap;
+    v.force_box = box.force;
+    v.rows.push_back(
+        curve_row("bounce off the box floor, e = 0.8: overlap delta(t) (um)", box.overlap, 1e6));
+    v.rows.push_back(
+        curve_row("bounce off the box floor, e = 0.8: normal force f_n(t) (N)", box.force, 1.0));
+    v.rows.push_back(value_row("bounce off the box floor, e = 0.8: contact duration t* (us)",
+                               osc.t_star() * 1e6, box.duration * 1e6));
+    v.rows.push_back(value_row("bounce off the box floor, e = 0.8: rebound speed (m/s)",
+                               osc.rebound_speed(), box.rebound));
+    v.rows.push_back(curve_row("bounce off a pentagon face (analytic drum): overlap delta(t) (um)",
+                               pentagon.overlap, 1e6));
+    v.rows.push_back(value_row("bounce off a pentagon face (analytic drum): rebound speed (m/s)",
+                               osc.rebound_speed(), pentagon.rebound));
+    v.rows.push_back(curve_row(
+        "bounce off a pentagon face (mesh, on a seam): overlap delta(t) (um)", mesh.overlap, 1e6));
+    v.rows.push_back(value_row("bounce off a pentagon face (mesh, on a seam): rebound speed (m/s)",
+                               osc.rebound_speed(), mesh.rebound));
+
+    // The rebound ratio against e: the worst of the ten values for each wall.
+    struct Worst {
+        double e = 0, expected = 0, simulated = 0, error = -1;
+        void add(double e_, double x, double s) {
+            if (relative(s, x) > error) *this = {e_, x, s, relative(s, x)};
+        }
+    } worst_box, worst_pentagon, worst_mesh;
+    for (int k = 1; k <= 10; ++k) {
+        const double e = 0.1 * k;
+        const double expected = Oscillator(bounce_tc, e, 1.0).rebound_speed();
+        const double b = walls.on_box(e, false).rebound / bounce_speed;
+        const double p = walls.on_pentagon(e, false).rebound / bounce_speed;
+        const double m = walls.on_mesh(e, false).rebound / bounce_speed;
+        v.restitution.push_back(e);
+        v.ratio_box.push_back(b);
+        v.ratio_pentagon.push_back(p);
+        v.ratio_mesh.push_back(m);
+        worst_box.add(e, expected, b);
+        worst_pentagon.add(e, expected, p);
+        worst_mesh.add(e, expected, m);
+    }
+    for (int k = 1; k <= 100; ++k) {
+        const double e = 0.01 * k;
+        v.closed_form_e.push_back(e);
+        v.closed_form_ratio.push_back(Oscillator(bounce_tc, e, 1.0).rebound_speed());
+    }
+    auto worst_row = [&](const char* wall, const Worst& w) {
+        v.rows.push_back(value_row(
+            text("rebound speed ratio, e = 0.1 .. 1, %s: the worst (e = %.1f)", wall, w.e),
+            w.expected, w.simulated));
+    };
+    worst_row("box floor", worst_box);
+    worst_row("pentagon face", worst_pentagon);
+    worst_row("pentagon mesh", worst_mesh);
+}
+
+void rolling(DemValidation& v) {
+    const double K = (pi * pi + std::pow(std::log(0.8), 2)) / (rolling_tc * rolling_tc);
+    const double t_roll = 2.0 / 7.0 * rolling_speed / (rolling_mu * gravity);
+    const BoxWalls box(Vec3(-10, 0, -1), Vec3(10, 1, 1));
+    // Resting on the floor at its equilibrium overlap g / K.
+    Dem<BoxWalls> dem(box, one_sphere(Vec3(0, radius - gravity / K, 0), Vec3(rolling_speed, 0, 0)),
+                      config(rolling_tc, 0.8, rolling_mu, rolling_dt, gravity));
+    auto expected_v = [&](double t) {
+        return t < t_roll ? rolling_speed - rolling_mu * gravity * t : 5.0 / 7.0 * rolling_speed;
+    };
+    auto expected_wr = [&](double t) {
+        return t < t_roll ? 2.5 * rolling_mu * gravity * t : 5.0 / 7.0 * rolling_speed;
+    };
+    const auto steps = static_cast<std::int64_t>(std::llround(2.0 * t_roll / rolling_dt));
+    const auto half = static_cast<std::int64_t>(std::llround(0.5 * t_roll / rolling_dt));
+    auto record = [&] {
+        const double t = dem.time();
+        v.rolling_v.t.push_back(t);
+        v.rolling_v.simulated.push_back(dem.particles().velocity(0, 0));
+        v.rolling_v.expected.push_back(expected_v(t));
+        v.rolling_wr.t.push_back(t);
+        v.rolling_wr.simulated.push_back(-dem.particles().angular_velocity(2, 0) * radius);
+        v.rolling_wr.expected.push_back(expected_wr(t));
+    };
+    record();
+    for (std::int64_t k = 1; k <= steps; ++k) {
+        dem.step();
+        if (k == half) {
+            v.rows.push_back(value_row("sliding to rolling, mu = 0.3: v at t_roll / 2 (m/s)",
+                                       expected_v(dem.time()), dem.particles().velocity(0, 0)));
+            v.rows.push_back(value_row("sliding to rolling, mu = 0.3: w r at t_roll / 2 (m/s)",
+                                       expected_wr(dem.time()),
+                                       -dem.particles().angular_velocity(2, 0) * radius));
+        }
+        if (k % 20 == 0) record();
+    }
+    v.rolling_v0 = rolling_speed;
+    v.rolling_time = t_roll;
+    v.rows.push_back(value_row("sliding to rolling, mu = 0.3: v at 2 t_roll, 5/7 v0 (m/s)",
+                               5.0 / 7.0 * rolling_speed, dem.particles().velocity(0, 0)));
+    v.rows.push_back(value_row("sliding to rolling, mu = 0.3: w r at 2 t_roll, 5/7 v0 (m/s)",
+                               5.0 / 7.0 * rolling_speed,
+                               -dem.particles().angular_velocity(2, 0) * radius));
+}
+
+// Kinetic energy plus the springs' energy 1/2 k_n delta^2 of every contact (e = 1, mu = 0:
+// no damping, no tangential force), k_n = m K with m the pair's reduced mass (a wall's: m_i).
+double gas_energy(const Particles& s, double K) {
+    const auto n = static_cast<Eigen::Index>(s.size());
+    double e = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        e += 0.5 * s.mass[i] * s.velocity.col(i).squaredNorm();
+        for (Eigen::Index j = i + 1; j < n; ++j) {
+            const double d =
+                s.radius[i] + s.radius[j] - (s.position.col(i) - s.position.col(j)).norm();
+            if (d > 0.0) e += 0.5 * s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]) * K * d * d;
+        }
+        for (int a = 0; a < 3; ++a) {
+            const double lo = s.radius[i] - s.position(a, i);
+            const double hi = s.position(a, i) + s.radius[i] - gas_box;
+            if (lo > 0.0) e += 0.5 * s.mass[i] * K * lo * lo;
+            if (hi > 0.0) e += 0.5 * s.mass[i] * K * hi * hi;
+        }
+    }
+    return e;
+}
+
+void gas(DemValidation& v) {
+    Particles p;
+    p.resize(gas_particles);
+    Rng rng(7);
+    for (int i = 0; i < gas_particles; ++i) {
+        p.set_sphere(static_cast<std::size_t>(i), i % 2 ? 0.002 : 0.00125, density);
+        p.position.col(i) =
+            Vec3(0.005 * (i % 6) + 0.003, 0.005 * ((i / 6) % 6) + 0.003, 0.005 * (i / 36) + 0.003);
+        p.velocity.col(i) = Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+    }
+    const double K = pi * pi / (gas_tc * gas_tc);
+    const double e0 = gas_energy(p, K);
+    Dem<BoxWalls> dem(BoxWalls(Vec3::Zero(), Vec3::Constant(gas_box)), p,
+                      config(gas_tc, 1.0, 0.0, gas_dt, 0.0));
+    double worst = e0;
+    v.energy.t.push_back(0.0);
+    v.energy.simulated.push_back(0.0);
+    v.energy.expected.push_back(0.0);
+    for (int k = 0; k < gas_steps; k += gas_record) {
+        dem.run(gas_record);
+        const double e = gas_energy(dem.particles(), K);
+        if (std::abs(e - e0) > std::abs(worst - e0)) worst = e;
+        v.energy.t.push_back(dem.time());
+        v.energy.simulated.push_back((e - e0) / e0);
+        v.energy.expected.push_back(0.0);
+    }
+    v.rows.push_back(value_row(
+        "elastic frictionless gas, 200 spheres, 10^4 steps: energy, the farthest from E0 (J)", e0,
+        worst));
+}
+
+void free_fall(DemValidation& v) {
+    const BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
+    Dem<BoxWalls> dem(box, one_sphere(Vec3(0, fall_height, 0), Vec3(0.1, 0, 0)),
+                      config(1e-4, 0.8, 0.5, fall_dt, gravity));
+    auto height = [](double t) { return fall_height - 0.5 * gravity * t * t; };
+    v.fall.t.push_back(0.0);
+    v.fall.simulated.push_back(fall_height);
+    v.fall.expected.push_back(fall_height);
+    for (int k = 0; k < fall_steps; k += 1000) {
+        dem.run(1000);
+        v.fall.t.push_back(dem.time());
+        v.fall.simulated.push_back(dem.particles().position(1, 0));
+        v.fall.expected.push_back(height(dem.time()));
+    }
+    const double t = dem.time();
+    v.rows.push_back(value_row("free fall, 0.3 s: height y0 - g t^2 / 2 (m)", height(t),
+                               dem.particles().position(1, 0)));
+    v.rows.push_back(value_row("free fall, 0.3 s: velocity -g t (m/s)", -gravity * t,
+                               dem.particles().velocity(1, 0)));
+}
+
+void collision(DemValidation& v) {
+    Particles p;
+    p.resize(2);
+    p.set_sphere(0, 0.002, density);
+    p.set_sphere(1, 0.00125, density);
+    p.position.col(0) = Vec3(-0.00205, 0, 0);
+    p.position.col(1) = Vec3(0.0013, 0, 0);
+    p.velocity.col(0) = Vec3(0.7, 0, 0);
+    p.velocity.col(1) = Vec3(-0.5, 0, 0);
+    const double m0 = p.mass[0], m1 = p.mass[1], total = m0 + m1;
+    const double momentum = m0 * 0.7 + m1 * -0.5, v_cm = momentum / total;
+    const double approach = 1.2;
+    const double t0 = (0.0013 + 0.00205 - 0.00325) / approach;  // the first touch
+    const Oscillator osc(collision_tc, collision_e, approach);
+    // The relative velocity v1 - v0 = -delta'.
+    auto relative_velocity = [&](double t) { return -osc.rate(t - t0); };
+    const BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
+    Dem<BoxWalls> dem(box, p, config(collision_tc, collision_e, 0.5, collision_dt, 0.0));
+    for (int k = 1; k <= collision_steps; ++k) {
+        dem.step();
+        if (k % 10 != 0) continue;
+        const double t = dem.time();
+        const double u = relative_velocity(t);
+        v.collision_first.t.push_back(t);
+        v.collision_first.simulated.push_back(dem.particles().velocity(0, 0));
+        v.collision_first.expected.push_back(v_cm - m1 / total * u);
+        v.collision_second.t.push_back(t);
+        v.collision_second.simulated.push_back(dem.particles().velocity(0, 1));
+        v.collision_second.expected.push_back(v_cm + m0 / total * u);
+    }
+    const Particles& q = dem.particles();
+    v.rows.push_back(value_row("two spheres head on (4 and 2.5 mm), e = 0.8: momentum (kg m/s)",
+                               momentum, m0 * q.velocity(0, 0) + m1 * q.velocity(0, 1)));
+    v.rows.push_back(
+        value_row("two spheres head on (4 and 2.5 mm), e = 0.8: separation speed (m/s)",
+                  osc.rebound_speed(), q.velocity(0, 1) - q.velocity(0, 0)));
+}
+
+// Every `every`-th point of a series from `first`, scaled, as markers only.
+plot::Series markers(std::string label, const std::vector<double>& t, const std::vector<double>& y,
+                     std::size_t every, std::size_t first, double tx, double ty) {
+    plot::Series s{std::move(label), {}, {}, false, true};
+    for (std::size_t k = first; k < t.size(); k += every) {
+        s.x.push_back(t[k] * tx);
+        s.y.push_back(y[k] * ty);
+    }
+    return s;
+}
+
+plot::Series line(std::string label, std::vector<double> x, std::vector<double> y) {
+    return plot::Series{std::move(label), std::move(x), std::move(y), true, false};
+}
+
+// A closed form drawn as a line through `points` times over [t0, t1].
+template <class F>
+plot::Series curve(std::string label, double t0, double t1, int points, double tx, F f) {
+    std::vector<double> x, y;
+    for (int k = 0; k <= points; ++k) {
+        const double t = t0 + (t1 - t0) * k / points;
+        x.push_back(t * tx);
+        y.push_back(f(t));
+    }
+    return line(std::move(label), std::move(x), std::move(y));
+}
+
+}  // namespace
+
+DemValidation run_dem_validation() {
+    DemValidation v;
+    free_fall(v);
+    bounces(v);
+    rolling(v);
+    gas(v);
+    collision(v);
+    return v;
+}
+
+std::string dem_validation_table(const DemValidation& v) {
+    MarkdownTable table({"case", "expected", "simulated", "relative error"});
+    for (const ValidationRow& r : v.rows) {
+        table.add_row({r.name, text("%.7g", r.expected), text("%.7g", r.simulated),
+                       text("%.1e", r.relative_error)});
+    }
+    return table.str();
+}
+
+std::string dem_validation_provenance() {
+    return provenance_text(
+        "sim-tracer validate", {},
+        {{"spheres", "glass, 2500 kg/m^3, radius 2 mm (collision: 2 and 1.25 mm)"},
+         {"bounces", "1 m/s, t_c = 1e-4 s, dt = t_c / 1000, no gravity; e = 0.8 and 0.1 .. 1"},
+         {"pentagon", "circumradius 59.5 mm, width 11 mm, the face of edge 1 at mid-width"},
+         {"rolling", "v0 = 0.5 m/s, mu = 0.3, g = 9.81 m/s^2, t_c = 5e-4 s, dt = t_c / 50"},
+         {"gas", "200 spheres in a 30 mm box, e = 1, mu = 0, t_c = 1e-4 s, dt = t_c / 100, seed 7"},
+         {"free fall", "0.3 s from 0.5 m, dt = 1e-5 s"},
+         {"collision", "0.7 and -0.5 m/s, e = 0.8, t_c = 1e-4 s, dt = t_c / 1000"}});
+}
+
+std::vector<NamedChart> dem_validation_charts(const DemValidation& v) {
+    std::vector<NamedChart> out;
+    const double us = 1e6, ms = 1e3;
+    const Oscillator osc(bounce_tc, bounce_e, bounce_speed);
+    const double t_end = v.overlap_box.t.empty() ? bounce_tc : v.overlap_box.t.back();
+    {
+        plot::Chart c;
+        c.title = "Bounce at 1 m/s, e = 0.8, t_c = 100 us: overlap against the closed form";
+        c.x.label = "time from the first touch (us)";
+        c.y.label = "overlap delta (um)";
+        c.y.min = 0.0;
+        c.add(curve("closed form v0/w exp(-eta t) sin(w t)", 0.0, t_end, 240, us,
+                    [&](double t) { return osc.overlap(t) * us; }));
+        c.add(markers("box floor", v.overlap_box.t, v.overlap_box.simulated, 60, 0, us, us));
+        c.add(markers("pentagon face (analytic drum)", v.overlap_pentagon.t,
+                      v.overlap_pentagon.simulated, 60, 20, us, us));
+        c.add(markers("pentagon face (mesh)", v.overlap_mesh.t, v.overlap_mesh.simulated, 60, 40,
+                      us, us));
+        out.push_back({"dem-bounce-overlap.png", std::move(c)});
+    }
+    {
+        plot::Chart c;
+        c.title = "Bounce at 1 m/s, e = 0.8: normal force, clipped at zero (leaves at t* < t_c)";
+        c.x.label = "time from the first touch (us)";
+        c.y.label = "normal force f_n (N)";
+        c.y.min = 0.0;
+        const double mass = density * 4.0 / 3.0 * pi * radius * radius * radius;
+        c.add(curve("closed form m max(0, K delta + G delta')", 0.0, t_end, 240, us,
+                    [&](double t) { return mass * osc.force_per_mass(t); }));
+        c.add(markers("box floor", v.force_box.t, v.force_box.simulated, 25, 0, us, 1.0));
+        out.push_back({"dem-bounce-force.png", std::move(c)});
+    }
+    {
+        plot::Chart c;
+        c.title = "Rebound speed ratio against the restitution e (1 m/s, t_c = 100 us)";
+        c.x.label = "restitution e";
+        c.y.label = "rebound speed / impact speed";
+        c.x.min = 0.0;
+        c.x.max = 1.05;
+        c.y.min = 0.0;
+        c.y.max = 1.05;
+        c.add(line("closed form -delta'(t*) / v0", v.closed_form_e, v.closed_form_ratio));
+        c.add(line("e (the force left unclipped)", {0.0, 1.0}, {0.0, 1.0}));
+        c.add(markers("box floor", v.restitution, v.ratio_box, 1, 0, 1.0, 1.0));
+        c.add(markers("pentagon face (analytic drum)", v.restitution, v.ratio_pentagon, 1, 0, 1.0,
+                      1.0));
+        c.add(markers("pentagon face (mesh)", v.restitution, v.ratio_mesh, 1, 0, 1.0, 1.0));
+        out.push_back({"dem-restitution.png", std::move(c)});
+    }
+    {
+        plot::Chart c;
+        c.title = "Sliding to rolling: v0 = 0.5 m/s, mu = 0.3; they meet at 5/7 v0";
+        c.x.label = "time (ms)";
+        c.y.label = "speed (m/s)";
+        c.y.min = 0.0;
+        const double t1 = v.rolling_v.t.empty() ? 0.1 : v.rolling_v.t.back();
+        const double t_roll = v.rolling_time, v0 = v.rolling_v0;
+        c.add(
+            line("v0 - mu g t", {0.0, t_roll * ms, t1 * ms}, {v0, 5.0 / 7.0 * v0, 5.0 / 7.0 * v0}));
+        c.add(
+            line("5/2 mu g t", {0.0, t_roll * ms, t1 * ms}, {0.0, 5.0 / 7.0 * v0, 5.0 / 7.0 * v0}));
+        c.add(markers("v, simulated", v.rolling_v.t, v.rolling_v.simulated, 12, 0, ms, 1.0));
+        c.add(markers("w r, simulated", v.rolling_wr.t, v.rolling_wr.simulated, 12, 6, ms, 1.0));
+        out.push_back({"dem-rolling.png", std::move(c)});
+    }
+    {
+        plot::Chart c;
+        c.title = "Elastic frictionless gas (200 spheres, e = 1, mu = 0, dt = t_c / 100)";
+        c.x.label = "time (ms)";
+        c.y.label = "(E - E0) / E0 (1e-6)";
+        std::vector<double> t, y;
+        for (std::size_t k = 0; k < v.energy.t.size(); ++k) {
+            t.push_back(v.energy.t[k] * ms);
+            y.push_back(v.energy.simulated[k] * 1e6);
+        }
+        c.add(plot::Series{"kinetic + spring energy, simulated", t, y, true, true});
+        out.push_back({"dem-energy.png", std::move(c)});
+    }
+    {
+        plot::Chart c;
+        c.title = "Free fall from 0.5 m (dt = 10 us)";
+        c.x.label = "time (s)";
+        c.y.label = "height (m)";
+        const double t1 = v.fall.t.empty() ? 0.3 : v.fall.t.back();
+        c.add(curve("y0 - g t^2 / 2", 0.0, t1, 120, 1.0,
+                    [](double t) { return fall_height - 0.5 * gravity * t * t; }));
+        c.add(markers("simulated", v.fall.t, v.fall.simulated, 1, 0, 1.0, 1.0));
+        out.push_back({"dem-free-fall.png", std::move(c)});
+    }
+    {
+        plot::Chart c;
+        c.title = "Head-on collision of a 4 mm and a 2.5 mm bead, e = 0.8";
+        c.x.label = "time (us)";
+        c.y.label = "velocity along the line of centres (m/s)";
+        c.add(line(
+            "closed form, 4 mm bead",
+            [&] {
+                std::vector<double> t;
+                for (double x : v.collision_first.t) t.push_back(x * us);
+                return t;
+            }(),
+            v.collision_first.expected));
+        c.add(line(
+            "closed form, 2.5 mm bead",
+            [&] {
+                std::vector<double> t;
+                for (double x : v.collision_second.t) t.push_back(x * us);
+                return t;
+            }(),
+            v.collision_second.expected));
+        c.add(markers("4 mm bead, simulated", v.collision_first.t, v.collision_first.simulated, 6,
+                      0, us, 1.0));
+        c.add(markers("2.5 mm bead, simulated", v.collision_second.t, v.collision_second.simulated,
+                      6, 3, us, 1.0));
+        out.push_back({"dem-collision.png", std::move(c)});
+    }
+    return out;
+}
+
+}  // namespace peptkit::sim
