@@ -68,7 +68,7 @@ struct DemValidation {
     ValidationSeries collision_first, collision_second;
 };
 
-// Runs every case (about a second).
+// Runs every case (about a second on one thread).
 DemValidation run_dem_validation();
 
 // The Markdown table: case, expected, simulated, relative error.
