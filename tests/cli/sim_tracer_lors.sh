@@ -196,8 +196,8 @@ rm -f "$w"/o.*
 [ $rc -eq 1 ] && grep -q "must end in .csv, .txt, .h5 or .hdf5" "$w/log" && ! ls "$w"/o.* >/dev/null 2>&1 &&
     pass "bad output name (exit 1)" || fail "bad output name: exit $rc $(cat "$w/log")"
 "$bin" run x.toml >"$w/log" 2>&1; rc=$?
-[ $rc -eq 2 ] && grep -q "sim-tracer run: error: the DEM simulation is not part of this build" "$w/log" &&
-    pass "run says it is not there yet (exit 2)" || fail "run stub: exit $rc $(cat "$w/log")"
+[ $rc -eq 2 ] && grep -q "sim-tracer run: error: SCENARIO: File does not exist: x.toml" "$w/log" &&
+    pass "run with a missing scenario (exit 2)" || fail "run without its scenario: exit $rc $(cat "$w/log")"
 
 # --- typed options: WxH, exactly three offsets, comma lists -----------------------------------
 expect_usage "--area without a height" "--area: expected WIDTHxHEIGHT, two numbers joined by 'x' (e.g. 380x510), got '300x'" \

@@ -46,16 +46,17 @@ bool inside_polygon(const Vec3& p, const std::vector<Vec3>& v) {
     return in;
 }
 
-void check_contained(double settle, double duration, double omega) {
+void check_contained(double settle, double duration, double omega, double dt) {
     Scenario s = read_scenario(std::string(PEPTKIT_SOURCE_DIR) +
                                "/data-samples/scenarios/pentagram_F60.toml");
     s.run.settle = settle;
     s.run.duration = duration;
     s.drum.omega = omega;
+    s.run.dt = dt;
     Simulation sim(s);
     const std::vector<Vec3> star = pentagram(s.drum.sections[0].circumradius);
     const double width = s.drum.sections[0].width;
-    const std::int64_t every = 2000;
+    const std::int64_t every = 500;
     int checks = 0;
     double deepest = 0.0;
     while (sim.step() < sim.total_steps()) {
@@ -84,10 +85,11 @@ void check_contained(double settle, double duration, double omega) {
 }  // namespace
 
 TEST(SimContainment, DenseBedInThePentagramStaysInside) {
-    // A quarter of a revolution at four times the Letter's rate, after a short settling.
-    check_contained(0.15, 0.25, 2 * 3.14159265);
+    // A third of a revolution at eight times the Letter's rate after a short settling, with a
+    // time step of t_c / 20 (short enough under the sanitizers too).
+    check_contained(0.1, 0.15, 4 * 3.14159265, 2.5e-5);
 }
 
 TEST(SlowSimContainment, DenseBedInThePentagramStaysInsideForThreeRevolutions) {
-    check_contained(1.0, 12.0, 1.5707963);
+    check_contained(1.0, 12.0, 1.5707963, 1e-5);
 }
