@@ -17,9 +17,8 @@ void Crystal::validate() const {
                              format_g(mu));
     }
     if (!(recorded_depth >= 0.0 && recorded_depth <= thickness)) {
-        throw ParameterError("recorded depth must lie in the crystal, 0.." +
-                             format_g(thickness) + " mm, got " +
-                             format_g(recorded_depth));
+        throw ParameterError("recorded depth must lie in the crystal, 0.." + format_g(thickness) +
+                             " mm, got " + format_g(recorded_depth));
     }
 }
 
@@ -29,8 +28,7 @@ double Crystal::interaction_probability(double path) const {
 
 void DetectorBlur::validate() const {
     if (!(fwhm >= 0.0 && fwhm <= 100.0)) {
-        throw ParameterError("detector blur FWHM must be in [0, 100] mm, got " +
-                             format_g(fwhm));
+        throw ParameterError("detector blur FWHM must be in [0, 100] mm, got " + format_g(fwhm));
     }
 }
 
