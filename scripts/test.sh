@@ -13,6 +13,11 @@ run_ctest() {
     local dir=$1
     shift
     local log=$dir/ctest.log rc=0
+    # The minutes-long tests must keep their label, or CI runs them (it once did, for an hour).
+    if ! ctest --test-dir "$dir" -N -L slow | grep -qE "Total Tests: [1-9]"; then
+        echo "tests: no test in $dir carries the label slow; the suite's labels are lost"
+        exit 1
+    fi
     env "$@" ctest --test-dir "$dir" --output-on-failure -j "$jobs" -LE slow 2>&1 | tee "$log" || rc=$?
     local line
     line=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" "$log" | tail -1 || true)

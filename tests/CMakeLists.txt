@@ -24,11 +24,13 @@ foreach(src IN LISTS unit_tests)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     # Tests run two at a time on two cores: threads waiting at a barrier sleep instead of
     # spinning, or they would take the cores from the threads with work (tests time nothing).
+    # One variable only: gtest_discover_tests splits a list value into separate property
+    # arguments, and every property after it is lost (the label slow once was).
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-Slow*"
-        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+        PROPERTIES LABELS unit ENVIRONMENT "OMP_WAIT_POLICY=passive")
     # Test suites named Slow* take minutes: they carry the label slow (CI runs ctest -LE slow).
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "Slow*"
-        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive" LABELS slow)
+        PROPERTIES LABELS slow ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
 if(CAIRO_FOUND AND TARGET test_plot)
     # The figure test reads the PNG back with Cairo.
