@@ -24,6 +24,10 @@ peptkit_library(sim
         src/species_counts.cpp
         src/stl_file.cpp
         src/triangle_mesh.cpp
+        src/validation.cpp
         src/wall_contact.cpp
     PUBLIC peptkit::core Eigen3::Eigen
     PRIVATE OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)
+
+# The validation study's figures: a target of its own above sim and fields.
+add_subdirectory(figures)

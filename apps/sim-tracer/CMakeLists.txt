@@ -3,4 +3,4 @@ add_executable(sim-tracer main.cpp accuracy_command.cpp lors_command.cpp physics
                           scanner_options.cpp score_command.cpp validate_command.cpp)
 target_link_libraries(sim-tracer PRIVATE peptkit::app peptkit::forward peptkit::studies
                                          peptkit::fields
-                                         peptkit::sim)
+                                         peptkit::sim peptkit::sim_figures)

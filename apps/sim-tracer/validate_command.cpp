@@ -6,7 +6,8 @@
 #include "peptkit/app/threads_option.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/write_text_file.hpp"
-#include "peptkit/studies/dem_validation.hpp"
+#include "peptkit/sim/validation.hpp"
+#include "peptkit/sim_figures/validation_charts.hpp"
 
 namespace peptkit::sim_tracer {
 
@@ -36,7 +37,7 @@ void run_validate(const ValidateCommand& c) {
     if (!c.table.empty())
         write_text_file(c.table, table + "\n<!-- provenance\n" + provenance + "-->\n");
     if (!c.png.empty()) {
-        for (const sim::NamedChart& f : sim::dem_validation_charts(v))
+        for (const sim::NamedChart& f : sim::validation_charts(v))
             f.chart.write_png((std::filesystem::path(c.png) / f.file).string(), 800, 560,
                               provenance);
     }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The layers of docs/architecture.md: core <- locate, forward, fields, sim <- studies <- apps. Each
-# target's sources and headers include only their own target's headers and those of the targets
-# below it; the CMake link lines declare no other edge. (The build refuses an include outside a
+# The layers of docs/architecture.md: core <- locate, forward, fields, sim <- studies,
+# sim_figures <- apps (lib/ never depends on sim/). Each target's sources and headers include
+# only their own target's headers and those of the targets below it; the CMake link lines declare no other edge. (The build refuses an include outside a
 # target's include roots; this also catches a link line that would open one.)
 #   layering.sh BIN_DIR SOURCE_DIR [SHARED_DATA_DIR]
 set -euo pipefail
@@ -12,23 +12,31 @@ declare -A allowed=(
     [forward]="core"
     [fields]="core"
     [sim]="core"
-    [studies]="core locate forward fields sim"
+    [studies]="core locate forward fields"
+    [sim_figures]="core sim fields"
 )
 bad=0
 for target in "${!allowed[@]}"; do
-    if [ "$target" = sim ]; then dir=$src/sim; else dir=$src/lib/$target; fi
+    case $target in
+        sim) dir=$src/sim ;;
+        sim_figures) dir=$src/sim/figures ;;
+        *) dir=$src/lib/$target ;;
+    esac
     [ -d "$dir" ] || continue
+    # sim's own files only: its figures are a target of their own, one layer up.
+    skip=()
+    [ "$target" = sim ] && skip=(--exclude-dir=figures)
     ok=" $target ${allowed[$target]} "
     while IFS= read -r line; do
         file=${line%%:*}
-        used=$(sed -E 's/.*#include "peptkit\/([a-z]+)\/.*/\1/' <<<"$line")
+        used=$(sed -E 's/.*#include "peptkit\/([a-z_]+)\/.*/\1/' <<<"$line")
         if [[ "$ok" != *" $used "* ]]; then
             echo "backward edge: $file includes peptkit/$used/ (allowed for $target:${allowed[$target]:- none})"
             bad=1
         fi
-    done < <(grep -rnE '#include "peptkit/[a-z]+/' "$dir" || true)
+    done < <(grep -rnE "${skip[@]}" '#include "peptkit/[a-z_]+/' "$dir" || true)
     # The link line: peptkit::X named in the target's CMakeLists.txt.
-    for used in $(grep -oE 'peptkit::[a-z]+' "$dir/CMakeLists.txt" | sed 's/peptkit:://' | sort -u); do
+    for used in $(grep -oE 'peptkit::[a-z_]+' "$dir/CMakeLists.txt" | sed 's/peptkit:://' | sort -u); do
         if [[ "$ok" != *" $used "* ]]; then
             echo "backward edge: $dir/CMakeLists.txt links peptkit::$used"
             bad=1

@@ -16,6 +16,7 @@
 #include "peptkit/sim/dem.hpp"
 #include "peptkit/sim/drum_mesh.hpp"
 #include "peptkit/sim/mesh_walls.hpp"
+#include "peptkit/sim/normal_contact_solution.hpp"
 #include "peptkit/sim/section_drum.hpp"
 
 using namespace peptkit::sim;
@@ -45,17 +46,10 @@ Particles one_sphere(const Vec3& x, const Vec3& v, double r) {
     return p;
 }
 
-// The linear spring-dashpot's closed-form rebound: delta'' = -K delta - G delta' from
-// delta = 0, delta' = v0, until the normal force K delta + G delta' (never attractive) falls to
-// zero at t*; the separation speed is then -delta'(t*). Returns {t*, speed}.
+// The linear spring-dashpot's closed-form rebound (normal_contact_solution.hpp): {t*, speed}.
 std::pair<double, double> closed_form_rebound(double tc, double e, double v0) {
-    const double ln_e = std::log(e);
-    const double K = (std::numbers::pi * std::numbers::pi + ln_e * ln_e) / (tc * tc);
-    const double G = -2.0 * ln_e / tc;
-    const double eta = G / 2.0, w = std::sqrt(K - eta * eta);
-    const double t = (std::numbers::pi - std::atan2(G * w, K - G * eta)) / w;
-    const double speed = -v0 * std::exp(-eta * t) * (std::cos(w * t) - eta / w * std::sin(w * t));
-    return {t, speed};
+    const NormalContactSolution c(tc, e, v0);
+    return {c.t_star(), c.rebound_speed()};
 }
 
 }  // namespace

@@ -1,23 +1,14 @@
-// The validation study of the DEM (peptkit::sim, dem.hpp): the engine against closed-form
-// answers, the MFiX-DEM verification cases DEM-01..06 that PHYSICS.md lists, with the time
-// series behind each comparison, a Markdown table and figures (`sim-tracer validate`,
-// docs/dem.md, "Validation").
+// The validation study of the DEM (dem.hpp): the engine against closed-form answers, the
+// MFiX-DEM verification cases DEM-01..06 that PHYSICS.md lists, with the time series behind
+// each comparison and a Markdown table (`sim-tracer validate`, docs/dem.md, "Validation"; the
+// figures are drawn from these series by sim/figures, validation_charts.hpp).
 //
-// The closed forms. A normal contact of reduced mass m, stiffness k_n = m K and damping
-// gamma_n = m G, K = (pi^2 + ln^2 e) / t_c^2, G = -2 ln(e) / t_c (contact_law.hpp), entered at
-// the speed v0, is the damped oscillator delta'' = -K delta - G delta', delta(0) = 0,
-// delta'(0) = v0:
-//     delta(t) = v0 / w e^(-eta t) sin(w t),   eta = G / 2 = -ln(e) / t_c,   w = pi / t_c,
-//     f_n(t) = m max(0, K delta + G delta').
-// The force, never attractive, first vanishes at t* = (pi - atan2(G w, K - G eta)) / w < t_c,
-// while delta > 0: the sphere leaves then, at the rebound speed -delta'(t*), a little above
-// e v0 (e = 0.1: 0.25 v0; 0.5: 0.55 v0; 0.8: 0.81 v0; 1: v0).
-// Sliding to rolling (a sphere launched at v0 without spin on a floor of friction mu): v(t) =
-// v0 - mu g t, w r(t) = 5/2 mu g t until they meet at t_roll = 2/7 v0 / (mu g), at v = w r =
-// 5/7 v0. Free fall: y = y0 - g t^2 / 2, v = -g t. An elastic frictionless gas (e = 1,
-// mu = 0): kinetic plus spring energy, sum 1/2 m v^2 + sum 1/2 k_n delta^2, is conserved. Two
-// spheres colliding: momentum is conserved and the relative speed rebounds as the reduced-mass
-// oscillator's.
+// The closed forms. A normal contact: normal_contact_solution.hpp. Sliding to rolling (a sphere
+// launched at v0 without spin on a floor of friction mu): v(t) = v0 - mu g t, w r(t) = 5/2 mu g t
+// until they meet at t_roll = 2/7 v0 / (mu g), at v = w r = 5/7 v0. Free fall: y = y0 - g t^2 / 2,
+// v = -g t. An elastic frictionless gas (e = 1, mu = 0): kinetic plus spring energy, sum 1/2 m v^2
+// + sum 1/2 k_n delta^2, is conserved. Two spheres colliding: momentum is conserved and the
+// relative speed rebounds as the reduced-mass oscillator's.
 //
 // The cases run with Dem<BoxWalls> (box_walls.hpp); the bounce is also run off a face of the
 // Letter's pentagon, as the analytic drum (SectionDrum) and as its triangle mesh (MeshWalls of
@@ -29,8 +20,6 @@
 
 #include <string>
 #include <vector>
-
-#include "peptkit/fields/plot.hpp"
 
 namespace peptkit::sim {
 
@@ -66,6 +55,11 @@ struct DemValidation {
     ValidationSeries fall;
     // (e) the head-on collision: each sphere's velocity (m/s) along the line of centres.
     ValidationSeries collision_first, collision_second;
+    // The settings the closed forms need: the bounces' contact time (s), restitution and
+    // impact speed (m/s); the sphere's mass (kg); the free fall's start height (m) and g (m/s^2).
+    double bounce_contact_time = 0.0, bounce_restitution = 0.0, bounce_speed = 0.0;
+    double sphere_mass = 0.0;
+    double fall_height = 0.0, gravity = 0.0;
 };
 
 // Runs every case (about a second on one thread).
@@ -76,12 +70,5 @@ std::string dem_validation_table(const DemValidation& v);
 
 // The provenance of the table and figures: the program and the settings of the cases.
 std::string dem_validation_provenance();
-
-// The figures, each with the file name it is written under (dem-bounce-overlap.png, ...).
-struct NamedChart {
-    std::string file;
-    plot::Chart chart;
-};
-std::vector<NamedChart> dem_validation_charts(const DemValidation& v);
 
 }  // namespace peptkit::sim

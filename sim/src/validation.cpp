@@ -1,4 +1,4 @@
-#include "peptkit/studies/dem_validation.hpp"
+#include "peptkit/sim/validation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +16,7 @@
 #include "peptkit/sim/dem.hpp"
 #include "peptkit/sim/drum_mesh.hpp"
 #include "peptkit/sim/mesh_walls.hpp"
+#include "peptkit/sim/normal_contact_solution.hpp"
 #include "peptkit/sim/section_drum.hpp"
 
 namespace peptkit::sim {
@@ -73,42 +74,6 @@ Particles one_sphere(const Vec3& x, const Vec3& v) {
     return p;
 }
 
-// The damped oscillator of a normal contact entered at v0 (the header comment), with the free
-// flight after the force vanishes at t*.
-class Oscillator {
-  public:
-    Oscillator(double tc, double e, double v0) : v0_(v0) {
-        const double ln_e = std::log(e);
-        K_ = (pi * pi + ln_e * ln_e) / (tc * tc);
-        G_ = -2.0 * ln_e / tc;
-        eta_ = G_ / 2.0;
-        w_ = pi / tc;
-        t_star_ = (pi - std::atan2(G_ * w_, K_ - G_ * eta_)) / w_;
-    }
-    double stiffness() const { return K_; }
-    double t_star() const { return t_star_; }
-    double rebound_speed() const { return -rate(t_star_); }
-    double overlap(double t) const {
-        if (t <= 0.0) return 0.0;
-        if (t < t_star_) return oscillation(t);
-        return std::max(0.0, oscillation(t_star_) + rate(t_star_) * (t - t_star_));
-    }
-    double rate(double t) const {
-        if (t <= 0.0) return v0_;
-        const double s = std::min(t, t_star_);
-        return v0_ * std::exp(-eta_ * s) * (std::cos(w_ * s) - eta_ / w_ * std::sin(w_ * s));
-    }
-    // f_n / m.
-    double force_per_mass(double t) const {
-        if (t <= 0.0 || t >= t_star_) return 0.0;
-        return std::max(0.0, K_ * overlap(t) + G_ * rate(t));
-    }
-
-  private:
-    double oscillation(double t) const { return v0_ / w_ * std::exp(-eta_ * t) * std::sin(w_ * t); }
-    double v0_, K_, G_, eta_, w_, t_star_;
-};
-
 double relative(double simulated, double expected) {
     return std::abs(simulated - expected) / std::abs(expected);
 }
@@ -145,7 +110,7 @@ template <WallShape W>
 Bounce bounce(W walls, const Vec3& face_point, const Vec3& normal, double e, bool record) {
     Dem<W> dem(std::move(walls), one_sphere(face_point + radius * normal, -bounce_speed * normal),
                config(bounce_tc, e, 0.5, bounce_dt, 0.0));
-    const Oscillator osc(bounce_tc, e, bounce_speed);
+    const NormalContactSolution osc(bounce_tc, e, bounce_speed);
     const double mass = dem.particles().mass[0];
     const auto steps = static_cast<std::int64_t>(std::llround(1.2 * bounce_tc / bounce_dt));
     Bounce b;
@@ -210,7 +175,7 @@ struct Walls {
 
 void bounces(DemValidation& v) {
     const Walls walls;
-    const Oscillator osc(bounce_tc, bounce_e, bounce_speed);
+    const NormalContactSolution osc(bounce_tc, bounce_e, bounce_speed);
     const Bounce box = walls.on_box(bounce_e, true);
     const Bounce pentagon = walls.on_pentagon(bounce_e, true);
     const Bounce mesh = walls.on_mesh(bounce_e, true);
@@ -244,7 +209,7 @@ void bounces(DemValidation& v) {
     } worst_box, worst_pentagon, worst_mesh;
     for (int k = 1; k <= 10; ++k) {
         const double e = 0.1 * k;
-        const double expected = Oscillator(bounce_tc, e, 1.0).rebound_speed();
+        const double expected = NormalContactSolution(bounce_tc, e, 1.0).rebound_speed();
         const double b = walls.on_box(e, false).rebound / bounce_speed;
         const double p = walls.on_pentagon(e, false).rebound / bounce_speed;
         const double m = walls.on_mesh(e, false).rebound / bounce_speed;
@@ -259,7 +224,7 @@ void bounces(DemValidation& v) {
     for (int k = 1; k <= 100; ++k) {
         const double e = 0.01 * k;
         v.closed_form_e.push_back(e);
-        v.closed_form_ratio.push_back(Oscillator(bounce_tc, e, 1.0).rebound_speed());
+        v.closed_form_ratio.push_back(NormalContactSolution(bounce_tc, e, 1.0).rebound_speed());
     }
     auto worst_row = [&](const char* wall, const Worst& w) {
         v.rows.push_back(value_row(
@@ -403,7 +368,7 @@ void collision(DemValidation& v) {
     const double momentum = m0 * 0.7 + m1 * -0.5, v_cm = momentum / total;
     const double approach = 1.2;
     const double t0 = (0.0013 + 0.00205 - 0.00325) / approach;  // the first touch
-    const Oscillator osc(collision_tc, collision_e, approach);
+    const NormalContactSolution osc(collision_tc, collision_e, approach);
     // The relative velocity v1 - v0 = -delta'.
     auto relative_velocity = [&](double t) { return -osc.rate(t - t0); };
     const BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
@@ -428,37 +393,16 @@ void collision(DemValidation& v) {
                   osc.rebound_speed(), q.velocity(0, 1) - q.velocity(0, 0)));
 }
 
-// Every `every`-th point of a series from `first`, scaled, as markers only.
-plot::Series markers(std::string label, const std::vector<double>& t, const std::vector<double>& y,
-                     std::size_t every, std::size_t first, double tx, double ty) {
-    plot::Series s{std::move(label), {}, {}, false, true};
-    for (std::size_t k = first; k < t.size(); k += every) {
-        s.x.push_back(t[k] * tx);
-        s.y.push_back(y[k] * ty);
-    }
-    return s;
-}
-
-plot::Series line(std::string label, std::vector<double> x, std::vector<double> y) {
-    return plot::Series{std::move(label), std::move(x), std::move(y), true, false};
-}
-
-// A closed form drawn as a line through `points` times over [t0, t1].
-template <class F>
-plot::Series curve(std::string label, double t0, double t1, int points, double tx, F f) {
-    std::vector<double> x, y;
-    for (int k = 0; k <= points; ++k) {
-        const double t = t0 + (t1 - t0) * k / points;
-        x.push_back(t * tx);
-        y.push_back(f(t));
-    }
-    return line(std::move(label), std::move(x), std::move(y));
-}
-
 }  // namespace
 
 DemValidation run_dem_validation() {
     DemValidation v;
+    v.bounce_contact_time = bounce_tc;
+    v.bounce_restitution = bounce_e;
+    v.bounce_speed = bounce_speed;
+    v.sphere_mass = density * 4.0 / 3.0 * pi * radius * radius * radius;
+    v.fall_height = fall_height;
+    v.gravity = gravity;
     free_fall(v);
     bounces(v);
     rolling(v);
@@ -486,125 +430,6 @@ std::string dem_validation_provenance() {
          {"gas", "200 spheres in a 30 mm box, e = 1, mu = 0, t_c = 1e-4 s, dt = t_c / 100, seed 7"},
          {"free fall", "0.3 s from 0.5 m, dt = 1e-5 s"},
          {"collision", "0.7 and -0.5 m/s, e = 0.8, t_c = 1e-4 s, dt = t_c / 1000"}});
-}
-
-std::vector<NamedChart> dem_validation_charts(const DemValidation& v) {
-    std::vector<NamedChart> out;
-    const double us = 1e6, ms = 1e3;
-    const Oscillator osc(bounce_tc, bounce_e, bounce_speed);
-    const double t_end = v.overlap_box.t.empty() ? bounce_tc : v.overlap_box.t.back();
-    {
-        plot::Chart c;
-        c.title = "Bounce at 1 m/s, e = 0.8, t_c = 100 us: overlap against the closed form";
-        c.x.label = "time from the first touch (us)";
-        c.y.label = "overlap delta (um)";
-        c.y.min = 0.0;
-        c.add(curve("closed form v0/w exp(-eta t) sin(w t)", 0.0, t_end, 240, us,
-                    [&](double t) { return osc.overlap(t) * us; }));
-        c.add(markers("box floor", v.overlap_box.t, v.overlap_box.simulated, 60, 0, us, us));
-        c.add(markers("pentagon face (analytic drum)", v.overlap_pentagon.t,
-                      v.overlap_pentagon.simulated, 60, 20, us, us));
-        c.add(markers("pentagon face (mesh)", v.overlap_mesh.t, v.overlap_mesh.simulated, 60, 40,
-                      us, us));
-        out.push_back({"dem-bounce-overlap.png", std::move(c)});
-    }
-    {
-        plot::Chart c;
-        c.title = "Bounce at 1 m/s, e = 0.8: normal force, clipped at zero (leaves at t* < t_c)";
-        c.x.label = "time from the first touch (us)";
-        c.y.label = "normal force f_n (N)";
-        c.y.min = 0.0;
-        const double mass = density * 4.0 / 3.0 * pi * radius * radius * radius;
-        c.add(curve("closed form m max(0, K delta + G delta')", 0.0, t_end, 240, us,
-                    [&](double t) { return mass * osc.force_per_mass(t); }));
-        c.add(markers("box floor", v.force_box.t, v.force_box.simulated, 25, 0, us, 1.0));
-        out.push_back({"dem-bounce-force.png", std::move(c)});
-    }
-    {
-        plot::Chart c;
-        c.title = "Rebound speed ratio against the restitution e (1 m/s, t_c = 100 us)";
-        c.x.label = "restitution e";
-        c.y.label = "rebound speed / impact speed";
-        c.x.min = 0.0;
-        c.x.max = 1.05;
-        c.y.min = 0.0;
-        c.y.max = 1.05;
-        c.add(line("closed form -delta'(t*) / v0", v.closed_form_e, v.closed_form_ratio));
-        c.add(line("e (the force left unclipped)", {0.0, 1.0}, {0.0, 1.0}));
-        c.add(markers("box floor", v.restitution, v.ratio_box, 1, 0, 1.0, 1.0));
-        c.add(markers("pentagon face (analytic drum)", v.restitution, v.ratio_pentagon, 1, 0, 1.0,
-                      1.0));
-        c.add(markers("pentagon face (mesh)", v.restitution, v.ratio_mesh, 1, 0, 1.0, 1.0));
-        out.push_back({"dem-restitution.png", std::move(c)});
-    }
-    {
-        plot::Chart c;
-        c.title = "Sliding to rolling: v0 = 0.5 m/s, mu = 0.3; they meet at 5/7 v0";
-        c.x.label = "time (ms)";
-        c.y.label = "speed (m/s)";
-        c.y.min = 0.0;
-        const double t1 = v.rolling_v.t.empty() ? 0.1 : v.rolling_v.t.back();
-        const double t_roll = v.rolling_time, v0 = v.rolling_v0;
-        c.add(
-            line("v0 - mu g t", {0.0, t_roll * ms, t1 * ms}, {v0, 5.0 / 7.0 * v0, 5.0 / 7.0 * v0}));
-        c.add(
-            line("5/2 mu g t", {0.0, t_roll * ms, t1 * ms}, {0.0, 5.0 / 7.0 * v0, 5.0 / 7.0 * v0}));
-        c.add(markers("v, simulated", v.rolling_v.t, v.rolling_v.simulated, 12, 0, ms, 1.0));
-        c.add(markers("w r, simulated", v.rolling_wr.t, v.rolling_wr.simulated, 12, 6, ms, 1.0));
-        out.push_back({"dem-rolling.png", std::move(c)});
-    }
-    {
-        plot::Chart c;
-        c.title = "Elastic frictionless gas (200 spheres, e = 1, mu = 0, dt = t_c / 100)";
-        c.x.label = "time (ms)";
-        c.y.label = "(E - E0) / E0 (1e-6)";
-        std::vector<double> t, y;
-        for (std::size_t k = 0; k < v.energy.t.size(); ++k) {
-            t.push_back(v.energy.t[k] * ms);
-            y.push_back(v.energy.simulated[k] * 1e6);
-        }
-        c.add(plot::Series{"kinetic + spring energy, simulated", t, y, true, true});
-        out.push_back({"dem-energy.png", std::move(c)});
-    }
-    {
-        plot::Chart c;
-        c.title = "Free fall from 0.5 m (dt = 10 us)";
-        c.x.label = "time (s)";
-        c.y.label = "height (m)";
-        const double t1 = v.fall.t.empty() ? 0.3 : v.fall.t.back();
-        c.add(curve("y0 - g t^2 / 2", 0.0, t1, 120, 1.0,
-                    [](double t) { return fall_height - 0.5 * gravity * t * t; }));
-        c.add(markers("simulated", v.fall.t, v.fall.simulated, 1, 0, 1.0, 1.0));
-        out.push_back({"dem-free-fall.png", std::move(c)});
-    }
-    {
-        plot::Chart c;
-        c.title = "Head-on collision of a 4 mm and a 2.5 mm bead, e = 0.8";
-        c.x.label = "time (us)";
-        c.y.label = "velocity along the line of centres (m/s)";
-        c.add(line(
-            "closed form, 4 mm bead",
-            [&] {
-                std::vector<double> t;
-                for (double x : v.collision_first.t) t.push_back(x * us);
-                return t;
-            }(),
-            v.collision_first.expected));
-        c.add(line(
-            "closed form, 2.5 mm bead",
-            [&] {
-                std::vector<double> t;
-                for (double x : v.collision_second.t) t.push_back(x * us);
-                return t;
-            }(),
-            v.collision_second.expected));
-        c.add(markers("4 mm bead, simulated", v.collision_first.t, v.collision_first.simulated, 6,
-                      0, us, 1.0));
-        c.add(markers("2.5 mm bead, simulated", v.collision_second.t, v.collision_second.simulated,
-                      6, 3, us, 1.0));
-        out.push_back({"dem-collision.png", std::move(c)});
-    }
-    return out;
 }
 
 }  // namespace peptkit::sim
