@@ -32,11 +32,13 @@ foreach(src IN LISTS unit_tests)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "Slow*"
         PROPERTIES LABELS slow ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
-if(CAIRO_FOUND AND TARGET test_plot)
-    # The figure test reads the PNG back with Cairo.
-    target_link_libraries(test_plot PRIVATE PkgConfig::CAIRO)
-    target_compile_definitions(test_plot PRIVATE PEPTKIT_HAVE_CAIRO=1)
-endif()
+foreach(figure_test IN ITEMS test_plot test_fields_heat_map)
+    if(CAIRO_FOUND AND TARGET ${figure_test})
+        # The figure tests read the PNG back with Cairo.
+        target_link_libraries(${figure_test} PRIVATE PkgConfig::CAIRO)
+        target_compile_definitions(${figure_test} PRIVATE PEPTKIT_HAVE_CAIRO=1)
+    endif()
+endforeach()
 
 # CLI end-to-end tests: each tests/cli/*.sh gets the build's bin/ folder and the source folder.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

@@ -2,7 +2,11 @@
 # known track, grids and fields (to come), figures (Cairo, private).
 peptkit_library(fields
     SOURCES
+        src/cairo_canvas.cpp
+        src/colour_map.cpp
+        src/heat_map.cpp
         src/plot.cpp
+        src/profile_plot.cpp
         src/track_error.cpp
     PUBLIC peptkit::core)
 if(CAIRO_FOUND)
