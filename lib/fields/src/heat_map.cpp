@@ -114,6 +114,22 @@ std::vector<double> spaced_ticks(double lo, double hi, double length_px, double 
     return {};
 }
 
+// A tick label as printed: a true minus sign (U+2212) instead of the hyphen.
+std::string printed(double v) {
+    std::string t = plot::tick_label(v);
+    if (!t.empty() && t[0] == '-') t.replace(0, 1, "\u2212");
+    return t;
+}
+
+// The power of ten taken out of the colour bar's labels (into its title) when they would be
+// very small or large numbers: 0 when none is needed.
+int common_exponent(const std::vector<double>& ticks) {
+    double big = 0.0;
+    for (double v : ticks) big = std::max(big, std::abs(v));
+    if (big == 0.0 || (big >= 1e-2 && big < 1e4)) return 0;
+    return static_cast<int>(std::floor(std::log10(big) + 1e-9));
+}
+
 }  // namespace
 
 HeatMap heat_map_of(const Grid& grid, const std::vector<double>& values, int horizontal,
@@ -174,6 +190,7 @@ namespace {
 using detail::Canvas;
 
 constexpr Rgb kInk{0.0, 0.0, 0.0};
+constexpr Rgb kPaper{1.0, 1.0, 1.0};
 
 struct Fonts {
     double tick, label, title;
@@ -189,6 +206,9 @@ struct Plan {
     double title_x = 0, title_y = 0;
     double ylabel_x = 0, vlabel_x = 0, xlabel_y = 0;
     bool has_nan = false;
+    int bar_exponent = 0;     // the colour bar's labels are in units of 10^bar_exponent
+    std::string value_label;  // with that power of ten, if any
+    std::string bar_label(double v) const { return printed(v / std::pow(10.0, bar_exponent)); }
 };
 
 // Pixels of the map's area: cells of a whole number of pixels when they are square and at
@@ -225,19 +245,25 @@ Plan plan_layout(const HeatMap& m, double plot_size, double scale) {
     Canvas scratch(1, 1);
     scratch.set_font_size(p.fonts.tick);
     const double tick_h = scratch.line_height();
-    auto width_of = [&scratch](double v) { return scratch.text_width(plot::tick_label(v)); };
+    auto width_of = [&scratch](double v) { return scratch.text_width(printed(v)); };
     auto height_of = [tick_h](double) { return tick_h; };
     p.xticks = spaced_ticks(p.x_lo, p.x_hi, pw, 40.0 * u, width_of);
     p.yticks = spaced_ticks(p.y_lo, p.y_hi, ph, 28.0 * u, height_of);
     p.bticks = spaced_ticks(vlo, vhi, ph, 28.0 * u, height_of);
     double ytick_w = 0.0, btick_w = 0.0;
     for (double v : p.yticks) ytick_w = std::max(ytick_w, width_of(v));
-    for (double v : p.bticks) btick_w = std::max(btick_w, width_of(v));
+    p.bar_exponent = common_exponent(p.bticks);
+    p.value_label = m.value_label;
+    if (p.bar_exponent != 0) {
+        const std::string power = "\u00d710^{" + printed(p.bar_exponent) + "}";
+        p.value_label = m.value_label.empty() ? power : m.value_label + " (" + power + ")";
+    }
+    for (double v : p.bticks) btick_w = std::max(btick_w, scratch.text_width(p.bar_label(v)));
     const double nan_w = p.has_nan ? scratch.text_width("no data") : 0.0;
     scratch.set_font_size(p.fonts.label);
     const double label_h = scratch.line_height();
     const double ylabel_w = scratch.text_width(m.y_label);
-    const double vlabel_w = scratch.text_width(m.value_label);
+    const double vlabel_w = scratch.text_width(p.value_label);
     scratch.set_font_size(p.fonts.title);
     const double title_h = m.title.empty() ? 0.0 : scratch.line_height();
     const double title_w = m.title.empty() ? 0.0 : scratch.text_width(m.title);
@@ -264,7 +290,7 @@ Plan plan_layout(const HeatMap& m, double plot_size, double scale) {
 
     p.ylabel_x = pad + 0.5 * label_h;
     p.vlabel_x = L.bar_right + tick_len + gap + btick_w + 2.0 * gap + 0.5 * label_h;
-    double right = m.value_label.empty() ? L.bar_right + tick_len + gap + btick_w + pad
+    double right = p.value_label.empty() ? L.bar_right + tick_len + gap + btick_w + pad
                                          : p.vlabel_x + 0.5 * label_h + pad;
     L.nan_key = p.has_nan;
     const double swatch = 10.0 * u;
@@ -346,6 +372,7 @@ void draw_arrows(Canvas& c, const HeatMap& m, const HeatMapLayout& L, double u) 
                               : std::max<std::size_t>(1, (std::max(m.nx, m.ny) + 24) / 25);
     struct Arrow {
         double cx, cy, u, v;
+        bool light;  // drawn light on a dark cell
     };
     std::vector<Arrow> arrows;
     double longest = 0.0;
@@ -356,7 +383,8 @@ void draw_arrows(Canvas& c, const HeatMap& m, const HeatMapLayout& L, double u) 
             if (!std::isfinite(au) || !std::isfinite(av) || !std::isfinite(m.values[n])) continue;
             const double cx = 0.5 * (L.column_edges[i] + L.column_edges[i + 1]);
             const double cy = 0.5 * (L.row_edges[j] + L.row_edges[j + 1]);
-            arrows.push_back({cx, cy, au, av});
+            const Rgb under = colour_at(m.scale, fraction(m.values[n], L.value_min, L.value_max));
+            arrows.push_back({cx, cy, au, av, to_cielab(under).l < 50.0});
             longest = std::max(longest, std::hypot(au, av));
         }
     }
@@ -370,10 +398,11 @@ void draw_arrows(Canvas& c, const HeatMap& m, const HeatMapLayout& L, double u) 
     cairo_clip(cr);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
     cairo_set_line_width(cr, std::max(1.0, 0.8 * u));
-    c.set_colour(kInk);
     for (const Arrow& a : arrows) {
         // Image y grows downwards, the map's vertical axis upwards.
         const double hx = 0.5 * per_unit * a.u, hy = -0.5 * per_unit * a.v;
+        if (2.0 * std::hypot(hx, hy) < 1.5 * u) continue;  // too short to show a direction
+        c.set_colour(a.light ? kPaper : kInk);
         draw_arrow(cr, a.cx - hx, a.cy - hy, a.cx + hx, a.cy + hy, u);
     }
     cairo_restore(cr);
@@ -406,12 +435,12 @@ void draw_axes(Canvas& c, const HeatMap& m, const Plan& p) {
     for (double v : p.xticks) {
         const double x = L.plot_left + (v - p.x_lo) * ppm;
         line(cr, x, L.plot_bottom + lw, x, L.plot_bottom + lw + tick_len);
-        c.text(plot::tick_label(v), x, L.plot_bottom + lw + tick_len + gap, 0.5, 0.0);
+        c.text(printed(v), x, L.plot_bottom + lw + tick_len + gap, 0.5, 0.0);
     }
     for (double v : p.yticks) {
         const double y = L.plot_bottom - (v - p.y_lo) * ppm;
         line(cr, L.plot_left - lw, y, L.plot_left - lw - tick_len, y);
-        c.text(plot::tick_label(v), L.plot_left - lw - tick_len - gap, y, 1.0, 0.5);
+        c.text(printed(v), L.plot_left - lw - tick_len - gap, y, 1.0, 0.5);
     }
     c.set_font_size(p.fonts.label);
     if (!m.x_label.empty())
@@ -447,11 +476,11 @@ void draw_colour_bar(Canvas& c, const HeatMap& m, const Plan& p) {
     for (double v : p.bticks) {
         const double y = L.bar_bottom - 0.5 - (v - L.value_min) / span * (rows - 1);
         line(cr, L.bar_right + lw, y, L.bar_right + lw + tick_len, y);
-        c.text(plot::tick_label(v), L.bar_right + lw + tick_len + gap, y, 0.0, 0.5);
+        c.text(p.bar_label(v), L.bar_right + lw + tick_len + gap, y, 0.0, 0.5);
     }
-    if (!m.value_label.empty()) {
+    if (!p.value_label.empty()) {
         c.set_font_size(p.fonts.label);
-        c.text(m.value_label, p.vlabel_x, 0.5 * (L.bar_top + L.bar_bottom), 0.5, 0.5, M_PI / 2);
+        c.text(p.value_label, p.vlabel_x, 0.5 * (L.bar_top + L.bar_bottom), 0.5, 0.5, M_PI / 2);
     }
     if (L.nan_key) {
         const double s = 10.0 * u;

@@ -15,7 +15,11 @@
 // Arrows: one per drawn cell (every `arrow_every`-th cell along each axis, starting from the
 // cell nearest the centre of each block of cells), centred on the cell, pointing along (u, v)
 // in the map's axes; lengths proportional to the in-plane magnitude, the longest drawn
-// 0.9 x arrow_every cells long; cells with a NaN component or no value are skipped.
+// 0.9 x arrow_every cells long; cells with a NaN component or no value are skipped, and so are
+// arrows shorter than 1.5 points (too short to show a direction). Arrows are black over light
+// cells and white over dark ones (L* < 50), so that they read on every colour of the map.
+// A colour bar whose labels would be very small or large numbers (below 0.01, from 10^4) shows
+// them in units of a power of ten named in its label: "occupancy (x10^-4)".
 //
 // Labels may carry subscripts and superscripts: "phi_S", "v_{xy}", "mm^3" (a single character
 // after _ or ^, or a group in braces). UTF-8 text ("φ_S") is drawn with the system's sans-serif
