@@ -2,8 +2,12 @@
 # known track, grids and fields (to come), figures (Cairo, private).
 peptkit_library(fields
     SOURCES
+        src/compare.cpp
+        src/fields_file.cpp
         src/plot.cpp
+        src/resample.cpp
         src/track_error.cpp
+        src/xdmf.cpp
     PUBLIC peptkit::core)
 if(CAIRO_FOUND)
     target_link_libraries(peptkit_fields PRIVATE PkgConfig::CAIRO)
