@@ -9,7 +9,8 @@ cd "$(dirname "$0")/.."
 packages=(cmake g++ make pkg-config clang libclang-rt-14-dev
           libeigen3-dev libhdf5-dev hdf5-tools libfftw3-dev libgsl-dev libcli11-dev
           libtomlplusplus-dev libcairo2-dev libgtest-dev libgmock-dev libbenchmark-dev
-          python3 python3-numpy python3-h5py time)
+          python3 python3-numpy python3-h5py time
+          python3-paraview)  # VTK's XDMF readers, for the .xdmf test (python3-vtk9 has none)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
