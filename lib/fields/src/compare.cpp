@@ -257,7 +257,9 @@ Comparison read_comparison(const std::string& path) {
 }
 
 std::string comparison_report(const Comparison& c) {
-    std::string out = "A: " + c.a_name + "\nB: " + c.b_name + "\n" + c.method + "\n";
+    std::string out = "A: " + c.a_name + "\nB: " + c.b_name + "\n" + c.method + "\n" +
+                      "L1: mean |B - A|, L2: RMS of B - A, correlation: Pearson's r, over the " +
+                      "cells where both are finite\n";
     std::size_t width = 5;
     for (const auto& x : c.fields) width = std::max(width, x.field.size());
     out += padded("field", width) + right("cells", 10) + right("L1", 13) + right("L2", 13) +
