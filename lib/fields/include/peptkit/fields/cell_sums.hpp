@@ -46,6 +46,10 @@ struct CellSums {
     CellSums() = default;
     // Adds another set of sums over the same grid and species (ParameterError otherwise).
     void add(const CellSums& other);
+
+    // Whether the velocity sums hold data: false for snapshot frames without velocities, in
+    // which case derive_fields.hpp gives NaN velocity and speed everywhere.
+    bool has_velocity = true;
 };
 
 }  // namespace peptkit::fields

@@ -1,0 +1,237 @@
+// Binning tracer paths into cell sums of tracer time: formulas, units and the threading scheme
+// are in bin_paths.hpp.
+#include "peptkit/fields/bin_paths.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+
+#include "peptkit/core/error.hpp"
+#include "peptkit/core/number_format.hpp"
+#include "peptkit/fields/traversal.hpp"
+
+namespace peptkit::fields {
+
+namespace {
+
+// Segments per block of the scalar pass (the checks, weight_total, weight_outside).
+constexpr std::size_t kBlock = 4096;
+// About this many segment start points choose the threads' cell ranges.
+constexpr std::size_t kPartitionSamples = 1 << 16;
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+// Segments [begin, end) of one path; segment i joins samples i and i + 1.
+struct Block {
+    std::size_t path = 0, begin = 0, end = 0;
+};
+
+struct BlockResult {
+    double total = 0.0;       // ms of tracer time
+    double outside = 0.0;     // ms of it outside the grid
+    std::size_t bad = kNone;  // the first sample that fails the checks
+    const char* why = nullptr;
+};
+
+Point position(const TracerPath& p, std::size_t i) {
+    return {p.x[i], p.y[i], p.z[i]};
+}
+
+// Checks samples [first, last] of `p`; the time order is checked between neighbours inside it.
+void check_samples(const TracerPath& p, std::size_t first, std::size_t last, BlockResult& r) {
+    const bool vel = p.has_velocity();
+    for (std::size_t i = first; i <= last; ++i) {
+        if (!std::isfinite(p.t[i])) {
+            r.bad = i, r.why = "a time that is not finite";
+        } else if (i > first && p.t[i] < p.t[i - 1]) {
+            r.bad = i, r.why = "a time earlier than the one before it";
+        } else if (!(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]))) {
+            r.bad = i, r.why = "a position that is not finite";
+        } else if (vel &&
+                   !(std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) && std::isfinite(p.vz[i]))) {
+            r.bad = i, r.why = "a velocity that is not finite";
+        }
+        if (r.bad != kNone) return;
+    }
+}
+
+void check_columns(const CellSums& sums, const std::vector<TracerPath>& paths) {
+    if (sums.kind != WeightKind::tracer_time) {
+        throw ParameterError("bin_paths: the cell sums are not of tracer time");
+    }
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+        const TracerPath& p = paths[k];
+        const std::size_t n = p.size();
+        const std::string name = "tracer path " + std::to_string(k);
+        if (p.x.size() != n || p.y.size() != n || p.z.size() != n) {
+            throw ParameterError(name + ": " + std::to_string(n) + " times but " +
+                                 std::to_string(p.x.size()) + ", " + std::to_string(p.y.size()) +
+                                 ", " + std::to_string(p.z.size()) + " x, y, z positions");
+        }
+        const bool any_v = !p.vx.empty() || !p.vy.empty() || !p.vz.empty();
+        if (any_v && !(p.vx.size() == n && p.vy.size() == n && p.vz.size() == n)) {
+            throw ParameterError(name + ": " + std::to_string(n) + " times but " +
+                                 std::to_string(p.vx.size()) + ", " + std::to_string(p.vy.size()) +
+                                 ", " + std::to_string(p.vz.size()) +
+                                 " vx, vy, vz velocities (none or one per time expected)");
+        }
+        if (p.species >= sums.species.size()) {
+            throw ParameterError(name + ": species " + std::to_string(p.species) +
+                                 ", but there are only " +
+                                 counted(sums.species.size(), "species", "species"));
+        }
+    }
+}
+
+// The cell ranges of the threads: boundaries c[0] = 0 <= c[1] <= ... <= c[n] = cells, from the
+// cells of a regular subsample of the segments' start points, so that each range holds about
+// as many of them.
+std::vector<std::size_t> partition(const GridTraversal& walk, const std::vector<TracerPath>& paths,
+                                   std::size_t segments, int threads) {
+    const Grid& g = walk.grid();
+    std::vector<std::size_t> c(static_cast<std::size_t>(threads) + 1, g.cells());
+    c[0] = 0;
+    if (threads == 1) return c;
+    const std::size_t every = std::max<std::size_t>(1, segments / kPartitionSamples);
+    std::vector<std::size_t> cells;
+    cells.reserve(segments / every + paths.size() + 1);
+    for (const TracerPath& p : paths) {
+        for (std::size_t i = 0; i + 1 < p.size(); i += every) {
+            cells.push_back(g.index(walk.cell_along(0, p.x[i]), walk.cell_along(1, p.y[i]),
+                                    walk.cell_along(2, p.z[i])));
+        }
+    }
+    if (cells.empty()) return c;
+    std::sort(cells.begin(), cells.end());
+    for (int t = 1; t < threads; ++t) {
+        c[t] = std::max(
+            c[t - 1],
+            cells[cells.size() * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads)]);
+    }
+    return c;
+}
+
+}  // namespace
+
+void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOptions& options) {
+    check_columns(sums, paths);
+    const GridTraversal walk(sums.grid);
+
+    std::vector<Block> blocks;
+    std::size_t segments = 0;
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+        const std::size_t n = paths[k].size();
+        if (n == 1) blocks.push_back({k, 0, 0});  // no segment, but its sample is checked
+        for (std::size_t b = 0; b + 1 < n; b += kBlock) {
+            blocks.push_back({k, b, std::min(b + kBlock, n - 1)});
+        }
+        if (n > 1) segments += n - 1;
+    }
+    const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+
+    // Pass 1: the checks and the scalars, per block.
+    std::vector<BlockResult> results(blocks.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+        const Block& blk = blocks[b];
+        const TracerPath& p = paths[blk.path];
+        BlockResult& r = results[b];
+        check_samples(p, blk.begin, blk.end, r);
+        if (r.bad != kNone) continue;
+        for (std::size_t i = blk.begin; i < blk.end; ++i) {
+            const double dt = p.t[i + 1] - p.t[i];
+            if (!(dt > 0.0)) continue;
+            r.total += dt;
+            const double inside = walk.inside_fraction(position(p, i), position(p, i + 1));
+            if (inside < 1.0) r.outside += dt * (1.0 - inside);
+        }
+    }
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+        if (results[b].bad != kNone) {
+            throw ParameterError("tracer path " + std::to_string(blocks[b].path) + ", sample " +
+                                 std::to_string(results[b].bad) + ": " + results[b].why);
+        }
+    }
+
+    // Pass 2: the cells, each thread over its own range of them.
+#pragma omp parallel num_threads(threads)
+    {
+        const int nt = omp_get_num_threads();
+        const int me = omp_get_thread_num();
+        // Every thread computes the same ranges (cheap: a subsample of the segments).
+        const std::vector<std::size_t> range = partition(walk, paths, segments, nt);
+        const std::size_t c0 = range[static_cast<std::size_t>(me)];
+        const std::size_t span = range[static_cast<std::size_t>(me) + 1] - c0;
+        const Grid& g = sums.grid;
+        if (span > 0) {
+            for (const TracerPath& p : paths) {
+                SpeciesSums& s = sums.species[p.species];
+                const bool vel = p.has_velocity();
+                for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+                    const double dt = p.t[i + 1] - p.t[i];
+                    if (!(dt > 0.0)) continue;
+                    const Point a = position(p, i), b = position(p, i + 1);
+                    if (nt > 1) {
+                        // The cells a segment crosses lie between the flat indices of the
+                        // corners of its bounding box (the index grows along every axis).
+                        std::size_t lo[3], hi[3];
+                        for (int k = 0; k < 3; ++k) {
+                            const std::size_t u = walk.cell_along(k, a[k]);
+                            const std::size_t v = walk.cell_along(k, b[k]);
+                            lo[k] = std::min(u, v), hi[k] = std::max(u, v);
+                        }
+                        if (g.index(hi[0], hi[1], hi[2]) < c0 ||
+                            g.index(lo[0], lo[1], lo[2]) - c0 >= span) {
+                            continue;
+                        }
+                    }
+                    double v[3], speed;
+                    if (vel) {
+                        v[0] = 0.5 * (p.vx[i] + p.vx[i + 1]);
+                        v[1] = 0.5 * (p.vy[i] + p.vy[i + 1]);
+                        v[2] = 0.5 * (p.vz[i] + p.vz[i + 1]);
+                        speed =
+                            0.5 *
+                            (std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+                             std::sqrt(p.vx[i + 1] * p.vx[i + 1] + p.vy[i + 1] * p.vy[i + 1] +
+                                       p.vz[i + 1] * p.vz[i + 1]));
+                    } else {
+                        v[0] = (b[0] - a[0]) / dt;
+                        v[1] = (b[1] - a[1]) / dt;
+                        v[2] = (b[2] - a[2]) / dt;
+                        speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+                    }
+                    walk(a, b, [&](std::size_t c, double f) {
+                        if (c - c0 >= span) return;  // another thread's cell (wraps below c0)
+                        const double w = dt * f;
+                        s.weight[c] += w;
+                        s.velocity_sum[3 * c] += w * v[0];
+                        s.velocity_sum[3 * c + 1] += w * v[1];
+                        s.velocity_sum[3 * c + 2] += w * v[2];
+                        s.speed_sum[c] += w * speed;
+                        ++s.samples[c];
+                    });
+                }
+            }
+        }
+    }
+
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+        SpeciesSums& s = sums.species[paths[blocks[b].path].species];
+        s.weight_total += results[b].total;
+        s.weight_outside += results[b].outside;
+    }
+}
+
+CellSums bin_paths(const Grid& grid, const std::vector<std::string>& species_names,
+                   const std::vector<double>& volume_shares, const std::vector<TracerPath>& paths,
+                   const BinOptions& options) {
+    CellSums sums(grid, WeightKind::tracer_time, species_names, volume_shares);
+    bin_paths(sums, paths, options);
+    return sums;
+}
+
+}  // namespace peptkit::fields
