@@ -184,7 +184,7 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
                             lo[k] = std::min(u, v), hi[k] = std::max(u, v);
                         }
                         if (g.index(hi[0], hi[1], hi[2]) < c0 ||
-                            g.index(lo[0], lo[1], lo[2]) - c0 >= span) {
+                            g.index(lo[0], lo[1], lo[2]) >= c0 + span) {
                             continue;
                         }
                     }
