@@ -86,32 +86,62 @@ void check_columns(const CellSums& sums, const std::vector<TracerPath>& paths) {
     }
 }
 
-// The cell ranges of the threads: boundaries c[0] = 0 <= c[1] <= ... <= c[n] = cells, from the
-// cells of a regular subsample of the segments' start points, so that each range holds about
-// as many of them.
-std::vector<std::size_t> partition(const GridTraversal& walk, const std::vector<TracerPath>& paths,
-                                   std::size_t segments, int threads) {
+// The cells of the threads: thread t owns the flat indices [cell[t], cell[t + 1]). When the
+// grid has enough cells along x these are whole slabs of x (i in [i_t, i_{t+1})), and a
+// segment can reach them only if its x range meets [x_lo[t], x_hi[t]) (padded against
+// rounding); otherwise any ranges of the flat index. The bounds come from the cells of a
+// regular subsample of the segments' start points, so that each thread gets about as many.
+struct Partition {
+    std::vector<std::size_t> cell;
+    std::vector<double> x_lo, x_hi;
+    bool slabs = false;
+};
+
+Partition partition(const GridTraversal& walk, const std::vector<TracerPath>& paths,
+                    std::size_t segments, int threads) {
     const Grid& g = walk.grid();
-    std::vector<std::size_t> c(static_cast<std::size_t>(threads) + 1, g.cells());
-    c[0] = 0;
-    if (threads == 1) return c;
+    const std::size_t nt = static_cast<std::size_t>(threads);
+    Partition part;
+    part.cell.assign(nt + 1, g.cells());
+    part.cell[0] = 0;
+    if (threads == 1) return part;
+    part.slabs = g.shape[0] >= 2 * nt;
     const std::size_t every = std::max<std::size_t>(1, segments / kPartitionSamples);
-    std::vector<std::size_t> cells;
-    cells.reserve(segments / every + paths.size() + 1);
+    std::vector<std::size_t> keys;
+    keys.reserve(segments / every + paths.size() + 1);
     for (const TracerPath& p : paths) {
         for (std::size_t i = 0; i + 1 < p.size(); i += every) {
-            cells.push_back(g.index(walk.cell_along(0, p.x[i]), walk.cell_along(1, p.y[i]),
-                                    walk.cell_along(2, p.z[i])));
+            const std::size_t ix = walk.cell_along(0, p.x[i]);
+            keys.push_back(
+                part.slabs ? ix
+                           : g.index(ix, walk.cell_along(1, p.y[i]), walk.cell_along(2, p.z[i])));
         }
     }
-    if (cells.empty()) return c;
-    std::sort(cells.begin(), cells.end());
-    for (int t = 1; t < threads; ++t) {
-        c[t] = std::max(
-            c[t - 1],
-            cells[cells.size() * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads)]);
+    const std::size_t slab = g.shape[1] * g.shape[2];
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t t = 1; t < nt; ++t) {
+        std::size_t key = keys.empty() ? (part.slabs ? g.shape[0] : g.cells()) * t / nt
+                                       : keys[keys.size() * t / nt];
+        if (part.slabs) key *= slab;
+        part.cell[t] = std::max(part.cell[t - 1], key);
     }
-    return c;
+    if (part.slabs) {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        const double pad = 1e-6 * g.spacing[0];
+        part.x_lo.resize(nt);
+        part.x_hi.resize(nt);
+        for (std::size_t t = 0; t < nt; ++t) {
+            part.x_lo[t] =
+                t == 0
+                    ? -kInf
+                    : g.origin[0] + static_cast<double>(part.cell[t] / slab) * g.spacing[0] - pad;
+            part.x_hi[t] =
+                t + 1 == nt ? kInf
+                            : g.origin[0] +
+                                  static_cast<double>(part.cell[t + 1] / slab) * g.spacing[0] + pad;
+        }
+    }
+    return part;
 }
 
 }  // namespace
@@ -162,9 +192,11 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
         const int nt = omp_get_num_threads();
         const int me = omp_get_thread_num();
         // Every thread computes the same ranges (cheap: a subsample of the segments).
-        const std::vector<std::size_t> range = partition(walk, paths, segments, nt);
-        const std::size_t c0 = range[static_cast<std::size_t>(me)];
-        const std::size_t span = range[static_cast<std::size_t>(me) + 1] - c0;
+        const Partition part = partition(walk, paths, segments, nt);
+        const std::size_t c0 = part.cell[static_cast<std::size_t>(me)];
+        const std::size_t span = part.cell[static_cast<std::size_t>(me) + 1] - c0;
+        const double x_lo = part.slabs ? part.x_lo[static_cast<std::size_t>(me)] : 0.0;
+        const double x_hi = part.slabs ? part.x_hi[static_cast<std::size_t>(me)] : 0.0;
         const Grid& g = sums.grid;
         if (span > 0) {
             for (const TracerPath& p : paths) {
@@ -174,7 +206,9 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
                     const double dt = p.t[i + 1] - p.t[i];
                     if (!(dt > 0.0)) continue;
                     const Point a = position(p, i), b = position(p, i + 1);
-                    if (nt > 1) {
+                    if (part.slabs) {
+                        if (std::max(a[0], b[0]) < x_lo || std::min(a[0], b[0]) >= x_hi) continue;
+                    } else if (nt > 1) {
                         // The cells a segment crosses lie between the flat indices of the
                         // corners of its bounding box (the index grows along every axis).
                         std::size_t lo[3], hi[3];

@@ -62,8 +62,15 @@ class GridTraversal {
         return static_cast<std::size_t>(u);
     }
 
+    // Whether point p lies in the (closed) box of the grid.
+    bool contains(const Point& p) const {
+        return p[0] >= lo_[0] && p[0] <= hi_[0] && p[1] >= lo_[1] && p[1] <= hi_[1] &&
+               p[2] >= lo_[2] && p[2] <= hi_[2];
+    }
+
     // The fraction of the segment a -> b inside the grid (the clipping alone).
     double inside_fraction(const Point& a, const Point& b) const {
+        if (contains(a) && contains(b)) return 1.0;  // the box is convex
         double d[3], inv_d[3], t0 = 0.0, t1 = 1.0;
         return clip(a, b, d, inv_d, t0, t1) ? t1 - t0 : 0.0;
     }
@@ -72,6 +79,22 @@ class GridTraversal {
     // and returns the fraction of the segment outside the grid.
     template <class Visit>
     double operator()(const Point& a, const Point& b, Visit&& visit) const {
+        // Most segments between PEPT locations stay in one cell: both ends in the same cell
+        // inside the box (NaN fails the comparisons and takes the general way).
+        {
+            const double ux = std::floor((a[0] - lo_[0]) * inv_h_[0]);
+            const double uy = std::floor((a[1] - lo_[1]) * inv_h_[1]);
+            const double uz = std::floor((a[2] - lo_[2]) * inv_h_[2]);
+            if (ux >= 0.0 && ux <= last_[0] && uy >= 0.0 && uy <= last_[1] && uz >= 0.0 &&
+                uz <= last_[2] && ux == std::floor((b[0] - lo_[0]) * inv_h_[0]) &&
+                uy == std::floor((b[1] - lo_[1]) * inv_h_[1]) &&
+                uz == std::floor((b[2] - lo_[2]) * inv_h_[2])) {
+                visit(static_cast<std::size_t>(ux) * stride_[0] +
+                          static_cast<std::size_t>(uy) * stride_[1] + static_cast<std::size_t>(uz),
+                      1.0);
+                return 0.0;
+            }
+        }
         double d[3], inv_d[3], t0 = 0.0, t1 = 1.0;
         if (!clip(a, b, d, inv_d, t0, t1)) return 1.0;
 
