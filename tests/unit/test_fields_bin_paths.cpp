@@ -211,8 +211,7 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-TEST(FieldsBinPaths, SameForAnyThreadCountAsOnePlainLoop) {
-    const Grid g = random_grid();
+void check_threads(const Grid& g) {
     const auto paths = random_paths(11, 9, 3000);
     const CellSums plain = plain_bin(g, paths);
     CellSums first;
@@ -232,6 +231,18 @@ TEST(FieldsBinPaths, SameForAnyThreadCountAsOnePlainLoop) {
         }
         if (threads == 1) first = s;
     }
+}
+
+// Threads owning slabs of x (20 cells along x), and, with too few cells along x for slabs,
+// ranges of the flat index.
+TEST(FieldsBinPaths, SameForAnyThreadCountAsOnePlainLoop) {
+    check_threads(random_grid());
+}
+TEST(FieldsBinPaths, SameForAnyThreadCountOnAThinGrid) {
+    Grid g = random_grid();
+    g.shape[0] = 3;
+    g.spacing[0] = 7.0;
+    check_threads(g);
 }
 
 TEST(FieldsBinPaths, TimeIsConserved) {

@@ -123,19 +123,22 @@ double sphere_volumes(const Grid& g, const std::array<double, 3>& p, double radi
         sc.ez[k] = g.origin[2] + static_cast<double>(c0[2] + k) * g.spacing[2] - p[2];
     }
 
-    // Where A(x) is not smooth, as x relative to the centre, within [lo, hi].
+    // Where A(x) is not smooth, and the faces in x, as angles theta (x = R sin theta relative to
+    // the centre) within [lo, hi].
+    auto angle = [&](double x) { return std::asin(std::clamp(x / radius, -1.0, 1.0)); };
     const double xa = lo[0] - p[0], xb = hi[0] - p[0];
     sc.breaks.clear();
-    sc.breaks.push_back(xa);
-    sc.breaks.push_back(xb);
+    sc.breaks.push_back(angle(xa));
+    sc.breaks.push_back(angle(xb));
     for (std::size_t i = 1; i < ni; ++i) {
-        sc.breaks.push_back(g.origin[0] + static_cast<double>(c0[0] + i) * g.spacing[0] - p[0]);
+        sc.breaks.push_back(
+            angle(g.origin[0] + static_cast<double>(c0[0] + i) * g.spacing[0] - p[0]));
     }
     auto add_circle = [&](double d2) {  // r(x)^2 = d2
         if (d2 >= r2) return;
         const double x = std::sqrt(r2 - d2);
-        if (x > xa && x < xb) sc.breaks.push_back(x);
-        if (-x > xa && -x < xb) sc.breaks.push_back(-x);
+        if (x > xa && x < xb) sc.breaks.push_back(angle(x));
+        if (-x > xa && -x < xb) sc.breaks.push_back(angle(-x));
     };
     for (double y : sc.ey) add_circle(y * y);
     for (double z : sc.ez) add_circle(z * z);
@@ -151,15 +154,16 @@ double sphere_volumes(const Grid& g, const std::array<double, 3>& p, double radi
         const double u = sc.breaks[b], v = sc.breaks[b + 1];
         if (!(v > u)) continue;
         const double half = 0.5 * (v - u), mid = 0.5 * (u + v);
-        const double xm = p[0] + mid;
+        const double xm = p[0] + radius * std::sin(mid);
         std::size_t i = static_cast<std::size_t>(
             std::clamp(std::floor((xm - g.origin[0]) / g.spacing[0]), static_cast<double>(c0[0]),
                        static_cast<double>(c1[0])));
         i -= c0[0];
         for (std::size_t n = 0; n < rule.x.size(); ++n) {
-            const double x = mid + half * rule.x[n];
-            const double r = std::sqrt(std::max(0.0, r2 - x * x));
-            const double w = half * rule.w[n];
+            // x = R sin theta, r = R cos theta, dx = R cos theta dtheta.
+            const double theta = mid + half * rule.x[n];
+            const double r = radius * std::cos(theta);
+            const double w = half * rule.w[n] * r;
             for (std::size_t j = 0; j <= nj; ++j) {
                 for (std::size_t k = 0; k <= nk; ++k) {
                     sc.q[j * (nk + 1) + k] = quadrant_area(r, sc.ey[j], sc.ez[k]);
@@ -174,6 +178,16 @@ double sphere_volumes(const Grid& g, const std::array<double, 3>& p, double radi
                     slab[j * nk + k] += w * area;
                 }
             }
+        }
+    }
+    if (within) {
+        // The cells of a sphere inside the grid hold all of it: the quadrature's small error in
+        // the total (that of integrating pi R^3 cos^3) is taken out.
+        double sum = 0.0;
+        for (double v : sc.vol) sum += v;
+        if (sum > 0.0) {
+            const double scale = total / sum;
+            for (double& v : sc.vol) v *= scale;
         }
     }
     double inside = 0.0;

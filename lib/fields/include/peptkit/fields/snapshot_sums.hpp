@@ -10,13 +10,15 @@
 //   S(y) = integral from -r to y of sqrt(r^2 - t^2) dt = (y sqrt(r^2 - y^2) + r^2 asin(y / r)) / 2
 //          + pi r^2 / 4,
 // the rectangle's area is Q(y1, z1) - Q(y0, z1) - Q(y1, z0) + Q(y0, z0) (relative to the
-// centre). The x integral is by Gauss-Legendre quadrature on the pieces between the points
-// where A(x) is not smooth: the cell faces in x, and the x where the disk's edge meets a face
-// in y or z (r(x) = |y_e - p_y|, |z_e - p_z|) or an edge of the cells (r(x)^2 = (y_e - p_y)^2 +
-// (z_e - p_z)^2). Between them A(x) is smooth, so a few nodes converge fast (the unit test
-// measures it); A(x) summed over the cells is pi r(x)^2, a quadratic, so the volumes of the
-// cells add up to the sphere's (4/3) pi R^3 to rounding. A sphere within one cell gives it its
-// whole volume without quadrature.
+// centre). The x integral is by Gauss-Legendre quadrature in the angle theta, x - p_x = R sin
+// theta (so r = R cos theta and dx = R cos theta dtheta are smooth up to the sphere's ends), on
+// the pieces between the cell faces in x and the angles where A is not smooth: where the
+// disk's edge meets a face in y or z (r = |y_e - p_y|, |z_e - p_z|) or an edge of the cells
+// (r^2 = (y_e - p_y)^2 + (z_e - p_z)^2). There A has a (theta - theta_b)^(3/2) kink, so the
+// error falls as about n^-5 with the nodes n per piece: with the default 8, about 1e-5 of the
+// volume cut off by a face (the unit test measures it against closed forms: caps, octants, a
+// lattice). The cells of a sphere inside the grid are scaled to add up to (4/3) pi R^3
+// exactly; a sphere within one cell gives it its whole volume without quadrature.
 //
 // Per cell and species, summed over particles and frames: weight += V_c (mm^3), velocity_sum
 // += V_c v, speed_sum += V_c |v| (v the particle's velocity, when the frame has them),
@@ -50,7 +52,7 @@ struct ParticleFrame {
 };
 
 struct SnapshotOptions {
-    int quadrature_nodes = 6;  // Gauss-Legendre nodes per smooth piece, 1..16
+    int quadrature_nodes = 8;  // Gauss-Legendre nodes per piece, 1..16
     int threads = 0;           // OpenMP threads; 0: the OpenMP default
 };
 
@@ -59,7 +61,7 @@ struct SnapshotOptions {
 // the volume outside the grid.
 double sphere_cell_volumes(const Grid& grid, const std::array<double, 3>& centre, double radius,
                            std::vector<std::pair<std::size_t, double>>& out,
-                           int quadrature_nodes = 6);
+                           int quadrature_nodes = 8);
 
 // Adds one frame to `sums` (kind solid_volume). ParameterError, naming the particle, for
 // columns of different lengths, a species the sums do not have, a diameter that is not a
