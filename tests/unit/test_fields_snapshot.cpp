@@ -179,13 +179,12 @@ TEST(FieldsSnapshot, LatticeVolumeFractions) {
     add_snapshot(s, f);
     add_snapshot(s, f);  // two frames
     const FieldSet fs = derive_fields(s);
+    const std::vector<double> solid = solid_fraction(s, 2);
     const double vs = ball(ds / 2.0), vl = ball(dl / 2.0);
     for (std::size_t c = 0; c < g.cells(); ++c) {
         EXPECT_NEAR(s.species[0].weight[c] / 2.0, 4.0 * vs, 1e-8 * vs) << c;
         EXPECT_NEAR(s.species[1].weight[c] / 2.0, 4.0 * vl, 1e-8 * vl) << c;
-        const double solid =
-            (s.species[0].weight[c] + s.species[1].weight[c]) / 2.0 / g.cell_volume();
-        EXPECT_NEAR(solid, 4.0 * (vs + vl) / 64.0, 1e-10) << c;
+        EXPECT_NEAR(solid[c], 4.0 * (vs + vl) / 64.0, 1e-10) << c;
         EXPECT_NEAR(fs.phi_small[c], ds * ds * ds / (ds * ds * ds + dl * dl * dl), 1e-10) << c;
         // Velocities: the volume-weighted mean.
         EXPECT_NEAR(fs.velocity[3 * c], 1.0, 1e-12);
@@ -273,6 +272,8 @@ TEST(FieldsSnapshot, BadFramesAreRefused) {
     EXPECT_THROW(add_snapshot(s, f, {.quadrature_nodes = 17}), peptkit::ParameterError);
     CellSums tracer(g, WeightKind::tracer_time, {"a", "b"}, {});
     EXPECT_THROW(add_snapshot(tracer, f), peptkit::ParameterError);
+    EXPECT_THROW(solid_fraction(tracer, 1), peptkit::ParameterError);
+    EXPECT_THROW(solid_fraction(s, 0), peptkit::ParameterError);
 }
 
 }  // namespace

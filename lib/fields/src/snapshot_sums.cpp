@@ -261,6 +261,20 @@ double sphere_cell_volumes(const Grid& grid, const std::array<double, 3>& centre
     return sphere_volumes(grid, centre, radius, quadrature_nodes, sc, out);
 }
 
+std::vector<double> solid_fraction(const CellSums& sums, std::size_t frames) {
+    if (sums.kind != WeightKind::solid_volume) {
+        throw ParameterError("solid_fraction: the cell sums are not of solid volume");
+    }
+    if (frames == 0) throw ParameterError("solid_fraction: no frames");
+    std::vector<double> f(sums.grid.cells(), 0.0);
+    for (const SpeciesSums& s : sums.species) {
+        for (std::size_t c = 0; c < f.size(); ++c) f[c] += s.weight[c];
+    }
+    const double inv = 1.0 / (static_cast<double>(frames) * sums.grid.cell_volume());
+    for (double& v : f) v *= inv;
+    return f;
+}
+
 void add_snapshot(CellSums& sums, const ParticleFrame& frame, const SnapshotOptions& options) {
     check_nodes(options.quadrature_nodes);
     check_frame(sums, frame);

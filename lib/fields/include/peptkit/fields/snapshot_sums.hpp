@@ -63,6 +63,12 @@ double sphere_cell_volumes(const Grid& grid, const std::array<double, 3>& centre
                            std::vector<std::pair<std::size_t, double>>& out,
                            int quadrature_nodes = 8);
 
+// The solid (volume) fraction of each cell averaged over `frames` frames: the solid volume of
+// all species in the cell / (frames * the cell's volume). On a projection or profile
+// (projection.hpp) the cell is the whole column, so this is the depth-averaged fraction.
+// ParameterError for frames == 0 or sums not of solid volume.
+std::vector<double> solid_fraction(const CellSums& sums, std::size_t frames);
+
 // Adds one frame to `sums` (kind solid_volume). ParameterError, naming the particle, for
 // columns of different lengths, a species the sums do not have, a diameter that is not a
 // positive number, positions or velocities that are not finite; `sums` is then unchanged.

@@ -55,10 +55,11 @@ class GridTraversal {
 
     const Grid& grid() const { return grid_; }
 
-    // The index along axis `a` of the cell holding coordinate `x`, clamped to the grid.
+    // The index along axis `a` of the cell holding the finite coordinate `x`, clamped to the
+    // grid.
     std::size_t cell_along(int a, double x) const {
         double u = std::floor((x - lo_[a]) * inv_h_[a]);
-        u = std::clamp(u, 0.0, last_[a]);  // a NaN stays NaN and is caught by the caller
+        u = std::clamp(u, 0.0, last_[a]);
         return static_cast<std::size_t>(u);
     }
 
