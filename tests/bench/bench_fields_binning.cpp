@@ -12,7 +12,9 @@
 //
 // Benchmarks: BM_BinPaths/threads/velocities (with velocities at the locations, as the velocity
 // fit gives them, or from the displacements), 1 and 2 OpenMP threads; BM_Traversal: the
-// traversal alone on one thread, summing the fractions, for scale.
+// traversal alone on one thread, summing the fractions, for scale; BM_Snapshot/threads: one
+// all-particle frame (add_snapshot) of 20,000 spheres of 2.5 and 4 mm diameter at random in
+// the lower half of the drum, on the same grid, items = particles per second.
 // Counters: items_per_second = locations binned per second (wall clock);
 // locations_per_cpu_s = locations per second of CPU time summed over the process's threads,
 // which on a shared machine says what the cores would do if they were free (on two free
@@ -30,6 +32,7 @@
 #include <vector>
 
 #include "peptkit/fields/bin_paths.hpp"
+#include "peptkit/fields/snapshot_sums.hpp"
 #include "peptkit/fields/traversal.hpp"
 
 namespace {
@@ -153,6 +156,34 @@ void BM_Traversal(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPaths * kPerPath));
 }
 BENCHMARK(BM_Traversal)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void BM_Snapshot(benchmark::State& state) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-58.0, 58.0), uz(2.0, 22.0);
+    ParticleFrame f;
+    while (f.size() < 20000) {
+        const double x = u(rng), y = u(rng);
+        if (y > 0.0 || x * x + y * y > 56.0 * 56.0) continue;
+        f.x.push_back(x);
+        f.y.push_back(y);
+        f.z.push_back(uz(rng));
+        f.species.push_back(f.size() % 2);
+        f.diameter.push_back(f.size() % 2 ? 4.0 : 2.5);
+    }
+    const int threads = static_cast<int>(state.range(0));
+    for (auto _ : state) {
+        CellSums s(drum_grid(), WeightKind::solid_volume, {"small", "large"}, {});
+        add_snapshot(s, f, {.threads = threads});
+        benchmark::DoNotOptimize(s.species[0].weight.data());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.size()));
+}
+BENCHMARK(BM_Snapshot)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
