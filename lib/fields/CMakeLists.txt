@@ -1,18 +1,27 @@
 # peptkit_fields: from located or simulated positions to what users publish: comparison with a
-# known track, grids and fields (to come), figures (Cairo, private).
+# known track; grids, cell sums and the fields, projections, profiles and indices derived from
+# them; fields files, .xdmf and comparisons; figures (Cairo, private).
 peptkit_library(fields
     SOURCES
+        src/bin_paths.cpp
         src/cairo_canvas.cpp
+        src/cell_sums.cpp
         src/colour_map.cpp
         src/compare.cpp
+        src/derive_fields.cpp
         src/fields_file.cpp
+        src/grid.cpp
         src/heat_map.cpp
+        src/mixing.cpp
         src/plot.cpp
         src/profile_plot.cpp
+        src/projection.cpp
         src/resample.cpp
+        src/snapshot_sums.cpp
         src/track_error.cpp
         src/xdmf.cpp
-    PUBLIC peptkit::core)
+    PUBLIC peptkit::core
+    PRIVATE OpenMP::OpenMP_CXX)
 if(CAIRO_FOUND)
     target_link_libraries(peptkit_fields PRIVATE PkgConfig::CAIRO)
     target_compile_definitions(peptkit_fields PRIVATE PEPTKIT_HAVE_CAIRO=1)
