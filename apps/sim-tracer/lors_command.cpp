@@ -7,6 +7,7 @@
 #include "peptkit/app/run_report.hpp"
 #include "peptkit/app/stop_signals.hpp"
 #include "peptkit/app/threads_option.hpp"
+#include "peptkit/core/liggghts_dump.hpp"
 #include "peptkit/core/same_file.hpp"
 #include "peptkit/core/track_reader.hpp"
 #include "peptkit/forward/simulator.hpp"
@@ -18,10 +19,12 @@ CLI::App* add_lors_command(CLI::App& app, LorsCommand& c) {
     auto* lors = app.add_subcommand(
         "lors",
         "synthetic LORs of a track: TRACKS is a CSV t,x,y,z (ms, mm; a pept-locate locations "
-        "file will do) or an H5MD file of `sim-tracer run` (/particles/tracers/position). "
+        "file will do), an H5MD file of `sim-tracer run` (/particles/tracers/position) or a "
+        "LIGGGHTS dump (`dump custom` with id and x y z, SI; one particle: --tracer ID). "
         "Output: a LOR file pept-locate reads (CSV or HDF5 /lors), in the scanner's "
         "coordinates, in time order, with its truth (CSV: LORS.truth.csv; HDF5: /truth)");
-    lors->add_option("TRACKS", c.tracks, "track file (.csv/.txt or H5MD .h5)")
+    lors->add_option("TRACKS", c.tracks,
+                     "track file (.csv/.txt, H5MD .h5, or a LIGGGHTS dump .liggghts/.dump)")
         ->required()
         ->check(CLI::ExistingFile);
     lors->add_option("-o,--output", c.output, "output LOR file (.csv or .h5)")->required();
@@ -34,7 +37,12 @@ CLI::App* add_lors_command(CLI::App& app, LorsCommand& c) {
     lors->add_option("--duration", c.duration_s,
                      "simulate at most this long from the first sample (seconds)")
         ->transform(app::positive());
-    lors->add_option("--tracer", c.tracer, "H5MD input: simulate only tracer K (0-based)");
+    lors->add_option("--tracer", c.tracer,
+                     "H5MD input: simulate only tracer K (0-based); LIGGGHTS dump: the particle "
+                     "of id K (needed)");
+    lors->add_option("--dump-timestep", c.dump_timestep_s,
+                     "LIGGGHTS dump: the run's timestep (s), times = step x timestep")
+        ->transform(app::positive());
     lors->add_option("--chunk", c.chunk_ms,
                      "time chunk of the simulation (ms); changes the random numbers like a seed")
         ->capture_default_str()
@@ -65,7 +73,12 @@ void run_lors(const LorsCommand& c) {
 
     refuse_outputs_over_inputs({c.tracks}, forward::forward_output_paths(c.output));
     TrackReaderOptions topt;
-    topt.tracer = c.tracer;
+    if (is_liggghts_dump(c.tracks)) {
+        if (c.tracer) topt.particle_id = static_cast<std::int64_t>(*c.tracer);
+        topt.dump_timestep_s = c.dump_timestep_s;
+    } else {
+        topt.tracer = c.tracer;
+    }
     auto reader = open_track_reader(c.tracks, topt);
     auto writer = forward::open_forward_writer(
         c.output, forward::provenance(scanner, so, c.tracks, reader->tracers()));

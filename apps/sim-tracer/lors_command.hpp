@@ -20,6 +20,7 @@ struct LorsCommand {
     std::uint64_t seed = 1;
     std::optional<double> duration_s;
     std::optional<std::size_t> tracer;
+    std::optional<double> dump_timestep_s;
     double chunk_ms = 20.0;
     int threads = 0;
     bool quiet = false;

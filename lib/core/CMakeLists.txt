@@ -23,6 +23,8 @@ peptkit_library(core
         src/hdf5_lor_reader.cpp
         src/hdf5_lor_writer.cpp
         src/hdf5_output.cpp
+        src/liggghts_dump.cpp
+        src/liggghts_track_reader.cpp
         src/location_block.cpp
         src/location_formats.cpp
         src/lor_block.cpp

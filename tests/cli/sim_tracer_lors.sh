@@ -169,6 +169,25 @@ t = tr["kind"] == 0
 assert np.all(tr["tracer"][t] == 0) and tr["tracer_x"][t].min() > 239
 P
 
+# --- a LIGGGHTS dump (written by LIGGGHTS: tests/data/liggghts/fall.in): one particle's track --
+dump=$2/tests/data/liggghts/fall.dump
+"$bin" lors "$dump" --tracer 2 --dump-timestep 1e-5 -o "$w/lig.csv" --quiet >"$w/log" 2>&1 &&
+    $py - "$w/lig.truth.csv" <<'P' && pass "LIGGGHTS dump --tracer 2 --dump-timestep 1e-5: bead 2 in free fall" || fail "LIGGGHTS dump input: $(cat "$w/log")"
+import sys, numpy as np
+tr = np.genfromtxt(sys.argv[1], delimiter=",", comments="#", names=True)
+t = tr["kind"] == 0
+tt = tr["t"][t]
+assert t.sum() > 100 and tt.min() >= 0 and tt.max() <= 50, (t.sum(), tt.min(), tt.max())
+# x = x0 + 0.2 t (mm, ms); z = z0 + 0.5 t - 9.81e-3 t^2 / 2, linear between the 5 ms frames.
+x = tr["tracer_x"][t] - 0.2 * tt
+z = tr["tracer_z"][t] - (0.5 * tt - 0.5 * 9.81e-3 * tt**2)
+assert np.ptp(x) < 1e-3 and np.ptp(z) < 0.05, (np.ptp(x), np.ptp(z))
+P
+expect_error "a dump without --dump-timestep" "the frames give steps, not times" "$dump" --tracer 2
+expect_error "a dump without --tracer" "needs the id of the particle to follow" "$dump" --dump-timestep 1e-5
+expect_error "a dump without the particle" "no frame of the dump (11 frames) holds the particle of id 9" "$dump" --tracer 9 --dump-timestep 1e-5
+expect_usage "a negative timestep" "--dump-timestep: must be > 0" "$dump" --tracer 2 --dump-timestep -1
+
 # --- bad input ------------------------------------------------------------------------------
 printf 't,x,y,z\n0,1,2,3\n1,2,abc,4\n' >"$w/badnum.csv"
 expect_error "bad number names file and line" "badnum.csv:3: column 3: 'abc' is not a number" "$w/badnum.csv"

@@ -5,6 +5,7 @@
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/format_table.hpp"
+#include "peptkit/core/liggghts_dump.hpp"
 
 namespace peptkit {
 
@@ -26,11 +27,13 @@ constexpr std::array<TrackFormat, 2> formats{{
 
 std::unique_ptr<TrackReader> open_track_reader(const std::string& path,
                                                const TrackReaderOptions& options) {
+    if (is_liggghts_dump(path)) return open_liggghts_track_reader(path, options);
     const TrackFormat* f = format_by_path(std::span<const TrackFormat>(formats), path);
     if (f == nullptr) {
         throw InputError::in_file(path,
-                                  "unknown track format: expected a .csv/.txt (t,x,y,z) or an "
-                                  "H5MD .h5/.hdf5 file");
+                                  "unknown track format: expected a .csv/.txt (t,x,y,z), an "
+                                  "H5MD .h5/.hdf5 file or a LIGGGHTS dump (.liggghts, .dump, "
+                                  ".lammpstrj; first line 'ITEM: TIMESTEP')");
     }
     return f->open(path, options);
 }

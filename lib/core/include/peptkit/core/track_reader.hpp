@@ -6,6 +6,11 @@
 // - H5MD (.h5, .hdf5): /particles/tracers/position/value (T, P, 3) mm and
 //   /particles/tracers/position/time (T) ms, as `sim-tracer run` writes them; every tracer, or
 //   the one chosen.
+// - LIGGGHTS / LAMMPS `dump custom` text (liggghts_dump.hpp: a .liggghts, .dump or .lammpstrj
+//   name, or a regular file of another non-CSV, non-HDF5 name whose first line is
+//   "ITEM: TIMESTEP"): the particle of the id chosen (TrackReaderOptions::particle_id), one
+//   sample per frame, times from the steps and the timestep given (dump_timestep_s). One
+//   tracer.
 #pragma once
 
 #include <cstddef>
@@ -36,9 +41,14 @@ class TrackReader {
 struct TrackReaderOptions {
     // H5MD: read only this tracer (0-based index along P); CSV tracks have only tracer 0.
     std::optional<std::size_t> tracer;
+    // LIGGGHTS dump: the particle's id (needed), and the run's timestep in s (needed unless the
+    // dump's frames carry ITEM: TIME).
+    std::optional<std::int64_t> particle_id;
+    std::optional<double> dump_timestep_s;
 };
 
-// By extension (the table in track_reader.cpp): .csv/.txt -> CSV, .h5/.hdf5 -> H5MD. Throws
+// A LIGGGHTS dump (is_liggghts_dump) -> the dump's particle; otherwise by extension (the table
+// in track_reader.cpp): .csv/.txt -> CSV, .h5/.hdf5 -> H5MD. Throws
 // InputError for other names, unreadable files and HDF5 files that are not H5MD tracks.
 std::unique_ptr<TrackReader> open_track_reader(const std::string& path,
                                                const TrackReaderOptions& options = {});
@@ -56,5 +66,10 @@ std::unique_ptr<TrackReader> open_csv_track_reader(const std::string& path,
                                                    const TrackReaderOptions& options);
 std::unique_ptr<TrackReader> open_h5md_track_reader(const std::string& path,
                                                     const TrackReaderOptions& options);
+std::unique_ptr<TrackReader> open_liggghts_track_reader(const std::string& path,
+                                                        const TrackReaderOptions& options);
+// The dump reader's particle over text in memory (tests); `name` is used in messages.
+std::unique_ptr<TrackReader> make_liggghts_track_reader_from_memory(
+    std::string name, std::string_view contents, const TrackReaderOptions& options);
 
 }  // namespace peptkit
