@@ -1,0 +1,90 @@
+// The tracer inputs of pept-fields, read into tracer paths (tracer_path.hpp) in the drum frame
+// with velocities and a species each.
+//
+// Inputs, told apart by input_kind():
+// - a locations file of pept-locate (CSV or HDF5 /locations, location_reader.hpp), one tracer:
+//   locations over max_error dropped, split at gaps over max_gap, paths shorter than
+//   min_points dropped (path_filters.hpp), velocities fitted (velocity_fit.hpp);
+// - a sim-tracer H5MD file (docs/formats.md, "Simulation output"): every tracer of
+//   /particles/tracers/position, or those chosen; species from /particles/tracers/species
+//   named by /parameters/species_name; velocities from /particles/tracers/velocity when the
+//   file has them (else, or with refit_velocity, fitted); split at gaps over max_gap;
+// - a LIGGGHTS dump (liggghts_dump.hpp): the particle of the id chosen, times from the steps
+//   and the timestep given; velocities from vx vy vz when present (else fitted).
+// Then the rigid transform (frame_transform.hpp) takes positions and velocities to the drum
+// frame. Order: filters, velocities, transform (the fit commutes with a rigid transform).
+//
+// Species: every path carries an index into the run's list of species names, which the
+// readers extend (species_index): the species given for the file, or for H5MD tracers the
+// file's own, or "tracer" for a locations file or a dump given without one.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "peptkit/fields/frame_transform.hpp"
+#include "peptkit/fields/path_filters.hpp"
+#include "peptkit/fields/tracer_path.hpp"
+#include "peptkit/fields/velocity_fit.hpp"
+
+namespace peptkit::fields {
+
+enum class InputKind {
+    locations,      // pept-locate CSV (.csv, .txt) or HDF5 with /locations
+    h5md_tracers,   // HDF5 with /particles/tracers/position (sim-tracer run)
+    liggghts_dump,  // liggghts_dump.hpp
+};
+
+const char* input_kind_name(InputKind kind);
+
+// What `path` holds: a dump by is_liggghts_dump(); .h5/.hdf5 by the datasets in it; .csv/.txt
+// locations. Throws InputError for an unreadable file, another extension, or an HDF5 file
+// with neither /particles/tracers/position nor /locations.
+InputKind input_kind(const std::string& path);
+
+// --species NAME=FILE[:VOLUME_SHARE]: the share is taken from after the last ':' when that is
+// a number (so FILE may hold ':'). Throws ParameterError for an empty name or file, or a share
+// that is not a positive finite number.
+struct SpeciesOption {
+    std::string name;
+    std::string file;
+    std::optional<double> volume_share;
+};
+SpeciesOption parse_species_option(const std::string& text, const std::string& what = "--species");
+
+// The index of `name` in `names`, appended when absent.
+std::size_t species_index(std::vector<std::string>& names, const std::string& name);
+
+struct TracerInputOptions {
+    PathFilterOptions filter;
+    VelocityFitOptions fit;
+    FrameTransform transform;
+    std::vector<std::size_t> tracers;         // H5MD: 0-based tracers to read; empty: all
+    std::optional<std::int64_t> particle_id;  // LIGGGHTS dump: the particle (needed)
+    std::optional<double> dump_timestep_s;    // LIGGGHTS dump: s per step
+    bool refit_velocity = false;              // fit even where the file has velocities
+};
+
+struct TracerInputReport {
+    std::string file;
+    InputKind kind = InputKind::locations;
+    std::size_t tracers = 0;            // tracers read from the file
+    PathFilterReport paths;             // locations read, dropped, splits, paths kept
+    VelocityFitReport fit;              // velocities fitted (0 when all came from the file)
+    bool velocities_from_file = false;  // the file's velocities were used
+};
+
+// Reads one input and appends its paths to `paths`. `species`: the index (into
+// `species_names`, which must hold it) every path gets; without it, H5MD tracers get their
+// file's species and other inputs the species "tracer", looked up in (or appended to)
+// `species_names`. Throws InputError for unknown or unreadable files, missing datasets, a file
+// that yields no path of min_points locations, and ParameterError for bad options.
+TracerInputReport read_tracer_paths(const std::string& path, std::optional<std::size_t> species,
+                                    std::vector<std::string>& species_names,
+                                    const TracerInputOptions& options,
+                                    std::vector<TracerPath>& paths);
+
+}  // namespace peptkit::fields

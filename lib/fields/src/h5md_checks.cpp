@@ -1,0 +1,93 @@
+// The H5MD checks shared by the tracer and snapshot readers (h5md_checks.hpp).
+#include "h5md_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "peptkit/core/error.hpp"
+
+namespace peptkit::fields {
+
+void check_h5md_unit(const h5::Dataset& dataset, const std::string& want) {
+    const std::string unit = dataset.string_attribute("unit");
+    if (!unit.empty() && unit != want) {
+        throw InputError::in_file(dataset.file_name(), dataset.path() + " has unit '" + unit +
+                                                           "', expected '" + want + "'");
+    }
+}
+
+H5mdSeriesShape open_h5md_series(const h5::File& file, const std::string& group,
+                                 const std::string& unit) {
+    H5mdSeriesShape s;
+    for (const char* part : {"/value", "/time"}) {
+        if (!file.has(group + part)) {
+            throw InputError::in_file(file.file_name(), "no dataset " + group + part +
+                                                            " (the H5MD layout of sim-tracer "
+                                                            "run, docs/formats.md)");
+        }
+    }
+    s.value = h5::Dataset::open(file, group + "/value");
+    s.time = h5::Dataset::open(file, group + "/time");
+    const auto& vs = s.value.shape();
+    if (vs.size() != 3 || vs[2] != 3) {
+        throw InputError::in_file(
+            file.file_name(),
+            s.value.path() + " must have shape (T, N, 3), found " + s.value.shape_text());
+    }
+    if (s.time.shape().size() != 1 || s.time.shape()[0] != vs[0]) {
+        throw InputError::in_file(file.file_name(), s.time.path() + " must have shape (" +
+                                                        std::to_string(vs[0]) + "), found " +
+                                                        s.time.shape_text());
+    }
+    check_h5md_unit(s.value, unit);
+    check_h5md_unit(s.time, "ms");
+    s.frames = vs[0];
+    s.particles = vs[1];
+    return s;
+}
+
+H5mdSpecies read_h5md_species(const h5::File& file, const std::string& group, std::size_t particles,
+                              const std::string& missing_name) {
+    H5mdSpecies s;
+    const std::string path = group + "/species";
+    if (!file.has(path)) {
+        if (missing_name.empty()) {
+            throw InputError::in_file(file.file_name(),
+                                      "no dataset " + path + " (each particle's species index)");
+        }
+        s.index.assign(particles, 0);
+        s.names = {missing_name};
+        return s;
+    }
+    const h5::Dataset d = h5::Dataset::open(file, path);
+    if (d.shape().size() != 1 || d.shape()[0] != particles) {
+        throw InputError::in_file(
+            file.file_name(),
+            path + " must have shape (" + std::to_string(particles) + "), found " + d.shape_text());
+    }
+    const std::vector<std::int64_t> raw = d.read_all<std::int64_t>();
+    std::int64_t top = -1;
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+        if (raw[k] < 0) {
+            throw InputError::in_file(file.file_name(), path + "[" + std::to_string(k) +
+                                                            "] = " + std::to_string(raw[k]) +
+                                                            ": a species index is >= 0");
+        }
+        top = std::max(top, raw[k]);
+        s.index.push_back(static_cast<std::size_t>(raw[k]));
+    }
+    if (file.has("/parameters/species_name")) {
+        s.names = h5::Dataset::open(file, "/parameters/species_name").read_strings();
+        if (top >= static_cast<std::int64_t>(s.names.size())) {
+            throw InputError::in_file(file.file_name(),
+                                      path + " holds species " + std::to_string(top) +
+                                          " but /parameters/species_name names only " +
+                                          std::to_string(s.names.size()));
+        }
+    } else {
+        for (std::int64_t k = 0; k <= top; ++k) s.names.push_back("species " + std::to_string(k));
+    }
+    return s;
+}
+
+}  // namespace peptkit::fields
