@@ -9,19 +9,29 @@ peptkit_library(fields
         src/colour_map.cpp
         src/compare.cpp
         src/derive_fields.cpp
+        src/field_inputs.cpp
         src/fields_file.cpp
+        src/frame_transform.cpp
         src/grid.cpp
         src/heat_map.cpp
         src/mixing.cpp
+        src/path_filters.cpp
         src/plot.cpp
         src/profile_plot.cpp
         src/projection.cpp
         src/resample.cpp
+        src/snapshot_source.cpp
         src/snapshot_sums.cpp
         src/track_error.cpp
+        src/velocity_fit.cpp
         src/xdmf.cpp
     PUBLIC peptkit::core
     PRIVATE OpenMP::OpenMP_CXX)
+# GSL: the least squares of the velocity fit (velocity_fit.cpp).
+if(NOT GSL_FOUND)
+    message(FATAL_ERROR "peptkit_fields needs GSL (Debian: libgsl-dev)")
+endif()
+target_link_libraries(peptkit_fields PRIVATE GSL::gsl)
 if(CAIRO_FOUND)
     target_link_libraries(peptkit_fields PRIVATE PkgConfig::CAIRO)
     target_compile_definitions(peptkit_fields PRIVATE PEPTKIT_HAVE_CAIRO=1)
