@@ -9,10 +9,13 @@ peptkit_library(fields
         src/colour_map.cpp
         src/compare.cpp
         src/derive_fields.cpp
+        src/field_figures.cpp
         src/field_inputs.cpp
         src/fields_file.cpp
+        src/fields_run.cpp
         src/frame_transform.cpp
         src/grid.cpp
+        src/h5md_checks.cpp
         src/heat_map.cpp
         src/mixing.cpp
         src/path_filters.cpp

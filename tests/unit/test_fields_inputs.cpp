@@ -291,7 +291,7 @@ TEST(FieldsInputs, BadInputsAreClearErrors) {
 TEST(FieldsSnapshots, H5mdAllParticlesFrameByFrame) {
     peptkit::testing::TempDir dir;
     const std::string path = write_sim(dir);
-    SnapshotOptions o;
+    SnapshotSourceOptions o;
     o.transform = make_frame_transform("0,0,3", "");
     auto src = open_snapshot_source({path}, o);
     EXPECT_EQ(src->species_names(), (std::vector<std::string>{"large", "small"}));
@@ -317,7 +317,7 @@ TEST(FieldsSnapshots, H5mdAllParticlesFrameByFrame) {
 }
 
 TEST(FieldsSnapshots, LiggghtsDumpsTypesAsSpeciesAcrossFilesInStepOrder) {
-    SnapshotOptions o;
+    SnapshotSourceOptions o;
     o.dump_timestep_s = 1e-5;
     auto src = open_snapshot_source({dump}, o);
     EXPECT_EQ(src->species_names(), (std::vector<std::string>{"type 1", "type 2"}));

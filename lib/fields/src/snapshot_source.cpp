@@ -31,7 +31,7 @@ namespace {
 
 class H5mdSnapshots final : public SnapshotSource {
   public:
-    H5mdSnapshots(const std::string& path, const SnapshotOptions& options)
+    H5mdSnapshots(const std::string& path, const SnapshotSourceOptions& options)
         : path_(path), transform_(options.transform) {
         file_ = h5::File::open(path);
         const std::string group = "/particles/all";
@@ -152,7 +152,7 @@ std::int64_t first_step(const std::string& path) {
 
 class DumpSnapshots final : public SnapshotSource {
   public:
-    DumpSnapshots(std::vector<std::string> paths, const SnapshotOptions& options)
+    DumpSnapshots(std::vector<std::string> paths, const SnapshotSourceOptions& options)
         : options_(options) {
         // The files in the order of their first steps (a shell's dump* is in text order).
         std::vector<std::pair<std::int64_t, std::string>> order;
@@ -255,7 +255,7 @@ class DumpSnapshots final : public SnapshotSource {
         options_.transform.apply_positions(f.x, f.y, f.z);
     }
 
-    SnapshotOptions options_;
+    SnapshotSourceOptions options_;
     LiggghtsDumpOptions dump_options_;
     std::vector<std::string> paths_;
     std::string name_;
@@ -271,7 +271,7 @@ class DumpSnapshots final : public SnapshotSource {
 }  // namespace
 
 std::unique_ptr<SnapshotSource> open_snapshot_source(const std::vector<std::string>& paths,
-                                                     const SnapshotOptions& options) {
+                                                     const SnapshotSourceOptions& options) {
     if (paths.empty()) throw ParameterError("no snapshot file given");
     std::size_t dumps = 0;
     for (const std::string& p : paths) dumps += is_liggghts_dump(p) ? 1 : 0;

@@ -36,7 +36,7 @@ struct SnapshotFrame {
     void clear();
 };
 
-struct SnapshotOptions {
+struct SnapshotSourceOptions {
     FrameTransform transform;
     std::optional<double> dump_timestep_s;  // LIGGGHTS: s per step (unless ITEM: TIME)
     std::vector<std::string> type_names;    // LIGGGHTS: the names of types 1, 2, ...
@@ -59,6 +59,6 @@ class SnapshotSource {
 // InputError for unknown or unreadable files, missing datasets, a source without frames or a
 // mix of kinds; ParameterError for bad options.
 std::unique_ptr<SnapshotSource> open_snapshot_source(const std::vector<std::string>& paths,
-                                                     const SnapshotOptions& options = {});
+                                                     const SnapshotSourceOptions& options = {});
 
 }  // namespace peptkit::fields

@@ -1,0 +1,221 @@
+// pept-fields: tracer locations (measured or simulated) and all-particle snapshots to
+// occupancy, velocity and phi_S fields, projections, profiles and mixing indices; and the
+// comparison of two such files.
+//
+//   pept-fields [INPUT...] [--species NAME=FILE[:VOLUME_SHARE] ...] -o OUT.h5 [--cell MM]
+//               [--bounds x0:x1,y0:y1,z0:z1] [--max-error MM] [--max-gap MS] [--png DIR]
+//               [--threads N]
+//   pept-fields compare A.h5 B.h5 [-o DIFF.h5] [--png DIR]
+//
+// A thin front end: options -> peptkit::fields::run_fields / compare_files; peptkit::app runs it
+// and gives the exit codes. See docs/fields.md and docs/formats.md.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "peptkit/app/number_checks.hpp"
+#include "peptkit/app/run_program.hpp"
+#include "peptkit/app/run_report.hpp"
+#include "peptkit/app/stop_signals.hpp"
+#include "peptkit/app/threads_option.hpp"
+#include "peptkit/core/error.hpp"
+#include "peptkit/core/number_format.hpp"
+#include "peptkit/core/provenance.hpp"
+#include "peptkit/core/same_file.hpp"
+#include "peptkit/core/version.hpp"
+#include "peptkit/fields/compare.hpp"
+#include "peptkit/fields/field_figures.hpp"
+#include "peptkit/fields/fields_run.hpp"
+#include "peptkit/fields/frame_transform.hpp"
+
+namespace {
+
+namespace fields = peptkit::fields;
+
+void check_png_folder(const std::string& dir) {
+    if (!dir.empty() && !std::filesystem::is_directory(dir))
+        throw peptkit::OutputError(dir + ": not a folder (--png takes the folder of the figures)");
+}
+
+std::string g17(double v) {
+    return peptkit::format_g(v, 17);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    namespace app = peptkit::app;
+    ::setenv("OMP_WAIT_POLICY", "passive", 0);
+    CLI::App cli{
+        "pept-fields: time-averaged fields from tracer locations (pept-locate CSV or HDF5), "
+        "simulated tracers (sim-tracer H5MD), LIGGGHTS dumps, or all-particle snapshots: "
+        "occupancy, velocity, speed and the concentration phi_S of the small species on a grid, "
+        "with 2D projections, 1D profiles, mixing indices, an .xdmf for ParaView and figures "
+        "(docs/fields.md).\n`pept-fields compare A.h5 B.h5` compares two such files.",
+        "pept-fields"};
+    cli.set_version_flag("--version",
+                         std::string("pept-fields (peptkit) ") + peptkit::version_string);
+    cli.require_subcommand(0, 1);
+
+    fields::FieldsRunOptions o;
+    std::string bounds, origin, rotate, type_names;
+    std::optional<double> max_error, max_gap;
+    std::vector<std::size_t> tracers;
+    std::optional<long long> particle_id;
+    bool quiet = false;
+    cli.add_option("INPUT", o.inputs,
+                   "tracer inputs: locations (.csv, .h5), sim-tracer H5MD files (their tracers "
+                   "and species), LIGGGHTS dumps (with --particle-id)")
+        ->check(CLI::ExistingFile);
+    cli.add_option("--species", o.species,
+                   "NAME=FILE[:VOLUME_SHARE]: a tracer input of species NAME, whose share of the "
+                   "solid volume weighs its occupancy in phi_S (default: equal shares); the "
+                   "first species given is the small one unless --small says otherwise");
+    cli.add_option("--snapshots", o.snapshots,
+                   "all-particle snapshots instead of tracers: a sim-tracer H5MD file "
+                   "(/particles/all) or LIGGGHTS dumps")
+        ->check(CLI::ExistingFile);
+    cli.add_option("-o,--output", o.output, "output fields file (.h5; the .xdmf goes beside it)");
+    cli.add_option("--cell", o.cell, "cell size (mm)")->capture_default_str();
+    cli.add_option("--bounds", bounds,
+                   "x0:x1,y0:y1,z0:z1 (mm, drum frame): the grid's box (default: the data's "
+                   "extent)");
+    cli.add_option("--max-error", max_error, "drop locations whose error (mm) is larger")
+        ->transform(app::positive());
+    cli.add_option("--max-gap", max_gap,
+                   "split a track where successive locations are further apart in time (ms)")
+        ->transform(app::positive());
+    cli.add_option("--origin", origin,
+                   "X,Y,Z (mm, camera frame): the point that becomes the origin of the drum frame");
+    cli.add_option("--rotate", rotate,
+                   "rotations from the camera to the drum frame, applied in order after "
+                   "--origin, e.g. \"x:90\" or \"y:-90,z:30\" (axis:degrees), so that the drum "
+                   "axis becomes z");
+    cli.add_option("--velocity-window", o.tracer.fit.window, "locations per velocity fit (odd)")
+        ->capture_default_str();
+    cli.add_option("--velocity-degree", o.tracer.fit.degree,
+                   "degree of the local polynomial fitted for velocities")
+        ->capture_default_str();
+    cli.add_flag("--refit-velocity", o.tracer.refit_velocity,
+                 "fit velocities even where a simulation file has them");
+    cli.add_option("--tracer", tracers, "sim-tracer H5MD inputs: only these tracers (0-based)");
+    cli.add_option("--particle-id", particle_id, "LIGGGHTS dump inputs: the particle to follow");
+    cli.add_option("--dump-timestep", o.tracer.dump_timestep_s,
+                   "LIGGGHTS dumps: the simulation's timestep (s), to turn steps into times")
+        ->transform(app::positive());
+    cli.add_option("--type-names", type_names,
+                   "LIGGGHTS snapshots: names of particle types 1, 2, ... (comma separated)");
+    cli.add_option("--small", o.small,
+                   "the small species of phi_S (default: the smallest diameter where the "
+                   "inputs state diameters, else the first species)");
+    cli.add_option("--min-samples", o.min_samples,
+                   "cells crossed fewer times have no velocity or speed (NaN)")
+        ->capture_default_str();
+    cli.add_option("--lacey-particles", o.lacey_particles,
+                   "particles per cell for the Lacey index (default: estimated for snapshots; "
+                   "not computed for tracers)");
+    cli.add_option("--png", o.png_dir, "write the figures into this folder");
+    app::add_threads_option(cli, o.threads);
+    cli.add_flag("-q,--quiet", quiet, "no progress or summary on stderr");
+
+    std::string a_file, b_file, diff_file, diff_png;
+    auto* compare = cli.add_subcommand(
+        "compare",
+        "compare two fields files (experiment and simulation, two simulations, a tracer and the "
+        "snapshots): B - A on A's grid (B resampled when the grids differ), and per field the "
+        "L1 and L2 differences, the correlation and the cells compared");
+    compare->add_option("A", a_file, "the reference fields file")
+        ->required()
+        ->check(CLI::ExistingFile);
+    compare->add_option("B", b_file, "the fields file compared with it")
+        ->required()
+        ->check(CLI::ExistingFile);
+    compare->add_option("-o,--output", diff_file, "write the differences to this file (.h5)");
+    compare->add_option("--png", diff_png, "write the difference maps into this folder");
+
+    return app::run_program(cli, argc, argv, [&] {
+        const app::StopSignals stop;
+        if (compare->parsed()) {
+            check_png_folder(diff_png);
+            if (!diff_file.empty())
+                peptkit::refuse_outputs_over_inputs({a_file, b_file}, {diff_file});
+            const fields::Comparison c = fields::compare_files(a_file, b_file);
+            std::fputs(fields::comparison_report(c).c_str(), stdout);
+            const std::string prov =
+                peptkit::provenance_text("pept-fields compare", {a_file, b_file}, {});
+            if (!diff_file.empty()) fields::write_comparison(diff_file, c, prov);
+            if (!diff_png.empty()) fields::write_difference_figures(c, diff_png, prov);
+            return;
+        }
+        if (o.output.empty()) throw peptkit::ParameterError("-o OUT.h5 is needed");
+        check_png_folder(o.png_dir);
+        if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds);
+        o.tracer.filter.max_error = max_error;
+        o.tracer.filter.max_gap = max_gap;
+        o.tracer.filter.validate();
+        o.tracer.fit.validate();
+        o.tracer.transform = fields::make_frame_transform(origin, rotate);
+        o.tracer.tracers = tracers;
+        if (particle_id) o.tracer.particle_id = *particle_id;
+        for (std::size_t start = 0; !type_names.empty() && start <= type_names.size();) {
+            const std::size_t comma = std::min(type_names.find(',', start), type_names.size());
+            o.type_names.push_back(type_names.substr(start, comma - start));
+            start = comma + 1;
+        }
+        app::use_threads(o.threads);
+        std::vector<std::string> all_inputs = o.inputs;
+        for (const auto& s : o.species) all_inputs.push_back(fields::parse_species_option(s).file);
+        all_inputs.insert(all_inputs.end(), o.snapshots.begin(), o.snapshots.end());
+        peptkit::refuse_outputs_over_inputs(all_inputs, {o.output});
+
+        app::RunReport report("pept-fields", quiet);
+        std::vector<std::pair<std::string, std::string>> settings{
+            {"cell", g17(o.cell) + " mm"},
+            {"velocity fit", "window " + std::to_string(o.tracer.fit.window) + ", degree " +
+                                 std::to_string(o.tracer.fit.degree)},
+            {"min samples", std::to_string(o.min_samples)}};
+        if (!bounds.empty()) settings.emplace_back("bounds", bounds);
+        if (max_error) settings.emplace_back("max error", g17(*max_error) + " mm");
+        if (max_gap) settings.emplace_back("max gap", g17(*max_gap) + " ms");
+        if (!origin.empty()) settings.emplace_back("origin", origin);
+        if (!rotate.empty()) settings.emplace_back("rotate", rotate);
+        for (const auto& s : o.species) settings.emplace_back("species", s);
+        if (!o.small.empty()) settings.emplace_back("small", o.small);
+        o.provenance = peptkit::provenance_text("pept-fields", all_inputs, settings);
+
+        const fields::FieldsRunSummary s = fields::run_fields(
+            o, [&](const std::string& line) { report.progress(0, 0, "%s", line.c_str()); },
+            stop.flag());
+        report.finish();
+        for (const auto& in : s.inputs) {
+            report.summary(
+                "%s (%s): %zu locations, %zu dropped (error), %zu paths, %zu gaps split%s",
+                in.file.c_str(), fields::input_kind_name(in.kind), in.paths.locations,
+                in.paths.dropped_error, in.paths.paths, in.paths.splits,
+                in.velocities_from_file ? ", velocities from the file" : "");
+        }
+        if (s.frames > 0) report.summary("%zu frames of %zu particles", s.frames, s.particles);
+        const auto& g = s.result.fields.grid;
+        report.summary("grid %zu x %zu x %zu cells of %s mm from (%s, %s, %s) mm", g.shape[0],
+                       g.shape[1], g.shape[2], g17(o.cell).c_str(), g17(g.origin[0]).c_str(),
+                       g17(g.origin[1]).c_str(), g17(g.origin[2]).c_str());
+        const auto& ix = s.result.indices;
+        const auto& names = s.result.fields.species_names;
+        for (std::size_t k = 0; k < ix.axial_centre_of_mass.size() && k < names.size(); ++k)
+            report.summary("axial centre of mass of %s: %.3f mm", names[k].c_str(),
+                           ix.axial_centre_of_mass[k]);
+        if (ix.intensity_of_segregation)
+            report.summary("intensity of segregation: %.4f", *ix.intensity_of_segregation);
+        if (ix.lacey)
+            report.summary("Lacey index: %.4f (%.1f particles per cell)", *ix.lacey,
+                           ix.lacey_particles_per_sample.value_or(0.0));
+        for (const auto& n : s.notes) report.warning("%s", n.c_str());
+        report.summary("%zu files written (%s and its .xdmf%s) in %.2f s", s.files.size(),
+                       o.output.c_str(), o.png_dir.empty() ? "" : ", figures", report.seconds());
+    });
+}

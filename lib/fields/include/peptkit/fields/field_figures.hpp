@@ -1,0 +1,40 @@
+// The figures of pept-fields (`--png DIR`): from a fields file's projections and profiles
+// (fields_file.hpp) to the maps a paper shows (heat_map.hpp, profile_plot.hpp).
+//
+// Per plane (xy: summed along z; zy: along x, z across and y up as in the Letter's depth-averaged
+// maps; xz: along y):
+//   occupancy_PLANE.png   the occupancy (viridis from 0);
+//   velocity_PLANE.png    the mean speed with the in-plane velocity as arrows;
+//   phi_small_PLANE.png   phi_S of the small species, on a fixed 0..1 range (two species only).
+// Per axis (x, y, z): profile_occupancy_AXIS.png (each species' occupancy, and the total) and,
+// with two species, profile_phi_small_AXIS.png (phi_S: the axial profile of the Letter is
+// profile_phi_small_z.png).
+// Differences (`pept-fields compare --png DIR`): diff_FIELD_PLANE.png, B - A on the diverging
+// map, symmetric about 0.
+// Every figure gets its provenance text beside it (PATH's .provenance.txt).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "peptkit/fields/compare.hpp"
+#include "peptkit/fields/fields_file.hpp"
+
+namespace peptkit::fields {
+
+// What was drawn, and what was not (a field with no finite cell: no figure, and a note).
+struct FiguresWritten {
+    std::vector<std::string> files;
+    std::vector<std::string> notes;
+};
+
+// Writes the figures of `f` into the folder `dir` (which must exist). Throws OutputError when a
+// file cannot be written.
+FiguresWritten write_field_figures(const FieldsFile& f, const std::string& dir,
+                                   const std::string& provenance);
+
+// The difference maps of a comparison's projections, into `dir`.
+FiguresWritten write_difference_figures(const Comparison& c, const std::string& dir,
+                                        const std::string& provenance);
+
+}  // namespace peptkit::fields

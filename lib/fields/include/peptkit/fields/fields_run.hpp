@@ -1,0 +1,68 @@
+// pept-fields from end to end: inputs -> tracer paths (or all-particle frames) -> cell sums ->
+// fields, projections, profiles and indices -> OUT.h5 with its .xdmf, and the figures.
+//
+// Two sources, one at a time:
+// - tracers: locations files from pept-locate, sim-tracer H5MD files (their tracers, species
+//   and velocities) and LIGGGHTS dumps (one particle), each either of the species stated with
+//   --species NAME=FILE[:SHARE] or, as a bare INPUT, of the species the file names (H5MD) or of
+//   the species "tracer". Locations are filtered (--max-error), split at gaps (--max-gap),
+//   moved into the drum frame (--origin, --rotate) and given velocities by the sliding
+//   polynomial fit (velocity_fit.hpp); the tracer time is then spread over the cells crossed
+//   (bin_paths.hpp);
+// - snapshots (--snapshots): every particle of every frame of a sim-tracer H5MD file or of
+//   LIGGGHTS dumps, each sphere's volume spread over the cells it overlaps (snapshot_sums.hpp).
+// The grid: cells of `cell` mm over `bounds`, or over the data's extent (grid.hpp). The small
+// species of phi_S is `small` when given; otherwise, for sources that state diameters (H5MD
+// files, snapshots), the one of the smallest diameter; otherwise the first given. With two
+// species the Lacey index needs n, the particles per cell: `lacey_particles`, or, for
+// snapshots, the mean number of particles in the cells with solid (stated in the file).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "peptkit/fields/field_inputs.hpp"
+#include "peptkit/fields/fields_file.hpp"
+#include "peptkit/fields/grid.hpp"
+
+namespace peptkit::fields {
+
+struct FieldsRunOptions {
+    std::vector<std::string> inputs;      // bare tracer inputs
+    std::vector<std::string> species;     // --species NAME=FILE[:VOLUME_SHARE] texts
+    std::vector<std::string> snapshots;   // --snapshots files (then no tracer input)
+    std::string output;                   // OUT.h5 (the .xdmf goes beside it)
+    double cell = 2.0;                    // mm
+    std::optional<Bounds> bounds;         // mm; otherwise the data's extent
+    TracerInputOptions tracer;            // filters, velocity fit, frame, tracer choice
+    std::vector<std::string> type_names;  // LIGGGHTS types 1, 2, ... for snapshots
+    std::string small;                    // the small species' name (empty: see above)
+    std::uint64_t min_samples = 1;        // below: velocity and speed NaN
+    double lacey_particles = 0.0;         // n; 0: estimated for snapshots, else not computed
+    std::string png_dir;                  // empty: no figures
+    int threads = 0;
+    std::string provenance;  // the program's provenance text (core's provenance.hpp)
+};
+
+struct FieldsRunSummary {
+    std::vector<TracerInputReport> inputs;  // one per tracer input
+    std::size_t frames = 0;                 // snapshots
+    std::size_t particles = 0;              // in the last frame
+    FieldsFile result;                      // what was written
+    std::vector<std::string> files;         // everything written
+    std::vector<std::string> notes;         // what the user should know
+};
+
+// Throws ParameterError for bad options (naming them), InputError for bad inputs, OutputError
+// when a file cannot be written; nothing is left behind then. `progress` gets a line per stage
+// (may be empty); `stop`, when set, ends the run with Interrupted (core's interrupt.hpp)
+// between stages and frames.
+FieldsRunSummary run_fields(const FieldsRunOptions& options,
+                            const std::function<void(const std::string&)>& progress = {},
+                            const std::atomic<bool>* stop = nullptr);
+
+}  // namespace peptkit::fields

@@ -1,0 +1,344 @@
+#include "peptkit/fields/fields_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <utility>
+
+#include "peptkit/core/error.hpp"
+#include "peptkit/core/hdf5/dataset.hpp"
+#include "peptkit/core/hdf5/file.hpp"
+#include "peptkit/core/interrupt.hpp"
+#include "peptkit/fields/bin_paths.hpp"
+#include "peptkit/fields/derive_fields.hpp"
+#include "peptkit/fields/field_figures.hpp"
+#include "peptkit/fields/mixing.hpp"
+#include "peptkit/fields/projection.hpp"
+#include "peptkit/fields/snapshot_source.hpp"
+#include "peptkit/fields/snapshot_sums.hpp"
+#include "peptkit/fields/xdmf.hpp"
+
+namespace peptkit::fields {
+
+namespace {
+
+void say(const std::function<void(const std::string&)>& progress, const std::string& line) {
+    if (progress) progress(line);
+}
+
+void check_stop(const std::atomic<bool>* stop) {
+    if (stop && stop->load()) throw Interrupted();
+}
+
+std::string number(double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+// The box holding every point, grown by `margin` (mm) on each side.
+class Extent {
+  public:
+    void add(double x, double y, double z, double margin = 0.0) {
+        const double p[3] = {x, y, z};
+        for (int a = 0; a < 3; ++a) {
+            lo_[a] = std::min(lo_[a], p[a] - margin);
+            hi_[a] = std::max(hi_[a], p[a] + margin);
+        }
+        any_ = true;
+    }
+    // The box, each axis at least one cell wide (a flat or single-point extent is centred in it).
+    Bounds bounds(double cell, const std::string& what) const {
+        if (!any_) throw InputError(what + ": no position to take the grid's extent from");
+        Bounds b;
+        for (int a = 0; a < 3; ++a) {
+            double lo = lo_[a], hi = hi_[a];
+            if (hi - lo < cell) {
+                const double mid = 0.5 * (lo + hi);
+                lo = mid - 0.5 * cell;
+                hi = mid + 0.5 * cell;
+            }
+            b.lo[a] = lo;
+            b.hi[a] = hi;
+        }
+        return b;
+    }
+
+  private:
+    double lo_[3] = {std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity()};
+    double hi_[3] = {-std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()};
+    bool any_ = false;
+};
+
+// The species' diameters (mm) an H5MD file states (/parameters/species_name and
+// species_diameter), by name; none when it states none.
+std::map<std::string, double> h5md_species_diameters(const std::string& path) {
+    std::map<std::string, double> out;
+    const h5::File f = h5::File::open(path);
+    if (!f.has("/parameters/species_name") || !f.has("/parameters/species_diameter")) return out;
+    const std::vector<std::string> names =
+        h5::Dataset::open(f, "/parameters/species_name").read_strings();
+    const std::vector<double> d =
+        h5::Dataset::open(f, "/parameters/species_diameter").read_all<double>();
+    for (std::size_t s = 0; s < names.size() && s < d.size(); ++s) out[names[s]] = d[s];
+    return out;
+}
+
+// Moves species `first` to the front of the sums (the small one of phi_S), keeping the others'
+// order.
+void move_species_first(CellSums& sums, std::size_t first) {
+    if (first == 0) return;
+    std::rotate(sums.species.begin(), sums.species.begin() + first,
+                sums.species.begin() + first + 1);
+    std::rotate(sums.species_names.begin(), sums.species_names.begin() + first,
+                sums.species_names.begin() + first + 1);
+    std::rotate(sums.volume_share.begin(), sums.volume_share.begin() + first,
+                sums.volume_share.begin() + first + 1);
+}
+
+// The index of the small species: `small` by name, else the smallest known diameter, else 0.
+std::size_t small_species(const std::vector<std::string>& names, const std::string& small,
+                          const std::map<std::string, double>& diameters) {
+    if (!small.empty()) {
+        for (std::size_t s = 0; s < names.size(); ++s)
+            if (names[s] == small) return s;
+        std::string known;
+        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+        throw ParameterError("--small " + small + ": no such species (the species are " + known +
+                             ")");
+    }
+    std::size_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    bool all_known = !names.empty();
+    for (std::size_t s = 0; s < names.size(); ++s) {
+        const auto it = diameters.find(names[s]);
+        if (it == diameters.end()) {
+            all_known = false;
+            break;
+        }
+        if (it->second < best_d) {
+            best_d = it->second;
+            best = s;
+        }
+    }
+    return all_known ? best : 0;
+}
+
+struct Gathered {
+    CellSums sums;
+    std::map<std::string, double> diameters;  // mm, by species, where known
+    double particles_per_cell = 0.0;          // snapshots: the estimate of n
+};
+
+Gathered gather_tracers(const FieldsRunOptions& o, FieldsRunSummary& summary,
+                        const std::function<void(const std::string&)>& progress,
+                        const std::atomic<bool>* stop) {
+    Gathered g;
+    std::vector<std::string> names;
+    std::vector<double> shares;
+    std::vector<TracerPath> paths;
+    auto share_of = [&](std::size_t s, std::optional<double> share) {
+        if (shares.size() < names.size()) shares.resize(names.size(), 1.0);
+        if (share) shares[s] = *share;
+    };
+    for (const std::string& text : o.species) {
+        const SpeciesOption sp = parse_species_option(text);
+        const std::size_t s = species_index(names, sp.name);
+        share_of(s, sp.volume_share);
+        say(progress, "reading " + sp.file + " (species " + sp.name + ")");
+        summary.inputs.push_back(read_tracer_paths(sp.file, s, names, o.tracer, paths));
+        check_stop(stop);
+    }
+    for (const std::string& file : o.inputs) {
+        say(progress, "reading " + file);
+        summary.inputs.push_back(read_tracer_paths(file, std::nullopt, names, o.tracer, paths));
+        if (summary.inputs.back().kind == InputKind::h5md_tracers)
+            for (const auto& [n, d] : h5md_species_diameters(file)) g.diameters.emplace(n, d);
+        check_stop(stop);
+    }
+    share_of(0, std::nullopt);
+    if (paths.empty()) throw InputError("no tracer path to bin (every input was empty)");
+    Grid grid;
+    if (o.bounds) {
+        grid = make_grid(*o.bounds, o.cell);
+    } else {
+        Extent e;
+        for (const TracerPath& p : paths)
+            for (std::size_t i = 0; i < p.size(); ++i) e.add(p.x[i], p.y[i], p.z[i]);
+        grid = make_grid(e.bounds(o.cell, "the tracer inputs"), o.cell);
+    }
+    std::size_t locations = 0;
+    for (const TracerPath& p : paths) locations += p.size();
+    say(progress, "binning " + std::to_string(locations) + " locations in " +
+                      std::to_string(paths.size()) + " paths on " + std::to_string(grid.cells()) +
+                      " cells");
+    g.sums = bin_paths(grid, names, shares, paths, BinOptions{o.threads});
+    return g;
+}
+
+Gathered gather_snapshots(const FieldsRunOptions& o, FieldsRunSummary& summary,
+                          const std::function<void(const std::string&)>& progress,
+                          const std::atomic<bool>* stop) {
+    Gathered g;
+    SnapshotSourceOptions so;
+    so.transform = o.tracer.transform;
+    so.dump_timestep_s = o.tracer.dump_timestep_s;
+    so.type_names = o.type_names;
+    SnapshotFrame frame;
+    Grid grid;
+    if (o.bounds) {
+        grid = make_grid(*o.bounds, o.cell);
+    } else {
+        say(progress, "reading the snapshots for their extent");
+        auto first = open_snapshot_source(o.snapshots, so);
+        Extent e;
+        while (first->next(frame)) {
+            for (std::size_t i = 0; i < frame.size(); ++i)
+                e.add(frame.x[i], frame.y[i], frame.z[i], 0.5 * frame.diameter[i]);
+            check_stop(stop);
+        }
+        grid = make_grid(e.bounds(o.cell, o.snapshots.front()), o.cell);
+    }
+    auto source = open_snapshot_source(o.snapshots, so);
+    const std::vector<std::string> names = source->species_names();
+    g.sums =
+        CellSums(grid, WeightKind::solid_volume, names, std::vector<double>(names.size(), 1.0));
+    std::vector<double> diameter_sum(names.size(), 0.0), count(names.size(), 0.0);
+    double particle_volume_sum = 0.0, particles = 0.0;
+    ParticleFrame pf;
+    const SnapshotOptions add{8, o.threads};
+    while (source->next(frame)) {
+        pf.x = frame.x;
+        pf.y = frame.y;
+        pf.z = frame.z;
+        pf.diameter = frame.diameter;
+        pf.species = frame.species;
+        if (frame.has_velocity()) {
+            pf.vx = frame.vx;
+            pf.vy = frame.vy;
+            pf.vz = frame.vz;
+        } else {
+            pf.vx.clear();
+            pf.vy.clear();
+            pf.vz.clear();
+        }
+        add_snapshot(g.sums, pf, add);
+        for (std::size_t i = 0; i < frame.size(); ++i) {
+            const double r = 0.5 * frame.diameter[i];
+            diameter_sum[frame.species[i]] += frame.diameter[i];
+            count[frame.species[i]] += 1.0;
+            particle_volume_sum += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+            particles += 1.0;
+        }
+        ++summary.frames;
+        summary.particles = frame.size();
+        if (summary.frames % 20 == 0)
+            say(progress, std::to_string(summary.frames) + " frames of " +
+                              std::to_string(source->frames_total()) + " added");
+        check_stop(stop);
+    }
+    if (summary.frames == 0) throw InputError(source->name() + ": no frame of particles");
+    for (std::size_t s = 0; s < names.size(); ++s)
+        if (count[s] > 0) g.diameters[names[s]] = diameter_sum[s] / count[s];
+    // n: the particles in a cell with solid, on average over frames: the solid volume per
+    // frame in such cells over the mean particle volume.
+    double solid = 0.0;
+    std::size_t cells = 0;
+    for (std::size_t c = 0; c < grid.cells(); ++c) {
+        double w = 0.0;
+        for (const SpeciesSums& s : g.sums.species) w += s.weight[c];
+        if (w > 0.0) {
+            solid += w;
+            ++cells;
+        }
+    }
+    if (cells > 0 && particles > 0.0)
+        g.particles_per_cell = solid / static_cast<double>(summary.frames) /
+                               static_cast<double>(cells) / (particle_volume_sum / particles);
+    return g;
+}
+
+}  // namespace
+
+FieldsRunSummary run_fields(const FieldsRunOptions& o,
+                            const std::function<void(const std::string&)>& progress,
+                            const std::atomic<bool>* stop) {
+    if (o.output.empty()) throw ParameterError("-o: the output file is needed");
+    if (!(o.cell > 0.0) || !std::isfinite(o.cell))
+        throw ParameterError("--cell " + number(o.cell) + ": the cell size must be > 0 mm");
+    const bool tracers = !o.inputs.empty() || !o.species.empty();
+    if (tracers && !o.snapshots.empty())
+        throw ParameterError(
+            "--snapshots: give either tracer inputs (INPUT, --species) or snapshots, not both "
+            "(run pept-fields twice and compare the files)");
+    if (!tracers && o.snapshots.empty())
+        throw ParameterError(
+            "no input: give locations or tracks (INPUT, --species NAME=FILE) "
+            "or --snapshots FILE");
+    if (o.lacey_particles != 0.0 && !(o.lacey_particles > 1.0))
+        throw ParameterError("--lacey-particles " + number(o.lacey_particles) +
+                             ": the particles per cell must be > 1");
+
+    FieldsRunSummary summary;
+    Gathered g = tracers ? gather_tracers(o, summary, progress, stop)
+                         : gather_snapshots(o, summary, progress, stop);
+    CellSums& sums = g.sums;
+    if (sums.species.size() >= 2)
+        move_species_first(sums, small_species(sums.species_names, o.small, g.diameters));
+    else if (!o.small.empty())
+        small_species(sums.species_names, o.small, g.diameters);  // an unknown name: an error
+    check_stop(stop);
+
+    say(progress, "deriving the fields, projections and profiles");
+    FieldsFile& f = summary.result;
+    f.kind = sums.kind;
+    f.provenance = o.provenance;
+    const DeriveOptions derive{o.min_samples};
+    f.fields = derive_fields(sums, derive);
+    for (Plane p : kPlanes) f.projections[plane_name(p)] = derive_fields(project(sums, p), derive);
+    const char* axes[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) f.profiles[axes[a]] = derive_fields(profile(sums, a), derive);
+
+    double n = o.lacey_particles;
+    if (n == 0.0 && !tracers && g.particles_per_cell > 1.0) n = g.particles_per_cell;
+    const MixingIndices m = mixing_indices(sums, MixingOptions{n, o.min_samples});
+    f.indices.axial_centre_of_mass = m.axial_centre;
+    if (sums.species.size() == 2) {
+        if (std::isfinite(m.intensity)) f.indices.intensity_of_segregation = m.intensity;
+        if (n > 1.0 && std::isfinite(m.lacey)) {
+            f.indices.lacey = m.lacey;
+            f.indices.lacey_particles_per_sample = n;
+        } else if (n == 0.0) {
+            summary.notes.push_back(
+                "the Lacey index needs the particles per cell: give --lacey-particles N");
+        }
+    }
+    if (f.fields.outside_fraction > 0.0)
+        summary.notes.push_back(number(100.0 * f.fields.outside_fraction) + " % of the " +
+                                (tracers ? "tracer time" : "solid volume") +
+                                " fell outside the grid (not in any cell)");
+    check_stop(stop);
+
+    say(progress, "writing " + o.output);
+    write_fields_file(o.output, f);
+    summary.files.push_back(o.output);
+    const std::string xdmf = xdmf_path_for(o.output);
+    write_xdmf(xdmf, o.output, f.fields);
+    summary.files.push_back(xdmf);
+    if (!o.png_dir.empty()) {
+        say(progress, "drawing the figures into " + o.png_dir);
+        FiguresWritten w = write_field_figures(f, o.png_dir, o.provenance);
+        summary.files.insert(summary.files.end(), w.files.begin(), w.files.end());
+        summary.notes.insert(summary.notes.end(), w.notes.begin(), w.notes.end());
+    }
+    return summary;
+}
+
+}  // namespace peptkit::fields
