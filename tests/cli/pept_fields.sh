@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# End-to-end test of pept-fields. A tracer moving uniformly on a 40 mm circle (data-samples/
+# track_circle.csv: 0.2513 mm/ms): the occupancy is on the ring only, sums to one, and the
+# speed on the ring is the tracer's; the .xdmf and the figures come beside the file. A tiny
+# simulation's tracers and snapshots go through the same program; compare gives zero against
+# itself. Bad inputs (cell 0, inverted bounds, a grid too large, an unknown file, an empty
+# track, tracers and snapshots at once) give a clear error and no output.
+#   tests/cli/pept_fields.sh BIN_DIR SOURCE_DIR SHARED_DATA_DIR
+set -u
+bin=$1/pept-fields
+sim=$1/sim-tracer
+src=$2
+source "$src/tests/support/cli_checks.sh"
+py=/usr/bin/python3
+have_h5py=0
+$py -c "import h5py, numpy" 2>/dev/null && have_h5py=1
+
+mkdir "$w/png"
+"$bin" "$src/data-samples/track_circle.csv" -o "$w/circle.h5" --cell 2 --png "$w/png" \
+    >"$w/out" 2>"$w/log"
+rc=$?
+[ $rc -eq 0 ] && pass "circle track (exit 0)" || fail "circle track: exit $rc: $(head -c 400 "$w/log")"
+[ -s "$w/circle.xdmf" ] && pass ".xdmf beside the file" || fail "no .xdmf"
+grep -q 'circle.h5:/xdmf/occupancy' "$w/circle.xdmf" && pass ".xdmf names the HDF5 datasets" ||
+    fail ".xdmf: $(head -c 300 "$w/circle.xdmf")"
+for f in occupancy_xy velocity_xy occupancy_zy profile_occupancy_x; do
+    [ -s "$w/png/$f.png" ] && [ -s "$w/png/$f.provenance.txt" ] && pass "figure $f" ||
+        fail "figure $f missing"
+done
+grep -q "2001 locations" "$w/log" && pass "summary names the locations" || fail "summary: $(cat "$w/log")"
+
+if [ $have_h5py -eq 1 ]; then
+    $py - "$w/circle.h5" <<'P' && pass "ring occupancy, sum 1, speed 0.2513 mm/ms" || fail "circle fields"
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r")
+o = f["/fields/occupancy"][:]
+sp = f["/fields/speed"][:]
+origin = f["/grid"].attrs["origin"]; h = f["/grid"].attrs["spacing"]; shape = f["/grid"].attrs["shape"]
+assert tuple(o.shape) == tuple(shape), (o.shape, shape)
+assert abs(o.sum() + f["/fields"].attrs["outside_fraction"] - 1) < 1e-12, o.sum()
+# Cell centres: every occupied cell lies on the ring (its centre within a cell diagonal of r = 40).
+x = origin[0] + (np.arange(shape[0]) + 0.5) * h[0]
+y = origin[1] + (np.arange(shape[1]) + 0.5) * h[1]
+r = np.hypot(x[:, None], y[None, :])
+occ = o.sum(axis=2)
+assert (occ[np.abs(r - 40) > 1.5 * h[0]] == 0).all(), "occupancy off the ring"
+assert (occ[np.abs(r - 40) < 0.5] > 0).all(), "a ring cell without occupancy"
+# Uniform along the ring: equal time per unit of arc, so the 8 octants hold 1/8 each.
+ang = np.arctan2(y[None, :], x[:, None]) % (2 * np.pi)
+octant = (ang // (np.pi / 4)).astype(int)
+shares = np.array([occ[octant == k].sum() for k in range(8)]) / occ.sum()
+assert np.abs(shares - 1 / 8).max() < 0.01, shares
+v = sp[np.isfinite(sp)]
+assert v.size > 50 and np.abs(v - 2 * np.pi * 40 / 1000).max() < 0.003, (v.min(), v.max())
+# Projections and profiles exist with their axes.
+assert f["/projections/xy/occupancy"].shape == (shape[0], shape[1])
+assert f["/projections/zy/occupancy"].shape == (shape[2], shape[1])
+assert f["/profiles/z/occupancy"].shape == (shape[2],)
+P
+else
+    echo "skip the field values: python3 with h5py and numpy not found"
+fi
+
+# Compare: a file against itself gives zero differences and a correlation of 1.
+"$bin" compare "$w/circle.h5" "$w/circle.h5" -o "$w/diff.h5" >"$w/cmp" 2>"$w/log" &&
+    pass "compare (exit 0)" || fail "compare: $(head -c 300 "$w/log")"
+awk '$1 == "fields/occupancy" { ok = ($3 == 0 && $4 == 0 && $5 == 1) } END { exit !ok }' "$w/cmp" &&
+    pass "compare: a file against itself: L1 = L2 = 0, r = 1" || fail "compare: $(grep occupancy "$w/cmp" | head -2)"
+[ -s "$w/diff.h5" ] && pass "compare -o writes the differences" || fail "no DIFF.h5"
+
+# A tiny simulation: its tracers (species and velocities from the file) and its snapshots.
+"$sim" run "$src/data-samples/scenarios/tiny.toml" -o "$w/sim.h5" --duration 0.2 --threads 1 -q \
+    2>"$w/log" || fail "sim-tracer run: $(head -c 300 "$w/log")"
+"$bin" "$w/sim.h5" -o "$w/t.h5" --cell 2 2>"$w/log" && grep -q "velocities from the file" "$w/log" &&
+    pass "simulated tracers, velocities from the file" || fail "simulated tracers: $(cat "$w/log")"
+"$bin" --snapshots "$w/sim.h5" -o "$w/s.h5" --cell 2 2>"$w/log" && grep -q "frames of 9[0-9] particles" "$w/log" &&
+    pass "snapshots of the bed" || fail "snapshots: $(cat "$w/log")"
+if [ $have_h5py -eq 1 ]; then
+    $py - "$w/s.h5" <<'P' && pass "snapshot occupancy sums to one, weight solid_volume" || fail "snapshot fields"
+import sys, h5py
+f = h5py.File(sys.argv[1], "r")
+assert f["/fields"].attrs["weight"] == "solid_volume", f["/fields"].attrs["weight"]
+s = f["/fields/occupancy"][:].sum() + f["/fields"].attrs["outside_fraction"]
+assert abs(s - 1) < 1e-9, s
+P
+fi
+"$bin" compare "$w/s.h5" "$w/t.h5" >"$w/cmp" 2>"$w/log" && grep -q "^fields/occupancy " "$w/cmp" &&
+    pass "compare the tracer with the snapshots" || fail "compare t/s: $(head -c 300 "$w/log")"
+
+# Bad inputs: an error naming the problem, a non-zero exit, and no output.
+# expect_error NAME PATTERN ARGS...: the run fails, its message matches, and out.h5 is absent.
+expect_error() {
+    local name=$1 pattern=$2
+    shift 2
+    rm -f "$w/out.h5" "$w/out.xdmf"
+    "$bin" "$@" >"$w/eout" 2>"$w/elog"
+    local rc=$?
+    if [ $rc -ne 0 ] && grep -qi -- "$pattern" "$w/elog" && [ ! -e "$w/out.h5" ] && [ ! -e "$w/out.xdmf" ]; then
+        pass "$name: refused ($(head -c 120 "$w/elog" | tr '\n' ' '))"
+    else
+        fail "$name: exit $rc, $(head -c 300 "$w/elog")"
+    fi
+}
+c=$src/data-samples/track_circle.csv
+expect_error "cell 0" "cell" "$c" -o "$w/out.h5" --cell 0
+expect_error "inverted bounds" "bounds" "$c" -o "$w/out.h5" --bounds 10:-10,0:1,0:1
+expect_error "a grid too large" "cells" "$c" -o "$w/out.h5" --cell 0.001 --bounds -500:500,-500:500,-500:500
+expect_error "unknown species file" "nothere.csv" --species small="$w/nothere.csv" -o "$w/out.h5"
+printf 't,x,y,z\n' >"$w/empty.csv"
+expect_error "empty track" "empty.csv" "$w/empty.csv" -o "$w/out.h5"
+expect_error "tracers and snapshots" "snapshots" "$c" --snapshots "$w/sim.h5" -o "$w/out.h5"
+expect_error "no output named" "-o" "$c"
+expect_error "compare a missing file" "nothere" compare "$w/nothere.h5" "$w/circle.h5"
+finish
