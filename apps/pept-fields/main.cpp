@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "peptkit/app/number_checks.hpp"
@@ -37,9 +38,16 @@ namespace {
 
 namespace fields = peptkit::fields;
 
-void check_png_folder(const std::string& dir) {
-    if (!dir.empty() && !std::filesystem::is_directory(dir))
-        throw peptkit::OutputError(dir + ": not a folder (--png takes the folder of the figures)");
+// The figures' folder, made when absent; a file of that name is an error.
+void make_png_folder(const std::string& dir) {
+    if (dir.empty()) return;
+    std::error_code ec;
+    if (!std::filesystem::exists(dir, ec)) std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw peptkit::OutputError(dir +
+                                   ": not a folder and cannot be made one (--png takes the "
+                                   "folder of the figures)" +
+                                   (ec ? ": " + ec.message() : std::string()));
 }
 
 std::string g17(double v) {
@@ -119,7 +127,7 @@ int main(int argc, char** argv) {
     cli.add_option("--lacey-particles", o.lacey_particles,
                    "particles per cell for the Lacey index (default: estimated for snapshots; "
                    "not computed for tracers)");
-    cli.add_option("--png", o.png_dir, "write the figures into this folder");
+    cli.add_option("--png", o.png_dir, "write the figures into this folder (made if absent)");
     app::add_threads_option(cli, o.threads);
     cli.add_flag("-q,--quiet", quiet, "no progress or summary on stderr");
 
@@ -136,12 +144,13 @@ int main(int argc, char** argv) {
         ->required()
         ->check(CLI::ExistingFile);
     compare->add_option("-o,--output", diff_file, "write the differences to this file (.h5)");
-    compare->add_option("--png", diff_png, "write the difference maps into this folder");
+    compare->add_option("--png", diff_png,
+                        "write the difference maps into this folder (made if absent)");
 
     return app::run_program(cli, argc, argv, [&] {
         const app::StopSignals stop;
         if (compare->parsed()) {
-            check_png_folder(diff_png);
+            make_png_folder(diff_png);
             if (!diff_file.empty())
                 peptkit::refuse_outputs_over_inputs({a_file, b_file}, {diff_file});
             const fields::Comparison c = fields::compare_files(a_file, b_file);
@@ -153,7 +162,7 @@ int main(int argc, char** argv) {
             return;
         }
         if (o.output.empty()) throw peptkit::ParameterError("-o OUT.h5 is needed");
-        check_png_folder(o.png_dir);
+        make_png_folder(o.png_dir);
         if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds);
         o.tracer.filter.max_error = max_error;
         o.tracer.filter.max_gap = max_gap;
