@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The demo: set up and build, then locate the tracers of the samples in data-samples/.
+# The demo: set up and build, then locate the tracers of the samples in data-samples/, simulate
+# two drums, and make the maps of one of them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh build
@@ -26,6 +27,14 @@ echo "   the Forte in the same run, located, and scored against the simulated tr
 build/bin/sim-tracer run data-samples/scenarios/tiny.toml -o "$out/tiny.h5" --lors "$out/tiny_lors.h5"
 build/bin/pept-locate "$out/tiny_lors.h5" -o "$out/tiny_locations.csv"
 build/bin/sim-tracer score "$out/tiny_locations.csv" "$out/tiny.h5"
+echo
+echo "== pept-fields: the maps of a two-species drum (data-samples/scenarios/tiny_mix.toml), from its"
+echo "   eight tracers and from the snapshots of every bead, and the comparison of the two"
+build/bin/sim-tracer run data-samples/scenarios/tiny_mix.toml -o "$out/mix.h5" --threads 1
+build/bin/pept-fields "$out/mix.h5" -o "$out/mix_tracers.h5" --cell 1 --png "$out/mix_tracers"
+build/bin/pept-fields --snapshots "$out/mix.h5" -o "$out/mix_bed.h5" --cell 1 --png "$out/mix_bed"
+build/bin/pept-fields compare "$out/mix_bed.h5" "$out/mix_tracers.h5" -o "$out/mix_diff.h5" \
+    --png "$out/mix_diff" | head -12
 echo
 echo "demo: results in $out/:"
 ls -l "$out"
