@@ -200,7 +200,11 @@ void read_dump(const std::string& path, std::size_t species, const TracerInputOp
                                             " frames) holds the particle of id " +
                                             std::to_string(*o.particle_id));
     }
-    if (!velocity) w.vx.clear(), w.vy.clear(), w.vz.clear();
+    if (!velocity) {  // some frame lacked them: fitted instead
+        w.vx.clear();
+        w.vy.clear();
+        w.vz.clear();
+    }
     report.tracers = 1;
     for (TracerPath& piece : split_at_gaps(w, o.filter, &report.paths))
         out.push_back(std::move(piece));

@@ -1,8 +1,8 @@
-// Sliding-window local polynomial velocities with GSL's SVD least squares (velocity_fit.hpp).
+// Sliding-window local polynomial velocities with GSL's QR least squares (velocity_fit.hpp).
 #include "peptkit/fields/velocity_fit.hpp"
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_multifit.h>
+#include <gsl/gsl_linalg.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,8 +41,10 @@ class LocalFit {
         X_ = gsl_matrix_alloc(n, p);
         y_ = gsl_vector_alloc(n);
         c_ = gsl_vector_alloc(p);
-        work_ = gsl_multifit_linear_alloc(n, p);
-        if (X_ == nullptr || y_ == nullptr || c_ == nullptr || work_ == nullptr) {
+        tau_ = gsl_vector_alloc(p);
+        residual_ = gsl_vector_alloc(n);
+        if (X_ == nullptr || y_ == nullptr || c_ == nullptr || tau_ == nullptr ||
+            residual_ == nullptr) {
             release();
             throw std::bad_alloc();
         }
@@ -66,13 +68,11 @@ class LocalFit {
                 power *= u;
             }
         }
-        check(gsl_multifit_linear_svd(X_, work_), "gsl_multifit_linear_svd");
+        check(gsl_linalg_QR_decomp(X_, tau_), "gsl_linalg_QR_decomp");
         const std::vector<double>* columns[3] = {&path.x, &path.y, &path.z};
         for (int a = 0; a < 3; ++a) {
             for (std::size_t r = 0; r < n_; ++r) gsl_vector_set(y_, r, (*columns[a])[first + r]);
-            double rnorm = 0.0, snorm = 0.0;
-            check(gsl_multifit_linear_solve(0.0, X_, y_, c_, &rnorm, &snorm, work_),
-                  "gsl_multifit_linear_solve");
+            check(gsl_linalg_QR_lssolve(X_, tau_, y_, c_, residual_), "gsl_linalg_QR_lssolve");
             v[a] = gsl_vector_get(c_, 1) / s;
         }
         return true;
@@ -86,20 +86,19 @@ class LocalFit {
         }
     }
     void release() {
-        if (work_ != nullptr) gsl_multifit_linear_free(work_);
+        if (residual_ != nullptr) gsl_vector_free(residual_);
+        if (tau_ != nullptr) gsl_vector_free(tau_);
         if (c_ != nullptr) gsl_vector_free(c_);
         if (y_ != nullptr) gsl_vector_free(y_);
         if (X_ != nullptr) gsl_matrix_free(X_);
         X_ = nullptr;
-        y_ = c_ = nullptr;
-        work_ = nullptr;
+        y_ = c_ = tau_ = residual_ = nullptr;
         n_ = p_ = 0;
     }
 
     std::size_t n_ = 0, p_ = 0;
     gsl_matrix* X_ = nullptr;
-    gsl_vector *y_ = nullptr, *c_ = nullptr;
-    gsl_multifit_linear_workspace* work_ = nullptr;
+    gsl_vector *y_ = nullptr, *c_ = nullptr, *tau_ = nullptr, *residual_ = nullptr;
 };
 
 // Distinct values among t[first, first + n) (sorted times: count the steps).

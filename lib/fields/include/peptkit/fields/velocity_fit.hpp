@@ -9,12 +9,14 @@
 //
 // and the velocity at t_i is dx/dt = c_1 / s (mm/ms). Centring the time on t_i and scaling it to
 // [-1, 1] keeps the small least-squares problem well conditioned whatever the times' magnitude;
-// it is solved by GSL's SVD least squares (gsl_multifit_linear_svd / _solve, the factorisation
-// shared by the three coordinates). Times need not be equally spaced (PEPT locations are not);
-// for equally spaced times this is the Savitzky-Golay derivative filter (A. Savitzky and M. J.
-// E. Golay, Anal. Chem. 36 (1964) 1627-1639; P. A. Gorry, Anal. Chem. 62 (1990) 570-573 for
-// the ends), the smoothing differentiator commonly used to get tracer velocities from noisy
-// PEPT locations (which Parker et al., Nucl. Instrum. Methods A 326 (1993) 592-607 locate).
+// it is solved by GSL's Householder QR least squares (gsl_linalg_QR_decomp, then
+// gsl_linalg_QR_lssolve for each coordinate; as accurate as the SVD of gsl_multifit_linear for
+// these small full-rank problems, and twice as fast: bench_fields_velocity_fit). Times need not be
+// equally spaced (PEPT locations are not); for equally spaced times this is the Savitzky-Golay
+// derivative filter (A. Savitzky and M. J. E. Golay, Anal. Chem. 36 (1964) 1627-1639; P. A. Gorry,
+// Anal. Chem. 62 (1990) 570-573 for the ends), the smoothing differentiator commonly used to get
+// tracer velocities from noisy PEPT locations (which Parker et al., Nucl. Instrum. Methods A 326
+// (1993) 592-607 locate).
 //
 // A path shorter than the window is fitted as a whole (window = its length, degree at most
 // length - 1); a polynomial of degree d through a window reproduces any motion of degree <= d
