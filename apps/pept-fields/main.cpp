@@ -158,7 +158,12 @@ int main(int argc, char** argv) {
             const std::string prov =
                 peptkit::provenance_text("pept-fields compare", {a_file, b_file}, {});
             if (!diff_file.empty()) fields::write_comparison(diff_file, c, prov);
-            if (!diff_png.empty()) fields::write_difference_figures(c, diff_png, prov);
+            if (!diff_png.empty()) {
+                const fields::FiguresWritten w =
+                    fields::write_difference_figures(c, diff_png, prov);
+                for (const auto& n : w.notes)
+                    std::fprintf(stderr, "pept-fields compare: warning: %s\n", n.c_str());
+            }
             return;
         }
         if (o.output.empty()) throw peptkit::ParameterError("-o OUT.h5 is needed");

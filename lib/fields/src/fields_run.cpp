@@ -315,9 +315,15 @@ FieldsRunSummary run_fields(const FieldsRunOptions& o,
         if (n > 1.0 && std::isfinite(m.lacey)) {
             f.indices.lacey = m.lacey;
             f.indices.lacey_particles_per_sample = n;
+        } else if (n == 0.0 && !tracers) {
+            summary.notes.push_back(
+                "no Lacey index: the cells hold " + number(g.particles_per_cell) +
+                " particles on average, too few for a mixture's sample; use larger cells or "
+                "state the particles per cell with --lacey-particles N");
         } else if (n == 0.0) {
             summary.notes.push_back(
-                "the Lacey index needs the particles per cell: give --lacey-particles N");
+                "no Lacey index: it needs the particles per cell, which a tracer cannot tell; "
+                "give --lacey-particles N");
         }
     }
     if (f.fields.outside_fraction > 0.0)
