@@ -121,14 +121,28 @@ BedFilling fill_bed(const Scenario& s, const std::vector<std::int64_t>& counts,
         for (int a = 0; a < 3; ++a) c[a] += slack * (2.0 * jitter_rng.uniform() - 1.0) * 0.9;
         p.position.col(k) = c;
     }
+    // The tracers: a seeded sample of each species' particles without replacement (a partial
+    // shuffle), so that they start anywhere in the bed, not where the lattice begins (against
+    // one end wall), then sorted.
+    Rng tracer_rng(seed, Stream::tracers, 0);
     for (std::size_t sp = 0; sp < species.size(); ++sp) {
-        int left = species[sp].tracers;
-        for (std::size_t i = 0; i < label.size() && left > 0; ++i) {
-            if (label[i] == static_cast<std::int32_t>(sp)) {
-                bed.tracers.push_back(static_cast<std::int64_t>(i));
-                --left;
-            }
+        std::vector<std::int64_t> members;
+        for (std::size_t i = 0; i < label.size(); ++i)
+            if (label[i] == static_cast<std::int32_t>(sp))
+                members.push_back(static_cast<std::int64_t>(i));
+        const std::size_t want =
+            std::min(members.size(), static_cast<std::size_t>(std::max(0, species[sp].tracers)));
+        for (std::size_t k = 0; k < want; ++k) {
+            const std::size_t left = members.size() - k;
+            const auto pick =
+                k +
+                std::min(static_cast<std::size_t>(tracer_rng.uniform() * static_cast<double>(left)),
+                         left - 1);
+            std::swap(members[k], members[pick]);
         }
+        std::sort(members.begin(), members.begin() + static_cast<std::ptrdiff_t>(want));
+        bed.tracers.insert(bed.tracers.end(), members.begin(),
+                           members.begin() + static_cast<std::ptrdiff_t>(want));
     }
     return bed;
 }

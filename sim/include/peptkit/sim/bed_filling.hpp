@@ -8,7 +8,8 @@
 // (dem.hpp, grow_radii). Sites are drawn at random (seeded), then the species at random over
 // them, each particle's diameter uniform in d (1 +- spread), and a jitter within the free space
 // of its site; particles are numbered in the lattice's order (z, then y, then x), which keeps
-// neighbours close in memory. The first `tracers` particles of each species are its tracers.
+// neighbours close in memory. Each species' tracers are a seeded random sample of its
+// particles (anywhere in the bed).
 #pragma once
 
 #include <cstdint>

@@ -11,6 +11,7 @@ enum class Stream : std::uint64_t {
     species,      // which species on which site
     diameter,     // each particle's diameter within its species' spread
     jitter,       // each particle's offset within its site
+    tracers,      // which particles of each species are its tracers
 };
 
 }  // namespace peptkit::sim
