@@ -33,6 +33,7 @@
 #include "peptkit/fields/field_figures.hpp"
 #include "peptkit/fields/fields_run.hpp"
 #include "peptkit/fields/frame_transform.hpp"
+#include "peptkit/fields/xdmf.hpp"
 
 namespace {
 
@@ -143,7 +144,8 @@ int main(int argc, char** argv) {
     compare->add_option("B", b_file, "the fields file compared with it")
         ->required()
         ->check(CLI::ExistingFile);
-    compare->add_option("-o,--output", diff_file, "write the differences to this file (.h5)");
+    compare->add_option("-o,--output", diff_file,
+                        "write the differences to this file (.h5; its .xdmf beside it)");
     compare->add_option("--png", diff_png,
                         "write the difference maps into this folder (made if absent)");
 
@@ -157,7 +159,11 @@ int main(int argc, char** argv) {
             std::fputs(fields::comparison_report(c).c_str(), stdout);
             const std::string prov =
                 peptkit::provenance_text("pept-fields compare", {a_file, b_file}, {});
-            if (!diff_file.empty()) fields::write_comparison(diff_file, c, prov);
+            if (!diff_file.empty()) {
+                fields::write_comparison(diff_file, c, prov);
+                fields::write_xdmf(fields::xdmf_path_for(diff_file), diff_file,
+                                   c.difference.fields);
+            }
             if (!diff_png.empty()) {
                 const fields::FiguresWritten w =
                     fields::write_difference_figures(c, diff_png, prov);

@@ -66,7 +66,8 @@ fi
     pass "compare (exit 0)" || fail "compare: $(head -c 300 "$w/log")"
 awk '$1 == "fields/occupancy" { ok = ($3 == 0 && $4 == 0 && $5 == 1) } END { exit !ok }' "$w/cmp" &&
     pass "compare: a file against itself: L1 = L2 = 0, r = 1" || fail "compare: $(grep occupancy "$w/cmp" | head -2)"
-[ -s "$w/diff.h5" ] && pass "compare -o writes the differences" || fail "no DIFF.h5"
+[ -s "$w/diff.h5" ] && [ -s "$w/diff.xdmf" ] && pass "compare -o writes the differences and their .xdmf" ||
+    fail "no DIFF.h5 or no .xdmf beside it"
 
 # A tiny simulation: its tracers (species and velocities from the file) and its snapshots.
 "$sim" run "$src/data-samples/scenarios/tiny.toml" -o "$w/sim.h5" --duration 0.2 --threads 1 -q \
