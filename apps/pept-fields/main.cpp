@@ -35,6 +35,12 @@
 #include "peptkit/fields/frame_transform.hpp"
 #include "peptkit/fields/xdmf.hpp"
 
+// Cairo's text (the figures of --png) loads fontconfig's configuration once for the life of the
+// process, which LeakSanitizer reports as a leak: suppressed (read only under LSan).
+extern "C" const char* __lsan_default_suppressions() {
+    return "leak:libfontconfig.so\n";
+}
+
 namespace {
 
 namespace fields = peptkit::fields;
