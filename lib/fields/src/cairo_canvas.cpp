@@ -120,12 +120,13 @@ void Canvas::text(const std::string& s, double x, double y, double ax, double ay
     cairo_set_font_size(cr_, font_size_);
 }
 
-void Canvas::write_png(const std::string& path, const std::string& provenance) const {
-    cairo_surface_flush(surface_);
+void write_surface_png(cairo_surface_t* surface, const std::string& path,
+                       const std::string& provenance) {
+    cairo_surface_flush(surface);
     ProvenanceFile side(path, provenance);
     AtomicFile file(path);
     errno = 0;
-    const cairo_status_t status = cairo_surface_write_to_png(surface_, file.temp_path().c_str());
+    const cairo_status_t status = cairo_surface_write_to_png(surface, file.temp_path().c_str());
     if (status != CAIRO_STATUS_SUCCESS) {
         const std::string cause =
             errno != 0 ? std::strerror(errno) : cairo_status_to_string(status);
@@ -138,6 +139,10 @@ void Canvas::write_png(const std::string& path, const std::string& provenance) c
         side.withdraw();
         throw;
     }
+}
+
+void Canvas::write_png(const std::string& path, const std::string& provenance) const {
+    write_surface_png(surface_, path, provenance);
 }
 
 }  // namespace peptkit::fields::detail

@@ -20,6 +20,12 @@ struct TextRun {
     int level = 0;
 };
 
+// Writes `surface` to `path` as PNG atomically (temporary name, then renamed), with
+// `provenance` (if not empty) beside it as PATH's .provenance.txt; OutputError with the cause.
+// The one PNG writer of the fields figures and of the line charts (plot.hpp).
+void write_surface_png(cairo_surface_t* surface, const std::string& path,
+                       const std::string& provenance);
+
 // "phi_S" -> {"phi", 0}, {"S", -1}; "_{xy}" takes the group; "\_" is a plain underscore.
 std::vector<TextRun> parse_rich_text(const std::string& s);
 

@@ -2,18 +2,16 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 
-#include "peptkit/core/atomic_file.hpp"
 #include "peptkit/core/error.hpp"
-#include "peptkit/core/provenance.hpp"
 
 #ifdef PEPTKIT_HAVE_CAIRO
 #include <cairo.h>
+
+#include "cairo_canvas.hpp"
 #endif
 
 namespace peptkit::plot {
@@ -431,23 +429,7 @@ void Chart::write_png(const std::string& path, int width, int height,
     draw_series(p, *this, f);
     draw_legend(p, *this, f, fs);
 
-    cairo_surface_flush(p.surface());
-    ProvenanceFile side(path, provenance);
-    AtomicFile file(path);
-    errno = 0;
-    const cairo_status_t status = cairo_surface_write_to_png(p.surface(), file.temp_path().c_str());
-    if (status != CAIRO_STATUS_SUCCESS) {
-        const std::string cause =
-            errno != 0 ? std::strerror(errno) : cairo_status_to_string(status);
-        throw OutputError(path + ": cannot write the PNG (" + cause + ")");
-    }
-    side.commit();
-    try {
-        file.commit();
-    } catch (...) {
-        side.withdraw();
-        throw;
-    }
+    fields::detail::write_surface_png(p.surface(), path, provenance);
 #endif
 }
 
