@@ -3,6 +3,7 @@
 # configures and builds peptkit (Release) in build/. Idempotent: a second run only rebuilds
 # what changed.
 #   scripts/setup.sh [BUILD_DIR [extra cmake args...]]
+#   PEPTKIT_BUILD_TARGET=T builds target T alone (default: everything)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -28,7 +29,7 @@ shift || true
 mkdir -p "$build"
 log=$build/setup.log
 echo "setup: configuring and building in $build/ (log: $log)"
-if ! { cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" && cmake --build "$build" -j "$(nproc)"; } >"$log" 2>&1; then
+if ! { cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" && cmake --build "$build" -j "$(nproc)" ${PEPTKIT_BUILD_TARGET:+--target "$PEPTKIT_BUILD_TARGET"}; } >"$log" 2>&1; then
     tail -40 "$log"
     echo "setup: the build failed; the whole log is in $log" >&2
     exit 1

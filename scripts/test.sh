@@ -50,7 +50,8 @@ scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEPTKIT_SANITIZE
 run_ctest build-asan ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 echo "== fuzzing the readers (libFuzzer, ${PEPTKIT_FUZZ_SECONDS:-60} s each)"
-scripts/setup.sh build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEPTKIT_FUZZ=ON \
+# Only the fuzzers are built here: the rest of this build is tested above.
+PEPTKIT_BUILD_TARGET=fuzz_targets scripts/setup.sh build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEPTKIT_FUZZ=ON \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPEPTKIT_BENCHMARKS=OFF
 if scripts/fuzz.sh build-fuzz "${PEPTKIT_FUZZ_SECONDS:-60}"; then
     passed=$((passed + 1))
