@@ -153,6 +153,50 @@ TEST(Locations, CsvAndHdf5RoundTrip) {
     EXPECT_THROW(peptkit::open_location_writer(dir.file("l.xyz")), peptkit::ParameterError);
 }
 
+TEST(Locations, LabelsAndClusterSizesRoundTrip) {
+    TempDir dir;
+    peptkit::LocationBlock locs;
+    for (int i = 0; i < 300; ++i) {
+        locs.push_back(i * 0.5, i, -i, 2.0 * i, 0.1 * (i % 5), i % 7 - 1, 3 * i);
+    }
+    const peptkit::LocationColumns both{true, true};
+    for (const char* name : {"l.csv", "l.h5"}) {
+        auto w = peptkit::open_location_writer(dir.file(name), {}, both);
+        w->write(locs);
+        w->commit();
+        auto reader = peptkit::open_location_reader(dir.file(name));
+        const auto back = peptkit::read_all_locations(*reader);
+        EXPECT_TRUE(reader->has_labels()) << name;
+        ASSERT_EQ(back.size(), locs.size()) << name;
+        EXPECT_EQ(back.t, locs.t);
+        EXPECT_EQ(back.error, locs.error);
+        EXPECT_EQ(back.label, locs.label) << name;
+        EXPECT_EQ(back.cluster_size, locs.cluster_size) << name;
+    }
+    auto f = peptkit::h5::File::open(dir.file("l.h5"));
+    auto d = peptkit::h5::Dataset::open(f, "/locations");
+    EXPECT_EQ(d.string_attribute("columns"), "t,x,y,z,error,label,cluster_size");
+    EXPECT_EQ(d.shape()[1], 7u);
+    // Files without the columns read as label 0, and say they have none.
+    auto plain = peptkit::open_location_reader(dir.write("p.csv", "t,x,y,z\n1,2,3,4\n"));
+    const auto p = peptkit::read_all_locations(*plain);
+    EXPECT_FALSE(plain->has_labels());
+    ASSERT_EQ(p.label.size(), 1u);
+    EXPECT_EQ(p.label[0], 0);
+    // A label must be a whole number from -1 up, named with its line.
+    for (const char* bad : {"1.5", "-2", "3e10"}) {
+        try {
+            peptkit::read_all_locations(dir.write(
+                "bad.csv", std::string("t,x,y,z,label\n1,2,3,4,0\n2,2,3,4,") + bad + "\n"));
+            FAIL() << bad;
+        } catch (const peptkit::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("bad.csv:3: label must be a whole number"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 TEST(Locations, ReaderNamesBadLines) {
     TempDir dir;
     try {

@@ -1,6 +1,7 @@
 // Locations (and tracks) from CSV: a header naming the columns, then one row per location.
 #include <array>
 
+#include "integer_value.hpp"
 #include "peptkit/core/csv_header.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/location_formats.hpp"
@@ -33,8 +34,13 @@ class CsvLocationReader final : public LocationReader {
             }
             const double t = values_[column_[0]];
             if (auto problem = times_.check(t); !problem.empty()) fail(problem);
+            std::int32_t label = 0, size = 0;
+            if (column_[5] >= 0) check(read_integer_value("label", values_[column_[5]], -1, label));
+            if (column_[6] >= 0) {
+                check(read_integer_value("cluster_size", values_[column_[6]], 0, size));
+            }
             out.push_back(t, values_[column_[1]], values_[column_[2]], values_[column_[3]],
-                          column_[4] >= 0 ? values_[column_[4]] : 0.0);
+                          column_[4] >= 0 ? values_[column_[4]] : 0.0, label, size);
             ++n;
         }
         if (n == 0 && column_.front() < 0) {
@@ -47,15 +53,20 @@ class CsvLocationReader final : public LocationReader {
     std::uint64_t done() const override { return lines_->bytes_done(); }
     std::uint64_t total() const override { return lines_->bytes_total(); }
     const std::string& name() const override { return lines_->name(); }
+    bool has_labels() const override { return column_[5] >= 0; }
 
   private:
     [[noreturn]] void fail(const std::string& what) const {
         throw InputError::at_line(lines_->name(), lines_->line_number(), what);
     }
+    void check(const std::string& problem) const {
+        if (!problem.empty()) fail(problem);
+    }
 
     void read_header(std::string_view line) {
         const CsvHeader header(line);
-        const std::array<const char*, 5> wanted{"t", "x", "y", "z", "error"};
+        const std::array<const char*, 7> wanted{"t",     "x",     "y",           "z",
+                                                "error", "label", "cluster_size"};
         for (std::size_t k = 0; k < wanted.size(); ++k) column_[k] = header.find(wanted[k]);
         if (column_[0] < 0 || column_[1] < 0 || column_[2] < 0 || column_[3] < 0) {
             column_.fill(-1);
@@ -68,7 +79,8 @@ class CsvLocationReader final : public LocationReader {
     }
 
     std::unique_ptr<TextLines> lines_;
-    std::array<int, 5> column_{-1, -1, -1, -1, -1};  // t, x, y, z, error -> field
+    // t, x, y, z, error, label, cluster_size -> field
+    std::array<int, 7> column_{-1, -1, -1, -1, -1, -1, -1};
     std::vector<double> values_;
     TimeOrder times_;
 };

@@ -2,6 +2,7 @@
 #include <array>
 #include <cmath>
 
+#include "integer_value.hpp"
 #include "peptkit/core/csv_header.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
@@ -43,11 +44,18 @@ class Hdf5LocationReader final : public LocationReader {
                 !(std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::isfinite(e))) {
                 problem = "NaN or infinite value in a location";
             }
+            std::int32_t label = 0, size = 0;
+            if (problem.empty() && column_[5] >= 0) {
+                problem = read_integer_value("label", r[column_[5]], -1, label);
+            }
+            if (problem.empty() && column_[6] >= 0) {
+                problem = read_integer_value("cluster_size", r[column_[6]], 0, size);
+            }
             if (!problem.empty()) {
                 throw InputError::in_file(
                     name_, "/locations row " + std::to_string(next_ + i) + ": " + problem);
             }
-            out.push_back(t, x, y, z, e);
+            out.push_back(t, x, y, z, e, label, size);
         }
         next_ += n;
         return static_cast<std::size_t>(n);
@@ -55,11 +63,14 @@ class Hdf5LocationReader final : public LocationReader {
     std::uint64_t done() const override { return next_; }
     std::uint64_t total() const override { return table_.rows(); }
     const std::string& name() const override { return name_; }
+    bool has_labels() const override { return column_[5] >= 0; }
 
   private:
-    // t, x, y, z[, error] by the `columns` attribute when it names them, else in that order.
+    // t, x, y, z[, error] by the `columns` attribute when it names them (label and
+    // cluster_size too), else in that order.
     void map_columns(const std::string& names) {
-        const std::array<const char*, 5> wanted{"t", "x", "y", "z", "error"};
+        const std::array<const char*, 7> wanted{"t",     "x",     "y",           "z",
+                                                "error", "label", "cluster_size"};
         if (names.empty()) {
             for (int k = 0; k < 5; ++k) column_[k] = k < static_cast<int>(width_) ? k : -1;
             return;
@@ -82,7 +93,7 @@ class Hdf5LocationReader final : public LocationReader {
     h5::Dataset table_;
     hsize_t width_ = 0;
     hsize_t next_ = 0;
-    std::array<int, 5> column_{0, 1, 2, 3, 4};
+    std::array<int, 7> column_{0, 1, 2, 3, 4, -1, -1};
     std::vector<double> buffer_;
     TimeOrder times_;
 };

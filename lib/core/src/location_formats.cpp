@@ -30,14 +30,22 @@ std::unique_ptr<LocationReader> open_location_reader(const std::string& path) {
     return f->open_reader(path);
 }
 
+std::string LocationColumns::names() const {
+    std::string s = "t,x,y,z,error";
+    if (label) s += ",label";
+    if (cluster_size) s += ",cluster_size";
+    return s;
+}
+
 std::unique_ptr<LocationWriter> open_location_writer(const std::string& path,
-                                                     const std::string& provenance) {
+                                                     const std::string& provenance,
+                                                     const LocationColumns& columns) {
     const LocationFormat* f = format_by_path(location_formats(), path);
     if (f == nullptr) {
         throw ParameterError(path + ": the output name must end in " +
                              format_extensions(location_formats()));
     }
-    return f->open_writer(path, provenance);
+    return f->open_writer(path, provenance, columns);
 }
 
 LocationBlock read_all_locations(LocationReader& reader) {

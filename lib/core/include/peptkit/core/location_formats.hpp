@@ -17,7 +17,8 @@ struct LocationFormat {
     std::string_view extensions;
     std::unique_ptr<LocationReader> (*open_reader)(const std::string& path);
     std::unique_ptr<LocationWriter> (*open_writer)(const std::string& path,
-                                                   const std::string& provenance);
+                                                   const std::string& provenance,
+                                                   const LocationColumns& columns);
 };
 
 std::span<const LocationFormat> location_formats();
@@ -26,8 +27,10 @@ std::span<const LocationFormat> location_formats();
 std::unique_ptr<LocationReader> open_csv_location_reader(const std::string& path);
 std::unique_ptr<LocationReader> open_hdf5_location_reader(const std::string& path);
 std::unique_ptr<LocationWriter> open_csv_location_writer(const std::string& path,
-                                                         const std::string& provenance);
+                                                         const std::string& provenance,
+                                                         const LocationColumns& columns);
 std::unique_ptr<LocationWriter> open_hdf5_location_writer(const std::string& path,
-                                                          const std::string& provenance);
+                                                          const std::string& provenance,
+                                                          const LocationColumns& columns);
 
 }  // namespace peptkit

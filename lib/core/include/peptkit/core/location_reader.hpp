@@ -4,7 +4,8 @@
 // - CSV (.csv, .txt): a header line naming the columns, then one location per line; comma or
 //   white-space separated; blank lines and lines starting with '#' are ignored. The columns are
 //   found by name, in any order and case: t, x, y, z are needed, error is read if present (else
-//   0), others are ignored; every row has as many fields as the header names.
+//   0), label and cluster_size too (whole numbers; else 0), others are ignored; every row has as
+//   many fields as the header names.
 // - HDF5 (.h5, .hdf5): dataset /locations (N, >= 4); its `columns` attribute names the columns
 //   (as in CSV); without it they are t, x, y, z[, error] in that order.
 // Readers stream (memory bounded whatever the file size) and check every value: a bad number,
@@ -31,6 +32,9 @@ class LocationReader {
     virtual std::uint64_t total() const = 0;
     // The file's name, for messages.
     virtual const std::string& name() const = 0;
+    // Whether the file has a label column (known once the header is read: after open for
+    // HDF5, after the first read() for CSV).
+    virtual bool has_labels() const = 0;
 };
 
 // By the file's extension (location_formats.hpp). Throws InputError for other names and

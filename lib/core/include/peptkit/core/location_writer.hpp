@@ -1,5 +1,5 @@
-// Writing locations files (CSV with a "t,x,y,z,error" header, or HDF5 /locations (N, 5) with
-// `columns` and `units`; docs/formats.md), atomically.
+// Writing locations files (CSV with a "t,x,y,z,error[,label][,cluster_size]" header, or HDF5
+// /locations (N, 5 to 7) with `columns` and `units`; docs/formats.md), atomically.
 #pragma once
 
 #include <memory>
@@ -8,6 +8,15 @@
 #include "peptkit/core/location_block.hpp"
 
 namespace peptkit {
+
+// The optional columns a file carries after t,x,y,z,error.
+struct LocationColumns {
+    bool label = false;
+    bool cluster_size = false;
+    // "t,x,y,z,error" and the optional names, comma-separated.
+    std::string names() const;
+    std::size_t count() const { return 5 + (label ? 1 : 0) + (cluster_size ? 1 : 0); }
+};
 
 class LocationWriter {
   public:
@@ -20,6 +29,7 @@ class LocationWriter {
 // By the file's extension (location_formats.hpp); throws ParameterError for other names.
 // `provenance` (provenance.hpp; empty: none) is recorded with the output.
 std::unique_ptr<LocationWriter> open_location_writer(const std::string& path,
-                                                     const std::string& provenance = {});
+                                                     const std::string& provenance = {},
+                                                     const LocationColumns& columns = {});
 
 }  // namespace peptkit
