@@ -1,0 +1,85 @@
+// Cutpoints: the first step of PEPT-ML (Nicusan & Windows-Yule, "Positron emission particle
+// tracking using machine learning", Rev. Sci. Instrum. 91 (2020) 013329), as the `pept` library
+// defines them (pept.tracking.Cutpoints).
+//
+// For every pair i < j of LORs in a sample, with line i = P + s U (U = end2 - end1) and line
+// j = Q + t R: a = U.U, b = U.R, c = R.R, d = U.(Q - P), e = (Q - P).R, D = b^2 - a c
+// (= -|U x R|^2). A pair with D exactly 0 (parallel lines, or a LOR of zero length) is skipped.
+// Otherwise s0 = (b e - c d) / D, t0 = (a e - b d) / D give the points of closest approach
+// A = P + s0 U and C = Q + t0 R on the infinite lines. The pair gives a cutpoint when
+// |A - C|^2 < max_distance^2; the cutpoint is (A + C) / 2, kept only when it lies strictly inside
+// the cutoff box (x_min < x < x_max, and so on). Its time is the mean of the two LORs' times.
+// Without a box, each sample's own box is used: the extent of its LORs' endpoints on each axis.
+//
+// Output order: by time, ties in the order the pairs are visited (i, then j), as a stable sort
+// gives (pept sorts with an unstable sort, so its order of equal times is unspecified).
+//
+// The pairs are found through a grid of cells over the box: each LOR is entered in every cell
+// its tube of radius max_distance / 2 meets, and a pair is tested only in the cells both
+// entered, and kept only in the cell its cutpoint falls in; so a sample of N LORs costs far
+// less than N^2 / 2 pair tests when most pairs are far apart. Small samples are tested pair by
+// pair. Both give exactly the cutpoints of the definition above (tested against a plain
+// double loop).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "peptkit/core/lor_block.hpp"
+
+namespace peptkit {
+
+// A box [x_min, x_max] x [y_min, y_max] x [z_min, z_max] (mm).
+struct CutoffBox {
+    std::array<double, 3> min{}, max{};
+    // Strictly inside.
+    bool contains(double x, double y, double z) const {
+        return x > min[0] && x < max[0] && y > min[1] && y < max[1] && z > min[2] && z < max[2];
+    }
+};
+
+struct CutpointOptions {
+    double max_distance = 0.2;         // mm; pairs of LORs closer than this give a cutpoint
+    std::optional<CutoffBox> cutoffs;  // none: each sample's own box
+
+    // Throws ParameterError: max_distance finite and > 0; a box with min < max on each axis.
+    void validate() const;
+};
+
+// Cutpoints in structure-of-arrays form: time (ms), the point (mm), and the indices in the sample
+// of the two LORs that gave it (first < second).
+struct CutpointBlock {
+    std::vector<double> t, x, y, z;
+    std::vector<std::uint32_t> first, second;
+
+    std::size_t size() const { return t.size(); }
+    void clear();
+};
+
+// The box of a sample's LOR endpoints (the default cutoffs).
+CutoffBox lor_extent(const LorView& sample);
+
+// Scratch memory for one thread, reused from sample to sample. Movable, not copyable.
+class CutpointWorkspace {
+  public:
+    CutpointWorkspace();
+    ~CutpointWorkspace();
+    CutpointWorkspace(CutpointWorkspace&&) noexcept;
+    CutpointWorkspace& operator=(CutpointWorkspace&&) noexcept;
+
+    // Replaces `out` with the cutpoints of `sample`, in the order described above.
+    void find(const LorView& sample, const CutpointOptions& options, CutpointBlock& out);
+
+  private:
+    struct Scratch;
+    std::unique_ptr<Scratch> scratch_;
+};
+
+// The same with a fresh workspace (tests and small jobs).
+CutpointBlock find_cutpoints(const LorView& sample, const CutpointOptions& options);
+
+}  // namespace peptkit

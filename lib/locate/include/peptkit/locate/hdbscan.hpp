@@ -1,0 +1,74 @@
+// HDBSCAN: hierarchical density-based clustering (Campello, Moulavi & Sander, "Density-based
+// clustering based on hierarchical density estimates", PAKDD 2013, LNCS 7819, 160-172; the
+// semantics of the `hdbscan` package, McInnes, Healy & Astels, JOSS 2 (2017) 205, that the `pept`
+// library uses for PEPT-ML), on points in three dimensions.
+//
+// With k = min_samples:
+// 1. core(p): the distance from p to its k-th nearest neighbour, p itself not counted;
+// 2. mutual reachability mr(p, q) = max(core(p), core(q), |p - q|);
+// 3. the minimum spanning tree of the complete mr graph (exact: Prim's algorithm; edges of equal
+//    weight ordered by their (smaller, larger) point index);
+// 4. the single-linkage tree from the tree's edges in increasing weight;
+// 5. the condensed tree for min_cluster_size m: walking down from the root, a split whose two
+//    sides both hold >= m points makes two new clusters; a side with fewer than m points falls
+//    out of its parent at lambda = 1 / distance;
+// 6. stability(C) = sum over the points and child clusters leaving C of
+//    (lambda_leave - lambda_birth(C)) * size;
+// 7. excess of mass: from the leaves up, a cluster whose children's summed stability exceeds
+//    its own is replaced by them, else it is kept and its descendants dropped (a tie keeps the
+//    parent); the root takes part only when allow_single_cluster is set;
+// 8. labels 0, 1, ... for the kept clusters in the order of their condensed-tree ids; -1 for
+//    noise. With allow_single_cluster and the root kept, a point is in the cluster when its
+//    lambda is at least the largest lambda of the root's own points.
+// Everything is in double precision and deterministic: the same points give the same labels.
+//
+// Cost: O(n^2) time and O(n) memory for n points (Prim's algorithm on distances computed on the
+// fly); fine for the few thousand cutpoints of a PEPT-ML sample.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace peptkit {
+
+struct HdbscanOptions {
+    std::size_t min_cluster_size = 5;
+    std::size_t min_samples = 0;  // 0: min_cluster_size; capped at n - 1 for n points
+    bool allow_single_cluster = false;
+
+    // Throws ParameterError: min_cluster_size >= 2.
+    void validate() const;
+};
+
+struct HdbscanResult {
+    std::vector<std::int32_t> labels;  // per point: 0 .. clusters - 1, or -1 (noise)
+    std::vector<double> probabilities;  // per point: membership strength in [0, 1] (0: noise)
+    std::vector<double> stability;      // per cluster
+    std::size_t clusters = 0;
+};
+
+// Scratch memory for one thread, reused from call to call. Movable, not copyable.
+class HdbscanWorkspace {
+  public:
+    HdbscanWorkspace();
+    ~HdbscanWorkspace();
+    HdbscanWorkspace(HdbscanWorkspace&&) noexcept;
+    HdbscanWorkspace& operator=(HdbscanWorkspace&&) noexcept;
+
+    // Clusters the points (x[i], y[i], z[i]) (equal lengths). Fewer than 2 points: all noise.
+    void cluster(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+                 const HdbscanOptions& options, HdbscanResult& out);
+
+  private:
+    struct Scratch;
+    std::unique_ptr<Scratch> scratch_;
+};
+
+// The same with a fresh workspace.
+HdbscanResult hdbscan(std::span<const double> x, std::span<const double> y,
+                      std::span<const double> z, const HdbscanOptions& options);
+
+}  // namespace peptkit
