@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
     std::optional<double> max_error, max_gap;
     std::vector<std::size_t> tracers;
     std::optional<long long> particle_id;
+    std::string label_species;
     bool quiet = false;
     cli.add_option("INPUT", o.inputs,
                    "tracer inputs: locations (.csv, .h5), sim-tracer H5MD files (their tracers "
@@ -120,6 +121,15 @@ int main(int argc, char** argv) {
                  "fit velocities even where a simulation file has them");
     cli.add_option("--tracer", tracers, "sim-tracer H5MD inputs: only these tracers (0-based)");
     cli.add_option("--particle-id", particle_id, "LIGGGHTS dump inputs: the particle to follow");
+    cli.add_option("--labels", o.tracer.labels,
+                   "labelled locations (pept-locate --method pept-ml): only these tracks (comma "
+                   "list; default: all; locations in no track, -1, are always left out)")
+        ->delimiter(',')
+        ->transform(app::at_least(0));
+    cli.add_option("--label-species", label_species,
+                   "labelled locations: the species of each track, LABEL=NAME,... (e.g. "
+                   "0=large,1=small), or 'each' for a species per label ('label 0', ...); "
+                   "default: the file's species");
     cli.add_option("--dump-timestep", o.tracer.dump_timestep_s,
                    "LIGGGHTS dumps: the simulation's timestep (s), to turn steps into times")
         ->transform(app::positive());
@@ -188,6 +198,7 @@ int main(int argc, char** argv) {
         o.tracer.transform = fields::make_frame_transform(origin, rotate);
         o.tracer.tracers = tracers;
         if (particle_id) o.tracer.particle_id = *particle_id;
+        if (!label_species.empty()) fields::parse_label_species(label_species, o.tracer);
         for (std::size_t start = 0; !type_names.empty() && start <= type_names.size();) {
             const std::size_t comma = std::min(type_names.find(',', start), type_names.size());
             o.type_names.push_back(type_names.substr(start, comma - start));
@@ -211,6 +222,12 @@ int main(int argc, char** argv) {
         if (!origin.empty()) settings.emplace_back("origin", origin);
         if (!rotate.empty()) settings.emplace_back("rotate", rotate);
         for (const auto& s : o.species) settings.emplace_back("species", s);
+        if (!label_species.empty()) settings.emplace_back("label species", label_species);
+        if (!o.tracer.labels.empty()) {
+            std::string v;
+            for (auto l : o.tracer.labels) v += (v.empty() ? "" : ",") + std::to_string(l);
+            settings.emplace_back("labels", v);
+        }
         if (!o.small.empty()) settings.emplace_back("small", o.small);
         o.provenance = peptkit::provenance_text("pept-fields", all_inputs, settings);
 
@@ -219,10 +236,15 @@ int main(int argc, char** argv) {
             stop.flag());
         report.finish();
         for (const auto& in : s.inputs) {
+            std::string labelled;
+            if (in.unlabelled > 0 || in.tracers > 1) {
+                labelled = ", " + std::to_string(in.tracers) + " tracks (" +
+                           std::to_string(in.unlabelled) + " locations in none, left out)";
+            }
             report.summary(
-                "%s (%s): %zu locations, %zu dropped (error), %zu paths, %zu gaps split%s",
+                "%s (%s): %zu locations, %zu dropped (error), %zu paths, %zu gaps split%s%s",
                 in.file.c_str(), fields::input_kind_name(in.kind), in.paths.locations,
-                in.paths.dropped_error, in.paths.paths, in.paths.splits,
+                in.paths.dropped_error, in.paths.paths, in.paths.splits, labelled.c_str(),
                 in.velocities_from_file ? ", velocities from the file" : "");
         }
         if (s.frames > 0) report.summary("%zu frames of %zu particles", s.frames, s.particles);

@@ -137,6 +137,65 @@ std::string write_sim(const peptkit::testing::TempDir& dir, bool with_species = 
     return path;
 }
 
+TEST(FieldsInputs, LabelledLocationsAreOneTracerPerLabel) {
+    peptkit::testing::TempDir dir;
+    // Two tracks interleaved in time (label 0 along x, label 1 along y) and stray locations
+    // in no track (-1).
+    LocationBlock b;
+    for (int i = 0; i < 60; ++i) {
+        b.push_back(i, i, 0, 0, 0.5, 0, 30);
+        b.push_back(i + 0.5, 0, i, 0, 0.5, 1, 30);
+        if (i % 10 == 3) b.push_back(i + 0.7, 500, 500, 500, 0.5, -1, 30);
+    }
+    for (const char* name : {"lab.csv", "lab.h5"}) {
+        const std::string path = dir.file(name);
+        auto w = open_location_writer(path, {}, LocationColumns{true, true});
+        w->write(b);
+        w->commit();
+        TracerInputOptions o;
+        parse_label_species("0=large,1=small", o);
+        std::vector<std::string> species{"small"};
+        std::vector<TracerPath> paths;
+        const auto r = read_tracer_paths(path, std::nullopt, species, o, paths);
+        EXPECT_EQ(r.tracers, 2u) << name;
+        EXPECT_EQ(r.unlabelled, 6u);
+        ASSERT_EQ(paths.size(), 2u);
+        EXPECT_EQ(species, (std::vector<std::string>{"small", "large"}));
+        for (const auto& p : paths) {
+            ASSERT_EQ(p.size(), 60u);
+            const bool along_x = p.x.back() > 0;
+            EXPECT_EQ(p.species, along_x ? 1u : 0u);  // label 0 -> large (index 1)
+            // Each path is one track only: the other coordinate stays 0.
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                EXPECT_EQ(along_x ? p.y[i] : p.x[i], 0.0);
+            }
+        }
+        // Only label 1, each label its own species.
+        TracerInputOptions one;
+        one.labels = {1};
+        parse_label_species("each", one);
+        std::vector<std::string> names;
+        std::vector<TracerPath> just;
+        read_tracer_paths(path, std::nullopt, names, one, just);
+        ASSERT_EQ(just.size(), 1u);
+        EXPECT_EQ(names, (std::vector<std::string>{"label 1"}));
+        // A label the file lacks is an error.
+        TracerInputOptions missing;
+        missing.labels = {4};
+        std::vector<TracerPath> none;
+        EXPECT_NE(error_of([&] {
+                      read_tracer_paths(path, std::nullopt, names, missing, none);
+                  }).find("no location has the label 4"),
+                  std::string::npos);
+    }
+    TracerInputOptions bad;
+    for (const char* text : {"0", "x=a", "0=", "-1=a", "0=a,,1=b"}) {
+        EXPECT_NE(error_of([&] { parse_label_species(text, bad); }).find("--label-species"),
+                  std::string::npos)
+            << text;
+    }
+}
+
 TEST(FieldsInputs, SimTracerH5mdTracersWithSpeciesAndVelocities) {
     peptkit::testing::TempDir dir;
     const std::string path = write_sim(dir);

@@ -50,20 +50,68 @@ std::size_t default_species(std::optional<std::size_t> species, std::vector<std:
     return species ? *species : species_index(names, "tracer");
 }
 
-// A locations file: streamed in blocks through the path splitter.
-void read_locations(const std::string& path, std::size_t species, const TracerInputOptions& o,
+// The species of a label's tracer.
+std::size_t label_species(std::int32_t label, std::optional<std::size_t> file_species,
+                          std::vector<std::string>& names, const TracerInputOptions& o) {
+    if (auto it = o.label_species.find(label); it != o.label_species.end()) {
+        return species_index(names, it->second);
+    }
+    if (o.species_per_label) return species_index(names, "label " + std::to_string(label));
+    return default_species(file_species, names);
+}
+
+// A locations file: streamed in blocks through the path splitter (one per label when labelled).
+void read_locations(const std::string& path, std::optional<std::size_t> species,
+                    std::vector<std::string>& names, const TracerInputOptions& o,
                     TracerInputReport& report, std::vector<TracerPath>& out) {
     auto reader = open_location_reader(path);
-    PathSplitter splitter(o.filter, species);
+    std::map<std::int32_t, PathSplitter> splitters;
+    std::map<std::int32_t, LocationBlock> parts;
     LocationBlock block;
     for (;;) {
         block.clear();
         if (reader->read(block, std::size_t{1} << 16) == 0) break;
-        splitter.add(block, out);
+        if (!reader->has_labels()) {
+            auto it = splitters.find(0);
+            if (it == splitters.end()) {
+                it = splitters.try_emplace(0, o.filter, default_species(species, names)).first;
+            }
+            it->second.add(block, out);
+            continue;
+        }
+        for (auto& [label, part] : parts) part.clear();
+        for (std::size_t i = 0; i < block.size(); ++i) {
+            const std::int32_t label = block.label[i];
+            if (label < 0) {
+                ++report.unlabelled;
+                continue;
+            }
+            if (!o.labels.empty() &&
+                std::find(o.labels.begin(), o.labels.end(), label) == o.labels.end()) {
+                continue;
+            }
+            parts[label].push_back(block.at(i));
+        }
+        for (auto& [label, part] : parts) {
+            if (part.empty()) continue;
+            auto it = splitters.find(label);
+            if (it == splitters.end()) {
+                it = splitters.try_emplace(label, o.filter, label_species(label, species, names, o))
+                         .first;
+            }
+            it->second.add(part, out);
+        }
     }
-    splitter.finish(out);
-    report.tracers = 1;
-    report.paths += splitter.report();
+    for (auto& [label, s] : splitters) {
+        s.finish(out);
+        report.paths += s.report();
+    }
+    report.tracers = std::max<std::size_t>(1, splitters.size());
+    for (auto l : o.labels) {
+        if (reader->has_labels() && splitters.find(l) == splitters.end()) {
+            throw InputError::in_file(path, "no location has the label " + std::to_string(l));
+        }
+    }
 }
 
 // sim-tracer's tracers: (T, P, 3) positions and velocities read in chunks of rows.
@@ -248,6 +296,32 @@ InputKind input_kind(const std::string& path) {
                               "(.liggghts, .dump, .lammpstrj; first line 'ITEM: TIMESTEP')");
 }
 
+void parse_label_species(const std::string& text, TracerInputOptions& o) {
+    if (text == "each") {
+        o.species_per_label = true;
+        return;
+    }
+    std::size_t from = 0;
+    while (from <= text.size()) {
+        std::size_t comma = text.find(',', from);
+        if (comma == std::string::npos) comma = text.size();
+        const std::string item = text.substr(from, comma - from);
+        const std::size_t eq = item.find('=');
+        std::int32_t label = -1;
+        const char* end = item.data() + (eq == std::string::npos ? item.size() : eq);
+        const auto [p, ec] = std::from_chars(item.data(), end, label);
+        if (eq == std::string::npos || eq + 1 >= item.size() || ec != std::errc() || p != end ||
+            label < 0) {
+            throw ParameterError(
+                "--label-species: expected 'each' or LABEL=NAME items (label 0, "
+                "1, ...), got '" +
+                item + "'");
+        }
+        o.label_species[label] = item.substr(eq + 1);
+        from = comma + 1;
+    }
+}
+
 SpeciesOption parse_species_option(const std::string& text, const std::string& what) {
     const std::size_t eq = text.find('=');
     if (eq == std::string::npos || eq == 0) {
@@ -297,7 +371,7 @@ TracerInputReport read_tracer_paths(const std::string& path, std::optional<std::
     std::vector<TracerPath> mine;
     switch (report.kind) {
         case InputKind::locations:
-            read_locations(path, default_species(species, species_names), options, report, mine);
+            read_locations(path, species, species_names, options, report, mine);
             break;
         case InputKind::h5md_tracers:
             read_h5md(path, species, species_names, options, report, mine);

@@ -4,7 +4,8 @@
 // Inputs, told apart by input_kind():
 // - a locations file of pept-locate (CSV or HDF5 /locations, location_reader.hpp), one tracer:
 //   locations over max_error dropped, split at gaps over max_gap, paths shorter than
-//   min_points dropped (path_filters.hpp), velocities fitted (velocity_fit.hpp);
+//   min_points dropped (path_filters.hpp), velocities fitted (velocity_fit.hpp); a labelled
+//   file (PEPT-ML) is one tracer per label, its locations labelled -1 (in no track) dropped;
 // - a sim-tracer H5MD file (docs/formats.md, "Simulation output"): every tracer of
 //   /particles/tracers/position, or those chosen; species from /particles/tracers/species
 //   named by /parameters/species_name; velocities from /particles/tracers/velocity when the
@@ -16,11 +17,14 @@
 //
 // Species: every path carries an index into the run's list of species names, which the
 // readers extend (species_index): the species given for the file, or for H5MD tracers the
-// file's own, or "tracer" for a locations file or a dump given without one.
+// file's own, or "tracer" for a locations file or a dump given without one. The tracers of a
+// labelled file take the species their label is mapped to (label_species), else each its own
+// ("label K") with species_per_label, else the file's.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,12 +70,20 @@ struct TracerInputOptions {
     std::optional<std::int64_t> particle_id;  // LIGGGHTS dump: the particle (needed)
     std::optional<double> dump_timestep_s;    // LIGGGHTS dump: s per step
     bool refit_velocity = false;              // fit even where the file has velocities
+    std::vector<std::int32_t> labels;         // labelled locations: the labels read (empty: all)
+    std::map<std::int32_t, std::string> label_species;  // labelled locations: label -> species
+    bool species_per_label = false;  // labelled locations: an unmapped label is species "label K"
 };
+
+// --label-species: "each" (species_per_label), or LABEL=NAME items (comma-separated) into
+// options.label_species. Throws ParameterError for anything else, naming the item.
+void parse_label_species(const std::string& text, TracerInputOptions& options);
 
 struct TracerInputReport {
     std::string file;
     InputKind kind = InputKind::locations;
-    std::size_t tracers = 0;            // tracers read from the file
+    std::size_t tracers = 0;            // tracers read from the file (labels of a labelled one)
+    std::size_t unlabelled = 0;         // labelled locations files: locations in no track (-1)
     PathFilterReport paths;             // locations read, dropped, splits, paths kept
     VelocityFitReport fit;              // velocities fitted (0 when all came from the file)
     bool velocities_from_file = false;  // the file's velocities were used

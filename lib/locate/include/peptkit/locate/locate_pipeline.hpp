@@ -1,5 +1,7 @@
 // The streaming driver of pept-locate: read LORs in chunks, locate samples in parallel, write
 // locations in input order. Memory stays bounded (a few chunks of LORs) whatever the input size.
+// One loop for every method: a method is a SampleLocator (the Birmingham method's is below;
+// PEPT-ML's in pept_ml_pipeline.hpp).
 #pragma once
 
 #include <atomic>
@@ -23,6 +25,28 @@ struct LocateSummary {
 struct LocateProgress {
     std::uint64_t bytes_done = 0, bytes_total = 0, lors_read = 0, locations = 0;
 };
+
+// What locate_stream runs over the samples of each chunk: sample k of a chunk covers the LORs
+// [k step, k step + sample_size).
+class SampleLocator {
+  public:
+    virtual ~SampleLocator() = default;
+    virtual std::size_t sample_size() const = 0;
+    virtual std::size_t step() const = 0;
+    // Locates every complete sample of `lors` (in parallel), appending to `out` in sample order;
+    // returns the number of samples without an answer.
+    virtual std::size_t locate_samples(const LorView& lors, LocationBlock& out) = 0;
+    // Complete samples in n LORs.
+    std::size_t sample_count(std::size_t n) const {
+        return n < sample_size() ? 0 : (n - sample_size()) / step() + 1;
+    }
+};
+
+// Runs a method over the whole stream (as the Birmingham overload below).
+LocateSummary locate_stream(LorReader& reader, SampleLocator& method, LocationWriter& writer,
+                            const std::function<void(const LocateProgress&)>& progress = {},
+                            const std::atomic<bool>* stop = nullptr, std::size_t chunk_lors = 0,
+                            bool read_ahead = false);
 
 // Runs the Birmingham method over the whole stream. `chunk_lors` LORs are read at a time (so
 // at most about two chunks are held at once); 0 chooses auto_chunk_lors(). With `read_ahead`, the
