@@ -3,6 +3,7 @@
 peptkit_library(locate
     SOURCES
         src/birmingham.cpp
+        src/hdbscan.cpp
         src/locate_pipeline.cpp
     PUBLIC peptkit::core
     PRIVATE OpenMP::OpenMP_CXX)

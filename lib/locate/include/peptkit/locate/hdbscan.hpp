@@ -19,8 +19,16 @@
 //    parent); the root takes part only when allow_single_cluster is set;
 // 8. labels 0, 1, ... for the kept clusters in the order of their condensed-tree ids; -1 for
 //    noise. With allow_single_cluster and the root kept, a point is in the cluster when its
-//    lambda is at least the largest lambda of the root's own points.
+//    lambda is at least the largest lambda of what leaves the root (its own points or its child
+//    clusters: the lambda at which the root ends).
 // Everything is in double precision and deterministic: the same points give the same labels.
+// Ties: the merges at one mutual reachability level are read as one split of the parent into
+// all the parts below that level (the definition of Campello et al.; the package's binary tree
+// would depend on its tie order), and sibling clusters are numbered by their smallest point
+// index. So the result does not depend on how edges of equal weight are ordered, and the
+// partition, probabilities and stabilities not on the order of the points.
+// Throws ParameterError for invalid options, coordinate arrays of unequal lengths or a
+// coordinate that is not finite.
 //
 // Cost: O(n^2) time and O(n) memory for n points (Prim's algorithm on distances computed on the
 // fly); fine for the few thousand cutpoints of a PEPT-ML sample.
@@ -44,7 +52,7 @@ struct HdbscanOptions {
 };
 
 struct HdbscanResult {
-    std::vector<std::int32_t> labels;  // per point: 0 .. clusters - 1, or -1 (noise)
+    std::vector<std::int32_t> labels;   // per point: 0 .. clusters - 1, or -1 (noise)
     std::vector<double> probabilities;  // per point: membership strength in [0, 1] (0: noise)
     std::vector<double> stability;      // per cluster
     std::size_t clusters = 0;

@@ -1,0 +1,463 @@
+// HDBSCAN on points in three dimensions (the steps, formulas and references are in hdbscan.hpp).
+// No Debian C++ library provides HDBSCAN (mlpack has DBSCAN only; the Python `hdbscan` package
+// is not in Debian 12), so it is written here from the published definition and the behaviour
+// of the `hdbscan` package.
+//
+// This file: core distances, the minimum spanning tree, and the labels. The single-linkage tree
+// is in hdbscan_linkage.hpp, the condensed tree, stabilities and the selection in
+// hdbscan_condensed_tree.hpp.
+//
+// Distances are compared squared, d2 = (dx*dx + dy*dy) + dz*dz with dx = x_p - x_q (symmetric
+// bit for bit), and only lambda takes a square root; so every comparison is exact and the
+// same in every loop. The loops are built for AVX2 as well as the portable default when GCC
+// targets x86-64 (chosen at load time), without FMA: both variants give the same bits.
+//
+// Core distances (step 1), by brute force but selecting among few values. The points are taken
+// in Z (Morton) order over their bounding box, so that points done just before are close by.
+// For any point q done, the triangle inequality bounds the core distance c of p:
+// c_q - |p - q| <= c <= |p - q| + c_q (the k neighbours of q and q itself are k + 1 points
+// within |p - q| + c_q of p, at least k of them not p; and the other way round). The bounds from
+// the last 32 points done give a band [lo, hi] of squared distances; one vectorised pass
+// computes the row (the point itself included, at 0, and taken out after), counts the values
+// below lo and copies those within the band (blocks of 16 without any are skipped). The k-th
+// smallest of the row is the (k - below)-th of the band whenever below < k <= below + |band|,
+// which is checked, so the bounds only guide and rounding in them cannot change the result (when
+// the check fails: std::nth_element on the whole row). The band, about 2k values, is narrowed by
+// vectorised counts against 7 pivots, then std::nth_element on the last few. The order of the
+// points plays no part in the result: a core distance is the k-th smallest value of a row.
+//
+// Minimum spanning tree (step 3): Prim's algorithm on the complete mutual reachability graph,
+// mr2(p, q) = max(core2(p), core2(q), d2(p, q)), computed on the fly: O(n^2) time, O(n) memory.
+// It starts at point 0; each step relaxes the points not yet in the tree against the one just
+// added (a smaller weight only replaces a larger one, so the earlier tree point is kept on a
+// tie) and adds the point of smallest weight, the smallest index on a tie. The points not yet
+// in the tree are kept packed in their own arrays (a removed point's place is taken by the
+// last), indices held as doubles so that the loops are all-double and vectorise.
+//
+// Labels and probabilities (steps 8 and 9 of the `hdbscan` package): a point is in the kept
+// cluster that is its fall-out cluster or that cluster's nearest ancestor; none: noise (-1).
+// When the root is kept (allow_single_cluster), a point is in it iff its lambda >= death(root).
+// Probability of a point of cluster C: min(lambda_p, death(C)) / death(C); 1 when death(C) = 0
+// or lambda_p = +infinity; 0 for noise. (So in a cluster holding duplicate points, death(C) =
+// +infinity and its other points get 0, as in the `hdbscan` package.)
+#include "peptkit/locate/hdbscan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "hdbscan_condensed_tree.hpp"
+#include "hdbscan_linkage.hpp"
+#include "peptkit/core/error.hpp"
+
+namespace peptkit {
+
+void HdbscanOptions::validate() const {
+    if (min_cluster_size < 2) {
+        throw ParameterError("HDBSCAN: min_cluster_size must be at least 2 (got " +
+                             std::to_string(min_cluster_size) + ")");
+    }
+}
+
+namespace {
+
+using hdbscan_detail::CondensedTree;
+using hdbscan_detail::MstEdge;
+using hdbscan_detail::SingleLinkage;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Core distances: the bounds come from this many points done just before in Z order.
+constexpr std::size_t kBoundWindow = 32;
+
+#if defined(__clang__)
+// Clang does not vectorise min/max reductions of doubles without -ffast-math: no warning.
+#pragma clang diagnostic ignored "-Wpass-failed"
+#endif
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define PEPTKIT_KERNEL __attribute__((target_clones("avx2", "default"))) __attribute__((noinline))
+#else
+#define PEPTKIT_KERNEL
+#endif
+
+// Bounds on the core distance c of p from points q whose squared core distances c2 = core2[q] are
+// known: c <= d + c_q and c >= c_q - d (d = |p - q|; the k neighbours of q and q itself are
+// k + 1 points within d + c_q of p, at least k of them not p; and the other way round). Squared
+// without a root, by 2 d c_q <= t c_q^2 + d^2 / t for any t > 0: (d + c_q)^2 <= (1 + t) d^2 +
+// (1 + 1/t) c_q^2 (t = 1, 4, 16; exact at t = c_q / d) and (c_q - d)_+^2 >= (1 - t) c_q^2 +
+// (1 - 1/t) d^2 (t = 1/4, 1/16). Narrows [lower2, upper2] to the largest lower and smallest upper
+// bound over the m points. The bounds only choose which values the selection looks at; its
+// result is checked by counting (core_distances), so rounding in them cannot change it.
+void narrow_bounds(const double* x, const double* y, const double* z, const double* core2,
+                   std::size_t m, double px, double py, double pz, double& lower2, double& upper2) {
+    double lo = lower2, up = upper2;
+    for (std::size_t j = 0; j < m; ++j) {
+        double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
+        double dd = dx * dx + dy * dy + dz * dz;
+        double c2 = core2[j];
+        up = std::min({up, 2.0 * dd + 2.0 * c2, 5.0 * dd + 1.25 * c2, 17.0 * dd + 1.0625 * c2});
+        lo = std::max({lo, 0.75 * c2 - 3.0 * dd, 0.9375 * c2 - 15.0 * dd});
+    }
+    lower2 = lo;
+    upper2 = up;
+}
+
+// The squared distances from p to the n points into row, split at [lower2, upper2]: returns the
+// number below lower2 and copies those within into band (in_band of them). Blocks of 16 with
+// nothing within are not copied from (a vectorised test); with the points in Z order, the values
+// within come in runs.
+PEPTKIT_KERNEL std::size_t distances_split(const double* x, const double* y, const double* z,
+                                           std::size_t n, double px, double py, double pz,
+                                           double lower2, double upper2, double* row, double* band,
+                                           std::size_t& in_band) {
+    constexpr std::size_t kBlock = 16;
+    double below = 0.0;
+    std::size_t count = 0, j = 0;
+    for (; j < n; j += kBlock) {
+        const std::size_t len = std::min(kBlock, n - j);
+        double* r = row + j;
+        double under = 0.0, within = 0.0;
+#pragma omp simd reduction(+ : under, within)
+        for (std::size_t t = 0; t < len; ++t) {
+            double dx = px - x[j + t], dy = py - y[j + t], dz = pz - z[j + t];
+            double dd = dx * dx + dy * dy + dz * dz;
+            r[t] = dd;
+            under += dd < lower2 ? 1.0 : 0.0;
+            within += (dd >= lower2) & (dd <= upper2) ? 1.0 : 0.0;
+        }
+        below += under;
+        if (within > 0.0) {
+            for (std::size_t t = 0; t < len; ++t) {
+                band[count] = r[t];
+                count += (r[t] >= lower2) & (r[t] <= upper2);
+            }
+        }
+    }
+    in_band = count;
+    return static_cast<std::size_t>(below);
+}
+
+// Counts, for the pivots p[0..7), the values of v[0..m) below each.
+PEPTKIT_KERNEL void count_below(const double* v, std::size_t m, const double* p, double* below) {
+    double c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0, c6 = 0;
+    const double p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3], p4 = p[4], p5 = p[5], p6 = p[6];
+#pragma omp simd reduction(+ : c0, c1, c2, c3, c4, c5, c6)
+    for (std::size_t j = 0; j < m; ++j) {
+        const double a = v[j];
+        c0 += a < p0 ? 1.0 : 0.0;
+        c1 += a < p1 ? 1.0 : 0.0;
+        c2 += a < p2 ? 1.0 : 0.0;
+        c3 += a < p3 ? 1.0 : 0.0;
+        c4 += a < p4 ? 1.0 : 0.0;
+        c5 += a < p5 ? 1.0 : 0.0;
+        c6 += a < p6 ? 1.0 : 0.0;
+    }
+    below[0] = c0, below[1] = c1, below[2] = c2, below[3] = c3;
+    below[4] = c4, below[5] = c5, below[6] = c6;
+}
+
+// The r-th smallest (from 0) of v[0..m), all in [lo, hi]; v is reordered. While many values are
+// left, seven pivots cut [lo, hi] into eight equal parts, one vectorised pass counts the values
+// below each, and only the part holding rank r is kept (exact: the parts are defined by the same
+// comparisons as the counts); then std::nth_element. Faster than std::nth_element alone on the
+// few hundred values of a band, which it spends most of its time mispredicting.
+double select_rank(double* v, std::size_t m, std::size_t r, double lo, double hi) {
+    constexpr std::size_t kSmall = 32;
+    while (m > kSmall && hi > lo) {
+        double p[9], below[9];
+        p[0] = lo;
+        for (int t = 1; t < 8; ++t) p[t] = lo + (hi - lo) * (t / 8.0);
+        count_below(v, m, p + 1, below + 1);
+        below[0] = 0.0;
+        below[8] = static_cast<double>(m);
+        p[8] = hi;
+        // The part [p[t], p[t + 1]) (the last one closed) holding rank r.
+        int t = 7;
+        while (static_cast<double>(r) < below[t]) --t;
+        const double from = p[t], to = p[t + 1];
+        const bool last = t == 7;
+        std::size_t kept = 0;
+        for (std::size_t j = 0; j < m; ++j) {
+            const double a = v[j];
+            v[kept] = a;
+            kept += (a >= from) & (last ? a <= to : a < to);
+        }
+        if (kept == m) break;  // no progress: equal values, or the range too fine to cut
+        r -= static_cast<std::size_t>(below[t]);
+        m = kept;
+        lo = from;
+        hi = to;
+    }
+    std::nth_element(v, v + r, v + m);
+    return v[r];
+}
+
+// The position of (x, y, z) along a Z-order (Morton) curve over the points' bounding box (from
+// lo, scale cells per mm, 2^21 cells a side): the bits of the three cell numbers interleaved.
+std::uint64_t z_order(double x, double y, double z, const double lo[3], const double scale[3]) {
+    const double v[3] = {x, y, z};
+    std::uint64_t cell[3];
+    for (int a = 0; a < 3; ++a) {
+        double c = (v[a] - lo[a]) * scale[a];
+        cell[a] = static_cast<std::uint64_t>(std::clamp(c, 0.0, 2097151.0));
+    }
+    std::uint64_t code = 0;
+    for (int b = 20; b >= 0; --b) {
+        for (int a = 0; a < 3; ++a) code = (code << 1) | ((cell[a] >> b) & 1u);
+    }
+    return code;
+}
+
+// Prim's step: relaxes the m points left against the one just added (p, its squared core
+// distance c2, its index ip); returns the smallest weight left.
+PEPTKIT_KERNEL double relax(const double* x, const double* y, const double* z, const double* core2,
+                            double* best, double* from, std::size_t m, double px, double py,
+                            double pz, double c2, double ip) {
+    double smallest = kInf;
+#pragma omp simd reduction(min : smallest)
+    for (std::size_t j = 0; j < m; ++j) {
+        double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
+        double d2 = dx * dx + dy * dy + dz * dz;
+        double cc = c2 > core2[j] ? c2 : core2[j];
+        double w = cc > d2 ? cc : d2;
+        bool better = w < best[j];
+        double b = better ? w : best[j];
+        best[j] = b;
+        from[j] = better ? ip : from[j];
+        smallest = b < smallest ? b : smallest;
+    }
+    return smallest;
+}
+
+// The smallest index among the points whose weight is `w`.
+PEPTKIT_KERNEL double first_index_at(const double* best, const double* index, std::size_t m,
+                                     double w) {
+    double first = kInf;
+#pragma omp simd reduction(min : first)
+    for (std::size_t j = 0; j < m; ++j) {
+        double v = best[j] == w ? index[j] : kInf;
+        first = v < first ? v : first;
+    }
+    return first;
+}
+
+}  // namespace
+
+struct HdbscanWorkspace::Scratch {
+    std::vector<double> core2, row, band;
+    // Core distances: the points in Z order.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
+    std::vector<double> sx, sy, sz, score2;
+    // Prim's points not yet in the tree, packed.
+    std::vector<double> px, py, pz, pcore2, best, from, index;
+    std::vector<std::uint32_t> place;  // point index -> its place in the packed arrays
+    std::vector<MstEdge> edges;
+    SingleLinkage linkage;
+    CondensedTree condensed;
+    std::vector<std::uint32_t> owner;
+    std::vector<std::int32_t> cluster_label;
+
+    void core_distances(std::span<const double> x, std::span<const double> y,
+                        std::span<const double> z, std::size_t k);
+    void spanning_tree(std::span<const double> x, std::span<const double> y,
+                       std::span<const double> z);
+    void label(bool allow_single_cluster, HdbscanResult& out);
+};
+
+void HdbscanWorkspace::Scratch::core_distances(std::span<const double> x, std::span<const double> y,
+                                               std::span<const double> z, std::size_t k) {
+    const std::size_t n = x.size();
+    // The points in Z order, so that each has one done shortly before it close by (good bounds)
+    // and the values of its row within the bounds come in runs.
+    double lo[3], hi[3], scale[3];
+    const std::span<const double> axes[3] = {x, y, z};
+    for (int a = 0; a < 3; ++a) {
+        auto [mn, mx] = std::minmax_element(axes[a].begin(), axes[a].end());
+        lo[a] = *mn;
+        hi[a] = *mx;
+        scale[a] = hi[a] > lo[a] ? 2097151.0 / (hi[a] - lo[a]) : 0.0;
+    }
+    order.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        order[i] = {z_order(x[i], y[i], z[i], lo, scale), static_cast<std::uint32_t>(i)};
+    }
+    std::sort(order.begin(), order.end());
+    sx.resize(n);
+    sy.resize(n);
+    sz.resize(n);
+    for (std::size_t r = 0; r < n; ++r) {
+        sx[r] = x[order[r].second];
+        sy[r] = y[order[r].second];
+        sz[r] = z[order[r].second];
+    }
+    score2.resize(n);
+    row.resize(n);
+    band.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        // Bounds from the last points done before this one in Z order (nearby, mostly), with a
+        // margin that keeps exact ties (lattices) inside.
+        double lower2 = 0.0, upper2 = kInf;
+        const std::size_t w0 = i > kBoundWindow ? i - kBoundWindow : 0;
+        narrow_bounds(sx.data() + w0, sy.data() + w0, sz.data() + w0, score2.data() + w0, i - w0,
+                      sx[i], sy[i], sz[i], lower2, upper2);
+        lower2 *= 1.0 - 1e-9;
+        upper2 *= 1.0 + 1e-9;
+        // The whole row, the point itself (at distance 0) included, then taken out again.
+        std::size_t in_band = 0;
+        std::size_t below = distances_split(sx.data(), sy.data(), sz.data(), n, sx[i], sy[i], sz[i],
+                                            lower2, upper2, row.data(), band.data(), in_band);
+        if (0.0 < lower2) {
+            --below;
+        } else {
+            *std::find(band.begin(), band.begin() + static_cast<std::ptrdiff_t>(in_band), 0.0) =
+                band[in_band - 1];
+            --in_band;
+        }
+        // The k-th smallest of the row is the (k - below)-th of the band when it lies there
+        // (every value below the band is smaller than every value in it); else select in the
+        // whole row.
+        if (below < k && k <= below + in_band) {
+            score2[i] = select_rank(band.data(), in_band, k - 1 - below, lower2, upper2);
+        } else {
+            row[i] = row[n - 1];
+            auto at = row.begin() + static_cast<std::ptrdiff_t>(k - 1);
+            std::nth_element(row.begin(), at, row.begin() + static_cast<std::ptrdiff_t>(n - 1));
+            score2[i] = *at;
+        }
+    }
+    core2.resize(n);
+    for (std::size_t r = 0; r < n; ++r) core2[order[r].second] = score2[r];
+}
+
+void HdbscanWorkspace::Scratch::spanning_tree(std::span<const double> x, std::span<const double> y,
+                                              std::span<const double> z) {
+    const std::size_t n = x.size();
+    // Point 0 is in the tree; the others are packed at places 0 .. n - 2.
+    std::size_t m = n - 1;
+    px.assign(x.begin() + 1, x.end());
+    py.assign(y.begin() + 1, y.end());
+    pz.assign(z.begin() + 1, z.end());
+    pcore2.assign(core2.begin() + 1, core2.end());
+    best.assign(m, kInf);
+    from.assign(m, 0.0);
+    index.resize(m);
+    place.resize(n);
+    for (std::size_t j = 0; j < m; ++j) {
+        index[j] = static_cast<double>(j + 1);
+        place[j + 1] = static_cast<std::uint32_t>(j);
+    }
+    edges.clear();
+    std::size_t p = 0;
+    double ax = x[0], ay = y[0], az = z[0], ac2 = core2[0];
+    while (m > 0) {
+        double w = relax(px.data(), py.data(), pz.data(), pcore2.data(), best.data(), from.data(),
+                         m, ax, ay, az, ac2, static_cast<double>(p));
+        auto q = static_cast<std::uint32_t>(first_index_at(best.data(), index.data(), m, w));
+        std::size_t at = place[q];
+        auto f = static_cast<std::uint32_t>(from[at]);
+        edges.push_back({std::min(f, q), std::max(f, q), w});
+        p = q;
+        ax = px[at];
+        ay = py[at];
+        az = pz[at];
+        ac2 = pcore2[at];
+        // The last packed point takes the place of q.
+        --m;
+        if (at != m) {
+            px[at] = px[m];
+            py[at] = py[m];
+            pz[at] = pz[m];
+            pcore2[at] = pcore2[m];
+            best[at] = best[m];
+            from[at] = from[m];
+            index[at] = index[m];
+            place[static_cast<std::size_t>(index[at])] = static_cast<std::uint32_t>(at);
+        }
+    }
+}
+
+void HdbscanWorkspace::Scratch::label(bool allow_single_cluster, HdbscanResult& out) {
+    const CondensedTree& t = condensed;
+    const std::size_t nc = t.clusters();
+    const std::size_t n = out.labels.size();
+    owner.resize(nc);
+    cluster_label.assign(nc, -1);
+    std::int32_t next = 0;
+    for (std::uint32_t c = 0; c < nc; ++c) {
+        if (t.selected(c)) {
+            owner[c] = c;
+            cluster_label[c] = next++;
+            out.stability.push_back(t.stability(c));
+        } else {
+            owner[c] = c == 0 ? CondensedTree::kNone : owner[t.parent(c)];
+        }
+    }
+    out.clusters = static_cast<std::size_t>(next);
+    const bool root_kept = allow_single_cluster && t.selected(0);
+    for (std::size_t p = 0; p < n; ++p) {
+        const std::uint32_t c = owner[t.point_cluster(p)];
+        const double lp = t.point_lambda(p);
+        if (c == CondensedTree::kNone || (root_kept && !(lp >= t.death(0)))) {
+            out.labels[p] = -1;
+            out.probabilities[p] = 0.0;
+            continue;
+        }
+        out.labels[p] = cluster_label[c];
+        const double lmax = t.death(c);
+        out.probabilities[p] = (lmax == 0.0 || std::isinf(lp)) ? 1.0 : std::min(lp, lmax) / lmax;
+    }
+}
+
+HdbscanWorkspace::HdbscanWorkspace() : scratch_(std::make_unique<Scratch>()) {}
+HdbscanWorkspace::~HdbscanWorkspace() = default;
+HdbscanWorkspace::HdbscanWorkspace(HdbscanWorkspace&&) noexcept = default;
+HdbscanWorkspace& HdbscanWorkspace::operator=(HdbscanWorkspace&&) noexcept = default;
+
+void HdbscanWorkspace::cluster(std::span<const double> x, std::span<const double> y,
+                               std::span<const double> z, const HdbscanOptions& options,
+                               HdbscanResult& out) {
+    options.validate();
+    if (y.size() != x.size() || z.size() != x.size()) {
+        throw ParameterError("HDBSCAN: the coordinate arrays differ in length (x " +
+                             std::to_string(x.size()) + ", y " + std::to_string(y.size()) + ", z " +
+                             std::to_string(z.size()) + ")");
+    }
+    const std::size_t n = x.size();
+    if (n >= std::numeric_limits<std::uint32_t>::max() / 2) {
+        throw ParameterError("HDBSCAN: too many points (" + std::to_string(n) + ")");
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i])) {
+            throw ParameterError("HDBSCAN: point " + std::to_string(i) +
+                                 " has a coordinate that is not a finite number");
+        }
+    }
+    out.labels.assign(n, -1);
+    out.probabilities.assign(n, 0.0);
+    out.stability.clear();
+    out.clusters = 0;
+    if (n < 2) return;
+
+    std::size_t k = options.min_samples == 0 ? options.min_cluster_size : options.min_samples;
+    k = std::max<std::size_t>(1, std::min(k, n - 1));
+
+    Scratch& s = *scratch_;
+    s.core_distances(x, y, z, k);
+    s.spanning_tree(x, y, z);
+    s.linkage.build(n, s.edges);
+    s.condensed.build(s.linkage, options.min_cluster_size);
+    s.condensed.select(options.allow_single_cluster);
+    s.label(options.allow_single_cluster, out);
+}
+
+HdbscanResult hdbscan(std::span<const double> x, std::span<const double> y,
+                      std::span<const double> z, const HdbscanOptions& options) {
+    HdbscanWorkspace workspace;
+    HdbscanResult out;
+    workspace.cluster(x, y, z, options, out);
+    return out;
+}
+
+}  // namespace peptkit

@@ -1,0 +1,74 @@
+// Time of HDBSCAN (peptkit::HdbscanWorkspace::cluster) on one thread, by number of points.
+//
+// Data: two Gaussian blobs (sigma 1 mm per axis, centres 20 mm apart), 40 % of the points each,
+// and 20 % noise uniform in a 100 mm box around them; fixed seed. min_cluster_size = n / 10,
+// min_samples = 0 (the same), allow_single_cluster off. The workspace is reused from call to
+// call, as in a pipeline.
+//
+// Counters: clusters (found; 2 expected) and noise_share (points labelled -1; about 0.2), a check
+// that the clustering did what it should; items_per_second = points per second.
+//
+// Run: build/bench/bench_hdbscan --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "peptkit/locate/hdbscan.hpp"
+
+namespace {
+
+struct Points {
+    std::vector<double> x, y, z;
+};
+
+Points two_blobs(std::size_t n, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    std::uniform_real_distribution<double> box(-50.0, 50.0);
+    Points p;
+    const std::size_t noise = n / 5;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i < noise) {
+            p.x.push_back(box(rng));
+            p.y.push_back(box(rng));
+            p.z.push_back(box(rng));
+        } else {
+            double cx = i % 2 == 0 ? -10.0 : 10.0;
+            p.x.push_back(cx + gauss(rng));
+            p.y.push_back(gauss(rng));
+            p.z.push_back(gauss(rng));
+        }
+    }
+    return p;
+}
+
+void BM_Hdbscan(benchmark::State& state) {
+    const auto n = static_cast<std::size_t>(state.range(0));
+    const Points p = two_blobs(n, 20260214);
+    peptkit::HdbscanOptions options;
+    options.min_cluster_size = n / 10;
+    peptkit::HdbscanWorkspace workspace;
+    peptkit::HdbscanResult result;
+    for (auto _ : state) {
+        workspace.cluster(p.x, p.y, p.z, options, result);
+        benchmark::DoNotOptimize(result.labels.data());
+    }
+    std::size_t noise = 0;
+    for (auto l : result.labels) noise += l < 0;
+    state.counters["clusters"] = static_cast<double>(result.clusters);
+    state.counters["noise_share"] = static_cast<double>(noise) / static_cast<double>(n);
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+}
+BENCHMARK(BM_Hdbscan)
+    ->Arg(200)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(5000)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
