@@ -4,6 +4,7 @@
 peptkit_library(locate
     SOURCES
         src/birmingham.cpp
+        src/hdbscan.cpp
         src/locate_pipeline.cpp
         src/segregate.cpp
     PUBLIC peptkit::core
