@@ -4,9 +4,11 @@
 #include <cstdio>
 
 #include "peptkit/app/number_checks.hpp"
+#include "peptkit/app/run_program.hpp"
 #include "peptkit/app/run_report.hpp"
 #include "peptkit/app/stop_signals.hpp"
 #include "peptkit/app/threads_option.hpp"
+#include "peptkit/core/combined_track_reader.hpp"
 #include "peptkit/core/liggghts_dump.hpp"
 #include "peptkit/core/same_file.hpp"
 #include "peptkit/core/track_reader.hpp"
@@ -21,16 +23,23 @@ CLI::App* add_lors_command(CLI::App& app, LorsCommand& c) {
         "synthetic LORs of a track: TRACKS is a CSV t,x,y,z (ms, mm; a pept-locate locations "
         "file will do), an H5MD file of `sim-tracer run` (/particles/tracers/position) or a "
         "LIGGGHTS dump (`dump custom` with id and x y z, SI; one particle: --tracer ID). "
-        "Output: a LOR file pept-locate reads (CSV or HDF5 /lors), in the scanner's "
-        "coordinates, in time order, with its truth (CSV: LORS.truth.csv; HDF5: /truth)");
+        "Several TRACKS are several tracers recorded at once: tracers in file order (a CSV is "
+        "one tracer, an H5MD file adds all of its tracers; no LIGGGHTS dumps), each file "
+        "interpolated linearly onto the union of the files' sample times, over the span they "
+        "share. Output: a LOR file pept-locate reads (CSV or HDF5 /lors), in the scanner's "
+        "coordinates, in time order, with its truth (CSV: LORS.truth.csv; HDF5: /truth; its "
+        "`tracer` column is the tracer index)");
     lors->add_option("TRACKS", c.tracks,
-                     "track file (.csv/.txt, H5MD .h5, or a LIGGGHTS dump .liggghts/.dump)")
+                     "track files (.csv/.txt, H5MD .h5, or one LIGGGHTS dump .liggghts/.dump)")
         ->required()
         ->check(CLI::ExistingFile);
     lors->add_option("-o,--output", c.output, "output LOR file (.csv or .h5)")->required();
     lors->add_option("--activity", c.activity,
-                     "tracer activity (MBq; rates from the ADAC Forte table, up to 30)")
-        ->capture_default_str()
+                     "tracer activity (MBq; rates from the ADAC Forte table, up to 30 in all): "
+                     "one value for every tracer, or a comma-separated list of one per tracer")
+        ->delimiter(',')
+        ->allow_extra_args(false)
+        ->default_str("10")
         ->transform(app::positive());
     lors->add_option("--seed", c.seed, "random seed (the same seed gives the same file)")
         ->capture_default_str();
@@ -38,8 +47,8 @@ CLI::App* add_lors_command(CLI::App& app, LorsCommand& c) {
                      "simulate at most this long from the first sample (seconds)")
         ->transform(app::positive());
     lors->add_option("--tracer", c.tracer,
-                     "H5MD input: simulate only tracer K (0-based); LIGGGHTS dump: the particle "
-                     "of id K (needed)");
+                     "one H5MD input: simulate only tracer K (0-based); LIGGGHTS dump: the "
+                     "particle of id K (needed); not with several TRACKS");
     lors->add_option("--dump-timestep", c.dump_timestep_s,
                      "LIGGGHTS dump: the run's timestep (s), times = step x timestep")
         ->transform(app::positive());
@@ -56,32 +65,65 @@ CLI::App* add_lors_command(CLI::App& app, LorsCommand& c) {
     return lors;
 }
 
+namespace {
+
+// The track of one file (a chosen tracer or dump particle), or of several at once.
+std::unique_ptr<TrackReader> open_tracks(const LorsCommand& c) {
+    if (c.tracks.size() == 1) {
+        const std::string& path = c.tracks.front();
+        TrackReaderOptions topt;
+        if (is_liggghts_dump(path)) {
+            if (c.tracer) topt.particle_id = static_cast<std::int64_t>(*c.tracer);
+            topt.dump_timestep_s = c.dump_timestep_s;
+        } else {
+            topt.tracer = c.tracer;
+        }
+        return open_track_reader(path, topt);
+    }
+    if (c.tracer) {
+        throw app::UsageError(
+            "--tracer chooses a tracer of a single track file; with several TRACKS each CSV "
+            "is one tracer and an H5MD file gives all of its tracers");
+    }
+    return open_combined_track_reader(c.tracks);
+}
+
+}  // namespace
+
 void run_lors(const LorsCommand& c) {
     const app::StopSignals stop;
     app::use_threads(c.threads);
     const forward::Scanner scanner =
         forward::make_scanner(scanner_spec(c.scanner), physics(c.physics));
     forward::SimulationOptions so;
-    so.activity_mbq = c.activity;
+    so.activity_mbq = c.activity.front();
+    if (c.activity.size() > 1) so.tracer_activity_mbq = c.activity;
     so.seed = c.seed;
     so.chunk_ms = c.chunk_ms;
     if (c.duration_s) so.duration_ms = *c.duration_s * 1e3;
     so.placement = placement(c.scanner);
     so.validate();
-    (void)scanner.emission_rates(c.activity, 1);  // the activity is checked before any output
+    // The activity is checked before any output.
+    if (so.tracer_activity_mbq.empty()) {
+        (void)scanner.emission_rates(so.activity_mbq, 1);
+    } else {
+        (void)scanner.emission_rates(so.tracer_activity_mbq);
+    }
     if (c.print_scanner) std::fprintf(stderr, "%s", scanner.describe().c_str());
 
-    refuse_outputs_over_inputs({c.tracks}, forward::forward_output_paths(c.output));
-    TrackReaderOptions topt;
-    if (is_liggghts_dump(c.tracks)) {
-        if (c.tracer) topt.particle_id = static_cast<std::int64_t>(*c.tracer);
-        topt.dump_timestep_s = c.dump_timestep_s;
-    } else {
-        topt.tracer = c.tracer;
+    refuse_outputs_over_inputs(c.tracks, forward::forward_output_paths(c.output));
+    auto reader = open_tracks(c);
+    const std::size_t tracers = reader->tracers();
+    if (!so.tracer_activity_mbq.empty() && so.tracer_activity_mbq.size() != tracers) {
+        throw app::UsageError("--activity: " + std::to_string(so.tracer_activity_mbq.size()) +
+                              " values for " + std::to_string(tracers) +
+                              (tracers == 1 ? " tracer" : " tracers") +
+                              ": give one value for all, or one per tracer");
     }
-    auto reader = open_track_reader(c.tracks, topt);
+    (void)forward::emission_rates(scanner, so, tracers);  // the total within the table
     auto writer = forward::open_forward_writer(
-        c.output, forward::provenance(scanner, so, c.tracks, reader->tracers()));
+        c.output, c.tracks.size() == 1 ? forward::provenance(scanner, so, c.tracks.front(), tracers)
+                                       : forward::provenance(scanner, so, c.tracks, tracers));
 
     app::RunReport report("sim-tracer lors", c.quiet);
     const forward::SimulationSummary sum = forward::simulate_stream(
@@ -100,6 +142,13 @@ void run_lors(const LorsCommand& c) {
             "active areas), where no true LOR can be recorded (check --offset/--rotate)",
             static_cast<unsigned long long>(sum.samples_outside),
             static_cast<unsigned long long>(sum.samples * sum.tracers));
+    }
+    if (const auto* combined = dynamic_cast<const CombinedTrackReader*>(reader.get());
+        combined != nullptr && combined->trimmed()) {
+        report.warning(
+            "the track files share t = %g .. %g ms: the samples of the longer ones outside "
+            "that span were not simulated",
+            combined->begin_ms(), combined->end_ms());
     }
     if (sum.lors == 0) report.warning("no LORs were recorded");
     const double n = std::max<double>(1.0, static_cast<double>(sum.lors));

@@ -1,11 +1,14 @@
 // `sim-tracer lors`: a track in, the LOR file a scanner would record (with its truth) out,
-// through peptkit::forward::simulate_stream.
+// through peptkit::forward::simulate_stream. Several track files are several tracers recorded
+// at once (peptkit::CombinedTrackReader: tracers in file order, on the union of the files'
+// sample times, over their common span).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "physics_options.hpp"
 #include "scanner_options.hpp"
@@ -13,10 +16,11 @@
 namespace peptkit::sim_tracer {
 
 struct LorsCommand {
-    std::string tracks, output;
+    std::vector<std::string> tracks;
+    std::string output;
     ScannerOptions scanner;
     PhysicsOptions physics;
-    double activity = 10.0;
+    std::vector<double> activity{10.0};  // one for every tracer, or one per tracer
     std::uint64_t seed = 1;
     std::optional<double> duration_s;
     std::optional<std::size_t> tracer;

@@ -43,8 +43,12 @@ CLI::App* add_run_command(CLI::App& app, RunCommand& c) {
     app::add_threads_option(*run, c.threads,
                             "threads (0: all cores); the result is the same on any number");
     run->add_flag("-q,--quiet", c.quiet, "no progress or summary on stderr");
-    run->add_option("--activity", c.lors_options.activity, "with --lors: tracer activity (MBq)")
-        ->capture_default_str()
+    run->add_option("--activity", c.lors_options.activity,
+                    "with --lors: tracer activity (MBq), one for every tracer or a "
+                    "comma-separated list of one per tracer")
+        ->delimiter(',')
+        ->allow_extra_args(false)
+        ->default_str("10")
         ->transform(app::positive());
     add_scanner_options(*run, c.lors_options.scanner);
     add_physics_options(*run, c.lors_options.physics);
@@ -100,7 +104,7 @@ void run_run(RunCommand& c) {
     }
     if (!c.lors.empty()) {
         LorsCommand& l = c.lors_options;
-        l.tracks = c.output;
+        l.tracks = {c.output};
         l.output = c.lors;
         l.seed = scenario.run.seed;
         l.threads = c.threads;

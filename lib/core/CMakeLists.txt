@@ -4,6 +4,7 @@ peptkit_library(core
     SOURCES
         src/adac_reader.cpp
         src/atomic_file.cpp
+        src/combined_track_reader.cpp
         src/csv_header.cpp
         src/csv_location_reader.cpp
         src/csv_location_writer.cpp

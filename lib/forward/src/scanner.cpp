@@ -1,5 +1,6 @@
 #include "peptkit/forward/scanner.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -108,6 +109,35 @@ EmissionRates Scanner::emission_rates(double activity_mbq, std::size_t tracers) 
                          ? r.scattered_per_s * 1e-3 / n / eff_scattered_.efficiency
                          : 0.0;
     e.scattered_per_ms.assign(tracers, s);
+    e.random_per_ms = r.random_per_s * 1e-3;
+    return e;
+}
+
+EmissionRates Scanner::emission_rates(std::span<const double> activities_mbq) const {
+    if (activities_mbq.empty()) throw ParameterError("no tracers to simulate");
+    for (std::size_t k = 0; k < activities_mbq.size(); ++k) {
+        const double a = activities_mbq[k];
+        if (!(a > 0.0) || !std::isfinite(a)) {
+            throw ParameterError("activity of tracer " + std::to_string(k) +
+                                 " must be > 0 MBq, got " + format_g(a));
+        }
+    }
+    const double a0 = activities_mbq.front();
+    if (std::all_of(activities_mbq.begin(), activities_mbq.end(),
+                    [a0](double a) { return a == a0; })) {
+        return emission_rates(a0, activities_mbq.size());
+    }
+    double total = 0.0;
+    for (double a : activities_mbq) total += a;
+    const Rates r = table_rates(total);
+    EmissionRates e;
+    const double s = eff_scattered_.efficiency > 0.0 ? r.scattered_per_s * 1e-3 : 0.0;
+    for (double a : activities_mbq) {
+        const double share = a / total;
+        e.true_per_ms.push_back(r.true_per_s * 1e-3 * share / eff_true_.efficiency);
+        e.scattered_per_ms.push_back(
+            eff_scattered_.efficiency > 0.0 ? s * share / eff_scattered_.efficiency : 0.0);
+    }
     e.random_per_ms = r.random_per_s * 1e-3;
     return e;
 }

@@ -27,6 +27,37 @@ void SimulationOptions::validate() const {
         throw ParameterError("duration must be > 0, got " + format_g(*duration_ms, 10) + " ms");
     }
     if (read_samples == 0) throw ParameterError("read_samples must be > 0");
+    for (std::size_t k = 0; k < tracer_activity_mbq.size(); ++k) {
+        const double a = tracer_activity_mbq[k];
+        if (!(a > 0.0) || !std::isfinite(a)) {
+            throw ParameterError("activity of tracer " + std::to_string(k) +
+                                 " must be > 0 MBq, got " + format_g(a, 10));
+        }
+    }
+}
+
+double SimulationOptions::total_activity_mbq(std::size_t tracers) const {
+    const auto& a = tracer_activity_mbq;
+    if (a.empty()) return activity_mbq * static_cast<double>(tracers);
+    if (std::all_of(a.begin(), a.end(), [&](double v) { return v == a.front(); })) {
+        return a.front() * static_cast<double>(a.size());
+    }
+    double total = 0.0;
+    for (double v : a) total += v;
+    return total;
+}
+
+EmissionRates emission_rates(const Scanner& scanner, const SimulationOptions& options,
+                             std::size_t tracers) {
+    if (options.tracer_activity_mbq.empty()) {
+        return scanner.emission_rates(options.activity_mbq, tracers);
+    }
+    if (options.tracer_activity_mbq.size() != tracers) {
+        throw ParameterError(std::to_string(options.tracer_activity_mbq.size()) +
+                             " activities for " + std::to_string(tracers) +
+                             " tracers: give one activity for all, or one per tracer");
+    }
+    return scanner.emission_rates(options.tracer_activity_mbq);
 }
 
 namespace {
@@ -128,8 +159,8 @@ SimulationSummary simulate_stream(const Scanner& scanner, TrackReader& track,
     options.validate();
     SimulationSummary sum;
     sum.tracers = track.tracers();
-    sum.emission = scanner.emission_rates(options.activity_mbq, sum.tracers);
-    sum.table_rates = scanner.table_rates(options.activity_mbq * static_cast<double>(sum.tracers));
+    sum.emission = emission_rates(scanner, options, sum.tracers);
+    sum.table_rates = scanner.table_rates(options.total_activity_mbq(sum.tracers));
 
     PlacedTrack placed(track, options, scanner.geometry(), sum);
     TrackSamples& buf = placed.buf;
@@ -209,12 +240,26 @@ SimulationSummary simulate_track(const Scanner& scanner, const TrackSamples& tra
 
 std::string provenance(const Scanner& scanner, const SimulationOptions& options,
                        const std::string& track_name, std::size_t tracers) {
-    std::string s = provenance_text("sim-tracer lors", {track_name}, {});
+    return provenance(scanner, options, std::vector<std::string>{track_name}, tracers);
+}
+
+std::string provenance(const Scanner& scanner, const SimulationOptions& options,
+                       const std::vector<std::string>& track_names, std::size_t tracers) {
+    std::string s = provenance_text("sim-tracer lors", track_names, {});
     s += "tracers: " + std::to_string(tracers) + "\n";
     s += "seed: " + std::to_string(options.seed) + "; chunk: " + format_g(options.chunk_ms, 10) +
          " ms\n";
-    s += "activity: " + format_g(options.activity_mbq, 10) + " MBq per tracer\n";
-    const Rates r = scanner.table_rates(options.activity_mbq * static_cast<double>(tracers));
+    if (options.tracer_activity_mbq.empty()) {
+        s += "activity: " + format_g(options.activity_mbq, 10) + " MBq per tracer\n";
+    } else {
+        s += "activity: ";
+        for (std::size_t k = 0; k < options.tracer_activity_mbq.size(); ++k) {
+            if (k > 0) s += ", ";
+            s += format_g(options.tracer_activity_mbq[k], 10);
+        }
+        s += " MBq (tracers 0, 1, ... in order)\n";
+    }
+    const Rates r = scanner.table_rates(options.total_activity_mbq(tracers));
     s += "table rates at the calibration point: " + format_g(r.true_per_s, 10) + " true, " +
          format_g(r.scattered_per_s, 10) + " scattered, " + format_g(r.random_per_s, 10) +
          " random LOR/s\n";

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,11 @@ class Scanner {
     Rates table_rates(double total_activity_mbq) const;
     // Decay rates for `tracers` tracers of `activity_mbq` each (the table read at the total).
     EmissionRates emission_rates(double activity_mbq, std::size_t tracers) const;
+    // Decay rates for tracers of the activities given, one each: the table is read at their
+    // sum A, and tracer k takes the share a_k / A of its true and scattered rates (the camera's
+    // losses fall on all counts alike). Equal activities give emission_rates(a, n) exactly.
+    // Throws ParameterError for no tracers or an activity that is not > 0.
+    EmissionRates emission_rates(std::span<const double> activities_mbq) const;
 
     // Several lines: geometry, calibration, terms and their values.
     std::string describe() const;

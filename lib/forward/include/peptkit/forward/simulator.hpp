@@ -15,6 +15,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "peptkit/core/track_reader.hpp"
 #include "peptkit/forward/forward_writer.hpp"
@@ -25,6 +26,9 @@ namespace peptkit::forward {
 
 struct SimulationOptions {
     double activity_mbq = 10.0;  // per tracer
+    // One activity per tracer (MBq), in place of activity_mbq for each; empty: activity_mbq for
+    // every tracer. Needs as many values as the track has tracers.
+    std::vector<double> tracer_activity_mbq;
     std::uint64_t seed = 1;
     double chunk_ms = 20.0;             // changes the random numbers, like the seed
     std::optional<double> duration_ms;  // simulate at most this long from the first sample
@@ -37,7 +41,16 @@ struct SimulationOptions {
 
     // Throws ParameterError for a non-positive activity, chunk length or duration.
     void validate() const;
+    // The activity of every tracer together, for `tracers` tracers (MBq): activity_mbq times
+    // the count, or the sum of tracer_activity_mbq (their product when they are all equal).
+    double total_activity_mbq(std::size_t tracers) const;
 };
+
+// The decay rates of `tracers` tracers under these options (Scanner::emission_rates). Throws
+// ParameterError when tracer_activity_mbq does not hold one value per tracer, or when the total
+// activity lies beyond the scanner's count-rate table.
+EmissionRates emission_rates(const Scanner& scanner, const SimulationOptions& options,
+                             std::size_t tracers);
 
 struct SimulationProgress {
     std::uint64_t done = 0, total = 0;  // of the track input (bytes or rows; total 0: unknown)
@@ -79,5 +92,8 @@ SimulationSummary simulate_track(const Scanner& scanner, const TrackSamples& tra
 // Text recorded beside the output: program, track, seed, activity, placement, scanner terms.
 std::string provenance(const Scanner& scanner, const SimulationOptions& options,
                        const std::string& track_name, std::size_t tracers);
+// The same for a track combined from several files (one `input:` line each, in order).
+std::string provenance(const Scanner& scanner, const SimulationOptions& options,
+                       const std::vector<std::string>& track_names, std::size_t tracers);
 
 }  // namespace peptkit::forward
