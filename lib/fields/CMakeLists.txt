@@ -18,6 +18,7 @@ peptkit_library(fields
         src/h5md_checks.cpp
         src/heat_map.cpp
         src/mixing.cpp
+        src/multi_track_score.cpp
         src/path_filters.cpp
         src/plot.cpp
         src/profile_plot.cpp
