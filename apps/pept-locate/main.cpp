@@ -1,11 +1,14 @@
-// pept-locate: locate a positron-emitting tracer from LOR files with the Birmingham method.
+// pept-locate: locate positron-emitting tracers from LOR files, with the Birmingham method (one
+// tracer) or PEPT-ML (several, labelled).
 //
 //   pept-locate INPUT... -o OUT(.csv|.h5) [--sample-size 200] [--overlap 0] [--fopt 0.5]
 //               [--format auto|csv|screens|hdf5|adac] [--separation MM] [--threads N] [--quiet]
+//   pept-locate INPUT... -o OUT --method pept-ml [--max-tracers N] [--max-distance MM] ...
 //
-// A thin front end: options -> peptkit::locate_stream; peptkit::app runs it and gives the exit
-// codes (exit_codes.hpp). See docs/formats.md and docs/algorithms.md.
+// A thin front end: options -> peptkit::locate_stream or peptkit::pept_ml_stream; peptkit::app
+// runs it and gives the exit codes (exit_codes.hpp). See docs/formats.md and docs/algorithms.md.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -16,12 +19,79 @@
 #include "peptkit/app/run_report.hpp"
 #include "peptkit/app/stop_signals.hpp"
 #include "peptkit/app/threads_option.hpp"
+#include "peptkit/core/error.hpp"
 #include "peptkit/core/lor_formats.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/provenance.hpp"
 #include "peptkit/core/same_file.hpp"
 #include "peptkit/core/version.hpp"
 #include "peptkit/locate/locate_pipeline.hpp"
+#include "peptkit/locate/pept_ml_pipeline.hpp"
+
+namespace {
+
+// The PEPT-ML settings for the provenance.
+void add_pept_ml_settings(const peptkit::PeptMlOptions& given,
+                          std::vector<std::pair<std::string, std::string>>& s) {
+    using peptkit::format_g;
+    const peptkit::PeptMlOptions o = given.resolved();
+    auto pass = [&](const char* name, const peptkit::ClusterPassOptions& p) {
+        std::string v = "true fraction " + format_g(p.true_fraction, 17);
+        if (p.min_cluster_size) v += ", min cluster size " + std::to_string(*p.min_cluster_size);
+        if (p.min_samples) v += ", min samples " + std::to_string(*p.min_samples);
+        s.emplace_back(name, v);
+    };
+    s.emplace_back("max tracers", std::to_string(o.max_tracers));
+    s.emplace_back("sample size", std::to_string(o.sample_size));
+    s.emplace_back("overlap", std::to_string(o.overlap));
+    s.emplace_back("max distance", format_g(o.cutpoints.max_distance, 17) + " mm");
+    if (o.cutpoints.cutoffs) {
+        const auto& b = *o.cutpoints.cutoffs;
+        std::string v;
+        for (int a = 0; a < 3; ++a) {
+            v += (a ? ", " : "") + format_g(b.min[a], 17) + " to " + format_g(b.max[a], 17);
+        }
+        s.emplace_back("cutoffs", v + " mm");
+    }
+    pass("first pass", o.first);
+    if (o.second.enabled) {
+        pass("second pass", o.second.cluster);
+        s.emplace_back("second pass window", std::to_string(o.second.window) + ", overlap " +
+                                                 std::to_string(o.second.overlap));
+    } else {
+        s.emplace_back("second pass", "off");
+    }
+    switch (o.separation) {
+        case peptkit::Separation::velocity:
+            s.emplace_back("separation",
+                           "velocity: cut distance " + format_g(o.linking.cut_distance, 17) +
+                               " mm, fit time " + format_g(o.linking.fit_time, 17) + " ms" +
+                               ", min track " + std::to_string(o.linking.min_trajectory_size) +
+                               ", max time interval " + format_g(o.linking.max_time_interval, 17) +
+                               " ms");
+            break;
+        case peptkit::Separation::segregate:
+            s.emplace_back("separation",
+                           "segregate: window " + std::to_string(o.segregate.window) +
+                               ", cut distance " + format_g(o.segregate.cut_distance, 17) +
+                               " mm, min track " + std::to_string(o.segregate.min_trajectory_size) +
+                               ", max time interval " +
+                               format_g(o.segregate.max_time_interval, 17) + " ms");
+            break;
+        case peptkit::Separation::none:
+            s.emplace_back("separation", "none");
+            break;
+    }
+}
+
+// Six numbers x_min,x_max,y_min,y_max,z_min,z_max (mm) as a box.
+peptkit::CutoffBox cutoff_box(const std::vector<double>& v) {
+    peptkit::CutoffBox b;
+    for (int a = 0; a < 3; ++a) b.min[a] = v[2 * a], b.max[a] = v[2 * a + 1];
+    return b;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     namespace app = peptkit::app;
@@ -29,16 +99,28 @@ int main(int argc, char** argv) {
     // (unless the user chose otherwise).
     ::setenv("OMP_WAIT_POLICY", "passive", 0);
     CLI::App cli{
-        "pept-locate: locate a tracer from lines of response (LORs) with the Birmingham method "
-        "(Parker et al. 1993).\nInputs are LOR files (CSV t,x1,y1,z1,x2,y2,z2; parallel-screens "
-        "text export; HDF5 /lors; ADAC Forte .da01...), joined in time when several are given. "
-        "Output: one location per sample, t,x,y,z,error (ms, mm).",
+        "pept-locate: locate tracers from lines of response (LORs): one with the Birmingham "
+        "method (Parker et al. 1993), several at once with PEPT-ML (Nicusan & Windows-Yule "
+        "2020: cutpoints, HDBSCAN, two passes, separation into labelled tracks).\nInputs are LOR "
+        "files (CSV t,x1,y1,z1,x2,y2,z2; parallel-screens text export; HDF5 /lors; ADAC Forte "
+        ".da01...), joined in time when several are given. Output: t,x,y,z,error (ms, mm): one "
+        "location per sample (Birmingham); with PEPT-ML also label (the track) and "
+        "cluster_size.",
         "pept-locate"};
     cli.set_version_flag("--version",
                          std::string("pept-locate (peptkit) ") + peptkit::version_string);
     std::vector<std::string> inputs;
     std::string output;
     peptkit::BirminghamOptions opt;
+    std::string method = "birmingham";
+    peptkit::PeptMlOptions ml;
+    std::optional<std::size_t> sample_size, overlap;
+    std::vector<double> cutoffs;
+    std::vector<std::int32_t> labels;
+    bool one_pass = false;
+    std::string separation_method = "velocity";
+    double cut_distance = 10.0, max_time_interval = INFINITY;
+    std::size_t min_track = 5;
     std::string format = "auto";
     std::optional<double> separation;
     double max_coordinate = peptkit::default_max_coordinate_mm;
@@ -48,16 +130,106 @@ int main(int argc, char** argv) {
         ->required()
         ->check(CLI::ExistingFile);
     cli.add_option("-o,--output", output, "output locations file (.csv or .h5)")->required();
-    cli.add_option("--sample-size", opt.sample_size, "LORs per sample")
+    cli.add_option("--method", method,
+                   "birmingham (one tracer) or pept-ml (several; the options below its "
+                   "group)")
         ->capture_default_str()
+        ->check(CLI::IsMember({"birmingham", "pept-ml"}));
+    cli.add_option("--sample-size", sample_size,
+                   "LORs per sample (default: 200; pept-ml: 200 x max tracers)")
         ->transform(app::at_least(2));
-    cli.add_option("--overlap", opt.overlap, "LORs shared by consecutive samples")
-        ->capture_default_str();
-    cli.add_option("--fopt", opt.fopt, "fraction of each sample's LORs kept, in (0, 1]")
+    cli.add_option("--overlap", overlap,
+                   "LORs shared by consecutive samples (default: 0; pept-ml: 150 x max tracers)");
+    cli.add_option("--fopt", opt.fopt, "Birmingham: fraction of each sample's LORs kept, in (0, 1]")
         ->capture_default_str()
         ->transform(app::fraction());
+    const char* g = "PEPT-ML (--method pept-ml)";
+    cli.add_option("--max-tracers", ml.max_tracers,
+                   "the most tracers expected at once (sets the sizes below)")
+        ->capture_default_str()
+        ->transform(app::at_least(1))
+        ->group(g);
+    cli.add_option("--max-distance", ml.cutpoints.max_distance,
+                   "cutpoints: pairs of LORs closer than this (mm)")
+        ->capture_default_str()
+        ->transform(app::positive())
+        ->group(g);
+    cli.add_option("--cutoffs", cutoffs,
+                   "cutpoints only inside x_min,x_max,y_min,y_max,z_min,z_max (mm; default: each "
+                   "sample's LORs' extent)")
+        ->delimiter(',')
+        ->expected(6)
+        ->transform(app::finite_number())
+        ->group(g);
+    cli.add_option("--true-fraction", ml.first.true_fraction,
+                   "first pass: the share of cutpoints near a tracer, in (0, 1]; a cluster "
+                   "needs true fraction / max tracers of them")
+        ->capture_default_str()
+        ->transform(app::fraction())
+        ->group(g);
+    cli.add_option("--min-cluster-size", ml.first.min_cluster_size,
+                   "first pass: HDBSCAN min_cluster_size (instead of the true fraction's)")
+        ->transform(app::at_least(2))
+        ->group(g);
+    cli.add_option("--min-samples", ml.first.min_samples,
+                   "first pass: HDBSCAN min_samples (default: = min cluster size)")
+        ->transform(app::at_least(1))
+        ->group(g);
+    cli.add_flag("--one-pass", one_pass, "no second pass over the first pass's locations")
+        ->group(g);
+    cli.add_option("--second-window", ml.second.window,
+                   "second pass: first-pass locations per window (default: 30 x max tracers)")
+        ->transform(app::at_least(2))
+        ->group(g);
+    cli.add_option("--second-overlap", ml.second.overlap,
+                   "second pass: locations shared by consecutive windows (default: window - 1)")
+        ->group(g);
+    cli.add_option("--second-true-fraction", ml.second.cluster.true_fraction,
+                   "second pass: the share of a window's locations of one tracer")
+        ->capture_default_str()
+        ->transform(app::fraction())
+        ->group(g);
+    cli.add_option("--tracks", separation_method,
+                   "into tracks: velocity (each location joins the track whose predicted "
+                   "position is nearest: tracers that cross keep their labels), segregate "
+                   "(pept's Segregate: by distance alone), or none (labels: the cluster's number "
+                   "in its sample)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"velocity", "segregate", "none"}))
+        ->group(g);
+    cli.add_option("--cut-distance", cut_distance,
+                   "separation: the farthest a location may lie from its track (velocity: from "
+                   "the prediction; segregate: from a neighbour) (mm)")
+        ->capture_default_str()
+        ->transform(app::positive())
+        ->group(g);
+    cli.add_option("--min-track", min_track,
+                   "separation: shorter tracks are labelled -1 (locations)")
+        ->capture_default_str()
+        ->group(g);
+    cli.add_option("--max-time-interval", max_time_interval,
+                   "separation: a track ends after this long unseen (ms; default: never)")
+        ->transform(app::positive())
+        ->group(g);
+    cli.add_option("--fit-time", ml.linking.fit_time,
+                   "velocity separation: a track's prediction is the line fitted to its "
+                   "locations of this long (ms)")
+        ->capture_default_str()
+        ->transform(app::positive())
+        ->group(g);
+    cli.add_option("--track-window", ml.segregate.window,
+                   "segregate separation: each location is joined to this many after it "
+                   "(default: 20 x max tracers)")
+        ->transform(app::at_least(1))
+        ->group(g);
+    cli.add_option("--label", labels,
+                   "write only the locations of these tracks (comma list; -1: those in no "
+                   "track)")
+        ->delimiter(',')
+        ->transform(app::at_least(-1))
+        ->group(g);
     cli.add_option("--format", format,
-                   "input format: auto (from the extension), csv, screens, "
+                   "input format: auto (from the file's contents and extension), csv, screens, "
                    "hdf5, adac")
         ->capture_default_str();
     cli.add_option("--separation", separation,
@@ -74,7 +246,35 @@ int main(int argc, char** argv) {
 
     return app::run_program(cli, argc, argv, [&] {
         const app::StopSignals stop;
-        opt.validate();
+        const bool pept_ml = method == "pept-ml";
+        if (pept_ml) {
+            if (sample_size) ml.sample_size = *sample_size;
+            if (overlap) ml.overlap = *overlap;
+            if (!cutoffs.empty()) ml.cutpoints.cutoffs = cutoff_box(cutoffs);
+            ml.second.enabled = !one_pass;
+            ml.separation = separation_method == "velocity"    ? peptkit::Separation::velocity
+                            : separation_method == "segregate" ? peptkit::Separation::segregate
+                                                               : peptkit::Separation::none;
+            ml.linking.cut_distance = ml.segregate.cut_distance = cut_distance;
+            ml.linking.min_trajectory_size = ml.segregate.min_trajectory_size = min_track;
+            ml.linking.max_time_interval = ml.segregate.max_time_interval = max_time_interval;
+            ml.resolved().validate();
+        } else {
+            if (sample_size) opt.sample_size = *sample_size;
+            if (overlap) opt.overlap = *overlap;
+            opt.validate();
+            for (const char* flag :
+                 {"--max-tracers", "--max-distance", "--cutoffs", "--true-fraction",
+                  "--min-cluster-size", "--min-samples", "--one-pass", "--second-window",
+                  "--second-overlap", "--second-true-fraction", "--tracks", "--track-window",
+                  "--cut-distance", "--min-track", "--max-time-interval", "--fit-time",
+                  "--label"}) {
+                if (cli.count(flag) > 0) {
+                    throw peptkit::ParameterError(std::string(flag) +
+                                                  ": applies to --method pept-ml only");
+                }
+            }
+        }
         peptkit::LorReaderOptions ropt;
         if (format != "auto") peptkit::lor_format_named(format);  // an unknown name: an error
         ropt.format = format;
@@ -96,34 +296,73 @@ int main(int argc, char** argv) {
         }
         auto reader = peptkit::open_lor_readers(inputs, ropt);
         // What decides the locations (not --threads or --quiet: they change none of them).
-        std::vector<std::pair<std::string, std::string>> settings{
-            {"method", "Birmingham (Parker et al. 1993)"},
-            {"sample size", std::to_string(opt.sample_size)},
-            {"overlap", std::to_string(opt.overlap)},
-            {"fopt", peptkit::format_g(opt.fopt, 17)},
-            {"format", format},
-            {"max coordinate", peptkit::format_g(max_coordinate, 17) + " mm"}};
+        std::vector<std::pair<std::string, std::string>> settings;
+        if (pept_ml) {
+            settings.emplace_back("method", "PEPT-ML (Nicusan & Windows-Yule 2020)");
+            add_pept_ml_settings(ml, settings);
+        } else {
+            settings = {{"method", "Birmingham (Parker et al. 1993)"},
+                        {"sample size", std::to_string(opt.sample_size)},
+                        {"overlap", std::to_string(opt.overlap)},
+                        {"fopt", peptkit::format_g(opt.fopt, 17)}};
+        }
+        settings.emplace_back("format", format);
+        settings.emplace_back("max coordinate", peptkit::format_g(max_coordinate, 17) + " mm");
         if (separation)
             settings.emplace_back("separation", peptkit::format_g(*separation, 17) + " mm");
+        if (!labels.empty()) {
+            std::string v;
+            for (auto l : labels) v += (v.empty() ? "" : ",") + std::to_string(l);
+            settings.emplace_back("labels written", v);
+        }
+        const peptkit::LocationColumns columns{pept_ml, pept_ml};
         auto writer = peptkit::open_location_writer(
-            output, peptkit::provenance_text("pept-locate", inputs, settings));
-        const auto summary = peptkit::locate_stream(
-            *reader, opt, *writer,
-            [&](const peptkit::LocateProgress& p) {
-                report.progress(p.bytes_done, p.bytes_total, "%.2f M LORs read, %llu locations",
-                                static_cast<double>(p.lors_read) * 1e-6,
-                                static_cast<unsigned long long>(p.locations));
-            },
-            stop.flag(), 0, peptkit::read_ahead_is_safe());
+            output, peptkit::provenance_text("pept-locate", inputs, settings), columns);
+        const auto on_progress = [&](const peptkit::LocateProgress& p) {
+            report.progress(p.bytes_done, p.bytes_total, "%.2f M LORs read, %llu locations",
+                            static_cast<double>(p.lors_read) * 1e-6,
+                            static_cast<unsigned long long>(p.locations));
+        };
+        peptkit::LocateSummary summary;
+        peptkit::PeptMlSummary ml_summary;
+        if (pept_ml) {
+            ml_summary = peptkit::pept_ml_stream(*reader, ml, *writer, {labels}, on_progress,
+                                                 stop.flag(), 0, peptkit::read_ahead_is_safe());
+            summary = ml_summary.stream;
+            summary.locations_written = ml_summary.locations_written;
+            summary.samples_degenerate = 0;
+        } else {
+            summary = peptkit::locate_stream(*reader, opt, *writer, on_progress, stop.flag(), 0,
+                                             peptkit::read_ahead_is_safe());
+        }
         stop.throw_if_stopped();
         writer->commit();
         const double secs = report.seconds();
         for (const auto& w : reader->warnings()) report.warning("%s", w.c_str());
+        if (pept_ml) {
+            if (ml_summary.samples_empty > 0) {
+                report.warning("%s in which no tracer was found",
+                               peptkit::counted(ml_summary.samples_empty, "sample").c_str());
+            }
+            const auto resolved = ml.resolved();
+            std::string passes = peptkit::counted(ml_summary.first_pass, "first-pass location");
+            if (resolved.second.enabled) {
+                passes += ", " + peptkit::counted(ml_summary.second_pass, "second-pass location");
+            }
+            if (resolved.separation != peptkit::Separation::none) {
+                report.summary("%s; %s, %s in none", passes.c_str(),
+                               peptkit::counted(ml_summary.tracks.tracks, "track").c_str(),
+                               peptkit::counted(ml_summary.tracks.unlabelled, "location").c_str());
+            } else {
+                report.summary("%s", passes.c_str());
+            }
+        }
         if (summary.samples == 0) {
             report.warning(
                 "%llu LORs read, fewer than one sample of %zu: the output has no "
                 "locations",
-                static_cast<unsigned long long>(summary.lors_read), opt.sample_size);
+                static_cast<unsigned long long>(summary.lors_read),
+                pept_ml ? ml.resolved().sample_size : opt.sample_size);
         }
         if (summary.samples_degenerate > 0) {
             report.warning(

@@ -1,11 +1,19 @@
-# peptkit_locate: the Birmingham method, the separation of tracks, and the streaming locate
-# pipeline. The Birmingham method's per-LOR columns (birmingham_columns.hpp) are a private
-# header in src/.
+# peptkit_locate: the Birmingham method, PEPT-ML (cutpoints, HDBSCAN, the two passes), the
+# separation of tracks, and the streaming locate pipeline. Private headers (the Birmingham
+# method's per-LOR columns, the cell grid of the cutpoints, the HDBSCAN trees, the clusters'
+# centroids) are in src/.
 peptkit_library(locate
     SOURCES
         src/birmingham.cpp
+        src/cluster_centroids.cpp
+        src/cutpoints.cpp
         src/hdbscan.cpp
+        src/line_cell_grid.cpp
+        src/line_pair_cutpoint.cpp
         src/locate_pipeline.cpp
+        src/pept_ml.cpp
+        src/pept_ml_pipeline.cpp
         src/segregate.cpp
+        src/track_linking.cpp
     PUBLIC peptkit::core
     PRIVATE OpenMP::OpenMP_CXX)

@@ -6,6 +6,7 @@
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "require_time_order.hpp"
 
 namespace peptkit {
 
@@ -54,13 +55,7 @@ void SegregateOptions::validate() const {
 SegregateSummary segregate(LocationBlock& l, const SegregateOptions& o) {
     o.validate();
     const std::size_t n = l.size();
-    for (std::size_t i = 1; i < n; ++i) {
-        if (l.t[i] < l.t[i - 1]) {
-            throw InputError("segregate: location " + std::to_string(i) +
-                             " is earlier than the one before it (the locations must be in time "
-                             "order)");
-        }
-    }
+    require_time_order(l, "segregate");
     DisjointSets sets(n);
     const double cut2 = o.cut_distance * o.cut_distance;
     for (std::size_t i = 0; i < n; ++i) {

@@ -1,0 +1,119 @@
+// PEPT-ML: locating several tracers at once (Nicusan & Windows-Yule, "Positron emission particle
+// tracking using machine learning", Rev. Sci. Instrum. 91 (2020) 013329), in the two passes of
+// the `pept` library's recipe:
+//
+// 1. For each sample of LORs: its cutpoints (cutpoints.hpp), clustered with HDBSCAN
+//    (hdbscan.hpp); each cluster's centroid is a location: t, x, y, z the means of its
+//    cutpoints, error the population standard deviation of the cutpoints' distances from the
+//    centroid (as pept's Centroids(error=True)), cluster_size their number.
+// 2. Optionally, windows of `second.window` first-pass locations (in sample order), sliding by
+//    `second.window - second.overlap`, clustered again with HDBSCAN; each cluster's centroid
+//    (the means of every column, error included, as pept) is a location, cluster_size the
+//    first-pass locations in it.
+// Then the locations are separated into tracks, by their predicted motion (track_linking.hpp:
+// tracers that cross keep their labels; the default) or as pept's Segregate does
+// (segregate.hpp), and sorted by time. The locations of one sample (or one window) are a frame:
+// the tracers seen at one time, numbered 0, 1, ... in the frame (so a frame starts at each 0).
+//
+// The clustering sizes follow pept's rule of thumb: a tracer's cluster holds at least
+// true_fraction / max_tracers of the points clustered, so min_cluster_size = max(2,
+// floor(true_fraction * n / max_tracers)) for n points, and min_samples the same unless given.
+// pept finds a single cluster by adding an artificial cluster of random points to every sample;
+// here a sample clustered into nothing is clustered again with allow_single_cluster
+// (SingleCluster::when_none; the `hdbscan` package's allow_single_cluster = "auto" of pept's
+// first versions), which is deterministic. At most max_tracers clusters (the largest) are kept
+// per sample or window.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+
+#include "peptkit/core/location_block.hpp"
+#include "peptkit/core/lor_block.hpp"
+#include "peptkit/locate/cutpoints.hpp"
+#include "peptkit/locate/hdbscan.hpp"
+#include "peptkit/locate/segregate.hpp"
+#include "peptkit/locate/track_linking.hpp"
+
+namespace peptkit {
+
+enum class SingleCluster { never, always, when_none };
+
+enum class Separation { none, velocity, segregate };
+
+// One HDBSCAN pass: how its sizes follow from the number of points.
+struct ClusterPassOptions {
+    double true_fraction = 0.15;
+    std::optional<std::size_t> min_cluster_size;  // none: from true_fraction
+    std::optional<std::size_t> min_samples;       // none: = min_cluster_size
+    SingleCluster single = SingleCluster::when_none;
+
+    // The HDBSCAN options for n points and at most `max_tracers` tracers.
+    HdbscanOptions for_points(std::size_t n, std::size_t max_tracers) const;
+    void validate(const char* pass) const;
+};
+
+struct SecondPassOptions {
+    bool enabled = true;
+    std::size_t window = 0;   // first-pass locations per window; 0: 30 x max_tracers
+    std::size_t overlap = 0;  // 0 with window 0: window - 1
+    ClusterPassOptions cluster{0.6, {}, {}, SingleCluster::when_none};
+};
+
+struct PeptMlOptions {
+    std::size_t max_tracers = 1;
+    std::size_t sample_size = 0;  // LORs per sample; 0: 200 x max_tracers
+    std::size_t overlap = 0;      // 0 with sample_size 0: 150 x max_tracers
+    CutpointOptions cutpoints;
+    ClusterPassOptions first;
+    SecondPassOptions second;
+    Separation separation = Separation::velocity;
+    TrackLinkingOptions linking;
+    SegregateOptions segregate = auto_window();  // window 0: 20 x max_tracers
+
+    static SegregateOptions auto_window() {
+        SegregateOptions s;
+        s.window = 0;
+        return s;
+    }
+
+    // The options with every 0 default filled in from max_tracers.
+    PeptMlOptions resolved() const;
+    // Throws ParameterError (after resolved()).
+    void validate() const;
+    std::size_t step() const { return sample_size - overlap; }
+};
+
+// Scratch memory for one thread (cutpoints and clustering). Movable, not copyable.
+class PeptMlWorkspace {
+  public:
+    PeptMlWorkspace();
+    ~PeptMlWorkspace();
+    PeptMlWorkspace(PeptMlWorkspace&&) noexcept;
+    PeptMlWorkspace& operator=(PeptMlWorkspace&&) noexcept;
+
+    // The first pass over one sample: appends its centroids (label = the cluster's number in
+    // the sample), in the order of their times. Returns the number of cutpoints.
+    std::size_t locate(const LorView& sample, const PeptMlOptions& resolved, LocationBlock& out);
+
+  private:
+    struct Scratch;
+    std::unique_ptr<Scratch> scratch_;
+};
+
+// The first pass over every complete sample of `lors` (sample k covers [k step, k step +
+// sample_size)), in parallel with OpenMP, appended in sample order.
+void pept_ml_first_pass(const LorView& lors, const PeptMlOptions& resolved, LocationBlock& out);
+
+// The second pass over first-pass locations (in sample order): one location per cluster per
+// window, in window order.
+LocationBlock pept_ml_second_pass(const LocationBlock& first, const PeptMlOptions& resolved);
+
+// Where the frames of a pass's output start: at each location numbered 0.
+std::vector<std::size_t> frame_starts(const LocationBlock& pass_output);
+
+// The separation chosen, in place; then the locations are sorted by time.
+SegregateSummary separate_tracks(LocationBlock& pass_output, const PeptMlOptions& resolved);
+
+}  // namespace peptkit

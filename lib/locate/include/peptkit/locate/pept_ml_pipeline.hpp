@@ -1,0 +1,43 @@
+// PEPT-ML over a whole LOR stream (pept_ml.hpp): the first pass runs in locate_stream's loop
+// (chunks of LORs, samples in parallel, memory bounded in LORs); its locations (one per tracer
+// per sample, a few hundred bytes per sample) are kept, then the second pass, the sort by time
+// and the separation into labelled tracks run over them, and the result is written.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "peptkit/core/location_writer.hpp"
+#include "peptkit/core/lor_reader.hpp"
+#include "peptkit/locate/locate_pipeline.hpp"
+#include "peptkit/locate/pept_ml.hpp"
+
+namespace peptkit {
+
+struct PeptMlSummary {
+    LocateSummary stream;             // LORs read, samples, first-pass locations
+    std::uint64_t first_pass = 0;     // locations of the first pass
+    std::uint64_t second_pass = 0;    // of the second (0 when it is off)
+    std::uint64_t samples_empty = 0;  // samples in which no tracer was found
+    SegregateSummary tracks;          // of the separation (when on)
+    std::uint64_t locations_written = 0;
+};
+
+// The labels to write: all (empty), or only these (-1: the locations in no track).
+struct LabelSelection {
+    std::vector<std::int32_t> labels;
+    bool keeps(std::int32_t label) const;
+};
+
+// `options` unresolved (0 defaults are filled in here). The writer gets the locations in time
+// order, labelled (by the separation; without it, by the cluster's number in its sample or
+// window). Interrupts as locate_stream does.
+PeptMlSummary pept_ml_stream(LorReader& reader, const PeptMlOptions& options,
+                             LocationWriter& writer, const LabelSelection& selection = {},
+                             const std::function<void(const LocateProgress&)>& progress = {},
+                             const std::atomic<bool>* stop = nullptr, std::size_t chunk_lors = 0,
+                             bool read_ahead = false);
+
+}  // namespace peptkit
