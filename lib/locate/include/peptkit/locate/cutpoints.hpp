@@ -18,8 +18,10 @@
 // its tube of radius max_distance / 2 meets, and a pair is tested only in the cells both
 // entered, and kept only in the cell its cutpoint falls in; so a sample of N LORs costs far
 // less than N^2 / 2 pair tests when most pairs are far apart. Small samples are tested pair by
-// pair. Both give exactly the cutpoints of the definition above (tested against a plain
-// double loop).
+// pair, and so are samples whose LORs crowd together (those through a tracer meet near it, in
+// many cells): the grid is kept only when its count of pairs sharing a cell says it pays (see
+// CutpointSearch). Both give exactly the cutpoints of the definition above (tested against a
+// plain double loop), and both screen the pairs with one vectorised loop.
 #pragma once
 
 #include <array>
@@ -42,9 +44,20 @@ struct CutoffBox {
     }
 };
 
+// How the pairs are found; the cutpoints are the same either way.
+// - pairs: every pair i < j, in a loop that vectorises;
+// - grid: through the cell grid (for a finite box; with an infinite bound, or coordinates beyond
+//   1e150 mm, pair by pair);
+// - automatic: pair by pair for samples below 4000 LORs; from there the grid is laid and kept
+//   when 3 times its pairs sharing a cell are fewer than the sample's pairs, else pair by pair
+//   (measured with bench_cutpoints: on PEPT samples, where most LORs pass through a few
+//   tracers, the plain loop is the faster one).
+enum class CutpointSearch { automatic, pairs, grid };
+
 struct CutpointOptions {
     double max_distance = 0.2;         // mm; pairs of LORs closer than this give a cutpoint
     std::optional<CutoffBox> cutoffs;  // none: each sample's own box
+    CutpointSearch search = CutpointSearch::automatic;
 
     // Throws ParameterError: max_distance finite and > 0; a box with min < max on each axis.
     void validate() const;
@@ -60,7 +73,8 @@ struct CutpointBlock {
     void clear();
 };
 
-// The box of a sample's LOR endpoints (the default cutoffs).
+// The box of a sample's LOR endpoints (the default cutoffs). An empty sample gives an empty box
+// (min +inf, max -inf), which holds no point.
 CutoffBox lor_extent(const LorView& sample);
 
 // Scratch memory for one thread, reused from sample to sample. Movable, not copyable.
