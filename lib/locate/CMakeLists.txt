@@ -17,3 +17,7 @@ peptkit_library(locate
         src/track_linking.cpp
     PUBLIC peptkit::core
     PRIVATE OpenMP::OpenMP_CXX)
+# The cutpoints' pair screen and pair formula must round alike in every search: no fused
+# multiply-add, whatever the target (e.g. with PEPTKIT_NATIVE).
+set_source_files_properties(src/cutpoints.cpp src/line_pair_cutpoint.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
