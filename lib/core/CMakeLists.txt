@@ -32,6 +32,7 @@ peptkit_library(core
         src/lor_reader.cpp
         src/markdown_table.cpp
         src/memory_track_reader.cpp
+        src/output_group.cpp
         src/progress.cpp
         src/provenance.cpp
         src/quoted_text.cpp
