@@ -10,13 +10,10 @@
 // A thin front end: options -> peptkit::fields::run_fields / compare_files; peptkit::app runs it
 // and gives the exit codes. See docs/fields.md and docs/formats.md.
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "peptkit/app/number_checks.hpp"
@@ -26,6 +23,7 @@
 #include "peptkit/app/threads_option.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "peptkit/core/output_group.hpp"
 #include "peptkit/core/provenance.hpp"
 #include "peptkit/core/same_file.hpp"
 #include "peptkit/core/version.hpp"
@@ -45,16 +43,39 @@ namespace {
 
 namespace fields = peptkit::fields;
 
-// The figures' folder, made when absent; a file of that name is an error.
-void make_png_folder(const std::string& dir) {
+// The figures' folder, made when absent (and removed again if the outputs are not committed);
+// a file of that name is an error.
+void make_png_folder(peptkit::OutputGroup& outputs, const std::string& dir) {
     if (dir.empty()) return;
-    std::error_code ec;
-    if (!std::filesystem::exists(dir, ec)) std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir))
-        throw peptkit::OutputError(dir +
-                                   ": not a folder and cannot be made one (--png takes the "
-                                   "folder of the figures)" +
-                                   (ec ? ": " + ec.message() : std::string()));
+    try {
+        outputs.make_folder(dir);
+    } catch (const peptkit::OutputError& e) {
+        throw peptkit::OutputError(std::string(e.what()) +
+                                   " (--png takes the folder of the figures)");
+    }
+}
+
+// --rotate: each item must be one the library's parser accepts.
+CLI::Validator rotation_item() {
+    return CLI::Validator(
+        [](std::string& item) -> std::string {
+            try {
+                (void)fields::parse_rotation(item, "--rotate");
+            } catch (const peptkit::ParameterError& e) {
+                // CLI11 names the flag itself.
+                const std::string m = e.what(), flag = "--rotate: ";
+                return m.starts_with(flag) ? m.substr(flag.size()) : m;
+            }
+            return {};
+        },
+        "", "AXIS:DEG");
+}
+
+// The values of a list option as given, joined by commas (for the provenance).
+std::string given(const CLI::Option* option) {
+    std::string text;
+    for (const std::string& v : option->results()) text += (text.empty() ? "" : ",") + v;
+    return text;
 }
 
 std::string g17(double v) {
@@ -78,7 +99,9 @@ int main(int argc, char** argv) {
     cli.require_subcommand(0, 1);
 
     fields::FieldsRunOptions o;
-    std::string bounds, origin, rotate, type_names;
+    std::string bounds;
+    std::vector<double> origin;
+    std::vector<std::string> rotate;
     std::optional<double> max_error, max_gap;
     std::vector<std::size_t> tracers;
     std::optional<long long> particle_id;
@@ -97,7 +120,9 @@ int main(int argc, char** argv) {
                    "(/particles/all) or LIGGGHTS dumps")
         ->check(CLI::ExistingFile);
     cli.add_option("-o,--output", o.output, "output fields file (.h5; the .xdmf goes beside it)");
-    cli.add_option("--cell", o.cell, "cell size (mm)")->capture_default_str();
+    cli.add_option("--cell", o.cell, "cell size (mm)")
+        ->capture_default_str()
+        ->transform(app::positive());
     cli.add_option("--bounds", bounds,
                    "x0:x1,y0:y1,z0:z1 (mm, drum frame): the grid's box (default: the data's "
                    "extent)");
@@ -106,12 +131,22 @@ int main(int argc, char** argv) {
     cli.add_option("--max-gap", max_gap,
                    "split a track where successive locations are further apart in time (ms)")
         ->transform(app::positive());
-    cli.add_option("--origin", origin,
-                   "X,Y,Z (mm, camera frame): the point that becomes the origin of the drum frame");
-    cli.add_option("--rotate", rotate,
-                   "rotations from the camera to the drum frame, applied in order after "
-                   "--origin, e.g. \"x:90\" or \"y:-90,z:30\" (axis:degrees), so that the drum "
-                   "axis becomes z");
+    const CLI::Option* origin_option =
+        cli.add_option("--origin", origin,
+                       "X,Y,Z (mm, camera frame): the point that becomes the origin of the drum "
+                       "frame")
+            ->delimiter(',')
+            ->expected(3)
+            ->type_name("FLOAT")
+            ->transform(app::finite_number());
+    const CLI::Option* rotate_option =
+        cli.add_option("--rotate", rotate,
+                       "rotations from the camera to the drum frame, applied in order after "
+                       "--origin, e.g. \"x:90\" or \"y:-90,z:30\" (axis:degrees; axis=x, y or z: "
+                       "that axis onto z), so that the drum axis becomes z")
+            ->delimiter(',')
+            ->type_name("AXIS:DEG")
+            ->check(rotation_item());
     cli.add_option("--velocity-window", o.tracer.fit.window, "locations per velocity fit (odd)")
         ->capture_default_str();
     cli.add_option("--velocity-degree", o.tracer.fit.degree,
@@ -133,8 +168,9 @@ int main(int argc, char** argv) {
     cli.add_option("--dump-timestep", o.tracer.dump_timestep_s,
                    "LIGGGHTS dumps: the simulation's timestep (s), to turn steps into times")
         ->transform(app::positive());
-    cli.add_option("--type-names", type_names,
-                   "LIGGGHTS snapshots: names of particle types 1, 2, ... (comma separated)");
+    cli.add_option("--type-names", o.type_names,
+                   "LIGGGHTS snapshots: names of particle types 1, 2, ... (comma separated)")
+        ->delimiter(',');
     cli.add_option("--small", o.small,
                    "the small species of phi_S (default: the smallest diameter where the "
                    "inputs state diameters, else the first species)");
@@ -142,8 +178,9 @@ int main(int argc, char** argv) {
                    "cells crossed fewer times have no velocity or speed (NaN)")
         ->capture_default_str();
     cli.add_option("--lacey-particles", o.lacey_particles,
-                   "particles per cell for the Lacey index (default: estimated for snapshots; "
-                   "not computed for tracers)");
+                   "particles per cell for the Lacey index (> 1; default: estimated for "
+                   "snapshots; not computed for tracers)")
+        ->transform(app::finite_number());
     cli.add_option("--png", o.png_dir, "write the figures into this folder (made if absent)");
     app::add_threads_option(cli, o.threads);
     cli.add_flag("-q,--quiet", quiet, "no progress or summary on stderr");
@@ -167,43 +204,62 @@ int main(int argc, char** argv) {
 
     return app::run_program(cli, argc, argv, [&] {
         const app::StopSignals stop;
+        // Every output of a run is staged and appears, all together, only when the run is
+        // complete and not stopped: the .h5, its .xdmf and the figures.
+        peptkit::OutputGroup outputs;
         if (compare->parsed()) {
-            make_png_folder(diff_png);
+            make_png_folder(outputs, diff_png);
             if (!diff_file.empty())
                 peptkit::refuse_outputs_over_inputs({a_file, b_file}, {diff_file});
             const fields::Comparison c = fields::compare_files(a_file, b_file);
             std::fputs(fields::comparison_report(c).c_str(), stdout);
             const std::string prov =
                 peptkit::provenance_text("pept-fields compare", {a_file, b_file}, {});
-            if (!diff_file.empty()) {
-                fields::write_comparison(diff_file, c, prov);
-                fields::write_xdmf(fields::xdmf_path_for(diff_file), diff_file,
-                                   c.difference.fields);
-            }
-            if (!diff_png.empty()) {
-                const fields::FiguresWritten w =
-                    fields::write_difference_figures(c, diff_png, prov);
-                for (const auto& n : w.notes)
-                    std::fprintf(stderr, "pept-fields compare: warning: %s\n", n.c_str());
-            }
+            std::vector<std::string> notes;
+            outputs.write([&] {
+                if (!diff_file.empty()) {
+                    const std::string h5 = outputs.stage(diff_file);
+                    fields::write_comparison(h5, c, prov);
+                    stop.throw_if_stopped();
+                    fields::write_xdmf(outputs.stage(fields::xdmf_path_for(diff_file)), h5,
+                                       c.difference.fields);
+                }
+                if (!diff_png.empty()) {
+                    notes = fields::write_difference_figures(c, outputs.stage_folder(diff_png),
+                                                             prov, stop.flag())
+                                .notes;
+                }
+            });
+            stop.throw_if_stopped();
+            outputs.commit();
+            for (const auto& n : notes)
+                std::fprintf(stderr, "pept-fields compare: warning: %s\n", n.c_str());
             return;
         }
         if (o.output.empty()) throw peptkit::ParameterError("-o OUT.h5 is needed");
-        make_png_folder(o.png_dir);
+        const bool tracer_inputs = !o.inputs.empty() || !o.species.empty();
+        if (tracer_inputs && !o.snapshots.empty())
+            throw peptkit::ParameterError(
+                "--snapshots: give either tracer inputs (INPUT, --species) or snapshots, not "
+                "both (run pept-fields twice and compare the files)");
+        if (!tracer_inputs && o.snapshots.empty())
+            throw peptkit::ParameterError(
+                "no input: give locations or tracks (INPUT, --species NAME=FILE) "
+                "or --snapshots FILE");
+        if (o.lacey_particles != 0.0 && !(o.lacey_particles > 1.0))
+            throw peptkit::ParameterError("--lacey-particles " + g17(o.lacey_particles) +
+                                          ": the particles per cell must be > 1");
+        make_png_folder(outputs, o.png_dir);
         if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds);
         o.tracer.filter.max_error = max_error;
         o.tracer.filter.max_gap = max_gap;
         o.tracer.filter.validate();
         o.tracer.fit.validate();
-        o.tracer.transform = fields::make_frame_transform(origin, rotate);
+        if (!origin.empty()) o.tracer.transform.origin = {origin[0], origin[1], origin[2]};
+        o.tracer.transform.rotation = fields::parse_rotation(given(rotate_option), "--rotate");
         o.tracer.tracers = tracers;
         if (particle_id) o.tracer.particle_id = *particle_id;
         if (!label_species.empty()) fields::parse_label_species(label_species, o.tracer);
-        for (std::size_t start = 0; !type_names.empty() && start <= type_names.size();) {
-            const std::size_t comma = std::min(type_names.find(',', start), type_names.size());
-            o.type_names.push_back(type_names.substr(start, comma - start));
-            start = comma + 1;
-        }
         app::use_threads(o.threads);
         std::vector<std::string> all_inputs = o.inputs;
         for (const auto& s : o.species) all_inputs.push_back(fields::parse_species_option(s).file);
@@ -219,8 +275,8 @@ int main(int argc, char** argv) {
         if (!bounds.empty()) settings.emplace_back("bounds", bounds);
         if (max_error) settings.emplace_back("max error", g17(*max_error) + " mm");
         if (max_gap) settings.emplace_back("max gap", g17(*max_gap) + " ms");
-        if (!origin.empty()) settings.emplace_back("origin", origin);
-        if (!rotate.empty()) settings.emplace_back("rotate", rotate);
+        if (!origin.empty()) settings.emplace_back("origin", given(origin_option));
+        if (!rotate.empty()) settings.emplace_back("rotate", given(rotate_option));
         for (const auto& s : o.species) settings.emplace_back("species", s);
         if (!label_species.empty()) settings.emplace_back("label species", label_species);
         if (!o.tracer.labels.empty()) {
@@ -232,8 +288,11 @@ int main(int argc, char** argv) {
         o.provenance = peptkit::provenance_text("pept-fields", all_inputs, settings);
 
         const fields::FieldsRunSummary s = fields::run_fields(
-            o, [&](const std::string& line) { report.progress(0, 0, "%s", line.c_str()); },
+            o, outputs, [&](const std::string& line) { report.progress(0, 0, "%s", line.c_str()); },
             stop.flag());
+        // A signal after the library's last look still leaves nothing.
+        stop.throw_if_stopped();
+        outputs.commit();
         report.finish();
         for (const auto& in : s.inputs) {
             std::string labelled;
@@ -263,6 +322,8 @@ int main(int argc, char** argv) {
             report.summary("Lacey index: %.4f (%.1f particles per cell)", *ix.lacey,
                            ix.lacey_particles_per_sample.value_or(0.0));
         for (const auto& n : s.notes) report.warning("%s", n.c_str());
+        if (!s.lacey_missing.empty())
+            report.warning("%s with --lacey-particles N", s.lacey_missing.c_str());
         report.summary("%zu files written (%s and its .xdmf%s) in %.2f s", s.files.size(),
                        o.output.c_str(), o.png_dir.empty() ? "" : ", figures", report.seconds());
     });

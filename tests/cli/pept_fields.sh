@@ -4,7 +4,9 @@
 # speed on the ring is the tracer's; the .xdmf and the figures come beside the file. A tiny
 # simulation's tracers and snapshots go through the same program; compare gives zero against
 # itself. Bad inputs (cell 0, inverted bounds, a grid too large, an unknown file, an empty
-# track, tracers and snapshots at once) give a clear error and no output.
+# track, tracers and snapshots at once) give a clear error and no output. The typed options
+# (--origin X,Y,Z, --rotate items, --type-names) are checked and act; a signal while the
+# figures are drawn ends the run with 128 + its number and leaves none of the outputs.
 #   tests/cli/pept_fields.sh BIN_DIR SOURCE_DIR SHARED_DATA_DIR
 set -u
 bin=$1/pept-fields
@@ -112,4 +114,72 @@ expect_error "empty track" "empty.csv" "$w/empty.csv" -o "$w/out.h5"
 expect_error "tracers and snapshots" "snapshots" "$c" --snapshots "$w/sim.h5" -o "$w/out.h5"
 expect_error "no output named" "-o" "$c"
 expect_error "compare a missing file" "nothere" compare "$w/nothere.h5" "$w/circle.h5"
+
+# --- typed options: --origin (three numbers), --rotate (checked item by item), --type-names -----
+# expect_usage NAME TEXT ARGS...: a command-line mistake: exit 2, the message has TEXT.
+expect_usage() {
+    local name=$1 text=$2
+    shift 2
+    rm -f "$w/out.h5" "$w/out.xdmf"
+    "$bin" "$@" >"$w/eout" 2>"$w/elog"
+    local rc=$?
+    if [ $rc -eq 2 ] && grep -qF -- "$text" "$w/elog" && [ ! -e "$w/out.h5" ]; then
+        pass "$name: exit 2 ($(head -1 "$w/elog" | head -c 150))"
+    else
+        fail "$name: exit $rc, $(head -c 300 "$w/elog")"
+    fi
+}
+expect_usage "--origin of two numbers" "--origin" "$c" -o "$w/out.h5" --origin 1,2
+expect_usage "--origin not a number" "--origin: 'x' is not a number" "$c" -o "$w/out.h5" --origin 1,2,x
+expect_usage "--rotate, an unknown axis" "'q:5': unknown axis" "$c" -o "$w/out.h5" --rotate x:90,q:5
+expect_usage "--rotate without an angle" "'z': no ':'" "$c" -o "$w/out.h5" --rotate z
+expect_usage "--cell 0" "--cell: must be > 0" "$c" -o "$w/out.h5" --cell 0
+# The circle lies in z = 0: --origin 0,0,100 moves it to z = -100 (the grid's origin with it),
+# --rotate x:90 turns its plane from x-y to x-z (y becomes z), both recorded as given.
+grid_of() { sed -n 's/.*: grid \(.*\) cells of .* from (\(.*\)) mm$/\1 | \2/p' "$w/log"; }
+"$bin" "$c" -o "$w/moved.h5" --cell 2 --origin 0,0,100 2>"$w/log" &&
+    grid_of | grep -qE '^40 x 40 x 1 \| -40, -40, -101$' &&
+    pass "--origin 0,0,100: the grid at z = -101 mm ($(grid_of))" || fail "--origin: $(cat "$w/log")"
+"$bin" "$c" -o "$w/turned.h5" --cell 2 --rotate x:90 --origin 0,0,0 2>"$w/log" &&
+    grid_of | grep -qE '^40 x 1 x 40 ' &&
+    pass "--rotate x:90: the circle in the x-z plane ($(grid_of))" || fail "--rotate: $(cat "$w/log")"
+h5dump -a /fields/occupancy/provenance "$w/turned.h5" >"$w/prov" 2>&1
+grep -q "origin: 0,0,0" "$w/prov" && grep -q "rotate: x:90" "$w/prov" &&
+    pass "--origin and --rotate recorded as given" || fail "provenance: $(head -c 400 "$w/prov")"
+"$bin" --snapshots "$src/tests/data/liggghts/fall.dump" --dump-timestep 1e-5 \
+    --type-names large,small -o "$w/lig.h5" -q 2>"$w/log" &&
+    h5ls -r "$w/lig.h5" >"$w/ls" && grep -q "^/fields/species/large " "$w/ls" &&
+    grep -q "^/fields/species/small " "$w/ls" &&
+    pass "--type-names large,small: the LIGGGHTS types named" || fail "--type-names: $(cat "$w/log")"
+
+# --- a signal while the figures are drawn: exit 128 + N, none of the outputs -------------------
+# The signal goes once the first figure is complete; the others take far longer to draw than the
+# signal takes to arrive. interrupted NAME SIGNAL CODE COMMAND...: outputs in $w/sig.
+interrupted() {
+    local name=$1 sig=$2 code=$3
+    shift 3
+    rm -rf "$w/sig" && mkdir "$w/sig"
+    "$@" >"$w/slog" 2>&1 &
+    local pid=$! n=0
+    for _ in $(seq 3000); do
+        n=$(find "$w/sig" -name '*.png' ! -name '*.part-*' 2>/dev/null | wc -l)
+        [ "$n" -ge 1 ] && break
+        sleep 0.01
+    done
+    kill -"$sig" $pid
+    wait $pid
+    local rc=$?
+    local left
+    left=$(find "$w/sig" -mindepth 1 -printf '%P ')
+    if [ "$n" -ge 1 ] && [ $rc -eq "$code" ] &&
+       grep -q "interrupted by SIG$sig; no output written" "$w/slog" && [ -z "$left" ]; then
+        pass "$name: SIG$sig while drawing: exit $code, nothing left"
+    else
+        fail "$name: SIG$sig while drawing: exit $rc after $n figures, left: $left; $(head -c 300 "$w/slog")"
+    fi
+}
+interrupted "fields" INT 130 "$bin" "$c" -o "$w/sig/f.h5" --cell 2 --png "$w/sig/png"
+interrupted "fields" TERM 143 "$bin" "$c" -o "$w/sig/f.h5" --cell 2 --png "$w/sig/png"
+interrupted "compare" INT 130 "$bin" compare "$w/circle.h5" "$w/circle.h5" -o "$w/sig/d.h5" \
+    --png "$w/sig/dpng"
 finish

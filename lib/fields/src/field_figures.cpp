@@ -5,6 +5,7 @@
 #include <optional>
 #include <utility>
 
+#include "peptkit/core/interrupt.hpp"
 #include "peptkit/fields/heat_map.hpp"
 #include "peptkit/fields/profile_plot.hpp"
 
@@ -36,8 +37,8 @@ std::string path_in(const std::string& dir, const std::string& name) {
 
 class Writer {
   public:
-    Writer(std::string dir, std::string provenance)
-        : dir_(std::move(dir)), provenance_(std::move(provenance)) {}
+    Writer(std::string dir, std::string provenance, const std::atomic<bool>* stop)
+        : dir_(std::move(dir)), provenance_(std::move(provenance)), stop_(stop) {}
 
     // A heat map of `values` over a projection; arrows from `vectors` when given.
     void map(const std::string& name, const FieldSet& p, const std::string& plane,
@@ -59,29 +60,40 @@ class Writer {
         m.min = min;
         m.max = max;
         const std::string path = path_in(dir_, name);
+        check_stop();
         m.write_png(path, provenance_);
         out_.files.push_back(path);
     }
 
     void chart(const std::string& name, plot::Chart c) {
         const std::string path = path_in(dir_, name);
+        check_stop();
         c.write_png(path, 800, 560, provenance_);
         out_.files.push_back(path);
     }
 
     void note(std::string n) { out_.notes.push_back(std::move(n)); }
-    FiguresWritten done() { return std::move(out_); }
+    FiguresWritten done() {
+        check_stop();
+        return std::move(out_);
+    }
 
   private:
+    // Before each figure, and after the last: a signal while drawing is noticed.
+    void check_stop() const {
+        if (stop_ != nullptr && stop_->load()) throw Interrupted();
+    }
+
     std::string dir_, provenance_;
+    const std::atomic<bool>* stop_;
     FiguresWritten out_;
 };
 
 }  // namespace
 
 FiguresWritten write_field_figures(const FieldsFile& f, const std::string& dir,
-                                   const std::string& provenance) {
-    Writer w(dir, provenance);
+                                   const std::string& provenance, const std::atomic<bool>* stop) {
+    Writer w(dir, provenance, stop);
     const bool volume = f.kind == WeightKind::solid_volume;
     const std::string occupancy_words = volume ? "Solid volume" : "Occupancy";
     const std::string small =
@@ -127,8 +139,9 @@ FiguresWritten write_field_figures(const FieldsFile& f, const std::string& dir,
 }
 
 FiguresWritten write_difference_figures(const Comparison& c, const std::string& dir,
-                                        const std::string& provenance) {
-    Writer w(dir, provenance);
+                                        const std::string& provenance,
+                                        const std::atomic<bool>* stop) {
+    Writer w(dir, provenance, stop);
     for (const auto& [plane, p] : c.difference.projections) {
         const std::string where = ", " + plane_words(plane, "projected");
         w.map("diff_occupancy_" + plane + ".png", p, plane, p.occupancy, "Occupancy, B - A" + where,

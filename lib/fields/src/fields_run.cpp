@@ -12,6 +12,7 @@
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/hdf5/file.hpp"
 #include "peptkit/core/interrupt.hpp"
+#include "peptkit/core/output_group.hpp"
 #include "peptkit/fields/bin_paths.hpp"
 #include "peptkit/fields/derive_fields.hpp"
 #include "peptkit/fields/field_figures.hpp"
@@ -111,8 +112,8 @@ std::size_t small_species(const std::vector<std::string>& names, const std::stri
             if (names[s] == small) return s;
         std::string known;
         for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-        throw ParameterError("--small " + small + ": no such species (the species are " + known +
-                             ")");
+        throw ParameterError("the small species '" + small + "' is none of the species (they are " +
+                             known + ")");
     }
     std::size_t best = 0;
     double best_d = std::numeric_limits<double>::infinity();
@@ -267,24 +268,23 @@ Gathered gather_snapshots(const FieldsRunOptions& o, FieldsRunSummary& summary,
 
 }  // namespace
 
-FieldsRunSummary run_fields(const FieldsRunOptions& o,
+FieldsRunSummary run_fields(const FieldsRunOptions& o, OutputGroup& outputs,
                             const std::function<void(const std::string&)>& progress,
                             const std::atomic<bool>* stop) {
-    if (o.output.empty()) throw ParameterError("-o: the output file is needed");
+    if (o.output.empty()) throw ParameterError("output: the output file is needed");
     if (!(o.cell > 0.0) || !std::isfinite(o.cell))
-        throw ParameterError("--cell " + number(o.cell) + ": the cell size must be > 0 mm");
+        throw ParameterError("cell size " + number(o.cell) + " mm: must be > 0 mm");
     const bool tracers = !o.inputs.empty() || !o.species.empty();
     if (tracers && !o.snapshots.empty())
         throw ParameterError(
-            "--snapshots: give either tracer inputs (INPUT, --species) or snapshots, not both "
-            "(run pept-fields twice and compare the files)");
+            "give either tracer inputs (inputs, species) or snapshots, not both (compare the "
+            "fields of each instead)");
     if (!tracers && o.snapshots.empty())
         throw ParameterError(
-            "no input: give locations or tracks (INPUT, --species NAME=FILE) "
-            "or --snapshots FILE");
+            "no input: give tracer inputs (locations or tracks: inputs, species) or snapshots");
     if (o.lacey_particles != 0.0 && !(o.lacey_particles > 1.0))
-        throw ParameterError("--lacey-particles " + number(o.lacey_particles) +
-                             ": the particles per cell must be > 1");
+        throw ParameterError("particles per cell for the Lacey index " + number(o.lacey_particles) +
+                             ": must be > 1");
 
     FieldsRunSummary summary;
     Gathered g = tracers ? gather_tracers(o, summary, progress, stop)
@@ -316,14 +316,14 @@ FieldsRunSummary run_fields(const FieldsRunOptions& o,
             f.indices.lacey = m.lacey;
             f.indices.lacey_particles_per_sample = n;
         } else if (n == 0.0 && !tracers) {
-            summary.notes.push_back(
-                "no Lacey index: the cells hold " + number(g.particles_per_cell) +
-                " particles on average, too few for a mixture's sample; use larger cells or "
-                "state the particles per cell with --lacey-particles N");
+            summary.lacey_missing = "no Lacey index: the cells hold " +
+                                    number(g.particles_per_cell) +
+                                    " particles on average, too few for a mixture's sample; use "
+                                    "larger cells or state the particles per cell";
         } else if (n == 0.0) {
-            summary.notes.push_back(
+            summary.lacey_missing =
                 "no Lacey index: it needs the particles per cell, which a tracer cannot tell; "
-                "give --lacey-particles N");
+                "state the particles per cell";
         }
     }
     if (f.fields.outside_fraction > 0.0)
@@ -332,18 +332,26 @@ FieldsRunSummary run_fields(const FieldsRunOptions& o,
                                 " fell outside the grid (not in any cell)");
     check_stop(stop);
 
-    say(progress, "writing " + o.output);
-    write_fields_file(o.output, f);
-    summary.files.push_back(o.output);
-    const std::string xdmf = xdmf_path_for(o.output);
-    write_xdmf(xdmf, o.output, f.fields);
-    summary.files.push_back(xdmf);
-    if (!o.png_dir.empty()) {
-        say(progress, "drawing the figures into " + o.png_dir);
-        FiguresWritten w = write_field_figures(f, o.png_dir, o.provenance);
-        summary.files.insert(summary.files.end(), w.files.begin(), w.files.end());
-        summary.notes.insert(summary.notes.end(), w.notes.begin(), w.notes.end());
-    }
+    // Staged: nothing appears under these names until the caller commits `outputs`.
+    outputs.write([&] {
+        say(progress, "writing " + o.output);
+        const std::string h5 = outputs.stage(o.output);
+        write_fields_file(h5, f);
+        summary.files.push_back(o.output);
+        check_stop(stop);
+        const std::string xdmf = xdmf_path_for(o.output);
+        write_xdmf(outputs.stage(xdmf), h5, f.fields);
+        summary.files.push_back(xdmf);
+        if (!o.png_dir.empty()) {
+            say(progress, "drawing the figures into " + o.png_dir);
+            FiguresWritten w =
+                write_field_figures(f, outputs.stage_folder(o.png_dir), o.provenance, stop);
+            for (const std::string& file : w.files)
+                summary.files.push_back(outputs.final_text(file));
+            summary.notes.insert(summary.notes.end(), w.notes.begin(), w.notes.end());
+        }
+    });
+    check_stop(stop);
     return summary;
 }
 

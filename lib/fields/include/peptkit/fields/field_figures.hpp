@@ -14,6 +14,7 @@
 // Every figure gets its provenance text beside it (PATH's .provenance.txt).
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -29,12 +30,16 @@ struct FiguresWritten {
 };
 
 // Writes the figures of `f` into the folder `dir` (which must exist). Throws OutputError when a
-// file cannot be written.
+// file cannot be written; `stop`, when set, ends the drawing with Interrupted (core's
+// interrupt.hpp) before the next figure. Each figure is written atomically; to have all of them
+// or none, write them into a staging folder (core's output_group.hpp).
 FiguresWritten write_field_figures(const FieldsFile& f, const std::string& dir,
-                                   const std::string& provenance);
+                                   const std::string& provenance,
+                                   const std::atomic<bool>* stop = nullptr);
 
 // The difference maps of a comparison's projections, into `dir`.
 FiguresWritten write_difference_figures(const Comparison& c, const std::string& dir,
-                                        const std::string& provenance);
+                                        const std::string& provenance,
+                                        const std::atomic<bool>* stop = nullptr);
 
 }  // namespace peptkit::fields

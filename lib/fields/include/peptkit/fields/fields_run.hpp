@@ -16,6 +16,11 @@
 // files, snapshots), the one of the smallest diameter; otherwise the first given. With two
 // species the Lacey index needs n, the particles per cell: `lacey_particles`, or, for
 // snapshots, the mean number of particles in the cells with solid (stated in the file).
+//
+// The outputs (OUT.h5, OUT.xdmf and the figures) are written staged into an OutputGroup
+// (core's output_group.hpp): they appear together when the caller commits the group, after its
+// last look at the stop flag, or not at all. Messages name parameters by their names here
+// (cell size, output, inputs, species, snapshots); a program adds its flags.
 #pragma once
 
 #include <atomic>
@@ -25,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "peptkit/core/output_group.hpp"
 #include "peptkit/fields/field_inputs.hpp"
 #include "peptkit/fields/fields_file.hpp"
 #include "peptkit/fields/grid.hpp"
@@ -53,15 +59,21 @@ struct FieldsRunSummary {
     std::size_t frames = 0;                 // snapshots
     std::size_t particles = 0;              // in the last frame
     FieldsFile result;                      // what was written
-    std::vector<std::string> files;         // everything written
+    std::vector<std::string> files;         // everything written (final names, staged)
     std::vector<std::string> notes;         // what the user should know
+    // Why two species have no Lacey index ("" when they have one, or there are not two): the
+    // text ends asking the user to state the particles per cell (lacey_particles), which a
+    // program names its own way (a flag).
+    std::string lacey_missing;
 };
 
-// Throws ParameterError for bad options (naming them), InputError for bad inputs, OutputError
-// when a file cannot be written; nothing is left behind then. `progress` gets a line per stage
-// (may be empty); `stop`, when set, ends the run with Interrupted (core's interrupt.hpp)
-// between stages and frames.
-FieldsRunSummary run_fields(const FieldsRunOptions& options,
+// Writes the outputs into `outputs`, staged; the caller commits them. Throws ParameterError for
+// bad options (naming them), InputError for bad inputs, OutputError when a file cannot be
+// written (naming its final path). `progress` gets a line per stage (may be empty); `stop`,
+// when set, ends the run with Interrupted (core's interrupt.hpp) between stages, frames and
+// figures. On any throw the group holds no complete set: discarding it (its destructor) leaves
+// nothing.
+FieldsRunSummary run_fields(const FieldsRunOptions& options, OutputGroup& outputs,
                             const std::function<void(const std::string&)>& progress = {},
                             const std::atomic<bool>* stop = nullptr);
 
