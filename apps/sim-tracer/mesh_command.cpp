@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "peptkit/core/provenance.hpp"
 #include "peptkit/core/same_file.hpp"
 #include "peptkit/sim/drum_mesh.hpp"
 #include "peptkit/sim/scenario.hpp"
@@ -28,9 +29,16 @@ CLI::App* add_mesh_command(CLI::App& app, MeshCommand& c) {
 
 void run_mesh(const MeshCommand& c) {
     const sim::Scenario s = sim::read_scenario(c.scenario);
-    refuse_outputs_over_inputs({c.scenario}, {c.output});
+    // The STL and the provenance file beside it (OUT.provenance.txt).
+    refuse_outputs_over_inputs({c.scenario}, {c.output, provenance_path_for(c.output)});
     const sim::TriangleMesh mesh = sim::drum_mesh(s.drum, c.circle_segments);
-    sim::write_stl(c.output, mesh, c.ascii ? sim::StlEncoding::ascii : sim::StlEncoding::binary);
+    const std::string provenance =
+        provenance_text("sim-tracer mesh", {c.scenario},
+                        {{"circle segments", std::to_string(c.circle_segments)},
+                         {"encoding", c.ascii ? "ASCII" : "binary (single precision)"},
+                         {"units", "m, normals out of the free space"}});
+    sim::write_stl(c.output, mesh, c.ascii ? sim::StlEncoding::ascii : sim::StlEncoding::binary,
+                   provenance);
     std::fprintf(stderr, "sim-tracer mesh: %zu triangles written to %s\n", mesh.triangles().size(),
                  c.output.c_str());
 }

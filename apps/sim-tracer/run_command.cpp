@@ -7,6 +7,10 @@
 #include "peptkit/app/run_report.hpp"
 #include "peptkit/app/stop_signals.hpp"
 #include "peptkit/app/threads_option.hpp"
+#include "peptkit/core/error.hpp"
+#include "peptkit/core/interrupt.hpp"
+#include "peptkit/core/number_format.hpp"
+#include "peptkit/core/provenance.hpp"
 #include "peptkit/core/same_file.hpp"
 #include "peptkit/sim/checkpoint.hpp"
 #include "peptkit/sim/run.hpp"
@@ -58,8 +62,24 @@ void run_run(RunCommand& c) {
     // A resumed run is the checkpoint's scenario, with the overrides it was started with.
     sim::Scenario scenario =
         c.resume.empty() ? sim::read_scenario(c.scenario) : sim::checkpoint_scenario(c.resume);
-    if (c.seed) scenario.run.seed = *c.seed;
-    if (c.duration_s) scenario.run.duration = *c.duration_s;
+    // What the file records of its making: the overrides beside what the scenario said (the
+    // scenario as run is recorded whole in the file too).
+    std::vector<std::pair<std::string, std::string>> settings;
+    if (c.seed) {
+        settings.emplace_back("seed", std::to_string(*c.seed) + " (--seed; the scenario has " +
+                                          std::to_string(scenario.run.seed) + ")");
+        scenario.run.seed = *c.seed;
+    }
+    if (c.duration_s) {
+        // Seconds in the shortest form that reads back the same, as the scenario writes them.
+        std::string given, had;
+        append_number(given, *c.duration_s);
+        append_number(had, scenario.run.duration);
+        settings.emplace_back("duration",
+                              given + " s (--duration; the scenario has " + had + " s)");
+        scenario.run.duration = *c.duration_s;
+    }
+    if (!c.resume.empty()) settings.emplace_back("resumed from", c.resume);
     sim::validate(scenario, c.resume.empty() ? c.scenario : c.resume);
     if (c.print) {
         std::fputs(sim::to_toml(scenario).c_str(), stdout);
@@ -72,6 +92,9 @@ void run_run(RunCommand& c) {
     for (const std::string& in : {c.scenario, c.resume}) {
         if (!in.empty()) inputs.push_back(in);
     }
+    settings.insert(
+        settings.begin(),
+        {"scenario", "as run in /parameters/scenario (the file's text in scenario_text)"});
     refuse_outputs_over_inputs(inputs, outputs);
     // The checkpoint may be the one resumed (read whole at the start, then replaced).
     if (!c.checkpoint.empty() && !c.scenario.empty()) {
@@ -90,6 +113,7 @@ void run_run(RunCommand& c) {
         options.resume = c.resume;
         options.stop = stop.flag();
         options.progress = !c.quiet;
+        options.provenance = provenance_text("sim-tracer run", inputs, settings);
         const sim::RunSummary sum = sim::run_scenario(scenario, options);
         report.summary(
             "%lld particles, %lld steps (%.2f M particle-steps/s); %lld tracer records, "
@@ -105,7 +129,25 @@ void run_run(RunCommand& c) {
         l.seed = scenario.run.seed;
         l.threads = c.threads;
         l.quiet = c.quiet;
-        run_lors(l);
+        // The simulation's file is complete and stays: the LORs are remade from it at any time
+        // with `sim-tracer lors SIM.h5 -o LORS` (a DEM run may have taken hours).
+        const std::string kept = c.output +
+                                 " is complete and kept; make the LOR file from it with "
+                                 "`sim-tracer lors " +
+                                 c.output + " -o " + c.lors + "`";
+        try {
+            run_lors(l);
+        } catch (const Interrupted&) {
+            std::fprintf(stderr, "sim-tracer run: the LOR file was not written; %s\n",
+                         kept.c_str());
+            throw;
+        } catch (const app::UsageError&) {
+            std::fprintf(stderr, "sim-tracer run: the LOR file was not written; %s\n",
+                         kept.c_str());
+            throw;
+        } catch (const std::exception& e) {
+            throw OutputError(std::string(e.what()) + " (" + kept + ")");
+        }
     }
 }
 

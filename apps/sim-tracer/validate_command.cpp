@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "peptkit/app/stop_signals.hpp"
 #include "peptkit/app/threads_option.hpp"
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/output_group.hpp"
 #include "peptkit/core/write_text_file.hpp"
 #include "peptkit/sim/validation.hpp"
 #include "peptkit/sim_figures/validation_charts.hpp"
@@ -29,18 +31,32 @@ void run_validate(const ValidateCommand& c) {
     app::use_threads(c.threads);
     if (!c.png.empty() && !std::filesystem::is_directory(c.png))
         throw OutputError(c.png + ": not a folder (--png takes the folder of the figures)");
+    // The cases take a second or two and poll no flag: a signal is noticed when they are done,
+    // before anything is written.
+    const app::StopSignals stop;
     const sim::DemValidation v = sim::run_dem_validation();
+    stop.throw_if_stopped();
     const std::string table = sim::dem_validation_table(v);
     std::fputs(table.c_str(), stdout);
     const std::string provenance = sim::dem_validation_provenance();
-    // In the table's file as a Markdown comment (not shown where the table is rendered).
-    if (!c.table.empty())
-        write_text_file(c.table, table + "\n<!-- provenance\n" + provenance + "-->\n");
-    if (!c.png.empty()) {
-        for (const sim::NamedChart& f : sim::validation_charts(v))
-            f.chart.write_png((std::filesystem::path(c.png) / f.file).string(), 800, 560,
-                              provenance);
-    }
+    // The table's file and the figures appear together, or none of them.
+    OutputGroup outputs;
+    outputs.write([&] {
+        // In the table's file as a Markdown comment (not shown where the table is rendered).
+        if (!c.table.empty())
+            write_text_file(outputs.stage(c.table),
+                            table + "\n<!-- provenance\n" + provenance + "-->\n");
+        if (!c.png.empty()) {
+            const std::string dir = outputs.stage_folder(c.png);
+            for (const sim::NamedChart& f : sim::validation_charts(v)) {
+                stop.throw_if_stopped();
+                f.chart.write_png((std::filesystem::path(dir) / f.file).string(), 800, 560,
+                                  provenance);
+            }
+        }
+    });
+    stop.throw_if_stopped();
+    outputs.commit();
 }
 
 }  // namespace peptkit::sim_tracer

@@ -45,10 +45,13 @@ void H5mdFile::add_particles(const std::string& name, const H5mdParticles& p) {
 
 void H5mdFile::set_parameters(const std::vector<std::string>& species_names,
                               const std::vector<double>& species_diameter_m,
-                              const std::string& scenario) {
+                              const std::string& scenario, const std::string& scenario_text,
+                              const std::string& provenance) {
     h5::File& f = out_.file();
     h5::Group parameters = f.create_group("/parameters");
     parameters.set_attribute("scenario", scenario);
+    if (!scenario_text.empty()) parameters.set_attribute("scenario_text", scenario_text);
+    if (!provenance.empty()) parameters.set_attribute("provenance", provenance);
     parameters.close();
     h5::Dataset::write_strings(f, "/parameters/species_name", species_names).close();
     std::vector<double> mm;

@@ -70,7 +70,9 @@ class RunRecorder {
             names.push_back(sp.name);
             diameters.push_back(sp.diameter);
         }
-        file_.set_parameters(names, diameters, s.source_text.empty() ? to_toml(s) : s.source_text);
+        // The scenario as run (overrides applied, every default filled in), the file's own text
+        // and what made the file.
+        file_.set_parameters(names, diameters, to_toml(s), s.source_text, options.provenance);
     }
 
     void tracers(const Simulation& sim, std::int64_t step, double t) {

@@ -13,6 +13,7 @@
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "peptkit/core/provenance.hpp"
 #include "peptkit/core/text_output.hpp"
 
 namespace peptkit::sim {
@@ -252,7 +253,9 @@ TriangleMesh read_stl(const std::string& path) {
     return parse_stl(all.str(), path);
 }
 
-void write_stl(const std::string& path, const TriangleMesh& mesh, StlEncoding encoding) {
+void write_stl(const std::string& path, const TriangleMesh& mesh, StlEncoding encoding,
+               const std::string& provenance) {
+    ProvenanceFile side(path, provenance);
     TextOutput out(path);
     std::string& b = out.buffer();
     if (encoding == StlEncoding::binary) {
@@ -298,7 +301,14 @@ void write_stl(const std::string& path, const TriangleMesh& mesh, StlEncoding en
         }
         b.append("endsolid peptkit\n");
     }
-    out.commit();
+    // The side file first: if the mesh then fails to move into place, it is withdrawn.
+    side.commit();
+    try {
+        out.commit();
+    } catch (...) {
+        side.withdraw();
+        throw;
+    }
 }
 
 }  // namespace peptkit::sim

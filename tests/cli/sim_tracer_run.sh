@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# End-to-end tests of `sim-tracer run` and `sim-tracer mesh`: the H5MD layout of FORMATS.md, the
+# End-to-end tests of `sim-tracer run` and `sim-tracer mesh`: the H5MD layout of docs/formats.md,
+# the scenario as run and the provenance recorded (--seed and --duration overrides), the
 # run -> lors -> pept-locate -> score chain, --print read back, determinism across thread counts,
 # an interrupted run resumed from its checkpoint giving the same file, the drum as an STL mesh
 # run like the analytic one, and bad scenarios (a message naming the file and the key, exit 1,
-# nothing left behind).
+# nothing left behind); the mesh's provenance beside it.
 #   tests/cli/sim_tracer_run.sh BIN_DIR SOURCE_DIR SHARED_DATA_DIR
 set -u
 bin=$1/sim-tracer
@@ -79,6 +80,25 @@ else
     fail "--print: $(head -c 300 "$w/log")"
 fi
 
+# The file records the scenario as run (the overrides of --seed and --duration applied), the
+# scenario file's own text, and what made it (program, input, the overrides).
+"$bin" run "$w/tiny.toml" -o "$w/over.h5" --seed 7 --duration 0.1 --threads 1 --quiet 2>"$w/log"
+h5dump -a /parameters/scenario "$w/over.h5" >"$w/as_run" 2>&1
+h5dump -a /parameters/scenario_text "$w/over.h5" >"$w/text" 2>&1
+h5dump -a /parameters/provenance "$w/over.h5" >"$w/prov" 2>&1
+last_t=$(h5dump -d /particles/tracers/position/time "$w/over.h5" 2>/dev/null | tr -s ' ,' '\n\n' |
+    grep -E '^[0-9.]+$' | tail -1)
+if grep -q 'seed = 7' "$w/as_run" && grep -q 'duration = 0.1' "$w/as_run" &&
+   grep -q 'seed = 1' "$w/text" && grep -q 'duration = 0.2' "$w/text" &&
+   grep -q "program: sim-tracer run (peptkit " "$w/prov" && grep -qF "input: $w/tiny.toml" "$w/prov" &&
+   grep -q "seed: 7 (--seed; the scenario has 1)" "$w/prov" &&
+   grep -q "duration: 0.1 s (--duration; the scenario has 0.2 s)" "$w/prov" &&
+   awk -v t="$last_t" 'BEGIN { exit !(t == 100) }'; then
+    pass "--seed 7 --duration 0.1: recorded as run (seed 7, 0.1 s, data to $last_t ms), the file's text and the provenance beside"
+else
+    fail "overrides: last time $last_t; $(grep -E 'seed|duration' "$w/as_run" "$w/text" | head -6); $(head -c 400 "$w/prov")"
+fi
+
 # An interrupted run leaves no output but a checkpoint; resumed, it writes the same file.
 sed 's/^duration = .*/duration = 0.6/' "$w/tiny.toml" > "$w/long.toml"
 "$bin" run "$w/long.toml" -o "$w/whole.h5" --threads 2 --quiet 2>"$w/log"
@@ -97,8 +117,13 @@ if [ $rc -eq 0 ]; then
     pass "resume: the run ended before the signal (machine fast): nothing to resume"
 elif [ $rc -eq 130 ] && [ ! -e "$w/cut.h5" ] && [ -s "$w/ck.h5" ]; then
     if "$bin" run --resume "$w/ck.h5" -o "$w/cut.h5" --checkpoint "$w/ck.h5" --threads 2 --quiet \
-            2>"$w/log" && h5diff "$w/whole.h5" "$w/cut.h5" >"$w/diff" 2>&1; then
-        pass "SIGINT: exit 130, a checkpoint and no output; resumed, the same data as a whole run"
+            2>"$w/log" &&
+            h5diff --exclude-attribute /parameters "$w/whole.h5" "$w/cut.h5" >"$w/diff" 2>&1 &&
+            cmp -s <(h5dump -a /parameters/scenario "$w/whole.h5") \
+                   <(h5dump -a /parameters/scenario "$w/cut.h5" | sed "s|$w/cut.h5|$w/whole.h5|") &&
+            h5dump -a /parameters/provenance "$w/cut.h5" | grep -qF "resumed from: $w/ck.h5"; then
+        # (The provenance differs: the resumed file names its checkpoint.)
+        pass "SIGINT: exit 130, a checkpoint and no output; resumed, the same data and scenario as a whole run"
     else
         fail "resume: $(head -c 300 "$w/log") $(head -c 300 "$w/diff")"
     fi
@@ -112,6 +137,15 @@ if "$bin" mesh "$w/hex.toml" -o "$w/hex.stl" 2>"$w/log" && [ "$(stat -c %s "$w/h
     pass "mesh: a hexagonal drum as 24 triangles (12 on the sides, two caps of 6)"
 else
     fail "mesh: $(head -c 300 "$w/log") $(stat -c %s "$w/hex.stl" 2>/dev/null)"
+fi
+# What made it, beside it (STL has no place for it).
+if grep -q "^program: sim-tracer mesh (peptkit " "$w/hex.provenance.txt" 2>/dev/null &&
+   grep -qF "input: $w/hex.toml" "$w/hex.provenance.txt" &&
+   grep -q "^circle segments: 128$" "$w/hex.provenance.txt" &&
+   grep -q "^encoding: binary" "$w/hex.provenance.txt"; then
+    pass "mesh: its provenance in hex.provenance.txt"
+else
+    fail "mesh provenance: $(cat "$w/hex.provenance.txt" 2>&1 | head -c 300)"
 fi
 awk '/^shape = "polygon"/ { print "shape = \"mesh\""; print "file = \"hex.stl\""; skip = 4; next }
      skip > 0 && /^(n|circumradius|width|angle) =/ { skip--; next } { print }' "$w/hex.toml" > "$w/hexmesh.toml"

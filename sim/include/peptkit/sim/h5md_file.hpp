@@ -7,7 +7,10 @@
 //   /particles/NAME/species, diameter (mm), id     time-independent, one value per particle
 //   /particles/NAME/position, velocity, ...        time series (h5md_series.hpp)
 //   /observables/NAME                              time series
-//   /parameters/species_name, species_diameter (mm); attribute scenario (the scenario's text)
+//   /parameters/species_name, species_diameter (mm); attributes scenario (the scenario as run,
+//                               every default filled in), scenario_text (the scenario file's
+//                               text, when there is one) and provenance (program, version,
+//                               inputs and settings; core's provenance.hpp), when given
 //
 // Quantities are given in SI and written in mm, ms and mm/ms (units.hpp).
 #pragma once
@@ -37,8 +40,10 @@ class H5mdFile {
     H5mdFile(const std::string& final_path, const std::string& author);
 
     void add_particles(const std::string& name, const H5mdParticles& particles);
+    // `scenario_text` and `provenance` are written when not empty.
     void set_parameters(const std::vector<std::string>& species_names,
-                        const std::vector<double>& species_diameter_m, const std::string& scenario);
+                        const std::vector<double>& species_diameter_m, const std::string& scenario,
+                        const std::string& scenario_text = {}, const std::string& provenance = {});
     // A time series in the group `path` ("/particles/tracers/position", "/observables/...").
     H5mdSeries& add_series(const std::string& path, const std::vector<hsize_t>& row_shape,
                            const std::string& unit, double scale, hsize_t chunk_rows = 256);

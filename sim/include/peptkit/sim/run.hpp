@@ -1,6 +1,8 @@
 // `sim-tracer run`: a scenario from the start of settling to the end of its duration, recorded
-// in H5MD (FORMATS.md, "Simulation output"; h5md_file.hpp), written in chunks as it goes and
-// committed atomically at the end.
+// in H5MD (docs/formats.md, "Simulation output"; h5md_file.hpp), written in chunks as it goes
+// and committed atomically at the end. /parameters records the scenario as run (to_toml: the
+// overrides of the command line applied, every default filled in), the scenario file's text and
+// the caller's provenance text.
 //
 // Records, at time 0 and every interval after it (intervals rounded to whole steps):
 //   tracers    /particles/tracers/{position,velocity}  every output.tracer_interval, lab frame
@@ -27,6 +29,7 @@ struct RunOptions {
     const std::atomic<bool>* stop = nullptr;
     bool progress = false;  // a progress line on stderr (if it is a terminal)
     std::string author = "peptkit";
+    std::string provenance;  // what made the run (core's provenance.hpp); "" : none recorded
     // Called after every block of steps (a few hundred at most), before the stop flag is read.
     std::function<void(std::int64_t step, std::int64_t total_steps)> after_block;
 };

@@ -43,9 +43,11 @@ TriangleMesh parse_stl(std::string_view bytes, const std::string& path);
 // Writes the mesh atomically (a temporary name renamed when complete). Binary: single-precision
 // coordinates as the format has them (a mesh in doubles reads back rounded to floats) and a
 // header beginning "peptkit", not "solid". ASCII: coordinates in the shortest form that reads
-// back to the same double. Throws OutputError if it cannot write, ParameterError for a
-// coordinate beyond the float range (binary).
+// back to the same double. A provenance text, when given, goes into a file beside it
+// (PATH.provenance.txt for PATH.stl: STL has no place for it; core's provenance.hpp), written and
+// renamed with it. Throws OutputError if it cannot write, ParameterError for a coordinate beyond
+// the float range (binary).
 void write_stl(const std::string& path, const TriangleMesh& mesh,
-               StlEncoding encoding = StlEncoding::binary);
+               StlEncoding encoding = StlEncoding::binary, const std::string& provenance = {});
 
 }  // namespace peptkit::sim
