@@ -199,4 +199,13 @@ interrupted TERM 143
 interrupted HUP 129
 interrupted INT 130 h5
 
+# --- a huge sample size: refused with its bound (it was std::bad_alloc) -------------------------
+expect_error "--sample-size 1e11" "sample size must be at most 1000000 LORs (got 100000000000)" \
+    "$good" --sample-size 100000000000
+expect_error "--sample-size 2^64 - 1" \
+    "sample size must be at most 1000000 LORs (got 18446744073709551615)" "$good" \
+    --sample-size 18446744073709551615
+expect_error "--sample-size 1000001" "sample size must be at most 1000000 LORs" "$good" \
+    --sample-size 1000001
+
 finish

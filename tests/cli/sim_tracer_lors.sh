@@ -322,6 +322,11 @@ expect_error "a track spanning 1e300 ms" "endless.csv: the track spans more than
 if "$bin" lors "$w/endless.csv" -o "$w/endless_lors.csv" --duration 0.1 --quiet 2>"$w/log"; then
     pass "... with --duration 0.1 its first 0.1 s are simulated"
 else fail "--duration 0.1 on a long track: $(cat "$w/log")"; fi
+# An explicit duration has the same bound: --duration 1e300 would write until the disk fills.
+expect_error "--duration 1e300" "duration must be at most 24 h (86400 s), got 1e+300 s" \
+    "$w/endless.csv" --duration 1e300
+expect_error "--duration of a day and a second" "duration must be at most 24 h" \
+    "$2/data-samples/track_circle.csv" --duration 86401
 
 # A track far to the side of the heads (x = 5000 mm) lies between their planes but out of view:
 # it is warned about (the check looked at z only).

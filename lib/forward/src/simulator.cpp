@@ -26,6 +26,13 @@ void SimulationOptions::validate() const {
     if (duration_ms && !(*duration_ms > 0.0)) {
         throw ParameterError("duration must be > 0, got " + format_g(*duration_ms, 10) + " ms");
     }
+    // The bound a track's span has without a duration: a duration of 1e300 s would be simulated
+    // until the disk fills.
+    if (duration_ms && !(*duration_ms <= max_span_ms)) {
+        throw ParameterError("duration must be at most " + format_g(max_span_ms / 3.6e6) + " h (" +
+                             format_g(max_span_ms / 1e3, 10) + " s), got " +
+                             format_g(*duration_ms / 1e3, 10) + " s");
+    }
     if (read_samples == 0) throw ParameterError("read_samples must be > 0");
 }
 

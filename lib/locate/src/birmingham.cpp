@@ -14,12 +14,23 @@
 
 namespace peptkit {
 
+// The largest sample: a million LORs (ten seconds of a strong source). Its scratch is about
+// 200 bytes a LOR per thread, and the reader's two buffers hold two samples each: 200 MB a
+// thread and 220 MB. A larger one (1e11, 2^64 - 1) would fail to allocate, or take the
+// machine's memory, instead of being refused with a reason.
+constexpr std::size_t kMaxSampleSize = 1'000'000;
+
 // The parameters are named as the documentation names them; counts are written exactly,
 // fopt by format_g.
 void BirminghamOptions::validate() const {
     if (sample_size < 2) {
         throw ParameterError("sample size must be at least 2 (got " + std::to_string(sample_size) +
                              ")");
+    }
+    if (sample_size > kMaxSampleSize) {
+        throw ParameterError("sample size must be at most " + std::to_string(kMaxSampleSize) +
+                             " LORs (got " + std::to_string(sample_size) +
+                             "): a sample's scratch takes about 200 bytes a LOR per thread");
     }
     if (!(fopt > 0.0 && fopt <= 1.0)) {
         throw ParameterError("fopt must be in (0, 1] (got " + format_g(fopt) + ")");

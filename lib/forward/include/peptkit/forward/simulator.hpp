@@ -29,7 +29,8 @@ struct SimulationOptions {
     double chunk_ms = 20.0;             // changes the random numbers, like the seed
     std::optional<double> duration_ms;  // simulate at most this long from the first sample
     // Without a duration, a track longer than this (24 h) is refused rather than simulated until
-    // the disk fills (a time in seconds read as ms, a corrupt time).
+    // the disk fills (a time in seconds read as ms, a corrupt time); a longer duration is refused
+    // by validate().
     double max_span_ms = 24 * 3.6e6;
     Placement placement;
     std::size_t batch_chunks = 0;        // chunks per parallel batch (0: 8 per thread)

@@ -45,8 +45,9 @@ struct BirminghamOptions {
     std::size_t overlap = 0;        // LORs shared by consecutive samples
     double fopt = 0.5;              // fraction of a sample's LORs kept in the end
 
-    // Throws ParameterError: sample_size >= 2, 0 < fopt <= 1, overlap < sample_size and at
-    // least 2 LORs kept (floor(fopt * sample_size) >= 2).
+    // Throws ParameterError: 2 <= sample_size <= 1,000,000 (a sample's scratch memory is about
+    // 200 bytes a LOR per thread), 0 < fopt <= 1, overlap < sample_size and at least 2 LORs
+    // kept (floor(fopt * sample_size) >= 2).
     void validate() const;
     std::size_t step() const { return sample_size - overlap; }
 };
