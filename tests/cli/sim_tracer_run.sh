@@ -131,6 +131,24 @@ else
     fail "SIGINT: exit $rc, output $(ls "$w" | tr '\n' ' ') $(head -c 300 "$w/log")"
 fi
 
+# A signal while --lors makes the LORs: the simulation's file is complete and kept (and the
+# message says how to make the LORs from it); no LOR file, truth or temporary file is left.
+"$bin" run "$w/long.toml" -o "$w/kept.h5" --lors "$w/kept_lors.csv" --activity 30 --threads 2 \
+    --quiet 2>"$w/log" &
+pid=$!
+for _ in $(seq 30000); do [ -e "$w/kept.h5" ] && break; sleep 0.002; done
+kill -INT $pid
+wait $pid
+rc=$?
+if [ $rc -eq 0 ]; then
+    pass "--lors, SIGINT: the run ended before the signal (machine fast)"
+elif [ $rc -eq 130 ] && grep -qF "$w/kept.h5 is complete and kept" "$w/log" &&
+     h5diff "$w/whole.h5" "$w/kept.h5" >/dev/null 2>&1 && ! ls "$w"/kept_lors* >/dev/null 2>&1; then
+    pass "--lors, SIGINT while the LORs are made: exit 130, SIM.h5 kept whole, no LOR file"
+else
+    fail "--lors, SIGINT: exit $rc, $(ls "$w" | grep kept | tr '\n' ' '); $(head -c 300 "$w/log")"
+fi
+
 # The drum as an STL mesh: written, read back, and run like the analytic drum.
 sed 's/^shape = "circle"/shape = "polygon"\nn = 6/' "$w/tiny.toml" > "$w/hex.toml"
 if "$bin" mesh "$w/hex.toml" -o "$w/hex.stl" 2>"$w/log" && [ "$(stat -c %s "$w/hex.stl")" -eq $((84 + 50 * 24)) ]; then
