@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/lor_formats.hpp"
 #include "peptkit/core/lor_reader.hpp"
 #include "peptkit/core/text_lines.hpp"
 #include "temp_dir.hpp"
@@ -157,8 +158,62 @@ TEST(CsvReader, ColumnsByTheHeadersNames) {
     EXPECT_NE(csv_error("t,x1,y1,z1,x2,y2,z2,e\n1,2,3,4,5,6,7,8\n").find("mem.csv:1: the header"),
               std::string::npos);
     EXPECT_NE(csv_error("Parallel screens export\nSeparation= 712\n1 2 3 4 5\n")
-                  .find("this looks like a parallel-screens export (format screens)"),
+                  .find("this looks like a parallel-screens export (format 'screens')"),
               std::string::npos);
+}
+
+// A parallel-screens export read as CSV: its header is free text whose first line says nothing
+// of screens, with "Separation=" further down. The CSV reader recognises it as the format table
+// does (looks_like_screens_export) and says so, naming the header line and no program option;
+// a bad header of anything else gets no such hint.
+TEST(CsvReader, AScreensExportReadAsCsvIsNamed) {
+    const std::string hint = ": this looks like a parallel-screens export (format 'screens')";
+    const std::string export_text =
+        "University of Birmingham Positron Imaging Centre\n"
+        "\n"
+        "This is a sample of an experiment. Each row represents [t, x1, y1, x2, y2]\n"
+        "Separation=   712\n"
+        "f(opt) :  0.050      Displacement parameters :    300,   400,  1500\n"
+        "0.9 279.7 134.5 198.2 114.5\n"
+        "1.2 280.0 133.0 197.0 115.0\n";
+    const std::string m = csv_error(export_text);
+    EXPECT_EQ(m.rfind("mem.csv:1: the header line names the columns 'university,of,birmingham", 0),
+              0u)
+        << m;
+    EXPECT_EQ(m.substr(m.size() - hint.size()), hint) << m;
+    EXPECT_EQ(m.find("--"), std::string::npos) << m;
+    // After '#' comments and blank lines the header line is named by its own number.
+    EXPECT_EQ(csv_error("# exported\n\n" + export_text).rfind("mem.csv:3: the header line", 0), 0u);
+    // The format table recognises the same text.
+    EXPECT_TRUE(peptkit::looks_like_screens_export(export_text));
+    // Not a screens export: rows before any Separation=, or none at all.
+    for (const std::string& other :
+         {std::string("time,a,b,c,d,e,f\n1,2,3,4,5,6,7\nSeparation= 712\n"),
+          std::string("Some export\nwith free text\n1 2 3 4 5\n"), std::string("t,x1,y1\n")}) {
+        EXPECT_FALSE(peptkit::looks_like_screens_export(other)) << other;
+        const std::string e = csv_error(other);
+        EXPECT_NE(e.find("the header line names the columns"), std::string::npos) << e;
+        EXPECT_EQ(e.find("parallel-screens"), std::string::npos) << e;
+    }
+}
+
+// The real export, read with the CSV format named: refused, with the hint.
+TEST(CsvReader, TheRealScreensExportReadAsCsvIsNamed) {
+    const std::string path = kData + "sample_2p_static.csv";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: test skipped";
+    LorReaderOptions opt;
+    opt.format = "csv";
+    std::string m;
+    try {
+        auto r = peptkit::open_lor_reader(path, opt);
+        peptkit::read_all_lors(*r);
+    } catch (const InputError& e) {
+        m = e.what();
+    }
+    EXPECT_EQ(m.rfind(path + ":1: the header line names the columns", 0), 0u) << m;
+    EXPECT_NE(m.find("this looks like a parallel-screens export (format 'screens')"),
+              std::string::npos)
+        << m;
 }
 
 // Coordinates beyond the bound (1e6 mm unless told otherwise) are refused with the value.

@@ -2,11 +2,16 @@
 //
 // A first line that does not start like a number is a header. It must name the seven columns
 // (in any order, whatever their case), and the rows are then read by those names; a headerless
-// file is read in the order t,x1,y1,z1,x2,y2,z2.
+// file is read in the order t,x1,y1,z1,x2,y2,z2. A header that names other columns is refused;
+// when the file is a parallel-screens export (its free-text header, recognised as the format
+// table recognises it), the message says so and names that format.
 #include <array>
-#include <cctype>
+#include <cstdint>
+#include <string>
 
 #include "peptkit/core/csv_header.hpp"
+#include "peptkit/core/error.hpp"
+#include "peptkit/core/lor_formats.hpp"
 #include "peptkit/core/lor_reader.hpp"
 #include "peptkit/core/quoted_text.hpp"
 #include "text_rows.hpp"
@@ -80,20 +85,36 @@ class CsvLorReader final : public LorReader {
             std::string found;
             for (const auto& name : header.names()) found += (found.empty() ? "" : ",") + name;
             found = quoted_text(found, 80);
-            std::string lower(line);
-            for (auto& c : lower)
-                c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-            const bool screens = lower.find("separation") != std::string::npos ||
-                                 lower.find("parallel screens") != std::string::npos;
+            const std::uint64_t at = lines_->line_number();
+            const bool screens = is_screens_export(line);
             throw InputError::at_line(
-                lines_->name(), lines_->line_number(),
+                lines_->name(), at,
                 "the header line names the columns '" + found +
                     "', but a CSV LOR file's header names t,x1,y1,z1,x2,y2,z2 (in any order)" +
-                    (screens ? ": this looks like a parallel-screens export (format screens)"
+                    (screens ? ": this looks like a parallel-screens export (format 'screens')"
                              : ""));
         }
         permuted_ = false;
         for (std::size_t k = 0; k < 7; ++k) permuted_ |= column_[k] != k;
+    }
+
+    // Whether the file, from its header line on, is a parallel-screens export, as the format
+    // table recognises one (looks_like_screens_export, lor_formats.hpp) on up to 64 KiB of it:
+    // its free-text header comes before the CSV rows would, so the lines after `header_line`
+    // are read (the reader is about to fail, so it does not need them).
+    bool is_screens_export(std::string_view header_line) {
+        constexpr std::size_t head_bytes = std::size_t{64} << 10;
+        std::string head(header_line);
+        std::string_view line;
+        try {
+            while (head.size() < head_bytes && lines_->next(line)) {
+                head += '\n';
+                head.append(line.substr(0, head_bytes));
+            }
+        } catch (const InputError&) {
+            // An unreadable line further on: judged by what came before it.
+        }
+        return looks_like_screens_export(head);
     }
 
     std::unique_ptr<TextLines> lines_;

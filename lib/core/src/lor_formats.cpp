@@ -19,22 +19,6 @@ bool is_hdf5(std::string_view head) {
     return head.starts_with("\x89HDF\r\n\x1a\n");
 }
 
-// A parallel-screens export: a line with "Separation=" before the first line that starts like a
-// number (the rows), outside '#' comments.
-bool is_screens(std::string_view head) {
-    std::size_t from = 0;
-    while (from < head.size()) {
-        const std::size_t to = std::min(head.find('\n', from), head.size());
-        const std::string_view line = trim(head.substr(from, to - from));
-        from = to + 1;
-        if (line.empty() || line.front() == '#') continue;
-        if (line.find("Separation=") != std::string_view::npos) return true;
-        const char c = line.front();
-        if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.') return false;
-    }
-    return false;
-}
-
 // Text: no NUL byte in the first bytes.
 bool is_text(std::string_view head) {
     return head.find('\0') == std::string_view::npos;
@@ -60,7 +44,7 @@ constexpr std::array<LorFormat, 4> formats{{
      make_csv_lor_reader, make_csv_lor_writer, TimeJoin::absolute, nullptr},
     {"screens", "",
      "the parallel-screens text export: a header with Separation=, rows t x1 y1 x2 y2",
-     make_screens_lor_reader, nullptr, TimeJoin::restarts_if_earlier, is_screens},
+     make_screens_lor_reader, nullptr, TimeJoin::restarts_if_earlier, looks_like_screens_export},
     {"hdf5", ".h5 .hdf5", "HDF5 dataset /lors (N, 7)", make_hdf5_lor_reader, make_hdf5_lor_writer,
      TimeJoin::absolute, is_hdf5},
     {"adac", ".daNN", "ADAC Forte binary list mode (.da01, .da02, ...)", open_adac, nullptr,
@@ -68,6 +52,20 @@ constexpr std::array<LorFormat, 4> formats{{
 }};
 
 }  // namespace
+
+bool looks_like_screens_export(std::string_view head) {
+    std::size_t from = 0;
+    while (from < head.size()) {
+        const std::size_t to = std::min(head.find('\n', from), head.size());
+        const std::string_view line = trim(head.substr(from, to - from));
+        from = to + 1;
+        if (line.empty() || line.front() == '#') continue;
+        if (line.find("Separation=") != std::string_view::npos) return true;
+        const char c = line.front();
+        if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.') return false;
+    }
+    return false;
+}
 
 std::span<const LorFormat> lor_formats() {
     return formats;

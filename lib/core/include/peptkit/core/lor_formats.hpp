@@ -51,4 +51,10 @@ const LorFormat& lor_format_for(const std::string& path, const LorReaderOptions&
 // "auto, csv, screens, hdf5 or adac": the values of --format.
 std::string lor_format_choices();
 
+// Whether the first bytes of a text (up to 64 KiB) are a parallel-screens export's: a line with
+// "Separation=" before the first line that starts like a number (the rows), outside '#'
+// comments. The screens format recognises files by it; the CSV reader names the format by it
+// when a header is not a CSV one.
+bool looks_like_screens_export(std::string_view head);
+
 }  // namespace peptkit
