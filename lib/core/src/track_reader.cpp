@@ -16,18 +16,25 @@ struct TrackFormat {
     std::string_view extensions;
     std::unique_ptr<TrackReader> (*open)(const std::string& path,
                                          const TrackReaderOptions& options);
+    // Whether the file is of this format whatever its name (nullptr: known by the name only).
+    bool (*recognise)(const std::string& path) = nullptr;
 };
 
-constexpr std::array<TrackFormat, 2> formats{{
-    {"csv", ".csv .txt", open_csv_track_reader},
-    {"h5md", ".h5 .hdf5", open_h5md_track_reader},
+// A dump is recognised first: by its extension, or by its first line under another name
+// (is_liggghts_dump); the others by their extensions.
+constexpr std::array<TrackFormat, 3> formats{{
+    {"liggghts", ".liggghts .dump .lammpstrj", open_liggghts_track_reader, is_liggghts_dump},
+    {"csv", ".csv .txt", open_csv_track_reader, nullptr},
+    {"h5md", ".h5 .hdf5", open_h5md_track_reader, nullptr},
 }};
 
 }  // namespace
 
 std::unique_ptr<TrackReader> open_track_reader(const std::string& path,
                                                const TrackReaderOptions& options) {
-    if (is_liggghts_dump(path)) return open_liggghts_track_reader(path, options);
+    for (const TrackFormat& f : formats) {
+        if (f.recognise != nullptr && f.recognise(path)) return f.open(path, options);
+    }
     const TrackFormat* f = format_by_path(std::span<const TrackFormat>(formats), path);
     if (f == nullptr) {
         throw InputError::in_file(path,
