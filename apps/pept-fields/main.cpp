@@ -190,15 +190,16 @@ int main(int argc, char** argv) {
         }
         if (o.output.empty()) throw peptkit::ParameterError("-o OUT.h5 is needed");
         make_png_folder(o.png_dir);
-        if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds);
+        if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds, "--bounds");
         o.tracer.filter.max_error = max_error;
         o.tracer.filter.max_gap = max_gap;
         o.tracer.filter.validate();
         o.tracer.fit.validate();
-        o.tracer.transform = fields::make_frame_transform(origin, rotate);
+        o.tracer.transform = fields::make_frame_transform(origin, rotate, "--origin", "--rotate");
         o.tracer.tracers = tracers;
         if (particle_id) o.tracer.particle_id = *particle_id;
-        if (!label_species.empty()) fields::parse_label_species(label_species, o.tracer);
+        if (!label_species.empty())
+            fields::parse_label_species(label_species, o.tracer, "--label-species");
         for (std::size_t start = 0; !type_names.empty() && start <= type_names.size();) {
             const std::size_t comma = std::min(type_names.find(',', start), type_names.size());
             o.type_names.push_back(type_names.substr(start, comma - start));
@@ -206,7 +207,8 @@ int main(int argc, char** argv) {
         }
         app::use_threads(o.threads);
         std::vector<std::string> all_inputs = o.inputs;
-        for (const auto& s : o.species) all_inputs.push_back(fields::parse_species_option(s).file);
+        for (const auto& s : o.species)
+            all_inputs.push_back(fields::parse_species_option(s, "--species").file);
         all_inputs.insert(all_inputs.end(), o.snapshots.begin(), o.snapshots.end());
         peptkit::refuse_outputs_over_inputs(all_inputs, {o.output});
 

@@ -4,6 +4,7 @@ peptkit_library(core
     SOURCES
         src/adac_reader.cpp
         src/atomic_file.cpp
+        src/axis_rotations.cpp
         src/csv_header.cpp
         src/csv_location_reader.cpp
         src/csv_location_writer.cpp
@@ -13,6 +14,7 @@ peptkit_library(core
         src/csv_track_reader.cpp
         src/error.cpp
         src/format_table.cpp
+        src/h5md_input.cpp
         src/h5md_track_reader.cpp
         src/hdf5/dataset.cpp
         src/hdf5/file.cpp
@@ -38,6 +40,7 @@ peptkit_library(core
         src/random.cpp
         src/same_file.cpp
         src/screens_lor_reader.cpp
+        src/text_items.cpp
         src/text_lines.cpp
         src/text_output.cpp
         src/time_order.cpp

@@ -15,7 +15,7 @@ peptkit_library(fields
         src/fields_run.cpp
         src/frame_transform.cpp
         src/grid.cpp
-        src/h5md_checks.cpp
+        src/h5md_species.cpp
         src/heat_map.cpp
         src/mixing.cpp
         src/path_filters.cpp

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/number_format.hpp"
 #include "peptkit/sim/bed_filling.hpp"
 #include "peptkit/sim/dem.hpp"
 #include "peptkit/sim/drum.hpp"
@@ -40,7 +41,7 @@ Dem<W> start_engine(W walls, const Scenario& s, std::vector<std::int64_t>& trace
     if (bed.start_scale < 1.0) {
         if (settle_steps == 0) {
             throw ParameterError(s.source_path + ": run.settle = 0, but the bed only fits at " +
-                                 std::to_string(bed.start_scale) +
+                                 format_g(bed.start_scale) +
                                  " of its size and must grow while settling: give it time");
         }
         // Grow over the first half of settling, and let the second half settle the bed.

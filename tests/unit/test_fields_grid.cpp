@@ -15,6 +15,7 @@
 using peptkit::ParameterError;
 using namespace peptkit::fields;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -51,8 +52,10 @@ TEST(FieldsGrid, RejectsMalformedBounds) {
 }
 
 TEST(FieldsGrid, RejectsInvertedOrEmptyBounds) {
+    // The library names the parameter; a program names its option (above).
     EXPECT_THAT(error_of([] { parse_bounds("0:10,5:-5,0:1"); }),
-                HasSubstr("--bounds: the y range is inverted or empty (5:-5"));
+                HasSubstr("bounds: the y range is inverted or empty (5:-5"));
+    EXPECT_THAT(error_of([] { parse_bounds("0:10,5:-5,0:1"); }), Not(HasSubstr("--")));
     EXPECT_THAT(error_of([] { parse_bounds("0:10,0:1,3:3"); }),
                 HasSubstr("the z range is inverted or empty"));
     Bounds b = parse_bounds("0:10,0:10,0:10");
@@ -102,7 +105,8 @@ TEST(FieldsGrid, RejectsGridsTooLarge) {
     EXPECT_THAT(
         m, HasSubstr("a grid of 100000 x 100000 x 100000 = 1e+15 cells of 0.01 mm is too large"));
     EXPECT_THAT(m, HasSubstr("GiB per species"));
-    EXPECT_THAT(m, HasSubstr("--cell"));
+    EXPECT_THAT(m, HasSubstr("choose a larger cell size or smaller bounds"));
+    EXPECT_THAT(m, Not(HasSubstr("--")));
     // Right at the limit it is fine; one cell more is not.
     EXPECT_EQ(make_grid(parse_bounds("0:10,0:10,0:10"), 1.0, 1000).cells(), 1000u);
     EXPECT_THAT(error_of([] { make_grid(parse_bounds("0:10,0:10,0:10.5"), 1.0, 1000); }),

@@ -190,8 +190,12 @@ TEST(FieldsInputs, LabelledLocationsAreOneTracerPerLabel) {
     }
     TracerInputOptions bad;
     for (const char* text : {"0", "x=a", "0=", "-1=a", "0=a,,1=b"}) {
-        EXPECT_NE(error_of([&] { parse_label_species(text, bad); }).find("--label-species"),
-                  std::string::npos)
+        EXPECT_EQ(error_of([&] { parse_label_species(text, bad); }).rfind("label species: ", 0), 0u)
+            << text;
+        EXPECT_EQ(error_of([&] {
+                      parse_label_species(text, bad, "--label-species");
+                  }).rfind("--label-species: expected 'each' or LABEL=NAME items", 0),
+                  0u)
             << text;
     }
 }

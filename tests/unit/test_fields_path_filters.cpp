@@ -6,6 +6,9 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/fields/frame_transform.hpp"
@@ -21,6 +24,17 @@ LocationBlock block_of(const std::vector<double>& t, const std::vector<double>& 
     LocationBlock b;
     for (std::size_t i = 0; i < t.size(); ++i) b.push_back(t[i], 10 * t[i], -t[i], 1.0, error[i]);
     return b;
+}
+
+// The message of a ParameterError thrown by f ("no error" if none).
+template <class F>
+std::string parameter_error(F f) {
+    try {
+        f();
+    } catch (const ParameterError& e) {
+        return e.what();
+    }
+    return "no error";
 }
 
 TEST(FieldsPathFilters, DropsLargeErrorsSplitsAtGapsDropsShortPaths) {
@@ -118,6 +132,15 @@ TEST(FieldsPathFilters, SplitAtGapsKeepsVelocitiesAndOptionsAreChecked) {
     PathFilterOptions m;
     m.min_points = 1;
     EXPECT_THROW(PathSplitter(m, 0), ParameterError);
+    // The parameters named as the library names them, the value as written (not "-0.050000").
+    PathFilterOptions n;
+    n.max_error = -0.05;
+    EXPECT_EQ(parameter_error([&] { n.validate(); }),
+              "max error: must be a positive number of mm, got -0.05");
+    n.max_error.reset();
+    n.max_gap = 0.0;
+    EXPECT_EQ(parameter_error([&] { n.validate(); }),
+              "max gap: must be a positive number of ms, got 0");
 }
 
 // R applied to e.
@@ -163,18 +186,38 @@ TEST(FieldsFrameTransform, RotationsByAxisAndAngleInOrder) {
 }
 
 TEST(FieldsFrameTransform, BadTextIsAParameterErrorNamingTheItem) {
-    for (const char* bad : {"q:90", "x90", "x:abc", "axis=w", "x:nan", "x:", "x:90,", "x:1e999"}) {
-        try {
-            parse_rotation(bad);
-            ADD_FAILURE() << bad;
-        } catch (const ParameterError& e) {
-            EXPECT_NE(std::string(e.what()).find("--rotate"), std::string::npos) << e.what();
-        }
+    // {text, the item named}: the library names no option, a program puts its own first.
+    const std::vector<std::pair<std::string, std::string>> bad{
+        {"q:90", "q:90"},     {"x90", "x90"},         {"x:abc", "x:abc"},
+        {"axis=w", "axis=w"}, {"x:nan", "x:nan"},     {"y:90, x:", "x:"},
+        {"x:90,", ""},        {"x:1e999", "x:1e999"}, {"z : 1, Q:2", "Q:2"}};
+    for (const auto& [text, item] : bad) {
+        EXPECT_EQ(
+            parameter_error([&] { parse_rotation(text); }).rfind("rotation '" + item + "': ", 0),
+            0u)
+            << text;
+        EXPECT_EQ(parameter_error([&] {
+                      parse_rotation(text, "--rotate");
+                  }).rfind("--rotate: rotation '" + item + "': ", 0),
+                  0u)
+            << text;
     }
+    EXPECT_EQ(parameter_error([] { parse_rotation("q:90"); }),
+              "rotation 'q:90': unknown axis 'q' (x, y or z)");
     EXPECT_EQ(parse_origin("1, -2.5,3e1"), (std::array<double, 3>{1, -2.5, 30}));
+    EXPECT_EQ(parse_origin(" +1,2 ,3"), (std::array<double, 3>{1, 2, 3}));
     for (const char* bad : {"1,2", "1,2,3,4", "a,b,c", "1,2,inf", ""}) {
-        EXPECT_THROW(parse_origin(bad), ParameterError) << bad;
+        EXPECT_EQ(parameter_error([&] { parse_origin(bad); }).rfind("origin: ", 0), 0u) << bad;
+        EXPECT_EQ(parameter_error([&] { parse_origin(bad, "--origin"); }).rfind("--origin: ", 0),
+                  0u)
+            << bad;
     }
+    EXPECT_EQ(parameter_error([] { make_frame_transform("1,x,3", "", "--origin", "--rotate"); }),
+              "--origin: 'x' is not a finite number (expected X,Y,Z in mm)");
+    EXPECT_EQ(parameter_error([] {
+                  make_frame_transform("", "x:", "--origin", "--rotate");
+              }).rfind("--rotate: rotation 'x:': expected AXIS:DEGREES", 0),
+              0u);
     EXPECT_TRUE(make_frame_transform("", "").is_identity());
     EXPECT_THROW(make_frame_transform("1,2", ""), ParameterError);
 }

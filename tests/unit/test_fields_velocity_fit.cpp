@@ -152,6 +152,24 @@ TEST(FieldsVelocityFit, ShortPathsDuplicateTimesAndOptions) {
         bad.degree = degree;
         EXPECT_THROW(fit_velocities(two, bad), ParameterError) << window << " " << degree;
     }
+    // The messages name the parameters, not a program's options.
+    auto message = [](std::size_t window, std::size_t degree) {
+        VelocityFitOptions bad;
+        bad.window = window;
+        bad.degree = degree;
+        try {
+            bad.validate();
+        } catch (const ParameterError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message(6, 2),
+              "velocity window: the window of a velocity fit must be an odd number of locations "
+              ">= 3, got 6");
+    EXPECT_EQ(message(5, 5),
+              "velocity degree: the degree of a velocity fit must be >= 1 and below the window "
+              "(5), got 5");
 }
 
 TEST(FieldsVelocityFit, ResultsIndependentOfTheThreadCount) {

@@ -57,8 +57,8 @@ TEST(RotationItems, ErrorsNameTheItem) {
         return std::string("no error");
     };
     EXPECT_EQ(message({"y:90", "x90"}),
-              "rotation 'x90': expected AXIS:DEGREES[,AXIS:DEGREES...] with AXIS x, y or z, "
-              "e.g. x:90,z:-30");
+              "rotation 'x90': expected AXIS:DEGREES or axis=AXIS items with AXIS x, y or z, "
+              "separated by commas (e.g. x:90,z:-30 or axis=y)");
     EXPECT_EQ(message({"q:90"}), "rotation 'q:90': unknown axis 'q' (x, y or z)");
     EXPECT_NE(message({"x:ten"}).find("rotation 'x:ten': expected AXIS:DEGREES"),
               std::string::npos);

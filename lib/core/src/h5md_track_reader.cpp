@@ -1,8 +1,10 @@
 // Tracks from H5MD (as `sim-tracer run` writes them, docs/formats.md):
-// /particles/tracers/position/value (T, P, 3) mm and /particles/tracers/position/time (T) ms.
+// /particles/tracers/position/value (T, P, 3) mm and /particles/tracers/position/time (T) ms,
+// opened and checked by open_h5md_series (h5md_input.hpp), as pept-fields opens them.
 #include <cmath>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/h5md_input.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/time_order.hpp"
 #include "peptkit/core/track_reader.hpp"
@@ -16,40 +18,24 @@ class H5mdTrackReader final : public TrackReader {
     H5mdTrackReader(const std::string& path, std::optional<std::size_t> tracer)
         : path_(path), tracer_(tracer) {
         file_ = h5::File::open(path);
-        const std::string value_path = "/particles/tracers/position/value";
-        const std::string time_path = "/particles/tracers/position/time";
-        if (!file_.has(value_path)) {
+        const std::string group = "/particles/tracers/position";
+        if (!file_.has(group + "/value")) {
             throw InputError::in_file(
-                path, "not an H5MD track: no " + value_path +
-                          " (an HDF5 track must be an H5MD file as `sim-tracer run` writes it, "
-                          "docs/formats.md; a CSV track needs a .csv or .txt name)");
+                path, "not an H5MD track: no " + group +
+                          "/value (an HDF5 track must be an H5MD file as `sim-tracer run` writes "
+                          "it, docs/formats.md; a CSV track needs a .csv or .txt name)");
         }
-        value_ = h5::Dataset::open(file_, value_path);
-        if (!file_.has(time_path)) {
-            throw InputError::in_file(
-                path, "no dataset " + time_path + " (H5MD time as a dataset of T times in ms)");
-        }
-        time_ = h5::Dataset::open(file_, time_path);
-        const auto& vs = value_.shape();
-        const auto& ts = time_.shape();
-        if (vs.size() != 3 || vs[2] != 3) {
-            throw InputError::in_file(
-                path, value_path + " must have shape (T, P, 3), found " + value_.shape_text());
-        }
-        if (ts.size() != 1 || ts[0] != vs[0]) {
-            throw InputError::in_file(
-                path, time_path + " must have shape (T) with T = " + std::to_string(vs[0]));
-        }
-        rows_ = vs[0];
-        particles_ = vs[1];
+        H5mdSeriesShape series = open_h5md_series(file_, group, "mm");
+        value_ = std::move(series.value);
+        time_ = std::move(series.time);
+        rows_ = series.frames;
+        particles_ = series.particles;
         if (particles_ == 0) throw InputError::in_file(path, "the file holds no tracers");
         if (tracer_ && *tracer_ >= particles_) {
             throw InputError::in_file(path, "tracer " + std::to_string(*tracer_) +
                                                 ": the file holds tracers 0.." +
                                                 std::to_string(particles_ - 1));
         }
-        check_unit(value_, "mm");
-        check_unit(time_, "ms");
     }
 
     std::size_t tracers() const override { return tracer_ ? 1 : particles_; }
@@ -89,14 +75,6 @@ class H5mdTrackReader final : public TrackReader {
     }
 
   private:
-    void check_unit(const h5::Dataset& ds, const std::string& want) const {
-        const std::string unit = ds.string_attribute("unit");
-        if (!unit.empty() && unit != want) {
-            throw InputError::in_file(
-                path_, ds.path() + " has unit '" + unit + "', expected '" + want + "'");
-        }
-    }
-
     std::string path_;
     std::optional<std::size_t> tracer_;
     h5::File file_;

@@ -11,6 +11,7 @@
 #include "peptkit/core/csv_header.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/format_table.hpp"
+#include "peptkit/core/number_format.hpp"
 #include "peptkit/core/quoted_text.hpp"
 #include "peptkit/core/text_lines.hpp"
 
@@ -87,7 +88,7 @@ LiggghtsDumpReader::~LiggghtsDumpReader() = default;
 void LiggghtsDumpReader::check_options() const {
     if (options_.timestep_s && !(std::isfinite(*options_.timestep_s) && *options_.timestep_s > 0)) {
         throw ParameterError("the dump's timestep must be a positive number of seconds, not " +
-                             std::to_string(*options_.timestep_s));
+                             format_g(*options_.timestep_s));
     }
 }
 
@@ -258,7 +259,7 @@ bool LiggghtsDumpReader::next(DumpFrame& frame) {
     } else {
         fail(
             "the frames give steps, not times: the run's timestep (s) is needed to turn them into "
-            "times (e.g. --dump-timestep)");
+            "times");
     }
 
     const auto n = static_cast<std::size_t>(*atoms);
@@ -293,10 +294,10 @@ bool LiggghtsDumpReader::next(DumpFrame& frame) {
         }
         const double id = values_[c.id], type = values_[c.type];
         if (id != std::floor(id) || std::abs(id) > max_exact_integer) {
-            fail("id " + shown(std::to_string(id)) + " is not an integer");
+            fail("id " + shown(format_g(id, 17)) + " is not an integer");
         }
         if (type != std::floor(type) || type < 1 || type > 2147483647.0) {
-            fail("type " + shown(std::to_string(type)) + " is not an integer >= 1");
+            fail("type " + shown(format_g(type, 17)) + " is not an integer >= 1");
         }
         frame.id.push_back(static_cast<std::int64_t>(id));
         frame.type.push_back(static_cast<std::int32_t>(type));
@@ -311,7 +312,7 @@ bool LiggghtsDumpReader::next(DumpFrame& frame) {
         frame.z.push_back(r[2]);
         if (frame.has_diameter) {
             const double d = c.diameter >= 0 ? values_[c.diameter] : 2.0 * values_[c.radius];
-            if (!(d > 0)) fail("diameter " + std::to_string(d) + " m: a diameter must be > 0");
+            if (!(d > 0)) fail("diameter " + format_g(d) + " m: a diameter must be > 0");
             frame.diameter.push_back(d * mm_per_m);
         }
         if (frame.has_velocity) {

@@ -60,7 +60,7 @@ LiggghtsDumpOptions dump_options(const TrackReaderOptions& options, const std::s
     if (!options.particle_id) {
         throw InputError::in_file(name,
                                   "a LIGGGHTS dump as a track needs the id of the particle to "
-                                  "follow (e.g. --tracer ID)");
+                                  "follow");
     }
     if (options.tracer) {
         throw ParameterError(name +

@@ -6,12 +6,13 @@
 #include <charconv>
 #include <cmath>
 
-#include "h5md_checks.hpp"
+#include "h5md_species.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/format_table.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/liggghts_dump.hpp"
 #include "peptkit/core/location_reader.hpp"
+#include "peptkit/core/text_items.hpp"
 #include "peptkit/core/time_order.hpp"
 
 namespace peptkit::fields {
@@ -37,8 +38,10 @@ void require_paths(const std::vector<TracerPath>& p, const TracerInputReport& r)
     if (!p.empty()) return;
     const PathFilterReport& f = r.paths;
     std::string why = std::to_string(f.locations) + " locations read";
-    if (f.dropped_error > 0) why += ", " + std::to_string(f.dropped_error) + " over --max-error";
-    if (f.splits > 0) why += ", " + std::to_string(f.splits) + " gaps over --max-gap";
+    if (f.dropped_error > 0) {
+        why += ", " + std::to_string(f.dropped_error) + " with an error over the max error";
+    }
+    if (f.splits > 0) why += ", " + std::to_string(f.splits) + " gaps over the max gap";
     if (f.dropped_short > 0) {
         why += ", " + std::to_string(f.dropped_short) + " in " + std::to_string(f.short_paths) +
                " paths too short";
@@ -296,29 +299,24 @@ InputKind input_kind(const std::string& path) {
                               "(.liggghts, .dump, .lammpstrj; first line 'ITEM: TIMESTEP')");
 }
 
-void parse_label_species(const std::string& text, TracerInputOptions& o) {
+void parse_label_species(const std::string& text, TracerInputOptions& o, const std::string& what) {
     if (text == "each") {
         o.species_per_label = true;
         return;
     }
-    std::size_t from = 0;
-    while (from <= text.size()) {
-        std::size_t comma = text.find(',', from);
-        if (comma == std::string::npos) comma = text.size();
-        const std::string item = text.substr(from, comma - from);
+    for (std::string_view item : split_items(text)) {
         const std::size_t eq = item.find('=');
         std::int32_t label = -1;
-        const char* end = item.data() + (eq == std::string::npos ? item.size() : eq);
+        const char* end = item.data() + (eq == std::string_view::npos ? item.size() : eq);
         const auto [p, ec] = std::from_chars(item.data(), end, label);
-        if (eq == std::string::npos || eq + 1 >= item.size() || ec != std::errc() || p != end ||
-            label < 0) {
-            throw ParameterError(
-                "--label-species: expected 'each' or LABEL=NAME items (label 0, "
-                "1, ...), got '" +
-                item + "'");
+        if (eq == std::string_view::npos || eq + 1 >= item.size() || ec != std::errc() ||
+            p != end || label < 0) {
+            throw ParameterError(what +
+                                 ": expected 'each' or LABEL=NAME items (label 0, 1, ...), "
+                                 "got '" +
+                                 std::string(item) + "'");
         }
-        o.label_species[label] = item.substr(eq + 1);
-        from = comma + 1;
+        o.label_species[label] = std::string(item.substr(eq + 1));
     }
 }
 

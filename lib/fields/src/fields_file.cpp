@@ -11,6 +11,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/hdf5_output.hpp"
+#include "peptkit/core/text_items.hpp"
 #include "peptkit/fields/xdmf.hpp"
 
 namespace peptkit::fields {
@@ -37,16 +38,12 @@ std::string join(const std::vector<std::string>& items) {
     return out;
 }
 
+// The names of a comma-separated attribute, as written (join); none for an empty text.
 std::vector<std::string> split(const std::string& text) {
     std::vector<std::string> out;
     if (text.empty()) return out;
-    std::size_t start = 0;
-    for (;;) {
-        const std::size_t comma = text.find(',', start);
-        out.push_back(text.substr(start, comma - start));
-        if (comma == std::string::npos) return out;
-        start = comma + 1;
-    }
+    for (std::string_view item : split_items(text)) out.emplace_back(item);
+    return out;
 }
 
 std::string shape_text(const std::vector<hsize_t>& shape) {

@@ -1,4 +1,4 @@
-// The regular grid of pept-fields (grid.hpp): parsing --bounds, choosing the cells.
+// The regular grid of pept-fields (grid.hpp): parsing the bounds, choosing the cells.
 //
 // make_grid: n_a = ceil(L_a / c) cells along axis a for a box of length L_a and a cell of c mm
 // (a ratio within 1e-9 of a whole number is taken as that number, so 120 mm in 2 mm cells is 60
@@ -6,30 +6,21 @@
 #include "peptkit/fields/grid.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <string_view>
-#include <system_error>
+#include <vector>
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "peptkit/core/text_items.hpp"
 
 namespace peptkit::fields {
 
 namespace {
 
 constexpr const char* kAxes = "xyz";
-
-// A whole double from `s` (leading/trailing blanks allowed), or false.
-bool parse_double(std::string_view s, double& v) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    if (s.empty()) return false;
-    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    return ec == std::errc() && ptr == s.data() + s.size();
-}
 
 // The memory of the sums of one species over `cells` cells (cell_sums.hpp: weight, 3 velocity
 // components, speed, samples), as text.
@@ -45,31 +36,27 @@ std::string sums_memory(double cells) {
 Bounds parse_bounds(const std::string& text, const std::string& what) {
     const std::string expected =
         what + ": expected x0:x1,y0:y1,z0:z1 in mm (e.g. -60:60,-60:60,0:40), got \"" + text + "\"";
+    const std::vector<std::string_view> ranges = split_items(text);
+    if (ranges.size() != 3) throw ParameterError(expected);
     Bounds b;
-    std::string_view rest = text;
     for (int a = 0; a < 3; ++a) {
-        const std::size_t comma = rest.find(',');
-        if ((a < 2) != (comma != std::string_view::npos)) throw ParameterError(expected);
-        const std::string_view range = rest.substr(0, comma);
-        rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+        const std::string_view range = ranges[static_cast<std::size_t>(a)];
         const std::size_t colon = range.find(':');
         if (colon == std::string_view::npos) throw ParameterError(expected);
-        double lo = 0.0, hi = 0.0;
-        if (!parse_double(range.substr(0, colon), lo) ||
-            !parse_double(range.substr(colon + 1), hi)) {
-            throw ParameterError(expected);
-        }
-        if (!std::isfinite(lo) || !std::isfinite(hi)) {
+        const std::optional<double> lo = parse_number(range.substr(0, colon));
+        const std::optional<double> hi = parse_number(range.substr(colon + 1));
+        if (!lo || !hi) throw ParameterError(expected);
+        if (!std::isfinite(*lo) || !std::isfinite(*hi)) {
             throw ParameterError(what + ": the " + kAxes[a] + " range is not finite (got \"" +
                                  std::string(range) + "\")");
         }
-        if (!(lo < hi)) {
+        if (!(*lo < *hi)) {
             throw ParameterError(what + ": the " + std::string(1, kAxes[a]) +
-                                 " range is inverted or empty (" + format_g(lo) + ":" +
-                                 format_g(hi) + "; the lower end must be below the upper end)");
+                                 " range is inverted or empty (" + format_g(*lo) + ":" +
+                                 format_g(*hi) + "; the lower end must be below the upper end)");
         }
-        b.lo[a] = lo;
-        b.hi[a] = hi;
+        b.lo[a] = *lo;
+        b.hi[a] = *hi;
     }
     return b;
 }
@@ -116,7 +103,7 @@ Grid make_grid(const Bounds& bounds, double cell, std::size_t max_cells) {
                              format_g(cells, 4) + " cells of " + format_g(cell) +
                              " mm is too large (at most " + std::to_string(max_cells) +
                              " cells; its sums alone would take " + sums_memory(cells) +
-                             " per species): choose a larger --cell or smaller --bounds");
+                             " per species): choose a larger cell size or smaller bounds");
     }
     for (int a = 0; a < 3; ++a) {
         const double n = count[a];

@@ -5,15 +5,16 @@
 #include <string>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/number_format.hpp"
 
 namespace peptkit::fields {
 
 namespace {
 
-void check_positive(const std::optional<double>& v, const char* option, const char* unit) {
+void check_positive(const std::optional<double>& v, const char* name, const char* unit) {
     if (v && !(std::isfinite(*v) && *v > 0.0)) {
-        throw ParameterError(std::string(option) + ": must be a positive number of " + unit +
-                             ", got " + std::to_string(*v));
+        throw ParameterError(std::string(name) + ": must be a positive number of " + unit +
+                             ", got " + format_g(*v));
     }
 }
 
@@ -32,8 +33,8 @@ void push_point(TracerPath& p, const TracerPath& from, std::size_t i, bool veloc
 }  // namespace
 
 void PathFilterOptions::validate() const {
-    check_positive(max_error, "--max-error", "mm");
-    check_positive(max_gap, "--max-gap", "ms");
+    check_positive(max_error, "max error", "mm");
+    check_positive(max_gap, "max gap", "ms");
     if (min_points < 2) {
         throw ParameterError("a path needs at least 2 locations (min_points), got " +
                              std::to_string(min_points));

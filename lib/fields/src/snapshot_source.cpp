@@ -6,7 +6,7 @@
 #include <cmath>
 #include <deque>
 
-#include "h5md_checks.hpp"
+#include "h5md_species.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/format_table.hpp"
 #include "peptkit/core/liggghts_dump.hpp"

@@ -33,7 +33,7 @@ void CountRateTable::validate() const {
         if (!(p.true_per_s > 0.0 && p.total_per_s >= p.true_per_s) ||
             !std::isfinite(p.total_per_s)) {
             throw ParameterError("count-rate table: need 0 < true <= total at " +
-                                 std::to_string(p.activity_mbq) + " MBq");
+                                 format_g(p.activity_mbq) + " MBq");
         }
         last = p.activity_mbq;
     }
@@ -48,7 +48,7 @@ Rates rates_at(const CountRateTable& table, double activity_mbq, const ScatterMo
     if (activity_mbq > table.max_activity() * (1.0 + 1e-12)) {
         throw ParameterError("activity " + format_g(activity_mbq) +
                              " MBq is beyond the count-rate table (" + table.source +
-                             "), which ends at " + std::to_string(table.max_activity()) +
+                             "), which ends at " + format_g(table.max_activity()) +
                              " MBq: the camera saturates there");
     }
     const auto& first = table.points.front();

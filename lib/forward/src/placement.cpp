@@ -1,65 +1,29 @@
 #include "peptkit/forward/placement.hpp"
 
 #include <Eigen/Geometry>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "peptkit/core/axis_rotations.hpp"
 #include "peptkit/core/error.hpp"
-#include "peptkit/core/text_lines.hpp"
+#include "peptkit/core/text_items.hpp"
 
 namespace peptkit::forward {
 
 namespace {
 
-std::vector<std::string_view> split(std::string_view s, char sep) {
-    std::vector<std::string_view> parts;
-    std::size_t start = 0;
-    while (true) {
-        std::size_t p = s.find(sep, start);
-        parts.push_back(trim(s.substr(start, p == std::string_view::npos ? s.npos : p - start)));
-        if (p == std::string_view::npos) break;
-        start = p + 1;
+// The rotations as one matrix, each by Eigen's angle-axis form, R = R_n ... R_1.
+Eigen::Matrix3d eigen_rotation(const std::vector<AxisRotation>& rotations) {
+    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+    for (const AxisRotation& k : rotations) {
+        r = Eigen::AngleAxisd(k.degrees * M_PI / 180.0, Eigen::Vector3d::Unit(k.axis))
+                .toRotationMatrix() *
+            r;
     }
-    return parts;
-}
-
-bool parse_double(std::string_view s, double& v) {
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v);
-}
-
-// One AXIS:DEGREES item as a rotation matrix; `text` (the whole value) is named in errors.
-Eigen::Matrix3d rotation_item(std::string_view part, std::string_view text) {
-    auto colon = part.find(':');
-    double deg = 0.0;
-    if (colon != 1 || !parse_double(trim(part.substr(2)), deg)) {
-        throw ParameterError("rotation '" + std::string(text) +
-                             "': expected AXIS:DEGREES[,AXIS:DEGREES...] with AXIS x, y "
-                             "or z, e.g. x:90,z:-30");
-    }
-    Eigen::Vector3d axis;
-    switch (part[0]) {
-        case 'x':
-        case 'X':
-            axis = Eigen::Vector3d::UnitX();
-            break;
-        case 'y':
-        case 'Y':
-            axis = Eigen::Vector3d::UnitY();
-            break;
-        case 'z':
-        case 'Z':
-            axis = Eigen::Vector3d::UnitZ();
-            break;
-        default:
-            throw ParameterError("rotation '" + std::string(text) + "': unknown axis '" +
-                                 std::string(1, part[0]) + "' (x, y or z)");
-    }
-    return Eigen::AngleAxisd(deg * M_PI / 180.0, axis).toRotationMatrix();
+    return r;
 }
 
 }  // namespace
@@ -84,23 +48,23 @@ std::string Placement::describe() const {
 }
 
 Eigen::Matrix3d parse_rotation(std::string_view text) {
-    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-    if (trim(text).empty()) return r;
-    for (auto part : split(text, ',')) r = rotation_item(part, text) * r;
-    return r;
+    return eigen_rotation(parse_axis_rotations(text));
 }
 
 Eigen::Matrix3d parse_rotation(std::span<const std::string> items) {
-    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-    for (const std::string& item : items) r = rotation_item(trim(item), item) * r;
-    return r;
+    return eigen_rotation(parse_axis_rotations(items));
 }
 
 Eigen::Vector3d parse_offset(std::string_view text) {
-    auto parts = split(text, ',');
+    const std::vector<std::string_view> parts = split_items(text);
     Eigen::Vector3d v;
-    if (parts.size() != 3 || !parse_double(parts[0], v.x()) || !parse_double(parts[1], v.y()) ||
-        !parse_double(parts[2], v.z())) {
+    bool ok = parts.size() == 3;
+    for (Eigen::Index a = 0; ok && a < 3; ++a) {
+        const std::optional<double> d = parse_number(parts[static_cast<std::size_t>(a)]);
+        ok = d && std::isfinite(*d);
+        if (ok) v[a] = *d;
+    }
+    if (!ok) {
         throw ParameterError("offset '" + std::string(text) +
                              "': expected three numbers DX,DY,DZ in mm, e.g. 0,-20,35");
     }

@@ -74,7 +74,7 @@ Scanner::Scanner(std::shared_ptr<const Geometry> geometry, const Physics& physic
 ParallelPlates::Params Scanner::adac_forte_params(double separation) {
     if (!(separation >= 250.0 && separation <= 800.0)) {
         throw ParameterError("ADAC Forte: head separation must be 250-800 mm, got " +
-                             format_g(separation) + " (use --scanner plates for other values)");
+                             format_g(separation) + " (the 'plates' scanner takes any separation)");
     }
     ParallelPlates::Params p;
     p.separation = separation;

@@ -49,15 +49,16 @@ const char* input_kind_name(InputKind kind);
 // with neither /particles/tracers/position nor /locations.
 InputKind input_kind(const std::string& path);
 
-// --species NAME=FILE[:VOLUME_SHARE]: the share is taken from after the last ':' when that is
-// a number (so FILE may hold ':'). Throws ParameterError for an empty name or file, or a share
-// that is not a positive finite number.
+// A species input NAME=FILE[:VOLUME_SHARE] (pept-fields' --species): the share is taken from
+// after the last ':' when that is a number (so FILE may hold ':'). Throws ParameterError naming
+// `what` (a program names its option there) for an empty name or file, or a share that is not a
+// positive finite number.
 struct SpeciesOption {
     std::string name;
     std::string file;
     std::optional<double> volume_share;
 };
-SpeciesOption parse_species_option(const std::string& text, const std::string& what = "--species");
+SpeciesOption parse_species_option(const std::string& text, const std::string& what = "species");
 
 // The index of `name` in `names`, appended when absent.
 std::size_t species_index(std::vector<std::string>& names, const std::string& name);
@@ -75,9 +76,11 @@ struct TracerInputOptions {
     bool species_per_label = false;  // labelled locations: an unmapped label is species "label K"
 };
 
-// --label-species: "each" (species_per_label), or LABEL=NAME items (comma-separated) into
-// options.label_species. Throws ParameterError for anything else, naming the item.
-void parse_label_species(const std::string& text, TracerInputOptions& options);
+// The species of labels (pept-fields' --label-species): "each" (species_per_label), or
+// LABEL=NAME items (comma-separated) into options.label_species. Throws ParameterError for
+// anything else, naming `what` and the item.
+void parse_label_species(const std::string& text, TracerInputOptions& options,
+                         const std::string& what = "label species");
 
 struct TracerInputReport {
     std::string file;

@@ -18,9 +18,9 @@ struct Bounds {
     std::array<double, 3> hi{};
 };
 
-// "x0:x1,y0:y1,z0:z1" (mm). Throws ParameterError naming `what` (the option) for a malformed
-// text, a value that is not finite, or an inverted or empty range.
-Bounds parse_bounds(const std::string& text, const std::string& what = "--bounds");
+// "x0:x1,y0:y1,z0:z1" (mm). Throws ParameterError naming `what` (a program names its option
+// there) for a malformed text, a value that is not finite, or an inverted or empty range.
+Bounds parse_bounds(const std::string& text, const std::string& what = "bounds");
 
 struct Grid {
     std::array<double, 3> origin{};      // mm, the corner of cell (0, 0, 0)

@@ -24,7 +24,7 @@ struct PathFilterOptions {
     std::optional<double> max_error;  // mm; > 0
     std::optional<double> max_gap;    // ms; > 0
     std::size_t min_points = 2;       // >= 2
-    // Throws ParameterError naming the option (--max-error, --max-gap).
+    // Throws ParameterError naming the parameter (max error, max gap, min_points).
     void validate() const;
 };
 

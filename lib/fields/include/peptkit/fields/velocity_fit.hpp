@@ -34,7 +34,7 @@ namespace peptkit::fields {
 struct VelocityFitOptions {
     std::size_t window = 7;  // locations per fit: odd, >= 3
     std::size_t degree = 2;  // polynomial degree: >= 1, < window
-    // Throws ParameterError naming the option (--velocity-window, --velocity-degree).
+    // Throws ParameterError naming the parameter (velocity window, velocity degree).
     void validate() const;
 };
 

@@ -33,8 +33,10 @@ struct Placement {
     std::string describe() const;
 };
 
-// "x:90,z:-30" -> rotation (degrees about scanner axes, applied in order); "" -> identity.
-// Throws ParameterError on bad text.
+// "x:90,z:-30" -> rotation (degrees about scanner axes, applied in order); "" -> identity. The
+// text is read by parse_axis_rotations (core/axis_rotations.hpp: its syntax, also axis=AXIS, and
+// its messages); each item's matrix is Eigen's angle-axis one, as sim-tracer has always placed
+// tracks (a quarter turn is exact there only to rounding). Throws ParameterError on bad text.
 Eigen::Matrix3d parse_rotation(std::string_view text);
 // The same from items already split at the commas ({"x:90", "z:-30"}; none: identity), as a
 // command line's list option gives them; an error names the item.
