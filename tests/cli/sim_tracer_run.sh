@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end tests of `sim-tracer run` and `sim-tracer mesh`: the H5MD layout of FORMATS.md, the
+# End-to-end tests of `sim-tracer run` and `sim-tracer mesh`: the H5MD layout of docs/formats.md, the
 # run -> lors -> pept-locate -> score chain, --print read back, determinism across thread counts,
 # an interrupted run resumed from its checkpoint giving the same file, the drum as an STL mesh
 # run like the analytic one, and bad scenarios (a message naming the file and the key, exit 1,

@@ -1,7 +1,7 @@
-// The DEM engine against closed-form answers (PHYSICS.md, the MFiX-DEM verification cases
-// DEM-01..06): free fall, a bounce off a wall, two-particle collisions, energy conservation of
-// an elastic frictionless gas, sliding to rolling at 5/7 of the initial speed; and determinism
-// across thread counts.
+// The DEM engine against closed-form answers (docs/dem.md, "Validation": the MFiX-DEM
+// verification cases DEM-01..06): free fall, a bounce off a wall, two-particle collisions,
+// energy conservation of an elastic frictionless gas, sliding to rolling at 5/7 of the initial
+// speed; and determinism across thread counts.
 #include <gtest/gtest.h>
 #include <omp.h>
 

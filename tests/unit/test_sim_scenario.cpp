@@ -22,7 +22,7 @@ namespace sim = peptkit::sim;
 using peptkit::InputError;
 using peptkit::ParameterError;
 
-// The example of the file format (FORMATS.md), comments and all.
+// A scenario with every section of the format (its keys: docs/scenarios.md), comments and all.
 const char* const kFormatsExample = R"(
 [drum]
 omega = 1.5707963            # rotation rate, rad/s (0: no rotation)

@@ -1,5 +1,5 @@
 // An axis-aligned box of flat walls: the simplest WallShape, for the validation cases with
-// closed-form answers (a sphere falling on a floor, bouncing, sliding; PHYSICS.md DEM-01..06)
+// closed-form answers (a sphere falling on a floor, bouncing, sliding; docs/dem.md, "Validation")
 // and for small experiments. Faces are the six planes x, y, z = lo or hi; a sphere in a corner
 // touches each face it reaches (faces only: from inside a box, edges and vertices are never the
 // closest point). Optionally periodic along z (no z walls).

@@ -8,8 +8,9 @@
 // velocity v of the particle's surface against the partner's at the contact point, reduced mass
 // m = m_i m_j / (m_i + m_j) (m_i for a wall):
 //   normal      f_n = max(0, k_n delta + gamma_n v_n),  v_n = -v.n = d(delta)/dt, the speed of
-//               approach (PHYSICS.md writes -gamma_n v_n with v_n the separating speed: the
-//               dashpot always resists the relative motion),
+//               approach (the same force as -gamma_n v_n with v_n the separating speed, as it
+//               is also written; docs/dem.md, "The contact law": the dashpot always resists
+//               the relative motion),
 //               k_n = m (pi^2 + ln^2 e) / t_c^2,  gamma_n = -2 m ln(e) / t_c,
 //               so that a binary collision lasts t_c and rebounds with restitution e;
 //   tangential  xi += v_t dt (v_t = v - (v.n) n), xi kept in the tangent plane (rotated with n,

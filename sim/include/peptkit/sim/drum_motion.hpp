@@ -1,4 +1,5 @@
-// How the drum turns, and the frames it implies (FORMATS.md, scenario key drum.rotation).
+// How the drum turns, and the frames it implies (scenario key drum.rotation, docs/scenarios.md;
+// docs/dem.md, "Rotation: gravity or walls").
 //
 // The drum turns about +z at omega (rad/s) from time 0, the end of settling: its angle is
 // theta(t) = omega max(t, 0), counter-clockwise seen from +z; gravity points along -y in the

@@ -1,8 +1,8 @@
-// What a run records besides the particles (FORMATS.md, /observables): kinetic energy, total and
-// per species, translational + rotational (1/2 m |v|^2 + 1/2 I |w|^2), of the motion relative
-// to the drum (drum_motion.hpp), in J; the centre of mass of each species in the drum's frame
-// (m; along z the positions as wrapped into the period when periodic); and the number of
-// particles of each species in each axial section.
+// What a run records besides the particles (/observables, docs/formats.md, "Simulation output:
+// H5MD"): kinetic energy, total and per species, translational + rotational (1/2 m |v|^2 +
+// 1/2 I |w|^2), of the motion relative to the drum (drum_motion.hpp), in J; the centre of mass of
+// each species in the drum's frame (m; along z the positions as wrapped into the period when
+// periodic); and the number of particles of each species in each axial section.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,6 @@
 // `sim-tracer run`: a scenario from the start of settling to the end of its duration, recorded
-// in H5MD (FORMATS.md, "Simulation output"; h5md_file.hpp), written in chunks as it goes and
-// committed atomically at the end.
+// in H5MD (docs/formats.md, "Simulation output: H5MD"; h5md_file.hpp), written in chunks as it
+// goes and committed atomically at the end.
 //
 // Records, at time 0 and every interval after it (intervals rounded to whole steps):
 //   tracers    /particles/tracers/{position,velocity}  every output.tracer_interval, lab frame

@@ -1,7 +1,7 @@
 // The validation study of the DEM (dem.hpp): the engine against closed-form answers, the
-// MFiX-DEM verification cases DEM-01..06 that PHYSICS.md lists, with the time series behind
-// each comparison and a Markdown table (`sim-tracer validate`, docs/dem.md, "Validation"; the
-// figures are drawn from these series by sim/figures, validation_charts.hpp).
+// MFiX-DEM verification cases DEM-01..06 (Garg et al. 2012, docs/dem.md), with the time series
+// behind each comparison and a Markdown table (`sim-tracer validate`, docs/dem.md, "Validation";
+// the figures are drawn from these series by sim/figures, validation_charts.hpp).
 //
 // The closed forms. A normal contact: normal_contact_solution.hpp. Sliding to rolling (a sphere
 // launched at v0 without spin on a floor of friction mu): v(t) = v0 - mu g t, w r(t) = 5/2 mu g t
