@@ -250,7 +250,7 @@ int main(int argc, char** argv) {
             throw peptkit::ParameterError("--lacey-particles " + g17(o.lacey_particles) +
                                           ": the particles per cell must be > 1");
         make_png_folder(outputs, o.png_dir);
-        if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds);
+        if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds, "--bounds");
         o.tracer.filter.max_error = max_error;
         o.tracer.filter.max_gap = max_gap;
         o.tracer.filter.validate();
@@ -259,10 +259,12 @@ int main(int argc, char** argv) {
         o.tracer.transform.rotation = fields::parse_rotation(given(rotate_option), "--rotate");
         o.tracer.tracers = tracers;
         if (particle_id) o.tracer.particle_id = *particle_id;
-        if (!label_species.empty()) fields::parse_label_species(label_species, o.tracer);
+        if (!label_species.empty())
+            fields::parse_label_species(label_species, o.tracer, "--label-species");
         app::use_threads(o.threads);
         std::vector<std::string> all_inputs = o.inputs;
-        for (const auto& s : o.species) all_inputs.push_back(fields::parse_species_option(s).file);
+        for (const auto& s : o.species)
+            all_inputs.push_back(fields::parse_species_option(s, "--species").file);
         all_inputs.insert(all_inputs.end(), o.snapshots.begin(), o.snapshots.end());
         peptkit::refuse_outputs_over_inputs(all_inputs, {o.output});
 
