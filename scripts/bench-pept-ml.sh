@@ -76,7 +76,7 @@ echo "## PEPT-ML on simulated recordings ($secs s, ADAC Forte defaults, $threads
 echo
 echo "| tracers | separation (mm) | activity (MBq each) | LORs | wall time (s) | M LORs/s | located per tracer | coverage | RMS x / y / z (mm) | switches | between |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
-for cfg in "2 60 10" "5 100 10" "2 60 5" "2 60 20" "2 20 10" "2 10 10"; do
+for cfg in "2 60 10" "5 60 5" "2 60 5" "2 60 15" "2 20 10" "2 10 10"; do
     set -- $cfg
     n=$1 sep=$2 act=$3
     recording "$n" "$sep" "$act"
