@@ -160,12 +160,16 @@ interrupted() {
     shift 3
     rm -rf "$w/sig" && mkdir "$w/sig"
     "$@" >"$w/slog" 2>&1 &
-    local pid=$! n=0
-    for _ in $(seq 3000); do
-        n=$(find "$w/sig" -name '*.png' ! -name '*.part-*' 2>/dev/null | wc -l)
+    local pid=$! n=0 list
+    # Globs only, no process: the poll must be quick (staged figures too).
+    shopt -s nullglob
+    for _ in $(seq 6000); do
+        list=("$w"/sig/*/*.png "$w"/sig/*/.peptkit-stage-*/*.png)
+        n=${#list[@]}
         [ "$n" -ge 1 ] && break
-        sleep 0.01
+        sleep 0.005
     done
+    shopt -u nullglob
     kill -"$sig" $pid
     wait $pid
     local rc=$?

@@ -89,6 +89,15 @@ check "sim-tracer accuracy -> PNG" "$bin/sim-tracer" accuracy --activities 5,10 
 
 # Several files: a later one fails, and none of them is left.
 if command -v prlimit >/dev/null; then have_prlimit=1; else have_prlimit=0; fi
+# pngs_done: sets pngs to the number of complete figures in out/ and a folder in it, staged ones
+# too (globs only, no process: the poll must be quick).
+pngs_done() {
+    local list
+    list=(); shopt -s nullglob
+    list=("$w"/out/*.png "$w"/out/*/*.png "$w"/out/.peptkit-stage-*/*.png "$w"/out/*/.peptkit-stage-*/*.png)
+    shopt -u nullglob
+    pngs=${#list[@]}
+}
 # check_later NAME COUNT COMMAND...: once COUNT figures (PNG) of the command are complete, its
 # file size limit is lowered to 1 KB, so that the next figure fails after the .h5 (or the
 # table) and COUNT figures were written. The message must name a figure.
@@ -99,10 +108,11 @@ check_later() {
     rm -rf "$w/out" && mkdir "$w/out"
     (trap '' XFSZ; exec "$@") >/dev/null 2> >(cat >"$w/log") &
     local pid=$! n=0
-    for _ in $(seq 3000); do
-        n=$(find "$w/out" -name '*.png' ! -name '*.part-*' 2>/dev/null | wc -l)
+    for _ in $(seq 6000); do
+        pngs_done
+        n=$pngs
         [ "$n" -ge "$count" ] && break
-        sleep 0.01
+        sleep 0.005
     done
     prlimit --pid $pid --fsize=1024 2>/dev/null
     wait $pid
@@ -119,7 +129,7 @@ check_later() {
     elif [ -n "$left" ]; then
         fail "$name, a figure cut after $n: left behind: $left"
     else
-        pass "$name, a figure cut after $n complete ones and the rest"
+        pass "$name: a figure cut once $n were complete, none left"
     fi
 }
 
@@ -192,7 +202,7 @@ awk -F, -v OFS=, 'NR == 1 { print; next } { $2 += 3; print }' "$w/track.csv" > "
     fail "pept-fields for compare"
 compare=("$bin/pept-fields" compare "$w/a.h5" "$w/b.h5")
 check "pept-fields compare -> HDF5, XDMF and maps" "${compare[@]}" -o "$w/out/d.h5" --png "$w/out/dpng"
-check_later "pept-fields compare -> maps" 2 "${compare[@]}" -o "$w/out/d.h5" --png "$w/out/dpng"
+check_later "pept-fields compare -> maps" 1 "${compare[@]}" -o "$w/out/d.h5" --png "$w/out/dpng"
 rm -rf "$w/out" && mkdir "$w/out"
 "${compare[@]}" -o "$w/out/d.h5" >/dev/null 2>"$w/log" || fail "compare: $(cat "$w/log")"
 disk_full "pept-fields compare -> XDMF" "$(pages_kb "$w/out/d.h5")" d.xdmf "${compare[@]}" \
