@@ -132,7 +132,7 @@ expect_usage() {
 expect_usage "--origin of two numbers" "--origin" "$c" -o "$w/out.h5" --origin 1,2
 expect_usage "--origin not a number" "--origin: 'x' is not a number" "$c" -o "$w/out.h5" --origin 1,2,x
 expect_usage "--rotate, an unknown axis" "'q:5': unknown axis" "$c" -o "$w/out.h5" --rotate x:90,q:5
-expect_usage "--rotate without an angle" "'z': no ':'" "$c" -o "$w/out.h5" --rotate z
+expect_usage "--rotate without an angle" "rotation 'z': expected AXIS:DEGREES" "$c" -o "$w/out.h5" --rotate z
 expect_usage "--cell 0" "--cell: must be > 0" "$c" -o "$w/out.h5" --cell 0
 # The circle lies in z = 0: --origin 0,0,100 moves it to z = -100 (the grid's origin with it),
 # --rotate x:90 turns its plane from x-y to x-z (y becomes z), both recorded as given.
