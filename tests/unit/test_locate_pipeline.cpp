@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "memory_streams.hpp"
 #include "peptkit/core/error.hpp"
 #include "synthetic_lors.hpp"
 
@@ -15,30 +16,8 @@ using peptkit::LorBlock;
 namespace {
 
 // A reader over a block in memory, handing out at most `max_read` LORs per call.
-class BlockReader final : public peptkit::LorReader {
-  public:
-    BlockReader(const LorBlock& b, std::size_t max_read) : b_(b), max_(max_read) {}
-    std::size_t read(LorBlock& out, std::size_t max_lors) override {
-        std::size_t n = std::min({max_lors, max_, b_.size() - next_});
-        out.append(b_, next_, n);
-        next_ += n;
-        return n;
-    }
-    std::uint64_t bytes_done() const override { return next_; }
-    std::uint64_t bytes_total() const override { return b_.size(); }
-
-  private:
-    const LorBlock& b_;
-    std::size_t max_;
-    std::size_t next_ = 0;
-};
-
-class MemoryWriter final : public peptkit::LocationWriter {
-  public:
-    void write(const peptkit::LocationBlock& l) override { all.append(l); }
-    void commit() override {}
-    peptkit::LocationBlock all;
-};
+using peptkit::testing::BlockReader;
+using peptkit::testing::MemoryWriter;
 
 LorBlock moving_source(std::size_t samples, std::size_t per_sample) {
     std::mt19937_64 rng(11);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 
+#include "memory_streams.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/locate/pept_ml_pipeline.hpp"
 #include "synthetic_tracers.hpp"
@@ -21,30 +22,8 @@ using peptkit::testing::TracerMotion;
 
 namespace {
 
-class BlockReader final : public peptkit::LorReader {
-  public:
-    BlockReader(const LorBlock& b, std::size_t max_read) : b_(b), max_(max_read) {}
-    std::size_t read(LorBlock& out, std::size_t max_lors) override {
-        const std::size_t n = std::min({max_lors, max_, b_.size() - next_});
-        out.append(b_, next_, n);
-        next_ += n;
-        return n;
-    }
-    std::uint64_t bytes_done() const override { return next_; }
-    std::uint64_t bytes_total() const override { return b_.size(); }
-
-  private:
-    const LorBlock& b_;
-    std::size_t max_;
-    std::size_t next_ = 0;
-};
-
-class MemoryWriter final : public peptkit::LocationWriter {
-  public:
-    void write(const LocationBlock& l) override { all.append(l); }
-    void commit() override {}
-    LocationBlock all;
-};
+using peptkit::testing::BlockReader;
+using peptkit::testing::MemoryWriter;
 
 LocationBlock run(const LorBlock& lors, const peptkit::PeptMlOptions& o, std::size_t chunk = 0,
                   peptkit::PeptMlSummary* summary = nullptr) {

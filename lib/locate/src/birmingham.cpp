@@ -11,6 +11,7 @@
 #include "birmingham_columns.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "vector_kernel.hpp"
 
 namespace peptkit {
 
@@ -67,15 +68,7 @@ constexpr std::size_t kTopMax = 4;
 // AVX2 (4 doubles a vector instead of SSE2's 2) and the variant the CPU supports is chosen at
 // load time: the default build stays portable (no -march). FMA is not enabled, so both
 // variants round every operation alike; only the order of the sums differs (to rounding).
-#if defined(__clang__)
-// Clang does not vectorise min/max reductions of doubles without -ffast-math: no warning.
-#pragma clang diagnostic ignored "-Wpass-failed"
-#endif
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define PEPTKIT_KERNEL __attribute__((target_clones("avx2", "default"))) __attribute__((noinline))
-#else
-#define PEPTKIT_KERNEL
-#endif
+// (PEPTKIT_KERNEL: vector_kernel.hpp.)
 
 // Squared distances of the m LORs from p into d2; returns the sum over those in use.
 PEPTKIT_KERNEL double distances(const BirminghamColumns::Lines& w, std::size_t m, double px,

@@ -52,6 +52,7 @@
 #include "hdbscan_condensed_tree.hpp"
 #include "hdbscan_linkage.hpp"
 #include "peptkit/core/error.hpp"
+#include "vector_kernel.hpp"
 
 namespace peptkit {
 
@@ -72,15 +73,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Core distances: the bounds come from this many points done just before in Z order.
 constexpr std::size_t kBoundWindow = 32;
 
-#if defined(__clang__)
-// Clang does not vectorise min/max reductions of doubles without -ffast-math: no warning.
-#pragma clang diagnostic ignored "-Wpass-failed"
-#endif
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define PEPTKIT_KERNEL __attribute__((target_clones("avx2", "default"))) __attribute__((noinline))
-#else
-#define PEPTKIT_KERNEL
-#endif
+// (PEPTKIT_KERNEL: vector_kernel.hpp.)
 
 // Bounds on the core distance c of p from points q whose squared core distances c2 = core2[q] are
 // known: c <= d + c_q and c >= c_q - d (d = |p - q|; the k neighbours of q and q itself are

@@ -1,18 +1,14 @@
 #include "line_pair_cutpoint.hpp"
 
+#include "vector_kernel.hpp"
+
 namespace peptkit {
 
-// With GCC on x86-64 the loop is also built for AVX2 (4 doubles a vector), the variant chosen
-// at load time by the CPU, as in birmingham.cpp; FMA is not enabled, so both round alike.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define PEPTKIT_PAIR_KERNEL __attribute__((target_clones("avx2", "default")))
-#else
-#define PEPTKIT_PAIR_KERNEL
-#endif
+// The loop is built for AVX2 and the portable default (vector_kernel.hpp).
 
-PEPTKIT_PAIR_KERNEL std::size_t close_lines(const SampleLine& first, const LineColumns& block,
-                                            std::size_t begin, std::size_t end,
-                                            double max_distance2, std::uint8_t* flags) {
+PEPTKIT_KERNEL std::size_t close_lines(const SampleLine& first, const LineColumns& block,
+                                       std::size_t begin, std::size_t end, double max_distance2,
+                                       std::uint8_t* flags) {
     const double* px = block.px.data();
     const double* py = block.py.data();
     const double* pz = block.pz.data();
