@@ -4,9 +4,11 @@
 // growing with the object's size, and no object scatter without a medium.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/forward/medium.hpp"
@@ -203,6 +205,166 @@ TEST(ForwardMedium, NarrowBeamFollowsExpMinusMuL) {
         // The same as an attenuation of the event loop: exp of minus the optical depth.
         EXPECT_NEAR(std::exp(-m.optical_depth(o, V::UnitZ(), 1e9).total()), want, 1e-12);
     }
+}
+
+// A unit vector at angle at most `angle` from d (uniform in the cap's angle and azimuth).
+V tilted(const V& d, double angle, std::mt19937_64& g) {
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const V e1 = d.unitOrthogonal(), e2 = d.cross(e1);
+    const double a = angle * U(g), phi = 2.0 * M_PI * U(g);
+    return (std::cos(a) * d + std::sin(a) * (std::cos(phi) * e1 + std::sin(phi) * e2)).normalized();
+}
+
+TEST(ForwardMedium, DepthBoundsHoldForEveryRayOfABundle) {
+    // Rays from a box of points along directions from a box of tracer positions to a cell of a
+    // plane (tilted by up to the slack): every one's optical depth, cut at `reach` for the lower
+    // bound, lies within the bundle's bounds. Drums (nested cylinders) at tilted axes and a
+    // rotated box, with the points inside, across a wall and outside.
+    std::mt19937_64 g(5);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const V axis = V(0.3, 1.0, 0.2).normalized();
+    BoxShape b;
+    b.centre = V(10, -5, 0);
+    b.half = V(40, 25, 30);
+    b.axes = Eigen::AngleAxisd(0.4, V(1, 2, 3).normalized()).toRotationMatrix();
+    std::vector<Medium> media(3);
+    media[0].regions = {cylinder(55.0, 100.0, "perspex", 1.0, V::Zero(), axis),
+                        cylinder(50.0, 90.0, "glass", 0.6, V::Zero(), axis)};
+    media[1].regions = {cylinder(60.0, 300.0, "steel", 1.0, V(5, 0, 0), V::UnitZ()),
+                        cylinder(57.0, 290.0, "water", 1.0, V(5, 0, 0), V::UnitZ())};
+    media[2].regions = {MediumRegion::make(b, find_material("aluminium"))};
+    int tight = 0;
+    for (std::size_t k = 0; k < media.size(); ++k) {
+        const Medium& m = media[k];
+        for (int trial = 0; trial < 60; ++trial) {
+            // Points about a centre up to 65 mm out (inside, across the walls or outside).
+            const V c = 65.0 * V(U(g) - 0.5, U(g) - 0.5, U(g) - 0.5) * 2.0 / std::sqrt(3.0);
+            const double size = trial % 3 == 0 ? 0.0 : 6.0 * U(g);
+            Box3 tracers;
+            tracers.add(c);
+            tracers.add(c + V(size, size * U(g), size * U(g)));
+            Box3 points = tracers;
+            points.grow(trial % 2 == 0 ? 0.0 : 2.0);
+            // A cell of the plane z = +-300, 40 x 30 mm somewhere within 200 mm of the axis.
+            const double z = trial % 2 == 0 ? 300.0 : -300.0;
+            const V cell0(400.0 * (U(g) - 0.5), 400.0 * (U(g) - 0.5), z);
+            const V cell1 = cell0 + V(40, 30, 0);
+            Box3 vectors;
+            vectors.lo = {cell0.x() - tracers.hi.x(), cell0.y() - tracers.hi.y(),
+                          z - tracers.hi.z()};
+            vectors.hi = {cell1.x() - tracers.lo.x(), cell1.y() - tracers.lo.y(),
+                          z - tracers.lo.z()};
+            const double slack = trial % 4 == 0 ? 0.02 : 0.0;
+            const bool towards = trial % 5 != 0;  // else photon A, opposite
+            RayBundle bundle;
+            bundle.set_points(points);
+            bundle.set_vectors(vectors);
+            bundle.set_slack(slack);
+            const double reach = 100.0 + 200.0 * U(g);
+            const Bounds bound = m.depth_bounds(bundle, reach);
+            ASSERT_LE(bound.lo, bound.hi);
+            double lowest = 1e300;
+            for (int r = 0; r < 400; ++r) {
+                const V a = points.lo + (points.hi - points.lo).cwiseProduct(V(U(g), U(g), U(g)));
+                const V p =
+                    tracers.lo + (tracers.hi - tracers.lo).cwiseProduct(V(U(g), U(g), U(g)));
+                const V q = cell0 + (cell1 - cell0).cwiseProduct(V(U(g), U(g), 0.0));
+                V d = tilted((q - p).normalized(), slack, g);
+                if (!towards) d = -d;
+                const double cut = m.optical_depth(a, d, reach).total();
+                const double whole = m.optical_depth(a, d, 1e9).total();
+                ASSERT_LE(bound.lo, cut + 1e-12) << k << " " << trial;
+                ASSERT_GE(bound.hi, whole - 1e-12) << k << " " << trial;
+                lowest = std::min(lowest, cut);
+            }
+            // Not only true but of use: where the rays are all inside, the lower bound is a
+            // good part of the smallest depth met.
+            if (bound.lo > 0.5 * lowest) ++tight;
+        }
+    }
+    EXPECT_GT(tight, 20);
+    // Every direction from the centre of a water cylinder: at least mu R (its radius), at most
+    // mu times its diagonal.
+    Medium w;
+    w.regions = {cylinder(50.0, 200.0, "water")};
+    RayBundle all;
+    Box3 centre;
+    centre.add(V::Zero());
+    all.set_points(centre);
+    all.set_every_direction();
+    const double mu = find_material("water").total_per_mm();
+    const Bounds bw = w.depth_bounds(all);
+    EXPECT_NEAR(bw.lo, mu * 50.0, 1e-12);
+    EXPECT_NEAR(bw.hi, mu * std::sqrt(200.0 * 200.0 + 100.0 * 100.0), 1e-12);
+}
+
+// The scattered coincidences of the event loop against a brute-force single-scatter Monte
+// Carlo written here from scatter.hpp's description, for a point at the centre of the Forte
+// inside a water cylinder (geometry only but scatter: no range, acollinearity, depth of
+// interaction or blur): photon B isotropic, A opposite; A's free optical depth Exp(1) places its
+// scatter point; a Compton scatter with probability mu_C / mu, its angle drawn by rejection
+// from the Klein-Nishina density over all angles and kept in the energy window; B and the
+// scattered A must reach different heads, be recorded on the active areas at the recorded depth
+// and cross the medium unscattered (A at its new energy). Every bound the loop folds into its
+// rates (the cells' crossings, the scatter depth, the Compton share) is thereby checked.
+TEST(ForwardMedium, ScatteredCoincidencesMatchABruteForceSingleScatter) {
+    const V c(190, 255, 300);
+    Physics ph = Physics::geometry_only();
+    ph.scatter.enabled = true;
+    ph.medium.regions = {cylinder(50.0, 200.0, "perspex", 1.0, c, V::UnitY()),
+                         cylinder(45.0, 180.0, "glass", 0.6, c, V::UnitY())};
+    const Scanner s = Scanner::adac_forte(600.0, ph);
+    const auto loop = s.engine().efficiency(c, LorKind::scattered, 1 << 21, 4);
+
+    // Recorded at depth 10 mm behind a face (z = 0 or 600) on the 380 x 510 mm area.
+    auto recorded = [](const V& o, const V& d, int& head, V& entry) {
+        if (d.z() == 0.0) return false;
+        head = d.z() > 0.0 ? 1 : 0;
+        const double t = ((head == 1 ? 600.0 : 0.0) - o.z()) / d.z();
+        if (!(t > 0.0)) return false;
+        entry = o + t * d;
+        const V at = entry + (10.0 / std::abs(d.z())) * d;
+        return at.x() >= 0.0 && at.x() <= 380.0 && at.y() >= 0.0 && at.y() <= 510.0;
+    };
+    const double cos_max = ph.scatter.cos_max_angle();
+    std::mt19937_64 g(21);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const Medium& m = ph.medium;
+    const long n = 1L << 23;
+    long hits = 0;
+    for (long i = 0; i < n; ++i) {
+        const double cz = 2.0 * U(g) - 1.0, phi = 2.0 * M_PI * U(g);
+        const double sz = std::sqrt(1.0 - cz * cz);
+        const V db(sz * std::cos(phi), sz * std::sin(phi), cz);
+        int hb = 0;
+        V eb;
+        if (!recorded(c, db, hb, eb)) continue;
+        const V da = -db;
+        double t = 0.0;
+        Attenuation there;
+        const double reach = ((da.z() > 0.0 ? 600.0 : 0.0) - c.z()) / da.z();
+        if (!m.depth_point(c, da, reach, -std::log(1.0 - U(g)), t, there)) continue;
+        if (!(U(g) * there.total() < there.compton)) continue;
+        double ct = 0.0;
+        do ct = 2.0 * U(g) - 1.0;
+        while (!(U(g) * 2.0 < ScatterModel::density(ct)));
+        if (ct < cos_max) continue;
+        const double st = std::sqrt(1.0 - ct * ct), az = 2.0 * M_PI * U(g);
+        const V e1 = da.unitOrthogonal(), e2 = da.cross(e1);
+        const V ds = ct * da + st * (std::cos(az) * e1 + std::sin(az) * e2);
+        const V o = c + t * da;
+        int hs = 0;
+        V es;
+        if (!recorded(o, ds, hs, es) || hs == hb) continue;
+        const double k = 1.0 / (2.0 - ct);
+        const double tau = m.optical_depth(c, db, (eb - c).norm()).total() +
+                           m.optical_depth_at(o, ds, (es - o).norm(), k);
+        hits += U(g) < std::exp(-tau) ? 1 : 0;
+    }
+    const double want = static_cast<double>(hits) / static_cast<double>(n);
+    const double sigma = std::hypot(std::sqrt(want / static_cast<double>(n)), loop.standard_error);
+    EXPECT_GT(hits, 20000);
+    EXPECT_NEAR(loop.efficiency, want, 4.0 * sigma);
 }
 
 TEST(ForwardMedium, ParsesRegionsAndCovers) {

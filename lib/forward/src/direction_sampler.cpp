@@ -68,6 +68,7 @@ void PlaneGridSampler::prepare(const ParallelPlates& g, const Box3& box, const S
     const auto& p = g.params();
     const double T = p.crystal.thickness;
     const double S = p.separation;
+    separation_ = S;
     // The annihilation points lie within point_margin of the box (of tracer positions).
     Box3 ga = box;
     ga.grow(sp.point_margin);
@@ -124,6 +125,7 @@ void PlaneGridSampler::prepare(const ParallelPlates& g, const Box3& box, const S
                 tail);
         lay_out(pg.ys, pg.wy, pg.phiy, ay0 - my, ay1 + my, sp.blur_margin, windows, sp.blur_sigma,
                 tail);
+        bound_medium(sp, box, ga, plane, pg);
         // Photon A crosses the other face at a + k (a - q), k = h_other / h in [kmin, kmax]
         // if exactly back to back; a tilt by at most delta moves that crossing by at most
         // h_other delta / cos^2 (cos >= the cell's smallest |cos theta| - delta). Cells
@@ -162,13 +164,65 @@ void PlaneGridSampler::prepare(const ParallelPlates& g, const Box3& box, const S
                     image_meets(box.lo.y(), box.hi.y(), cy0, cy1, kmin, kmax, by0 - moy, by1 + moy);
                 const double w =
                     (cx1 - cx0) * (cy1 - cy0) * fmax / (4.0 * M_PI) * pg.phix[i] * pg.phiy[j];
-                w_without[plane * cells + c] = w * pb;
-                w_with[plane * cells + c] = pair ? w * pb * pa : 0.0;
+                w_without[plane * cells + c] = w * pb * pg.survival_scattered[c] * pg.scatter_a[c];
+                w_with[plane * cells + c] = pair ? w * pb * pa * pg.survival_pair[c] : 0.0;
             }
         }
     }
     with_.build(w_with);
     if (sp.scatter) without_.build(w_without);
+}
+
+// The medium's bounds, per block of block x block cells (a bound over a block holds for each of
+// its cells, and costs a quarter as much): the rays from the annihilation points (ga) along
+// the directions from the tracer box to the block, photon B towards this face, A towards the
+// other within the acollinearity; each stops no sooner than its height above the face it goes
+// to. The covers' slant depth is at least cover / cos_max; a scattered photon A still crosses
+// the covers of the other face, at least at normal incidence and at 511 keV (mu only grows as
+// the energy falls).
+void PlaneGridSampler::bound_medium(const SamplerParams& sp, const Box3& box, const Box3& ga,
+                                    int plane, PlaneGrid& pg) const {
+    pg.survival_pair.fill(1.0);
+    pg.survival_scattered.fill(1.0);
+    pg.scatter_a.fill(1.0);
+    const bool regions = sp.medium != nullptr && sp.medium->has_regions();
+    if (!regions && !(sp.cover_depth > 0.0)) return;
+    const double S = separation_;
+    const double z = plane == 0 ? 0.0 : S;
+    const double reach_b = plane == 0 ? ga.lo.z() : S - ga.hi.z();
+    const double reach_a = plane == 0 ? S - ga.hi.z() : ga.lo.z();
+    const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    constexpr int block = 2;
+    RayBundle b;
+    b.set_points(ga);
+    for (int j0 = 0; j0 < ny; j0 += block) {
+        const int j1 = std::min(j0 + block, ny);
+        for (int i0 = 0; i0 < nx; i0 += block) {
+            const int i1 = std::min(i0 + block, nx);
+            Box3 v;
+            v.lo = {pg.xs[i0] - box.hi.x(), pg.ys[j0] - box.hi.y(), z - box.hi.z()};
+            v.hi = {pg.xs[i1] - box.lo.x(), pg.ys[j1] - box.lo.y(), z - box.lo.z()};
+            b.set_vectors(v);
+            b.set_slack(0.0);
+            Bounds tb, ta;
+            if (regions) tb = sp.medium->depth_bounds(b, reach_b);
+            const double cb = sp.cover_depth / std::max(b.axial(normal).hi, 1e-12);
+            b.set_slack(sp.acol_slack);
+            if (regions) ta = sp.medium->depth_bounds(b, reach_a);
+            const double ca = sp.cover_depth / std::max(b.axial(normal).hi, 1e-12);
+            const double pair = std::exp(-(tb.lo + ta.lo + cb + ca));
+            const double scattered = std::exp(-(tb.lo + cb + sp.cover_depth));
+            const double scatter = regions ? -std::expm1(-ta.hi) : 1.0;
+            for (int j = j0; j < j1; ++j) {
+                for (int i = i0; i < i1; ++i) {
+                    const int c = j * nx + i;
+                    pg.survival_pair[c] = pair;
+                    pg.survival_scattered[c] = scattered;
+                    pg.scatter_a[c] = scatter;
+                }
+            }
+        }
+    }
 }
 
 bool PlaneGridSampler::covers(const Eigen::Vector3d& p, const Eigen::Vector3d& d,

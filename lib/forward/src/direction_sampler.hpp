@@ -34,6 +34,13 @@
 // that window and the deviate is drawn within it (BlurWindow). Nothing is approximated: the
 // kept directions have exactly the isotropic density over R and the recorded LORs exactly the
 // distribution of untruncated, unwindowed drawing.
+// With a medium (medium.hpp) the plane-grid sampler also bounds, per block of 2 x 2 cells, the
+// optical depth of the rays from the annihilation box along the block's directions
+// (Medium::depth_bounds over a RayBundle, ray_bundle.hpp): the pair's crossing is at least
+// exp(-tau_min) likely, so the block's weight carries that factor and the event loop thins by
+// the true crossing over it (MediumBounds); the same for photon B of a scattered candidate, and
+// A's chance to scatter at all, 1 - exp(-tau_max). Most candidates the medium would absorb are
+// then never drawn. The band sampler folds in nothing (its bounds are 1).
 // If the annihilation points can reach a face plane the sampler falls back to the whole sphere.
 //
 // The samplers are templated on the geometry (EventGeometry, event_geometry.hpp) and picked by
@@ -54,6 +61,7 @@
 #include "peptkit/forward/detection.hpp"
 #include "peptkit/forward/emission.hpp"
 #include "peptkit/forward/geometry.hpp"
+#include "peptkit/forward/medium.hpp"
 #include "truncated_normal.hpp"
 
 namespace peptkit::forward {
@@ -66,6 +74,10 @@ struct SamplerParams {
     double point_margin = 0.0;  // mm: the largest offset of an annihilation point from the
                                 // tracer along each axis (positron range, 6 sigma)
     double blur_sigma = 0.0;    // mm: the blur's standard deviation (blur_margin = its tail)
+    // The object around the tracer (none: nullptr) and the optical depth of the head covers at
+    // normal incidence (511 keV), whose crossing the plane-grid sampler bounds per cell.
+    const Medium* medium = nullptr;
+    double cover_depth = 0.0;
 
     // Upper bounds of the interaction probability 1 - exp(-mu T / c) of a flat crystal for
     // incidence cosines c >= j / levels: table[j] (so a lookup at floor(c levels) bounds it).
@@ -77,6 +89,18 @@ struct SamplerParams {
         if (!(c > 0.0)) return 1.0;
         return flat_pmax[std::min(static_cast<int>(c * levels), levels - 1)];
     }
+};
+
+// What the medium (medium.hpp) lets through, bounded over a candidate's region of directions:
+// `survival`, at least the chance that its photons cross the medium and the covers unscattered
+// (both photons for a true; photon B, and A's covers, for a scattered one), and `scatter`, at
+// least the chance that photon A of a scattered candidate interacts in the medium at all:
+// 1 - exp(-tau_max), tau_max a bound of its optical depth. Both are folded into the
+// candidate's weight; the event loop draws A's scatter point within tau_max and thins the
+// crossing by the true chance over `survival`. Without a medium both are 1.
+struct MediumBounds {
+    double survival = 1.0;
+    double scatter = 1.0;
 };
 
 // The blur deviates (in standard deviations, along the face's x and y) with which photon B of
@@ -129,8 +153,9 @@ class BandSampler {
     }
     template <class Rng>
     bool sample(Rng& rng, const Eigen::Vector3d&, bool with_a, Eigen::Vector3d& d, double& pmax_b,
-                double& pmax_a, BlurWindow& window) const {
+                double& pmax_a, BlurWindow& window, MediumBounds& medium) const {
         window = BlurWindow{};
+        medium = MediumBounds{};
         const auto& cum = with_a ? cum_with_ : cum_without_;
         const double u = rng.uniform() * cum[sub_bands - 1];
         std::size_t b = 0;  // the first sub-band whose cumulative weight exceeds u (no branch)
@@ -165,8 +190,8 @@ class PlaneGridSampler {
     BlurWindow window(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const;
     template <class Rng>
     bool sample(Rng& rng, const Eigen::Vector3d& a, bool with_a, Eigen::Vector3d& d, double& pmax_b,
-                double& pmax_a, BlurWindow& window) const {
-        if (fallback_) return band_.sample(rng, a, with_a, d, pmax_b, pmax_a, window);
+                double& pmax_a, BlurWindow& window, MediumBounds& medium) const {
+        if (fallback_) return band_.sample(rng, a, with_a, d, pmax_b, pmax_a, window, medium);
         double u = 0.0, keep = 0.0, ux = 0.0, uy = 0.0;
         rng.uniform2(u, keep);
         rng.uniform2(ux, uy);
@@ -187,6 +212,8 @@ class PlaneGridSampler {
         pmax_a = pg.pmax_a[c];
         window.x = pg.wx[i];
         window.y = pg.wy[j];
+        medium.survival = with_a ? pg.survival_pair[c] : pg.survival_scattered[c];
+        medium.scatter = pg.scatter_a[c];
         return keep * pg.fmax[c] * r2 * r < h;
     }
 
@@ -203,8 +230,13 @@ class PlaneGridSampler {
         std::array<double, nx> phix{};
         std::array<double, ny> phiy{};
         std::array<double, cells> fmax{}, pmax_b{}, pmax_a{};
+        std::array<double, cells> survival_pair{}, survival_scattered{}, scatter_a{};
     };
+    // The medium's bounds of the cells of face `plane` (all 1 without a medium or covers).
+    void bound_medium(const SamplerParams& sp, const Box3& box, const Box3& ga, int plane,
+                      PlaneGrid& pg) const;
     std::array<PlaneGrid, 2> grid_{};
+    double separation_ = 0.0;
     GuideTable<2 * cells> with_, without_;
     bool fallback_ = false;
     BandSampler<ParallelPlates> band_;
@@ -222,17 +254,18 @@ struct SamplerFor<ParallelPlates> {
 
 // What the event loop asks of the sampler of geometry G: prepare(g, box, params) for a box of
 // tracer positions, share(with_a), the probability bound of a candidate (both photons'
-// truncations if with_a), and sample(rng, p, with_a, d, pmax_b, pmax_a, window): photon B's
-// direction d from tracer position p, the free-path truncation factors of B and A and B's blur
-// window; true if the candidate is kept (the outputs are written either way).
+// truncations if with_a), and sample(rng, p, with_a, d, pmax_b, pmax_a, window, medium): photon
+// B's direction d from tracer position p, the free-path truncation factors of B and A, B's
+// blur window and the medium's bounds; true if the candidate is kept (the outputs are written
+// either way).
 template <class S, class G>
 concept DirectionSamplerFor = std::default_initializable<S> &&
     requires(S& s, const S& cs, const G& g, const Box3& box, const SamplerParams& sp, Rng& rng,
              const Eigen::Vector3d& p, bool with_a, Eigen::Vector3d& d, double& pmax,
-             BlurWindow& window) {
+             BlurWindow& window, MediumBounds& medium) {
     s.prepare(g, box, sp);
     { cs.share(with_a) } -> std::same_as<double>;
-    { cs.sample(rng, p, with_a, d, pmax, pmax, window) } -> std::same_as<bool>;
+    { cs.sample(rng, p, with_a, d, pmax, pmax, window, medium) } -> std::same_as<bool>;
 };
 
 static_assert(DirectionSamplerFor<SamplerFor<ParallelPlates>::type, ParallelPlates>);

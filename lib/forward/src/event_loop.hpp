@@ -8,8 +8,10 @@
 //     offset) prepares the geometry's direction sampler (direction_sampler.hpp): a region of
 //     directions holding every recordable one, with a bound of its probability. The candidate
 //     rate of each kind is the decay rate times that bound times the free-path truncation
-//     factors (detection.hpp) and blur-window probabilities. The rates are the chunk's
-//     (count_rates.hpp, from the tracers' positions: ChunkJob::rates).
+//     factors (detection.hpp) and blur-window probabilities and, with a medium, the bounds of
+//     its crossing and of A's chance to scatter in it over each region of directions
+//     (MediumBounds) and the largest share of Compton scatters into the energy window. The
+//     rates are the chunk's (count_rates.hpp, from the tracers' positions: ChunkJob::rates).
 //  2. Candidates are a Poisson process at the summed rate (exponential gaps, `decay` stream);
 //     each is marked true / scattered (and its tracer) or random in proportion to the rates.
 //  3. A true candidate: photon B's direction from the sampler, from the tracer position
@@ -19,11 +21,12 @@
 //     photon must interact (depth stream) and be recorded on an active area after blur (blur
 //     stream; B's deviate in its blur window); last, with a medium (medium.hpp), both photons
 //     must leave it and the head covers unscattered (attenuation stream: one uniform against
-//     exp(-tau_A - tau_B)). A scattered candidate (only with a medium): the same, but photon A
-//     is Compton-scattered in the medium (scatter stream; scatter.hpp) before it reaches a
-//     detector: its scatter point at a free optical depth, the kind of interaction and a bound
-//     of its chance to interact in the crystal first, then photon B, then the deflection, then
-//     the attenuation of B and of the scattered A at its new energy. Without a medium the
+//     exp(-tau_A - tau_B) over the bound folded into the rate). A scattered candidate (only
+//     with a medium): the same, but photon A is Compton-scattered in the medium (scatter
+//     stream; scatter.hpp) before it reaches a detector: its scatter point at a free optical
+//     depth (within the bound of its direction's), the kind of interaction and a bound of its
+//     chance to interact in the crystal first, then photon B, then the deflection, then the
+//     attenuation of B and of the scattered A at its new energy. Without a medium the
 //     scattered category has no rate and the attenuation stage is skipped: the loop is then
 //     exactly the one without these terms. A random: one singles photon on each detector
 //     (randoms stream), each from a tracer chosen by its share of that detector's singles, at
@@ -94,6 +97,7 @@ struct Lanes {
     std::array<double, capacity> pmb, pma;  // free-path truncation factors of B and A
     std::array<double, capacity> ka;        // A's energy / 511 keV (after a scatter)
     std::array<BlurWindow, capacity> wb;    // the blur window of B
+    std::array<MediumBounds, capacity> mb;  // the medium's bounds of the candidate's direction
     std::array<PhotonEntry, capacity> eb, ea;
     std::array<double, capacity> lb, la;  // path lengths past the entries
     std::array<V, capacity> r1, r2;       // recorded endpoints (1 on the lower-numbered head)
@@ -112,6 +116,9 @@ class EngineFor final : public EventEngine {
     using Sampler = typename SamplerFor<G>::type;
     static_assert(DirectionSamplerFor<Sampler, G>);
 
+    // Not copied: sp_ points into medium_.
+    EngineFor(const EngineFor&) = delete;
+    EngineFor& operator=(const EngineFor&) = delete;
     EngineFor(const G& geometry, const Physics& physics) : g_(geometry), ph_(physics) {
         ph_.validate();
         range_on_ = ph_.positron_range.enabled;
@@ -128,6 +135,11 @@ class EngineFor final : public EventEngine {
         scatter_on_ = ph_.scatter.enabled && medium_on_;
         compton_ = ComptonSampler(ph_.scatter.cos_max_angle());
         accepted_ = ph_.scatter.accepted_fraction();
+        // The largest chance that an interaction in the medium is a Compton scatter into the
+        // energy window, folded into the scattered candidates' rate.
+        for (const MediumRegion& r : medium_.regions) {
+            compton_bound_ = std::max(compton_bound_, r.mu.compton / r.mu.total() * accepted_);
+        }
         range_margin_ = tail_sigmas * ph_.positron_range.max_sigma();
         sp_.blur_margin = tail_sigmas * blur_sigma_;
         sp_.acol_slack = tail_sigmas * acol_sigma_;
@@ -135,6 +147,8 @@ class EngineFor final : public EventEngine {
         sp_.scatter = scatter_on_;
         sp_.point_margin = range_margin_;
         sp_.blur_sigma = blur_sigma_;
+        sp_.medium = medium_on_ ? &medium_ : nullptr;
+        sp_.cover_depth = covers_on_ ? medium_.covers.optical_depth(1.0, 1.0) : 0.0;
         sp_.tabulate_flat(c);
     }
 
@@ -155,7 +169,9 @@ class EngineFor final : public EventEngine {
             if (rates.random_per_ms > 0.0) sources.bands[k] = g_.band(box, sp_.blur_margin);
             total += rates.true_per_ms[k] * samplers[k].share(true);
             cumulative[2 * k] = total;
-            if (scatter_on_) total += rates.scattered_per_ms[k] * samplers[k].share(false);
+            if (scatter_on_) {
+                total += rates.scattered_per_ms[k] * samplers[k].share(false) * compton_bound_;
+            }
             cumulative[2 * k + 1] = total;
         }
         total += rates.random_per_ms;
@@ -226,7 +242,7 @@ class EngineFor final : public EventEngine {
         Sampler s;
         s.prepare(g_, box, sp_);
         const bool scattered = kind == LorKind::scattered;
-        const double share = s.share(!scattered);
+        const double share = s.share(!scattered) * (scattered ? compton_bound_ : 1.0);
         EfficiencyEstimate e;
         e.candidates = candidates;
         if (candidates == 0 || !(share > 0.0) || (scattered && !scatter_on_)) return e;
@@ -418,7 +434,8 @@ class EngineFor final : public EventEngine {
         // Directions are drawn from the tracer position (direction_sampler.hpp), so the
         // positron range is drawn only for the candidates kept.
         keep_if(w, [&](std::size_t, std::uint32_t j) {
-            return s.sample(st.emission, w.p[j], !scattered, w.db[j], w.pmb[j], w.pma[j], w.wb[j]);
+            return s.sample(st.emission, w.p[j], !scattered, w.db[j], w.pmb[j], w.pma[j], w.wb[j],
+                            w.mb[j]);
         });
         annihilate(w, st);
         if (scattered) {
@@ -476,9 +493,12 @@ class EngineFor final : public EventEngine {
     // Photon A of a scattered candidate, first its scatter point: where the optical depth of
     // its path from the annihilation point reaches a free one, tau ~ Exp(1) (scatter stream);
     // if it leaves the medium or reaches the detectors' surface first it is not scattered (that
-    // decay is counted among the trues). The interaction there is a Compton scatter into the
+    // decay is counted among the trues). No path in the candidate's region of directions is
+    // deeper than tau_max (MediumBounds::scatter = 1 - exp(-tau_max), folded into the rate), so
+    // tau is drawn within [0, tau_max]. The interaction there is a Compton scatter into the
     // energy window with probability (mu_C / mu) accepted_fraction (scatter.hpp; else it is
-    // absorbed, or scattered out of the window). From the scatter point the photon can only be
+    // absorbed, or scattered out of the window), drawn over its largest value in the medium,
+    // compton_bound_, which the rate carries. From the scatter point the photon can only be
     // recorded on the face opposite B's head, at no more than the crystal path the geometry
     // bounds (scatter_path_bound); the chance that it interacts is at most pmax, the
     // interaction probability of that path. So it goes on with probability pmax (depth
@@ -491,7 +511,8 @@ class EngineFor final : public EventEngine {
         keep_if(w, [&](std::size_t i, std::uint32_t j) {
             const V& a = w.a[j];
             const V& da = w.da[j];
-            const double tau = st.scatter.exponential();
+            // tau ~ Exp(1) within the bound of A's optical depth (the rest cannot scatter).
+            const double tau = -fast_log(1.0 - st.scatter.uniform() * w.mb[j].scatter);
             const double kind = st.scatter.uniform();
             const double reach = g_.distance_to_surface(a, da);
             double s = 0.0;
@@ -501,7 +522,7 @@ class EngineFor final : public EventEngine {
             const double bound = g_.scatter_path_bound(w.oa[j], w.db[j], sp_.blur_margin);
             // The interaction probability of that path, bounded from the table (no exp).
             w.pma[j] = sp_.flat_pmax_at(g_.crystal().thickness / bound);
-            const bool compton = kind * mu.total() < mu.compton * accepted_;
+            const bool compton = kind * mu.total() * compton_bound_ < mu.compton * accepted_;
             return inside & compton & (u[i] < w.pma[j]);
         });
     }
@@ -525,7 +546,8 @@ class EngineFor final : public EventEngine {
     }
 
     // Both photons must leave the medium and cross the head covers unscattered: one uniform
-    // (attenuation stream) against exp(-tau_A - tau_B), each optical depth taken along the
+    // (attenuation stream) against exp(-tau_A - tau_B) over the candidate's bound of it
+    // (MediumBounds::survival, which its rate carries), each optical depth taken along the
     // photon's path up to its entry into the crystal (A from its scatter point, at its
     // scattered energy, for a scattered candidate), the covers' along the slant path
     // t / cos theta.
@@ -546,7 +568,7 @@ class EngineFor final : public EventEngine {
                 tau += covers.optical_depth(1.0, g_.face_cos(w.eb[j], w.db[j])) +
                        covers.optical_depth(ka, g_.face_cos(w.ea[j], w.da[j]));
             }
-            return u[i] < std::exp(-tau);
+            return u[i] * w.mb[j].survival < std::exp(-tau);
         });
     }
 
@@ -627,7 +649,7 @@ class EngineFor final : public EventEngine {
     bool medium_on_ = false, covers_on_ = false;
     bool scatter_on_ = false;
     ComptonSampler compton_;
-    double accepted_ = 0.0;
+    double accepted_ = 0.0, compton_bound_ = 0.0;
     double range_margin_ = 0.0;
     SamplerParams sp_;
 };

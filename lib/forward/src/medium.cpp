@@ -1,6 +1,8 @@
 #include "peptkit/forward/medium.hpp"
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -174,6 +176,44 @@ void Medium::validate() const {
         throw ParameterError("medium: at most " + std::to_string(max_regions) + " regions, got " +
                              std::to_string(regions.size()));
     }
+}
+
+// The upper bound adds every region's longest length (where regions overlap a piece is counted
+// twice: still a bound). The lower bound: a ray stays inside each region i that holds every
+// start for at least lo_i; sorted so that lo_(1) <= lo_(2) <= ..., on [lo_(k-1), lo_(k)) it is
+// inside the regions (k), (k+1), ... at least, so the region that fills it (the latest that
+// holds it) comes no earlier than the latest of them, I_k, and its mu is at least the smallest
+// of the regions from I_k on. Every length is cut at `reach`, where the ray may stop (a
+// detector).
+Bounds Medium::depth_bounds(const RayBundle& b, double reach) const {
+    const std::size_t n = regions.size();
+    std::array<Bounds, max_regions> len{};
+    std::array<std::size_t, max_regions> held{};
+    std::size_t m = 0;
+    double hi = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        len[i] = regions[i].length_bounds(b);
+        len[i].lo = std::min(len[i].lo, std::max(reach, 0.0));
+        hi += len[i].hi * regions[i].mu.total();
+        if (len[i].lo > 0.0) held[m++] = i;
+    }
+    // By lo (insertion sort: at most max_regions).
+    for (std::size_t k = 1; k < m; ++k) {
+        for (std::size_t j = k; j > 0 && len[held[j]].lo < len[held[j - 1]].lo; --j) {
+            std::swap(held[j], held[j - 1]);
+        }
+    }
+    double lo = 0.0, from = 0.0;
+    for (std::size_t k = 0; k < m; ++k) {
+        std::size_t latest = 0;
+        for (std::size_t j = k; j < m; ++j) latest = std::max(latest, held[j]);
+        double mu = std::numeric_limits<double>::infinity();
+        for (std::size_t j = latest; j < n; ++j) mu = std::min(mu, regions[j].mu.total());
+        const double to = len[held[k]].lo;
+        lo += mu * (to - from);
+        from = to;
+    }
+    return {std::min(lo, hi), hi};
 }
 
 Medium Medium::placed(const Placement& placement, const Eigen::Vector3d& fov_centre) const {

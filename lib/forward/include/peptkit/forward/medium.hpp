@@ -8,7 +8,8 @@
 //
 // A shape is a small type satisfying the concept MediumShape below: for the ray o + t d (d a
 // unit vector) the interval of t it spans (its chord; convex shapes have one), whether it holds
-// a point, itself moved by a rigid motion, its description. Medium's queries are written once,
+// a point, bounds of the length inside it of the rays of a bundle, itself moved by a rigid
+// motion, its description. Medium's queries are written once,
 // over the regions, whatever their shapes:
 //   segments(o, d, t_max)      the pieces of the ray 0 <= t < t_max inside the medium, each
 //                              with the region that fills it (the later of overlapping ones);
@@ -19,7 +20,10 @@
 //   depth_point(o, d, t_max, tau, t, mu)
 //                              where the optical depth tau (at 511 keV) is reached, and the
 //                              attenuation there (to place a scatter point); false if the ray
-//                              leaves the medium (or reaches t_max) first.
+//                              leaves the medium (or reaches t_max) first;
+//   depth_bounds(bundle)       bounds of the optical depth of every ray of a bundle
+//                              (ray_bundle.hpp), from each shape's length_bounds: what the
+//                              event loop folds into its rates.
 // Covers: a slab of a material and thickness in front of each detector face (e.g. 1 mm of
 // aluminium), which a photon entering the crystal at angle theta to the face's normal crosses
 // unscattered with probability exp(-mu t / cos theta). Covers only attenuate: a photon scattered
@@ -44,6 +48,7 @@
 
 #include "peptkit/forward/material.hpp"
 #include "peptkit/forward/placement.hpp"
+#include "peptkit/forward/ray_bundle.hpp"
 
 namespace peptkit::forward {
 
@@ -91,6 +96,31 @@ struct CylinderShape {
         const double qa = q.dot(axis);
         return std::abs(qa) <= 0.5 * length && (q - qa * axis).squaredNorm() <= radius * radius;
     }
+    // Bounds of the length of a ray of the bundle inside the cylinder. With every start inside
+    // (the largest distance from the axis r and along it a over the box's corners: both convex),
+    // the ray stays inside for at least min((R - r) / radial.hi, (L/2 - a) / axial.hi), as its
+    // distance from the axis and along it change at most at those rates; any ray has left it
+    // by min((R + r) / radial.lo, (L/2 + a) / axial.lo), and no chord is longer than the
+    // diagonal sqrt(L^2 + 4 R^2).
+    Bounds length_bounds(const RayBundle& b) const {
+        double r = 0.0, a = 0.0;
+        for (const Eigen::Vector3d& p : b.point_corners()) {
+            const Eigen::Vector3d q = p - centre;
+            const double qa = q.dot(axis);
+            a = std::max(a, std::abs(qa));
+            r = std::max(r, (q - qa * axis).norm());
+        }
+        const Bounds ax = b.axial(axis), rad = b.radial(axis, ax);
+        const double h = 0.5 * length;
+        const bool inside = r <= radius && a <= h;
+        const double lo = inside ? std::min(ratio_or_infinity(radius - r, rad.hi),
+                                            ratio_or_infinity(h - a, ax.hi))
+                                 : 0.0;
+        const double hi =
+            std::min({ratio_or_infinity(radius + r, rad.lo), ratio_or_infinity(h + a, ax.lo),
+                      std::sqrt(length * length + 4.0 * radius * radius)});
+        return {std::min(lo, hi), hi};
+    }
     // Moved by p -> t + r p.
     CylinderShape moved(const Eigen::Matrix3d& r, const Eigen::Vector3d& t) const {
         CylinderShape s = *this;
@@ -121,6 +151,23 @@ struct BoxShape {
         const Eigen::Vector3d q = axes.transpose() * (p - centre);
         return (q.cwiseAbs().array() <= half.array()).all();
     }
+    // Bounds of the length of a ray of the bundle inside the box: as the cylinder's, slab by
+    // slab (a_k the largest |coordinate| along axis k over the corners).
+    Bounds length_bounds(const RayBundle& b) const {
+        Eigen::Vector3d a = Eigen::Vector3d::Zero();
+        for (const Eigen::Vector3d& p : b.point_corners()) {
+            a = a.cwiseMax((axes.transpose() * (p - centre)).cwiseAbs());
+        }
+        const bool inside = (a.array() <= half.array()).all();
+        double lo = std::numeric_limits<double>::infinity();
+        double hi = 2.0 * half.norm();
+        for (int k = 0; k < 3; ++k) {
+            const Bounds ax = b.axial(axes.col(k));
+            lo = std::min(lo, ratio_or_infinity(half[k] - a[k], ax.hi));
+            hi = std::min(hi, ratio_or_infinity(half[k] + a[k], ax.lo));
+        }
+        return {inside ? std::min(lo, hi) : 0.0, hi};
+    }
     BoxShape moved(const Eigen::Matrix3d& r, const Eigen::Vector3d& t) const {
         BoxShape s = *this;
         s.centre = t + r * centre;
@@ -133,9 +180,10 @@ struct BoxShape {
 // What Medium asks of a shape.
 template <class S>
 concept MediumShape = std::copy_constructible<S> &&
-    requires(const S& s, const Eigen::Vector3d& v, const Eigen::Matrix3d& r) {
+    requires(const S& s, const Eigen::Vector3d& v, const Eigen::Matrix3d& r, const RayBundle& b) {
     { s.chord(v, v) } -> std::same_as<Interval>;
     { s.contains(v) } -> std::same_as<bool>;
+    { s.length_bounds(b) } -> std::same_as<Bounds>;
     { s.moved(r, v) } -> std::same_as<S>;
     { s.describe() } -> std::same_as<std::string>;
 };
@@ -157,6 +205,9 @@ struct MediumRegion {
     }
     bool contains(const Eigen::Vector3d& p) const {
         return std::visit([&](const auto& s) { return s.contains(p); }, shape);
+    }
+    Bounds length_bounds(const RayBundle& b) const {
+        return std::visit([&](const auto& s) { return s.length_bounds(b); }, shape);
     }
     std::string describe() const;
 };
@@ -215,7 +266,12 @@ class Medium {
             cuts[m++] = in[i].t0;
             cuts[m++] = in[i].t1;
         }
-        std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(m));
+        for (std::size_t j = 1; j < m; ++j) {  // insertion sort: a few cuts
+            const double x = cuts[j];
+            std::size_t i = j;
+            for (; i > 0 && cuts[i - 1] > x; --i) cuts[i] = cuts[i - 1];
+            cuts[i] = x;
+        }
         std::size_t k = 0;
         for (std::size_t j = 0; j + 1 < m; ++j) {
             const double a = cuts[j], b = cuts[j + 1];
@@ -274,6 +330,12 @@ class Medium {
         }
         return false;
     }
+
+    // Bounds of the optical depth (511 keV) of the path of any ray of the bundle through the
+    // medium, up to where it leaves it or (the lower bound) has run `reach` mm, a lower bound
+    // of where it may stop (medium.cpp).
+    Bounds depth_bounds(const RayBundle& b,
+                        double reach = std::numeric_limits<double>::infinity()) const;
 
     // Every region moved from the track's frame as the placement moves the track.
     Medium placed(const Placement& placement, const Eigen::Vector3d& fov_centre) const;
