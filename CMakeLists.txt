@@ -15,6 +15,14 @@ option(PEPTKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(PEPTKIT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(PEPTKIT_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PEPTKIT_NATIVE "Tune for the build machine (-march=native)" OFF)
+# Unity builds: each target's sources compiled 8 to a translation unit, which parses the heavy
+# headers (Eigen, HDF5, CLI11, toml++) once per 8 files: a third off a clean build. So names in
+# a source file's anonymous namespace must not clash with another file's of the same target.
+option(PEPTKIT_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
+if(PEPTKIT_UNITY_BUILD)
+    set(CMAKE_UNITY_BUILD ON)
+    set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

@@ -46,15 +46,20 @@ if [ "${PEPTKIT_QUICK:-0}" = 1 ]; then
     exit 0
 fi
 
+# The sanitized builds at -O1 with line tables only (-g1): enough for the sanitizers' stack
+# traces (file and line), and half the compile time of RelWithDebInfo's -O2 -g.
+sanitized=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+           "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DPEPTKIT_BENCHMARKS=OFF)
+
 echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEPTKIT_SANITIZE=ON -DPEPTKIT_BENCHMARKS=OFF
+scripts/setup.sh build-asan "${sanitized[@]}" -DPEPTKIT_SANITIZE=ON
 # The checks of the build itself (label build: layering, the installed package) ran above.
 run_ctest build-asan "slow|build" ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 echo "== fuzzing the readers (libFuzzer, ${PEPTKIT_FUZZ_SECONDS:-60} s each)"
 # Only the fuzzers are built here: the rest of this build is tested above.
-PEPTKIT_BUILD_TARGET=fuzz_targets scripts/setup.sh build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEPTKIT_FUZZ=ON \
-    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPEPTKIT_BENCHMARKS=OFF
+PEPTKIT_BUILD_TARGET=fuzz_targets scripts/setup.sh build-fuzz "${sanitized[@]}" -DPEPTKIT_FUZZ=ON \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 if scripts/fuzz.sh build-fuzz "${PEPTKIT_FUZZ_SECONDS:-60}"; then
     passed=$((passed + 1))
 else

@@ -10,7 +10,7 @@ namespace peptkit {
 
 namespace {
 
-constexpr std::array<LocationFormat, 2> formats{{
+constexpr std::array<LocationFormat, 2> location_format_table{{
     {"csv", ".csv .txt", open_csv_location_reader, open_csv_location_writer},
     {"hdf5", ".h5 .hdf5", open_hdf5_location_reader, open_hdf5_location_writer},
 }};
@@ -18,7 +18,7 @@ constexpr std::array<LocationFormat, 2> formats{{
 }  // namespace
 
 std::span<const LocationFormat> location_formats() {
-    return formats;
+    return location_format_table;
 }
 
 std::unique_ptr<LocationReader> open_location_reader(const std::string& path) {

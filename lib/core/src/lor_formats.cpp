@@ -39,7 +39,7 @@ std::unique_ptr<LorReader> open_adac(const std::string& path, const LorReaderOpt
     return make_adac_lor_reader(path);
 }
 
-constexpr std::array<LorFormat, 4> formats{{
+constexpr std::array<LorFormat, 4> lor_format_table{{
     {"csv", ".csv .txt", "text, one LOR per line: t,x1,y1,z1,x2,y2,z2 (ms, mm)",
      make_csv_lor_reader, make_csv_lor_writer, TimeJoin::absolute, nullptr},
     {"screens", "",
@@ -68,7 +68,7 @@ bool looks_like_screens_export(std::string_view head) {
 }
 
 std::span<const LorFormat> lor_formats() {
-    return formats;
+    return lor_format_table;
 }
 
 const LorFormat& lor_format_named(std::string_view name) {

@@ -22,7 +22,7 @@ struct TrackFormat {
 
 // A dump is recognised first: by its extension, or by its first line under another name
 // (is_liggghts_dump); the others by their extensions.
-constexpr std::array<TrackFormat, 3> formats{{
+constexpr std::array<TrackFormat, 3> track_format_table{{
     {"liggghts", ".liggghts .dump .lammpstrj", open_liggghts_track_reader, is_liggghts_dump},
     {"csv", ".csv .txt", open_csv_track_reader, nullptr},
     {"h5md", ".h5 .hdf5", open_h5md_track_reader, nullptr},
@@ -32,10 +32,10 @@ constexpr std::array<TrackFormat, 3> formats{{
 
 std::unique_ptr<TrackReader> open_track_reader(const std::string& path,
                                                const TrackReaderOptions& options) {
-    for (const TrackFormat& f : formats) {
+    for (const TrackFormat& f : track_format_table) {
         if (f.recognise != nullptr && f.recognise(path)) return f.open(path, options);
     }
-    const TrackFormat* f = format_by_path(std::span<const TrackFormat>(formats), path);
+    const TrackFormat* f = format_by_path(std::span<const TrackFormat>(track_format_table), path);
     if (f == nullptr) {
         throw InputError::in_file(path,
                                   "unknown track format: expected a .csv/.txt (t,x,y,z), an "

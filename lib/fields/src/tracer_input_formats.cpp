@@ -24,7 +24,7 @@ bool holds_locations(const std::string& path) {
 }
 
 // sim-tracer's tracers come before locations: an .h5 file with both is the tracers.
-constexpr std::array<TracerInputFormat, 3> formats{{
+constexpr std::array<TracerInputFormat, 3> tracer_input_format_table{{
     {"h5md", ".h5 .hdf5", "sim-tracer H5MD tracers",
      "a sim-tracer H5MD file (.h5, .hdf5 with /particles/tracers/position)", read_h5md_tracers,
      nullptr, holds_h5md_tracers, "a sim-tracer H5MD file (no /particles/tracers/position/value)"},
@@ -51,7 +51,7 @@ std::string none_of(const std::vector<std::string>& items) {
 }  // namespace
 
 std::span<const TracerInputFormat> tracer_input_formats() {
-    return formats;
+    return tracer_input_format_table;
 }
 
 const TracerInputFormat& tracer_input_format_for(const std::string& path) {

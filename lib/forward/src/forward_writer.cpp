@@ -27,13 +27,13 @@ struct ForwardFormat {
     bool truth_beside;  // the truth goes to a file of its own (truth_path_for)
 };
 
-constexpr std::array<ForwardFormat, 2> formats{{
+constexpr std::array<ForwardFormat, 2> forward_format_table{{
     {"csv", ".csv .txt", open_csv_forward_writer, true},
     {"hdf5", ".h5 .hdf5", open_hdf5_forward_writer, false},
 }};
 
 const ForwardFormat& forward_format(const std::string& lor_path) {
-    const auto table = std::span<const ForwardFormat>(formats);
+    const auto table = std::span<const ForwardFormat>(forward_format_table);
     const ForwardFormat* f = format_by_path(table, lor_path);
     if (f == nullptr) {
         throw ParameterError(lor_path + ": the output name must end in " +

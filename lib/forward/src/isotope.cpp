@@ -13,7 +13,7 @@ namespace {
 constexpr double minute = 60.0, hour = 3600.0;
 
 // The table of isotope.hpp (its sources there).
-const std::array<Isotope, 3>& table() {
+const std::array<Isotope, 3>& isotope_table() {
     static const std::array<Isotope, 3> t = {
         Isotope{"F-18", 109.77 * minute, 0.6335, 0.2498, 0.9686, 8, 0.6, 2.4},
         Isotope{"Ga-68", 67.71 * minute, 1.8991, 0.8360, 0.8891, 30, 3.5, 9.2},
@@ -45,18 +45,18 @@ std::string Isotope::describe() const {
 }
 
 std::span<const Isotope> isotopes() {
-    return table();
+    return isotope_table();
 }
 
 std::string isotope_names() {
     std::string s;
-    for (const Isotope& i : table()) s += (s.empty() ? "" : ", ") + i.name;
+    for (const Isotope& i : isotope_table()) s += (s.empty() ? "" : ", ") + i.name;
     return s;
 }
 
 const Isotope& find_isotope(std::string_view name) {
     const std::string key = folded(name);
-    for (const Isotope& i : table()) {
+    for (const Isotope& i : isotope_table()) {
         if (!key.empty() && folded(i.name) == key) return i;
     }
     throw ParameterError("unknown isotope '" + std::string(name) + "' (known: " + isotope_names() +
@@ -64,7 +64,7 @@ const Isotope& find_isotope(std::string_view name) {
 }
 
 const Isotope& default_isotope() {
-    return table().front();
+    return isotope_table().front();
 }
 
 }  // namespace peptkit::forward

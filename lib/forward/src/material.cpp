@@ -29,7 +29,7 @@ const double kn_511 = klein_nishina(1.0);
 // (water 9.687e-2 and 8.956e-2, iron 8.414e-2 and 7.704e-2, aluminium 8.445e-2 and
 // 7.802e-2, PMMA 9.406e-2 and 8.697e-2, polyethylene 9.947e-2 and 9.198e-2 cm^2/g); glass:
 // see its entry.
-const std::array<Material, 6> table = {{
+const std::array<Material, 6> material_table = {{
     {"water", "liquid water", 1.000, 0.55508, 0.09597},
     {"glass",
      "soda-lime glass (72 % SiO2, 14 % Na2O, 9 % CaO, 4 % MgO, 1 % Al2O3 by mass), as glass "
@@ -54,11 +54,11 @@ double Material::compton_per_mm(double fill) const {
 }
 
 std::span<const Material> materials() {
-    return table;
+    return material_table;
 }
 
 const Material& find_material(std::string_view name) {
-    for (const Material& m : table) {
+    for (const Material& m : material_table) {
         if (m.name == name) return m;
     }
     throw ParameterError("unknown material '" + std::string(name) +
@@ -67,7 +67,7 @@ const Material& find_material(std::string_view name) {
 
 std::string material_names() {
     std::string s;
-    for (const Material& m : table) {
+    for (const Material& m : material_table) {
         if (!s.empty()) s += ", ";
         s += m.name;
     }
