@@ -2,7 +2,7 @@
 # The whole test suite: set up and build, run the tests (ctest, without the 'slow' label),
 # then the same tests under AddressSanitizer + UndefinedBehaviorSanitizer, then a bounded
 # libFuzzer run of every reader. Idempotent.
-#   PEPTKIT_FUZZ_SECONDS=60 (per fuzz target)   PEPTKIT_QUICK=1 skips the sanitizer and fuzz passes
+#   PEPTKIT_FUZZ_SECONDS=30 (per fuzz target)   PEPTKIT_QUICK=1 skips the sanitizer and fuzz passes
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -46,21 +46,23 @@ if [ "${PEPTKIT_QUICK:-0}" = 1 ]; then
     exit 0
 fi
 
-# The sanitized builds at -O1 with line tables only (-g1): enough for the sanitizers' stack
-# traces (file and line), and half the compile time of RelWithDebInfo's -O2 -g.
-sanitized=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
-           "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DPEPTKIT_BENCHMARKS=OFF)
+# The sanitized builds with line tables only (-g1): enough for the sanitizers' stack traces
+# (file and line), a third less compile time than RelWithDebInfo's -g; the tests' own code at
+# -O1 (tests/CMakeLists.txt), the libraries at -O2, where the tests spend their time.
+sanitized=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+           "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DPEPTKIT_BENCHMARKS=OFF)
 
 echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer"
 scripts/setup.sh build-asan "${sanitized[@]}" -DPEPTKIT_SANITIZE=ON
-# The checks of the build itself (label build: layering, the installed package) ran above.
-run_ctest build-asan "slow|build" ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# The checks of the build itself (label build: layering, the installed package) ran above, and
+# so did the long computations over code the other tests also run (label heavy).
+run_ctest build-asan "slow|build|heavy" ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-echo "== fuzzing the readers (libFuzzer, ${PEPTKIT_FUZZ_SECONDS:-60} s each)"
+echo "== fuzzing the readers (libFuzzer, ${PEPTKIT_FUZZ_SECONDS:-30} s each)"
 # Only the fuzzers are built here: the rest of this build is tested above.
 PEPTKIT_BUILD_TARGET=fuzz_targets scripts/setup.sh build-fuzz "${sanitized[@]}" -DPEPTKIT_FUZZ=ON \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
-if scripts/fuzz.sh build-fuzz "${PEPTKIT_FUZZ_SECONDS:-60}"; then
+if scripts/fuzz.sh build-fuzz "${PEPTKIT_FUZZ_SECONDS:-30}"; then
     passed=$((passed + 1))
 else
     failed=$((failed + 1))

@@ -10,27 +10,51 @@ set(PEPTKIT_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH
 set(PEPTKIT_TEST_LIBS peptkit::core peptkit::locate peptkit::forward peptkit::fields
                       peptkit::studies peptkit::sim peptkit::app OpenMP::OpenMP_CXX)
 
+# What every test program is compiled with: include folders (white-box tests may also include
+# a target's private headers, its src/ folder), libraries, definitions. Under the sanitizers
+# the tests' own code is compiled at -O1 (the libraries they call keep the build's -O2): it is
+# not where the time goes, and compiling it costs most of that build.
+function(peptkit_test_settings target)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
+                                                 ${PROJECT_SOURCE_DIR}/lib/forward/src)
+    target_link_libraries(${target} PRIVATE ${PEPTKIT_TEST_LIBS} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${target} PRIVATE
+        PEPTKIT_SHARED_DATA="${PEPTKIT_SHARED_DATA}"
+        PEPTKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    if(PEPTKIT_SANITIZE)
+        target_compile_options(${target} PRIVATE -O1)
+    endif()
+endfunction()
+
+# The headers every test parses (GoogleTest, Eigen, the standard library), precompiled once and
+# shared by all test programs: a few seconds off each of some 70 files.
+add_library(peptkit_test_pch OBJECT support/precompiled.cpp)
+peptkit_test_settings(peptkit_test_pch)
+target_precompile_headers(peptkit_test_pch PRIVATE support/precompiled.hpp)
+
 file(GLOB unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 foreach(src IN LISTS unit_tests)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    # White-box tests may also include a target's private headers (its src/ folder).
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
-                                               ${PROJECT_SOURCE_DIR}/lib/forward/src)
-    target_link_libraries(${name} PRIVATE ${PEPTKIT_TEST_LIBS} GTest::gtest GTest::gtest_main)
-    target_compile_definitions(${name} PRIVATE
-        PEPTKIT_SHARED_DATA="${PEPTKIT_SHARED_DATA}"
-        PEPTKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    peptkit_test_settings(${name})
+    target_precompile_headers(${name} REUSE_FROM peptkit_test_pch)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     # Tests run two at a time on two cores: threads waiting at a barrier sleep instead of
     # spinning, or they would take the cores from the threads with work (tests time nothing).
     # One variable only: gtest_discover_tests splits a list value into separate property
     # arguments, and every property after it is lost (the label slow once was).
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-Slow*"
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-Slow*:Heavy*"
         PROPERTIES LABELS unit ENVIRONMENT "OMP_WAIT_POLICY=passive")
     # Test suites named Slow* take minutes: they carry the label slow (CI runs ctest -LE slow).
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "Slow*"
         PROPERTIES LABELS slow ENVIRONMENT "OMP_WAIT_POLICY=passive")
+    # Suites named Heavy* are long computations over code the other tests also run: the label
+    # heavy, which the sanitizer pass leaves out (scripts/test.sh). Only files that have one.
+    file(STRINGS ${src} heavy REGEX "^TEST(_F)?\\(Heavy")
+    if(heavy)
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "Heavy*"
+            PROPERTIES LABELS heavy ENVIRONMENT "OMP_WAIT_POLICY=passive")
+    endif()
 endforeach()
 foreach(figure_test IN ITEMS test_plot test_fields_heat_map)
     if(CAIRO_FOUND AND TARGET ${figure_test})

@@ -21,3 +21,6 @@ peptkit_library(locate
 # multiply-add, whatever the target (e.g. with PEPTKIT_NATIVE).
 set_source_files_properties(src/cutpoints.cpp src/line_pair_cutpoint.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The Birmingham method's kernel keeps a translation unit of its own in unity builds (its
+# file-local types in a class of the peptkit namespace are only local to a main file).
+set_source_files_properties(src/birmingham.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

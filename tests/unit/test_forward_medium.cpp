@@ -182,6 +182,39 @@ TEST(ForwardMedium, OverlappingRegionsTheLaterWins) {
     EXPECT_FALSE(drum.depth_point(V::Zero(), V::UnitX(), 30.0, 0.5 * 75 * mg, t, there));
 }
 
+TEST(ForwardMedium, TwoRegionsGiveTheSamePiecesAsMany) {
+    // Two regions take a shorter way (medium.hpp); a third region far from every ray sends the
+    // same two through the general one. Drums both ways round, disjoint and crossing regions.
+    std::mt19937_64 g(3);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    const std::vector<std::vector<MediumRegion>> pairs = {
+        {cylinder(80.0, 220.0, "steel"), cylinder(75.0, 200.0, "glass", 0.6)},
+        {cylinder(75.0, 200.0, "glass", 0.6), cylinder(80.0, 220.0, "steel")},
+        {box(V(60, 60, 60), "water", V(-50, 0, 0)), box(V(40, 80, 40), "aluminium", V(60, 10, 0))},
+        {cylinder(50.0, 300.0, "perspex", 1.0, V::Zero(), V::UnitX()), cylinder(40.0, 300.0, "water")}};
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        Medium two, three;
+        two.regions = pairs[k];
+        three.regions = pairs[k];
+        three.regions.push_back(box(V(1, 1, 1), "steel", V(5000, 5000, 5000)));
+        for (int r = 0; r < 2000; ++r) {
+            const V o = 150.0 * V(U(g), U(g), U(g));
+            const V d = V(U(g), U(g), U(g)).normalized();
+            const double t_max = 400.0 * (0.5 + 0.5 * U(g));
+            Medium::Segments a, b;
+            const std::size_t na = two.segments(o, d, t_max, a), nb = three.segments(o, d, t_max, b);
+            ASSERT_EQ(na, nb) << k << " " << r;
+            for (std::size_t j = 0; j < na; ++j) {
+                EXPECT_EQ(a[j].region, b[j].region);
+                EXPECT_NEAR(a[j].t0, b[j].t0, 1e-9);
+                EXPECT_NEAR(a[j].t1, b[j].t1, 1e-9);
+            }
+            EXPECT_NEAR(two.optical_depth(o, d, t_max).total(),
+                        three.optical_depth(o, d, t_max).total(), 1e-12);
+        }
+    }
+}
+
 TEST(ForwardMedium, NarrowBeamFollowsExpMinusMuL) {
     // A pencil beam through a 100 mm water slab and a 20 mm steel slab: photons given free
     // optical depths Exp(1) leave unscattered with probability exp(-mu L).

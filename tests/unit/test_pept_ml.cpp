@@ -120,7 +120,7 @@ TEST(PeptMl, TwoStillTracersAreTwoTracksWithNothingBetween) {
     expect_separated(score(l, tr), 2, 50, 1.0);
 }
 
-TEST(PeptMl, ThreeMovingTracersPassingCloseAreThreeTracks) {
+TEST(HeavyPeptMl, ThreeMovingTracersPassingCloseAreThreeTracks) {
     // Two pass within 12 mm of each other at 300 ms; the third moves alone.
     const std::vector<TracerMotion> tr{moving({270, 250, 350}, {0.1, 0, 0}),
                                        moving({330, 262, 350}, {-0.1, 0, 0}),
@@ -136,7 +136,7 @@ TEST(PeptMl, ThreeMovingTracersPassingCloseAreThreeTracks) {
     expect_separated(score(run(rec.lors, o), tr), 3, 40, 1.5);
 }
 
-TEST(PeptMl, TracersThatCrossKeepTheirLabels) {
+TEST(HeavyPeptMl, TracersThatCrossKeepTheirLabels) {
     // Two tracers crossing at right angles through (300, 250, 356) at 300 ms.
     const std::vector<TracerMotion> tr{moving({270, 250, 356}, {0.1, 0, 0}),
                                        moving({300, 220, 356}, {0, 0.1, 0})};
@@ -163,7 +163,7 @@ TEST(PeptMl, TracersThatCrossKeepTheirLabels) {
     EXPECT_EQ(score(run(rec.lors, o), tr).labels, 1u);
 }
 
-TEST(PeptMl, FiveTracersAreFiveTracks) {
+TEST(HeavyPeptMl, FiveTracersAreFiveTracks) {
     std::vector<TracerMotion> tr;
     for (int k = 0; k < 5; ++k) {
         const double a = 2 * M_PI * k / 5;
@@ -175,7 +175,7 @@ TEST(PeptMl, FiveTracersAreFiveTracks) {
     expect_separated(s, 5, 30, 1.5);
 }
 
-TEST(PeptMl, TheStreamGivesTheSameLocationsWhateverItsChunks) {
+TEST(HeavyPeptMl, TheStreamGivesTheSameLocationsWhateverItsChunks) {
     const std::vector<TracerMotion> tr{still({280, 250, 356}),
                                        moving({320, 250, 356}, {0, 0.02, 0})};
     const auto rec = peptkit::testing::record_tracers(tr, 10000, 0.02, 1.0, 0.2, 9);

@@ -256,6 +256,20 @@ class Medium {
             out[0] = {a, b, 0};
             return b > a ? 1 : 0;
         }
+        if (n == 2) {  // the usual drum: a wall and what it holds, at most three pieces
+            const Interval c0 = regions[0].chord(o, d), c1 = regions[1].chord(o, d);
+            const Interval a{std::max(c0.t0, 0.0), std::min(c0.t1, t_max)};
+            const Interval b{std::max(c1.t0, 0.0), std::min(c1.t1, t_max)};
+            std::size_t k = 0;
+            if (b.empty()) {
+                if (!a.empty()) out[k++] = {a.t0, a.t1, 0};
+                return k;
+            }
+            if (!a.empty() && a.t0 < b.t0) out[k++] = {a.t0, std::min(a.t1, b.t0), 0};
+            out[k++] = {b.t0, b.t1, 1};
+            if (!a.empty() && a.t1 > b.t1) out[k++] = {std::max(a.t0, b.t1), a.t1, 0};
+            return k;
+        }
         std::array<Interval, max_regions> in{};
         std::array<double, 2 * max_regions> cuts{};
         std::size_t m = 0;
