@@ -191,7 +191,8 @@ TEST(ForwardMedium, TwoRegionsGiveTheSamePiecesAsMany) {
         {cylinder(80.0, 220.0, "steel"), cylinder(75.0, 200.0, "glass", 0.6)},
         {cylinder(75.0, 200.0, "glass", 0.6), cylinder(80.0, 220.0, "steel")},
         {box(V(60, 60, 60), "water", V(-50, 0, 0)), box(V(40, 80, 40), "aluminium", V(60, 10, 0))},
-        {cylinder(50.0, 300.0, "perspex", 1.0, V::Zero(), V::UnitX()), cylinder(40.0, 300.0, "water")}};
+        {cylinder(50.0, 300.0, "perspex", 1.0, V::Zero(), V::UnitX()),
+         cylinder(40.0, 300.0, "water")}};
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         Medium two, three;
         two.regions = pairs[k];
@@ -202,7 +203,8 @@ TEST(ForwardMedium, TwoRegionsGiveTheSamePiecesAsMany) {
             const V d = V(U(g), U(g), U(g)).normalized();
             const double t_max = 400.0 * (0.5 + 0.5 * U(g));
             Medium::Segments a, b;
-            const std::size_t na = two.segments(o, d, t_max, a), nb = three.segments(o, d, t_max, b);
+            const std::size_t na = two.segments(o, d, t_max, a),
+                              nb = three.segments(o, d, t_max, b);
             ASSERT_EQ(na, nb) << k << " " << r;
             for (std::size_t j = 0; j < na; ++j) {
                 EXPECT_EQ(a[j].region, b[j].region);
