@@ -72,6 +72,17 @@ foreach(script IN LISTS cli_tests)
              COMMAND bash ${script} ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${PEPTKIT_SHARED_DATA})
     set_tests_properties(cli.${name} PROPERTIES LABELS cli ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
+# The longest tests start first, so that both cores stay busy to the end: ctest runs tests in
+# order of COST, which a fresh build has no timings for (seconds under the sanitizers).
+foreach(name_and_cost IN ITEMS write_faults:175 sim_tracer_run:140 pept_fields:35
+                               sim_tracer_lors:31 pept_ml:16 multi_tracer:10)
+    string(REPLACE ":" ";" pair ${name_and_cost})
+    list(GET pair 0 name)
+    list(GET pair 1 cost)
+    if(TEST cli.${name})
+        set_tests_properties(cli.${name} PROPERTIES COST ${cost})
+    endif()
+endforeach()
 # Checks of the build itself (the layers' includes and links, the installed package): the same
 # in every build, so scripts/test.sh runs them in its first build only (label build).
 foreach(name IN ITEMS layering find_package)
