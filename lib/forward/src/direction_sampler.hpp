@@ -68,7 +68,8 @@ namespace peptkit::forward {
 
 struct SamplerParams {
     double blur_margin = 0.0;   // mm: the largest blur excursion (6 sigma)
-    double acol_slack = 0.0;    // rad: the largest acollinearity tilt (6 sigma)
+    double acol_slack = 0.0;    // rad: the largest acollinearity tilt (6 sqrt(2) sigma: two
+                                // components of at most 6 sigma each)
     bool doi = true;            // free paths truncated at the crystal-path bounds
     bool scatter = true;        // scattered candidates are drawn (else share(false) is not used)
     double point_margin = 0.0;  // mm: the largest offset of an annihilation point from the

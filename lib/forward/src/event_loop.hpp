@@ -142,7 +142,8 @@ class EngineFor final : public EventEngine {
         }
         range_margin_ = tail_sigmas * ph_.positron_range.max_sigma();
         sp_.blur_margin = tail_sigmas * blur_sigma_;
-        sp_.acol_slack = tail_sigmas * acol_sigma_;
+        // The tilt's angle is sqrt(a^2 + b^2) for its two components, each within 6 sigma.
+        sp_.acol_slack = tail_sigmas * std::sqrt(2.0) * acol_sigma_;
         sp_.doi = doi_;
         sp_.scatter = scatter_on_;
         sp_.point_margin = range_margin_;
