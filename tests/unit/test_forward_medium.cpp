@@ -476,19 +476,25 @@ TEST(ForwardMedium, TruesAtTheCentreOfAWaterCylinderAreAttenuated) {
     // direction meets head 1 exactly when this one meets head 2), independent of the loop.
     const double R = 50.0, mu = find_material("water").total_per_mm();
     const V c(190, 255, 300);
-    double num = 0.0, den = 0.0;
-    const int n = 760;
-    for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < n; ++j) {
-            const double x = (i + 0.5) * 380.0 / n - 190.0, y = (j + 0.5) * 510.0 / n - 255.0;
-            const double r = std::sqrt(x * x + y * y + 300.0 * 300.0);
-            const double w = 300.0 / (r * r * r);
-            const double sin_theta = std::sqrt(1.0 - (x / r) * (x / r));
-            num += w * std::exp(-2.0 * mu * R / sin_theta);
-            den += w;
+    // The mean of exp(-2 mu R / sin theta - 2 t / cos_face) over head 2's area (t: the covers'
+    // optical depth at normal incidence).
+    auto mean_crossing = [&](double t) {
+        double num = 0.0, den = 0.0;
+        const int n = 760;
+        for (int i = 0; i < n; ++i) {
+            for (int j = 0; j < n; ++j) {
+                const double x = (i + 0.5) * 380.0 / n - 190.0, y = (j + 0.5) * 510.0 / n - 255.0;
+                const double r = std::sqrt(x * x + y * y + 300.0 * 300.0);
+                const double w = 300.0 / (r * r * r);
+                const double sin_theta = std::sqrt(1.0 - (x / r) * (x / r));
+                const double cos_face = 300.0 / r;
+                num += w * std::exp(-2.0 * mu * R / sin_theta - 2.0 * t / cos_face);
+                den += w;
+            }
         }
-    }
-    const double want = num / den;
+        return num / den;
+    };
+    const double want = mean_crossing(0.0);
     Physics ph = Physics::geometry_only();
     const double bare = true_efficiency(ph, c);
     ph.medium.regions = {cylinder(R, 2000.0, "water", 1.0, c, V::UnitX())};
@@ -500,19 +506,8 @@ TEST(ForwardMedium, TruesAtTheCentreOfAWaterCylinderAreAttenuated) {
     // And covers of 2 mm of aluminium on top: exp(-mu t / cos) on each side.
     ph.medium.covers = HeadCovers::make(find_material("aluminium"), 2.0);
     const double covered = true_efficiency(ph, c);
-    double num2 = 0.0;
-    const double mal = find_material("aluminium").total_per_mm();
-    for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < n; ++j) {
-            const double x = (i + 0.5) * 380.0 / n - 190.0, y = (j + 0.5) * 510.0 / n - 255.0;
-            const double r = std::sqrt(x * x + y * y + 300.0 * 300.0);
-            const double w = 300.0 / (r * r * r);
-            const double sin_theta = std::sqrt(1.0 - (x / r) * (x / r));
-            const double cos_face = 300.0 / r;
-            num2 += w * std::exp(-2.0 * mu * R / sin_theta - 2.0 * mal * 2.0 / cos_face);
-        }
-    }
-    EXPECT_NEAR(covered / bare, num2 / den, 0.006 * num2 / den);
+    const double want_covered = mean_crossing(find_material("aluminium").total_per_mm() * 2.0);
+    EXPECT_NEAR(covered / bare, want_covered, 0.006 * want_covered);
 }
 
 // The scatter fraction S / (S + T) at the centre of the Forte (600 mm) inside a water cylinder
