@@ -7,6 +7,7 @@ peptkit_library(sim
         src/box_walls.cpp
         src/checkpoint.cpp
         src/contact_law.cpp
+        src/contact_spec.cpp
         src/cross_section.cpp
         src/dem.cpp
         src/drum.cpp

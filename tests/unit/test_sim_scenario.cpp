@@ -514,7 +514,11 @@ TEST(SimScenario, ToTomlReadsBackToTheSameScenario) {
     s.particles.species = {{"big \"4 mm\"\\ beads", 0.004, 0.3 / 3.5, 1.0, 2, 100},
                            {"small\tbeads", 0.0025, 0.0, 1.0 / 3.0, 0, std::nullopt},
                            {"medium", 0.003, 0.0, 2.0 / 3.0, 5, std::nullopt}};
-    s.contact = {7.5e-5, 0.91, 0.25, 0.001, 0.35};
+    s.contact.contact_time = 7.5e-5;
+    s.contact.restitution = 0.91;
+    s.contact.friction = 0.25;
+    s.contact.rolling_friction = 0.001;
+    s.contact.wall_friction = 0.35;
     s.run = {0.25, 3.0, 5e-6, 9007199254740993ULL};  // 2^53 + 1: not through a double
     s.output = {7.5e-6, 0.0, 1e-2 / 3.0};
     sim::validate(s, "code");

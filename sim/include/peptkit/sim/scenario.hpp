@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "peptkit/sim/contact_spec.hpp"
+
 namespace peptkit::sim {
 
 // The largest particles.packing: about the densest packing of equal spheres, pi / (3 sqrt 2).
@@ -60,16 +62,6 @@ struct ParticlesSpec {
     std::vector<SpeciesSpec> species;
 
     bool operator==(const ParticlesSpec&) const = default;
-};
-
-struct ContactSpec {
-    double contact_time = 1e-4;  // s
-    double restitution = 0.8;
-    double friction = 0.5;
-    double rolling_friction = 0.0;
-    double wall_friction = 0.5;
-
-    bool operator==(const ContactSpec&) const = default;
 };
 
 struct RunSpec {
