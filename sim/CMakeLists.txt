@@ -6,18 +6,25 @@ peptkit_library(sim
         src/bed_filling.cpp
         src/box_walls.cpp
         src/checkpoint.cpp
-        src/contact_law.cpp
+        src/contact_model.cpp
+        src/contact_scales.cpp
         src/contact_spec.cpp
         src/cross_section.cpp
-        src/dem.cpp
+        src/dem_hertz.cpp
+        src/dem_linear.cpp
         src/drum.cpp
         src/drum_mesh.cpp
         src/h5md_file.cpp
         src/h5md_series.cpp
+        src/hertz_damping.cpp
+        src/hertz_normal.cpp
+        src/linear_normal.cpp
+        src/linear_tangential.cpp
         src/mesh_walls.cpp
         src/neighbour_list.cpp
         src/observables.cpp
         src/particles.cpp
+        src/rolling_resistance.cpp
         src/run.cpp
         src/scenario.cpp
         src/section_drum.cpp
@@ -32,3 +39,8 @@ peptkit_library(sim
 
 # The validation study's figures: a target of its own above sim and fields.
 add_subdirectory(figures)
+
+# The engine's instantiations are the heaviest files to compile: each in a translation unit of
+# its own, so that a parallel build compiles them side by side.
+set_source_files_properties(src/dem_linear.cpp src/dem_hertz.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

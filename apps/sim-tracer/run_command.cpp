@@ -119,6 +119,7 @@ void run_run(RunCommand& c) {
         options.stop = stop.flag();
         options.progress = !c.quiet;
         options.provenance = provenance_text("sim-tracer run", inputs, settings);
+        options.warn = [&report](const std::string& w) { report.warning("%s", w.c_str()); };
         const sim::RunSummary sum = sim::run_scenario(scenario, options);
         report.summary(
             "%lld particles, %lld steps (%.2f M particle-steps/s); %lld tracer records, "
@@ -126,6 +127,10 @@ void run_run(RunCommand& c) {
             static_cast<long long>(sum.particles), static_cast<long long>(sum.steps),
             sum.particle_steps_per_second * 1e-6, static_cast<long long>(sum.tracer_records),
             static_cast<long long>(sum.snapshots), c.output.c_str(), report.seconds());
+        report.summary(
+            "deepest contacts: %.3g %% of a bead's radius with a wall, %.3g %% of the "
+            "smaller radius between beads",
+            100.0 * sum.largest_wall_overlap, 100.0 * sum.largest_pair_overlap);
     }
     if (!c.lors.empty()) {
         LorsCommand& l = c.lors_options;

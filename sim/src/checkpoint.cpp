@@ -1,6 +1,7 @@
 #include "peptkit/sim/checkpoint.hpp"
 
 #include <string>
+#include <type_traits>
 #include <variant>
 
 #include "peptkit/core/error.hpp"
@@ -53,6 +54,23 @@ Eigen::VectorXd get1(const h5::File& f, const std::string& path, std::size_t n) 
     }
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(n));
 }
+// A particle field read back, of the size of n particles.
+void get_field(const h5::File& f, const std::string& path, std::size_t n, Eigen::Matrix3Xd& out) {
+    out = get3(f, path, n);
+}
+void get_field(const h5::File& f, const std::string& path, std::size_t n, Eigen::VectorXd& out) {
+    out = get1(f, path, n);
+}
+void get_field(const h5::File& f, const std::string& path, std::size_t n,
+               std::vector<std::int32_t>& out) {
+    out = get<std::int32_t>(f, path);
+    if (out.size() != n) {
+        throw InputError::in_file(f.path(), path + ": " + std::to_string(out.size()) +
+                                                " values, expected one per particle (" +
+                                                std::to_string(n) + ")");
+    }
+}
+
 std::vector<std::uint32_t> get_u32(const h5::File& f, const std::string& path) {
     const std::vector<std::int64_t> v = get<std::int64_t>(f, path);
     return {v.begin(), v.end()};
@@ -81,34 +99,29 @@ void write_checkpoint(const std::string& path, Simulation& sim, const SeriesReco
     }
     std::visit(
         [&](auto& dem) {
+            using State = typename std::decay_t<decltype(dem)>::State;
+            constexpr auto k = static_cast<std::size_t>(State::doubles);
             const Particles& p = dem.particles();
-            const DemState& s = dem.state();
+            const auto& s = dem.state();
             put(f, "/state/step", std::vector<std::int64_t>{s.step});
             put(f, "/state/first_step", std::vector<std::int64_t>{s.first_step});
             put(f, "/state/growth",
                 std::vector<double>{s.growth_start, s.growth_end, s.grown_since_build});
             put(f, "/state/grown_radius", s.grown_radius);
             put(f, "/state/start_radius", s.start_radius);
-            put(f, "/state/position", p.position);
-            put(f, "/state/velocity", p.velocity);
-            put(f, "/state/angular_velocity", p.angular_velocity);
-            put(f, "/state/force", p.force);
-            put(f, "/state/torque", p.torque);
-            put(f, "/state/radius", p.radius);
-            put(f, "/state/mass", p.mass);
-            put(f, "/state/inv_mass", p.inv_mass);
-            put(f, "/state/inv_inertia", p.inv_inertia);
-            put(f, "/state/species", p.species);
+            Particles::for_each_field(p, [&](const char* name, const auto& field) {
+                put(f, std::string("/state/") + name, field);
+            });
             put(f, "/state/tracers", sim.tracers());
             std::vector<std::int64_t> feature, used;
-            std::vector<double> wall;  // normal (3) and spring (3) per slot
-            for (const WallMemory& m : s.wall_memory) {
+            std::vector<double> wall;  // normal (3) and contact state (k) per slot
+            for (const auto& m : s.wall_memory) {
                 used.push_back(m.used);
-                for (const WallMemory::Slot& slot : m.slot) {
+                for (const auto& slot : m.slot) {
                     feature.push_back(slot.feature);
-                    wall.insert(wall.end(),
-                                {slot.normal.x(), slot.normal.y(), slot.normal.z(),
-                                 slot.history.xi.x(), slot.history.xi.y(), slot.history.xi.z()});
+                    wall.insert(wall.end(), {slot.normal.x(), slot.normal.y(), slot.normal.z()});
+                    wall.resize(wall.size() + k);
+                    slot.state.save(wall.data() + wall.size() - k);
                 }
             }
             put(f, "/state/wall_used", used);
@@ -117,11 +130,11 @@ void write_checkpoint(const std::string& path, Simulation& sim, const SeriesReco
             const NeighbourList& list = dem.neighbours();
             put_u32(f, "/state/list/offset", list.offset());
             put_u32(f, "/state/list/partner", list.partner());
-            std::vector<double> xi;
-            for (const ContactHistory& h : list.history()) {
-                xi.insert(xi.end(), {h.xi.x(), h.xi.y(), h.xi.z()});
+            std::vector<double> states(k * s.pair_state.size());
+            for (std::size_t e = 0; e < s.pair_state.size(); ++e) {
+                s.pair_state[e].save(states.data() + k * e);
             }
-            put(f, "/state/list/history", xi);
+            put(f, "/state/list/history", states);
             put(f, "/state/list/reference", list.reference_position());
             put(f, "/state/list/period_builds",
                 std::vector<double>{list.period(), static_cast<double>(list.builds())});
@@ -164,22 +177,15 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
     const std::size_t n = sim.particles().size();
     std::visit(
         [&](auto& dem) {
+            using Engine = std::decay_t<decltype(dem)>;
+            using State = typename Engine::State;
+            constexpr auto k = static_cast<std::size_t>(State::doubles);
             Particles p;
             p.resize(n);
-            p.position = get3(f, "/state/position", n);
-            p.velocity = get3(f, "/state/velocity", n);
-            p.angular_velocity = get3(f, "/state/angular_velocity", n);
-            p.force = get3(f, "/state/force", n);
-            p.torque = get3(f, "/state/torque", n);
-            p.radius = get1(f, "/state/radius", n);
-            p.mass = get1(f, "/state/mass", n);
-            p.inv_mass = get1(f, "/state/inv_mass", n);
-            p.inv_inertia = get1(f, "/state/inv_inertia", n);
-            p.species = get<std::int32_t>(f, "/state/species");
-            if (p.species.size() != n) {
-                throw InputError::in_file(path, "/state/species: not one per particle");
-            }
-            DemState s;
+            Particles::for_each_field(p, [&](const char* name, auto& field) {
+                get_field(f, std::string("/state/") + name, n, field);
+            });
+            DemState<State> s;
             const std::vector<std::int64_t> step = get<std::int64_t>(f, "/state/step");
             const std::vector<std::int64_t> start = get<std::int64_t>(f, "/state/first_step");
             const std::vector<double> growth = get<double>(f, "/state/growth");
@@ -194,6 +200,12 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             s.grown_since_build = growth[2];
             const std::vector<double> gr = get<double>(f, "/state/grown_radius");
             const std::vector<double> sr = get<double>(f, "/state/start_radius");
+            if (gr.size() != sr.size() || (!gr.empty() && gr.size() != n)) {
+                throw InputError::in_file(
+                    path, "/state/grown_radius, start_radius: " + std::to_string(gr.size()) +
+                              " and " + std::to_string(sr.size()) +
+                              " values, expected none or one per particle");
+            }
             s.grown_radius =
                 Eigen::Map<const Eigen::VectorXd>(gr.data(), static_cast<Eigen::Index>(gr.size()));
             s.start_radius =
@@ -201,39 +213,59 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             const std::vector<std::int64_t> used = get<std::int64_t>(f, "/state/wall_used");
             const std::vector<std::int64_t> feature = get<std::int64_t>(f, "/state/wall_feature");
             const std::vector<double> wall = get<double>(f, "/state/wall_slots");
-            constexpr auto slots = static_cast<std::size_t>(WallMemory::slots);
-            if (used.size() != n || feature.size() != n * slots || wall.size() != 6 * n * slots) {
+            constexpr auto slots = static_cast<std::size_t>(WallMemory<State>::slots);
+            if (used.size() != n || feature.size() != n * slots ||
+                wall.size() != (3 + k) * n * slots) {
                 throw InputError::in_file(path, "/state/wall_*: not one set per particle");
             }
             s.wall_memory.resize(n);
             for (std::size_t i = 0; i < n; ++i) {
+                if (used[i] < 0 || used[i] > static_cast<std::int64_t>(slots)) {
+                    throw InputError::in_file(
+                        path, "/state/wall_used: particle " + std::to_string(i) + " has " +
+                                  std::to_string(used[i]) + " wall contacts (0 to " +
+                                  std::to_string(slots) + ")");
+                }
                 s.wall_memory[i].used = static_cast<int>(used[i]);
-                for (std::size_t k = 0; k < slots; ++k) {
-                    WallMemory::Slot& slot = s.wall_memory[i].slot[k];
-                    const std::size_t q = i * slots + k;
+                for (std::size_t c = 0; c < slots; ++c) {
+                    auto& slot = s.wall_memory[i].slot[c];
+                    const std::size_t q = i * slots + c;
+                    const double* w = wall.data() + (3 + k) * q;
                     slot.feature = feature[q];
-                    slot.normal = Vec3(wall[6 * q], wall[6 * q + 1], wall[6 * q + 2]);
-                    slot.history.xi = Vec3(wall[6 * q + 3], wall[6 * q + 4], wall[6 * q + 5]);
+                    slot.normal = Vec3(w[0], w[1], w[2]);
+                    slot.state.load(w + 3);
                 }
             }
             std::vector<std::uint32_t> offset = get_u32(f, "/state/list/offset");
             std::vector<std::uint32_t> partner = get_u32(f, "/state/list/partner");
-            const std::vector<double> xi = get<double>(f, "/state/list/history");
+            const std::vector<double> states = get<double>(f, "/state/list/history");
             const std::vector<double> pb = get<double>(f, "/state/list/period_builds");
-            if (offset.size() != n + 1 || xi.size() != 3 * partner.size() || pb.size() != 2) {
+            if (offset.size() != n + 1 || states.size() != k * partner.size() || pb.size() != 2) {
                 throw InputError::in_file(path, "/state/list: malformed neighbour list");
             }
-            std::vector<ContactHistory> history(partner.size());
-            for (std::size_t e = 0; e < history.size(); ++e) {
-                history[e].xi = Vec3(xi[3 * e], xi[3 * e + 1], xi[3 * e + 2]);
+            s.pair_state.resize(partner.size());
+            for (std::size_t e = 0; e < s.pair_state.size(); ++e) {
+                s.pair_state[e].load(states.data() + k * e);
             }
-            dem.neighbours().restore(std::move(offset), std::move(partner), std::move(history),
-                                     get3(f, "/state/list/reference", n), pb[0],
-                                     static_cast<std::uint64_t>(pb[1]));
-            dem.restore(std::move(p), std::move(s));
+            const std::vector<std::int64_t> tracers = get<std::int64_t>(f, "/state/tracers");
+            for (const std::int64_t t : tracers) {
+                if (t < 0 || t >= static_cast<std::int64_t>(n)) {
+                    throw InputError::in_file(path, "/state/tracers: particle " +
+                                                        std::to_string(t) + " of " +
+                                                        std::to_string(n));
+                }
+            }
+            try {
+                dem.neighbours().restore(std::move(offset), std::move(partner),
+                                         get3(f, "/state/list/reference", n), pb[0],
+                                         static_cast<std::uint64_t>(pb[1]));
+                dem.restore(std::move(p), std::move(s));
+            } catch (const ParameterError& e) {
+                throw InputError::in_file(path, e.what());
+            }
+            sim.impl().tracers = tracers;
         },
         *sim.impl().engine);
-    sim.impl().tracers = get<std::int64_t>(f, "/state/tracers");
     SeriesRecords records;
     for (const std::string& name : series) {
         const std::string g = series_group(name);

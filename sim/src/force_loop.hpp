@@ -1,29 +1,35 @@
-// The contact loop, written once over a contact law L and a wall shape W (dem.hpp gives the
+// The contact loop, written once over a contact model M and a wall shape W (dem.hpp gives the
 // scheme). Private to peptkit_sim.
 //
 // Both passes run in one parallel region (forces()); the second ends with the half kick of the
-// velocities that closes a step, so a step forks threads twice (dem.cpp). Fewer than
+// velocities that closes a step, so a step forks threads twice (dem_impl.hpp). Fewer than
 // parallel_min_particles particles run on one thread: forking costs more than it saves.
 // Pass 1, over the neighbour list's entries (parallel over rows): each pair in contact gets its
-// force F on i, and the torques on i and on j, into the entry's own slot; a pair no longer in
-// contact has its spring reset. Pass 2, per particle (parallel): gravity, the sum of its rows'
-// slots (+F) and of its transposed rows' (-F) in the list's order, then its wall contacts (skipped
-// for the particles that near_wall marks as out of the walls' reach). No two threads write the same
-// memory, and every sum is taken in an order fixed by the list, so any number of threads gives the
-// same forces bit for bit.
+// force F on i, and the torques on i and on j, into the entry's own slot, from the model's
+// parameters for the pair's two species; a pair no longer in contact has its state reset. Pass
+// 2, per particle (parallel): gravity (and the drum frame's fictitious forces if asked), the sum
+// of its rows' slots (+F) and of its transposed rows' (-F) in the list's order, then its wall
+// contacts (skipped for the particles that near_wall marks as out of the walls' reach). No two
+// threads write the same memory, and every sum is taken in an order fixed by the list, so any
+// number of threads gives the same forces bit for bit.
 //
 // Contact geometry: n from j to i, overlap delta = r_i + r_j - |x_i - x_j|, lever arms
 // a = r - delta/2 to the middle of the overlap; the surfaces' relative velocity there is
 // v_i + w_i x (-a_i n) - v_j - w_j x (a_j n). The torque of F on i is (-a_i n) x F, on j
 // (a_j n) x (-F), plus the rolling torque (opposite on j).
+//
+// Each thread keeps the deepest wall contact (as a fraction of the particle's radius) and the
+// deepest pair overlap (of the smaller radius) it met, for the engine's checks.
 #pragma once
+
+#include <omp.h>
 
 #include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "peptkit/sim/contact_law.hpp"
+#include "peptkit/sim/contact_model.hpp"
 #include "peptkit/sim/dem.hpp"
 #include "peptkit/sim/drum_motion.hpp"
 #include "peptkit/sim/neighbour_list.hpp"
@@ -39,39 +45,53 @@ struct PairSlot {
     Vec3 force, torque_i, torque_j;
 };
 
-template <ContactLaw L, WallShape W>
+// The deepest contacts one thread met in a pass, on a cache line of its own.
+struct alignas(64) DeepestContacts {
+    double wall = 0.0, pair = 0.0;  // overlap / radius
+    std::int64_t wall_particle = -1, pair_particle = -1;
+};
+
+template <ContactModelType M, WallShape W>
 struct ForceLoop {
-    const L& law;
+    using State = typename M::State;
+    const M& model;
     const W& walls;
     const DrumMotion& motion;
-    double friction, wall_friction, period;
+    double period;
+    bool fictitious_forces;
 
     // Forces and torques on every particle at time t: pass 1, then pass 2. near_wall: one flag
     // per particle, 0 where no wall can be touched (empty: every particle may touch one).
     // half_step > 0: then v += half_step F/m, w += half_step T/I (the closing half kick).
-    void forces(Particles& p, NeighbourList& list, std::vector<PairSlot>& slot,
-                std::vector<WallMemory>& memory, std::span<const std::uint8_t> near_wall, double t,
-                double half_step) const {
+    // deepest: one entry per thread (resized here), the deepest contacts each met.
+    void forces(Particles& p, const NeighbourList& list, std::vector<PairSlot>& slot,
+                std::span<State> pair_state, std::vector<WallMemory<State>>& memory,
+                std::span<const std::uint8_t> near_wall, double t, double half_step,
+                std::vector<DeepestContacts>& deepest) const {
         slot.resize(list.pairs());
         const auto n = static_cast<std::ptrdiff_t>(p.size());
+        deepest.assign(static_cast<std::size_t>(omp_get_max_threads()), DeepestContacts{});
 #pragma omp parallel if (n >= parallel_min_particles)
         {
-            pairs(p, list, slot);
-            gather(p, list, slot, memory, near_wall, t, half_step);
+            DeepestContacts& mine = deepest[static_cast<std::size_t>(omp_get_thread_num())];
+            pairs(p, list, slot, pair_state, mine);
+            gather(p, list, slot, memory, near_wall, t, half_step, mine);
         }
     }
 
     // Pass 1 (an orphaned worksharing loop: parallel inside forces()'s region).
-    void pairs(const Particles& p, NeighbourList& list, std::vector<PairSlot>& slot) const {
+    void pairs(const Particles& p, const NeighbourList& list, std::vector<PairSlot>& slot,
+               std::span<State> pair_state, DeepestContacts& deepest) const {
         const auto offset = list.offset();
         const auto partner = list.partner();
-        const auto history = list.history();
+        const std::int32_t* species = p.species.data();
         const auto n = static_cast<std::ptrdiff_t>(p.size());
         const double inv_period = period > 0.0 ? 1.0 / period : 0.0;
 #pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             const Vec3 xi = p.position.col(i);
             const double ri = p.radius[i], mi = p.mass[i];
+            const int si = species[i];
             for (std::uint32_t e = offset[static_cast<std::size_t>(i)];
                  e < offset[static_cast<std::size_t>(i) + 1]; ++e) {
                 const auto j = static_cast<Eigen::Index>(partner[e]);
@@ -82,7 +102,7 @@ struct ForceLoop {
                 const double dist2 = d.squaredNorm();
                 PairSlot& s = slot[e];
                 if (dist2 >= reach * reach) {
-                    history[e].xi.setZero();
+                    pair_state[e] = State{};
                     s.force.setZero();
                     s.torque_i.setZero();
                     s.torque_j.setZero();
@@ -91,6 +111,11 @@ struct ForceLoop {
                 const double dist = std::sqrt(dist2);
                 const Vec3 normal = d / dist;
                 const double overlap = reach - dist;
+                const double smaller = ri < rj ? ri : rj;
+                if (overlap > deepest.pair * smaller) {
+                    deepest.pair = overlap / smaller;
+                    deepest.pair_particle = i;
+                }
                 const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
                 const Vec3 wi = p.angular_velocity.col(i), wj = p.angular_velocity.col(j);
                 ContactInput in;
@@ -102,8 +127,7 @@ struct ForceLoop {
                 const double mj = p.mass[j];
                 in.reduced_mass = mi * mj / (mi + mj);
                 in.radius = ri * rj / reach;
-                in.friction = friction;
-                const ContactForce f = law(in, history[e]);
+                const ContactForce f = model(model.pair(si, species[j]), in, pair_state[e]);
                 const Vec3 nxf = normal.cross(f.force);
                 s.force = f.force;
                 s.torque_i = -ai * nxf + f.rolling_torque;
@@ -114,8 +138,8 @@ struct ForceLoop {
 
     // Pass 2 (orphaned, as pass 1).
     void gather(Particles& p, const NeighbourList& list, const std::vector<PairSlot>& slot,
-                std::vector<WallMemory>& memory, std::span<const std::uint8_t> near_wall, double t,
-                double half_step) const {
+                std::vector<WallMemory<State>>& memory, std::span<const std::uint8_t> near_wall,
+                double t, double half_step, DeepestContacts& deepest) const {
         const auto offset = list.offset();
         const auto rev_offset = list.rev_offset();
         const auto rev_entry = list.rev_entry();
@@ -123,11 +147,15 @@ struct ForceLoop {
         const ZRotation to_drum = motion.to_drum(t);
         const ZRotation from_drum = to_drum.inverse();
         const Vec3 spin = motion.wall_spin(t);
+        const bool frame_forces = fictitious_forces && motion.frame_turns(t);
         const auto n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             const auto k = static_cast<std::size_t>(i);
             Vec3 f = p.mass[i] * g;
+            if (frame_forces) {
+                f += p.mass[i] * motion.frame_acceleration(t, p.position.col(i), p.velocity.col(i));
+            }
             Vec3 tq = Vec3::Zero();
             for (std::uint32_t e = offset[k]; e < offset[k + 1]; ++e) {
                 f += slot[e].force;
@@ -139,7 +167,7 @@ struct ForceLoop {
                 tq += s.torque_j;
             }
             if (near_wall.empty() || near_wall[k]) {
-                wall_forces(p, i, memory[k], t, to_drum, from_drum, spin, f, tq);
+                wall_forces(p, i, memory[k], t, to_drum, from_drum, spin, f, tq, deepest);
             } else {
                 memory[k].used = 0;
             }
@@ -152,9 +180,9 @@ struct ForceLoop {
         }
     }
 
-    void wall_forces(const Particles& p, std::ptrdiff_t i, WallMemory& memory, double t,
+    void wall_forces(const Particles& p, std::ptrdiff_t i, WallMemory<State>& memory, double t,
                      const ZRotation& to_drum, const ZRotation& from_drum, const Vec3& spin,
-                     Vec3& f, Vec3& tq) const {
+                     Vec3& f, Vec3& tq, DeepestContacts& deepest) const {
         const Vec3 x = p.position.col(i);
         const double r = p.radius[i];
         WallContacts found;
@@ -163,12 +191,17 @@ struct ForceLoop {
             memory.used = 0;
             return;
         }
-        WallMemory next;
+        const typename M::Pair& pair = model.wall_pair(p.species[static_cast<std::size_t>(i)]);
+        WallMemory<State> next;
         const Vec3 v = p.velocity.col(i), w = p.angular_velocity.col(i);
         for (int c = 0; c < found.size; ++c) {
             const WallContact& wc = found.items[static_cast<std::size_t>(c)];
+            if (wc.overlap > deepest.wall * r) {
+                deepest.wall = wc.overlap / r;
+                deepest.wall_particle = i;
+            }
             const Vec3 normal = from_drum(wc.normal);
-            ContactHistory h = carried(memory, wc.feature, normal);
+            State h = carried(memory, wc.feature, normal);
             const double a = r - 0.5 * wc.overlap;
             const Vec3 lever = -a * normal;
             ContactInput in;
@@ -178,28 +211,27 @@ struct ForceLoop {
             in.rolling_velocity = w - spin;
             in.reduced_mass = p.mass[i];
             in.radius = r;
-            in.friction = wall_friction;
-            const ContactForce cf = law(in, h);
+            const ContactForce cf = model(pair, in, h);
             f += cf.force;
             tq += lever.cross(cf.force) + cf.rolling_torque;
-            if (next.used < WallMemory::slots) {
+            if (next.used < WallMemory<State>::slots) {
                 next.slot[static_cast<std::size_t>(next.used++)] = {wc.feature, normal, h};
             }
         }
         memory = next;
     }
 
-    static ContactHistory carried(const WallMemory& memory, std::int64_t feature,
-                                  const Vec3& normal) {
+    static State carried(const WallMemory<State>& memory, std::int64_t feature,
+                         const Vec3& normal) {
         for (int s = 0; s < memory.used; ++s) {
             if (memory.slot[static_cast<std::size_t>(s)].feature == feature) {
-                return memory.slot[static_cast<std::size_t>(s)].history;
+                return memory.slot[static_cast<std::size_t>(s)].state;
             }
         }
         constexpr double cos_25_degrees = 0.9063077870366499;
         for (int s = 0; s < memory.used; ++s) {
             if (memory.slot[static_cast<std::size_t>(s)].normal.dot(normal) > cos_25_degrees) {
-                return memory.slot[static_cast<std::size_t>(s)].history;
+                return memory.slot[static_cast<std::size_t>(s)].state;
             }
         }
         return {};

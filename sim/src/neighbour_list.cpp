@@ -132,7 +132,6 @@ void NeighbourList::build(const Eigen::Matrix3Xd& position, const Eigen::VectorX
     // The old list becomes scratch; the new rows are gathered per block, then concatenated.
     std::swap(old_offset_, offset_);
     std::swap(old_partner_, partner_);
-    std::swap(old_history_, history_);
     period_ = period;
     inv_period_ = period > 0.0 ? 1.0 / period : 0.0;
     // Rows are gathered in cell order (blocks of consecutive sorted particles, so that the
@@ -166,7 +165,7 @@ void NeighbourList::build(const Eigen::Matrix3Xd& position, const Eigen::VectorX
         std::copy(row, row + (offset_[i + 1] - offset_[i]), partner_.begin() + offset_[i]);
     }
 
-    carry_history(old_offset_, old_partner_, old_history_);
+    match_old_entries(old_offset_, old_partner_);
     build_transposed();
     reference_ = position;
     ++builds_;
@@ -236,10 +235,9 @@ void NeighbourList::gather_row(std::uint32_t k_self, std::vector<std::uint32_t>&
     std::sort(row, row + found);
 }
 
-void NeighbourList::carry_history(std::span<const std::uint32_t> old_offset,
-                                  std::span<const std::uint32_t> old_partner,
-                                  std::span<const ContactHistory> old_history) {
-    history_.resize(partner_.size());
+void NeighbourList::match_old_entries(std::span<const std::uint32_t> old_offset,
+                                      std::span<const std::uint32_t> old_partner) {
+    carried_from_.resize(partner_.size());
     const std::size_t n = particles_in(offset_);
     const std::size_t n_old = particles_in(old_offset);
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
@@ -249,11 +247,7 @@ void NeighbourList::carry_history(std::span<const std::uint32_t> old_offset,
         for (std::uint32_t e = offset_[i]; e < offset_[i + 1]; ++e) {
             const std::uint32_t j = partner_[e];
             while (a < a_end && old_partner[a] < j) ++a;
-            if (a < a_end && old_partner[a] == j) {
-                history_[e] = old_history[a++];
-            } else {
-                history_[e] = ContactHistory{};
-            }
+            carried_from_[e] = a < a_end && old_partner[a] == j ? a++ : no_entry;
         }
     }
 }
@@ -280,8 +274,7 @@ bool NeighbourList::needs_rebuild(const Eigen::Matrix3Xd& position) const {
 }
 
 void NeighbourList::restore(std::vector<std::uint32_t> offset, std::vector<std::uint32_t> partner,
-                            std::vector<ContactHistory> history, Eigen::Matrix3Xd reference,
-                            double period, std::uint64_t builds) {
+                            Eigen::Matrix3Xd reference, double period, std::uint64_t builds) {
     const auto n = static_cast<std::size_t>(reference.cols());
     if (offset.size() != n + 1) {
         fail("restore: " + std::to_string(offset.size()) + " row offsets for " + std::to_string(n) +
@@ -290,10 +283,6 @@ void NeighbourList::restore(std::vector<std::uint32_t> offset, std::vector<std::
     if (offset[0] != 0 || offset[n] != partner.size()) {
         fail("restore: the row offsets must run from 0 to the number of pairs (" +
              std::to_string(partner.size()) + ")");
-    }
-    if (history.size() != partner.size()) {
-        fail("restore: " + std::to_string(history.size()) + " contact histories for " +
-             std::to_string(partner.size()) + " pairs");
     }
     if (!(period >= 0.0) || !std::isfinite(period)) {
         fail("restore: the period must be >= 0, got " + format_g(period) + " m");
@@ -315,7 +304,7 @@ void NeighbourList::restore(std::vector<std::uint32_t> offset, std::vector<std::
     }
     offset_ = std::move(offset);
     partner_ = std::move(partner);
-    history_ = std::move(history);
+    carried_from_.assign(partner_.size(), no_entry);
     reference_ = std::move(reference);
     period_ = period;
     inv_period_ = period > 0.0 ? 1.0 / period : 0.0;

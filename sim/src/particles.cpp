@@ -1,16 +1,22 @@
 #include "peptkit/sim/particles.hpp"
 
 #include <numbers>
+#include <type_traits>
 
 namespace peptkit::sim {
 
 void Particles::resize(std::size_t n) {
     const auto c = static_cast<Eigen::Index>(n);
-    for (Eigen::Matrix3Xd* m : {&position, &velocity, &angular_velocity, &force, &torque}) {
-        m->setZero(3, c);
-    }
-    for (Eigen::VectorXd* v : {&radius, &mass, &inv_mass, &inv_inertia}) v->setZero(c);
-    species.assign(n, 0);
+    for_each_field(*this, [&](const char*, auto& field) {
+        using Field = std::decay_t<decltype(field)>;
+        if constexpr (std::is_same_v<Field, Eigen::Matrix3Xd>) {
+            field.setZero(3, c);
+        } else if constexpr (std::is_same_v<Field, Eigen::VectorXd>) {
+            field.setZero(c);
+        } else {
+            field.assign(n, 0);
+        }
+    });
 }
 
 void Particles::set_sphere(std::size_t i, double radius_m, double density) {

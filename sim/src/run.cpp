@@ -159,6 +159,9 @@ class RunRecorder {
 RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     Simulation sim(scenario);
+    if (options.warn) {
+        for (const std::string& w : sim.warnings()) options.warn(w);
+    }
     RunRecorder recorder(sim, options);
     if (!options.resume.empty()) {
         recorder.append_stored(read_checkpoint(options.resume, sim, recorder.series_names()));
@@ -240,6 +243,8 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
     summary.steps = sim.step() - first;
     summary.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.largest_wall_overlap = sim.statistics().largest_wall_overlap;
+    summary.largest_pair_overlap = sim.statistics().largest_pair_overlap;
     summary.particle_steps_per_second = static_cast<double>(summary.steps) *
                                         static_cast<double>(summary.particles) /
                                         summary.wall_seconds;

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <string>
 #include <variant>
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/sim/bed_filling.hpp"
+#include "peptkit/sim/contact_scales.hpp"
 #include "peptkit/sim/dem.hpp"
 #include "peptkit/sim/drum.hpp"
 #include "peptkit/sim/species_counts.hpp"
@@ -17,30 +20,57 @@ namespace peptkit::sim {
 
 namespace {
 
-template <WallShape W>
-Dem<W> start_engine(W walls, const Scenario& s, std::vector<std::int64_t>& tracers,
-                    std::int64_t settle_steps) {
+// The smallest bead of each species, for the contact checks (contact_scales.hpp).
+std::vector<SpeciesBead> smallest_beads(const ParticlesSpec& p) {
+    std::vector<SpeciesBead> beads;
+    for (const SpeciesSpec& sp : p.species) {
+        const double r = 0.5 * sp.diameter * (1.0 - sp.spread);
+        beads.push_back({sp.name, r, p.density * 4.0 / 3.0 * std::numbers::pi * r * r * r});
+    }
+    return beads;
+}
+
+// The largest distance of the walls from the axis (m).
+double walls_reach(const Vec3& lo, const Vec3& hi) {
+    return std::hypot(std::max(std::abs(lo.x()), std::abs(hi.x())),
+                      std::max(std::abs(lo.y()), std::abs(hi.y())));
+}
+
+template <ContactModelType M, WallShape W>
+Dem<W, M> start_engine(W walls, const Scenario& s, Simulation::Impl& m) {
+    const std::string where = s.source_path.empty() ? "scenario" : s.source_path;
     const std::vector<std::int64_t> counts = species_counts(s, walls.volume());
+    std::vector<std::string> names;
+    for (const SpeciesSpec& sp : s.particles.species) names.push_back(sp.name);
+    const double dt = s.effective_dt();
+    M model = [&] {
+        try {
+            return M(s.contact, names, dt);
+        } catch (const ParameterError& e) {
+            throw ParameterError(where + ": " + e.what());
+        }
+    }();
+    const double speed =
+        largest_bead_speed(s.drum.gravity, walls_reach(walls.bounds_min(), walls.bounds_max()),
+                           s.drum.omega, s.drum.rotation == RotationMode::walls);
+    m.warnings =
+        check_contact_scales(model, smallest_beads(s.particles), speed, dt, where).warnings;
     const auto fits = [&walls](const Vec3& c, double r) {
         WallContacts touching;
         return walls.contains(c) && walls.contacts(c, r, touching) == 0;
     };
     BedFilling bed =
         fill_bed(s, counts, walls.bounds_min(), walls.bounds_max(), walls.periodic_length(), fits);
-    tracers = bed.tracers;
-    DemConfig config;
-    config.contact.contact_time = s.contact.contact_time;
-    config.contact.restitution = s.contact.restitution;
-    config.contact.rolling_friction = s.contact.rolling_friction;
-    config.contact.dt = s.effective_dt();
-    config.friction = s.contact.friction;
-    config.wall_friction = s.contact.wall_friction;
-    config.motion_spec = s.drum;
-    const double t0 = -static_cast<double>(settle_steps) * config.contact.dt;
-    Dem<W> dem(std::move(walls), std::move(bed.particles), config, -settle_steps);
+    m.tracers = bed.tracers;
+    DemSettings settings;
+    settings.dt = dt;
+    settings.motion_spec = s.drum;
+    const double t0 = -static_cast<double>(m.settle_steps) * dt;
+    Dem<W, M> dem(std::move(walls), std::move(bed.particles), std::move(model), settings,
+                  -m.settle_steps);
     if (bed.start_scale < 1.0) {
-        if (settle_steps == 0) {
-            throw ParameterError(s.source_path + ": run.settle = 0, but the bed only fits at " +
+        if (m.settle_steps == 0) {
+            throw ParameterError(where + ": run.settle = 0, but the bed only fits at " +
                                  format_g(bed.start_scale) +
                                  " of its size and must grow while settling: give it time");
         }
@@ -48,6 +78,15 @@ Dem<W> start_engine(W walls, const Scenario& s, std::vector<std::int64_t>& trace
         dem.grow_radii(bed.final_radius, t0, 0.5 * t0);
     }
     return dem;
+}
+
+// f.template operator()<M>() for the model M of ContactModels at `index`.
+template <class... M, class F>
+Engine with_model(TypeList<M...>, std::size_t index, F&& f) {
+    std::optional<Engine> engine;
+    std::size_t k = 0;
+    ((k++ == index ? (engine.emplace(f.template operator()<M>()), 0) : 0), ...);
+    return std::move(*engine);
 }
 
 }  // namespace
@@ -66,7 +105,9 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
     m.volume = std::visit([](const auto& w) { return w.volume(); }, drum);
     m.engine = std::visit(
         [&](auto& w) -> Engine {
-            return start_engine(std::move(w), m.scenario, m.tracers, m.settle_steps);
+            return with_model(
+                ContactModels{}, static_cast<std::size_t>(scenario.contact.model),
+                [&]<class M>() -> Engine { return start_engine<M>(std::move(w), m.scenario, m); });
         },
         drum);
 }
@@ -119,6 +160,12 @@ int Simulation::section_of(const Vec3& x) const {
 double Simulation::periodic_length() const {
     return std::visit([](const auto& dem) { return dem.walls().periodic_length(); },
                       *impl_->engine);
+}
+const std::vector<std::string>& Simulation::warnings() const {
+    return impl_->warnings;
+}
+DemStatistics Simulation::statistics() const {
+    return std::visit([](const auto& dem) { return dem.statistics(); }, *impl_->engine);
 }
 std::uint64_t Simulation::neighbour_builds() const {
     return std::visit([](const auto& dem) { return dem.neighbours().builds(); }, *impl_->engine);

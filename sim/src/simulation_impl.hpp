@@ -3,18 +3,21 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <variant>
 #include <vector>
 
 #include "peptkit/sim/dem.hpp"
-#include "peptkit/sim/mesh_walls.hpp"
 #include "peptkit/sim/scenario.hpp"
-#include "peptkit/sim/section_drum.hpp"
 #include "peptkit/sim/simulation.hpp"
+#include "peptkit/sim/wall_shapes.hpp"
 
 namespace peptkit::sim {
 
-using Engine = std::variant<Dem<SectionDrum>, Dem<MeshWalls>>;
+template <class W, class M>
+using EngineOf = Dem<W, M>;
+// The engine of every drum shape with every contact model.
+using Engine = CrossProduct<EngineOf, DrumShapes, ContactModels>::as<std::variant>;
 
 struct Simulation::Impl {
     Scenario scenario;
@@ -22,6 +25,7 @@ struct Simulation::Impl {
     double volume = 0.0;
     std::int64_t settle_steps = 0, record_steps = 0;
     std::optional<Engine> engine;  // set once the bed is filled
+    std::vector<std::string> warnings;
 };
 
 }  // namespace peptkit::sim

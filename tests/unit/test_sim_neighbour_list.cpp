@@ -18,7 +18,6 @@
 
 namespace {
 
-using peptkit::sim::ContactHistory;
 using peptkit::sim::NeighbourList;
 using Pair = std::pair<std::uint32_t, std::uint32_t>;
 
@@ -161,6 +160,17 @@ TEST(NeighbourList, MatchesAllPairsForASparseSpreadOutCloud) {
     EXPECT_EQ(listed(list), expected);
 }
 
+// A state per entry, as an engine keeps them: carried from the old entries by carried_from().
+using States = std::vector<Eigen::Vector3d>;
+States carry(const NeighbourList& list, const States& old) {
+    States next(list.pairs(), Eigen::Vector3d::Zero());
+    for (std::size_t e = 0; e < list.pairs(); ++e) {
+        const std::uint32_t from = list.carried_from()[e];
+        if (from != NeighbourList::no_entry) next[e] = old.at(from);
+    }
+    return next;
+}
+
 TEST(NeighbourList, HistoryOfKeptPairsSurvivesARebuild) {
     const double period = 20e-3;
     Cloud c = random_cloud(2000, 30e-3, 25e-3, period, 21);
@@ -168,8 +178,9 @@ TEST(NeighbourList, HistoryOfKeptPairsSurvivesARebuild) {
     list.build(c.position, c.radius, period);
     // Mark every contact with its pair: xi = (i, j, 1).
     const auto before = listed(list);
+    States state(before.size());
     for (std::size_t e = 0; e < before.size(); ++e) {
-        list.history()[e].xi = {double(before[e].first), double(before[e].second), 1.0};
+        state[e] = {double(before[e].first), double(before[e].second), 1.0};
     }
     // Move each particle by up to 0.6 skin per axis, enough to make and break pairs, wrapping z.
     std::mt19937_64 rng(22);
@@ -181,9 +192,10 @@ TEST(NeighbourList, HistoryOfKeptPairsSurvivesARebuild) {
     list.build(c.position, c.radius, period);
     const auto after = listed(list);
     EXPECT_EQ(after, all_pairs(c, skin, period));  // dropped pairs are gone, new ones listed
+    state = carry(list, state);
     std::size_t kept = 0, fresh = 0;
     for (std::size_t e = 0; e < after.size(); ++e) {
-        const Eigen::Vector3d xi = list.history()[e].xi;
+        const Eigen::Vector3d xi = state[e];
         if (std::binary_search(before.begin(), before.end(), after[e])) {
             ++kept;
             EXPECT_EQ(xi, Eigen::Vector3d(after[e].first, after[e].second, 1.0));
@@ -203,19 +215,19 @@ TEST(NeighbourList, HistoryIsKeptWhenParticlesAreAppended) {
     Cloud c = random_cloud(800, 20e-3, 20e-3, 20e-3, 31);
     NeighbourList list(skin);
     list.build(c.position, c.radius, 0.0);
-    for (auto& h : list.history()) h.xi = {1.0, 2.0, 3.0};
+    const States state(list.pairs(), Eigen::Vector3d(1.0, 2.0, 3.0));
     const auto before = listed(list);
     const Cloud more = random_cloud(900, 20e-3, 20e-3, 20e-3, 31);  // the same 800, then 100
     ASSERT_EQ(more.position.leftCols(800), c.position);
     list.build(more.position, more.radius, 0.0);
     const auto after = listed(list);
     ASSERT_EQ(after, all_pairs(more, skin, 0.0));
+    const States next = carry(list, state);
     std::size_t fresh = 0;
     for (std::size_t e = 0; e < after.size(); ++e) {
         const bool old = std::binary_search(before.begin(), before.end(), after[e]);
         fresh += old ? 0 : 1;
-        EXPECT_EQ(list.history()[e].xi,
-                  old ? Eigen::Vector3d(1.0, 2.0, 3.0) : Eigen::Vector3d::Zero());
+        EXPECT_EQ(next[e], old ? Eigen::Vector3d(1.0, 2.0, 3.0) : Eigen::Vector3d::Zero());
     }
     EXPECT_GT(fresh, 10u);
 }
@@ -262,7 +274,6 @@ TEST(NeighbourList, SameListOnOneAndTwoThreads) {
         omp_set_num_threads(t);
         NeighbourList list(skin);
         list.build(c.position, c.radius, period);
-        for (std::size_t e = 0; e < list.pairs(); ++e) list.history()[e].xi.x() = double(e);
         Cloud moved = c;
         moved.position.array() += 0.3 * skin;  // a uniform shift: pairs at the boundary change
         list.build(moved.position, moved.radius, period);
@@ -276,9 +287,7 @@ TEST(NeighbourList, SameListOnOneAndTwoThreads) {
     EXPECT_TRUE(std::ranges::equal(one.partner(), two.partner()));
     EXPECT_TRUE(std::ranges::equal(one.rev_offset(), two.rev_offset()));
     EXPECT_TRUE(std::ranges::equal(one.rev_entry(), two.rev_entry()));
-    for (std::size_t e = 0; e < one.pairs(); ++e) {
-        ASSERT_EQ(one.history()[e].xi, two.history()[e].xi) << e;
-    }
+    EXPECT_TRUE(std::ranges::equal(one.carried_from(), two.carried_from()));
 }
 
 TEST(NeighbourList, EmptyAndSingleParticle) {
@@ -313,12 +322,12 @@ TEST(NeighbourList, RestoredListBehavesAsTheOriginal) {
     Cloud c = random_cloud(1500, 30e-3, 25e-3, period, 61);
     NeighbourList a(skin);
     a.build(c.position, c.radius, period);
-    for (std::size_t e = 0; e < a.pairs(); ++e) a.history()[e].xi = {double(e), 0.5, -1.0};
+    States state(a.pairs());
+    for (std::size_t e = 0; e < a.pairs(); ++e) state[e] = {double(e), 0.5, -1.0};
 
     NeighbourList b(skin);
     b.restore({a.offset().begin(), a.offset().end()}, {a.partner().begin(), a.partner().end()},
-              {a.history().begin(), a.history().end()}, a.reference_position(), a.period(),
-              a.builds());
+              a.reference_position(), a.period(), a.builds());
     EXPECT_EQ(listed(b), listed(a));
     EXPECT_TRUE(std::ranges::equal(b.rev_offset(), a.rev_offset()));
     EXPECT_TRUE(std::ranges::equal(b.rev_entry(), a.rev_entry()));
@@ -329,35 +338,34 @@ TEST(NeighbourList, RestoredListBehavesAsTheOriginal) {
     EXPECT_FALSE(b.needs_rebuild(moved));
     moved.col(3).x() += 0.1 * skin;
     EXPECT_TRUE(b.needs_rebuild(moved));
-    // Rebuilt at new positions, both carry the same histories.
+    // Rebuilt at new positions, both carry the same states over.
     moved.array() += 0.5 * skin;
     moved.row(2) =
         moved.row(2).unaryExpr([&](double z) { return z - period * std::floor(z / period); });
     a.build(moved, c.radius, period);
     b.build(moved, c.radius, period);
     ASSERT_EQ(listed(b), listed(a));
-    for (std::size_t e = 0; e < a.pairs(); ++e) ASSERT_EQ(b.history()[e].xi, a.history()[e].xi);
+    EXPECT_TRUE(std::ranges::equal(b.carried_from(), a.carried_from()));
+    const States carried = carry(a, state);
+    EXPECT_GT(std::ranges::count_if(carried, [](const auto& x) { return x.y() == 0.5; }), 100);
 }
 
 TEST(NeighbourList, RestoreRejectsWhatIsNotAList) {
     const Eigen::Matrix3Xd ref = Eigen::Matrix3Xd::Zero(3, 3);
     NeighbourList list(skin);
     using Rows = std::vector<std::uint32_t>;
-    using History = std::vector<ContactHistory>;
-    EXPECT_NO_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 2, 2}, History(3), ref, 0.0, 1));
-    EXPECT_THROW(list.restore(Rows{0, 2, 3}, Rows{1, 2, 2}, History(3), ref, 0.0, 1),
+    EXPECT_NO_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 2, 2}, ref, 0.0, 1));
+    EXPECT_THROW(list.restore(Rows{0, 2, 3}, Rows{1, 2, 2}, ref, 0.0, 1),
                  peptkit::ParameterError);  // N + 1 offsets
-    EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 2, 2}, History(2), ref, 0.0, 1),
-                 peptkit::ParameterError);  // one history per pair
-    EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{2, 1, 2}, History(3), ref, 0.0, 1),
+    EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{2, 1, 2}, ref, 0.0, 1),
                  peptkit::ParameterError);  // unsorted row
-    EXPECT_THROW(list.restore(Rows{0, 1, 3, 3}, Rows{1, 0, 2}, History(3), ref, 0.0, 1),
+    EXPECT_THROW(list.restore(Rows{0, 1, 3, 3}, Rows{1, 0, 2}, ref, 0.0, 1),
                  peptkit::ParameterError);  // partner j < i
-    EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 3, 2}, History(3), ref, 0.0, 1),
+    EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 3, 2}, ref, 0.0, 1),
                  peptkit::ParameterError);  // partner out of range
-    EXPECT_THROW(list.restore(Rows{0, 2, 1, 3}, Rows{1, 2, 2}, History(3), ref, 0.0, 1),
+    EXPECT_THROW(list.restore(Rows{0, 2, 1, 3}, Rows{1, 2, 2}, ref, 0.0, 1),
                  peptkit::ParameterError);  // decreasing offsets
-    EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 2, 2}, History(3), ref, -1.0, 1),
+    EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 2, 2}, ref, -1.0, 1),
                  peptkit::ParameterError);  // negative period
 }
 

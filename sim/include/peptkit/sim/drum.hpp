@@ -4,13 +4,12 @@
 
 #include <variant>
 
-#include "peptkit/sim/mesh_walls.hpp"
 #include "peptkit/sim/scenario.hpp"
-#include "peptkit/sim/section_drum.hpp"
+#include "peptkit/sim/wall_shapes.hpp"
 
 namespace peptkit::sim {
 
-using Drum = std::variant<SectionDrum, MeshWalls>;
+using Drum = DrumShapes::as<std::variant>;
 
 // Throws ParameterError or InputError (a mesh file that cannot be read).
 // max_radius (m): the largest particle radius (the mesh's search grid is sized by it).

@@ -5,8 +5,16 @@
 // theta(t) = omega max(t, 0), counter-clockwise seen from +z; gravity points along -y in the
 // lab. Two ways to simulate it:
 //  - gravity: the simulation runs in the drum's frame, where the walls are still and gravity
-//    turns, g_drum = R(-theta) g_lab (the Letter's method; the centrifugal and Coriolis forces
-//    are neglected, under 2 % of g for its drums). A particle at x_d with velocity v_d is seen in
+//    turns, g_drum = R(-theta) g_lab (the Letter's method). The frame turns, so a particle in it
+//    also feels the centrifugal and the Coriolis accelerations,
+//        a_frame = -Omega x (Omega x x_d) - 2 Omega x v_d = omega^2 (x, y, 0) + 2 omega (v_y, -v_x,
+//        0),
+//    which the Letter's method leaves out: the centrifugal part is omega^2 R = 1.5 % of g at the
+//    Letter's 59.5 mm and pi/2 rad/s, but the Coriolis part is 2 omega v, 10 to 30 % of g in a
+//    flowing layer at 0.3 to 1 m/s. Without them (the default, drum.fictitious_forces = false)
+//    gravity mode is the Letter's model, not a turning drum; with them it is the same dynamics as
+//    walls mode, seen from the drum. For comparing with a real turning drum (a PEPT recording),
+//    use walls mode or the fictitious forces. A particle at x_d with velocity v_d is seen in
 //    the lab at R(theta) x_d moving at R(theta) (v_d + omega z x x_d).
 //  - walls: the simulation runs in the lab, gravity is fixed and the walls turn: a contact is
 //    found in the drum's frame (the centre turned back by R(-theta)) and the wall at the
@@ -64,6 +72,17 @@ class DrumMotion {
     // The walls' angular velocity in the simulation frame.
     Vec3 wall_spin(double t) const {
         return mode_ == RotationMode::walls ? Vec3(0.0, 0.0, omega_at(t)) : Vec3::Zero();
+    }
+    // Whether the simulation's frame turns at time t (gravity mode while the drum turns).
+    bool frame_turns(double t) const {
+        return mode_ == RotationMode::gravity && omega_at(t) != 0.0;
+    }
+    // The centrifugal and Coriolis accelerations in a turning frame (zero when it does not),
+    // m/s^2, at position x (m) and velocity v (m/s) of the simulation frame.
+    Vec3 frame_acceleration(double t, const Vec3& x, const Vec3& v) const {
+        if (!frame_turns(t)) return Vec3::Zero();
+        const double w = omega_at(t);
+        return {w * (w * x.x() + 2.0 * v.y()), w * (w * x.y() - 2.0 * v.x()), 0.0};
     }
     // A particle's velocity in the lab, given its position and velocity in the simulation frame.
     Vec3 lab_velocity(double t, const Vec3& x, const Vec3& v) const {

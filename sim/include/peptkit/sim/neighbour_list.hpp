@@ -5,9 +5,11 @@
 // |x_i - x_j| < r_i + r_j + skin, the z separation taken as the minimum image when the drum is
 // periodic along z (period > 0). It stays valid, with no contact missed, until some particle
 // has moved more than skin/2 from where it was at the build (needs_rebuild). Pairs are stored
-// in compressed rows: the partners of i are partner[offset[i] .. offset[i+1]), sorted by j. Each
-// entry carries its contact's history; a rebuild keeps the history of every pair that is in
-// both the old and the new list, so tangential springs survive rebuilds.
+// in compressed rows: the partners of i are partner[offset[i] .. offset[i+1]), sorted by j. The
+// list knows nothing of the contacts' state: after a build, carried_from() gives for each entry
+// the entry of the same pair in the list before (or none), so that the engine carries its
+// per-contact state (a contact model's, contact_model.hpp) over to the new list and tangential
+// springs survive rebuilds.
 //
 // The transposed rows (the entries in which j is the partner) let a contact loop compute each
 // pair once and gather the forces per particle in a fixed order, without races and with the
@@ -18,10 +20,10 @@
 // with fewer than three such cells, one cell spans the period and every z pair is tested with
 // the minimum image), and each row i is gathered from the 27 cells around i's, filtered to
 // j > i and sorted. Rows are built in parallel in fixed blocks of i and concatenated in order,
-// so the list is the same for any thread count. The history is carried over by merging each
-// new row with the old one (both sorted by j): O(pairs). Pairs are identified by particle
-// index, so a run that appends particles keeps its histories; one that reorders or removes
-// particles must map them itself.
+// so the list is the same for any thread count. The old entries of the new pairs are found by
+// merging each new row with the old one (both sorted by j): O(pairs). Pairs are identified by
+// particle index, so a run that appends particles keeps its states; one that reorders or
+// removes particles must map them itself.
 //
 // Periodic z: the integrator wraps positions into [0, period); the displacement that
 // needs_rebuild measures is taken with the minimum image along z, so a particle crossing the
@@ -35,7 +37,6 @@
 #include <span>
 #include <vector>
 
-#include "peptkit/sim/contact_law.hpp"
 #include "peptkit/sim/particles.hpp"
 
 namespace peptkit::sim {
@@ -53,20 +54,27 @@ class NeighbourList {
     // The same test for one particle i at x (a loop that moves the particles asks it as it
     // goes); valid only after a build for the same number of particles (builds() > 0).
     bool moved_too_far(Eigen::Index i, const Vec3& x) const {
+        return moved_farther_than(i, x, 0.5 * skin_);
+    }
+    // Whether particle i at x is farther than `limit` (m) from its position at the last build
+    // (a NaN position is).
+    bool moved_farther_than(Eigen::Index i, const Vec3& x, double limit) const {
         const double dx = x.x() - reference_(0, i);
         const double dy = x.y() - reference_(1, i);
         double dz = x.z() - reference_(2, i);
         if (period_ > 0.0) dz -= period_ * std::nearbyint(dz * inv_period_);
         // Written so that a NaN position asks for a rebuild (where build() reports it).
-        return !(dx * dx + dy * dy + dz * dz <= 0.25 * skin_ * skin_);
+        return !(dx * dx + dy * dy + dz * dz <= limit * limit);
     }
 
     std::size_t particles() const { return static_cast<std::size_t>(reference_.cols()); }
     std::size_t pairs() const { return partner_.size(); }
     std::span<const std::uint32_t> offset() const { return offset_; }    // N + 1
     std::span<const std::uint32_t> partner() const { return partner_; }  // pairs()
-    std::span<ContactHistory> history() { return history_; }             // pairs()
-    std::span<const ContactHistory> history() const { return history_; }
+    // For each entry of the last build, the entry of the same pair in the list before it, or
+    // no_entry (a new pair; every entry after the first build or a restore()).
+    static constexpr std::uint32_t no_entry = 0xffffffffu;
+    std::span<const std::uint32_t> carried_from() const { return carried_from_; }
     // Transposed rows: the entries e with partner[e] == j are entry[rev_offset[j] ..
     // rev_offset[j+1]), in increasing order of e.
     std::span<const std::uint32_t> rev_offset() const { return rev_offset_; }
@@ -74,32 +82,28 @@ class NeighbourList {
     double skin() const { return skin_; }
     std::uint64_t builds() const { return builds_; }
 
-    // For checkpoints: the whole state (list, history, positions at the last build), so a
-    // resumed run rebuilds exactly when the uninterrupted one would have. restore() checks the
-    // rows (offset of size N + 1 from 0 to pairs, partners in (i, N) increasing along a row,
-    // one history per pair, period >= 0) and throws ParameterError if they are not a list;
-    // the transposed rows are recomputed.
+    // For checkpoints: the whole state (list, positions at the last build), so a resumed run
+    // rebuilds exactly when the uninterrupted one would have. restore() checks the rows (offset
+    // of size N + 1 from 0 to pairs, partners in (i, N) increasing along a row, period >= 0) and
+    // throws ParameterError if they are not a list; the transposed rows are recomputed.
     const Eigen::Matrix3Xd& reference_position() const { return reference_; }
     void restore(std::vector<std::uint32_t> offset, std::vector<std::uint32_t> partner,
-                 std::vector<ContactHistory> history, Eigen::Matrix3Xd reference, double period,
-                 std::uint64_t builds);
+                 Eigen::Matrix3Xd reference, double period, std::uint64_t builds);
     double period() const { return period_; }
 
   private:
     // The row of particle sorted_index_[k] (its partners j > i in the cells around its own,
     // sorted), appended to `out`.
     void gather_row(std::uint32_t k, std::vector<std::uint32_t>& out) const;
-    // history_ for the new rows from the old ones (merge of sorted rows).
-    void carry_history(std::span<const std::uint32_t> old_offset,
-                       std::span<const std::uint32_t> old_partner,
-                       std::span<const ContactHistory> old_history);
+    // carried_from_ for the new rows from the old ones (merge of sorted rows).
+    void match_old_entries(std::span<const std::uint32_t> old_offset,
+                           std::span<const std::uint32_t> old_partner);
     void build_transposed();
 
     double skin_;
     double period_ = 0.0, inv_period_ = 0.0;
     std::uint64_t builds_ = 0;
-    std::vector<std::uint32_t> offset_, partner_, rev_offset_, rev_entry_;
-    std::vector<ContactHistory> history_;
+    std::vector<std::uint32_t> offset_, partner_, rev_offset_, rev_entry_, carried_from_;
     Eigen::Matrix3Xd reference_;
 
     // Scratch of build(), kept so that rebuilds do not allocate.
@@ -111,7 +115,6 @@ class NeighbourList {
     std::vector<std::uint32_t> row_begin_;  // where sorted particle k's row is in its block's
     std::vector<std::vector<std::uint32_t>> block_rows_;
     std::vector<std::uint32_t> old_offset_, old_partner_;
-    std::vector<ContactHistory> old_history_;
     // The cell grid of the last build.
     std::array<double, 3> origin_{}, inv_side_{};
     std::array<std::int64_t, 3> cells_{};

@@ -21,6 +21,21 @@ struct Particles {
     std::vector<std::int32_t> species;
 
     std::size_t size() const { return static_cast<std::size_t>(radius.size()); }
+    // Every field, once, for whatever handles them all (resize, checkpoints): f(name, field) for
+    // each, with P = Particles or const Particles.
+    template <class P, class F>
+    static void for_each_field(P& p, F&& f) {
+        f("position", p.position);
+        f("velocity", p.velocity);
+        f("angular_velocity", p.angular_velocity);
+        f("force", p.force);
+        f("torque", p.torque);
+        f("radius", p.radius);
+        f("mass", p.mass);
+        f("inv_mass", p.inv_mass);
+        f("inv_inertia", p.inv_inertia);
+        f("species", p.species);
+    }
     // n particles, every field zero.
     void resize(std::size_t n);
     // Sets the radius of particle i and its mass, 1/m and 1/I from the density (kg/m^3).

@@ -32,6 +32,9 @@ struct RunOptions {
     std::string provenance;  // what made the run (core's provenance.hpp); "" : none recorded
     // Called after every block of steps (a few hundred at most), before the stop flag is read.
     std::function<void(std::int64_t step, std::int64_t total_steps)> after_block;
+    // Called with each warning of the checks before the run (contact_scales.hpp), before the
+    // first step.
+    std::function<void(const std::string&)> warn;
 };
 
 struct RunSummary {
@@ -40,6 +43,8 @@ struct RunSummary {
     std::int64_t tracer_records = 0, snapshots = 0, observable_records = 0;
     double wall_seconds = 0.0;
     double particle_steps_per_second = 0.0;
+    // The deepest contacts of this process's steps, as fractions of a radius (dem.hpp).
+    double largest_wall_overlap = 0.0, largest_pair_overlap = 0.0;
 };
 
 RunSummary run_scenario(const Scenario& scenario, const RunOptions& options);

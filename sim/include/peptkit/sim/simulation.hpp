@@ -6,8 +6,10 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "peptkit/sim/dem.hpp"
 #include "peptkit/sim/drum_motion.hpp"
 #include "peptkit/sim/particles.hpp"
 #include "peptkit/sim/scenario.hpp"
@@ -35,6 +37,10 @@ class Simulation {
     int section_of(const Vec3& drum_position) const;
     double periodic_length() const;  // m, 0 if not periodic
     std::uint64_t neighbour_builds() const;
+    // What the checks before the run found worth saying (contact_scales.hpp), and the largest
+    // overlaps met so far (dem.hpp).
+    const std::vector<std::string>& warnings() const;
+    DemStatistics statistics() const;
 
     // Checkpoints (checkpoint.hpp) reach the engine's whole state through these.
     struct Impl;

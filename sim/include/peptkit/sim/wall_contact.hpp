@@ -53,4 +53,10 @@ concept WallShape = requires(const W& w, const Vec3& c, double r, WallContacts& 
     { w.section_of(c) } -> std::convertible_to<int>;
 };
 
+// Whether a shape answers contacts() for a reach beyond the largest particle radius as quickly as
+// within it (the engine then skips the wall queries of particles out of the walls' reach,
+// dem.hpp). True unless a shape's traits say otherwise (wall_shapes.hpp).
+template <class W>
+inline constexpr bool wall_queries_far_are_fast = true;
+
 }  // namespace peptkit::sim
