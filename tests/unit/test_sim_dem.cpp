@@ -1,7 +1,8 @@
 // The DEM engine against closed-form answers (docs/dem.md, "Validation": the MFiX-DEM
 // verification cases DEM-01..06): free fall, a bounce off a wall, two-particle collisions,
 // energy conservation of an elastic frictionless gas, sliding to rolling at 5/7 of the initial
-// speed; and determinism across thread counts.
+// speed; and determinism across thread counts. The contacts here run at t_c / 1000 (t_c / 50
+// for rolling); test_sim_closed_forms.cpp holds the cases at the production step t_c / 50.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -86,8 +87,14 @@ TEST(DemBounce, ReboundSpeedAndDurationOffAWall) {
             if (start >= 0 && end < 0 && dem.particles().force(1, 0) == 0.0) end = dem.time();
         }
         const auto [t_star, speed] = closed_form_rebound(tc, e, 1.0);
-        EXPECT_NEAR(dem.particles().velocity(1, 0), speed, 2e-3 * speed) << "e = " << e;
-        EXPECT_NEAR(speed, e, 0.12 * e);  // the clipped force gives a little more than e
+        // Measured: within 5.1e-4, 2.0e-4 and 5.1e-5 of the closed form (e = 0.5, 0.8, 0.95).
+        const double rebound = dem.particles().velocity(1, 0);
+        EXPECT_NEAR(rebound, speed, 1e-3 * speed) << "e = " << e;
+        // The clipped force rebounds above e v (0.55 at e = 0.5, 0.81 at 0.8): the simulation
+        // must tell the two laws apart, by more than five times the tolerance above.
+        if (e <= 0.8) {
+            EXPECT_GT(rebound - e * 1.0, 5e-3 * speed) << "e = " << e;
+        }
         EXPECT_NEAR(end - start, t_star, 3 * dt) << "e = " << e;
         EXPECT_EQ(dem.particles().velocity(0, 0), 0.0);
     }
@@ -194,8 +201,14 @@ TEST(DemEnergy, ElasticFrictionlessGasConservesEnergy) {
 }
 
 TEST(DemRolling, SlidingSphereEndsRollingAtFiveSevenths) {
-    // DEM-05: a sphere launched sliding on a floor (mu = 0.3) slows by friction and spins up
-    // until it rolls, at 5/7 of its initial speed whatever mu, with w r = v.
+    // DEM-05: a sphere launched sliding on a floor (mu = 0.3, 0.6) without spin. While it slides
+    // the friction mu m g acts against the slip: v = v0 - mu g t, x = v0 t - mu g t^2 / 2, and
+    // its torque r mu m g on I = 2/5 m r^2 spins it up, w r = 5/2 mu g t (w along -z). They
+    // meet at t_roll = 2/7 v0 / (mu g), at 5/7 v0 whatever mu, and it rolls on: w r = v.
+    // Checked at t_roll / 2 (the sliding phase, which depends on mu) and at 2 t_roll. Measured
+    // at dt = t_c / 50: v and x to 1.5e-14 (velocity Verlet is exact for a constant force), w r
+    // within 6.2e-5 of itself (2.2e-5 of v0: the lever arm is r - delta/2, delta / 2r = 6.2e-5),
+    // the end state within 4.4e-5 of v0; tolerances 1e-12 and 1e-4 of v0.
     const double tc = 5e-4, dt = tc / 50.0, r = 0.002, v0 = 0.5, g = 9.81;
     for (double mu : {0.3, 0.6}) {
         BoxWalls box(Vec3(-10, 0, -1), Vec3(10, 1, 1));
@@ -204,14 +217,19 @@ TEST(DemRolling, SlidingSphereEndsRollingAtFiveSevenths) {
             (std::numbers::pi * std::numbers::pi + std::pow(std::log(0.8), 2)) / (tc * tc);
         Dem<BoxWalls> dem(box, one_sphere(Vec3(0, r - g / K, 0), Vec3(v0, 0, 0), r),
                           config(tc, 0.8, mu, dt, g));
-        // Rolling sets in after v0 (2/7) / (mu g): run well past it.
         const double t_roll = 2.0 / 7.0 * v0 / (mu * g);
-        dem.run(static_cast<std::int64_t>(2.0 * t_roll / dt));
+        dem.run(static_cast<std::int64_t>(std::llround(0.5 * t_roll / dt)));
+        const double t = dem.time();
+        EXPECT_NEAR(dem.particles().velocity(0, 0), v0 - mu * g * t, 1e-12 * v0) << "mu = " << mu;
+        EXPECT_NEAR(dem.particles().position(0, 0), v0 * t - 0.5 * mu * g * t * t, 1e-12 * v0 * t)
+            << "mu = " << mu;
+        EXPECT_NEAR(-dem.particles().angular_velocity(2, 0) * r, 2.5 * mu * g * t, 1e-4 * v0)
+            << "mu = " << mu;
+        dem.run(static_cast<std::int64_t>(1.5 * t_roll / dt));
         const double v = dem.particles().velocity(0, 0);
         const double w = dem.particles().angular_velocity(2, 0);
-        EXPECT_NEAR(v, 5.0 / 7.0 * v0, 2e-3 * v0) << "mu = " << mu;
-        EXPECT_NEAR(-w * r, v, 2e-3 * v0) << "mu = " << mu;
-        // Before rolling, it decelerated at mu g: check the position at t_roll/2.
+        EXPECT_NEAR(v, 5.0 / 7.0 * v0, 1e-4 * v0) << "mu = " << mu;
+        EXPECT_NEAR(-w * r, v, 1e-4 * v0) << "mu = " << mu;
     }
 }
 
