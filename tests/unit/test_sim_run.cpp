@@ -1,11 +1,13 @@
 // A whole run of a small scenario: the H5MD file it writes holds the simulated state (read back
-// against an independent Simulation advanced to the same step), opens in the core's track
-// reader, and a run interrupted with a checkpoint and resumed writes the same file, value for
-// value, as an uninterrupted one.
+// against an independent Simulation advanced to the same step, turned into the lab frame and
+// the drum's by the test itself, energies and centres of mass summed by the test), opens in the
+// core's track reader, and a run interrupted with a checkpoint and resumed writes the same file,
+// value for value, as an uninterrupted one.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -15,7 +17,6 @@
 #include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/track_reader.hpp"
 #include "peptkit/sim/checkpoint.hpp"
-#include "peptkit/sim/observables.hpp"
 #include "peptkit/sim/run.hpp"
 #include "peptkit/sim/scenario.hpp"
 #include "peptkit/sim/simulation.hpp"
@@ -100,17 +101,72 @@ TEST(SimRun, FileHoldsTheSimulatedStateInTheLabFrame) {
         sim.advance(sim.total_steps());
         const double t = sim.time();
         EXPECT_NEAR(t, 0.06, 1e-12);
+        // The file against quantities computed here from the particles (drum_motion.hpp, "the
+        // frames"): the drum turns about +z at omega = 3 rad/s from t = 0, so at t its angle is
+        // theta = omega t. With rotation = "gravity" the simulation runs in the drum's frame: a
+        // particle at x moving at v is seen in the lab at R(theta) x, moving at
+        // R(theta) (v + omega z x x), and its motion relative to the drum is v, w. With "walls"
+        // it runs in the lab, and relative to the drum it moves at v - omega z x x, spinning at
+        // w - omega z. The kinetic energy is that of the motion relative to the drum, summed
+        // over the beads: 1/2 m |v_rel|^2 + 1/2 I |w_rel|^2, I = 2/5 m r^2 (J; observables.hpp),
+        // and the centre of mass is the drum frame's (m, written in mm). Measured: equal to the
+        // last bit; asserted to 1e-12 (mm, m/s, relative for the energies), far under what a
+        // wrong frame would change (theta = 0.18 rad; the drum's speed omega r ~ 0.02 m/s).
+        const bool gravity_mode = rotation == "gravity";
+        const double omega = 3.0, theta = omega * t;
+        const double c = std::cos(theta), sn = std::sin(theta);
+        auto turn = [](double cos_a, double sin_a, const Vec3& x) {
+            return Vec3(cos_a * x.x() - sin_a * x.y(), sin_a * x.x() + cos_a * x.y(), x.z());
+        };
+        auto spun = [omega](const Vec3& x) { return Vec3(-omega * x.y(), omega * x.x(), 0.0); };
+        const Particles& p = sim.particles();
         const std::vector<double> pos = values(out, "/particles/tracers/position/value");
+        const std::vector<double> vel = values(out, "/particles/tracers/velocity/value");
         ASSERT_EQ(pos.size(), 31u * 3 * 3);
-        const ZRotation to_lab = sim.motion().to_lab(t);
+        ASSERT_EQ(vel.size(), 31u * 3 * 3);
         for (std::size_t k = 0; k < 3; ++k) {
-            const Vec3 x = to_lab(sim.particles().position.col(sim.tracers()[k])) * 1e3;
+            const auto i = static_cast<Eigen::Index>(sim.tracers()[k]);
+            const Vec3 x = p.position.col(i), v = p.velocity.col(i);
+            const Vec3 lab_x = gravity_mode ? turn(c, sn, x) : x;
+            const Vec3 lab_v = gravity_mode ? turn(c, sn, v + spun(x)) : v;
             for (int a = 0; a < 3; ++a) {
-                EXPECT_EQ(pos[30 * 9 + 3 * k + static_cast<std::size_t>(a)], x[a]) << rotation;
+                const std::size_t at = 30 * 9 + 3 * k + static_cast<std::size_t>(a);
+                EXPECT_NEAR(pos[at], lab_x[a] * 1e3, 1e-12) << rotation << ", tracer " << k;
+                EXPECT_NEAR(vel[at], lab_v[a], 1e-12) << rotation << ", tracer " << k;
             }
         }
-        const Observables obs = observe(sim);
-        EXPECT_EQ(values(out, "/observables/kinetic_energy/value").back(), obs.kinetic_energy);
+        const std::size_t species = s.particles.species.size();
+        std::vector<double> energy(species, 0.0), centre(3 * species, 0.0), mass(species, 0.0);
+        for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(p.size()); ++i) {
+            const Vec3 x = p.position.col(i), v = p.velocity.col(i), w = p.angular_velocity.col(i);
+            const Vec3 v_rel = gravity_mode ? v : Vec3(v - spun(x));
+            const Vec3 w_rel = gravity_mode ? w : Vec3(w - Vec3(0, 0, omega));
+            const double m = p.mass[i], inertia = 0.4 * m * p.radius[i] * p.radius[i];
+            const auto sp = static_cast<std::size_t>(p.species[static_cast<std::size_t>(i)]);
+            energy[sp] += 0.5 * m * v_rel.squaredNorm() + 0.5 * inertia * w_rel.squaredNorm();
+            const Vec3 drum_x = gravity_mode ? x : turn(c, -sn, x);
+            for (int a = 0; a < 3; ++a)
+                centre[3 * sp + static_cast<std::size_t>(a)] += m * drum_x[a];
+            mass[sp] += m;
+        }
+        const std::vector<double> by_species =
+            values(out, "/observables/kinetic_energy_by_species/value");
+        const std::vector<double> centres = values(out, "/observables/centre_of_mass/value");
+        ASSERT_EQ(by_species.size(), 13 * species);
+        ASSERT_EQ(centres.size(), 13 * species * 3);
+        double total = 0.0;
+        for (const double e : energy) total += e;
+        EXPECT_GT(total, 0.0) << rotation;
+        EXPECT_NEAR(values(out, "/observables/kinetic_energy/value").back(), total, 1e-12 * total)
+            << rotation;
+        for (std::size_t sp = 0; sp < species; ++sp) {
+            EXPECT_NEAR(by_species[12 * species + sp], energy[sp], 1e-12 * total) << rotation;
+            for (std::size_t a = 0; a < 3; ++a) {
+                EXPECT_NEAR(centres[12 * species * 3 + 3 * sp + a],
+                            centre[3 * sp + a] / mass[sp] * 1e3, 1e-12)
+                    << rotation << ", species " << sp;
+            }
+        }
         // Every particle is counted in the drum's one section.
         const std::vector<double> count = values(out, "/observables/section_count/value");
         EXPECT_EQ(count[count.size() - 2] + count.back(),
