@@ -196,7 +196,7 @@ TEST(ClosedFormCollision, TwoBeadsHeadOnAtTheProductionStep) {
 struct InclineRun {
     double acceleration;  // m/s^2, (s'(t2) - s'(t1)) / (t2 - t1)
     double spin_rate;     // m/s^2, r (w_z(t2) - w_z(t1)) / (t2 - t1)
-    double speed, slip;   // m/s, s'(t2) and the contact point's speed along d, s' - a w_z
+    double speed, slip;   // m/s, s'(t2) and s' - r w_z (the contact point's speed, for a = r)
     double off_plane;     // m/s, |v.n| + |v_z| + |w_x| r + |w_y| r at t2
 };
 
@@ -228,7 +228,7 @@ InclineRun incline(double theta, double mu) {
     out.acceleration = (v.dot(d) - s1) / (t2 - t1);
     out.spin_rate = r * (w.z() - w1) / (t2 - t1);
     out.speed = v.dot(d);
-    out.slip = v.dot(d) - (r - 0.5 * overlap) * w.z();
+    out.slip = v.dot(d) - r * w.z();
     out.off_plane = std::abs(v.dot(n)) + std::abs(v.z()) + r * (std::abs(w.x()) + std::abs(w.y()));
     return out;
 }
@@ -243,10 +243,10 @@ TEST(ClosedFormIncline, RollsBelowTanThetaSevenHalvesMuAndSlidesAbove) {
     // (The lever arm a = r - delta/2 changes these by delta / r, under 1e-4.)
     // Measured from t1 = 20 ms (nine damping times 1/eta after the start) to t2 = 60 ms at
     // dt = t_c / 50: rolling, the acceleration and r w_z' within 3.2e-5 of 5/7 g sin(theta) and
-    // the contact point at rest to 2e-13 of s'; sliding, the acceleration within 7e-12 (each
-    // step caps the friction at exactly mu N) and r w_z' within 4.8e-5 (the lever arm); off
-    // the plane of the motion, 1.2e-11 of s'.
-    // Tolerances: 1e-4 of the closed forms, 1e-9 for the sliding acceleration and the slip.
+    // s' - r w_z within 5.6e-5 of s' (the lever arm's delta / 2r; s' - a w_z is 2e-13 of s');
+    // sliding, the acceleration within 7e-12 (each step caps the friction at exactly mu N) and
+    // r w_z' within 4.8e-5 (the lever arm); off the plane of the motion, 1.2e-11 of s'.
+    // Tolerances: 1e-4 of the closed forms and of s', 1e-9 for the sliding acceleration.
     // Not by accident: each mu is run on both sides of its threshold, near it (tan(theta) at
     // 0.85 and 1.15 times 7 mu / 2, where the two regimes' accelerations differ by 4 %) and far
     // from it; theta = 45 degrees rolls with mu = 0.4 and slides with mu = 0.2.
@@ -264,7 +264,7 @@ TEST(ClosedFormIncline, RollsBelowTanThetaSevenHalvesMuAndSlidesAbove) {
                 const double acceleration = 5.0 / 7.0 * g * sn;
                 EXPECT_NEAR(run.acceleration, acceleration, 1e-4 * acceleration) << where;
                 EXPECT_NEAR(run.spin_rate, acceleration, 1e-4 * acceleration) << where;
-                EXPECT_NEAR(run.slip, 0.0, 1e-9 * run.speed) << where;
+                EXPECT_NEAR(run.slip, 0.0, 1e-4 * run.speed) << where;
             } else {
                 const double acceleration = g * (sn - mu * cs), spin = 2.5 * mu * g * cs;
                 EXPECT_NEAR(run.acceleration, acceleration, 1e-9 * acceleration) << where;
@@ -284,7 +284,7 @@ TEST(ClosedFormIncline, RollsBelowTanThetaSevenHalvesMuAndSlidesAbove) {
 // the spin `twist` about the contact normal +y besides; rolling resistance mu_r.
 struct RollingRun {
     double deceleration;  // m/s^2, (v_x(t1) - v_x(t2)) / (t2 - t1)
-    double slip;          // m/s, the contact point's speed v_x + a w_z at t2
+    double slip;          // m/s, v_x + r w_z at t2 (the contact point's speed, for a = r)
     double twist;         // rad/s, w_y at t2
     double speed;         // m/s, v_x at t2
 };
@@ -300,7 +300,7 @@ RollingRun rolling(double mu_r, double twist, double t1 = 0.01, double t2 = 0.05
     const double v1 = dem.particles().velocity(0, 0);
     dem.run(steps_for(t2 - t1));
     const Particles& p = dem.particles();
-    return {(v1 - p.velocity(0, 0)) / (t2 - t1), p.velocity(0, 0) + a * p.angular_velocity(2, 0),
+    return {(v1 - p.velocity(0, 0)) / (t2 - t1), p.velocity(0, 0) + r * p.angular_velocity(2, 0),
             p.angular_velocity(1, 0), p.velocity(0, 0)};
 }
 
@@ -312,14 +312,14 @@ TEST(ClosedFormRollingResistance, ARollingSphereDeceleratesAtFiveSeventhsMuRG) {
     // v' = -mu_r m g r^2 / (7/5 m r^2) = -5/7 mu_r g, and F = -5/7 mu_r m g stays under mu N
     // (it needs mu_r <= 7/5 mu). Measured from t1 = 10 ms to t2 = 50 ms at dt = t_c / 50:
     // within 3.3e-5 of 5/7 mu_r g (the lever arm a = r - delta/2 shifts it by about delta / r),
-    // the contact point at rest to 2e-13 of v; tolerances 1e-4 and 1e-9. Not by
+    // v + r w_z within 6.2e-5 of v (delta / 2r; v + a w_z is 2e-13 of v); tolerances 1e-4. Not by
     // accident: two mu_r, and a torque on a sphere free to spin without the rolling constraint
     // (5/2 mu_r g / r on w alone) or on v alone (mu_r g) gives another value.
     for (const double mu_r : {0.01, 0.03}) {
         const RollingRun run = rolling(mu_r, 0.0);
         const double expected = 5.0 / 7.0 * mu_r * g;
         EXPECT_NEAR(run.deceleration, expected, 1e-4 * expected) << "mu_r = " << mu_r;
-        EXPECT_NEAR(run.slip, 0.0, 1e-9 * run.speed) << "mu_r = " << mu_r;
+        EXPECT_NEAR(run.slip, 0.0, 1e-4 * run.speed) << "mu_r = " << mu_r;
     }
 }
 
@@ -352,6 +352,33 @@ TEST(ClosedFormRollingResistance, ATwistAboutTheContactNormalIsNotResisted) {
     const double expected = 5.0 / 7.0 * mu_r * g;
     EXPECT_NEAR(both.deceleration, expected, 1e-4 * expected);
     EXPECT_NEAR(both.twist, twist, 1e-12 * twist);
+}
+
+TEST(ClosedFormRollingResistance, ATwistBetweenTwoBeadsIsNotResisted) {
+    // The same between two beads: bead 1 rests on bead 0, which rests on the floor (r = 2 mm,
+    // each contact at its equilibrium overlap: the floor carries 2 m g with the bead's mass,
+    // overlap 2 g / K; the pair carries m g with the reduced mass m / 2, overlap 2 g / K too),
+    // and bead 1 spins about the vertical line of centres at w0. The pair's relative spin
+    // w1 - w0 lies along the contact normal: no rolling part, no rolling torque, and no
+    // tangential force (both contact points' velocities are zero), so bead 1 keeps w0 and bead
+    // 0 stays still, to rounding. The engine without the projection slows bead 1's twist at
+    // mu_r R m g / I with R = r/2 and turns bead 0 the other way.
+    constexpr double r = 0.002, e = 0.8, mu_r = 0.02, w0 = 10.0;
+    const double overlap = 2.0 * g / stiffness_per_mass(e);
+    Particles p;
+    p.resize(2);
+    p.set_sphere(0, r, density);
+    p.set_sphere(1, r, density);
+    p.position.col(0) = Vec3(0, r - overlap, 0);
+    p.position.col(1) = Vec3(0, r - overlap + 2.0 * r - overlap, 0);
+    p.angular_velocity.col(1) = Vec3(0, w0, 0);
+    BoxWalls floor(Vec3(-1, 0, -1), Vec3(1, 1, 1));
+    Dem<BoxWalls> dem(floor, p, config(e, 0.5, mu_r, g));
+    dem.run(steps_for(0.02));
+    const Particles& q = dem.particles();
+    EXPECT_NEAR(q.angular_velocity(1, 1), w0, 1e-12 * w0);
+    EXPECT_LT(q.angular_velocity.col(0).norm(), 1e-12 * w0);
+    EXPECT_LT(q.velocity.norm(), 1e-12);
 }
 
 // ---------------------------------------------------------------------------------------------
