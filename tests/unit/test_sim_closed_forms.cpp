@@ -3,13 +3,13 @@
 // and a head-on collision of two beads (normal_contact_solution.hpp); a sphere on an incline,
 // rolling without slipping below tan(theta) = 7 mu / 2 and sliding above; the deceleration of a
 // rolling sphere by the constant rolling torque (J. Ai, J.-F. Chen, J. M. Rotter and J. Y. Ooi,
-// Powder Technol. 206 (2011) 269), which must leave a twist about the contact normal alone;
-// oblique impacts on a flat wall in the normalised angles of N. Maw, J. R. Barber and
-// J. N. Fawcett (Wear 38 (1976) 101) as C. Thornton, S. J. Cummins and P. W. Cleary (Powder
-// Technol. 233 (2013) 30) use them, against the two closed-form limits and an independent RK4
-// integration of the same contact; and an oblique collision of two equal beads. Each test
-// derives its closed form where it stands, states the tolerance measured at dt = t_c / 50, and
-// says why it cannot pass by accident.
+// Powder Technol. 206 (2011) 269), which must leave a twist about the contact normal alone (off
+// a wall and between two beads); oblique impacts on a flat wall in the normalised angles of
+// N. Maw, J. R. Barber and J. N. Fawcett (Wear 38 (1976) 101) as C. Thornton, S. J. Cummins and
+// P. W. Cleary (Powder Technol. 233 (2013) 30) use them, against the two closed-form limits and
+// an independent RK4 integration of the same contact; and an oblique collision of two equal
+// beads. Each test derives its closed form where it stands, states the tolerance measured at
+// dt = t_c / 50, and says why it cannot pass by accident.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -248,8 +248,8 @@ TEST(ClosedFormIncline, RollsBelowTanThetaSevenHalvesMuAndSlidesAbove) {
     // r w_z' within 4.8e-5 (the lever arm); off the plane of the motion, 1.2e-11 of s'.
     // Tolerances: 1e-4 of the closed forms and of s', 1e-9 for the sliding acceleration.
     // Not by accident: each mu is run on both sides of its threshold, near it (tan(theta) at
-    // 0.85 and 1.15 times 7 mu / 2, where the two regimes' accelerations differ by 4 %) and far
-    // from it; theta = 45 degrees rolls with mu = 0.4 and slides with mu = 0.2.
+    // 0.85 and 1.15 times 7 mu / 2, where the two regimes' accelerations differ by 7 and 5 %) and
+    // far from it; theta = 45 degrees rolls with mu = 0.4 and slides with mu = 0.2.
     constexpr double deg = pi / 180.0;
     for (const double mu : {0.2, 0.4}) {
         const double threshold = std::atan(3.5 * mu);
@@ -329,9 +329,10 @@ TEST(ClosedFormRollingResistance, ATwistAboutTheContactNormalIsNotResisted) {
     // normal only (w = w0 y, at rest on the floor) has w_r = 0: no rolling torque; its contact
     // point does not move (w x (-a n) = 0), so no tangential force either: w stays w0 exactly,
     // up to rounding. A rolling sphere that twists as well decelerates as one that does not
-    // (5/7 mu_r g) and keeps its twist. The engine without the projection turns the whole spin
-    // against the torque: the twist alone would stop at 5/2 mu_r g / r (245 rad/s^2 here), and
-    // with a twist as fast as the rolling spin, rolling slows at 1/sqrt(2) of 5/7 mu_r g.
+    // (5/7 mu_r g) and keeps its twist. The engine without the projection turns the torque
+    // against the whole spin: the twist alone slows at 5/2 mu_r g / r (245 rad/s^2 here: from
+    // 10 to 5.1 rad/s in 20 ms), and with a twist as fast as the rolling spin the rolling
+    // decelerates at first at 1/sqrt(2) of 5/7 mu_r g (0.73 of it over the run).
     const double mu_r = 0.02, w0 = 10.0;
     {
         constexpr double r = 0.002, e = 0.8;
@@ -362,7 +363,8 @@ TEST(ClosedFormRollingResistance, ATwistBetweenTwoBeadsIsNotResisted) {
     // w1 - w0 lies along the contact normal: no rolling part, no rolling torque, and no
     // tangential force (both contact points' velocities are zero), so bead 1 keeps w0 and bead
     // 0 stays still, to rounding. The engine without the projection slows bead 1's twist at
-    // mu_r R m g / I with R = r/2 and turns bead 0 the other way.
+    // mu_r R m g / I with R = r/2 (from 10 to 7.5 rad/s in 20 ms) and turns bead 0 the other
+    // way.
     constexpr double r = 0.002, e = 0.8, mu_r = 0.02, w0 = 10.0;
     const double overlap = 2.0 * g / stiffness_per_mass(e);
     Particles p;
