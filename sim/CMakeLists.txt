@@ -16,7 +16,6 @@ peptkit_library(sim
         src/drum_mesh.cpp
         src/h5md_file.cpp
         src/h5md_series.cpp
-        src/hertz_damping.cpp
         src/hertz_normal.cpp
         src/linear_normal.cpp
         src/linear_tangential.cpp

@@ -9,19 +9,6 @@
 
 namespace peptkit::sim {
 
-namespace {
-
-template <class N>
-typename N::Pair normal_pair(const ResolvedPair& r, const ContactSpec& spec) {
-    if constexpr (std::is_same_v<N, HertzNormal>) {
-        return N::make(r, spec.clip_normal_force);
-    } else {
-        return N::make(r);
-    }
-}
-
-}  // namespace
-
 template <class N, class T, class R>
 ContactModel<N, T, R>::ContactModel(const ContactSpec& spec,
                                     const std::vector<std::string>& species, double dt)
@@ -41,7 +28,7 @@ ContactModel<N, T, R>::ContactModel(const ContactSpec& spec,
                     throw ParameterError("friction must not be negative, not " +
                                          format_g(r.friction));
                 }
-                p.normal = normal_pair<N>(r, spec);
+                p.normal = N::make(r);
                 p.tangential = T::make(r, p.normal, spec);
                 p.rolling = R::make(r);
                 p.friction = r.friction;

@@ -2,11 +2,11 @@
 #include "peptkit/sim/hertz_normal.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
-#include "peptkit/sim/hertz_damping.hpp"
 
 namespace peptkit::sim {
 
@@ -25,7 +25,7 @@ void check_material(double youngs, double poisson, const std::string& whose) {
 
 }  // namespace
 
-HertzNormal::Pair HertzNormal::make(const ResolvedPair& r, bool clip) {
+HertzNormal::Pair HertzNormal::make(const ResolvedPair& r) {
     check_material(r.youngs_modulus_a, r.poisson_ratio_a, "");
     check_material(r.youngs_modulus_b, r.poisson_ratio_b, r.wall ? "the wall's " : "");
     const double ea = r.youngs_modulus_a, na = r.poisson_ratio_a;
@@ -34,7 +34,12 @@ HertzNormal::Pair HertzNormal::make(const ResolvedPair& r, bool clip) {
     Pair p;
     p.effective_modulus = 1.0 / ((1.0 - na * na) / ea + (1.0 - nb * nb) / eb);
     p.shear_modulus = 1.0 / ((2.0 - na) / ga + (2.0 - nb) / gb);
-    p.damping = hertz_damping_for(r.restitution, clip);
+    if (!(r.restitution > 0.0 && r.restitution <= 1.0)) {
+        throw ParameterError("restitution must lie in (0, 1], not " + format_g(r.restitution));
+    }
+    const double ln_e = std::log(r.restitution);
+    p.damping = 2.0 * std::sqrt(5.0 / 6.0) * -ln_e /
+                std::sqrt(ln_e * ln_e + std::numbers::pi * std::numbers::pi);
     return p;
 }
 
