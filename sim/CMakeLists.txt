@@ -24,8 +24,11 @@ peptkit_library(sim
         src/simulation.cpp
         src/species_counts.cpp
         src/stl_file.cpp
+        src/toml_table_reader.cpp
+        src/toml_writer.cpp
         src/triangle_mesh.cpp
         src/validation.cpp
+        src/value_checker.cpp
         src/wall_contact.cpp
     PUBLIC peptkit::core Eigen3::Eigen
     PRIVATE OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)

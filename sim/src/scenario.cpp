@@ -1,6 +1,7 @@
 // Scenario files: TOML (read with toml++) into the Scenario of scenario.hpp, every value checked,
 // and written back with every default filled in. docs/scenarios.md is the reference of the keys,
-// their units (SI), defaults and ranges.
+// their units (SI), defaults and ranges. The strict reading of a table: toml_table_reader.hpp;
+// the checks of values: value_checker.hpp; the TOML written: toml_writer.hpp.
 //
 // Reading is strict, so that a typing error never silently leaves a default in place:
 //  - a key that is not in the reference, or that the section's shape does not use (m on a
@@ -21,12 +22,9 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
-#include <iterator>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -35,40 +33,18 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/quoted_text.hpp"
+#include "toml_table_reader.hpp"
+#include "toml_writer.hpp"
+#include "value_checker.hpp"
 
 namespace peptkit::sim {
+namespace detail {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kVolumeFractionTolerance = 1e-9;
 
 std::string where_of(const std::string& path) {
     return path.empty() ? "scenario" : path;
-}
-
-std::string type_name(toml::node_type t) {
-    switch (t) {
-        case toml::node_type::table:
-            return "a table";
-        case toml::node_type::array:
-            return "an array";
-        case toml::node_type::string:
-            return "a string";
-        case toml::node_type::integer:
-            return "an integer";
-        case toml::node_type::floating_point:
-            return "a number";
-        case toml::node_type::boolean:
-            return "a boolean";
-        case toml::node_type::date:
-            return "a date";
-        case toml::node_type::time:
-            return "a time";
-        case toml::node_type::date_time:
-            return "a date-time";
-        default:
-            return "nothing";
-    }
 }
 
 std::string shape_name(SectionShape s) {
@@ -107,140 +83,6 @@ bool shape_uses(SectionShape shape, std::string_view key) {
     return users.empty() || users.find(shape_name(shape)) != std::string_view::npos;
 }
 
-std::string join(std::initializer_list<std::string_view> words) {
-    std::string out;
-    for (std::string_view w : words) out += (out.empty() ? "" : ", ") + std::string(w);
-    return out;
-}
-
-// A TOML table being read: its keys checked against the allowed ones, its values converted, with
-// messages naming the file, the line and the key's path.
-class TableReader {
-  public:
-    TableReader(const toml::table& table, std::string path, const std::string& file)
-        : table_(table), path_(std::move(path)), file_(file) {}
-
-    std::string path(std::string_view key) const {
-        return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
-    }
-
-    [[noreturn]] void fail(const toml::source_region& at, std::string_view key,
-                           const std::string& what) const {
-        const std::string line = at.begin.line > 0 ? ":" + std::to_string(at.begin.line) : "";
-        throw ParameterError(file_ + line + ": " + path(key) + ": " + what);
-    }
-    // The line of a table's header, none for the top level.
-    [[noreturn]] void missing(std::string_view key, const std::string& allowed) const {
-        fail(path_.empty() ? toml::source_region{} : table_.source(), key,
-             "missing (" + allowed + ")");
-    }
-
-    void allow_only(std::initializer_list<std::string_view> allowed) const {
-        for (auto&& [k, v] : table_) {
-            bool known = false;
-            for (std::string_view a : allowed) known = known || k.str() == a;
-            if (!known) {
-                fail(k.source(), quoted_text(k.str()),
-                     "unknown key (allowed " +
-                         (path_.empty() ? std::string("at the top") : "in " + path_) + ": " +
-                         join(allowed) + ")");
-            }
-        }
-    }
-
-    bool has(std::string_view key) const { return table_.contains(key); }
-    const toml::source_region& where(std::string_view key) const {
-        return table_.get(key)->source();
-    }
-
-    void number(std::string_view key, double& out) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return;
-        if (const auto* f = n->as_floating_point()) {
-            out = f->get();
-        } else if (const auto* i = n->as_integer()) {
-            out = static_cast<double>(i->get());
-        } else {
-            fail(n->source(), key, "expected a number, got " + type_name(n->type()));
-        }
-    }
-
-    template <class Int>
-    void integer(std::string_view key, Int& out) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return;
-        const auto* i = n->as_integer();
-        if (i == nullptr)
-            fail(n->source(), key, "expected an integer, got " + type_name(n->type()));
-        const std::int64_t v = i->get();
-        constexpr auto lo = static_cast<std::int64_t>(std::numeric_limits<Int>::min());
-        constexpr std::int64_t hi = sizeof(Int) < sizeof(std::int64_t)
-                                        ? static_cast<std::int64_t>(std::numeric_limits<Int>::max())
-                                        : std::numeric_limits<std::int64_t>::max();
-        if (v < lo || v > hi) {
-            fail(n->source(), key,
-                 std::to_string(v) + " is out of range (allowed: an integer from " +
-                     std::to_string(lo) + " to " + std::to_string(hi) + ")");
-        }
-        out = static_cast<Int>(v);
-    }
-
-    void text(std::string_view key, std::string& out) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return;
-        const auto* s = n->as_string();
-        if (s == nullptr) fail(n->source(), key, "expected a string, got " + type_name(n->type()));
-        out = s->get();
-    }
-
-    // One of `names` (its index), or -1 if the key is absent.
-    int choice(std::string_view key, std::initializer_list<std::string_view> names,
-               std::string_view what) const {
-        std::string v;
-        if (!has(key)) return -1;
-        text(key, v);
-        int index = 0;
-        for (std::string_view name : names) {
-            if (v == name) return index;
-            ++index;
-        }
-        std::string allowed;
-        for (std::string_view name : names)
-            allowed += (allowed.empty() ? "\"" : ", \"") + std::string(name) + "\"";
-        fail(where(key), key,
-             "\"" + quoted_text(v) + "\" is not " + std::string(what) + " (allowed: " + allowed +
-                 ")");
-    }
-
-    // The sub-table `key`, or nullptr if absent.
-    const toml::table* table(std::string_view key) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return nullptr;
-        const auto* t = n->as_table();
-        if (t == nullptr) fail(n->source(), key, "expected a table, got " + type_name(n->type()));
-        return t;
-    }
-
-    // The array of tables `key` ([[key]] in the file), or nullptr if absent.
-    const toml::array* table_array(std::string_view key) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return nullptr;
-        const auto* a = n->as_array();
-        if (a == nullptr || !a->is_array_of_tables()) {
-            fail(n->source(), key,
-                 "expected an array of tables ([[" + path(key) + "]]), got " +
-                     (a != nullptr && !a->empty() ? std::string("an array of values")
-                                                  : type_name(n->type())));
-        }
-        return a;
-    }
-
-  private:
-    const toml::table& table_;
-    std::string path_;
-    const std::string& file_;
-};
-
 // The folder that relative mesh paths are resolved against: the scenario's own.
 std::filesystem::path scenario_folder(const std::string& path) {
     return std::filesystem::path(path).parent_path();
@@ -255,8 +97,11 @@ std::filesystem::path resolve_mesh(const std::string& scenario_path, const std::
 void read_section(const toml::table& t, const std::string& path, const std::string& file,
                   const std::string& scenario_path, SectionSpec& s) {
     TableReader r(t, path, file);
-    r.allow_only({"shape", "n", "m", "circumradius", "angle", "width", "file"});
-    const int shape = r.choice("shape", {"circle", "polygon", "star", "mesh"}, "a shape");
+    static constexpr std::string_view keys[] = {"shape", "n",     "m",   "circumradius",
+                                                "angle", "width", "file"};
+    r.allow_only(keys);
+    static constexpr std::string_view shapes[] = {"circle", "polygon", "star", "mesh"};
+    const int shape = r.choice("shape", shapes, "a shape");
     if (shape >= 0) s.shape = static_cast<SectionShape>(shape);
     for (auto&& [k, v] : t) {
         if (!shape_uses(s.shape, k.str())) {
@@ -286,15 +131,18 @@ void read_section(const toml::table& t, const std::string& path, const std::stri
 
 void read_drum(const TableReader& top, const std::string& file, const std::string& scenario_path,
                DrumSpec& d) {
-    const toml::table* t = top.table("drum");
+    const toml::table* t = top.sub_table("drum");
     if (t == nullptr) top.missing("drum", "a [drum] table with one or more [[drum.section]]");
     TableReader r(*t, "drum", file);
-    r.allow_only({"omega", "gravity", "rotation", "axial", "section"});
+    static constexpr std::string_view keys[] = {"omega", "gravity", "rotation", "axial", "section"};
+    r.allow_only(keys);
     r.number("omega", d.omega);
     r.number("gravity", d.gravity);
-    const int rotation = r.choice("rotation", {"gravity", "walls"}, "a rotation mode");
+    static constexpr std::string_view rotations[] = {"gravity", "walls"};
+    const int rotation = r.choice("rotation", rotations, "a rotation mode");
     if (rotation >= 0) d.rotation = static_cast<RotationMode>(rotation);
-    const int axial = r.choice("axial", {"walls", "periodic"}, "an axial boundary");
+    static constexpr std::string_view axials[] = {"walls", "periodic"};
+    const int axial = r.choice("axial", axials, "an axial boundary");
     if (axial >= 0) d.axial = static_cast<AxialBoundary>(axial);
     const toml::array* sections = r.table_array("section");
     if (sections == nullptr) r.missing("section", "one or more [[drum.section]] tables");
@@ -307,10 +155,11 @@ void read_drum(const TableReader& top, const std::string& file, const std::strin
 }
 
 void read_particles(const TableReader& top, const std::string& file, ParticlesSpec& p) {
-    const toml::table* t = top.table("particles");
+    const toml::table* t = top.sub_table("particles");
     if (t == nullptr) top.missing("particles", "a [particles] table with [[particles.species]]");
     TableReader r(*t, "particles", file);
-    r.allow_only({"fill", "packing", "density", "species"});
+    static constexpr std::string_view keys[] = {"fill", "packing", "density", "species"};
+    r.allow_only(keys);
     r.number("fill", p.fill);
     r.number("packing", p.packing);
     r.number("density", p.density);
@@ -319,7 +168,9 @@ void read_particles(const TableReader& top, const std::string& file, ParticlesSp
     for (std::size_t i = 0; i < species->size(); ++i) {
         const std::string path = "particles.species[" + std::to_string(i) + "]";
         TableReader sr(*species->get(i)->as_table(), path, file);
-        sr.allow_only({"name", "diameter", "spread", "volume_fraction", "tracers", "count"});
+        static constexpr std::string_view species_keys[] = {
+            "name", "diameter", "spread", "volume_fraction", "tracers", "count"};
+        sr.allow_only(species_keys);
         SpeciesSpec s;
         sr.text("name", s.name);
         sr.number("diameter", s.diameter);
@@ -342,10 +193,12 @@ void read_particles(const TableReader& top, const std::string& file, ParticlesSp
 }
 
 void read_contact(const TableReader& top, const std::string& file, ContactSpec& c) {
-    const toml::table* t = top.table("contact");
+    const toml::table* t = top.sub_table("contact");
     if (t == nullptr) return;
     TableReader r(*t, "contact", file);
-    r.allow_only({"contact_time", "restitution", "friction", "rolling_friction", "wall_friction"});
+    static constexpr std::string_view keys[] = {"contact_time", "restitution", "friction",
+                                                "rolling_friction", "wall_friction"};
+    r.allow_only(keys);
     r.number("contact_time", c.contact_time);
     r.number("restitution", c.restitution);
     r.number("friction", c.friction);
@@ -354,10 +207,11 @@ void read_contact(const TableReader& top, const std::string& file, ContactSpec& 
 }
 
 void read_run(const TableReader& top, const std::string& file, RunSpec& run) {
-    const toml::table* t = top.table("run");
+    const toml::table* t = top.sub_table("run");
     if (t == nullptr) return;
     TableReader r(*t, "run", file);
-    r.allow_only({"settle", "duration", "dt", "seed"});
+    static constexpr std::string_view keys[] = {"settle", "duration", "dt", "seed"};
+    r.allow_only(keys);
     r.number("settle", run.settle);
     r.number("duration", run.duration);
     r.number("dt", run.dt);
@@ -365,61 +219,16 @@ void read_run(const TableReader& top, const std::string& file, RunSpec& run) {
 }
 
 void read_output(const TableReader& top, const std::string& file, OutputSpec& o) {
-    const toml::table* t = top.table("output");
+    const toml::table* t = top.sub_table("output");
     if (t == nullptr) return;
     TableReader r(*t, "output", file);
-    r.allow_only({"tracer_interval", "snapshot_interval", "observable_interval"});
+    static constexpr std::string_view keys[] = {"tracer_interval", "snapshot_interval",
+                                                "observable_interval"};
+    r.allow_only(keys);
     r.number("tracer_interval", o.tracer_interval);
     r.number("snapshot_interval", o.snapshot_interval);
     r.number("observable_interval", o.observable_interval);
 }
-
-// Checks of values, each naming the file and the key.
-class Checker {
-  public:
-    explicit Checker(std::string where) : where_(std::move(where)) {}
-
-    [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw ParameterError(where_ + ": " + key + ": " + what);
-    }
-
-    // lo (<= or <) name (<= or <) hi, an infinite bound meaning none; `name` is the last part of
-    // the key.
-    void range(const std::string& key, double v, const std::string& unit, double lo, bool lo_incl,
-               double hi, bool hi_incl, const std::string& note = "") const {
-        const bool ok = (lo_incl ? v >= lo : v > lo) && (hi_incl ? v <= hi : v < hi);
-        if (ok && std::isfinite(v)) return;
-        const std::string name = key.substr(key.rfind('.') + 1);
-        const std::string u = unit.empty() ? "" : " " + unit;
-        std::string allowed;
-        if (std::isinf(lo) && std::isinf(hi)) {
-            allowed = "a finite number";
-        } else if (std::isinf(hi)) {
-            allowed = name + (lo_incl ? " >= " : " > ") + format_g(lo) + u;
-        } else if (std::isinf(lo)) {
-            allowed = name + (hi_incl ? " <= " : " < ") + format_g(hi) + u;
-        } else {
-            allowed = format_g(lo) + (lo_incl ? " <= " : " < ") + name +
-                      (hi_incl ? " <= " : " < ") + format_g(hi) + u;
-        }
-        fail(key, format_g(v) + u + " is out of range (allowed: " + allowed +
-                      (note.empty() ? "" : ", " + note) + ")");
-    }
-    void finite(const std::string& key, double v, const std::string& unit) const {
-        range(key, v, unit, -kInf, false, kInf, false);
-    }
-    void positive(const std::string& key, double v, const std::string& unit,
-                  const std::string& note = "") const {
-        range(key, v, unit, 0.0, false, kInf, false, note);
-    }
-    void non_negative(const std::string& key, double v, const std::string& unit,
-                      const std::string& note = "") const {
-        range(key, v, unit, 0.0, true, kInf, false, note);
-    }
-
-  private:
-    std::string where_;
-};
 
 void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
     const SectionSpec& s = sc.drum.sections[i];
@@ -482,9 +291,11 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
 }
 
 void check_particles(const Checker& c, const ParticlesSpec& p) {
-    c.range("particles.fill", p.fill, "", 0.0, false, 1.0, true, "a fraction of the drum volume");
-    c.range("particles.packing", p.packing, "", 0.0, false, max_packing, true,
-            "a solid fraction, at most about the densest packing of spheres");
+    c.range("particles.fill", p.fill, "",
+            interval(0.0, false, 1.0, true).noted("a fraction of the drum volume"));
+    c.range("particles.packing", p.packing, "",
+            interval(0.0, false, max_packing, true)
+                .noted("a solid fraction, at most about the densest packing of spheres"));
     c.positive("particles.density", p.density, "kg/m^3");
     if (p.species.empty()) {
         c.fail("particles.species", "no species (allowed: one or more [[particles.species]])");
@@ -502,8 +313,8 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
                                       "a name of its own)");
         }
         c.positive(key + ".diameter", s.diameter, "m");
-        c.range(key + ".spread", s.spread, "", 0.0, true, 1.0, false,
-                "diameters uniform in d (1 +- spread)");
+        c.range(key + ".spread", s.spread, "",
+                interval(0.0, true, 1.0, false).noted("diameters uniform in d (1 +- spread)"));
         if (s.tracers < 0) {
             c.fail(key + ".tracers",
                    std::to_string(s.tracers) + " is out of range (allowed: tracers >= 0)");
@@ -523,8 +334,8 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
                        "not used with count (allowed: one of count and volume_fraction)");
             }
         } else {
-            c.range(key + ".volume_fraction", s.volume_fraction, "", 0.0, false, 1.0, true,
-                    "a share of the solid volume");
+            c.range(key + ".volume_fraction", s.volume_fraction, "",
+                    interval(0.0, false, 1.0, true).noted("a share of the solid volume"));
             fraction_sum += s.volume_fraction;
             any_fraction = true;
         }
@@ -536,70 +347,11 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
     }
 }
 
-// TOML text of a number that reads back as the same double (and as a float, not an integer).
-std::string toml_number(double v) {
-    std::string s;
-    append_number(s, v);
-    if (s.find_first_of(".en") == std::string::npos) s += ".0";
-    return s;
-}
-
-// A TOML basic string.
-std::string toml_string(std::string_view text) {
-    std::string out = "\"";
-    for (unsigned char ch : text) {
-        switch (ch) {
-            case '"':
-                out += "\\\"";
-                break;
-            case '\\':
-                out += "\\\\";
-                break;
-            case '\n':
-                out += "\\n";
-                break;
-            case '\t':
-                out += "\\t";
-                break;
-            case '\r':
-                out += "\\r";
-                break;
-            default:
-                if (ch < 0x20 || ch == 0x7f) {
-                    char buf[8];
-                    std::snprintf(buf, sizeof buf, "\\u%04X", ch);
-                    out += buf;
-                } else {
-                    out.push_back(static_cast<char>(ch));
-                }
-        }
-    }
-    return out + "\"";
-}
-
-// Lines "key = value   # comment", the comments aligned.
-class TomlText {
-  public:
-    void header(const std::string& line) { out_ += "\n" + line + "\n"; }
-    void entry(const std::string& key, const std::string& value, const std::string& comment) {
-        std::string line = key + " = " + value;
-        if (!comment.empty()) {
-            if (line.size() < kCommentColumn) line.resize(kCommentColumn, ' ');
-            line += (line.back() == ' ' ? "# " : " # ") + comment;
-        }
-        out_ += line + "\n";
-    }
-    void comment(const std::string& text) { out_ += "# " + text + "\n"; }
-    std::string str() const { return out_; }
-
-  private:
-    static constexpr std::size_t kCommentColumn = 29;
-    std::string out_;
-};
-
 }  // namespace
+}  // namespace detail
 
 void validate(const Scenario& s, const std::string& where) {
+    using namespace detail;
     const Checker c(where_of(where));
     c.finite("drum.omega", s.drum.omega, "rad/s");
     c.finite("drum.gravity", s.drum.gravity, "m/s^2");
@@ -610,7 +362,7 @@ void validate(const Scenario& s, const std::string& where) {
     check_particles(c, s.particles);
 
     c.positive("contact.contact_time", s.contact.contact_time, "s");
-    c.range("contact.restitution", s.contact.restitution, "", 0.0, false, 1.0, true);
+    c.range("contact.restitution", s.contact.restitution, "", interval(0.0, false, 1.0, true));
     c.non_negative("contact.friction", s.contact.friction, "");
     c.non_negative("contact.rolling_friction", s.contact.rolling_friction, "");
     c.non_negative("contact.wall_friction", s.contact.wall_friction, "");
@@ -647,6 +399,7 @@ void validate(const Scenario& s, const std::string& where) {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& path) {
+    using namespace detail;
     const std::string where = where_of(path);
     toml::table root;
     try {
@@ -660,7 +413,8 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     s.source_path = path;
     s.source_text = text;
     const TableReader top(root, "", where);
-    top.allow_only({"drum", "particles", "contact", "run", "output"});
+    static constexpr std::string_view tables[] = {"drum", "particles", "contact", "run", "output"};
+    top.allow_only(tables);
     read_drum(top, where, path, s.drum);
     read_particles(top, where, s.particles);
     read_contact(top, where, s.contact);
@@ -685,6 +439,7 @@ Scenario read_scenario(const std::string& path) {
 }
 
 std::string to_toml(const Scenario& s) {
+    using namespace detail;
     TomlText t;
     t.comment("A sim-tracer scenario with every key given (docs/scenarios.md); SI units.");
     if (!s.source_path.empty()) t.comment("Read from " + quoted_text(s.source_path, 200) + ".");

@@ -1,85 +1,18 @@
 // A DEM scenario: the drum, the particles, the contact law, the run and its output, as read from
-// a TOML file (docs/scenarios.md lists every key, its unit, default and range). SI units
-// throughout, as in the file.
+// a TOML file (https://toml.io; docs/scenarios.md lists every key, its unit, default and range).
+// SI units throughout, as in the file. Each part is plain data of its own header: drum_spec.hpp,
+// particles_spec.hpp, contact_spec.hpp, run_spec.hpp, output_spec.hpp.
 #pragma once
 
-#include <cstdint>
-#include <optional>
 #include <string>
-#include <vector>
 
 #include "peptkit/sim/contact_spec.hpp"
+#include "peptkit/sim/drum_spec.hpp"
+#include "peptkit/sim/output_spec.hpp"
+#include "peptkit/sim/particles_spec.hpp"
+#include "peptkit/sim/run_spec.hpp"
 
 namespace peptkit::sim {
-
-// The largest particles.packing: about the densest packing of equal spheres, pi / (3 sqrt 2).
-inline constexpr double max_packing = 0.74;
-
-enum class SectionShape { circle, polygon, star, mesh };
-enum class RotationMode { gravity, walls };
-enum class AxialBoundary { walls, periodic };
-
-// One section of the drum; the members its shape does not use stay 0 or empty (validate()
-// refuses others).
-struct SectionSpec {
-    SectionShape shape = SectionShape::circle;
-    int n = 0;                  // polygon, star: vertices (points)
-    int m = 0;                  // star: connect every m-th point, 2 <= m < n/2
-    double circumradius = 0.0;  // m, centre to vertex (tip)
-    double angle = 0.0;         // rad, first vertex from +y, counter-clockwise about +z
-    double width = 0.0;         // m, axial length (not for a mesh: it has its own extent)
-    std::string file;           // mesh: the STL file; read_scenario stores it resolved against
-                                // the scenario's folder, as an absolute path
-
-    bool operator==(const SectionSpec&) const = default;
-};
-
-struct DrumSpec {
-    double omega = 0.0;     // rad/s, about +z
-    double gravity = 9.81;  // m/s^2, along -y at time 0
-    RotationMode rotation = RotationMode::gravity;
-    AxialBoundary axial = AxialBoundary::walls;
-    std::vector<SectionSpec> sections;  // placed one after another along +z from z = 0
-
-    bool operator==(const DrumSpec&) const = default;
-};
-
-struct SpeciesSpec {
-    std::string name;
-    double diameter = 0.0;         // m
-    double spread = 0.0;           // relative half-width of a uniform spread of diameters
-    double volume_fraction = 1.0;  // share of the solid volume
-    int tracers = 0;
-    std::optional<std::int64_t> count;  // exact number, instead of fill and volume_fraction
-
-    bool operator==(const SpeciesSpec&) const = default;
-};
-
-struct ParticlesSpec {
-    double fill = 0.5;
-    double packing = 0.6;
-    double density = 2500.0;  // kg/m^3
-    std::vector<SpeciesSpec> species;
-
-    bool operator==(const ParticlesSpec&) const = default;
-};
-
-struct RunSpec {
-    double settle = 1.0;    // s
-    double duration = 8.0;  // s
-    double dt = 0.0;        // s; 0: contact_time / 50 (effective_dt())
-    std::uint64_t seed = 1;
-
-    bool operator==(const RunSpec&) const = default;
-};
-
-struct OutputSpec {
-    double tracer_interval = 1e-3;      // s
-    double snapshot_interval = 0.05;    // s, 0: none
-    double observable_interval = 5e-3;  // s
-
-    bool operator==(const OutputSpec&) const = default;
-};
 
 struct Scenario {
     DrumSpec drum;

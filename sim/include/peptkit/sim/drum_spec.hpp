@@ -1,0 +1,47 @@
+// The drum of a scenario, as plain data: its rotation, gravity, axial boundary and the sections
+// placed one after another along its axis (scenario keys [drum] and [[drum.section]],
+// docs/scenarios.md). SI units: m, rad, rad/s, m/s^2.
+//
+// A section is a prism of a cross-section in the (x, y) plane, centred on the z axis: a circle
+// of radius R, a regular polygon {n} or a regular star polygon {n/m} of circumradius R (the
+// geometry and its formulas: cross_section.hpp), or the whole drum as a closed triangle mesh
+// (drum_mesh.hpp, mesh_walls.hpp). A bead of radius r fits in a cross-section when r is below
+// its inradius: R for a circle, R cos(pi/n) for a polygon, R cos(pi m/n) / cos(pi (m-1)/n) for a
+// star (Coxeter, Regular Polytopes, 1973, ch. 2 for the star polygons).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace peptkit::sim {
+
+enum class SectionShape { circle, polygon, star, mesh };
+enum class RotationMode { gravity, walls };
+enum class AxialBoundary { walls, periodic };
+
+// One section of the drum; the members its shape does not use stay 0 or empty (validate()
+// refuses others).
+struct SectionSpec {
+    SectionShape shape = SectionShape::circle;
+    int n = 0;                  // polygon, star: vertices (points)
+    int m = 0;                  // star: connect every m-th point, 2 <= m < n/2
+    double circumradius = 0.0;  // m, centre to vertex (tip)
+    double angle = 0.0;         // rad, first vertex from +y, counter-clockwise about +z
+    double width = 0.0;         // m, axial length (not for a mesh: it has its own extent)
+    std::string file;           // mesh: the STL file; read_scenario stores it resolved against
+                                // the scenario's folder, as an absolute path
+
+    bool operator==(const SectionSpec&) const = default;
+};
+
+struct DrumSpec {
+    double omega = 0.0;     // rad/s, about +z
+    double gravity = 9.81;  // m/s^2, along -y at time 0
+    RotationMode rotation = RotationMode::gravity;
+    AxialBoundary axial = AxialBoundary::walls;
+    std::vector<SectionSpec> sections;  // placed one after another along +z from z = 0
+
+    bool operator==(const DrumSpec&) const = default;
+};
+
+}  // namespace peptkit::sim
