@@ -20,6 +20,9 @@ peptkit_library(sim
         src/particles.cpp
         src/run.cpp
         src/scenario.cpp
+        src/scenario_key_tables.cpp
+        src/scenario_reference.cpp
+        src/scenario_schema.cpp
         src/section_drum.cpp
         src/simulation.cpp
         src/species_counts.cpp

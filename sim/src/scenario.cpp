@@ -1,7 +1,7 @@
 // Scenario files: TOML (read with toml++) into the Scenario of scenario.hpp, every value checked,
-// and written back with every default filled in. docs/scenarios.md is the reference of the keys,
-// their units (SI), defaults and ranges. The strict reading of a table: toml_table_reader.hpp;
-// the checks of values: value_checker.hpp; the TOML written: toml_writer.hpp.
+// and written back with every default filled in. The keys of each table are rows of
+// scenario_key_tables.cpp, which reading, checking, writing and docs/scenarios.md's tables all
+// iterate; this file holds what a row cannot say: the tables' nesting, and the rules across keys.
 //
 // Reading is strict, so that a typing error never silently leaves a default in place:
 //  - a key that is not in the reference, or that the section's shape does not use (m on a
@@ -13,6 +13,11 @@
 //  - a TOML syntax error is an InputError "FILE:LINE:COL: what toml++ says".
 // Values are then checked by validate(), which names the file and the key
 // ("FILE: KEY: VALUE is out of range (allowed: 0 < fill <= 1)").
+//
+// The rules across keys, besides the rows' ranges: the species' volume fractions sum to 1 and a
+// count excludes a fraction; a polygon has n >= 3, a star n >= 5 and 2 <= m < n/2; a mesh is
+// the only section and is not periodic; dt at most contact_time / 10; records at least a step
+// apart.
 //
 // to_toml() writes numbers in their shortest exact form (std::to_chars), so reading its output
 // gives back the same scenario.
@@ -33,9 +38,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/quoted_text.hpp"
-#include "toml_table_reader.hpp"
-#include "toml_writer.hpp"
-#include "value_checker.hpp"
+#include "scenario_key_tables.hpp"
 
 namespace peptkit::sim {
 namespace detail {
@@ -47,109 +50,42 @@ std::string where_of(const std::string& path) {
     return path.empty() ? "scenario" : path;
 }
 
-std::string shape_name(SectionShape s) {
-    switch (s) {
-        case SectionShape::circle:
-            return "circle";
-        case SectionShape::polygon:
-            return "polygon";
-        case SectionShape::star:
-            return "star";
-        case SectionShape::mesh:
-            return "mesh";
-    }
-    return "?";
+std::string indexed(std::string_view table, std::size_t i) {
+    return std::string(table) + "[" + std::to_string(i) + "]";
 }
 
-std::string rotation_name(RotationMode r) {
-    return r == RotationMode::walls ? "walls" : "gravity";
-}
-std::string axial_name(AxialBoundary a) {
-    return a == AxialBoundary::periodic ? "periodic" : "walls";
+std::string quoted_name(const std::string& name) {
+    return "\"" + quoted_text(name) + "\"";
 }
 
-// The shapes that use a section key ("" for every shape).
-std::string_view shapes_using(std::string_view key) {
-    if (key == "n") return "polygon, star";
-    if (key == "m") return "star";
-    if (key == "angle") return "polygon, star";
-    if (key == "circumradius" || key == "width") return "circle, polygon, star";
-    if (key == "file") return "mesh";
-    return "";
+int shape_user(const SectionSpec& s) {
+    return static_cast<int>(s.shape);
 }
-
-bool shape_uses(SectionShape shape, std::string_view key) {
-    const std::string_view users = shapes_using(key);
-    return users.empty() || users.find(shape_name(shape)) != std::string_view::npos;
+int no_user(const auto&) {
+    return -1;
 }
 
 // The folder that relative mesh paths are resolved against: the scenario's own.
-std::filesystem::path scenario_folder(const std::string& path) {
-    return std::filesystem::path(path).parent_path();
-}
-
 std::filesystem::path resolve_mesh(const std::string& scenario_path, const std::string& file) {
     std::filesystem::path p(file);
-    if (p.is_relative()) p = scenario_folder(scenario_path) / p;
+    if (p.is_relative()) p = std::filesystem::path(scenario_path).parent_path() / p;
     return std::filesystem::absolute(p).lexically_normal();
 }
 
-void read_section(const toml::table& t, const std::string& path, const std::string& file,
-                  const std::string& scenario_path, SectionSpec& s) {
-    TableReader r(t, path, file);
-    static constexpr std::string_view keys[] = {"shape", "n",     "m",   "circumradius",
-                                                "angle", "width", "file"};
-    r.allow_only(keys);
-    static constexpr std::string_view shapes[] = {"circle", "polygon", "star", "mesh"};
-    const int shape = r.choice("shape", shapes, "a shape");
-    if (shape >= 0) s.shape = static_cast<SectionShape>(shape);
-    for (auto&& [k, v] : t) {
-        if (!shape_uses(s.shape, k.str())) {
-            r.fail(k.source(), k.str(),
-                   "not used by a " + shape_name(s.shape) +
-                       " (used by: " + std::string(shapes_using(k.str())) + ")");
-        }
-    }
-    r.integer("n", s.n);
-    r.integer("m", s.m);
-    r.number("circumradius", s.circumradius);
-    r.number("angle", s.angle);
-    r.number("width", s.width);
-    r.text("file", s.file);
-    if (s.shape == SectionShape::mesh) {
-        if (!r.has("file")) r.missing("file", "a mesh section needs the STL file, in metres");
-        s.file = resolve_mesh(scenario_path, s.file).string();
-        return;
-    }
-    if (s.shape != SectionShape::circle && !r.has("n"))
-        r.missing("n", "the number of vertices of the " + shape_name(s.shape));
-    if (s.shape == SectionShape::star && !r.has("m"))
-        r.missing("m", "a star {n/m} connects every m-th of its n points");
-    if (!r.has("circumradius")) r.missing("circumradius", "m, from the centre to a vertex");
-    if (!r.has("width")) r.missing("width", "m, the axial length of the section");
-}
+// ---- Reading ----
 
 void read_drum(const TableReader& top, const std::string& file, const std::string& scenario_path,
                DrumSpec& d) {
     const toml::table* t = top.sub_table("drum");
     if (t == nullptr) top.missing("drum", "a [drum] table with one or more [[drum.section]]");
-    TableReader r(*t, "drum", file);
-    static constexpr std::string_view keys[] = {"omega", "gravity", "rotation", "axial", "section"};
-    r.allow_only(keys);
-    r.number("omega", d.omega);
-    r.number("gravity", d.gravity);
-    static constexpr std::string_view rotations[] = {"gravity", "walls"};
-    const int rotation = r.choice("rotation", rotations, "a rotation mode");
-    if (rotation >= 0) d.rotation = static_cast<RotationMode>(rotation);
-    static constexpr std::string_view axials[] = {"walls", "periodic"};
-    const int axial = r.choice("axial", axials, "an axial boundary");
-    if (axial >= 0) d.axial = static_cast<AxialBoundary>(axial);
+    const TableReader r(*t, "drum", file);
+    read_keys(r, drum_schema(), d, no_user<DrumSpec>);
     const toml::array* sections = r.table_array("section");
-    if (sections == nullptr) r.missing("section", "one or more [[drum.section]] tables");
     for (std::size_t i = 0; i < sections->size(); ++i) {
         SectionSpec s;
-        read_section(*sections->get(i)->as_table(), "drum.section[" + std::to_string(i) + "]", file,
-                     scenario_path, s);
+        const TableReader sr(*sections->get(i)->as_table(), indexed("drum.section", i), file);
+        read_keys(sr, section_schema(), s, shape_user);
+        if (s.shape == SectionShape::mesh) s.file = resolve_mesh(scenario_path, s.file).string();
         d.sections.push_back(s);
     }
 }
@@ -157,37 +93,17 @@ void read_drum(const TableReader& top, const std::string& file, const std::strin
 void read_particles(const TableReader& top, const std::string& file, ParticlesSpec& p) {
     const toml::table* t = top.sub_table("particles");
     if (t == nullptr) top.missing("particles", "a [particles] table with [[particles.species]]");
-    TableReader r(*t, "particles", file);
-    static constexpr std::string_view keys[] = {"fill", "packing", "density", "species"};
-    r.allow_only(keys);
-    r.number("fill", p.fill);
-    r.number("packing", p.packing);
-    r.number("density", p.density);
+    const TableReader r(*t, "particles", file);
+    read_keys(r, particles_schema(), p, no_user<ParticlesSpec>);
     const toml::array* species = r.table_array("species");
-    if (species == nullptr) r.missing("species", "one or more [[particles.species]] tables");
     for (std::size_t i = 0; i < species->size(); ++i) {
-        const std::string path = "particles.species[" + std::to_string(i) + "]";
-        TableReader sr(*species->get(i)->as_table(), path, file);
-        static constexpr std::string_view species_keys[] = {
-            "name", "diameter", "spread", "volume_fraction", "tracers", "count"};
-        sr.allow_only(species_keys);
         SpeciesSpec s;
-        sr.text("name", s.name);
-        sr.number("diameter", s.diameter);
-        sr.number("spread", s.spread);
-        sr.number("volume_fraction", s.volume_fraction);
-        sr.integer("tracers", s.tracers);
-        if (sr.has("count")) {
-            std::int64_t count = 0;
-            sr.integer("count", count);
-            s.count = count;
-            if (sr.has("volume_fraction")) {
-                sr.fail(sr.where("volume_fraction"), "volume_fraction",
-                        "not used with count (allowed: one of count and volume_fraction)");
-            }
+        const TableReader sr(*species->get(i)->as_table(), indexed("particles.species", i), file);
+        read_keys(sr, species_schema(), s, no_user<SpeciesSpec>);
+        if (sr.has("count") && sr.has("volume_fraction")) {
+            sr.fail(sr.where("volume_fraction"), "volume_fraction",
+                    "not used with count (allowed: one of count and volume_fraction)");
         }
-        if (!sr.has("name")) sr.missing("name", "every species needs a name");
-        if (!sr.has("diameter")) sr.missing("diameter", "m, the mean diameter");
         p.species.push_back(s);
     }
 }
@@ -195,57 +111,24 @@ void read_particles(const TableReader& top, const std::string& file, ParticlesSp
 void read_contact(const TableReader& top, const std::string& file, ContactSpec& c) {
     const toml::table* t = top.sub_table("contact");
     if (t == nullptr) return;
-    TableReader r(*t, "contact", file);
-    static constexpr std::string_view keys[] = {"contact_time", "restitution", "friction",
-                                                "rolling_friction", "wall_friction"};
-    r.allow_only(keys);
-    r.number("contact_time", c.contact_time);
-    r.number("restitution", c.restitution);
-    r.number("friction", c.friction);
-    r.number("rolling_friction", c.rolling_friction);
-    r.number("wall_friction", c.wall_friction);
+    const TableReader r(*t, "contact", file);
+    read_keys(r, contact_schema(), c, no_user<ContactSpec>);
 }
 
-void read_run(const TableReader& top, const std::string& file, RunSpec& run) {
-    const toml::table* t = top.sub_table("run");
+template <class S>
+void read_plain(const TableReader& top, const std::string& file, const char* table,
+                const Schema<S>& schema, S& out) {
+    const toml::table* t = top.sub_table(table);
     if (t == nullptr) return;
-    TableReader r(*t, "run", file);
-    static constexpr std::string_view keys[] = {"settle", "duration", "dt", "seed"};
-    r.allow_only(keys);
-    r.number("settle", run.settle);
-    r.number("duration", run.duration);
-    r.number("dt", run.dt);
-    r.integer("seed", run.seed);
+    read_keys(TableReader(*t, table, file), schema, out, no_user<S>);
 }
 
-void read_output(const TableReader& top, const std::string& file, OutputSpec& o) {
-    const toml::table* t = top.sub_table("output");
-    if (t == nullptr) return;
-    TableReader r(*t, "output", file);
-    static constexpr std::string_view keys[] = {"tracer_interval", "snapshot_interval",
-                                                "observable_interval"};
-    r.allow_only(keys);
-    r.number("tracer_interval", o.tracer_interval);
-    r.number("snapshot_interval", o.snapshot_interval);
-    r.number("observable_interval", o.observable_interval);
-}
+// ---- Checking ----
 
 void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
     const SectionSpec& s = sc.drum.sections[i];
-    const std::string key = "drum.section[" + std::to_string(i) + "]";
-    const std::string shape = shape_name(s.shape);
-    const auto unused = [&](const char* k, bool set) {
-        if (set) {
-            c.fail(key + "." + k,
-                   "not used by a " + shape + " (used by: " + std::string(shapes_using(k)) + ")");
-        }
-    };
-    unused("n", !shape_uses(s.shape, "n") && s.n != 0);
-    unused("m", !shape_uses(s.shape, "m") && s.m != 0);
-    unused("angle", !shape_uses(s.shape, "angle") && s.angle != 0.0);
-    unused("circumradius", !shape_uses(s.shape, "circumradius") && s.circumradius != 0.0);
-    unused("width", !shape_uses(s.shape, "width") && s.width != 0.0);
-    unused("file", !shape_uses(s.shape, "file") && !s.file.empty());
+    const std::string key = indexed("drum.section", i);
+    check_keys(c, key, section_schema(), s, shape_user(s));
     if (s.shape == SectionShape::mesh) {
         if (s.file.empty()) {
             c.fail(key + ".file",
@@ -285,18 +168,10 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
                                    " (allowed: 2 <= m < n/2; {5/2} is the pentagram)");
         }
     }
-    c.positive(key + ".circumradius", s.circumradius, "m");
-    c.finite(key + ".angle", s.angle, "rad");
-    c.positive(key + ".width", s.width, "m");
 }
 
 void check_particles(const Checker& c, const ParticlesSpec& p) {
-    c.range("particles.fill", p.fill, "",
-            interval(0.0, false, 1.0, true).noted("a fraction of the drum volume"));
-    c.range("particles.packing", p.packing, "",
-            interval(0.0, false, max_packing, true)
-                .noted("a solid fraction, at most about the densest packing of spheres"));
-    c.positive("particles.density", p.density, "kg/m^3");
+    check_keys(c, "particles", particles_schema(), p, -1);
     if (p.species.empty()) {
         c.fail("particles.species", "no species (allowed: one or more [[particles.species]])");
     }
@@ -305,25 +180,15 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
     bool any_fraction = false;
     for (std::size_t i = 0; i < p.species.size(); ++i) {
         const SpeciesSpec& s = p.species[i];
-        const std::string key = "particles.species[" + std::to_string(i) + "]";
+        const std::string key = indexed("particles.species", i);
+        check_keys(c, key, species_schema(), s, -1);
         if (s.name.empty()) c.fail(key + ".name", "empty (allowed: a non-empty name)");
         if (!names.insert(s.name).second) {
-            c.fail(key + ".name", "\"" + quoted_text(s.name) +
-                                      "\" is already the name of another species (allowed: "
+            c.fail(key + ".name", quoted_name(s.name) +
+                                      " is already the name of another species (allowed: "
                                       "a name of its own)");
         }
-        c.positive(key + ".diameter", s.diameter, "m");
-        c.range(key + ".spread", s.spread, "",
-                interval(0.0, true, 1.0, false).noted("diameters uniform in d (1 +- spread)"));
-        if (s.tracers < 0) {
-            c.fail(key + ".tracers",
-                   std::to_string(s.tracers) + " is out of range (allowed: tracers >= 0)");
-        }
         if (s.count) {
-            if (*s.count < 1) {
-                c.fail(key + ".count",
-                       std::to_string(*s.count) + " is out of range (allowed: count >= 1)");
-            }
             if (s.tracers > *s.count) {
                 c.fail(key + ".tracers",
                        std::to_string(s.tracers) + " is more than the " + std::to_string(*s.count) +
@@ -334,8 +199,6 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
                        "not used with count (allowed: one of count and volume_fraction)");
             }
         } else {
-            c.range(key + ".volume_fraction", s.volume_fraction, "",
-                    interval(0.0, false, 1.0, true).noted("a share of the solid volume"));
             fraction_sum += s.volume_fraction;
             any_fraction = true;
         }
@@ -347,55 +210,49 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
     }
 }
 
-}  // namespace
-}  // namespace detail
-
-void validate(const Scenario& s, const std::string& where) {
-    using namespace detail;
-    const Checker c(where_of(where));
-    c.finite("drum.omega", s.drum.omega, "rad/s");
-    c.finite("drum.gravity", s.drum.gravity, "m/s^2");
-    if (s.drum.sections.empty()) {
-        c.fail("drum.section", "no section (allowed: one or more [[drum.section]])");
+void check_run(const Checker& c, const Scenario& s) {
+    check_keys(c, "run", run_schema(), s.run, -1);
+    if (s.run.seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+        c.fail("run.seed", std::to_string(s.run.seed) +
+                               " is out of range (allowed: 0 <= seed <= 2^63 - 1, a TOML integer)");
     }
-    for (std::size_t i = 0; i < s.drum.sections.size(); ++i) check_section(c, s, i);
-    check_particles(c, s.particles);
-
-    c.positive("contact.contact_time", s.contact.contact_time, "s");
-    c.range("contact.restitution", s.contact.restitution, "", interval(0.0, false, 1.0, true));
-    c.non_negative("contact.friction", s.contact.friction, "");
-    c.non_negative("contact.rolling_friction", s.contact.rolling_friction, "");
-    c.non_negative("contact.wall_friction", s.contact.wall_friction, "");
-
-    c.non_negative("run.settle", s.run.settle, "s");
-    c.positive("run.duration", s.run.duration, "s");
-    c.non_negative("run.dt", s.run.dt, "s", "0 chooses contact_time/50");
     const double max_dt = s.contact.contact_time / 10.0;
     if (s.run.dt > max_dt) {
         c.fail("run.dt", "run.dt = " + format_g(s.run.dt) +
                              " s is above contact_time/10 = " + format_g(max_dt) +
                              " s: the contact would be integrated in fewer than 10 steps");
     }
-    if (s.run.seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
-        c.fail("run.seed", std::to_string(s.run.seed) +
-                               " is out of range (allowed: 0 <= seed <= 2^63 - 1, a TOML integer)");
-    }
+}
 
+void check_output(const Checker& c, const Scenario& s) {
+    check_keys(c, "output", output_schema(), s.output, -1);
     const double dt = s.effective_dt();
-    const auto interval = [&](const char* key, double v, bool zero_allowed) {
-        if (zero_allowed) {
-            c.non_negative(key, v, "s", "0: none");
-        } else {
-            c.positive(key, v, "s");
-        }
+    const auto interval = [&](const char* key, double v) {
         if (v > 0.0 && v < dt) {
             c.fail(key, format_g(v) + " s is below the time step dt = " + format_g(dt) +
                             " s (allowed: at least one step between records)");
         }
     };
-    interval("output.tracer_interval", s.output.tracer_interval, false);
-    interval("output.snapshot_interval", s.output.snapshot_interval, true);
-    interval("output.observable_interval", s.output.observable_interval, false);
+    interval("output.tracer_interval", s.output.tracer_interval);
+    interval("output.snapshot_interval", s.output.snapshot_interval);
+    interval("output.observable_interval", s.output.observable_interval);
+}
+
+}  // namespace
+}  // namespace detail
+
+void validate(const Scenario& s, const std::string& where) {
+    using namespace detail;
+    const Checker c(where_of(where));
+    check_keys(c, "drum", drum_schema(), s.drum, -1);
+    if (s.drum.sections.empty()) {
+        c.fail("drum.section", "no section (allowed: one or more [[drum.section]])");
+    }
+    for (std::size_t i = 0; i < s.drum.sections.size(); ++i) check_section(c, s, i);
+    check_particles(c, s.particles);
+    check_keys(c, "contact", contact_schema(), s.contact, -1);
+    check_run(c, s);
+    check_output(c, s);
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& path) {
@@ -418,8 +275,8 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     read_drum(top, where, path, s.drum);
     read_particles(top, where, s.particles);
     read_contact(top, where, s.contact);
-    read_run(top, where, s.run);
-    read_output(top, where, s.output);
+    read_plain(top, where, "run", run_schema(), s.run);
+    read_plain(top, where, "output", output_schema(), s.output);
     validate(s, where);
     return s;
 }
@@ -445,67 +302,29 @@ std::string to_toml(const Scenario& s) {
     if (!s.source_path.empty()) t.comment("Read from " + quoted_text(s.source_path, 200) + ".");
 
     t.header("[drum]");
-    t.entry("omega", toml_number(s.drum.omega), "rad/s, rotation rate about +z (0: none)");
-    t.entry("gravity", toml_number(s.drum.gravity), "m/s^2, along -y at time 0");
-    t.entry("rotation", toml_string(rotation_name(s.drum.rotation)),
-            "\"gravity\": gravity turns in the drum frame; \"walls\": the walls turn");
-    t.entry("axial", toml_string(axial_name(s.drum.axial)),
-            "\"walls\": solid end walls; \"periodic\": periodic along z");
+    write_keys(t, drum_schema(), s.drum, -1);
     for (const SectionSpec& sec : s.drum.sections) {
         t.header("[[drum.section]]");
-        t.entry("shape", toml_string(shape_name(sec.shape)),
-                "\"circle\" | \"polygon\" | \"star\" | \"mesh\"");
-        if (sec.shape == SectionShape::mesh) {
-            t.entry("file", toml_string(sec.file), "triangle mesh (STL) in metres");
-            continue;
-        }
-        if (sec.shape != SectionShape::circle)
-            t.entry("n", std::to_string(sec.n), "vertices (points)");
-        if (sec.shape == SectionShape::star)
-            t.entry("m", std::to_string(sec.m), "connect every m-th point");
-        t.entry("circumradius", toml_number(sec.circumradius), "m, centre to vertex");
-        if (sec.shape != SectionShape::circle)
-            t.entry("angle", toml_number(sec.angle), "rad, first vertex from +y");
-        t.entry("width", toml_number(sec.width), "m, axial length");
+        write_keys(t, section_schema(), sec, shape_user(sec));
     }
 
     t.header("[particles]");
-    t.entry("fill", toml_number(s.particles.fill), "fraction of the drum volume filled by the bed");
-    t.entry("packing", toml_number(s.particles.packing), "solid fraction of the bed");
-    t.entry("density", toml_number(s.particles.density), "kg/m^3");
+    write_keys(t, particles_schema(), s.particles, -1);
     for (const SpeciesSpec& sp : s.particles.species) {
         t.header("[[particles.species]]");
-        t.entry("name", toml_string(sp.name), "");
-        t.entry("diameter", toml_number(sp.diameter), "m, mean diameter");
-        t.entry("spread", toml_number(sp.spread), "diameters uniform in d (1 +- spread)");
-        if (sp.count) {
-            t.entry("count", std::to_string(*sp.count), "particles, instead of a volume fraction");
-        } else {
-            t.entry("volume_fraction", toml_number(sp.volume_fraction),
-                    "share of the solid volume");
-        }
-        t.entry("tracers", std::to_string(sp.tracers), "particles recorded as tracers");
+        // With a count the volume fraction is not used.
+        write_keys(t, species_schema(), sp, -1, [&](const Key<SpeciesSpec>& k) {
+            return sp.count.has_value() && k.name == "volume_fraction";
+        });
     }
 
     t.header("[contact]");
-    t.entry("contact_time", toml_number(s.contact.contact_time), "s");
-    t.entry("restitution", toml_number(s.contact.restitution), "normal coefficient of restitution");
-    t.entry("friction", toml_number(s.contact.friction), "sliding, particle-particle");
-    t.entry("rolling_friction", toml_number(s.contact.rolling_friction), "");
-    t.entry("wall_friction", toml_number(s.contact.wall_friction), "sliding, particle-wall");
+    write_keys(t, contact_schema(), s.contact, -1);
 
     t.header("[run]");
-    t.entry("settle", toml_number(s.run.settle), "s of settling before rotation (not recorded)");
-    t.entry("duration", toml_number(s.run.duration), "s recorded after settling");
-    t.entry("dt", toml_number(s.run.dt), "s, time step (0: contact_time/50)");
-    t.entry("seed", std::to_string(s.run.seed), "");
-
+    write_keys(t, run_schema(), s.run, -1);
     t.header("[output]");
-    t.entry("tracer_interval", toml_number(s.output.tracer_interval), "s between tracer records");
-    t.entry("snapshot_interval", toml_number(s.output.snapshot_interval),
-            "s between all-particle snapshots (0: none)");
-    t.entry("observable_interval", toml_number(s.output.observable_interval),
-            "s between observable records");
+    write_keys(t, output_schema(), s.output, -1);
     return t.str();
 }
 

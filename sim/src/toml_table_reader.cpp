@@ -76,6 +76,17 @@ void TableReader::number(std::string_view key, double& out) const {
     }
 }
 
+void TableReader::boolean(std::string_view key, bool& out) const {
+    const toml::node* n = table_.get(key);
+    if (n == nullptr) return;
+    const auto* b = n->as_boolean();
+    if (b == nullptr) {
+        fail(n->source(), key,
+             "expected a boolean (true or false), got " + toml_type_name(n->type()));
+    }
+    out = b->get();
+}
+
 void TableReader::text(std::string_view key, std::string& out) const {
     const toml::node* n = table_.get(key);
     if (n == nullptr) return;

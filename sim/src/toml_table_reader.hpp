@@ -47,6 +47,7 @@ class TableReader {
 
     // Each of these leaves `out` as it is when the key is absent.
     void number(std::string_view key, double& out) const;
+    void boolean(std::string_view key, bool& out) const;
     void text(std::string_view key, std::string& out) const;
     template <class Int>
     void integer(std::string_view key, Int& out) const {

@@ -4,15 +4,19 @@
 // N_s = round(F V p phi_s / V_s) checked against hand computations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/scenario_reference.hpp"
 #include "peptkit/sim/species_counts.hpp"
 #include "temp_dir.hpp"
 
@@ -475,26 +479,14 @@ TEST(SimScenario, ToTomlReadsBackToTheSameScenario) {
     }
     // Every key printed, with its unit.
     const std::string printed = sim::to_toml(sim::parse_scenario(kBase, "a.toml"));
-    for (const char* key : {"omega = 0.0",
-                            "gravity = 9.81",
-                            "rotation = \"gravity\"",
-                            "axial = \"walls\"",
-                            "angle = 0.0",
-                            "spread = 0.0",
-                            "packing = 0.6",
-                            "density = 2500.0",
-                            "restitution = 0.8",
-                            "rolling_friction = 0.0",
-                            "wall_friction = 0.5",
-                            "settle = 1.0",
-                            "duration = 8.0",
-                            "seed = 1",
-                            "snapshot_interval = 0.05",
-                            "observable_interval = 0.005",
-                            "# rad/s",
-                            "# m/s^2",
-                            "# kg/m^3",
-                            "# s between tracer records"}) {
+    for (const char* key :
+         {"omega = 0.0", "gravity = 9.81", "rotation = \"gravity\"", "axial = \"walls\"",
+          "angle = 0.0", "spread = 0.0", "packing = 0.6", "density = 2500.0", "restitution = 0.8",
+          "rolling_friction = 0.0", "wall_friction = 0.5", "settle = 1.0", "duration = 8.0",
+          "seed = 1", "snapshot_interval = 0.05", "observable_interval = 0.005", "# rad/s",
+          "# m/s^2", "# kg/m^3",
+          // The comments are the key tables' "unit, comment".
+          "# s, between tracer records"}) {
         EXPECT_NE(printed.find(key), std::string::npos) << key << "\n" << printed;
     }
 
@@ -640,6 +632,44 @@ TEST(SimScenario, CountsThatCannotBeAreRefused) {
     EXPECT_NO_THROW(sim::species_counts(s, 1e-4));               // 6.35e-5 <= 0.74 * 1e-4
     EXPECT_THROW(sim::species_counts(s, 0.0), ParameterError);
     EXPECT_THROW(sim::species_counts(s, std::nan("")), ParameterError);
+}
+
+// docs/scenarios.md holds every key table between <!-- keys:TABLE --> and <!-- /keys -->,
+// exactly as the code generates it.
+TEST(SimScenarioReference, TheDocsTablesAreTheGeneratedOnes) {
+    std::ifstream in(std::string(PEPTKIT_SOURCE_DIR) + "/docs/scenarios.md");
+    ASSERT_TRUE(in) << "docs/scenarios.md";
+    std::stringstream doc;
+    doc << in.rdbuf();
+    const std::string text = doc.str();
+    const std::vector<std::string> tables = sim::scenario_tables();
+    EXPECT_EQ(tables.size(), 7u);
+    std::size_t markers = 0;
+    for (auto at = text.find("<!-- keys:"); at != std::string::npos;
+         at = text.find("<!-- keys:", at + 1)) {
+        ++markers;
+    }
+    EXPECT_EQ(markers, tables.size()) << "one <!-- keys:TABLE --> per table, no other";
+    for (const std::string& t : tables) {
+        SCOPED_TRACE(t);
+        const std::string open = "<!-- keys:" + t + " -->\n";
+        const auto begin = text.find(open);
+        ASSERT_NE(begin, std::string::npos) << open;
+        EXPECT_EQ(text.find(open, begin + 1), std::string::npos) << "twice";
+        const auto from = begin + open.size();
+        const auto end = text.find("<!-- /keys -->", from);
+        ASSERT_NE(end, std::string::npos);
+        const std::string generated = sim::scenario_key_table_markdown(t);
+        EXPECT_EQ(text.substr(from, end - from), generated)
+            << "docs/scenarios.md's table of [" << t << "] differs from the code's:\n"
+            << generated;
+        // Every key of the table has its row.
+        EXPECT_GE(static_cast<long>(std::count(generated.begin(), generated.end(), '\n')), 3);
+    }
+    EXPECT_THROW(sim::scenario_key_table_markdown("drums"), std::invalid_argument);
+    const std::string all = sim::scenario_key_tables_markdown();
+    EXPECT_NE(all.find("### [[drum.section]]\n\n| Key |"), std::string::npos) << all;
+    EXPECT_NE(all.find("| `diameter` | number | m | required |"), std::string::npos) << all;
 }
 
 }  // namespace

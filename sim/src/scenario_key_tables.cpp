@@ -1,0 +1,281 @@
+// The keys of every table of a scenario file (scenario_key_tables.hpp): one row per key.
+#include "scenario_key_tables.hpp"
+
+#include <array>
+
+namespace peptkit::sim::detail {
+
+template <>
+struct EnumNames<SectionShape> {
+    static constexpr std::array<std::string_view, 4> names{"circle", "polygon", "star", "mesh"};
+    static constexpr std::string_view what = "a shape";
+};
+template <>
+struct EnumNames<RotationMode> {
+    static constexpr std::array<std::string_view, 2> names{"gravity", "walls"};
+    static constexpr std::string_view what = "a rotation mode";
+};
+template <>
+struct EnumNames<AxialBoundary> {
+    static constexpr std::array<std::string_view, 2> names{"walls", "periodic"};
+    static constexpr std::string_view what = "an axial boundary";
+};
+std::string_view shape_name(SectionShape s) {
+    return EnumNames<SectionShape>::names.at(static_cast<std::size_t>(s));
+}
+namespace {
+
+// The users' bits.
+constexpr unsigned shape_bit(SectionShape s) {
+    return 1u << static_cast<unsigned>(s);
+}
+constexpr unsigned kCircle = shape_bit(SectionShape::circle);
+constexpr unsigned kPolygon = shape_bit(SectionShape::polygon);
+constexpr unsigned kStar = shape_bit(SectionShape::star);
+constexpr unsigned kMesh = shape_bit(SectionShape::mesh);
+constexpr unsigned kAnalytic = kCircle | kPolygon | kStar;
+
+constexpr Range kFraction = interval(0.0, false, 1.0, true);
+
+}  // namespace
+
+const Schema<DrumSpec>& drum_schema() {
+    using D = DrumSpec;
+    static const Key<D> keys[] = {
+        {.name = "omega",
+         .access = field<&D::omega>(),
+         .unit = "rad/s",
+         .range = any_finite(),
+         .comment = "rotation rate about +z (0: none)"},
+        {.name = "gravity",
+         .access = field<&D::gravity>(),
+         .unit = "m/s^2",
+         .range = any_finite(),
+         .comment = "along -y at time 0"},
+        {.name = "rotation",
+         .access = field<&D::rotation>(),
+         .comment = "\"gravity\": gravity turns in the drum frame; \"walls\": the walls turn"},
+        {.name = "axial",
+         .access = field<&D::axial>(),
+         .rule = "`\"periodic\"`: not with a mesh",
+         .comment = "\"walls\": solid end walls; \"periodic\": periodic along z"},
+        {.name = "section",
+         .access = sub_tables<D>(),
+         .rule = "one or more",
+         .required = true,
+         .missing = "one or more [[drum.section]] tables",
+         .comment = "the sections, one after another along +z from z = 0"},
+    };
+    static const Schema<D> schema{"drum", keys, {}};
+    return schema;
+}
+
+const Schema<SectionSpec>& section_schema() {
+    using S = SectionSpec;
+    static const Key<S> keys[] = {
+        {.name = "shape",
+         .access = field<&S::shape>(),
+         .selects = true,
+         .comment = "the cross-section, or a mesh: the whole drum"},
+        {.name = "n",
+         .access = field<&S::n>(),
+         .rule = "polygon: n >= 3; star: n >= 5",
+         .users = kPolygon | kStar,
+         .required = true,
+         .missing = "the number of vertices of a polygon, of points of a star",
+         .comment = "vertices (points)"},
+        {.name = "m",
+         .access = field<&S::m>(),
+         .rule = "2 <= m < n/2",
+         .users = kStar,
+         .required = true,
+         .missing = "a star {n/m} connects every m-th of its n points",
+         .comment = "connect every m-th point: {n/m}, {5/2} the pentagram"},
+        {.name = "circumradius",
+         .access = field<&S::circumradius>(),
+         .unit = "m",
+         .range = above(0.0),
+         .users = kAnalytic,
+         .required = true,
+         .missing = "m, from the centre to a vertex",
+         .comment = "centre to vertex (a star's tip; a circle's radius)"},
+        {.name = "angle",
+         .access = field<&S::angle>(),
+         .unit = "rad",
+         .range = any_finite(),
+         .users = kPolygon | kStar,
+         .comment = "first vertex from +y, counter-clockwise about +z"},
+        {.name = "width",
+         .access = field<&S::width>(),
+         .unit = "m",
+         .range = above(0.0),
+         .users = kAnalytic,
+         .required = true,
+         .missing = "m, the axial length of the section",
+         .comment = "axial length"},
+        {.name = "file",
+         .access = field<&S::file>(),
+         .rule = "an existing file; the only section",
+         .users = kMesh,
+         .required = true,
+         .missing = "a mesh section needs the STL file, in metres",
+         .comment = "triangle mesh (STL) in metres, relative to the scenario's folder"},
+    };
+    static const Schema<S> schema{
+        "drum.section", keys, {EnumNames<SectionShape>::names, "Shapes", "a ", ""}};
+    return schema;
+}
+
+const Schema<ParticlesSpec>& particles_schema() {
+    using P = ParticlesSpec;
+    static const Key<P> keys[] = {
+        {.name = "fill",
+         .access = field<&P::fill>(),
+         .range = interval(0.0, false, 1.0, true).noted("a fraction of the drum volume"),
+         .comment = "fraction of the drum volume filled by the settled bed"},
+        {.name = "packing",
+         .access = field<&P::packing>(),
+         .range = interval(0.0, false, max_packing, true)
+                      .noted("a solid fraction, at most about the densest packing of spheres"),
+         .comment = "solid fraction of the bed, for counting the beads"},
+        {.name = "density",
+         .access = field<&P::density>(),
+         .unit = "kg/m^3",
+         .range = above(0.0),
+         .comment = "of every bead"},
+        {.name = "species",
+         .access = sub_tables<P>(),
+         .rule = "one or more",
+         .required = true,
+         .missing = "one or more [[particles.species]] tables",
+         .comment = "the species of beads"},
+    };
+    static const Schema<P> schema{"particles", keys, {}};
+    return schema;
+}
+
+const Schema<SpeciesSpec>& species_schema() {
+    using S = SpeciesSpec;
+    static const Key<S> keys[] = {
+        {.name = "name",
+         .access = field<&S::name>(),
+         .rule = "non-empty, unique",
+         .required = true,
+         .missing = "every species needs a name",
+         .comment = "names the species in the outputs"},
+        {.name = "diameter",
+         .access = field<&S::diameter>(),
+         .unit = "m",
+         .range = above(0.0),
+         .required = true,
+         .missing = "m, the mean diameter",
+         .comment = "mean diameter d"},
+        {.name = "spread",
+         .access = field<&S::spread>(),
+         .range = interval(0.0, true, 1.0, false).noted("diameters uniform in d (1 +- spread)"),
+         .comment = "diameters uniform in d (1 +- spread)"},
+        {.name = "volume_fraction",
+         .access = field<&S::volume_fraction>(),
+         .range = kFraction.noted("a share of the solid volume"),
+         .rule = "not with `count`; the species without `count` sum to 1 (within 1e-9)",
+         .comment = "share of the solid volume"},
+        {.name = "tracers",
+         .access = field<&S::tracers>(),
+         .range = at_least(0.0),
+         .rule = "at most the species' beads",
+         .comment = "beads recorded as tracers"},
+        {.name = "count",
+         .access = field<&S::count>(),
+         .range = at_least(1.0),
+         .rule = "not with `volume_fraction`",
+         .default_text = "fill and volume_fraction decide",
+         .comment = "beads, instead of a volume fraction"},
+    };
+    static const Schema<S> schema{"particles.species", keys, {}};
+    return schema;
+}
+
+const Schema<ContactSpec>& contact_schema() {
+    using C = ContactSpec;
+    static const Key<C> keys[] = {
+        {.name = "contact_time",
+         .access = field<&C::contact_time>(),
+         .unit = "s",
+         .range = above(0.0),
+         .comment = "duration of a normal collision"},
+        {.name = "restitution",
+         .access = field<&C::restitution>(),
+         .range = kFraction,
+         .comment = "normal coefficient of restitution"},
+        {.name = "friction",
+         .access = field<&C::friction>(),
+         .range = at_least(0.0),
+         .comment = "sliding friction coefficient, particle-particle"},
+        {.name = "rolling_friction",
+         .access = field<&C::rolling_friction>(),
+         .range = at_least(0.0),
+         .comment = "rolling friction coefficient"},
+        {.name = "wall_friction",
+         .access = field<&C::wall_friction>(),
+         .range = at_least(0.0),
+         .comment = "sliding friction coefficient, particle-wall"},
+    };
+    static const Schema<C> schema{"contact", keys, {}};
+    return schema;
+}
+
+const Schema<RunSpec>& run_schema() {
+    using R = RunSpec;
+    static const Key<R> keys[] = {
+        {.name = "settle",
+         .access = field<&R::settle>(),
+         .unit = "s",
+         .range = at_least(0.0),
+         .comment = "of settling before the rotation starts (not recorded)"},
+        {.name = "duration",
+         .access = field<&R::duration>(),
+         .unit = "s",
+         .range = above(0.0),
+         .comment = "recorded after settling"},
+        {.name = "dt",
+         .access = field<&R::dt>(),
+         .unit = "s",
+         .range = at_least(0.0).noted("0 chooses contact_time/50"),
+         .rule = "at most contact_time/10",
+         .comment = "time step (0: contact_time/50)"},
+        {.name = "seed",
+         .access = field<&R::seed>(),
+         .rule = "0 <= seed <= 2^63 - 1",
+         .comment = "seed of the initial placement"},
+    };
+    static const Schema<R> schema{"run", keys, {}};
+    return schema;
+}
+
+const Schema<OutputSpec>& output_schema() {
+    using O = OutputSpec;
+    static const Key<O> keys[] = {
+        {.name = "tracer_interval",
+         .access = field<&O::tracer_interval>(),
+         .unit = "s",
+         .range = above(0.0),
+         .rule = "at least dt",
+         .comment = "between tracer records"},
+        {.name = "snapshot_interval",
+         .access = field<&O::snapshot_interval>(),
+         .unit = "s",
+         .range = at_least(0.0).noted("0: none"),
+         .rule = "0, or at least dt",
+         .comment = "between all-particle snapshots (0: none)"},
+        {.name = "observable_interval",
+         .access = field<&O::observable_interval>(),
+         .unit = "s",
+         .range = above(0.0),
+         .rule = "at least dt",
+         .comment = "between observable records"},
+    };
+    static const Schema<O> schema{"output", keys, {}};
+    return schema;
+}
+
+}  // namespace peptkit::sim::detail
