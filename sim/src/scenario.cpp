@@ -4,8 +4,9 @@
 // iterate; this file holds what a row cannot say: the tables' nesting, and the rules across keys.
 //
 // Reading is strict, so that a typing error never silently leaves a default in place:
-//  - a key that is not in the reference, or that the section's shape does not use (m on a
-//    polygon), is an error naming its path, sections and species counted from 0
+//  - a key that is not in the reference, or that the section's shape or the contact model does
+//    not use (m on a polygon, youngs_modulus with model = "linear"), is an error naming its
+//    path, sections, species and pairs counted from 0
 //    ("FILE:LINE: drum.section[2].shapee: unknown key (allowed here: ...)");
 //  - a value of the wrong type likewise ("particles.fill: expected a number, got a string");
 //    an integer is accepted where a number is expected (omega = 0), not the other way round;
@@ -16,8 +17,9 @@
 //
 // The rules across keys, besides the rows' ranges: the species' volume fractions sum to 1 and a
 // count excludes a fraction; a polygon has n >= 3, a star n >= 5 and 2 <= m < n/2; a mesh is
-// the only section and is not periodic; dt at most contact_time / 10; records at least a step
-// apart.
+// the only section and is not periodic; a [[contact.pair]] names known species or "wall", not
+// two walls, each pair once, with a value; the time step: a linear dt at most the shortest
+// contact time / 10, a Hertz scenario a dt > 0; records at least a step apart.
 //
 // to_toml() writes numbers in their shortest exact form (std::to_chars), so reading its output
 // gives back the same scenario.
@@ -25,6 +27,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -61,6 +64,9 @@ std::string quoted_name(const std::string& name) {
 int shape_user(const SectionSpec& s) {
     return static_cast<int>(s.shape);
 }
+int model_user(const ContactSpec& c) {
+    return static_cast<int>(c.model);
+}
 int no_user(const auto&) {
     return -1;
 }
@@ -70,6 +76,12 @@ std::filesystem::path resolve_mesh(const std::string& scenario_path, const std::
     std::filesystem::path p(file);
     if (p.is_relative()) p = std::filesystem::path(scenario_path).parent_path() / p;
     return std::filesystem::absolute(p).lexically_normal();
+}
+
+std::vector<std::string> species_names(const Scenario& s) {
+    std::vector<std::string> names;
+    for (const SpeciesSpec& sp : s.particles.species) names.push_back(sp.name);
+    return names;
 }
 
 // ---- Reading ----
@@ -112,7 +124,15 @@ void read_contact(const TableReader& top, const std::string& file, ContactSpec& 
     const toml::table* t = top.sub_table("contact");
     if (t == nullptr) return;
     const TableReader r(*t, "contact", file);
-    read_keys(r, contact_schema(), c, no_user<ContactSpec>);
+    read_keys(r, contact_schema(), c, model_user);
+    const toml::array* pairs = r.table_array("pair");
+    if (pairs == nullptr) return;
+    for (std::size_t i = 0; i < pairs->size(); ++i) {
+        PairContactSpec p;
+        const TableReader pr(*pairs->get(i)->as_table(), indexed("contact.pair", i), file);
+        read_keys(pr, pair_schema(), p, [&](const PairContactSpec&) { return model_user(c); });
+        c.pairs.push_back(p);
+    }
 }
 
 template <class S>
@@ -183,6 +203,10 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
         const std::string key = indexed("particles.species", i);
         check_keys(c, key, species_schema(), s, -1);
         if (s.name.empty()) c.fail(key + ".name", "empty (allowed: a non-empty name)");
+        if (s.name == wall_name) {
+            c.fail(key + ".name",
+                   "\"wall\" names the walls in [[contact.pair]] (allowed: another name)");
+        }
         if (!names.insert(s.name).second) {
             c.fail(key + ".name", quoted_name(s.name) +
                                       " is already the name of another species (allowed: "
@@ -210,17 +234,106 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
     }
 }
 
+// ["large", "wall"]
+std::string pair_text(const std::string& a, const std::string& b) {
+    return "[" + quoted_name(a) + ", " + quoted_name(b) + "]";
+}
+
+void check_contact(const Checker& c, const Scenario& sc) {
+    const ContactSpec& contact = sc.contact;
+    const int model = model_user(contact);
+    check_keys(c, "contact", contact_schema(), contact, model);
+    const std::vector<std::string> names = species_names(sc);
+    std::string known;
+    for (const std::string& n : names) known += quoted_name(n) + ", ";
+    known += "or \"wall\"";
+    const auto is_known = [&](const std::string& n) {
+        return n == wall_name || std::find(names.begin(), names.end(), n) != names.end();
+    };
+    std::string values;  // the keys a pair can set under this model
+    for (const Key<PairContactSpec>& k : pair_schema().keys) {
+        if (k.name != "between" && uses(k, model)) {
+            values += (values.empty() ? "" : ", ") + std::string(k.name);
+        }
+    }
+    for (std::size_t i = 0; i < contact.pairs.size(); ++i) {
+        const PairContactSpec& p = contact.pairs[i];
+        const std::string key = indexed("contact.pair", i);
+        for (const std::string* n : {&p.first, &p.second}) {
+            if (!is_known(*n)) {
+                c.fail(key + ".between",
+                       quoted_name(*n) + " is not a species (allowed: " + known + ")");
+            }
+        }
+        if (p.first == wall_name && p.second == wall_name) {
+            c.fail(key + ".between", pair_text(p.first, p.second) +
+                                         " is not a pair of beads or of a bead and the walls "
+                                         "(allowed: two species, or a species and \"wall\")");
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            const PairContactSpec& q = contact.pairs[j];
+            if ((q.first == p.first && q.second == p.second) ||
+                (q.first == p.second && q.second == p.first)) {
+                c.fail(key + ".between", pair_text(p.first, p.second) + " is already " +
+                                             indexed("contact.pair", j) +
+                                             " (allowed: one [[contact.pair]] per pair, in "
+                                             "either order)");
+            }
+        }
+        check_keys(c, key, pair_schema(), p, model);
+        if (!p.contact_time && !p.restitution && !p.friction && !p.rolling_friction) {
+            c.fail(key, "no value (allowed: one or more of " + values + ")");
+        }
+    }
+}
+
+// The shortest contact time of the linear model over every pair of species and of a species
+// and the walls, and the pair that has it (the first of equals).
+struct ShortestContact {
+    double time = std::numeric_limits<double>::infinity();  // s
+    std::string pair;                                       // ["large", "wall"]
+};
+
+ShortestContact shortest_contact(const Scenario& sc) {
+    const std::vector<std::string> names = species_names(sc);
+    ShortestContact best;
+    const int n = static_cast<int>(names.size());
+    for (int a = 0; a < n; ++a) {
+        for (int b = a; b <= n; ++b) {
+            const int partner = b < n ? b : -1;  // the walls last
+            const double t = resolve_pair(sc.contact, names, a, partner).contact_time;
+            if (t < best.time) {
+                best = {t, pair_text(names[static_cast<std::size_t>(a)],
+                                     partner < 0 ? std::string(wall_name)
+                                                 : names[static_cast<std::size_t>(b)])};
+            }
+        }
+    }
+    if (n == 0) best = {sc.contact.contact_time, "of beads"};
+    return best;
+}
+
 void check_run(const Checker& c, const Scenario& s) {
     check_keys(c, "run", run_schema(), s.run, -1);
     if (s.run.seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
         c.fail("run.seed", std::to_string(s.run.seed) +
                                " is out of range (allowed: 0 <= seed <= 2^63 - 1, a TOML integer)");
     }
-    const double max_dt = s.contact.contact_time / 10.0;
+    if (s.contact.model == ContactModelKind::hertz) {
+        if (s.run.dt == 0.0) {
+            c.fail("run.dt",
+                   "give run.dt: with model = \"hertz\" the contact time depends on the impact "
+                   "speed (allowed: dt > 0 s; dt = 0, the shortest contact_time/50, is the linear "
+                   "model's rule)");
+        }
+        return;
+    }
+    const ShortestContact shortest = shortest_contact(s);
+    const double max_dt = shortest.time / 10.0;
     if (s.run.dt > max_dt) {
-        c.fail("run.dt", "run.dt = " + format_g(s.run.dt) +
-                             " s is above contact_time/10 = " + format_g(max_dt) +
-                             " s: the contact would be integrated in fewer than 10 steps");
+        c.fail("run.dt", "run.dt = " + format_g(s.run.dt) + " s is above contact_time/10 = " +
+                             format_g(max_dt) + " s of the pair " + shortest.pair +
+                             ": the contact would be integrated in fewer than 10 steps");
     }
 }
 
@@ -241,6 +354,12 @@ void check_output(const Checker& c, const Scenario& s) {
 }  // namespace
 }  // namespace detail
 
+double Scenario::effective_dt() const {
+    if (run.dt > 0.0) return run.dt;
+    if (contact.model != ContactModelKind::linear) return 0.0;
+    return detail::shortest_contact(*this).time / 50.0;
+}
+
 void validate(const Scenario& s, const std::string& where) {
     using namespace detail;
     const Checker c(where_of(where));
@@ -250,7 +369,7 @@ void validate(const Scenario& s, const std::string& where) {
     }
     for (std::size_t i = 0; i < s.drum.sections.size(); ++i) check_section(c, s, i);
     check_particles(c, s.particles);
-    check_keys(c, "contact", contact_schema(), s.contact, -1);
+    check_contact(c, s);
     check_run(c, s);
     check_output(c, s);
 }
@@ -318,8 +437,13 @@ std::string to_toml(const Scenario& s) {
         });
     }
 
+    const int model = model_user(s.contact);
     t.header("[contact]");
-    write_keys(t, contact_schema(), s.contact, -1);
+    write_keys(t, contact_schema(), s.contact, model);
+    for (const PairContactSpec& p : s.contact.pairs) {
+        t.header("[[contact.pair]]");
+        write_keys(t, pair_schema(), p, model);
+    }
 
     t.header("[run]");
     write_keys(t, run_schema(), s.run, -1);

@@ -20,9 +20,19 @@ struct EnumNames<AxialBoundary> {
     static constexpr std::array<std::string_view, 2> names{"walls", "periodic"};
     static constexpr std::string_view what = "an axial boundary";
 };
+template <>
+struct EnumNames<ContactModelKind> {
+    static constexpr std::array<std::string_view, 2> names{"linear", "hertz"};
+    static constexpr std::string_view what = "a contact model";
+};
+
 std::string_view shape_name(SectionShape s) {
     return EnumNames<SectionShape>::names.at(static_cast<std::size_t>(s));
 }
+std::string_view model_name(ContactModelKind m) {
+    return EnumNames<ContactModelKind>::names.at(static_cast<std::size_t>(m));
+}
+
 namespace {
 
 // The users' bits.
@@ -34,8 +44,28 @@ constexpr unsigned kPolygon = shape_bit(SectionShape::polygon);
 constexpr unsigned kStar = shape_bit(SectionShape::star);
 constexpr unsigned kMesh = shape_bit(SectionShape::mesh);
 constexpr unsigned kAnalytic = kCircle | kPolygon | kStar;
+constexpr unsigned kLinear = 1u << static_cast<unsigned>(ContactModelKind::linear);
+constexpr unsigned kHertz = 1u << static_cast<unsigned>(ContactModelKind::hertz);
 
 constexpr Range kFraction = interval(0.0, false, 1.0, true);
+constexpr Range kRestitution = interval(0.0, false, 1.0, true);
+// Poisson's ratio of an isotropic elastic solid: -1 < nu <= 0.5 (0.5 incompressible).
+constexpr Range kPoisson = interval(-1.0, false, 0.5, true);
+
+// [[contact.pair]] between = ["large", "small"]: two names into first and second.
+Access<PairContactSpec> between_names() {
+    Access<PairContactSpec> a;
+    a.kind = KeyKind::names;
+    a.read = [](const TableReader& r, std::string_view k, PairContactSpec& p) {
+        r.two_names(k, p.first, p.second,
+                    "two names (between = [\"large\", \"small\"], or a species and \"wall\")");
+    };
+    a.toml = [](const PairContactSpec& p) -> std::optional<std::string> {
+        return "[" + toml_string(p.first) + ", " + toml_string(p.second) + "]";
+    };
+    a.is_set = [](const PairContactSpec& p) { return !p.first.empty() || !p.second.empty(); };
+    return a;
+}
 
 }  // namespace
 
@@ -159,10 +189,10 @@ const Schema<SpeciesSpec>& species_schema() {
     static const Key<S> keys[] = {
         {.name = "name",
          .access = field<&S::name>(),
-         .rule = "non-empty, unique",
+         .rule = "non-empty, unique, not `\"wall\"`",
          .required = true,
          .missing = "every species needs a name",
-         .comment = "names the species in the outputs"},
+         .comment = "names the species in the outputs and in [[contact.pair]]"},
         {.name = "diameter",
          .access = field<&S::diameter>(),
          .unit = "m",
@@ -198,29 +228,128 @@ const Schema<SpeciesSpec>& species_schema() {
 const Schema<ContactSpec>& contact_schema() {
     using C = ContactSpec;
     static const Key<C> keys[] = {
+        {.name = "model",
+         .access = field<&C::model>(),
+         .selects = true,
+         .comment = "\"linear\": spring-dashpot; \"hertz\": Hertz-Mindlin"},
         {.name = "contact_time",
          .access = field<&C::contact_time>(),
          .unit = "s",
          .range = above(0.0),
-         .comment = "duration of a normal collision"},
+         .users = kLinear,
+         .comment = "duration of a bead-bead collision"},
         {.name = "restitution",
          .access = field<&C::restitution>(),
-         .range = kFraction,
-         .comment = "normal coefficient of restitution"},
+         .range = kRestitution,
+         .comment = "normal coefficient of restitution, bead-bead"},
         {.name = "friction",
          .access = field<&C::friction>(),
          .range = at_least(0.0),
-         .comment = "sliding friction coefficient, particle-particle"},
+         .comment = "sliding friction coefficient, bead-bead"},
         {.name = "rolling_friction",
          .access = field<&C::rolling_friction>(),
          .range = at_least(0.0),
-         .comment = "rolling friction coefficient"},
+         .comment = "rolling friction coefficient, bead-bead"},
+        {.name = "tangential_stiffness_ratio",
+         .access = field<&C::tangential_stiffness_ratio>(),
+         .range = above(0.0),
+         .users = kLinear,
+         .default_text = "2/7",
+         .comment = "k_t / k_n (and gamma_t / gamma_n)"},
+        {.name = "youngs_modulus",
+         .access = field<&C::youngs_modulus>(),
+         .unit = "Pa",
+         .range = above(0.0),
+         .users = kHertz,
+         .required = true,
+         .missing = "Pa, the beads' Young's modulus, which model = \"hertz\" needs",
+         .comment = "the beads' Young's modulus"},
+        {.name = "poisson_ratio",
+         .access = field<&C::poisson_ratio>(),
+         .range = kPoisson,
+         .users = kHertz,
+         .comment = "the beads' Poisson's ratio"},
+        {.name = "wall_contact_time",
+         .access = field<&C::wall_contact_time>(),
+         .unit = "s",
+         .range = above(0.0),
+         .users = kLinear,
+         .default_text = "contact_time applies",
+         .comment = "duration of a bead-wall collision"},
+        {.name = "wall_restitution",
+         .access = field<&C::wall_restitution>(),
+         .range = kRestitution,
+         .default_text = "restitution applies",
+         .comment = "normal coefficient of restitution, bead-wall"},
         {.name = "wall_friction",
          .access = field<&C::wall_friction>(),
          .range = at_least(0.0),
-         .comment = "sliding friction coefficient, particle-wall"},
+         .comment = "sliding friction coefficient, bead-wall"},
+        {.name = "wall_rolling_friction",
+         .access = field<&C::wall_rolling_friction>(),
+         .range = at_least(0.0),
+         .default_text = "rolling_friction applies",
+         .comment = "rolling friction coefficient, bead-wall"},
+        {.name = "wall_youngs_modulus",
+         .access = field<&C::wall_youngs_modulus>(),
+         .unit = "Pa",
+         .range = above(0.0),
+         .users = kHertz,
+         .default_text = "youngs_modulus applies",
+         .comment = "the walls' Young's modulus"},
+        {.name = "wall_poisson_ratio",
+         .access = field<&C::wall_poisson_ratio>(),
+         .range = kPoisson,
+         .users = kHertz,
+         .default_text = "poisson_ratio applies",
+         .comment = "the walls' Poisson's ratio"},
+        {.name = "clip_normal_force",
+         .access = field<&C::clip_normal_force>(),
+         .comment = "f_n = max(0, elastic + dashpot); false: the dashpot may pull"},
+        {.name = "pair",
+         .access = sub_tables<C>(),
+         .rule = "zero or more",
+         .comment = "values of named pairs, over the ones above"},
     };
-    static const Schema<C> schema{"contact", keys, {}};
+    static const Schema<C> schema{
+        "contact", keys, {EnumNames<ContactModelKind>::names, "Models", "the ", " model"}};
+    return schema;
+}
+
+const Schema<PairContactSpec>& pair_schema() {
+    using P = PairContactSpec;
+    static const Key<P> keys[] = {
+        {.name = "between",
+         .access = between_names(),
+         .rule = "two species, or a species and `\"wall\"`, in either order; each pair once",
+         .required = true,
+         .missing = "the two species, or a species and \"wall\": between = [\"large\", \"small\"]",
+         .comment = "two species, or a species and the walls"},
+        {.name = "contact_time",
+         .access = field<&P::contact_time>(),
+         .unit = "s",
+         .range = above(0.0),
+         .users = kLinear,
+         .default_text = "[contact]'s value applies",
+         .comment = "duration of a collision of the pair"},
+        {.name = "restitution",
+         .access = field<&P::restitution>(),
+         .range = kRestitution,
+         .default_text = "[contact]'s value applies",
+         .comment = "normal coefficient of restitution of the pair"},
+        {.name = "friction",
+         .access = field<&P::friction>(),
+         .range = at_least(0.0),
+         .default_text = "[contact]'s value applies",
+         .comment = "sliding friction coefficient of the pair"},
+        {.name = "rolling_friction",
+         .access = field<&P::rolling_friction>(),
+         .range = at_least(0.0),
+         .default_text = "[contact]'s value applies",
+         .comment = "rolling friction coefficient of the pair"},
+    };
+    static const Schema<P> schema{
+        "contact.pair", keys, {EnumNames<ContactModelKind>::names, "Models", "the ", " model"}};
     return schema;
 }
 
@@ -240,9 +369,9 @@ const Schema<RunSpec>& run_schema() {
         {.name = "dt",
          .access = field<&R::dt>(),
          .unit = "s",
-         .range = at_least(0.0).noted("0 chooses contact_time/50"),
-         .rule = "at most contact_time/10",
-         .comment = "time step (0: contact_time/50)"},
+         .range = at_least(0.0).noted("0 chooses the shortest contact_time/50"),
+         .rule = "linear: at most the shortest contact_time/10; hertz: dt > 0",
+         .comment = "time step (0: the shortest contact_time/50, linear only)"},
         {.name = "seed",
          .access = field<&R::seed>(),
          .rule = "0 <= seed <= 2^63 - 1",

@@ -18,7 +18,8 @@ bool is_table_array(std::string_view table) {
 }  // namespace
 
 std::vector<std::string> scenario_tables() {
-    return {"drum", "drum.section", "particles", "particles.species", "contact", "run", "output"};
+    return {"drum",    "drum.section", "particles", "particles.species",
+            "contact", "contact.pair", "run",       "output"};
 }
 
 std::string scenario_key_table_markdown(std::string_view table) {
@@ -28,6 +29,7 @@ std::string scenario_key_table_markdown(std::string_view table) {
     if (table == "particles") return markdown_table(particles_schema());
     if (table == "particles.species") return markdown_table(species_schema());
     if (table == "contact") return markdown_table(contact_schema());
+    if (table == "contact.pair") return markdown_table(pair_schema());
     if (table == "run") return markdown_table(run_schema());
     if (table == "output") return markdown_table(output_schema());
     throw std::invalid_argument("no scenario table \"" + std::string(table) + "\"");

@@ -24,6 +24,8 @@ std::string_view kind_text(KeyKind kind, bool optional) {
             return "string";
         case KeyKind::boolean:
             return "boolean";
+        case KeyKind::names:
+            return "two strings";
         case KeyKind::tables:
             return "tables";
     }

@@ -5,7 +5,7 @@
 // A key's type is its member's: double (a TOML float or integer), an integer type (a TOML
 // integer in the member's range), std::string, bool, an enum (one of its names, EnumNames),
 // std::optional of one of these (unset is a state of its own: absent in the file), or a custom
-// Access. Users (the shapes of a section, the models of [contact]) choose
+// Access (a pair of names). Users (the shapes of a section, the models of [contact]) choose
 // which keys apply: a key given for a user that does not use it is refused, and to_toml writes
 // only the user's keys. Rules across keys (shares summing to 1, m < n/2, dt limits) are code of
 // the caller's, not rows. The file format: docs/scenarios.md; strict reading:
@@ -29,7 +29,7 @@
 
 namespace peptkit::sim::detail {
 
-enum class KeyKind { number, integer, text, choice, boolean, tables };
+enum class KeyKind { number, integer, text, choice, boolean, names, tables };
 
 // How a key reaches its member; every pointer is null for a key of sub-tables, which the caller
 // reads.

@@ -129,6 +129,26 @@ int TableReader::choice(std::string_view key, std::span<const std::string_view> 
          "\"" + quoted_text(v) + "\" is not " + std::string(what) + " (allowed: " + allowed + ")");
 }
 
+bool TableReader::two_names(std::string_view key, std::string& first, std::string& second,
+                            std::string_view expected) const {
+    const toml::node* n = table_.get(key);
+    if (n == nullptr) return false;
+    const auto* a = n->as_array();
+    const bool ok =
+        a != nullptr && a->size() == 2 && a->get(0)->is_string() && a->get(1)->is_string();
+    if (!ok) {
+        const std::string got =
+            a == nullptr ? toml_type_name(n->type())
+                         : (a->size() == 2 ? "an array of other values"
+                                           : "an array of " + std::to_string(a->size()) +
+                                                 (a->size() == 1 ? " value" : " values"));
+        fail(n->source(), key, "expected " + std::string(expected) + ", got " + got);
+    }
+    first = a->get(0)->as_string()->get();
+    second = a->get(1)->as_string()->get();
+    return true;
+}
+
 const toml::table* TableReader::sub_table(std::string_view key) const {
     const toml::node* n = table_.get(key);
     if (n == nullptr) return nullptr;

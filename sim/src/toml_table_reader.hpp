@@ -62,6 +62,10 @@ class TableReader {
     // ("a shape").
     int choice(std::string_view key, std::span<const std::string_view> names,
                std::string_view what) const;
+    // An array of exactly two strings (["large", "small"]); false if the key is absent.
+    bool two_names(std::string_view key, std::string& first, std::string& second,
+                   std::string_view expected) const;
+
     // The sub-table `key`, or nullptr if absent.
     const toml::table* sub_table(std::string_view key) const;
     // The array of tables `key` ([[key]] in the file), or nullptr if absent.

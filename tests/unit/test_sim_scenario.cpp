@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -348,9 +349,11 @@ TEST(SimScenario, ImpossibleInputsAreRefusedNamingTheFileAndTheKey) {
         {"contact_time = 1e-4", "contact_time = 1e-4\nwall_friction = -1", "contact.wall_friction",
          "out of range"},
         {"dt = 0.0", "dt = -1e-6", "run.dt", "out of range"},
+        // The message names the pair whose contact is the shortest (here every pair has the
+        // beads' contact_time; the first, two large beads).
         {"dt = 0.0", "dt = 2e-5", "run.dt",
-         "run.dt = 2e-05 s is above contact_time/10 = 1e-05 s: the contact would be integrated "
-         "in fewer than 10 steps"},
+         "run.dt = 2e-05 s is above contact_time/10 = 1e-05 s of the pair [\"large\", "
+         "\"large\"]: the contact would be integrated in fewer than 10 steps"},
         {"dt = 0.0", "dt = 0.0\nduration = 0", "run.duration", "(allowed: duration > 0 s)"},
         {"dt = 0.0", "dt = 0.0\nsettle = -1", "run.settle", "(allowed: settle >= 0 s)"},
         {"dt = 0.0", "dt = 0.0\nseed = -1", "run.seed", "(allowed: an integer from 0"},
@@ -634,6 +637,368 @@ TEST(SimScenario, CountsThatCannotBeAreRefused) {
     EXPECT_THROW(sim::species_counts(s, std::nan("")), ParameterError);
 }
 
+// ---- [contact]: the models, the new keys and the pairs ----
+
+// kBase with the Hertz model: a Young's modulus and a time step of its own.
+std::string hertz_base() {
+    return replaced(kBase, "[contact]\ncontact_time = 1e-4\n[run]\ndt = 0.0",
+                    "[contact]\nmodel = \"hertz\"\nyoungs_modulus = 6.3e10\n[run]\ndt = 1e-6");
+}
+
+// kBase with two [[contact.pair]]: the species in the reverse order, and a species and the walls.
+const char* const kPairs = R"([[contact.pair]]
+between = ["small", "large"]
+restitution = 0.6
+friction = 0.3
+[[contact.pair]]
+between = ["large", "wall"]
+contact_time = 2e-4
+rolling_friction = 0.05
+)";
+
+std::string pairs_base() {
+    return replaced(kBase, "[run]", std::string(kPairs) + "[run]");
+}
+
+// Today's keys give today's contact, whatever the new keys' defaults: the defaults of the spec
+// (2/7, 0.25, clipped, unset wall values) stated here as numbers.
+TEST(SimScenarioContact, TodaysKeysGiveTodaysContact) {
+    const sim::Scenario s = sim::parse_scenario(
+        replaced(kBase, "contact_time = 1e-4",
+                 "contact_time = 2e-4\nrestitution = 0.7\nfriction = 0.4\nrolling_friction = "
+                 "0.01\nwall_friction = 0.3"),
+        "old.toml");
+    const sim::ContactSpec& c = s.contact;
+    EXPECT_EQ(c.model, sim::ContactModelKind::linear);
+    EXPECT_EQ(c.contact_time, 2e-4);
+    EXPECT_EQ(c.restitution, 0.7);
+    EXPECT_EQ(c.friction, 0.4);
+    EXPECT_EQ(c.rolling_friction, 0.01);
+    EXPECT_EQ(c.wall_friction, 0.3);
+    EXPECT_EQ(c.tangential_stiffness_ratio, 2.0 / 7.0);
+    EXPECT_EQ(c.youngs_modulus, 0.0);
+    EXPECT_EQ(c.poisson_ratio, 0.25);
+    EXPECT_FALSE(c.wall_contact_time || c.wall_restitution || c.wall_rolling_friction ||
+                 c.wall_youngs_modulus || c.wall_poisson_ratio);
+    EXPECT_TRUE(c.clip_normal_force);
+    EXPECT_TRUE(c.pairs.empty());
+    // No [contact] at all: the old defaults.
+    const sim::Scenario none =
+        sim::parse_scenario(replaced(kBase, "[contact]\ncontact_time = 1e-4\n", ""), "none.toml");
+    EXPECT_EQ(none.contact.contact_time, 1e-4);
+    EXPECT_EQ(none.contact.restitution, 0.8);
+    EXPECT_EQ(none.contact.friction, 0.5);
+    EXPECT_EQ(none.contact.rolling_friction, 0.0);
+    EXPECT_EQ(none.contact.wall_friction, 0.5);
+    EXPECT_EQ(none.effective_dt(), 2e-6);
+}
+
+TEST(SimScenarioContact, EveryNewKeyIsRead) {
+    const sim::Scenario lin = sim::parse_scenario(
+        replaced(kBase, "contact_time = 1e-4",
+                 "model = \"linear\"\ncontact_time = 1e-4\ntangential_stiffness_ratio = 0.4\n"
+                 "wall_contact_time = 2e-4\nwall_restitution = 0.6\nwall_rolling_friction = 0.02\n"
+                 "clip_normal_force = false"),
+        "linear.toml");
+    EXPECT_EQ(lin.contact.model, sim::ContactModelKind::linear);
+    EXPECT_EQ(lin.contact.tangential_stiffness_ratio, 0.4);
+    EXPECT_EQ(lin.contact.wall_contact_time, 2e-4);
+    EXPECT_EQ(lin.contact.wall_restitution, 0.6);
+    EXPECT_EQ(lin.contact.wall_rolling_friction, 0.02);
+    EXPECT_FALSE(lin.contact.clip_normal_force);
+
+    const sim::Scenario hz = sim::parse_scenario(
+        replaced(hertz_base(), "youngs_modulus = 6.3e10",
+                 "youngs_modulus = 6.3e10\npoisson_ratio = 0.22\nwall_youngs_modulus = 2e11\n"
+                 "wall_poisson_ratio = 0.3\nwall_restitution = 0.5\nwall_rolling_friction = 0.01\n"
+                 "restitution = 0.9\nclip_normal_force = false"),
+        "hertz.toml");
+    EXPECT_EQ(hz.contact.model, sim::ContactModelKind::hertz);
+    EXPECT_EQ(hz.contact.youngs_modulus, 6.3e10);
+    EXPECT_EQ(hz.contact.poisson_ratio, 0.22);
+    EXPECT_EQ(hz.contact.wall_youngs_modulus, 2e11);
+    EXPECT_EQ(hz.contact.wall_poisson_ratio, 0.3);
+    EXPECT_EQ(hz.contact.wall_restitution, 0.5);
+    EXPECT_EQ(hz.contact.wall_rolling_friction, 0.01);
+    EXPECT_EQ(hz.contact.restitution, 0.9);
+    EXPECT_FALSE(hz.contact.clip_normal_force);
+    EXPECT_EQ(hz.effective_dt(), 1e-6);
+    // Hertz defaults: nu = 0.25, the walls' material the beads'.
+    const sim::Scenario plain = sim::parse_scenario(hertz_base(), "hertz.toml");
+    EXPECT_EQ(plain.contact.poisson_ratio, 0.25);
+    EXPECT_FALSE(plain.contact.wall_youngs_modulus || plain.contact.wall_poisson_ratio);
+    // Poisson's ratio: -1 < nu <= 0.5, both ends of the open side just inside.
+    for (const char* nu : {"poisson_ratio = 0.5", "poisson_ratio = -0.99"}) {
+        EXPECT_NO_THROW(sim::parse_scenario(replaced(hertz_base(), "youngs_modulus = 6.3e10",
+                                                     std::string("youngs_modulus = 6.3e10\n") + nu),
+                                            "nu.toml"))
+            << nu;
+    }
+}
+
+TEST(SimScenarioContact, NewKeysAreRefusedOutOfRangeAndWithTheWrongModel) {
+    const char* const at = "contact_time = 1e-4";
+    const auto with = [&](const char* line) { return std::string(at) + "\n" + line; };
+    const std::string lines[][3] = {
+        {with("tangential_stiffness_ratio = 0"), "contact.tangential_stiffness_ratio",
+         "0 is out of range (allowed: tangential_stiffness_ratio > 0)"},
+        {with("tangential_stiffness_ratio = -1"), "contact.tangential_stiffness_ratio",
+         "out of range"},
+        {with("youngs_modulus = 1e9"), "contact.youngs_modulus",
+         "not used by the linear model (used by: hertz)"},
+        {with("poisson_ratio = 0.3"), "contact.poisson_ratio", "not used by the linear model"},
+        {with("wall_youngs_modulus = 1e9"), "contact.wall_youngs_modulus",
+         "not used by the linear model"},
+        {with("wall_poisson_ratio = 0.3"), "contact.wall_poisson_ratio",
+         "not used by the linear model"},
+        {with("wall_contact_time = 0"), "contact.wall_contact_time",
+         "(allowed: wall_contact_time > 0 s)"},
+        {with("wall_restitution = 1.5"), "contact.wall_restitution",
+         "(allowed: 0 < wall_restitution <= 1)"},
+        {with("wall_restitution = 0"), "contact.wall_restitution", "out of range"},
+        {with("wall_rolling_friction = -0.1"), "contact.wall_rolling_friction",
+         "(allowed: wall_rolling_friction >= 0)"},
+        {with("clip_normal_force = 1"), "contact.clip_normal_force",
+         "expected a boolean (true or false), got an integer"},
+        {with("clip_normal_force = \"yes\""), "contact.clip_normal_force", "got a string"},
+        {with("model = \"hooke\""), "contact.model",
+         "\"hooke\" is not a contact model (allowed: \"linear\", \"hertz\")"},
+        {with("model = 1"), "contact.model", "expected a string, got an integer"},
+        {with("wall_contact_time = \"short\""), "contact.wall_contact_time",
+         "expected a number, got a string"},
+    };
+    for (const auto& l : lines) {
+        expect_refused(replaced(kBase, at, l[0]), "bad.toml",
+                       {at, l[0].c_str(), l[1].c_str(), l[2].c_str()});
+    }
+
+    const std::string hertz = hertz_base();
+    const BadCase cases[] = {
+        {"youngs_modulus = 6.3e10", "youngs_modulus = 6.3e10\ncontact_time = 1e-4",
+         "contact.contact_time", "not used by the hertz model (used by: linear)"},
+        {"youngs_modulus = 6.3e10", "youngs_modulus = 6.3e10\ntangential_stiffness_ratio = 0.3",
+         "contact.tangential_stiffness_ratio", "not used by the hertz model"},
+        {"youngs_modulus = 6.3e10", "youngs_modulus = 6.3e10\nwall_contact_time = 1e-4",
+         "contact.wall_contact_time", "not used by the hertz model"},
+        // The model chooses the keys wherever it stands in the table.
+        {"model = \"hertz\"\nyoungs_modulus = 6.3e10",
+         "contact_time = 1e-4\nyoungs_modulus = 6.3e10\nmodel = \"hertz\"", "contact.contact_time",
+         "not used by the hertz model"},
+        {"youngs_modulus = 6.3e10\n", "", "contact.youngs_modulus",
+         "missing (Pa, the beads' Young's modulus"},
+        {"youngs_modulus = 6.3e10", "youngs_modulus = 0", "contact.youngs_modulus",
+         "0 Pa is out of range (allowed: youngs_modulus > 0 Pa)"},
+        {"youngs_modulus = 6.3e10", "youngs_modulus = -1e9", "contact.youngs_modulus",
+         "out of range"},
+        {"youngs_modulus = 6.3e10", "youngs_modulus = 6.3e10\npoisson_ratio = 0.51",
+         "contact.poisson_ratio", "(allowed: -1 < poisson_ratio <= 0.5)"},
+        {"youngs_modulus = 6.3e10", "youngs_modulus = 6.3e10\npoisson_ratio = -1",
+         "contact.poisson_ratio", "out of range"},
+        {"youngs_modulus = 6.3e10", "youngs_modulus = 6.3e10\nwall_youngs_modulus = 0",
+         "contact.wall_youngs_modulus", "(allowed: wall_youngs_modulus > 0 Pa)"},
+        {"youngs_modulus = 6.3e10", "youngs_modulus = 6.3e10\nwall_poisson_ratio = 0.6",
+         "contact.wall_poisson_ratio", "(allowed: -1 < wall_poisson_ratio <= 0.5)"},
+        {"dt = 1e-6", "dt = 0.0", "run.dt",
+         "give run.dt: with model = \"hertz\" the contact time depends on the impact speed"},
+        {"[run]\ndt = 1e-6\n", "", "run.dt", "give run.dt"},
+    };
+    for (const BadCase& c : cases) expect_refused(replaced(hertz, c.from, c.to), "bad.toml", c);
+    EXPECT_NO_THROW(sim::parse_scenario(hertz, "bad.toml"));
+}
+
+TEST(SimScenarioContact, PairsAreRead) {
+    const sim::Scenario s = sim::parse_scenario(pairs_base(), "pairs.toml");
+    ASSERT_EQ(s.contact.pairs.size(), 2u);
+    const sim::PairContactSpec& a = s.contact.pairs[0];
+    const sim::PairContactSpec& b = s.contact.pairs[1];
+    EXPECT_EQ(a.first, "small");
+    EXPECT_EQ(a.second, "large");
+    EXPECT_EQ(a.restitution, 0.6);
+    EXPECT_EQ(a.friction, 0.3);
+    EXPECT_FALSE(a.contact_time || a.rolling_friction);
+    EXPECT_EQ(b.first, "large");
+    EXPECT_EQ(b.second, "wall");
+    EXPECT_EQ(b.contact_time, 2e-4);
+    EXPECT_EQ(b.rolling_friction, 0.05);
+    EXPECT_FALSE(b.restitution || b.friction);
+}
+
+TEST(SimScenarioContact, PairsThatCannotBeAreRefused) {
+    const std::string text = pairs_base();
+    const BadCase cases[] = {
+        {"[\"small\", \"large\"]", "[\"smal\", \"large\"]", "contact.pair[0].between",
+         "\"smal\" is not a species (allowed: \"large\", \"small\", or \"wall\")"},
+        {"[\"large\", \"wall\"]", "[\"large\", \"walls\"]", "contact.pair[1].between",
+         "\"walls\" is not a species"},
+        {"[\"large\", \"wall\"]", "[\"wall\", \"wall\"]", "contact.pair[1].between",
+         "[\"wall\", \"wall\"] is not a pair"},
+        // The same pair twice, in the other order and in the same one.
+        {"[\"large\", \"wall\"]", "[\"large\", \"small\"]", "contact.pair[1].between",
+         "[\"large\", \"small\"] is already contact.pair[0] (allowed: one [[contact.pair]] per "
+         "pair, in either order)"},
+        {"[\"large\", \"wall\"]", "[\"small\", \"large\"]", "contact.pair[1].between",
+         "is already contact.pair[0]"},
+        {"restitution = 0.6\nfriction = 0.3\n", "", "contact.pair[0]",
+         "no value (allowed: one or more of contact_time, restitution, friction, "
+         "rolling_friction)"},
+        {"between = [\"small\", \"large\"]\n", "", "contact.pair[0].between",
+         "missing (the two species, or a species and \"wall\""},
+        {"[\"small\", \"large\"]", "\"small\"", "contact.pair[0].between",
+         "expected two names (between = [\"large\", \"small\"], or a species and \"wall\"), got "
+         "a string"},
+        {"[\"small\", \"large\"]", "[\"small\", \"large\", \"wall\"]", "contact.pair[0].between",
+         "got an array of 3 values"},
+        {"[\"small\", \"large\"]", "[\"small\", 1]", "contact.pair[0].between",
+         "got an array of other values"},
+        {"restitution = 0.6", "restitutio = 0.6", "contact.pair[0].restitutio",
+         "unknown key (allowed in contact.pair[0]: between, contact_time, restitution, friction, "
+         "rolling_friction)"},
+        {"restitution = 0.6", "restitution = 0", "contact.pair[0].restitution",
+         "(allowed: 0 < restitution <= 1)"},
+        {"friction = 0.3", "friction = -1", "contact.pair[0].friction", "out of range"},
+        {"contact_time = 2e-4", "contact_time = 0", "contact.pair[1].contact_time", "out of range"},
+        {"contact_time = 2e-4", "contact_time = true", "contact.pair[1].contact_time",
+         "expected a number, got a boolean"},
+    };
+    for (const BadCase& c : cases) expect_refused(replaced(text, c.from, c.to), "bad.toml", c);
+    // With the Hertz model, a pair's contact_time is not used.
+    const std::string hertz = replaced(hertz_base(), "[run]", std::string(kPairs) + "[run]");
+    expect_refused(
+        hertz, "bad.toml",
+        {"", "", "contact.pair[1].contact_time", "not used by the hertz model (used by: linear)"});
+    expect_refused(replaced(hertz, "contact_time = 2e-4\nrolling_friction = 0.05\n", ""),
+                   "bad.toml",
+                   {"", "", "contact.pair[1]",
+                    "no value (allowed: one or more of restitution, friction, rolling_friction)"});
+    // "wall" is the walls' name in a pair, and no species'.
+    expect_refused(replaced(kBase, "name = \"small\"", "name = \"wall\""), "bad.toml",
+                   {"", "", "particles.species[1].name", "\"wall\" names the walls"});
+}
+
+// The linear model's dt limits against the shortest contact of every pair: beads, the walls'
+// own contact_time, a named pair's.
+TEST(SimScenarioContact, TheTimeStepIsCheckedAgainstTheShortestContactOfEveryPair) {
+    const std::string base = replaced(kBase, "dt = 0.0", "dt = 5e-6");  // t_c / 10 = 1e-5
+    EXPECT_NO_THROW(sim::parse_scenario(base, "dt.toml"));
+    const BadCase cases[] = {
+        {"contact_time = 1e-4", "contact_time = 1e-4\nwall_contact_time = 4e-5", "run.dt",
+         "run.dt = 5e-06 s is above contact_time/10 = 4e-06 s of the pair [\"large\", "
+         "\"wall\"]"},
+        {"[run]", "[[contact.pair]]\nbetween = [\"small\", \"large\"]\ncontact_time = 3e-5\n[run]",
+         "run.dt", "above contact_time/10 = 3e-06 s of the pair [\"large\", \"small\"]"},
+        {"[run]", "[[contact.pair]]\nbetween = [\"small\", \"wall\"]\ncontact_time = 4.9e-5\n[run]",
+         "run.dt", "above contact_time/10 = 4.9e-06 s of the pair [\"small\", \"wall\"]"},
+    };
+    for (const BadCase& c : cases) expect_refused(replaced(base, c.from, c.to), "dt.toml", c);
+    EXPECT_NO_THROW(sim::parse_scenario(
+        replaced(base, "contact_time = 1e-4", "contact_time = 1e-4\nwall_contact_time = 6e-5"),
+        "dt.toml"));
+    // dt = 0 chooses the shortest contact time / 50.
+    const sim::Scenario s = sim::parse_scenario(
+        replaced(kBase, "contact_time = 1e-4", "contact_time = 1e-4\nwall_contact_time = 5e-5"),
+        "dt.toml");
+    EXPECT_DOUBLE_EQ(s.effective_dt(), 1e-6);
+    const sim::Scenario p = sim::parse_scenario(
+        replaced(kBase, "[run]",
+                 "[[contact.pair]]\nbetween = [\"small\", \"small\"]\ncontact_time = 4e-5\n[run]"),
+        "dt.toml");
+    EXPECT_DOUBLE_EQ(p.effective_dt(), 8e-7);
+}
+
+// ---- The round trip of the new keys ----
+
+TEST(SimScenarioContact, ToTomlReadsBackHertzPairsAndEveryOptional) {
+    sim::Scenario hz = sim::parse_scenario(kBase, "a.toml");
+    hz.contact.model = sim::ContactModelKind::hertz;
+    hz.contact.contact_time = sim::ContactSpec{}.contact_time;  // not used by Hertz
+    hz.contact.restitution = 0.1 + 0.2;
+    hz.contact.youngs_modulus = 6.3e10 / 3.0;
+    hz.contact.poisson_ratio = 1.0 / 3.0;
+    hz.contact.wall_youngs_modulus = 2e11 / 7.0;
+    hz.contact.wall_poisson_ratio = 0.5;
+    hz.contact.wall_restitution = 0.55;
+    hz.contact.wall_rolling_friction = 0.013;
+    hz.contact.clip_normal_force = false;
+    hz.contact.pairs = {{"small", "large", std::nullopt, 0.6, 0.35, std::nullopt},
+                        {"large", "wall", std::nullopt, std::nullopt, 0.2, 1.0 / 70.0},
+                        {"small", "small", std::nullopt, 0.7, std::nullopt, std::nullopt}};
+    hz.run.dt = 1e-6;
+    sim::validate(hz, "code");
+
+    sim::Scenario lin = sim::parse_scenario(kBase, "a.toml");
+    lin.contact.tangential_stiffness_ratio = 0.4;
+    lin.contact.wall_contact_time = 7e-5 / 3.0;
+    lin.contact.wall_restitution = 0.45;
+    lin.contact.wall_rolling_friction = 0.002;
+    lin.contact.pairs = {{"large", "small", 8e-5, 0.6, 0.1, 0.001},
+                         {"wall", "small", 9e-5, std::nullopt, std::nullopt, std::nullopt}};
+    lin.run.dt = 2e-6;
+    sim::validate(lin, "code");
+
+    for (const sim::Scenario* s : {&hz, &lin}) {
+        const std::string text = sim::to_toml(*s);
+        const sim::Scenario back = sim::parse_scenario(text, "a.toml");
+        EXPECT_EQ(back, *s) << text;
+        EXPECT_EQ(sim::to_toml(back), text);
+    }
+    const std::string text = sim::to_toml(hz);
+    // The model's keys only, and the pairs.
+    for (const char* key :
+         {"model = \"hertz\"", "youngs_modulus = 2.1e+10", "clip_normal_force = false",
+          "[[contact.pair]]", "between = [\"small\", \"large\"]",
+          "between = [\"large\", \"wall\"]"}) {
+        EXPECT_NE(text.find(key), std::string::npos) << key << "\n" << text;
+    }
+    EXPECT_EQ(text.find("wall_contact_time"), std::string::npos) << text;
+    EXPECT_EQ(text.find("contact_time ="), std::string::npos) << text;
+    EXPECT_EQ(text.find("tangential_stiffness_ratio"), std::string::npos) << text;
+    // Unset optionals read back unset.
+    const sim::Scenario plain = sim::parse_scenario(kBase, "a.toml");
+    const std::string plain_text = sim::to_toml(plain);
+    EXPECT_NE(plain_text.find("# wall_contact_time: unset"), std::string::npos) << plain_text;
+    const sim::Scenario plain_back = sim::parse_scenario(plain_text, "a.toml");
+    EXPECT_FALSE(plain_back.contact.wall_contact_time || plain_back.contact.wall_restitution ||
+                 plain_back.contact.wall_rolling_friction);
+    // A change in a pair or an optional makes them differ: the comparison is not vacuous.
+    sim::Scenario changed = sim::parse_scenario(text, "back.toml");
+    changed.contact.pairs[1].rolling_friction.reset();
+    EXPECT_FALSE(changed == hz);
+    changed = sim::parse_scenario(text, "back.toml");
+    changed.contact.wall_poisson_ratio.reset();
+    EXPECT_FALSE(changed == hz);
+}
+
+TEST(SimScenarioContact, ValidateChecksContactsBuiltInCode) {
+    const sim::Scenario base = sim::parse_scenario(kBase, "a.toml");
+    const auto message = [](const sim::Scenario& s) {
+        try {
+            sim::validate(s, "code");
+        } catch (const ParameterError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    sim::Scenario s = base;
+    s.contact.youngs_modulus = 1e9;
+    EXPECT_EQ(message(s).rfind("code: contact.youngs_modulus: not used by the linear model", 0), 0u)
+        << message(s);
+    s = base;
+    s.contact.model = sim::ContactModelKind::hertz;
+    s.run.dt = 1e-6;
+    EXPECT_EQ(message(s).rfind("code: contact.youngs_modulus: 0 Pa is out of range", 0), 0u)
+        << message(s);
+    s.contact.youngs_modulus = 1e9;
+    EXPECT_EQ(message(s), "accepted");
+    s.contact.wall_contact_time = 1e-4;
+    EXPECT_EQ(message(s).rfind("code: contact.wall_contact_time: not used by the hertz model", 0),
+              0u)
+        << message(s);
+    s = base;
+    s.contact.pairs = {{"large", "", std::nullopt, 0.5, std::nullopt, std::nullopt}};
+    EXPECT_EQ(message(s).rfind("code: contact.pair[0].between: \"\" is not a species", 0), 0u)
+        << message(s);
+}
+
 // docs/scenarios.md holds every key table between <!-- keys:TABLE --> and <!-- /keys -->,
 // exactly as the code generates it.
 TEST(SimScenarioReference, TheDocsTablesAreTheGeneratedOnes) {
@@ -643,7 +1008,7 @@ TEST(SimScenarioReference, TheDocsTablesAreTheGeneratedOnes) {
     doc << in.rdbuf();
     const std::string text = doc.str();
     const std::vector<std::string> tables = sim::scenario_tables();
-    EXPECT_EQ(tables.size(), 7u);
+    EXPECT_EQ(tables.size(), 8u);
     std::size_t markers = 0;
     for (auto at = text.find("<!-- keys:"); at != std::string::npos;
          at = text.find("<!-- keys:", at + 1)) {
@@ -668,8 +1033,48 @@ TEST(SimScenarioReference, TheDocsTablesAreTheGeneratedOnes) {
     }
     EXPECT_THROW(sim::scenario_key_table_markdown("drums"), std::invalid_argument);
     const std::string all = sim::scenario_key_tables_markdown();
-    EXPECT_NE(all.find("### [[drum.section]]\n\n| Key |"), std::string::npos) << all;
-    EXPECT_NE(all.find("| `diameter` | number | m | required |"), std::string::npos) << all;
+    EXPECT_NE(all.find("### [[contact.pair]]\n\n| Key |"), std::string::npos) << all;
+    EXPECT_NE(all.find("| `youngs_modulus` | number | Pa | required |"), std::string::npos) << all;
+}
+
+// The [contact] examples of docs/scenarios.md, each put into kBase's drum, read to what the page
+// says of them.
+TEST(SimScenarioReference, TheDocsContactExamplesRead) {
+    std::ifstream in(std::string(PEPTKIT_SOURCE_DIR) + "/docs/scenarios.md");
+    ASSERT_TRUE(in) << "docs/scenarios.md";
+    std::stringstream doc;
+    doc << in.rdbuf();
+    const std::string text = doc.str();
+    std::vector<sim::Scenario> read;
+    const std::string open = "```toml\n[contact]\n";
+    for (auto at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+        const auto begin = at + 8;
+        const auto end = text.find("```\n", begin);
+        ASSERT_NE(end, std::string::npos);
+        read.push_back(
+            sim::parse_scenario(replaced(kBase, "[contact]\ncontact_time = 1e-4\n[run]\ndt = 0.0\n",
+                                         text.substr(begin, end - begin)),
+                                "example.toml"));
+    }
+    ASSERT_EQ(read.size(), 2u);
+    const sim::ContactSpec& hz = read[0].contact;
+    EXPECT_EQ(hz.model, sim::ContactModelKind::hertz);
+    EXPECT_EQ(hz.youngs_modulus, 1e7);
+    EXPECT_EQ(hz.wall_youngs_modulus, 5e7);
+    EXPECT_EQ(hz.wall_poisson_ratio, 0.3);
+    EXPECT_EQ(read[0].effective_dt(), 1e-6);
+    // The pairs, through the precedence of contact_spec.hpp: species 0 is "large", 1 "small".
+    const sim::ContactSpec& lin = read[1].contact;
+    ASSERT_EQ(lin.pairs.size(), 3u);
+    const std::vector<std::string> names{"large", "small"};
+    EXPECT_EQ(sim::resolve_pair(lin, names, 0, 0).friction, 0.3);
+    EXPECT_EQ(sim::resolve_pair(lin, names, 0, 1).friction, 0.5);
+    EXPECT_EQ(sim::resolve_pair(lin, names, 0, -1).friction, 0.2);
+    EXPECT_EQ(sim::resolve_pair(lin, names, 0, -1).rolling_friction, 0.01);
+    EXPECT_EQ(sim::resolve_pair(lin, names, 1, -1).friction, 0.4);
+    EXPECT_EQ(sim::resolve_pair(lin, names, 1, -1).contact_time, 2e-4);
+    EXPECT_EQ(sim::resolve_pair(lin, names, 1, -1).restitution, 0.6);
+    EXPECT_DOUBLE_EQ(read[1].effective_dt(), 2e-6);  // the shortest, 1e-4 s, / 50
 }
 
 }  // namespace

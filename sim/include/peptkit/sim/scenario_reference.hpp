@@ -12,7 +12,7 @@
 namespace peptkit::sim {
 
 // The tables of a scenario file, in the file's order: "drum", "drum.section", "particles",
-// "particles.species", "contact", "run", "output".
+// "particles.species", "contact", "contact.pair", "run", "output".
 std::vector<std::string> scenario_tables();
 // The Markdown table of one of them (a header row, then one row per key, each line ending in a
 // newline). Throws std::invalid_argument for another name.
