@@ -17,7 +17,11 @@
 //
 // The rules across keys, besides the rows' ranges: the species' volume fractions sum to 1 and a
 // count excludes a fraction; a polygon has n >= 3, a star n >= 5 and 2 <= m < n/2; a mesh is
-// the only section and is not periodic; a [[contact.pair]] names known species or "wall", not
+// the only section and is not periodic; the largest bead, d_max = max d (1 + spread) over the
+// species, fits every section (width >= d_max, inradius > d_max / 2: R, R cos(pi/n),
+// R cos(pi m/n) / cos(pi (m-1)/n)) and a periodic drum is at least 2.2 d_max long (the
+// neighbour list's minimum image needs a period of at least 2 (2 r_max + skin), its skin a fifth
+// of r_max: neighbour_list.hpp, dem.hpp); a [[contact.pair]] names known species or "wall", not
 // two walls, each pair once, with a value; the time step: a linear dt at most the shortest
 // contact time / 10, a Hertz scenario a dt > 0; records at least a step apart.
 //
@@ -41,6 +45,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/quoted_text.hpp"
+#include "peptkit/sim/cross_section.hpp"
 #include "scenario_key_tables.hpp"
 
 namespace peptkit::sim {
@@ -48,6 +53,8 @@ namespace detail {
 namespace {
 
 constexpr double kVolumeFractionTolerance = 1e-9;
+// The shortest periodic drum, in largest diameters: 2 (2 r_max + r_max / 5) = 2.2 d_max.
+constexpr double kShortestPeriod = 2.2;
 
 std::string where_of(const std::string& path) {
     return path.empty() ? "scenario" : path;
@@ -145,6 +152,24 @@ void read_plain(const TableReader& top, const std::string& file, const char* tab
 
 // ---- Checking ----
 
+// The largest bead: d_max = d (1 + spread) of the species that has it (the first of equals).
+struct LargestBead {
+    double diameter = 0.0;  // m
+    std::string species;    // its name, quoted
+
+    // "species \"large\": diameter (1 + spread)"
+    std::string origin() const { return "species " + species + ": diameter (1 + spread)"; }
+};
+
+LargestBead largest_bead(const ParticlesSpec& p) {
+    LargestBead b;
+    for (const SpeciesSpec& s : p.species) {
+        const double d = s.diameter * (1.0 + s.spread);
+        if (d > b.diameter) b = {d, quoted_name(s.name)};
+    }
+    return b;
+}
+
 void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
     const SectionSpec& s = sc.drum.sections[i];
     const std::string key = indexed("drum.section", i);
@@ -231,6 +256,46 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
         c.fail("particles.species",
                "the volume fractions sum to " + format_g(fraction_sum, 12) +
                    " (allowed: a sum of 1 within 1e-9, over the species without count)");
+    }
+}
+
+// Every section holds the largest bead, and a periodic drum is long enough for the neighbour
+// list's minimum image.
+void check_bead_fits(const Checker& c, const Scenario& sc) {
+    const LargestBead bead = largest_bead(sc.particles);
+    const double d_max = bead.diameter, r_max = d_max / 2.0;
+    double length = 0.0;
+    for (std::size_t i = 0; i < sc.drum.sections.size(); ++i) {
+        const SectionSpec& s = sc.drum.sections[i];
+        if (s.shape == SectionShape::mesh) return;  // alone, and its own extent
+        const std::string key = indexed("drum.section", i);
+        length += s.width;
+        if (s.width < d_max) {
+            c.fail(key + ".width", format_g(s.width) + " m is below d_max = " + format_g(d_max) +
+                                       " m, the largest bead's diameter (" + bead.origin() +
+                                       ") (allowed: width >= d_max)");
+        }
+        const double inradius = CrossSection::from_spec(s, key).inradius();
+        if (!(inradius > r_max)) {
+            const char* formula = s.shape == SectionShape::circle ? "R"
+                                  : s.shape == SectionShape::polygon
+                                      ? "R cos(pi/n)"
+                                      : "R cos(pi m/n) / cos(pi (m-1)/n)";
+            c.fail(key + ".circumradius",
+                   format_g(s.circumradius) + " m gives the " + std::string(shape_name(s.shape)) +
+                       " an inradius of " + format_g(inradius) + " m, not above r_max = " +
+                       format_g(r_max) + " m, the largest bead's radius (" + bead.origin() +
+                       " / 2) (allowed: an inradius " + formula + " > r_max: the bead fits)");
+        }
+    }
+    if (sc.drum.axial == AxialBoundary::periodic && length < kShortestPeriod * d_max) {
+        c.fail("drum.axial",
+               "\"periodic\" with a drum " + format_g(length) +
+                   " m long (its sections' widths), below 2.2 d_max = " +
+                   format_g(kShortestPeriod * d_max) + " m, d_max = " + format_g(d_max) +
+                   " m the largest bead's diameter (" + bead.origin() +
+                   ") (allowed: a length >= 2.2 d_max: the neighbour list's minimum image needs "
+                   "a period of at least 2 (2 r_max + skin), its skin r_max / 5)");
     }
 }
 
@@ -369,6 +434,7 @@ void validate(const Scenario& s, const std::string& where) {
     }
     for (std::size_t i = 0; i < s.drum.sections.size(); ++i) check_section(c, s, i);
     check_particles(c, s.particles);
+    check_bead_fits(c, s);
     check_contact(c, s);
     check_run(c, s);
     check_output(c, s);

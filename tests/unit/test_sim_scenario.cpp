@@ -905,6 +905,83 @@ TEST(SimScenarioContact, TheTimeStepIsCheckedAgainstTheShortestContactOfEveryPai
     EXPECT_DOUBLE_EQ(p.effective_dt(), 8e-7);
 }
 
+// ---- The largest bead fits the drum (each of these was accepted before) ----
+
+TEST(SimScenarioFits, SectionsNarrowerThanTheLargestBeadAreRefused) {
+    // d_max = 4 mm (the large beads, no spread).
+    expect_refused(replaced(kBase, "width = 0.02", "width = 0.0039"), "fit.toml",
+                   {"", "", "drum.section[0].width",
+                    "0.0039 m is below d_max = 0.004 m, the largest bead's diameter (species "
+                    "\"large\": diameter (1 + spread)) (allowed: width >= d_max)"});
+    EXPECT_NO_THROW(sim::parse_scenario(replaced(kBase, "width = 0.02", "width = 0.004"), "f"));
+    // With a spread: d (1 + spread) = 5 mm.
+    const std::string spread =
+        replaced(kBase, "diameter = 0.004", "diameter = 0.004\nspread = 0.25");
+    expect_refused(replaced(spread, "width = 0.02", "width = 0.0045"), "fit.toml",
+                   {"", "", "drum.section[0].width", "below d_max = 0.005 m"});
+    // The second section, and the largest bead from the species of smaller mean diameter:
+    // 2.5 mm (1 + 0.8) = 4.5 mm.
+    const std::string small =
+        replaced(kBase, "diameter = 0.0025", "diameter = 0.0025\nspread = 0.8");
+    expect_refused(
+        replaced(replaced(small, "width = 0.02", "width = 0.03"), "width = 0.02", "width = 0.0042"),
+        "fit.toml",
+        {"", "", "drum.section[1].width",
+         "0.0042 m is below d_max = 0.0045 m, the largest bead's diameter (species "
+         "\"small\""});
+}
+
+TEST(SimScenarioFits, APeriodicDrumShorterThanTheNeighbourListsMinimumImageIsRefused) {
+    // 2.2 d_max = 8.8 mm; two sections of 4.3 mm, each wider than a bead.
+    const std::string periodic = replaced(kBase, "omega = 0", "omega = 0\naxial = \"periodic\"");
+    const auto widths = [](const std::string& text, const char* w) {
+        return replaced(replaced(text, "width = 0.02", w), "width = 0.02", w);
+    };
+    expect_refused(widths(periodic, "width = 0.0043"), "fit.toml",
+                   {"", "", "drum.axial",
+                    "\"periodic\" with a drum 0.0086 m long (its sections' widths), below 2.2 "
+                    "d_max = 0.0088 m, d_max = 0.004 m the largest bead's diameter (species "
+                    "\"large\""});
+    EXPECT_NO_THROW(sim::parse_scenario(widths(periodic, "width = 0.0045"), "fit.toml"));
+    EXPECT_NO_THROW(sim::parse_scenario(widths(kBase, "width = 0.0043"), "fit.toml"));  // walls
+}
+
+// A bead of radius r_max fits a cross-section when its inradius is above r_max: R for a circle,
+// R cos(pi/n) for a polygon, R cos(pi m/n) / cos(pi (m-1)/n) for a star. Just above and just
+// below the circumradius that gives r_max, for several shapes.
+TEST(SimScenarioFits, TheLargestBeadFitsEveryCrossSection) {
+    struct Shape {
+        const char* lines;
+        double inradius_over_r;
+    };
+    const double pi = std::numbers::pi;
+    const Shape shapes[] = {
+        {"shape = \"circle\"", 1.0},
+        {"shape = \"polygon\"\nn = 3", std::cos(pi / 3.0)},
+        {"shape = \"polygon\"\nn = 5", std::cos(pi / 5.0)},
+        {"shape = \"polygon\"\nn = 6", std::cos(pi / 6.0)},
+        {"shape = \"star\"\nn = 5\nm = 2", (3.0 - std::sqrt(5.0)) / 2.0},  // 1 / phi^2
+        {"shape = \"star\"\nn = 7\nm = 2", std::cos(2.0 * pi / 7.0) / std::cos(pi / 7.0)},
+        {"shape = \"star\"\nn = 7\nm = 3", std::cos(3.0 * pi / 7.0) / std::cos(2.0 * pi / 7.0)},
+        {"shape = \"star\"\nn = 8\nm = 3", std::cos(3.0 * pi / 8.0) / std::cos(2.0 * pi / 8.0)},
+    };
+    const double r_max = 0.002;  // beads of 4 mm
+    for (const Shape& sh : shapes) {
+        SCOPED_TRACE(sh.lines);
+        const auto text = [&](double factor) {
+            char r[40];
+            std::snprintf(r, sizeof r, "%.17g", factor * r_max / sh.inradius_over_r);
+            return std::string("[drum]\n[[drum.section]]\n") + sh.lines + "\ncircumradius = " + r +
+                   "\nwidth = 0.01\n[[particles.species]]\nname = \"large\"\ndiameter = 0.004\n";
+        };
+        EXPECT_NO_THROW(sim::parse_scenario(text(1.001), "fit.toml"));
+        expect_refused(text(0.999), "fit.toml",
+                       {"", "", "drum.section[0].circumradius",
+                        "not above r_max = 0.002 m, the largest bead's radius (species "
+                        "\"large\": diameter (1 + spread) / 2)"});
+    }
+}
+
 // ---- The round trip of the new keys ----
 
 TEST(SimScenarioContact, ToTomlReadsBackHertzPairsAndEveryOptional) {

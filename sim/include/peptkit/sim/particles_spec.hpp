@@ -4,7 +4,8 @@
 //
 // Species s has diameters uniform in d (1 +- spread); without a count it takes the share phi_s
 // (volume_fraction) of the bed's solid volume F V p, so N_s = round(F V p phi_s / V_s) with
-// V_s = pi/6 d^3 (1 + spread^2) (species_counts.hpp).
+// V_s = pi/6 d^3 (1 + spread^2) (species_counts.hpp). The largest bead of a species has the
+// diameter d (1 + spread), which the drum's sections must hold.
 #pragma once
 
 #include <cstdint>

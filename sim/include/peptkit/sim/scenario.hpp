@@ -45,8 +45,8 @@ struct Scenario {
 // ("FILE:LINE:COL: ..."), ParameterError naming the file and the key for an unknown key, a key
 // its section's shape or the contact model does not use, a wrong type or a missing key
 // ("FILE:LINE: KEY: ...") or an impossible value ("FILE: KEY: ...": negative diameter, fill
-// above 1, m >= n/2, zero width, a missing STL file, dt above contact_time / 10, an unknown
-// species in a [[contact.pair]], ...).
+// above 1, m >= n/2, zero width, a missing STL file, dt above contact_time / 10, a section
+// narrower than the largest bead, an unknown species in a [[contact.pair]], ...).
 Scenario read_scenario(const std::string& path);
 // The same from text (path used in messages and to resolve mesh files).
 Scenario parse_scenario(const std::string& text, const std::string& path);
