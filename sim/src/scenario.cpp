@@ -440,6 +440,23 @@ void validate(const Scenario& s, const std::string& where) {
     check_output(c, s);
 }
 
+std::vector<std::string> scenario_warnings(const Scenario& s) {
+    using namespace detail;
+    std::vector<std::string> out;
+    if (s.contact.model == ContactModelKind::linear && s.run.dt > 0.0) {
+        const ShortestContact shortest = shortest_contact(s);
+        const double limit = shortest.time / 20.0;
+        if (s.run.dt > limit) {
+            out.push_back(where_of(s.source_path) + ": run.dt: run.dt = " + format_g(s.run.dt) +
+                          " s is above contact_time/20 = " + format_g(limit) + " s of the pair " +
+                          shortest.pair +
+                          ": contacts are integrated in fewer than 20 steps; t_c/50 is the "
+                          "usual choice");
+        }
+    }
+    return out;
+}
+
 Scenario parse_scenario(const std::string& text, const std::string& path) {
     using namespace detail;
     const std::string where = where_of(path);

@@ -905,6 +905,31 @@ TEST(SimScenarioContact, TheTimeStepIsCheckedAgainstTheShortestContactOfEveryPai
     EXPECT_DOUBLE_EQ(p.effective_dt(), 8e-7);
 }
 
+TEST(SimScenarioWarnings, ATimeStepAboveAShortestContactOver20IsWarnedOf) {
+    const auto warnings = [](const std::string& text) {
+        return sim::scenario_warnings(sim::parse_scenario(text, "w.toml"));
+    };
+    // t_c = 1e-4 s: t_c / 20 = 5e-6 s.
+    EXPECT_TRUE(warnings(kBase).empty());  // dt = 0: t_c / 50
+    EXPECT_TRUE(warnings(replaced(kBase, "dt = 0.0", "dt = 5e-6")).empty());
+    const std::vector<std::string> w = warnings(replaced(kBase, "dt = 0.0", "dt = 6e-6"));
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0],
+              "w.toml: run.dt: run.dt = 6e-06 s is above contact_time/20 = 5e-06 s of the pair "
+              "[\"large\", \"large\"]: contacts are integrated in fewer than 20 steps; t_c/50 is "
+              "the usual choice");
+    // A pair's shorter contact: 3e-5 / 20 = 1.5e-6 s < dt = 2e-6 s < 3e-5 / 10.
+    const std::vector<std::string> p = warnings(
+        replaced(replaced(kBase, "dt = 0.0", "dt = 2e-6"), "[run]",
+                 "[[contact.pair]]\nbetween = [\"small\", \"wall\"]\ncontact_time = 3e-5\n[run]"));
+    ASSERT_EQ(p.size(), 1u);
+    EXPECT_NE(p[0].find("contact_time/20 = 1.5e-06 s of the pair [\"small\", \"wall\"]"),
+              std::string::npos)
+        << p[0];
+    // The rule is the linear model's.
+    EXPECT_TRUE(warnings(replaced(hertz_base(), "dt = 1e-6", "dt = 1e-5")).empty());
+}
+
 // ---- The largest bead fits the drum (each of these was accepted before) ----
 
 TEST(SimScenarioFits, SectionsNarrowerThanTheLargestBeadAreRefused) {

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "peptkit/sim/contact_spec.hpp"
 #include "peptkit/sim/drum_spec.hpp"
@@ -55,5 +56,8 @@ void validate(const Scenario& s, const std::string& where);
 // The scenario as TOML with every default filled in (`sim-tracer run --print`); reading it
 // back gives the same scenario (an unset optional value is written as a comment).
 std::string to_toml(const Scenario& s);
+// What is allowed but likely a mistake, one message each ("FILE: KEY: ..."), for the program
+// to print: a linear time step above the shortest contact time / 20.
+std::vector<std::string> scenario_warnings(const Scenario& s);
 
 }  // namespace peptkit::sim
