@@ -1,10 +1,12 @@
 // Scenario files: TOML (read with toml++) into the Scenario of scenario.hpp, every value checked,
-// and written back with every default filled in. docs/scenarios.md is the reference of the keys,
-// their units (SI), defaults and ranges.
+// and written back with every default filled in. The keys of each table are rows of
+// scenario_key_tables.cpp, which reading, checking, writing and docs/scenarios.md's tables all
+// iterate; this file holds what a row cannot say: the tables' nesting, and the rules across keys.
 //
 // Reading is strict, so that a typing error never silently leaves a default in place:
-//  - a key that is not in the reference, or that the section's shape does not use (m on a
-//    polygon), is an error naming its path, sections and species counted from 0
+//  - a key that is not in the reference, or that the section's shape or the contact model does
+//    not use (m on a polygon, youngs_modulus with model = "linear"), is an error naming its
+//    path, sections, species and pairs counted from 0
 //    ("FILE:LINE: drum.section[2].shapee: unknown key (allowed here: ...)");
 //  - a value of the wrong type likewise ("particles.fill: expected a number, got a string");
 //    an integer is accepted where a number is expected (omega = 0), not the other way round;
@@ -13,20 +15,28 @@
 // Values are then checked by validate(), which names the file and the key
 // ("FILE: KEY: VALUE is out of range (allowed: 0 < fill <= 1)").
 //
+// The rules across keys, besides the rows' ranges: the species' volume fractions sum to 1 and a
+// count excludes a fraction; a polygon has n >= 3, a star n >= 5 and 2 <= m < n/2; a mesh is
+// the only section and is not periodic; the largest bead, d_max = max d (1 + spread) over the
+// species, fits every section (width >= d_max, inradius > d_max / 2: R, R cos(pi/n),
+// R cos(pi m/n) / cos(pi (m-1)/n)) and a periodic drum is at least 2.2 d_max long (the
+// neighbour list's minimum image needs a period of at least 2 (2 r_max + skin), its skin a fifth
+// of r_max: neighbour_list.hpp, dem.hpp); a [[contact.pair]] names known species or "wall", not
+// two walls, each pair once, with a value; the time step: a linear dt at most the shortest
+// contact time / 10, a Hertz scenario a dt > 0; records at least a step apart.
+//
 // to_toml() writes numbers in their shortest exact form (std::to_chars), so reading its output
 // gives back the same scenario.
 #include "peptkit/sim/scenario.hpp"
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
-#include <iterator>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -35,408 +45,135 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/quoted_text.hpp"
+#include "peptkit/sim/cross_section.hpp"
+#include "scenario_key_tables.hpp"
 
 namespace peptkit::sim {
+namespace detail {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kVolumeFractionTolerance = 1e-9;
+// The shortest periodic drum, in largest diameters: 2 (2 r_max + r_max / 5) = 2.2 d_max.
+constexpr double kShortestPeriod = 2.2;
 
 std::string where_of(const std::string& path) {
     return path.empty() ? "scenario" : path;
 }
 
-std::string type_name(toml::node_type t) {
-    switch (t) {
-        case toml::node_type::table:
-            return "a table";
-        case toml::node_type::array:
-            return "an array";
-        case toml::node_type::string:
-            return "a string";
-        case toml::node_type::integer:
-            return "an integer";
-        case toml::node_type::floating_point:
-            return "a number";
-        case toml::node_type::boolean:
-            return "a boolean";
-        case toml::node_type::date:
-            return "a date";
-        case toml::node_type::time:
-            return "a time";
-        case toml::node_type::date_time:
-            return "a date-time";
-        default:
-            return "nothing";
-    }
+std::string indexed(std::string_view table, std::size_t i) {
+    return std::string(table) + "[" + std::to_string(i) + "]";
 }
 
-std::string shape_name(SectionShape s) {
-    switch (s) {
-        case SectionShape::circle:
-            return "circle";
-        case SectionShape::polygon:
-            return "polygon";
-        case SectionShape::star:
-            return "star";
-        case SectionShape::mesh:
-            return "mesh";
-    }
-    return "?";
+std::string quoted_name(const std::string& name) {
+    return "\"" + quoted_text(name) + "\"";
 }
 
-std::string rotation_name(RotationMode r) {
-    return r == RotationMode::walls ? "walls" : "gravity";
+int shape_user(const SectionSpec& s) {
+    return static_cast<int>(s.shape);
 }
-std::string axial_name(AxialBoundary a) {
-    return a == AxialBoundary::periodic ? "periodic" : "walls";
+int model_user(const ContactSpec& c) {
+    return static_cast<int>(c.model);
 }
-
-// The shapes that use a section key ("" for every shape).
-std::string_view shapes_using(std::string_view key) {
-    if (key == "n") return "polygon, star";
-    if (key == "m") return "star";
-    if (key == "angle") return "polygon, star";
-    if (key == "circumradius" || key == "width") return "circle, polygon, star";
-    if (key == "file") return "mesh";
-    return "";
+int no_user(const auto&) {
+    return -1;
 }
-
-bool shape_uses(SectionShape shape, std::string_view key) {
-    const std::string_view users = shapes_using(key);
-    return users.empty() || users.find(shape_name(shape)) != std::string_view::npos;
-}
-
-std::string join(std::initializer_list<std::string_view> words) {
-    std::string out;
-    for (std::string_view w : words) out += (out.empty() ? "" : ", ") + std::string(w);
-    return out;
-}
-
-// A TOML table being read: its keys checked against the allowed ones, its values converted, with
-// messages naming the file, the line and the key's path.
-class TableReader {
-  public:
-    TableReader(const toml::table& table, std::string path, const std::string& file)
-        : table_(table), path_(std::move(path)), file_(file) {}
-
-    std::string path(std::string_view key) const {
-        return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
-    }
-
-    [[noreturn]] void fail(const toml::source_region& at, std::string_view key,
-                           const std::string& what) const {
-        const std::string line = at.begin.line > 0 ? ":" + std::to_string(at.begin.line) : "";
-        throw ParameterError(file_ + line + ": " + path(key) + ": " + what);
-    }
-    // The line of a table's header, none for the top level.
-    [[noreturn]] void missing(std::string_view key, const std::string& allowed) const {
-        fail(path_.empty() ? toml::source_region{} : table_.source(), key,
-             "missing (" + allowed + ")");
-    }
-
-    void allow_only(std::initializer_list<std::string_view> allowed) const {
-        for (auto&& [k, v] : table_) {
-            bool known = false;
-            for (std::string_view a : allowed) known = known || k.str() == a;
-            if (!known) {
-                fail(k.source(), quoted_text(k.str()),
-                     "unknown key (allowed " +
-                         (path_.empty() ? std::string("at the top") : "in " + path_) + ": " +
-                         join(allowed) + ")");
-            }
-        }
-    }
-
-    bool has(std::string_view key) const { return table_.contains(key); }
-    const toml::source_region& where(std::string_view key) const {
-        return table_.get(key)->source();
-    }
-
-    void number(std::string_view key, double& out) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return;
-        if (const auto* f = n->as_floating_point()) {
-            out = f->get();
-        } else if (const auto* i = n->as_integer()) {
-            out = static_cast<double>(i->get());
-        } else {
-            fail(n->source(), key, "expected a number, got " + type_name(n->type()));
-        }
-    }
-
-    template <class Int>
-    void integer(std::string_view key, Int& out) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return;
-        const auto* i = n->as_integer();
-        if (i == nullptr)
-            fail(n->source(), key, "expected an integer, got " + type_name(n->type()));
-        const std::int64_t v = i->get();
-        constexpr auto lo = static_cast<std::int64_t>(std::numeric_limits<Int>::min());
-        constexpr std::int64_t hi = sizeof(Int) < sizeof(std::int64_t)
-                                        ? static_cast<std::int64_t>(std::numeric_limits<Int>::max())
-                                        : std::numeric_limits<std::int64_t>::max();
-        if (v < lo || v > hi) {
-            fail(n->source(), key,
-                 std::to_string(v) + " is out of range (allowed: an integer from " +
-                     std::to_string(lo) + " to " + std::to_string(hi) + ")");
-        }
-        out = static_cast<Int>(v);
-    }
-
-    void text(std::string_view key, std::string& out) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return;
-        const auto* s = n->as_string();
-        if (s == nullptr) fail(n->source(), key, "expected a string, got " + type_name(n->type()));
-        out = s->get();
-    }
-
-    // One of `names` (its index), or -1 if the key is absent.
-    int choice(std::string_view key, std::initializer_list<std::string_view> names,
-               std::string_view what) const {
-        std::string v;
-        if (!has(key)) return -1;
-        text(key, v);
-        int index = 0;
-        for (std::string_view name : names) {
-            if (v == name) return index;
-            ++index;
-        }
-        std::string allowed;
-        for (std::string_view name : names)
-            allowed += (allowed.empty() ? "\"" : ", \"") + std::string(name) + "\"";
-        fail(where(key), key,
-             "\"" + quoted_text(v) + "\" is not " + std::string(what) + " (allowed: " + allowed +
-                 ")");
-    }
-
-    // The sub-table `key`, or nullptr if absent.
-    const toml::table* table(std::string_view key) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return nullptr;
-        const auto* t = n->as_table();
-        if (t == nullptr) fail(n->source(), key, "expected a table, got " + type_name(n->type()));
-        return t;
-    }
-
-    // The array of tables `key` ([[key]] in the file), or nullptr if absent.
-    const toml::array* table_array(std::string_view key) const {
-        const toml::node* n = table_.get(key);
-        if (n == nullptr) return nullptr;
-        const auto* a = n->as_array();
-        if (a == nullptr || !a->is_array_of_tables()) {
-            fail(n->source(), key,
-                 "expected an array of tables ([[" + path(key) + "]]), got " +
-                     (a != nullptr && !a->empty() ? std::string("an array of values")
-                                                  : type_name(n->type())));
-        }
-        return a;
-    }
-
-  private:
-    const toml::table& table_;
-    std::string path_;
-    const std::string& file_;
-};
 
 // The folder that relative mesh paths are resolved against: the scenario's own.
-std::filesystem::path scenario_folder(const std::string& path) {
-    return std::filesystem::path(path).parent_path();
-}
-
 std::filesystem::path resolve_mesh(const std::string& scenario_path, const std::string& file) {
     std::filesystem::path p(file);
-    if (p.is_relative()) p = scenario_folder(scenario_path) / p;
+    if (p.is_relative()) p = std::filesystem::path(scenario_path).parent_path() / p;
     return std::filesystem::absolute(p).lexically_normal();
 }
 
-void read_section(const toml::table& t, const std::string& path, const std::string& file,
-                  const std::string& scenario_path, SectionSpec& s) {
-    TableReader r(t, path, file);
-    r.allow_only({"shape", "n", "m", "circumradius", "angle", "width", "file"});
-    const int shape = r.choice("shape", {"circle", "polygon", "star", "mesh"}, "a shape");
-    if (shape >= 0) s.shape = static_cast<SectionShape>(shape);
-    for (auto&& [k, v] : t) {
-        if (!shape_uses(s.shape, k.str())) {
-            r.fail(k.source(), k.str(),
-                   "not used by a " + shape_name(s.shape) +
-                       " (used by: " + std::string(shapes_using(k.str())) + ")");
-        }
-    }
-    r.integer("n", s.n);
-    r.integer("m", s.m);
-    r.number("circumradius", s.circumradius);
-    r.number("angle", s.angle);
-    r.number("width", s.width);
-    r.text("file", s.file);
-    if (s.shape == SectionShape::mesh) {
-        if (!r.has("file")) r.missing("file", "a mesh section needs the STL file, in metres");
-        s.file = resolve_mesh(scenario_path, s.file).string();
-        return;
-    }
-    if (s.shape != SectionShape::circle && !r.has("n"))
-        r.missing("n", "the number of vertices of the " + shape_name(s.shape));
-    if (s.shape == SectionShape::star && !r.has("m"))
-        r.missing("m", "a star {n/m} connects every m-th of its n points");
-    if (!r.has("circumradius")) r.missing("circumradius", "m, from the centre to a vertex");
-    if (!r.has("width")) r.missing("width", "m, the axial length of the section");
+std::vector<std::string> species_names(const Scenario& s) {
+    std::vector<std::string> names;
+    for (const SpeciesSpec& sp : s.particles.species) names.push_back(sp.name);
+    return names;
 }
+
+// ---- Reading ----
 
 void read_drum(const TableReader& top, const std::string& file, const std::string& scenario_path,
                DrumSpec& d) {
-    const toml::table* t = top.table("drum");
+    const toml::table* t = top.sub_table("drum");
     if (t == nullptr) top.missing("drum", "a [drum] table with one or more [[drum.section]]");
-    TableReader r(*t, "drum", file);
-    r.allow_only({"omega", "gravity", "rotation", "axial", "section"});
-    r.number("omega", d.omega);
-    r.number("gravity", d.gravity);
-    const int rotation = r.choice("rotation", {"gravity", "walls"}, "a rotation mode");
-    if (rotation >= 0) d.rotation = static_cast<RotationMode>(rotation);
-    const int axial = r.choice("axial", {"walls", "periodic"}, "an axial boundary");
-    if (axial >= 0) d.axial = static_cast<AxialBoundary>(axial);
+    const TableReader r(*t, "drum", file);
+    read_keys(r, drum_schema(), d, no_user<DrumSpec>);
     const toml::array* sections = r.table_array("section");
-    if (sections == nullptr) r.missing("section", "one or more [[drum.section]] tables");
     for (std::size_t i = 0; i < sections->size(); ++i) {
         SectionSpec s;
-        read_section(*sections->get(i)->as_table(), "drum.section[" + std::to_string(i) + "]", file,
-                     scenario_path, s);
+        const TableReader sr(*sections->get(i)->as_table(), indexed("drum.section", i), file);
+        read_keys(sr, section_schema(), s, shape_user);
+        if (s.shape == SectionShape::mesh) s.file = resolve_mesh(scenario_path, s.file).string();
         d.sections.push_back(s);
     }
 }
 
 void read_particles(const TableReader& top, const std::string& file, ParticlesSpec& p) {
-    const toml::table* t = top.table("particles");
+    const toml::table* t = top.sub_table("particles");
     if (t == nullptr) top.missing("particles", "a [particles] table with [[particles.species]]");
-    TableReader r(*t, "particles", file);
-    r.allow_only({"fill", "packing", "density", "species"});
-    r.number("fill", p.fill);
-    r.number("packing", p.packing);
-    r.number("density", p.density);
+    const TableReader r(*t, "particles", file);
+    read_keys(r, particles_schema(), p, no_user<ParticlesSpec>);
     const toml::array* species = r.table_array("species");
-    if (species == nullptr) r.missing("species", "one or more [[particles.species]] tables");
     for (std::size_t i = 0; i < species->size(); ++i) {
-        const std::string path = "particles.species[" + std::to_string(i) + "]";
-        TableReader sr(*species->get(i)->as_table(), path, file);
-        sr.allow_only({"name", "diameter", "spread", "volume_fraction", "tracers", "count"});
         SpeciesSpec s;
-        sr.text("name", s.name);
-        sr.number("diameter", s.diameter);
-        sr.number("spread", s.spread);
-        sr.number("volume_fraction", s.volume_fraction);
-        sr.integer("tracers", s.tracers);
-        if (sr.has("count")) {
-            std::int64_t count = 0;
-            sr.integer("count", count);
-            s.count = count;
-            if (sr.has("volume_fraction")) {
-                sr.fail(sr.where("volume_fraction"), "volume_fraction",
-                        "not used with count (allowed: one of count and volume_fraction)");
-            }
+        const TableReader sr(*species->get(i)->as_table(), indexed("particles.species", i), file);
+        read_keys(sr, species_schema(), s, no_user<SpeciesSpec>);
+        if (sr.has("count") && sr.has("volume_fraction")) {
+            sr.fail(sr.where("volume_fraction"), "volume_fraction",
+                    "not used with count (allowed: one of count and volume_fraction)");
         }
-        if (!sr.has("name")) sr.missing("name", "every species needs a name");
-        if (!sr.has("diameter")) sr.missing("diameter", "m, the mean diameter");
         p.species.push_back(s);
     }
 }
 
 void read_contact(const TableReader& top, const std::string& file, ContactSpec& c) {
-    const toml::table* t = top.table("contact");
+    const toml::table* t = top.sub_table("contact");
     if (t == nullptr) return;
-    TableReader r(*t, "contact", file);
-    r.allow_only({"contact_time", "restitution", "friction", "rolling_friction", "wall_friction"});
-    r.number("contact_time", c.contact_time);
-    r.number("restitution", c.restitution);
-    r.number("friction", c.friction);
-    r.number("rolling_friction", c.rolling_friction);
-    r.number("wall_friction", c.wall_friction);
+    const TableReader r(*t, "contact", file);
+    read_keys(r, contact_schema(), c, model_user);
+    const toml::array* pairs = r.table_array("pair");
+    if (pairs == nullptr) return;
+    for (std::size_t i = 0; i < pairs->size(); ++i) {
+        PairContactSpec p;
+        const TableReader pr(*pairs->get(i)->as_table(), indexed("contact.pair", i), file);
+        read_keys(pr, pair_schema(), p, [&](const PairContactSpec&) { return model_user(c); });
+        c.pairs.push_back(p);
+    }
 }
 
-void read_run(const TableReader& top, const std::string& file, RunSpec& run) {
-    const toml::table* t = top.table("run");
+template <class S>
+void read_plain(const TableReader& top, const std::string& file, const char* table,
+                const Schema<S>& schema, S& out) {
+    const toml::table* t = top.sub_table(table);
     if (t == nullptr) return;
-    TableReader r(*t, "run", file);
-    r.allow_only({"settle", "duration", "dt", "seed"});
-    r.number("settle", run.settle);
-    r.number("duration", run.duration);
-    r.number("dt", run.dt);
-    r.integer("seed", run.seed);
+    read_keys(TableReader(*t, table, file), schema, out, no_user<S>);
 }
 
-void read_output(const TableReader& top, const std::string& file, OutputSpec& o) {
-    const toml::table* t = top.table("output");
-    if (t == nullptr) return;
-    TableReader r(*t, "output", file);
-    r.allow_only({"tracer_interval", "snapshot_interval", "observable_interval"});
-    r.number("tracer_interval", o.tracer_interval);
-    r.number("snapshot_interval", o.snapshot_interval);
-    r.number("observable_interval", o.observable_interval);
-}
+// ---- Checking ----
 
-// Checks of values, each naming the file and the key.
-class Checker {
-  public:
-    explicit Checker(std::string where) : where_(std::move(where)) {}
+// The largest bead: d_max = d (1 + spread) of the species that has it (the first of equals).
+struct LargestBead {
+    double diameter = 0.0;  // m
+    std::string species;    // its name, quoted
 
-    [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw ParameterError(where_ + ": " + key + ": " + what);
-    }
-
-    // lo (<= or <) name (<= or <) hi, an infinite bound meaning none; `name` is the last part of
-    // the key.
-    void range(const std::string& key, double v, const std::string& unit, double lo, bool lo_incl,
-               double hi, bool hi_incl, const std::string& note = "") const {
-        const bool ok = (lo_incl ? v >= lo : v > lo) && (hi_incl ? v <= hi : v < hi);
-        if (ok && std::isfinite(v)) return;
-        const std::string name = key.substr(key.rfind('.') + 1);
-        const std::string u = unit.empty() ? "" : " " + unit;
-        std::string allowed;
-        if (std::isinf(lo) && std::isinf(hi)) {
-            allowed = "a finite number";
-        } else if (std::isinf(hi)) {
-            allowed = name + (lo_incl ? " >= " : " > ") + format_g(lo) + u;
-        } else if (std::isinf(lo)) {
-            allowed = name + (hi_incl ? " <= " : " < ") + format_g(hi) + u;
-        } else {
-            allowed = format_g(lo) + (lo_incl ? " <= " : " < ") + name +
-                      (hi_incl ? " <= " : " < ") + format_g(hi) + u;
-        }
-        fail(key, format_g(v) + u + " is out of range (allowed: " + allowed +
-                      (note.empty() ? "" : ", " + note) + ")");
-    }
-    void finite(const std::string& key, double v, const std::string& unit) const {
-        range(key, v, unit, -kInf, false, kInf, false);
-    }
-    void positive(const std::string& key, double v, const std::string& unit,
-                  const std::string& note = "") const {
-        range(key, v, unit, 0.0, false, kInf, false, note);
-    }
-    void non_negative(const std::string& key, double v, const std::string& unit,
-                      const std::string& note = "") const {
-        range(key, v, unit, 0.0, true, kInf, false, note);
-    }
-
-  private:
-    std::string where_;
+    // "species \"large\": diameter (1 + spread)"
+    std::string origin() const { return "species " + species + ": diameter (1 + spread)"; }
 };
+
+LargestBead largest_bead(const ParticlesSpec& p) {
+    LargestBead b;
+    for (const SpeciesSpec& s : p.species) {
+        const double d = s.diameter * (1.0 + s.spread);
+        if (d > b.diameter) b = {d, quoted_name(s.name)};
+    }
+    return b;
+}
 
 void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
     const SectionSpec& s = sc.drum.sections[i];
-    const std::string key = "drum.section[" + std::to_string(i) + "]";
-    const std::string shape = shape_name(s.shape);
-    const auto unused = [&](const char* k, bool set) {
-        if (set) {
-            c.fail(key + "." + k,
-                   "not used by a " + shape + " (used by: " + std::string(shapes_using(k)) + ")");
-        }
-    };
-    unused("n", !shape_uses(s.shape, "n") && s.n != 0);
-    unused("m", !shape_uses(s.shape, "m") && s.m != 0);
-    unused("angle", !shape_uses(s.shape, "angle") && s.angle != 0.0);
-    unused("circumradius", !shape_uses(s.shape, "circumradius") && s.circumradius != 0.0);
-    unused("width", !shape_uses(s.shape, "width") && s.width != 0.0);
-    unused("file", !shape_uses(s.shape, "file") && !s.file.empty());
+    const std::string key = indexed("drum.section", i);
+    check_keys(c, key, section_schema(), s, shape_user(s));
     if (s.shape == SectionShape::mesh) {
         if (s.file.empty()) {
             c.fail(key + ".file",
@@ -476,16 +213,10 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
                                    " (allowed: 2 <= m < n/2; {5/2} is the pentagram)");
         }
     }
-    c.positive(key + ".circumradius", s.circumradius, "m");
-    c.finite(key + ".angle", s.angle, "rad");
-    c.positive(key + ".width", s.width, "m");
 }
 
 void check_particles(const Checker& c, const ParticlesSpec& p) {
-    c.range("particles.fill", p.fill, "", 0.0, false, 1.0, true, "a fraction of the drum volume");
-    c.range("particles.packing", p.packing, "", 0.0, false, max_packing, true,
-            "a solid fraction, at most about the densest packing of spheres");
-    c.positive("particles.density", p.density, "kg/m^3");
+    check_keys(c, "particles", particles_schema(), p, -1);
     if (p.species.empty()) {
         c.fail("particles.species", "no species (allowed: one or more [[particles.species]])");
     }
@@ -494,25 +225,19 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
     bool any_fraction = false;
     for (std::size_t i = 0; i < p.species.size(); ++i) {
         const SpeciesSpec& s = p.species[i];
-        const std::string key = "particles.species[" + std::to_string(i) + "]";
+        const std::string key = indexed("particles.species", i);
+        check_keys(c, key, species_schema(), s, -1);
         if (s.name.empty()) c.fail(key + ".name", "empty (allowed: a non-empty name)");
+        if (s.name == wall_name) {
+            c.fail(key + ".name",
+                   "\"wall\" names the walls in [[contact.pair]] (allowed: another name)");
+        }
         if (!names.insert(s.name).second) {
-            c.fail(key + ".name", "\"" + quoted_text(s.name) +
-                                      "\" is already the name of another species (allowed: "
+            c.fail(key + ".name", quoted_name(s.name) +
+                                      " is already the name of another species (allowed: "
                                       "a name of its own)");
         }
-        c.positive(key + ".diameter", s.diameter, "m");
-        c.range(key + ".spread", s.spread, "", 0.0, true, 1.0, false,
-                "diameters uniform in d (1 +- spread)");
-        if (s.tracers < 0) {
-            c.fail(key + ".tracers",
-                   std::to_string(s.tracers) + " is out of range (allowed: tracers >= 0)");
-        }
         if (s.count) {
-            if (*s.count < 1) {
-                c.fail(key + ".count",
-                       std::to_string(*s.count) + " is out of range (allowed: count >= 1)");
-            }
             if (s.tracers > *s.count) {
                 c.fail(key + ".tracers",
                        std::to_string(s.tracers) + " is more than the " + std::to_string(*s.count) +
@@ -523,8 +248,6 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
                        "not used with count (allowed: one of count and volume_fraction)");
             }
         } else {
-            c.range(key + ".volume_fraction", s.volume_fraction, "", 0.0, false, 1.0, true,
-                    "a share of the solid volume");
             fraction_sum += s.volume_fraction;
             any_fraction = true;
         }
@@ -536,117 +259,206 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
     }
 }
 
-// TOML text of a number that reads back as the same double (and as a float, not an integer).
-std::string toml_number(double v) {
-    std::string s;
-    append_number(s, v);
-    if (s.find_first_of(".en") == std::string::npos) s += ".0";
-    return s;
-}
-
-// A TOML basic string.
-std::string toml_string(std::string_view text) {
-    std::string out = "\"";
-    for (unsigned char ch : text) {
-        switch (ch) {
-            case '"':
-                out += "\\\"";
-                break;
-            case '\\':
-                out += "\\\\";
-                break;
-            case '\n':
-                out += "\\n";
-                break;
-            case '\t':
-                out += "\\t";
-                break;
-            case '\r':
-                out += "\\r";
-                break;
-            default:
-                if (ch < 0x20 || ch == 0x7f) {
-                    char buf[8];
-                    std::snprintf(buf, sizeof buf, "\\u%04X", ch);
-                    out += buf;
-                } else {
-                    out.push_back(static_cast<char>(ch));
-                }
+// Every section holds the largest bead, and a periodic drum is long enough for the neighbour
+// list's minimum image.
+void check_bead_fits(const Checker& c, const Scenario& sc) {
+    const LargestBead bead = largest_bead(sc.particles);
+    const double d_max = bead.diameter, r_max = d_max / 2.0;
+    double length = 0.0;
+    for (std::size_t i = 0; i < sc.drum.sections.size(); ++i) {
+        const SectionSpec& s = sc.drum.sections[i];
+        if (s.shape == SectionShape::mesh) return;  // alone, and its own extent
+        const std::string key = indexed("drum.section", i);
+        length += s.width;
+        if (s.width < d_max) {
+            c.fail(key + ".width", format_g(s.width) + " m is below d_max = " + format_g(d_max) +
+                                       " m, the largest bead's diameter (" + bead.origin() +
+                                       ") (allowed: width >= d_max)");
+        }
+        const double inradius = CrossSection::from_spec(s, key).inradius();
+        if (!(inradius > r_max)) {
+            const char* formula = s.shape == SectionShape::circle ? "R"
+                                  : s.shape == SectionShape::polygon
+                                      ? "R cos(pi/n)"
+                                      : "R cos(pi m/n) / cos(pi (m-1)/n)";
+            c.fail(key + ".circumradius",
+                   format_g(s.circumradius) + " m gives the " + std::string(shape_name(s.shape)) +
+                       " an inradius of " + format_g(inradius) + " m, not above r_max = " +
+                       format_g(r_max) + " m, the largest bead's radius (" + bead.origin() +
+                       " / 2) (allowed: an inradius " + formula + " > r_max: the bead fits)");
         }
     }
-    return out + "\"";
+    if (sc.drum.axial == AxialBoundary::periodic && length < kShortestPeriod * d_max) {
+        c.fail("drum.axial",
+               "\"periodic\" with a drum " + format_g(length) +
+                   " m long (its sections' widths), below 2.2 d_max = " +
+                   format_g(kShortestPeriod * d_max) + " m, d_max = " + format_g(d_max) +
+                   " m the largest bead's diameter (" + bead.origin() +
+                   ") (allowed: a length >= 2.2 d_max: the neighbour list's minimum image needs "
+                   "a period of at least 2 (2 r_max + skin), its skin r_max / 5)");
+    }
 }
 
-// Lines "key = value   # comment", the comments aligned.
-class TomlText {
-  public:
-    void header(const std::string& line) { out_ += "\n" + line + "\n"; }
-    void entry(const std::string& key, const std::string& value, const std::string& comment) {
-        std::string line = key + " = " + value;
-        if (!comment.empty()) {
-            if (line.size() < kCommentColumn) line.resize(kCommentColumn, ' ');
-            line += (line.back() == ' ' ? "# " : " # ") + comment;
-        }
-        out_ += line + "\n";
-    }
-    void comment(const std::string& text) { out_ += "# " + text + "\n"; }
-    std::string str() const { return out_; }
+// ["large", "wall"]
+std::string pair_text(const std::string& a, const std::string& b) {
+    return "[" + quoted_name(a) + ", " + quoted_name(b) + "]";
+}
 
-  private:
-    static constexpr std::size_t kCommentColumn = 29;
-    std::string out_;
+void check_contact(const Checker& c, const Scenario& sc) {
+    const ContactSpec& contact = sc.contact;
+    const int model = model_user(contact);
+    check_keys(c, "contact", contact_schema(), contact, model);
+    const std::vector<std::string> names = species_names(sc);
+    std::string known;
+    for (const std::string& n : names) known += quoted_name(n) + ", ";
+    known += "or \"wall\"";
+    const auto is_known = [&](const std::string& n) {
+        return n == wall_name || std::find(names.begin(), names.end(), n) != names.end();
+    };
+    std::string values;  // the keys a pair can set under this model
+    for (const Key<PairContactSpec>& k : pair_schema().keys) {
+        if (k.name != "between" && uses(k, model)) {
+            values += (values.empty() ? "" : ", ") + std::string(k.name);
+        }
+    }
+    for (std::size_t i = 0; i < contact.pairs.size(); ++i) {
+        const PairContactSpec& p = contact.pairs[i];
+        const std::string key = indexed("contact.pair", i);
+        for (const std::string* n : {&p.first, &p.second}) {
+            if (!is_known(*n)) {
+                c.fail(key + ".between",
+                       quoted_name(*n) + " is not a species (allowed: " + known + ")");
+            }
+        }
+        if (p.first == wall_name && p.second == wall_name) {
+            c.fail(key + ".between", pair_text(p.first, p.second) +
+                                         " is not a pair of beads or of a bead and the walls "
+                                         "(allowed: two species, or a species and \"wall\")");
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            const PairContactSpec& q = contact.pairs[j];
+            if ((q.first == p.first && q.second == p.second) ||
+                (q.first == p.second && q.second == p.first)) {
+                c.fail(key + ".between", pair_text(p.first, p.second) + " is already " +
+                                             indexed("contact.pair", j) +
+                                             " (allowed: one [[contact.pair]] per pair, in "
+                                             "either order)");
+            }
+        }
+        check_keys(c, key, pair_schema(), p, model);
+        if (!p.contact_time && !p.restitution && !p.friction && !p.rolling_friction) {
+            c.fail(key, "no value (allowed: one or more of " + values + ")");
+        }
+    }
+}
+
+// The shortest contact time of the linear model over every pair of species and of a species
+// and the walls, and the pair that has it (the first of equals).
+struct ShortestContact {
+    double time = std::numeric_limits<double>::infinity();  // s
+    std::string pair;                                       // ["large", "wall"]
 };
 
-}  // namespace
-
-void validate(const Scenario& s, const std::string& where) {
-    const Checker c(where_of(where));
-    c.finite("drum.omega", s.drum.omega, "rad/s");
-    c.finite("drum.gravity", s.drum.gravity, "m/s^2");
-    if (s.drum.sections.empty()) {
-        c.fail("drum.section", "no section (allowed: one or more [[drum.section]])");
+ShortestContact shortest_contact(const Scenario& sc) {
+    const std::vector<std::string> names = species_names(sc);
+    ShortestContact best;
+    const int n = static_cast<int>(names.size());
+    for (int a = 0; a < n; ++a) {
+        for (int b = a; b <= n; ++b) {
+            const int partner = b < n ? b : -1;  // the walls last
+            const double t = resolve_pair(sc.contact, names, a, partner).contact_time;
+            if (t < best.time) {
+                best = {t, pair_text(names[static_cast<std::size_t>(a)],
+                                     partner < 0 ? std::string(wall_name)
+                                                 : names[static_cast<std::size_t>(b)])};
+            }
+        }
     }
-    for (std::size_t i = 0; i < s.drum.sections.size(); ++i) check_section(c, s, i);
-    check_particles(c, s.particles);
+    if (n == 0) best = {sc.contact.contact_time, "of beads"};
+    return best;
+}
 
-    c.positive("contact.contact_time", s.contact.contact_time, "s");
-    c.range("contact.restitution", s.contact.restitution, "", 0.0, false, 1.0, true);
-    c.non_negative("contact.friction", s.contact.friction, "");
-    c.non_negative("contact.rolling_friction", s.contact.rolling_friction, "");
-    c.non_negative("contact.wall_friction", s.contact.wall_friction, "");
-
-    c.non_negative("run.settle", s.run.settle, "s");
-    c.positive("run.duration", s.run.duration, "s");
-    c.non_negative("run.dt", s.run.dt, "s", "0 chooses contact_time/50");
-    const double max_dt = s.contact.contact_time / 10.0;
-    if (s.run.dt > max_dt) {
-        c.fail("run.dt", "run.dt = " + format_g(s.run.dt) +
-                             " s is above contact_time/10 = " + format_g(max_dt) +
-                             " s: the contact would be integrated in fewer than 10 steps");
-    }
+void check_run(const Checker& c, const Scenario& s) {
+    check_keys(c, "run", run_schema(), s.run, -1);
     if (s.run.seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
         c.fail("run.seed", std::to_string(s.run.seed) +
                                " is out of range (allowed: 0 <= seed <= 2^63 - 1, a TOML integer)");
     }
-
-    const double dt = s.effective_dt();
-    const auto interval = [&](const char* key, double v, bool zero_allowed) {
-        if (zero_allowed) {
-            c.non_negative(key, v, "s", "0: none");
-        } else {
-            c.positive(key, v, "s");
+    if (s.contact.model == ContactModelKind::hertz) {
+        if (s.run.dt == 0.0) {
+            c.fail("run.dt",
+                   "give run.dt: with model = \"hertz\" the contact time depends on the impact "
+                   "speed (allowed: dt > 0 s; dt = 0, the shortest contact_time/50, is the linear "
+                   "model's rule)");
         }
+        return;
+    }
+    const ShortestContact shortest = shortest_contact(s);
+    const double max_dt = shortest.time / 10.0;
+    if (s.run.dt > max_dt) {
+        c.fail("run.dt", "run.dt = " + format_g(s.run.dt) + " s is above contact_time/10 = " +
+                             format_g(max_dt) + " s of the pair " + shortest.pair +
+                             ": the contact would be integrated in fewer than 10 steps");
+    }
+}
+
+void check_output(const Checker& c, const Scenario& s) {
+    check_keys(c, "output", output_schema(), s.output, -1);
+    const double dt = s.effective_dt();
+    const auto interval = [&](const char* key, double v) {
         if (v > 0.0 && v < dt) {
             c.fail(key, format_g(v) + " s is below the time step dt = " + format_g(dt) +
                             " s (allowed: at least one step between records)");
         }
     };
-    interval("output.tracer_interval", s.output.tracer_interval, false);
-    interval("output.snapshot_interval", s.output.snapshot_interval, true);
-    interval("output.observable_interval", s.output.observable_interval, false);
+    interval("output.tracer_interval", s.output.tracer_interval);
+    interval("output.snapshot_interval", s.output.snapshot_interval);
+    interval("output.observable_interval", s.output.observable_interval);
+}
+
+}  // namespace
+}  // namespace detail
+
+double Scenario::effective_dt() const {
+    if (run.dt > 0.0) return run.dt;
+    if (contact.model != ContactModelKind::linear) return 0.0;
+    return detail::shortest_contact(*this).time / 50.0;
+}
+
+void validate(const Scenario& s, const std::string& where) {
+    using namespace detail;
+    const Checker c(where_of(where));
+    check_keys(c, "drum", drum_schema(), s.drum, -1);
+    if (s.drum.sections.empty()) {
+        c.fail("drum.section", "no section (allowed: one or more [[drum.section]])");
+    }
+    for (std::size_t i = 0; i < s.drum.sections.size(); ++i) check_section(c, s, i);
+    check_particles(c, s.particles);
+    check_bead_fits(c, s);
+    check_contact(c, s);
+    check_run(c, s);
+    check_output(c, s);
+}
+
+std::vector<std::string> scenario_warnings(const Scenario& s) {
+    using namespace detail;
+    std::vector<std::string> out;
+    if (s.contact.model == ContactModelKind::linear && s.run.dt > 0.0) {
+        const ShortestContact shortest = shortest_contact(s);
+        const double limit = shortest.time / 20.0;
+        if (s.run.dt > limit) {
+            out.push_back(where_of(s.source_path) + ": run.dt: run.dt = " + format_g(s.run.dt) +
+                          " s is above contact_time/20 = " + format_g(limit) + " s of the pair " +
+                          shortest.pair +
+                          ": contacts are integrated in fewer than 20 steps; t_c/50 is the "
+                          "usual choice");
+        }
+    }
+    return out;
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& path) {
+    using namespace detail;
     const std::string where = where_of(path);
     toml::table root;
     try {
@@ -660,12 +472,13 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     s.source_path = path;
     s.source_text = text;
     const TableReader top(root, "", where);
-    top.allow_only({"drum", "particles", "contact", "run", "output"});
+    static constexpr std::string_view tables[] = {"drum", "particles", "contact", "run", "output"};
+    top.allow_only(tables);
     read_drum(top, where, path, s.drum);
     read_particles(top, where, s.particles);
     read_contact(top, where, s.contact);
-    read_run(top, where, s.run);
-    read_output(top, where, s.output);
+    read_plain(top, where, "run", run_schema(), s.run);
+    read_plain(top, where, "output", output_schema(), s.output);
     validate(s, where);
     return s;
 }
@@ -685,72 +498,40 @@ Scenario read_scenario(const std::string& path) {
 }
 
 std::string to_toml(const Scenario& s) {
+    using namespace detail;
     TomlText t;
     t.comment("A sim-tracer scenario with every key given (docs/scenarios.md); SI units.");
     if (!s.source_path.empty()) t.comment("Read from " + quoted_text(s.source_path, 200) + ".");
 
     t.header("[drum]");
-    t.entry("omega", toml_number(s.drum.omega), "rad/s, rotation rate about +z (0: none)");
-    t.entry("gravity", toml_number(s.drum.gravity), "m/s^2, along -y at time 0");
-    t.entry("rotation", toml_string(rotation_name(s.drum.rotation)),
-            "\"gravity\": gravity turns in the drum frame; \"walls\": the walls turn");
-    t.entry("axial", toml_string(axial_name(s.drum.axial)),
-            "\"walls\": solid end walls; \"periodic\": periodic along z");
+    write_keys(t, drum_schema(), s.drum, -1);
     for (const SectionSpec& sec : s.drum.sections) {
         t.header("[[drum.section]]");
-        t.entry("shape", toml_string(shape_name(sec.shape)),
-                "\"circle\" | \"polygon\" | \"star\" | \"mesh\"");
-        if (sec.shape == SectionShape::mesh) {
-            t.entry("file", toml_string(sec.file), "triangle mesh (STL) in metres");
-            continue;
-        }
-        if (sec.shape != SectionShape::circle)
-            t.entry("n", std::to_string(sec.n), "vertices (points)");
-        if (sec.shape == SectionShape::star)
-            t.entry("m", std::to_string(sec.m), "connect every m-th point");
-        t.entry("circumradius", toml_number(sec.circumradius), "m, centre to vertex");
-        if (sec.shape != SectionShape::circle)
-            t.entry("angle", toml_number(sec.angle), "rad, first vertex from +y");
-        t.entry("width", toml_number(sec.width), "m, axial length");
+        write_keys(t, section_schema(), sec, shape_user(sec));
     }
 
     t.header("[particles]");
-    t.entry("fill", toml_number(s.particles.fill), "fraction of the drum volume filled by the bed");
-    t.entry("packing", toml_number(s.particles.packing), "solid fraction of the bed");
-    t.entry("density", toml_number(s.particles.density), "kg/m^3");
+    write_keys(t, particles_schema(), s.particles, -1);
     for (const SpeciesSpec& sp : s.particles.species) {
         t.header("[[particles.species]]");
-        t.entry("name", toml_string(sp.name), "");
-        t.entry("diameter", toml_number(sp.diameter), "m, mean diameter");
-        t.entry("spread", toml_number(sp.spread), "diameters uniform in d (1 +- spread)");
-        if (sp.count) {
-            t.entry("count", std::to_string(*sp.count), "particles, instead of a volume fraction");
-        } else {
-            t.entry("volume_fraction", toml_number(sp.volume_fraction),
-                    "share of the solid volume");
-        }
-        t.entry("tracers", std::to_string(sp.tracers), "particles recorded as tracers");
+        // With a count the volume fraction is not used.
+        write_keys(t, species_schema(), sp, -1, [&](const Key<SpeciesSpec>& k) {
+            return sp.count.has_value() && k.name == "volume_fraction";
+        });
     }
 
+    const int model = model_user(s.contact);
     t.header("[contact]");
-    t.entry("contact_time", toml_number(s.contact.contact_time), "s");
-    t.entry("restitution", toml_number(s.contact.restitution), "normal coefficient of restitution");
-    t.entry("friction", toml_number(s.contact.friction), "sliding, particle-particle");
-    t.entry("rolling_friction", toml_number(s.contact.rolling_friction), "");
-    t.entry("wall_friction", toml_number(s.contact.wall_friction), "sliding, particle-wall");
+    write_keys(t, contact_schema(), s.contact, model);
+    for (const PairContactSpec& p : s.contact.pairs) {
+        t.header("[[contact.pair]]");
+        write_keys(t, pair_schema(), p, model);
+    }
 
     t.header("[run]");
-    t.entry("settle", toml_number(s.run.settle), "s of settling before rotation (not recorded)");
-    t.entry("duration", toml_number(s.run.duration), "s recorded after settling");
-    t.entry("dt", toml_number(s.run.dt), "s, time step (0: contact_time/50)");
-    t.entry("seed", std::to_string(s.run.seed), "");
-
+    write_keys(t, run_schema(), s.run, -1);
     t.header("[output]");
-    t.entry("tracer_interval", toml_number(s.output.tracer_interval), "s between tracer records");
-    t.entry("snapshot_interval", toml_number(s.output.snapshot_interval),
-            "s between all-particle snapshots (0: none)");
-    t.entry("observable_interval", toml_number(s.output.observable_interval),
-            "s between observable records");
+    write_keys(t, output_schema(), s.output, -1);
     return t.str();
 }
 
