@@ -15,6 +15,7 @@
 #include "peptkit/sim/checkpoint.hpp"
 #include "peptkit/sim/run.hpp"
 #include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/scenario_reference.hpp"
 
 namespace peptkit::sim_tracer {
 
@@ -44,6 +45,9 @@ CLI::App* add_run_command(CLI::App& app, RunCommand& c) {
                     "as an uninterrupted run)")
         ->check(CLI::ExistingFile);
     run->add_flag("--print", c.print, "print the scenario with every default filled in, and exit");
+    run->add_flag("--keys", c.keys,
+                  "print the reference of every scenario key (Markdown tables: type, unit, "
+                  "default, allowed values, meaning; docs/scenarios.md), and exit");
     app::add_threads_option(*run, c.threads,
                             "threads (0: all cores); the result is the same on any number");
     run->add_flag("-q,--quiet", c.quiet, "no progress or summary on stderr");
@@ -61,6 +65,10 @@ CLI::App* add_run_command(CLI::App& app, RunCommand& c) {
 }
 
 void run_run(RunCommand& c) {
+    if (c.keys) {
+        std::fputs(sim::scenario_key_tables_markdown().c_str(), stdout);
+        return;
+    }
     if (c.scenario.empty() && c.resume.empty()) {
         throw app::UsageError("sim-tracer run needs a SCENARIO file (or --resume CHECKPOINT)");
     }

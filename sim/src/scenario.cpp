@@ -429,6 +429,11 @@ void validate(const Scenario& s, const std::string& where) {
     using namespace detail;
     const Checker c(where_of(where));
     check_keys(c, "drum", drum_schema(), s.drum, -1);
+    if (s.drum.fictitious_forces && s.drum.rotation == RotationMode::walls) {
+        c.fail("drum.fictitious_forces",
+               "true with rotation = \"walls\" (allowed: only with \"gravity\": walls mode runs "
+               "in the lab, where there are none)");
+    }
     if (s.drum.sections.empty()) {
         c.fail("drum.section", "no section (allowed: one or more [[drum.section]])");
     }

@@ -85,6 +85,11 @@ const Schema<DrumSpec>& drum_schema() {
         {.name = "rotation",
          .access = field<&D::rotation>(),
          .comment = "\"gravity\": gravity turns in the drum frame; \"walls\": the walls turn"},
+        {.name = "fictitious_forces",
+         .access = field<&D::fictitious_forces>(),
+         .rule = "only with `rotation = \"gravity\"`",
+         .comment = "gravity mode: add the drum frame's centrifugal and Coriolis forces (false: "
+                    "the Letter's model; true: the physics of a turning drum, as walls mode)"},
         {.name = "axial",
          .access = field<&D::axial>(),
          .rule = "`\"periodic\"`: a drum at least 2.2 d_max long, not a mesh",

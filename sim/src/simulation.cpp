@@ -65,6 +65,7 @@ Dem<W, M> start_engine(W walls, const Scenario& s, Simulation::Impl& m) {
     DemSettings settings;
     settings.dt = dt;
     settings.motion_spec = s.drum;
+    settings.fictitious_forces = s.drum.fictitious_forces;
     const double t0 = -static_cast<double>(m.settle_steps) * dt;
     Dem<W, M> dem(std::move(walls), std::move(bed.particles), std::move(model), settings,
                   -m.settle_steps);

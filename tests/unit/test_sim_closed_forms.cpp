@@ -1,5 +1,5 @@
 // The DEM at the production time step, dt = t_c / 50 (t_c = 0.5 ms, glass beads of 2500 kg/m^3),
-// against closed forms of the contact law (contact_law.hpp): the normal rebound off a flat wall
+// against closed forms of the contact law (contact_model.hpp): the normal rebound off a flat wall
 // and a head-on collision of two beads (normal_contact_solution.hpp); a sphere on an incline,
 // rolling without slipping below tan(theta) = 7 mu / 2 and sliding above; the deceleration of a
 // rolling sphere by the constant rolling torque (J. Ai, J.-F. Chen, J. M. Rotter and J. Y. Ooi,
@@ -35,7 +35,7 @@ constexpr double g = 9.81;          // m/s^2
 constexpr double tc = 5e-4;         // s, the contact time
 constexpr double dt = tc / 50.0;    // s, the production time step
 
-// K = k_n / m of the linear law (1/s^2), written here from its definition (contact_law.hpp).
+// K = k_n / m of the linear law (1/s^2), written here from its definition (linear_normal.hpp).
 double stiffness_per_mass(double e) {
     const double l = std::log(e);
     return (pi * pi + l * l) / (tc * tc);

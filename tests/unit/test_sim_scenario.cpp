@@ -1180,3 +1180,16 @@ TEST(SimScenarioReference, TheDocsContactExamplesRead) {
 }
 
 }  // namespace
+
+TEST(SimScenarioDrum, FictitiousForcesAreReadAndRefusedWithTurningWalls) {
+    const sim::Scenario plain = sim::parse_scenario(kBase, "base.toml");
+    EXPECT_FALSE(plain.drum.fictitious_forces);
+    const std::string with = replaced(kBase, "omega = 0", "omega = 0\nfictitious_forces = true");
+    const sim::Scenario s = sim::parse_scenario(with, "f.toml");
+    EXPECT_TRUE(s.drum.fictitious_forces);
+    EXPECT_EQ(sim::parse_scenario(sim::to_toml(s), "back.toml"), s);
+    expect_refused(replaced(with, "omega = 0", "omega = 0\nrotation = \"walls\""), "f.toml",
+                   {"", "", "drum.fictitious_forces", "true with rotation = \"walls\""});
+    expect_refused(replaced(kBase, "omega = 0", "omega = 0\nfictitious_forces = 1"), "f.toml",
+                   {"", "", "drum.fictitious_forces", "expected a boolean"});
+}

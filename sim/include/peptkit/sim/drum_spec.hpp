@@ -38,6 +38,8 @@ struct DrumSpec {
     double omega = 0.0;     // rad/s, about +z
     double gravity = 9.81;  // m/s^2, along -y at time 0
     RotationMode rotation = RotationMode::gravity;
+    // Gravity mode: the drum frame's centrifugal and Coriolis forces too (drum_motion.hpp).
+    bool fictitious_forces = false;
     AxialBoundary axial = AxialBoundary::walls;
     std::vector<SectionSpec> sections;  // placed one after another along +z from z = 0
 

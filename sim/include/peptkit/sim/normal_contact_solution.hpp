@@ -1,4 +1,4 @@
-// The closed-form normal contact of the linear spring-dashpot (contact_law.hpp): a contact of
+// The closed-form normal contact of the linear spring-dashpot (linear_normal.hpp): a contact of
 // reduced mass m, stiffness k_n = m K and damping gamma_n = m G, with
 //     K = (pi^2 + ln^2 e) / t_c^2,   G = -2 ln(e) / t_c,
 // entered at the speed v0, is the damped oscillator delta'' = -K delta - G delta', delta(0) = 0,
