@@ -4,7 +4,7 @@
 
 #include <variant>
 
-#include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/drum_spec.hpp"
 #include "peptkit/sim/wall_shapes.hpp"
 
 namespace peptkit::sim {

@@ -28,7 +28,7 @@
 
 #include <vector>
 
-#include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/drum_spec.hpp"
 #include "peptkit/sim/triangle_mesh.hpp"
 
 namespace peptkit::sim {

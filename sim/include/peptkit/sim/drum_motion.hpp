@@ -26,7 +26,7 @@
 #include <cmath>
 
 #include "peptkit/sim/particles.hpp"
-#include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/drum_spec.hpp"
 
 namespace peptkit::sim {
 
