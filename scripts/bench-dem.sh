@@ -14,11 +14,15 @@
 # step and neighbour skin; 30,000 steps at rest, then 20,000 with the mesh turning at the same
 # omega and a dump of every bead every 5,000 steps, thermo every 500.
 #
-#   scripts/bench-dem.sh [BUILD_DIR] [RUNS]
+#   scripts/bench-dem.sh [BUILD_DIR] [RUNS] [MODEL]
 #
 #   BUILD_DIR  a build with sim-tracer (default build)
-#   RUNS       runs per case (default 3); the median is reported. One thread (one process) is
-#              pinned to one core. On a loaded machine, OMP_WAIT_POLICY=passive in the
+#   RUNS       runs per case (default 3); the median is reported.
+#   MODEL      linear (default: composite.toml's linear spring-dashpot, against LIGGGHTS's
+#              hooke/stiffness) or hertz (the same drum with contact.model = "hertz", Young's
+#              modulus 5 MPa, Poisson's ratio 0.25, e = 0.8, mu = 0.5, the same dt; against
+#              LIGGGHTS's model hertz tangential history with the same material).
+#   One thread (one process) is pinned to one core. On a loaded machine, OMP_WAIT_POLICY=passive in the
 #              environment keeps peptkit's waiting threads from spinning on a shared core.
 # Prints a Markdown table: case, median wall time, whole-process M particle-steps/s (particles
 # x 50,000 steps / wall time), the engine's own figure (peptkit's summary; LIGGGHTS's loop times
@@ -28,20 +32,30 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 runs=${2:-3}
+model=${3:-linear}
+case $model in linear | hertz) ;; *) echo "bench-dem: MODEL is linear or hertz, not $model" >&2; exit 2 ;; esac
 sim=$build/bin/sim-tracer
 [ -x "$sim" ] || { echo "bench-dem: no $sim (build first: scripts/setup.sh)" >&2; exit 2; }
 work=out/bench-dem
 mkdir -p "$work"
-trap 'rm -rf "$work"' EXIT
+[ -n "${BENCH_DEM_KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
 
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
-settle=0.3
-duration=0.2
-settle_steps=30000
-rotate_steps=20000
+# BENCH_DEM_SETTLE and BENCH_DEM_DURATION (s) shorten it, to try the script.
+settle=${BENCH_DEM_SETTLE:-0.3}
+duration=${BENCH_DEM_DURATION:-0.2}
+settle_steps=$(awk -v s="$settle" 'BEGIN { printf "%d", s / 1e-5 + 0.5 }')
+rotate_steps=$(awk -v s="$duration" 'BEGIN { printf "%d", s / 1e-5 + 0.5 }')
 steps=$((settle_steps + rotate_steps))
 sed -e "s/^settle = .*/settle = $settle/" -e "s/^duration = .*/duration = $duration/" \
     data-samples/scenarios/composite.toml >"$work/composite.toml"
+youngs=5.0e6
+poisson=0.25
+if [ "$model" = hertz ]; then
+    # The [contact] table of a Hertz-Mindlin law of the same restitution and friction.
+    sed -i -e "s/^contact_time = .*/model = \"hertz\"\nyoungs_modulus = $youngs\npoisson_ratio = $poisson/" \
+        "$work/composite.toml"
+fi
 
 pin=()
 command -v taskset >/dev/null && pin=(taskset -c 0)
@@ -131,7 +145,11 @@ else
         }' "$work/pos.txt" "$work/dia.txt" "$work/spc.txt" >"$work/beads.data"
     # The contact law of composite.toml, per pair of types (1 large, 2 small, 3 wall).
     read -r tc e mu < <(awk -F'[ =#]+' '/^contact_time/ { t = $2 } /^restitution/ { e = $2 }
-        /^friction/ { m = $2 } END { print t, e, m }' "$work/composite.toml")
+        /^friction/ { m = $2 } END { print (t == "" ? "-" : t), e, m }' "$work/composite.toml")
+    if [ "$model" = hertz ]; then
+        vars="-var contact tests/bench/liggghts/contact_hertz.in -var model hertz -var youngs $youngs"
+        vars+=" -var poisson $poisson -var e $e -var mu $mu -var skin $(awk 'BEGIN { print 0.2 * 0.002 }')"
+    else
     vars=$(awk -v tc="$tc" -v e="$e" -v mu="$mu" -v rho=2500 'BEGIN {
         pi = atan2(0, -1); ml = rho * pi / 6 * 0.004 ^ 3; ms = rho * pi / 6 * 0.0025 ^ 3
         k = (pi * pi + log(e) ^ 2) / tc ^ 2; g = -2 * log(e) / tc
@@ -140,7 +158,9 @@ else
         meff["22"] = ms / 2; meff["23"] = ms
         for (i = 1; i <= 5; i++) {
             q = pair[i]; printf "-var kn%s %.9g -var kt%s %.9g ", q, meff[q] * k, q, meff[q] * k * 2 / 7 }
-        printf "-var gn %.9g -var gt %.9g -var mu %s -var skin %.9g", g, g * 2 / 7, mu, 0.2 * 0.002 }')
+        printf "-var gn %.9g -var gt %.9g -var mu %s -var skin %.9g", g, g * 2 / 7, mu, 0.2 * 0.002
+        printf " -var contact tests/bench/liggghts/contact_hooke.in -var model hooke/stiffness" }')
+    fi
     # shellcheck disable=SC2206
     largs=(-in tests/bench/liggghts/drum.in -log none -echo none -screen "$work/screen"
         -var data "$work/beads.data" -var stl "$work/drum.stl" $vars -var dt 1e-5
@@ -170,12 +190,12 @@ else
             rm -f "$work"/snap*.liggghts
         done
         # rss of mpirun is that of the largest process.
-        row "LIGGGHTS 3.8, $np process$([ "$np" = 2 ] && echo es)" "$work/walls" \
+        row "LIGGGHTS 3.8 ($([ "$model" = hertz ] && echo hertz || echo hooke/stiffness)), $np process$([ "$np" = 2 ] && echo es)" "$work/walls" \
             "$(sort "$work/engine" | sed -n "$(((runs + 1) / 2))p")" "$work/rss"
     done
 fi
 
-echo "composite drum: $particles beads, $steps steps ($settle s settling, $duration s turning), $runs runs each, median"
+echo "composite drum, $model contact model: $particles beads, $steps steps ($settle s settling, $duration s turning), $runs runs each, median"
 echo "load before: $load_before"
 echo
 echo "| case | wall time (s) | M particle-steps/s | engine's own (M/s) | max RSS (MiB) | time / peptkit 1 thread |"
