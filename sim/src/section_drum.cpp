@@ -97,15 +97,25 @@ bool SectionDrum::contains(const Vec3& c) const {
 }
 
 int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
-    const double zw = periodic_ ? wrap(c.z(), length_) : c.z();
-    const int j = section_at(zw);
-    const auto ju = static_cast<std::size_t>(j);
+    double zw = periodic_ ? wrap(c.z(), length_) : c.z();
+    int j = section_at(zw);
     const Vec2 p(c.x(), c.y());
 
     // The side wall at the centre's height.
     OutlinePoints side;
-    const NearestResult found =
-        section_[static_cast<std::size_t>(wall_shape_[ju])].nearest(p, r, side);
+    NearestResult found = side_outline(j).nearest(p, r, side);
+    if (!found.inside) [[unlikely]] {
+        // A centre outside its section's outline: out by the shortest way (section_drum.hpp),
+        // maybe through the junction into the section across it, whose contacts it then gets.
+        const Crossing way = way_out(p, zw, j, -side.items[0].distance);
+        if (way.section != j) {
+            j = way.section;
+            zw = way.z;
+            side.clear();
+            found = side_outline(j).nearest(p, r, side);
+        }
+    }
+    const auto ju = static_cast<std::size_t>(j);
     const std::int64_t slot = 2 * static_cast<std::int64_t>(segment_[ju]);
     int added = 0;
     for (int i = 0; i < side.size; ++i) {
@@ -129,6 +139,36 @@ int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
     return added;
 }
 
+SectionDrum::Crossing SectionDrum::way_out(const Vec2& p, double zw, int j,
+                                           double side_depth) const {
+    Crossing best{j, zw};
+    double least = side_depth;
+    const int n = section_count();
+    // The junction planes below (b = j) and above (b = j + 1) the section, and the section
+    // across each: its prism, beyond the plane, is the free space the centre may have come from.
+    for (const int side : {+1, -1}) {
+        const int b = side > 0 ? j : j + 1;
+        if (!wall_[static_cast<std::size_t>(b)]) continue;
+        int k = side > 0 ? j - 1 : j + 1;
+        double shift = 0.0;  // z of the centre in the frame of section k's own planes
+        if (k < 0 || k >= n) {
+            if (!periodic_) continue;  // an end wall: nothing across
+            k = side > 0 ? n - 1 : 0;
+            shift = side > 0 ? length_ : -length_;
+        }
+        const double h = side * (zw - z_[static_cast<std::size_t>(b)]);  // how far past it
+        if (!(h < least)) continue;
+        const CrossSection& other = side_outline(k);
+        const double d = other.contains(p) ? 0.0 : -other.closest(p).distance;
+        const double depth = std::hypot(d, h);
+        if (depth < least) {
+            least = depth;
+            best = {k, zw + shift};
+        }
+    }
+    return best;
+}
+
 int SectionDrum::plane_contacts(const Vec3& c, double zw, double r, int j, int b, int side,
                                 int across, WallContacts& out) const {
     const double zb = z_[static_cast<std::size_t>(b)];
@@ -144,7 +184,9 @@ int SectionDrum::plane_contacts(const Vec3& c, double zw, double r, int j, int b
                  feature_id(slot, from_above)});
         return 1;
     };
-    if (across < 0) return plane();
+    // An end wall, or a centre that has crossed the junction plane from this section's side
+    // (way_out(): its (x, y) lies outside the section across, so the wall is the plane there).
+    if (across < 0 || h < 0.0) return plane();
 
     // A junction: the plane where p is outside the section across, else its ridge.
     const CrossSection& own = section_[static_cast<std::size_t>(j)];

@@ -796,4 +796,223 @@ TEST(SectionDrum, DeepestContactMatchesASampledSurfaceMixedShapes) {
         sim::AxialBoundary::walls, 3);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Centres outside the free space (a sphere pushed through a wall): back out by the shortest way.
+
+// The distance from p to a closed polygonal outline, plainly over its edges.
+double distance_to_outline(const std::vector<Vec2>& v, const Vec2& p) {
+    double best = 1e300;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const Vec2 a = v[i], b = v[(i + 1) % v.size()];
+        const double u = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (p - (a + u * (b - a))).norm());
+    }
+    return best;
+}
+
+// The Letter's composite drum: the pentagram over z in [0, W), the pentagon over [W, 2W) (as in
+// data-samples/scenarios/composite.toml); the junction wall is the pentagon outside the
+// pentagram, facing +z.
+SectionDrum star_then_pentagon(sim::AxialBoundary axial = sim::AxialBoundary::walls) {
+    return SectionDrum(drum_spec({star_spec(5, 2, R, W), polygon_spec(5, R, W)}, axial));
+}
+
+TEST(SectionDrum, ACentrePastTheJunctionPlaneGetsThePlaneBackNotTheStarsSide) {
+    // A sphere in the pentagon section over the junction wall (its (x, y) outside the
+    // pentagram, at least r from either outline, so that nothing else is in reach), pushed so
+    // that its centre lies `depth` below z = W: one contact, the plane it crossed, normal +z,
+    // overlap r + depth, the plane's own feature id (boundary 1 seen from above: its tangential
+    // spring carries on). Then the same through the other order of sections (the pentagon
+    // below, crossed upwards) and through the periodic wrap at z = 0 in several images.
+    const std::vector<Vec2> star = outline(5, 2, R, 0.0), pentagon = outline(5, 0, R, 0.0);
+    struct Case {
+        SectionDrum drum;
+        double plane;  // z of the junction
+        double up;     // +1: the pentagon section lies above the plane, -1: below
+        std::int64_t feature;
+        double period;
+    };
+    const std::vector<Case> cases = {
+        {star_then_pentagon(), W, +1.0, id(3, 1), 0.0},
+        {composite(), W, -1.0, id(3, 0), 0.0},
+        {composite(sim::AxialBoundary::periodic), 0.0, +1.0, id(1, 1), 2 * W},
+    };
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> ux(-R, R), uy(-R, R), udepth(0.0, 0.9 * r);
+    for (const Case& k : cases) {
+        int tested = 0;
+        while (tested < 3000) {
+            const Vec2 p(ux(rng), uy(rng));
+            if (!inside_polygon(pentagon, p) || inside_polygon(star, p)) continue;
+            if (distance_to_outline(star, p) < r || distance_to_outline(pentagon, p) < r) continue;
+            const double depth = 0.9 * r - udepth(rng);  // in (0, 0.9 r]
+            const double image = k.period * static_cast<double>(tested % 5 - 2);
+            const double z_plane = k.plane + image;
+            const Vec3 c(p.x(), p.y(), z_plane - k.up * depth);
+            ASSERT_FALSE(k.drum.contains(c));
+            const sim::WallContacts w = contacts_of(k.drum, c, r);
+            ASSERT_EQ(w.size, 1) << c.transpose();
+            const sim::WallContact& got = w.items[0];
+            EXPECT_EQ(got.normal, Vec3(0, 0, k.up)) << c.transpose();
+            EXPECT_NEAR(got.overlap, r + depth, 1e-15) << c.transpose();
+            EXPECT_LT((got.point - Vec3(p.x(), p.y(), z_plane)).norm(), 1e-15);
+            EXPECT_EQ(got.feature, k.feature);
+            expect_consistent(w, c, r);
+            // Just before the crossing, the same plane with the same feature.
+            const sim::WallContacts before =
+                contacts_of(k.drum, Vec3(p.x(), p.y(), z_plane + k.up * depth), r);
+            ASSERT_EQ(before.size, 1);
+            EXPECT_EQ(before.items[0].feature, got.feature);
+            EXPECT_EQ(before.items[0].normal, got.normal);
+            EXPECT_NEAR(before.items[0].overlap, r - depth, 1e-15);
+            ++tested;
+        }
+    }
+}
+
+TEST(SectionDrum, PastTheJunctionNearAWallTheLeastPenetrationWins) {
+    const SectionDrum drum = star_then_pentagon();
+    const std::vector<Vec2> star = outline(5, 2, R, 0.0), pentagon = outline(5, 0, R, 0.0);
+    std::mt19937_64 rng(22);
+    std::uniform_real_distribution<double> ux(-R, R), uy(-R, R), udepth(0.0, 0.9 * r);
+    int near_star = 0, near_pentagon = 0;
+    for (int trial = 0; trial < 400000 && (near_star < 1000 || near_pentagon < 1000); ++trial) {
+        const Vec2 p(ux(rng), uy(rng));
+        if (!inside_polygon(pentagon, p) || inside_polygon(star, p)) continue;
+        const double e = distance_to_outline(star, p), d = distance_to_outline(pentagon, p);
+        if (e >= r && d >= r) continue;  // the previous test's ground
+        const double depth = 0.9 * r - udepth(rng);
+        if (std::abs(e - depth) < 1e-9) continue;  // a tie between the two ways out
+        const Vec3 c(p.x(), p.y(), W - depth);
+        const sim::WallContacts w = contacts_of(drum, c, r);
+        expect_consistent(w, c, r);
+        if (e < depth) {
+            // Closer to the pentagram's side wall than to the plane: back into the pentagram
+            // (the star's edge, or its reflex vertex), through the wall it is nearest to.
+            ++near_star;
+            ASSERT_EQ(w.size, 1) << c.transpose();
+            EXPECT_NEAR(w.items[0].overlap, r + e, 1e-12) << c.transpose();
+            EXPECT_EQ(w.items[0].normal.z(), 0.0);
+            EXPECT_TRUE(drum.section(0).contains(Vec2(p.x() + 1.01 * e * w.items[0].normal.x(),
+                                                      p.y() + 1.01 * e * w.items[0].normal.y())));
+            EXPECT_EQ(w.items[0].feature >> 32, 0);  // the pentagram's side wall
+            continue;
+        }
+        // The plane, r + depth, and the pentagon's side wall where it is in reach, as the sphere
+        // had them before it crossed (no contact with the pentagram's side wall).
+        ++near_pentagon;
+        double plane = 0.0, side = 0.0;
+        int planes = 0, sides = 0;
+        for (int i = 0; i < w.size; ++i) {
+            const sim::WallContact& k = w.items[static_cast<std::size_t>(i)];
+            if (k.normal == Vec3(0, 0, 1)) {
+                ++planes;
+                plane = k.overlap;
+                EXPECT_EQ(k.feature, id(3, 1));
+            } else {
+                ++sides;
+                side = std::max(side, k.overlap);
+                EXPECT_EQ(k.normal.z(), 0.0);
+                EXPECT_EQ(k.feature >> 32, 2);  // the pentagon's side wall
+            }
+        }
+        ASSERT_EQ(planes, 1) << c.transpose();
+        EXPECT_NEAR(plane, r + depth, 1e-15);
+        if (d < r) {
+            EXPECT_GE(sides, 1);
+            EXPECT_NEAR(side, r - d, 1e-12) << c.transpose();
+        } else {
+            EXPECT_EQ(sides, 0) << c.transpose();
+        }
+    }
+    EXPECT_GE(near_star, 1000);
+    EXPECT_GE(near_pentagon, 1000);
+}
+
+TEST(SectionDrum, ACentreOutsideBothOutlinesPastTheJunctionGetsThePentagonWall) {
+    // Pushed through the corner of the pentagon's side wall and the junction plane: outside the
+    // pentagon by e and below z = W by h (in the pentagram's section, far outside the
+    // pentagram): back through the pentagon's face, which it crossed, not into the star.
+    const SectionDrum drum = star_then_pentagon();
+    const Vec2 dir = on_circle(1.0, 36 * deg);  // the middle of the pentagon's face 0
+    const double a = R * std::cos(36 * deg);
+    for (auto [e, h] : {std::pair{0.0004, 0.0003}, {0.0002, 0.0011}, {0.001, 0.0001}}) {
+        const Vec3 c(dir.x() * (a + e), dir.y() * (a + e), W - h);
+        const sim::WallContacts w = contacts_of(drum, c, r);
+        ASSERT_EQ(w.size, 1);
+        EXPECT_NEAR(w.items[0].overlap, r + e, 1e-15);
+        EXPECT_LT((w.items[0].normal - Vec3(-dir.x(), -dir.y(), 0)).norm(), 1e-12);
+        EXPECT_EQ(w.items[0].feature, id(2, 0));
+        // The same as just above the plane, where it is in the pentagon's section.
+        const sim::WallContacts above = contacts_of(drum, Vec3(c.x(), c.y(), W + h), r);
+        ASSERT_EQ(above.size, 1);
+        EXPECT_EQ(above.items[0].feature, w.items[0].feature);
+        EXPECT_NEAR(above.items[0].overlap, w.items[0].overlap, 1e-15);
+    }
+}
+
+TEST(SectionDrum, ACentrePastAnEndWallGetsThePlaneBack) {
+    // Over either end wall, with its (x, y) inside the section and at least r from the side
+    // wall: one contact, the end wall, normal back in, overlap r + depth.
+    const SectionDrum drum = star_then_pentagon();
+    const std::vector<Vec2> star = outline(5, 2, R, 0.0), pentagon = outline(5, 0, R, 0.0);
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> ux(-R, R), uy(-R, R), udepth(0.0, 0.9 * r);
+    for (const bool low : {true, false}) {
+        const std::vector<Vec2>& shape = low ? star : pentagon;
+        int tested = 0;
+        while (tested < 2000) {
+            const Vec2 p(ux(rng), uy(rng));
+            if (!inside_polygon(shape, p) || distance_to_outline(shape, p) < r) continue;
+            const double depth = 0.9 * r - udepth(rng);
+            const Vec3 c(p.x(), p.y(), low ? -depth : 2 * W + depth);
+            const sim::WallContacts w = contacts_of(drum, c, r);
+            ASSERT_EQ(w.size, 1) << c.transpose();
+            EXPECT_EQ(w.items[0].normal, Vec3(0, 0, low ? 1 : -1));
+            EXPECT_NEAR(w.items[0].overlap, r + depth, 1e-15);
+            EXPECT_EQ(w.items[0].feature, low ? id(1, 1) : id(5, 0));
+            ++tested;
+        }
+    }
+}
+
+TEST(SectionDrum, ACentreJustOutsideASideWallGetsTheSideWallBack) {
+    const SectionDrum drum = star_then_pentagon();
+    const CrossSection& star = drum.section(0);
+    const Vec2 a = star.vertices()[0], b = star.vertices()[1];
+    const Vec2 nrm = Vec2(-(b - a).y(), (b - a).x()).normalized();  // into the pentagram
+    const Vec2 foot = 0.3 * a + 0.7 * b;
+    for (const double e : {1e-6, 0.0003, 0.0015}) {
+        const double tol = 4e-16 * R / e;  // the normal, a difference over e
+        // Through the pentagram's face 0, in the middle of its section: the face, back in.
+        const Vec2 q = foot - e * nrm;
+        Vec3 c(q.x(), q.y(), 0.5 * W);
+        sim::WallContacts w = contacts_of(drum, c, r);
+        ASSERT_EQ(w.size, 1);
+        EXPECT_NEAR(w.items[0].overlap, r + e, 1e-15);
+        EXPECT_LT((w.items[0].normal - Vec3(nrm.x(), nrm.y(), 0)).norm(), tol);
+        EXPECT_EQ(w.items[0].feature, id(0, 0));
+        // The same, a little under the junction (farther from it than e): still the face.
+        c.z() = W - 1.5 * e - 1e-6;
+        w = contacts_of(drum, c, r);
+        ASSERT_EQ(w.size, 1);
+        EXPECT_EQ(w.items[0].feature, id(0, 0));
+        EXPECT_NEAR(w.items[0].overlap, r + e, 1e-15);
+        // Nearer to the junction than to the face: up through the plane, into the pentagon.
+        c.z() = W - 0.5 * e;
+        w = contacts_of(drum, c, r);
+        ASSERT_GE(w.size, 1);
+        EXPECT_EQ(w.items[0].normal, Vec3(0, 0, 1));
+        EXPECT_NEAR(w.items[0].overlap, r + 0.5 * e, 1e-15);
+        // Through the pentagon's face 0 in its section: that face.
+        const Vec2 dir = on_circle(1.0, 36 * deg);
+        const double ra = R * std::cos(36 * deg) + e;
+        w = contacts_of(drum, Vec3(ra * dir.x(), ra * dir.y(), 1.5 * W), r);
+        ASSERT_EQ(w.size, 1);
+        EXPECT_NEAR(w.items[0].overlap, r + e, 1e-15);
+        EXPECT_LT((w.items[0].normal - Vec3(-dir.x(), -dir.y(), 0)).norm(), tol);
+        EXPECT_EQ(w.items[0].feature, id(2, 0));
+    }
+}
+
 }  // namespace

@@ -16,15 +16,37 @@
 //
 // In detail, for a sphere of centre c (its (x, y) p) and radius r in section j (of outline A):
 //  - side wall: A's nearest outline points of p within r (cross_section.hpp), each a contact at
-//    (point, c_z) with overlap r - distance and the 2D inward normal; for p on or outside A, the
-//    closest outline point, overlap r + |distance|, normal pointing back in;
+//    (point, c_z) with overlap r - distance and the 2D inward normal (for p on or outside A,
+//    see below);
 //  - each of the two planes bounding the section (z_b, |c_z - z_b| = h < r) that carries a wall:
 //    an end wall faces the drum wherever p is inside A; a junction with section k (outline B,
 //    different from A) is a plane contact (p, z_b), overlap r - h, normal +-z, where p is in A
 //    but not in B, and otherwise the ridge: B's nearest outline points of p within sqrt(r^2 -
 //    h^2) that lie strictly inside A, each a contact at (point, z_b) with overlap r - sqrt(d^2 +
-//    h^2). A point p outside A gets only its side-wall contact. A sphere pushed through an end
-//    wall gets the plane contact with overlap r + its depth.
+//    h^2).
+// These contacts of centres in the free space are unchanged by what follows.
+//
+// A centre outside the free space (a sphere pushed through a wall: rare with a stiff contact,
+// not with a soft one, t_c = 5 ms at 1.5 m/s say) is pushed back out by the shortest way, never
+// sideways into a wall it did not cross. The centre cannot tell which wall it came through; the
+// nearest way back (the choice of a signed distance, as for the mesh walls) is the one that
+// continues the contact it had just before wherever it has crossed less deep than it is far
+// from every other wall:
+//  - p inside A, past an end wall (z < 0 or z > length): the end wall's plane, overlap r + depth,
+//    normal back in, with A's side-wall contacts as in the free space (the corner of the two);
+//  - p on or outside A: the least deep of the ways out, (i) back through A's side wall,
+//    |distance| deep, or (ii) back across a junction plane of the section into the section k
+//    across it (outline B), when the centre is h past the plane and p is d from B (0 inside B):
+//    sqrt(d^2 + h^2) deep. (i): A's closest outline point, overlap r + |distance|, normal back in.
+//    (ii): the contacts the sphere has in section k, at its own z: for p inside B the plane
+//    (overlap r + h, normal back towards section k, the plane's own feature id, so that its
+//    tangential spring carries on) and B's side-wall contacts; for p outside B (through the
+//    corner of B's side wall and the plane), B's closest outline point, overlap r + d.
+// So a sphere in the pentagon over the junction wall whose centre crosses the plane gets the
+// plane back, overlap r + h, normal into the pentagon's section (it used to be taken as in the
+// pentagram's section, outside its outline, and pushed sideways to the star's nearest edge with
+// an overlap of r plus up to 21 mm); near the ridge, where the pentagram's side wall is closer
+// than the plane, it goes back into the pentagram through that wall.
 // The contacts are complete when every section is at least as wide as the largest particle
 // radius (a sphere then reaches at most the two planes of its own section).
 //
@@ -70,8 +92,23 @@ class SectionDrum {
     int segment_of_section(int j) const { return segment_[static_cast<std::size_t>(j)]; }
 
   private:
+    // Where a centre outside its section's outline is taken back to: the section whose contacts
+    // it gets, and its z in that section's frame (shifted by the period across a wrap).
+    struct Crossing {
+        int section;
+        double z;
+    };
+
     // Section index of a z already wrapped into [0, length) (periodic) or any z (walls).
     int section_at(double z) const;
+    // The outline of section j's side wall (the first section of its wall segment).
+    const CrossSection& side_outline(int j) const {
+        return section_[static_cast<std::size_t>(wall_shape_[static_cast<std::size_t>(j)])];
+    }
+    // The shortest way out for a centre at zw in section j whose (x, y) p lies outside its
+    // outline, side_depth (m) beyond it: section j itself (back through its side wall) or the
+    // section across a junction plane the centre has crossed, whichever is the nearer.
+    Crossing way_out(const Vec2& p, double zw, int j, double side_depth) const;
     // The contacts with the plane z_b bounding section j (side = +1: the plane below the
     // sphere, -1: above); across = the section beyond it, -1 for an end wall.
     int plane_contacts(const Vec3& c, double zw, double r, int j, int b, int side, int across,
