@@ -635,4 +635,171 @@ TEST(SimMeshWalls, ContactsFullBeyondCapacityKeepTheDeepest) {
     EXPECT_EQ(kept, (std::set<std::int64_t>{1, 2, 4, 5, 6, 7, 8, 9}));
 }
 
+// ---- Centres outside the mesh (a sphere pushed through the wall) ------------------------------
+
+// The one contact of a centre outside: at the nearest surface point, normal from the centre to
+// it (back into the free space), overlap r + distance.
+void expect_way_back(const std::vector<sim::WallContact>& got, const Vec3& c, double r,
+                     const Vec3& point, std::int64_t feature) {
+    ASSERT_EQ(got.size(), 1u) << c.transpose();
+    const double d = (point - c).norm();
+    EXPECT_NEAR(got[0].overlap, r + d, 1e-12) << c.transpose();
+    EXPECT_NEAR((got[0].point - point).norm(), 0.0, 1e-12) << c.transpose();
+    EXPECT_NEAR((got[0].normal - (point - c) / d).norm(), 0.0, 1e-9) << c.transpose();
+    EXPECT_EQ(got[0].feature, feature) << c.transpose();
+}
+
+// The feature of a mesh whose closest point to c is `point` (a face, edge or vertex), found here
+// from the mesh's own vertices: a vertex if point is one, else an edge if it lies on one, else
+// the face holding it.
+std::int64_t feature_at(const sim::MeshWalls& walls, const Vec3& point) {
+    const sim::TriangleMesh& m = walls.mesh();
+    for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+        if ((m.vertices()[v] - point).norm() < 1e-12) return walls.vertex_feature(v);
+    }
+    for (std::size_t e = 0; e < m.edge_count(); ++e) {
+        const Vec3 &a = m.vertices()[m.edges()[e][0]], &b = m.vertices()[m.edges()[e][1]];
+        if (distance_to_segment(point, a, b) < 1e-12) return walls.edge_feature(e);
+    }
+    for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+        if (distance_to_triangle(point, m.corner(t, 0), m.corner(t, 1), m.corner(t, 2)) < 1e-12) {
+            return walls.face_feature(t);
+        }
+    }
+    return -1;
+}
+
+TEST(SimMeshWalls, ACentreBehindAFaceAnEdgeOrAVertexOfACubeIsPushedBackIn) {
+    const sim::MeshWalls walls(sim::TriangleMesh::from_corners(cube_corners(), "cube"), max_r);
+    const double r = 0.002;
+    for (const double depth : {1e-7, 3e-4, 0.0018}) {
+        // Below the face z = 0, off its diagonal seam: the face, normal +z.
+        Vec3 c(0.2, 0.3, -depth), q(0.2, 0.3, 0.0);
+        expect_way_back(contacts_of(walls, c, r), c, r, q, feature_at(walls, q));
+        EXPECT_TRUE(is_face(walls, contacts_of(walls, c, r)[0]));
+        // Below the seam of its two triangles: the seam's edge, still +z.
+        c = Vec3(0.25, 0.25, -depth), q = Vec3(0.25, 0.25, 0.0);
+        expect_way_back(contacts_of(walls, c, r), c, r, q, feature_at(walls, q));
+        EXPECT_TRUE(is_edge(walls, contacts_of(walls, c, r)[0]));
+        // Beyond the cube's edge x = z = 0, in its quarter: the edge, normal into the cube.
+        const double a = 0.6 * depth, b = 0.8 * depth;
+        c = Vec3(-a, 0.3, -b), q = Vec3(0.0, 0.3, 0.0);
+        expect_way_back(contacts_of(walls, c, r), c, r, q, feature_at(walls, q));
+        EXPECT_TRUE(is_edge(walls, contacts_of(walls, c, r)[0]));
+        // Beyond the corner at the origin, in its octant: the vertex.
+        c = Vec3(-0.48 * depth, -0.6 * depth, -0.64 * depth), q = Vec3::Zero();
+        expect_way_back(contacts_of(walls, c, r), c, r, q, walls.vertex_feature(0));
+        // Beyond the far corner (0.5, 0.5, 0.5), where no diagonal of a face ends.
+        c = Vec3(0.5 + 0.36 * depth, 0.5 + 0.48 * depth, 0.5 + 0.8 * depth);
+        q = Vec3(0.5, 0.5, 0.5);
+        expect_way_back(contacts_of(walls, c, r), c, r, q, feature_at(walls, q));
+    }
+    // Inside, the same points mirrored in: r - distance, normal away from the wall, as before.
+    auto got = contacts_of(walls, Vec3(0.2, 0.3, 3e-4), r);
+    ASSERT_EQ(got.size(), 1u);
+    EXPECT_NEAR(got[0].overlap, r - 3e-4, 1e-15);
+    EXPECT_EQ(got[0].normal, Vec3::UnitZ());
+    // Farther out than r: nothing.
+    EXPECT_TRUE(contacts_of(walls, Vec3(0.2, 0.3, -r - 1e-6), r).empty());
+}
+
+// The Letter's composite drum as a mesh: the pentagram over [0, W), the pentagon over [W, 2W).
+sim::DrumSpec star_then_pentagon() {
+    return drum({star(5, 2, R, W), polygon(5, R, W)});
+}
+
+TEST(SimMeshWalls, ACentrePastTheJunctionOfTheCompositeDrumGetsTheFloorBack) {
+    // Over the pentagon's floor (outside the pentagram, more than r from both outlines), the
+    // centre pushed below z = W: the floor, normal +z, r + depth; not the pentagram's side wall
+    // it is now behind as well.
+    const auto spec = star_then_pentagon();
+    const sim::MeshWalls walls(sim::drum_mesh(spec), max_r);
+    const auto star_v = corners(spec.sections[0]), pentagon_v = corners(spec.sections[1]);
+    const auto distance_to = [](const std::vector<Vec2>& v, const Vec2& p) {
+        double best = 1e9;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            best = std::min(
+                best, distance_to_segment(xyz(p, 0), xyz(v[i], 0), xyz(v[(i + 1) % v.size()], 0)));
+        }
+        return best;
+    };
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> u(-R, R), ud(0.0, 1.0);
+    int tested = 0;
+    const double r = 0.002;
+    while (tested < 1000) {
+        const Vec2 p(u(rng), u(rng));
+        if (!inside_polygon(pentagon_v, p) || inside_polygon(star_v, p)) continue;
+        if (distance_to(star_v, p) < r || distance_to(pentagon_v, p) < r) continue;
+        const double depth = 0.9 * r * (1.0 - ud(rng));  // in (0, 0.9 r]
+        const Vec3 c = xyz(p, W - depth);
+        const auto got = contacts_of(walls, c, r);
+        ASSERT_EQ(got.size(), 1u) << c.transpose();
+        EXPECT_TRUE(is_face(walls, got[0]) || is_edge(walls, got[0]));  // a seam of the floor
+        EXPECT_NEAR((got[0].normal - Vec3::UnitZ()).norm(), 0.0, 1e-9) << c.transpose();
+        EXPECT_NEAR(got[0].overlap, r + depth, 1e-12) << c.transpose();
+        // Before the crossing: the same feature, r - depth.
+        const auto before = contacts_of(walls, xyz(p, W + depth), r);
+        ASSERT_EQ(before.size(), 1u);
+        EXPECT_EQ(before[0].feature, got[0].feature);
+        EXPECT_NEAR(before[0].overlap, r - depth, 1e-12);
+        ++tested;
+    }
+    // Beyond the pentagram's tip (its vertical edge, in the pentagram's section): the edge, back
+    // along the bisector; beyond the tip's corner with the end cap z = 0: the vertex.
+    const Vec2 tip = star_v[0], out = tip.normalized();
+    for (const double depth : {2e-4, 0.0012}) {
+        const Vec3 c = xyz(tip + depth * out, 0.5 * W), q = xyz(tip, 0.5 * W);
+        expect_way_back(contacts_of(walls, c, r), c, r, q, feature_at(walls, q));
+        EXPECT_TRUE(is_edge(walls, contacts_of(walls, c, r)[0]));
+        const Vec3 cv = xyz(tip + 0.6 * depth * out, -0.8 * depth), qv = xyz(tip, 0.0);
+        const auto at_vertex = contacts_of(walls, cv, r);
+        expect_way_back(at_vertex, cv, r, qv, feature_at(walls, qv));
+        ASSERT_FALSE(at_vertex.empty());
+        EXPECT_FALSE(is_face(walls, at_vertex[0]) || is_edge(walls, at_vertex[0]));
+    }
+}
+
+TEST(SimMeshWalls, ACentreOutsideGetsOneContactAtTheNearestPointOfTheSurface) {
+    // Random centres outside the drum (by an independent point-in-polygon test) and within r of
+    // its surface (the distance found here over every triangle): one contact, at the nearest
+    // point of the surface, overlap r + distance, normal from c to it.
+    const auto spec = drum({star(5, 2, R, W, 0.2), polygon(5, R, W)});
+    const auto mesh = sim::drum_mesh(spec);
+    const sim::MeshWalls walls(mesh, max_r);
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), ur(0.001, max_r);
+    int outside = 0, far = 0;
+    for (int i = 0; i < 60000 && outside < 1500; ++i) {
+        const Vec3 c(1.05 * R * u(rng), 1.05 * R * u(rng), W * (1.0 + 1.2 * u(rng)));
+        if (inside_drum(spec, c)) continue;
+        const double r = ur(rng);
+        double nearest = 1e9;
+        for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+            nearest = std::min(nearest, distance_to_triangle(c, mesh.corner(t, 0),
+                                                             mesh.corner(t, 1), mesh.corner(t, 2)));
+        }
+        const auto got = contacts_of(walls, c, r);
+        if (nearest >= r) {
+            EXPECT_TRUE(got.empty()) << c.transpose();
+            ++far;
+            continue;
+        }
+        ++outside;
+        ASSERT_EQ(got.size(), 1u) << c.transpose();
+        EXPECT_NEAR(got[0].overlap, r + nearest, 1e-12) << c.transpose();
+        EXPECT_NEAR(got[0].normal.norm(), 1.0, 1e-12);
+        EXPECT_NEAR((c + nearest * got[0].normal - got[0].point).norm(), 0.0, 1e-12);
+        double on_surface = 1e9;  // the contact point lies on the mesh
+        for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+            on_surface =
+                std::min(on_surface, distance_to_triangle(got[0].point, mesh.corner(t, 0),
+                                                          mesh.corner(t, 1), mesh.corner(t, 2)));
+        }
+        EXPECT_LT(on_surface, 1e-12) << c.transpose();
+    }
+    EXPECT_GE(outside, 1500);
+    EXPECT_GT(far, 100);
+}
+
 }  // namespace

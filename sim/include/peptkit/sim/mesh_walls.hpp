@@ -18,6 +18,23 @@
 // overlap r - |c - point|. Feature ids are stable: a face is its triangle's index t, an edge
 // T + e, a vertex T + E + v (T triangles, E edges, as in the mesh).
 //
+// A centre outside the mesh (a sphere pushed through the wall) by a signed distance: the nearest
+// feature among the triangles in reach (the nearest point of the whole surface, when closer than
+// r; the first such triangle on a tie), classified as above, and the sign of (c - point) . N
+// with N its angle-weighted pseudo-normal into the free space (J. A. Baerentzen and H. Aanaes,
+// "Signed distance computation using the angle weighted pseudonormal", IEEE TVCG 11 (2005) 243):
+// a face's normal; an edge's the sum of its two faces' normals; a vertex's the sum over its
+// triangles of the normal times the triangle's angle at it. For the nearest point of a closed,
+// consistently oriented mesh the sign is exact: negative outside. Such a centre gets one
+// contact, that feature: normal (point - c) / |point - c|, back inside, overlap r + |c - point|.
+// The other triangles in reach are dropped: the centre is behind some of them too (past the
+// pentagon's floor at the composite drum's junction it is also behind the pentagram's side
+// wall), and their contacts would push it further out or sideways. Before, the unsigned
+// distance gave the crossed face the normal (c - point) / |c - point|, now pointing out of the
+// drum, and r - |c - point|: it pushed the sphere further out. A centre farther than r outside
+// touches nothing; at the surface (distance 0) it counts as inside. The contacts of centres
+// inside are as above, bit for bit.
+//
 // Search: a uniform grid of cubic cells over the mesh's box grown by max_radius; each cell
 // lists every triangle that comes within max_radius of it (tested conservatively: within
 // max_radius + half the cell's diagonal of its centre). A sphere with r <= max_radius then
@@ -38,6 +55,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "peptkit/sim/triangle_mesh.hpp"
@@ -86,8 +104,22 @@ class MeshWalls {
         std::int32_t index;
     };
     Closest closest(std::size_t t, const Vec3& c) const;
-    // Adds the contact of triangle t with the sphere if it counts; whether it did.
-    bool contact_with(std::size_t t, const Vec3& c, double r, WallContacts& out) const;
+    // The nearest feature of the triangles in reach so far (d2 = its squared distance).
+    struct Nearest {
+        Closest q{Vec3::Zero(), 0, 0};
+        double d2 = std::numeric_limits<double>::infinity();
+        std::size_t triangle = 0;
+    };
+    // Adds the contact of triangle t with the sphere if it counts; whether it did. Updates
+    // nearest with t's closest point if it is in reach and nearer.
+    bool contact_with(std::size_t t, const Vec3& c, double r, WallContacts& out,
+                      Nearest& nearest) const;
+    // Whether c lies behind its nearest feature (outside the mesh): the sign of (c - point)
+    // against the feature's angle-weighted pseudo-normal. False with none in reach or d = 0.
+    bool behind(const Nearest& nearest, const Vec3& c) const;
+    // The one contact of a centre behind its nearest feature: normal from c to the point (back
+    // in), overlap r + distance.
+    WallContact way_back(const Nearest& nearest, const Vec3& c, double r) const;
     std::int64_t cell_of(const Vec3& c) const;  // -1 outside the grid
 
     TriangleMesh mesh_;
@@ -98,6 +130,8 @@ class MeshWalls {
     Vec3 grid_lo_;
     std::int64_t nx_ = 1, ny_ = 1, nz_ = 1;
     std::vector<std::int32_t> cell_offsets_, cell_tris_;  // CSR: cell -> triangles
+    // The pseudo-normals (unit for a face), pointing into the free space.
+    std::vector<Vec3> face_normal_, edge_normal_, vertex_normal_;
     std::vector<double> section_planes_;
 };
 
