@@ -96,27 +96,29 @@ bool SectionDrum::contains(const Vec3& c) const {
     return section_[static_cast<std::size_t>(section_at(z))].contains(Vec2(c.x(), c.y()));
 }
 
-int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
-    double zw = periodic_ ? wrap(c.z(), length_) : c.z();
-    int j = section_at(zw);
+template <bool may_cross>
+inline int SectionDrum::section_contacts(const Vec3& c, double zw, double r, int j,
+                                         WallContacts& out) const {
+    const auto ju = static_cast<std::size_t>(j);
     const Vec2 p(c.x(), c.y());
 
     // The side wall at the centre's height.
     OutlinePoints side;
-    NearestResult found = side_outline(j).nearest(p, r, side);
+    const NearestResult found = side_outline(j).nearest(p, r, side);
+    const std::int64_t slot = 2 * static_cast<std::int64_t>(segment_[ju]);
     if (!found.inside) [[unlikely]] {
         // A centre outside its section's outline: out by the shortest way (section_drum.hpp),
-        // maybe through the junction into the section across it, whose contacts it then gets.
-        const Crossing way = way_out(p, zw, j, -side.items[0].distance);
-        if (way.section != j) {
-            j = way.section;
-            zw = way.z;
-            side.clear();
-            found = side_outline(j).nearest(p, r, side);
+        // back through the side wall or across a junction plane into the section beyond it,
+        // whose contacts it then gets.
+        if constexpr (may_cross) {
+            const Crossing way = way_out(p, zw, j, -side.items[0].distance);
+            if (way.section != j) return section_contacts<false>(c, way.z, r, way.section, out);
         }
+        const OutlinePoint& q = side.items[0];
+        out.add({Vec3(q.point.x(), q.point.y(), c.z()), Vec3(q.normal.x(), q.normal.y(), 0.0),
+                 r - q.distance, feature_id(slot, q.feature)});
+        return 1;
     }
-    const auto ju = static_cast<std::size_t>(j);
-    const std::int64_t slot = 2 * static_cast<std::int64_t>(segment_[ju]);
     int added = 0;
     for (int i = 0; i < side.size; ++i) {
         const OutlinePoint& q = side.items[static_cast<std::size_t>(i)];
@@ -124,7 +126,6 @@ int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
                  r - q.distance, feature_id(slot, q.feature)});
         ++added;
     }
-    if (!found.inside) return added;
 
     // The planes below and above the section.
     const int n = section_count();
@@ -137,6 +138,11 @@ int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
         added += plane_contacts(c, zw, r, j, j + 1, -1, across, out);
     }
     return added;
+}
+
+int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
+    const double zw = periodic_ ? wrap(c.z(), length_) : c.z();
+    return section_contacts<true>(c, zw, r, section_at(zw), out);
 }
 
 SectionDrum::Crossing SectionDrum::way_out(const Vec2& p, double zw, int j,

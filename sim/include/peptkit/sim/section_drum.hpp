@@ -109,6 +109,12 @@ class SectionDrum {
     // outline, side_depth (m) beyond it: section j itself (back through its side wall) or the
     // section across a junction plane the centre has crossed, whichever is the nearer.
     Crossing way_out(const Vec2& p, double zw, int j, double side_depth) const;
+    // The contacts of a sphere at zw taken as in section j; may_cross: a centre outside the
+    // outline may be taken to the section across a junction plane (way_out()).
+    // (Inlined into contacts(): the query of every particle at every step.)
+    template <bool may_cross>
+    [[gnu::always_inline]] inline int section_contacts(const Vec3& c, double zw, double r, int j,
+                                                       WallContacts& out) const;
     // The contacts with the plane z_b bounding section j (side = +1: the plane below the
     // sphere, -1: above); across = the section beyond it, -1 for an end wall.
     int plane_contacts(const Vec3& c, double zw, double r, int j, int b, int side, int across,
