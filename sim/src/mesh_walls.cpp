@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "peptkit/core/error.hpp"
@@ -75,21 +74,22 @@ MeshWalls::MeshWalls(TriangleMesh mesh, double max_radius, double cell_size)
     volume_ = std::abs(signed_volume);
     inward_ = signed_volume > 0.0 ? -1.0 : 1.0;
 
-    // The angle-weighted pseudo-normals into the free space: an edge's the sum of its two
-    // faces' normals (each weighted by pi), a vertex's the sum over its triangles of the normal
-    // times the triangle's angle there.
-    face_normal_.resize(mesh_.triangle_count());
-    edge_normal_.assign(mesh_.edge_count(), Vec3::Zero());
-    vertex_normal_.assign(mesh_.vertex_count(), Vec3::Zero());
+    // The angle-weighted pseudo-normals into the free space, by feature id: a face's normal, an
+    // edge's the sum of its two faces' normals (each weighted by pi), a vertex's the sum over
+    // its triangles of the normal times the triangle's angle there.
+    pseudo_normal_.assign(mesh_.triangle_count() + mesh_.edge_count() + mesh_.vertex_count(),
+                          Vec3::Zero());
     for (std::size_t t = 0; t < mesh_.triangle_count(); ++t) {
         const Vec3 n = inward_ * mesh_.unit_normal(t);
-        face_normal_[t] = n;
+        pseudo_normal_[static_cast<std::size_t>(face_feature(t))] = n;
         for (int k = 0; k < 3; ++k) {
-            edge_normal_[static_cast<std::size_t>(mesh_.triangle_edge(t, k))] += n;
+            const auto e = static_cast<std::size_t>(mesh_.triangle_edge(t, k));
+            pseudo_normal_[static_cast<std::size_t>(edge_feature(e))] += n;
             const Vec3 u = mesh_.corner(t, (k + 1) % 3) - mesh_.corner(t, k);
             const Vec3 w = mesh_.corner(t, (k + 2) % 3) - mesh_.corner(t, k);
             const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
-            vertex_normal_[static_cast<std::size_t>(mesh_.triangles()[t][k])] += angle * n;
+            const auto v = static_cast<std::size_t>(mesh_.triangles()[t][k]);
+            pseudo_normal_[static_cast<std::size_t>(vertex_feature(v))] += angle * n;
         }
     }
 
@@ -160,12 +160,10 @@ MeshWalls::Closest MeshWalls::closest(std::size_t t, const Vec3& c) const {
     return {p0 + s * d, 1, e};
 }
 
-bool MeshWalls::contact_with(std::size_t t, const Vec3& c, double r, WallContacts& out,
-                             Nearest& nearest) const {
+bool MeshWalls::contact_with(std::size_t t, const Vec3& c, double r, WallContacts& out) const {
     const Closest q = closest(t, c);
     const double d2 = (c - q.point).squaredNorm();
     if (!(d2 < r * r)) return false;
-    if (d2 < nearest.d2) nearest = {q, d2, t};
     std::int64_t feature = face_feature(t);
     if (q.kind != 0) {
         const auto sharing = q.kind == 1
@@ -185,27 +183,6 @@ bool MeshWalls::contact_with(std::size_t t, const Vec3& c, double r, WallContact
     return true;
 }
 
-bool MeshWalls::behind(const Nearest& nearest, const Vec3& c) const {
-    // None in reach, or c on the surface.
-    if (!(nearest.d2 > 0.0) || nearest.d2 == std::numeric_limits<double>::infinity()) return false;
-    const Closest& q = nearest.q;
-    const auto i = static_cast<std::size_t>(q.index);
-    const Vec3& n = q.kind == 0   ? face_normal_[nearest.triangle]
-                    : q.kind == 1 ? edge_normal_[i]
-                                  : vertex_normal_[i];
-    return (c - q.point).dot(n) < 0.0;
-}
-
-WallContact MeshWalls::way_back(const Nearest& nearest, const Vec3& c, double r) const {
-    const Closest& q = nearest.q;
-    const auto i = static_cast<std::size_t>(q.index);
-    const std::int64_t feature = q.kind == 0   ? face_feature(nearest.triangle)
-                                 : q.kind == 1 ? edge_feature(i)
-                                               : vertex_feature(i);
-    const double d = std::sqrt(nearest.d2);
-    return {q.point, (q.point - c) / d, r + d, feature};
-}
-
 std::int64_t MeshWalls::cell_of(const Vec3& c) const {
     const Vec3 u = (c - grid_lo_) / cell_;
     if (!(u.x() >= 0.0 && u.x() < static_cast<double>(nx_) && u.y() >= 0.0 &&
@@ -222,7 +199,6 @@ int MeshWalls::contacts(const Vec3& c, double r, WallContacts& out) const {
     // found outside can take back what it added; otherwise through a list of its own.
     WallContacts own;
     WallContacts& found = out.size == 0 ? out : own;
-    Nearest nearest;
     int added = 0;
     if (r <= max_radius_) {
         const std::int64_t cell = cell_of(c);
@@ -230,17 +206,29 @@ int MeshWalls::contacts(const Vec3& c, double r, WallContacts& out) const {
         const auto k = static_cast<std::size_t>(cell);
         for (std::int32_t i = cell_offsets_[k]; i < cell_offsets_[k + 1]; ++i) {
             added += contact_with(static_cast<std::size_t>(cell_tris_[static_cast<std::size_t>(i)]),
-                                  c, r, found, nearest);
+                                  c, r, found);
         }
     } else {
         for (std::size_t t = 0; t < mesh_.triangle_count(); ++t)
-            added += contact_with(t, c, r, found, nearest);
+            added += contact_with(t, c, r, found);
     }
-    if (behind(nearest, c)) {
-        // Outside the mesh: back in through the nearest feature alone.
-        found.clear();
-        out.add(way_back(nearest, c, r));
-        return 1;
+    if (found.size > 0) {
+        // The nearest point of the surface is the deepest of the local minima (the first of
+        // equals). Behind it, c is outside (on it, c - point = 0: inside): back in through it
+        // alone.
+        std::size_t deepest = 0;
+        for (std::size_t i = 1; i < static_cast<std::size_t>(found.size); ++i) {
+            if (found.items[i].overlap > found.items[deepest].overlap) deepest = i;
+        }
+        const WallContact& nearest = found.items[deepest];
+        const Vec3& n = pseudo_normal_[static_cast<std::size_t>(nearest.feature)];
+        if ((c - nearest.point).dot(n) < 0.0) [[unlikely]] {
+            const double d = (c - nearest.point).norm();
+            const WallContact back{nearest.point, (nearest.point - c) / d, r + d, nearest.feature};
+            found.clear();
+            out.add(back);
+            return 1;
+        }
     }
     if (&found != &out) {
         for (int i = 0; i < own.size; ++i) out.add(own.items[static_cast<std::size_t>(i)]);

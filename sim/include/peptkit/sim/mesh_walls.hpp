@@ -18,10 +18,10 @@
 // overlap r - |c - point|. Feature ids are stable: a face is its triangle's index t, an edge
 // T + e, a vertex T + E + v (T triangles, E edges, as in the mesh).
 //
-// A centre outside the mesh (a sphere pushed through the wall) by a signed distance: the nearest
-// feature among the triangles in reach (the nearest point of the whole surface, when closer than
-// r; the first such triangle on a tie), classified as above, and the sign of (c - point) . N
-// with N its angle-weighted pseudo-normal into the free space (J. A. Baerentzen and H. Aanaes,
+// A centre outside the mesh (a sphere pushed through the wall) by a signed distance: the deepest
+// of the contacts above (the nearest point of the whole surface, when closer than r, is one of
+// the local minima; the first of equals), its feature, and the sign of (c - point) . N with N
+// the feature's angle-weighted pseudo-normal into the free space (J. A. Baerentzen and H. Aanaes,
 // "Signed distance computation using the angle weighted pseudonormal", IEEE TVCG 11 (2005) 243):
 // a face's normal; an edge's the sum of its two faces' normals; a vertex's the sum over its
 // triangles of the normal times the triangle's angle at it. For the nearest point of a closed,
@@ -55,7 +55,6 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "peptkit/sim/triangle_mesh.hpp"
@@ -104,22 +103,8 @@ class MeshWalls {
         std::int32_t index;
     };
     Closest closest(std::size_t t, const Vec3& c) const;
-    // The nearest feature of the triangles in reach so far (d2 = its squared distance).
-    struct Nearest {
-        Closest q{Vec3::Zero(), 0, 0};
-        double d2 = std::numeric_limits<double>::infinity();
-        std::size_t triangle = 0;
-    };
-    // Adds the contact of triangle t with the sphere if it counts; whether it did. Updates
-    // nearest with t's closest point if it is in reach and nearer.
-    bool contact_with(std::size_t t, const Vec3& c, double r, WallContacts& out,
-                      Nearest& nearest) const;
-    // Whether c lies behind its nearest feature (outside the mesh): the sign of (c - point)
-    // against the feature's angle-weighted pseudo-normal. False with none in reach or d = 0.
-    bool behind(const Nearest& nearest, const Vec3& c) const;
-    // The one contact of a centre behind its nearest feature: normal from c to the point (back
-    // in), overlap r + distance.
-    WallContact way_back(const Nearest& nearest, const Vec3& c, double r) const;
+    // Adds the contact of triangle t with the sphere if it counts; whether it did.
+    bool contact_with(std::size_t t, const Vec3& c, double r, WallContacts& out) const;
     std::int64_t cell_of(const Vec3& c) const;  // -1 outside the grid
 
     TriangleMesh mesh_;
@@ -130,8 +115,7 @@ class MeshWalls {
     Vec3 grid_lo_;
     std::int64_t nx_ = 1, ny_ = 1, nz_ = 1;
     std::vector<std::int32_t> cell_offsets_, cell_tris_;  // CSR: cell -> triangles
-    // The pseudo-normals (unit for a face), pointing into the free space.
-    std::vector<Vec3> face_normal_, edge_normal_, vertex_normal_;
+    std::vector<Vec3> pseudo_normal_;  // by feature id, into the free space (unit for a face)
     std::vector<double> section_planes_;
 };
 
