@@ -18,8 +18,9 @@
 // amount that depends on where in a step the contact begins: from +4.5e-3 (at a step's start)
 // to -3.7e-3 of the speed, measured with BoxWalls over entry phases 0, 0.1, ..., 0.9 of a step
 // (the same for any t_c, v0 and r: the law is linear). Every bounce here starts its contact
-// half a step in, where the measured error is -7.0e-4: the tolerance is 1e-3 of the speed. The
-// same bounce off a BoxWalls floor, which has the same discrete dynamics, agrees to 1e-12.
+// half a step in, where the measured error is -7.0e-4 for a flat wall and -4.3e-5 for the
+// star's tip (a softer contact, 114 steps long): the tolerance is 1e-3 of the speed. The same
+// bounce off a BoxWalls floor, which has the same discrete dynamics, agrees to 1e-12.
 #include <gtest/gtest.h>
 
 #include <cmath>
