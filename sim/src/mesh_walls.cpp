@@ -74,6 +74,25 @@ MeshWalls::MeshWalls(TriangleMesh mesh, double max_radius, double cell_size)
     volume_ = std::abs(signed_volume);
     inward_ = signed_volume > 0.0 ? -1.0 : 1.0;
 
+    // The angle-weighted pseudo-normals into the free space, by feature id: a face's normal, an
+    // edge's the sum of its two faces' normals (each weighted by pi), a vertex's the sum over
+    // its triangles of the normal times the triangle's angle there.
+    pseudo_normal_.assign(mesh_.triangle_count() + mesh_.edge_count() + mesh_.vertex_count(),
+                          Vec3::Zero());
+    for (std::size_t t = 0; t < mesh_.triangle_count(); ++t) {
+        const Vec3 n = inward_ * mesh_.unit_normal(t);
+        pseudo_normal_[static_cast<std::size_t>(face_feature(t))] = n;
+        for (int k = 0; k < 3; ++k) {
+            const auto e = static_cast<std::size_t>(mesh_.triangle_edge(t, k));
+            pseudo_normal_[static_cast<std::size_t>(edge_feature(e))] += n;
+            const Vec3 u = mesh_.corner(t, (k + 1) % 3) - mesh_.corner(t, k);
+            const Vec3 w = mesh_.corner(t, (k + 2) % 3) - mesh_.corner(t, k);
+            const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
+            const auto v = static_cast<std::size_t>(mesh_.triangles()[t][k]);
+            pseudo_normal_[static_cast<std::size_t>(vertex_feature(v))] += angle * n;
+        }
+    }
+
     // The grid over the box grown by max_radius.
     cell_ = cell_size > 0.0 ? cell_size : 2.0 * max_radius;
     grid_lo_ = lo_ - Vec3::Constant(max_radius);
@@ -176,6 +195,10 @@ std::int64_t MeshWalls::cell_of(const Vec3& c) const {
 }
 
 int MeshWalls::contacts(const Vec3& c, double r, WallContacts& out) const {
+    // Straight into out when it starts empty (as the contact loop passes it), so that a centre
+    // found outside can take back what it added; otherwise through a list of its own.
+    WallContacts own;
+    WallContacts& found = out.size == 0 ? out : own;
     int added = 0;
     if (r <= max_radius_) {
         const std::int64_t cell = cell_of(c);
@@ -183,11 +206,32 @@ int MeshWalls::contacts(const Vec3& c, double r, WallContacts& out) const {
         const auto k = static_cast<std::size_t>(cell);
         for (std::int32_t i = cell_offsets_[k]; i < cell_offsets_[k + 1]; ++i) {
             added += contact_with(static_cast<std::size_t>(cell_tris_[static_cast<std::size_t>(i)]),
-                                  c, r, out);
+                                  c, r, found);
         }
     } else {
         for (std::size_t t = 0; t < mesh_.triangle_count(); ++t)
-            added += contact_with(t, c, r, out);
+            added += contact_with(t, c, r, found);
+    }
+    if (found.size > 0) {
+        // The nearest point of the surface is the deepest of the local minima (the first of
+        // equals). Behind it, c is outside (on it, c - point = 0: inside): back in through it
+        // alone.
+        std::size_t deepest = 0;
+        for (std::size_t i = 1; i < static_cast<std::size_t>(found.size); ++i) {
+            if (found.items[i].overlap > found.items[deepest].overlap) deepest = i;
+        }
+        const WallContact& nearest = found.items[deepest];
+        const Vec3& n = pseudo_normal_[static_cast<std::size_t>(nearest.feature)];
+        if ((c - nearest.point).dot(n) < 0.0) [[unlikely]] {
+            const double d = (c - nearest.point).norm();
+            const WallContact back{nearest.point, (nearest.point - c) / d, r + d, nearest.feature};
+            found.clear();
+            out.add(back);
+            return 1;
+        }
+    }
+    if (&found != &out) {
+        for (int i = 0; i < own.size; ++i) out.add(own.items[static_cast<std::size_t>(i)]);
     }
     return added;
 }

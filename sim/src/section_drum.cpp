@@ -96,17 +96,29 @@ bool SectionDrum::contains(const Vec3& c) const {
     return section_[static_cast<std::size_t>(section_at(z))].contains(Vec2(c.x(), c.y()));
 }
 
-int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
-    const double zw = periodic_ ? wrap(c.z(), length_) : c.z();
-    const int j = section_at(zw);
+template <bool may_cross>
+inline int SectionDrum::section_contacts(const Vec3& c, double zw, double r, int j,
+                                         WallContacts& out) const {
     const auto ju = static_cast<std::size_t>(j);
     const Vec2 p(c.x(), c.y());
 
     // The side wall at the centre's height.
     OutlinePoints side;
-    const NearestResult found =
-        section_[static_cast<std::size_t>(wall_shape_[ju])].nearest(p, r, side);
+    const NearestResult found = side_outline(j).nearest(p, r, side);
     const std::int64_t slot = 2 * static_cast<std::int64_t>(segment_[ju]);
+    if (!found.inside) [[unlikely]] {
+        // A centre outside its section's outline: out by the shortest way (section_drum.hpp),
+        // back through the side wall or across a junction plane into the section beyond it,
+        // whose contacts it then gets.
+        if constexpr (may_cross) {
+            const Crossing way = way_out(p, zw, j, -side.items[0].distance);
+            if (way.section != j) return section_contacts<false>(c, way.z, r, way.section, out);
+        }
+        const OutlinePoint& q = side.items[0];
+        out.add({Vec3(q.point.x(), q.point.y(), c.z()), Vec3(q.normal.x(), q.normal.y(), 0.0),
+                 r - q.distance, feature_id(slot, q.feature)});
+        return 1;
+    }
     int added = 0;
     for (int i = 0; i < side.size; ++i) {
         const OutlinePoint& q = side.items[static_cast<std::size_t>(i)];
@@ -114,7 +126,6 @@ int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
                  r - q.distance, feature_id(slot, q.feature)});
         ++added;
     }
-    if (!found.inside) return added;
 
     // The planes below and above the section.
     const int n = section_count();
@@ -127,6 +138,41 @@ int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
         added += plane_contacts(c, zw, r, j, j + 1, -1, across, out);
     }
     return added;
+}
+
+int SectionDrum::contacts(const Vec3& c, double r, WallContacts& out) const {
+    const double zw = periodic_ ? wrap(c.z(), length_) : c.z();
+    return section_contacts<true>(c, zw, r, section_at(zw), out);
+}
+
+SectionDrum::Crossing SectionDrum::way_out(const Vec2& p, double zw, int j,
+                                           double side_depth) const {
+    Crossing best{j, zw};
+    double least = side_depth;
+    const int n = section_count();
+    // The junction planes below (b = j) and above (b = j + 1) the section, and the section
+    // across each: its prism, beyond the plane, is the free space the centre may have come from.
+    for (const int side : {+1, -1}) {
+        const int b = side > 0 ? j : j + 1;
+        if (!wall_[static_cast<std::size_t>(b)]) continue;
+        int k = side > 0 ? j - 1 : j + 1;
+        double shift = 0.0;  // z of the centre in the frame of section k's own planes
+        if (k < 0 || k >= n) {
+            if (!periodic_) continue;  // an end wall: nothing across
+            k = side > 0 ? n - 1 : 0;
+            shift = side > 0 ? length_ : -length_;
+        }
+        const double h = side * (zw - z_[static_cast<std::size_t>(b)]);  // how far past it
+        if (!(h < least)) continue;
+        const CrossSection& other = side_outline(k);
+        const double d = other.contains(p) ? 0.0 : -other.closest(p).distance;
+        const double depth = std::hypot(d, h);
+        if (depth < least) {
+            least = depth;
+            best = {k, zw + shift};
+        }
+    }
+    return best;
 }
 
 int SectionDrum::plane_contacts(const Vec3& c, double zw, double r, int j, int b, int side,
@@ -144,7 +190,9 @@ int SectionDrum::plane_contacts(const Vec3& c, double zw, double r, int j, int b
                  feature_id(slot, from_above)});
         return 1;
     };
-    if (across < 0) return plane();
+    // An end wall, or a centre that has crossed the junction plane from this section's side
+    // (way_out(): its (x, y) lies outside the section across, so the wall is the plane there).
+    if (across < 0 || h < 0.0) return plane();
 
     // A junction: the plane where p is outside the section across, else its ridge.
     const CrossSection& own = section_[static_cast<std::size_t>(j)];

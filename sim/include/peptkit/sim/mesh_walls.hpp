@@ -18,6 +18,23 @@
 // overlap r - |c - point|. Feature ids are stable: a face is its triangle's index t, an edge
 // T + e, a vertex T + E + v (T triangles, E edges, as in the mesh).
 //
+// A centre outside the mesh (a sphere pushed through the wall) by a signed distance: the deepest
+// of the contacts above (the nearest point of the whole surface, when closer than r, is one of
+// the local minima; the first of equals), its feature, and the sign of (c - point) . N with N
+// the feature's angle-weighted pseudo-normal into the free space (J. A. Baerentzen and H. Aanaes,
+// "Signed distance computation using the angle weighted pseudonormal", IEEE TVCG 11 (2005) 243):
+// a face's normal; an edge's the sum of its two faces' normals; a vertex's the sum over its
+// triangles of the normal times the triangle's angle at it. For the nearest point of a closed,
+// consistently oriented mesh the sign is exact: negative outside. Such a centre gets one
+// contact, that feature: normal (point - c) / |point - c|, back inside, overlap r + |c - point|.
+// The other triangles in reach are dropped: the centre is behind some of them too (past the
+// pentagon's floor at the composite drum's junction it is also behind the pentagram's side
+// wall), and their contacts would push it further out or sideways. Before, the unsigned
+// distance gave the crossed face the normal (c - point) / |c - point|, now pointing out of the
+// drum, and r - |c - point|: it pushed the sphere further out. A centre farther than r outside
+// touches nothing; at the surface (distance 0) it counts as inside. The contacts of centres
+// inside are as above, bit for bit.
+//
 // Search: a uniform grid of cubic cells over the mesh's box grown by max_radius; each cell
 // lists every triangle that comes within max_radius of it (tested conservatively: within
 // max_radius + half the cell's diagonal of its centre). A sphere with r <= max_radius then
@@ -98,6 +115,7 @@ class MeshWalls {
     Vec3 grid_lo_;
     std::int64_t nx_ = 1, ny_ = 1, nz_ = 1;
     std::vector<std::int32_t> cell_offsets_, cell_tris_;  // CSR: cell -> triangles
+    std::vector<Vec3> pseudo_normal_;  // by feature id, into the free space (unit for a face)
     std::vector<double> section_planes_;
 };
 
