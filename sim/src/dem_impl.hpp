@@ -120,11 +120,11 @@ struct Dem<W, M>::Impl {
                                  ": the contact is too soft for the speeds in this drum (a "
                                  "shorter contact time or a stiffer material keeps it out)");
         };
-        if (worst.wall > 1.0) {
+        if (worst.wall > settings.overlap_limit) {
             fail(worst.wall_particle, "overlaps a wall by " + format_g(100.0 * worst.wall, 3) +
                                           " % of its radius: its centre went through the wall");
         }
-        if (worst.pair > 1.0) {
+        if (worst.pair > settings.overlap_limit) {
             fail(worst.pair_particle, "overlaps a neighbour by " + format_g(100.0 * worst.pair, 3) +
                                           " % of the smaller radius");
         }
@@ -284,6 +284,7 @@ Dem<W, M>::Dem(W walls, Particles particles, const DemConfig& config,
     settings.dt = config.contact.dt;
     settings.motion_spec = config.motion_spec;
     settings.skin = config.skin;
+    settings.overlap_limit = config.overlap_limit;
     impl_ = std::make_unique<Impl>(std::move(walls), std::move(particles),
                                    uniform_linear_model(config, species), settings, first_step);
 }

@@ -121,8 +121,9 @@ double flat_wall(double contact_time, double v0) {
 double box_floor(double contact_time, double v0, double r) {
     const sim::BoxWalls box(Vec3(-1, -1, 0), Vec3(1, 1, 1));
     const double gap = phase * v0 * contact_time / 50.0;
-    return bounce(box, Vec3(0, 0, r + gap), Vec3(0, 0, -v0), r, config(contact_time, 0.02), 100)
-        .velocity.z();
+    sim::DemConfig c = config(contact_time, 0.02);
+    c.overlap_limit = HUGE_VAL;  // as onto_the_junction()
+    return bounce(box, Vec3(0, 0, r + gap), Vec3(0, 0, -v0), r, c, 100).velocity.z();
 }
 
 // The pentagram's outline vertex k (counter-clockwise from the tip on +y; odd k the reflex ones,
@@ -230,9 +231,12 @@ Bounce onto_the_junction(const Walls& walls, double r, double contact_time, doub
     const double dt = contact_time / 50.0;
     const Vec2 p = 0.6 * R * star_vertex(1).normalized();
     // A wide skin: no list rebuild, so the engine's position check (at a rebuild and every 64
-    // steps) does not fall in the contact, where the centre may be past the plane.
-    return bounce(walls, Vec3(p.x(), p.y(), W + r + phase * v0 * dt), Vec3(0, 0, -v0), r,
-                  config(contact_time, 0.02), 100);
+    // steps) does not fall in the contact, where the centre may be past the plane; and no limit
+    // on the overlap, which stops a run once it passes the radius (dem.hpp), so that the walls'
+    // answer to a centre past the plane is what is tested.
+    sim::DemConfig c = config(contact_time, 0.02);
+    c.overlap_limit = HUGE_VAL;
+    return bounce(walls, Vec3(p.x(), p.y(), W + r + phase * v0 * dt), Vec3(0, 0, -v0), r, c, 100);
 }
 
 template <class Walls>

@@ -41,7 +41,7 @@
 #include <string>
 #include <vector>
 
-#include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/drum_spec.hpp"
 
 namespace peptkit::sim {
 

@@ -22,7 +22,8 @@
 // > s) cannot then have closed its gap, whatever the growth (grow_radii()).
 //
 // Checks. Every step: a wall contact deeper than the particle's radius (its centre has gone
-// through the wall) or a pair overlapping by more than the smaller radius stops the run with a
+// through the wall) or a pair overlapping by more than the smaller radius (overlap_limit of
+// them, 1 by default) stops the run with a
 // ParameterError naming the particle, the time and the depth (the contact is too soft for the
 // speeds, or the time step too long). Every 64 steps (and at every rebuild): a non-finite value,
 // or a particle whose centre is outside the drum, stops it likewise. The largest overlaps met
@@ -58,8 +59,9 @@ struct DemConfig {
     ContactParameters contact;  // includes dt
     double friction = 0.5;
     double wall_friction = 0.5;
-    DrumSpec motion_spec;  // omega, gravity, rotation mode
-    double skin = 0.0;     // m; 0: a tenth of the largest diameter
+    DrumSpec motion_spec;        // omega, gravity, rotation mode
+    double skin = 0.0;           // m; 0: a tenth of the largest diameter
+    double overlap_limit = 1.0;  // as DemSettings
 };
 
 // What the engine needs besides its walls, particles and contact model.
@@ -69,6 +71,9 @@ struct DemSettings {
     double skin = 0.0;     // m; 0: a tenth of the largest diameter
     // In gravity mode: the drum frame's centrifugal and Coriolis forces (drum_motion.hpp).
     bool fictitious_forces = false;
+    // The deepest contact a run tolerates, as a fraction of a radius (the checks below); a test
+    // of the walls' answer to a centre pushed through them may lift it (HUGE_VAL: no limit).
+    double overlap_limit = 1.0;
 };
 
 // The LinearModel of a DemConfig for particles of species 0 .. species - 1.

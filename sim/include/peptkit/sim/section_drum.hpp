@@ -61,7 +61,7 @@
 #include <vector>
 
 #include "peptkit/sim/cross_section.hpp"
-#include "peptkit/sim/scenario.hpp"
+#include "peptkit/sim/drum_spec.hpp"
 #include "peptkit/sim/wall_contact.hpp"
 
 namespace peptkit::sim {
