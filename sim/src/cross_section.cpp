@@ -2,6 +2,7 @@
 #include "peptkit/sim/cross_section.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -271,6 +272,54 @@ NearestResult CrossSection::nearest(const Vec2& p, double reach, OutlinePoints& 
     if (!inside) {
         out.add(closest(p));
         return {1, false};
+    }
+    for (int i = 0; i < found.size; ++i) out.add(found.items[static_cast<std::size_t>(i)]);
+    return {found.size, true};
+}
+
+std::uint32_t CrossSection::edges_within(const Vec2& p, double reach) const {
+    if (kind_ == Kind::circle) return 1u;
+    std::uint32_t edges = 0;
+    const int nv = vertex_count();
+    for (int k = 0; k < nv && k < most_planned_edges; ++k) {
+        const auto e = static_cast<std::size_t>(k);
+        const Vec2 d = p - vertex_[e];
+        const double u = std::clamp(tangent_[e].dot(d), 0.0, length_[e]);
+        if ((d - u * tangent_[e]).squaredNorm() < reach * reach) edges |= 1u << k;
+    }
+    return edges;
+}
+
+NearestResult CrossSection::nearest_among(const Vec2& p, double reach, std::uint32_t edges,
+                                          OutlinePoints& out) const {
+    if (kind_ == Kind::circle) return nearest(p, reach, out);
+    // nearest()'s tests, edge by edge in the same increasing order: an edge's foot, then the
+    // reflex vertex it starts from (within reach only if the edge is).
+    const int nv = vertex_count();
+    const Vec2* v = vertex_.data();
+    const Vec2* t = tangent_.data();
+    const Vec2* in = inward_.data();
+    const double* len = length_.data();
+    const double reach2 = reach * reach;
+    OutlinePoints found;
+    while (edges != 0) {
+        const int k = std::countr_zero(edges);
+        edges &= edges - 1;
+        const Vec2 d = p - v[k];
+        const double u = t[k].dot(d);
+        const double s = in[k].dot(d);
+        if (s > 0.0 && s < reach && u >= 0.0 && u < len[k])
+            found.add({v[k] + u * t[k], in[k], s, k});
+        if (reflex_[static_cast<std::size_t>(k)] && u < 0.0) {
+            const int b = k == 0 ? nv - 1 : k - 1;
+            if (t[b].dot(p - v[b]) >= len[b]) {
+                const double dd = d.squaredNorm();
+                if (dd < reach2 && dd > 0.0) {
+                    const double dist = std::sqrt(dd);
+                    found.add({v[k], d / dist, dist, nv + k});
+                }
+            }
+        }
     }
     for (int i = 0; i < found.size; ++i) out.add(found.items[static_cast<std::size_t>(i)]);
     return {found.size, true};

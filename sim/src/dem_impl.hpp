@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <string>
 #include <utility>
 
@@ -55,6 +56,9 @@ struct Dem<W, M>::Impl {
     double largest_growth = 0.0;  // m, of a radius over the whole growth (grow_radii())
     // Which particles may touch a wall before the next rebuild (mark_near_walls()); empty: all.
     std::vector<std::uint8_t> near_wall;
+    // The walls' plan of each particle near them, made with near_wall (wall_contact.hpp); empty:
+    // every query full.
+    std::vector<WallPlan<W>> wall_plan;
     double near_angle = 0.0, near_angle_limit = 0.0;  // rad, the drum's angle at the marking
 
     Impl(W w, Particles particles, M m, const DemSettings& s, std::int64_t first_step)
@@ -91,10 +95,10 @@ struct Dem<W, M>::Impl {
     void forces(double half_step) {
         if (!near_wall.empty() &&
             std::abs(motion.angle(state.time) - near_angle) > near_angle_limit) {
-            near_wall.clear();  // the drum turned too far since the marking
+            forget_walls();  // the drum turned too far since the marking
         }
-        loop().forces(p, list, slot, state.pair_state, state.wall_memory, near_wall, state.time,
-                      half_step, deepest);
+        loop().forces(p, list, slot, state.pair_state, state.wall_memory, near_wall, wall_plan,
+                      state.time, half_step, deepest);
         check_depths();
     }
 
@@ -104,16 +108,17 @@ struct Dem<W, M>::Impl {
             if (d.wall > worst.wall) {
                 worst.wall = d.wall;
                 worst.wall_particle = d.wall_particle;
+                worst.wall_position = d.wall_position;
             }
             if (d.pair > worst.pair) {
                 worst.pair = d.pair;
                 worst.pair_particle = d.pair_particle;
+                worst.pair_position = d.pair_position;
             }
         }
         statistics.largest_wall_overlap = std::max(statistics.largest_wall_overlap, worst.wall);
         statistics.largest_pair_overlap = std::max(statistics.largest_pair_overlap, worst.pair);
-        const auto fail = [&](std::int64_t i, const std::string& what) {
-            const Vec3 x = p.position.col(static_cast<Eigen::Index>(i));
+        const auto fail = [&](std::int64_t i, const Vec3& x, const std::string& what) {
             throw ParameterError("particle " + std::to_string(i) +
                                  " at t = " + format_g(state.time) + " s (at " +
                                  dem_detail::position_text(x) + ") " + what +
@@ -121,12 +126,14 @@ struct Dem<W, M>::Impl {
                                  "shorter contact time or a stiffer material keeps it out)");
         };
         if (worst.wall > settings.overlap_limit) {
-            fail(worst.wall_particle, "overlaps a wall by " + format_g(100.0 * worst.wall, 3) +
-                                          " % of its radius: its centre went through the wall");
+            fail(worst.wall_particle, worst.wall_position,
+                 "overlaps a wall by " + format_g(100.0 * worst.wall, 3) +
+                     " % of its radius: its centre went through the wall");
         }
         if (worst.pair > settings.overlap_limit) {
-            fail(worst.pair_particle, "overlaps a neighbour by " + format_g(100.0 * worst.pair, 3) +
-                                          " % of the smaller radius");
+            fail(worst.pair_particle, worst.pair_position,
+                 "overlaps a neighbour by " + format_g(100.0 * worst.pair, 3) +
+                     " % of the smaller radius");
         }
     }
 
@@ -157,6 +164,7 @@ struct Dem<W, M>::Impl {
         if constexpr (!wall_queries_far_are_fast<W>) return;
         const auto n = static_cast<std::ptrdiff_t>(p.size());
         near_wall.resize(p.size());
+        if constexpr (PlannedWalls<W>) wall_plan.resize(p.size());
         const double reach = list.skin() * (1.0 + 1e-6);
         const ZRotation to_drum = motion.to_drum(state.time);
         double axis_distance = 0.0;
@@ -166,8 +174,15 @@ struct Dem<W, M>::Impl {
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             const Vec3 x = p.position.col(i);
             WallContacts found;
-            walls.contacts(to_drum(x), p.radius[i] + reach, found);
+            const Vec3 xd = to_drum(x);
+            walls.contacts(xd, p.radius[i] + reach, found);
             near_wall[static_cast<std::size_t>(i)] = found.size > 0 ? 1 : 0;
+            if constexpr (PlannedWalls<W>) {
+                // The same bound of the moves as for the mark: within reach until the next
+                // rebuild, or until the drum has turned too far (both dropped then).
+                wall_plan[static_cast<std::size_t>(i)] =
+                    found.size > 0 ? walls.plan(xd, p.radius[i], reach) : WallPlan<W>{};
+            }
             axis_distance = std::max(axis_distance, std::hypot(x.x(), x.y()));
         }
         near_angle = motion.angle(state.time);
@@ -177,15 +192,19 @@ struct Dem<W, M>::Impl {
                                : HUGE_VAL;
     }
 
-    // The opening half kick and the drift; whether some particle moved farther than `limit`
-    // (m) from its position at the last build.
-    bool kick_drift(double limit) {
-        const auto n = static_cast<std::ptrdiff_t>(p.size());
+    // Every wall queried in full until the next rebuild marks the particles again.
+    void forget_walls() {
+        near_wall.clear();
+        wall_plan.clear();
+    }
+
+    // The opening half kick and the drift of the particles [range.first, range.second); whether
+    // one of them moved farther than `limit` (m) from its position at the last build.
+    bool kick_drift(std::pair<std::ptrdiff_t, std::ptrdiff_t> range, double limit) {
         const double h = 0.5 * dt;
         const bool listed = list.builds() > 0 && list.particles() == p.size();
-        int moved = listed ? 0 : 1;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= parallel_min_particles)
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
+        bool moved = !listed;
+        for (std::ptrdiff_t i = range.first; i < range.second; ++i) {
             p.velocity.col(i) += (h * p.inv_mass[i]) * p.force.col(i);
             p.angular_velocity.col(i) += (h * p.inv_inertia[i]) * p.torque.col(i);
             p.position.col(i) += dt * p.velocity.col(i);
@@ -194,9 +213,16 @@ struct Dem<W, M>::Impl {
                 z -= period * std::floor(z / period);
                 if (z >= period) z -= period;  // -tiny wraps to period exactly
             }
-            if (listed) moved |= list.moved_farther_than(i, p.position.col(i), limit) ? 1 : 0;
+            if (listed && list.moved_farther_than(i, p.position.col(i), limit)) moved = true;
         }
-        return moved != 0;
+        return moved;
+    }
+
+    // How far a particle may move in the next step before the list is rebuilt (m; <= 0: now):
+    // the list holds while displacement + growth since the build stays under skin/2.
+    double drift_limit() const {
+        const double t_next = static_cast<double>(state.first_step + state.step + 1) * dt;
+        return 0.5 * list.skin() - (state.grown_since_build + growth_bound(state.time, t_next));
     }
 
     // The fraction of the growth done at time t (0 before it, 1 after).
@@ -249,23 +275,92 @@ struct Dem<W, M>::Impl {
         }
     }
 
-    void step() {
-        const double t_next = static_cast<double>(state.first_step + state.step + 1) * dt;
-        // The list holds while displacement + growth since the build stays under skin/2.
-        const double limit =
-            0.5 * list.skin() - (state.grown_since_build + growth_bound(state.time, t_next));
-        const bool moved = kick_drift(limit > 0.0 ? limit : 0.0) || !(limit > 0.0);
+    // The end of a step's drift (serial): the step and time advanced, the radii grown, the
+    // positions checked; whether the list must be rebuilt (moved: the drift's answer).
+    bool end_drift(bool moved, double limit) {
         ++state.step;
-        state.time = t_next;
+        state.time = static_cast<double>(state.first_step + state.step) * dt;
         grow();
-        if (moved) {
-            check_positions();
-            build_list();
-            state.grown_since_build = 0.0;
-        } else if (state.step % dem_detail::check_interval == 0) {
-            check_positions();
+        if (moved || !(limit > 0.0)) return true;
+        if (state.step % dem_detail::check_interval == 0) check_positions();
+        if (!near_wall.empty() &&
+            std::abs(motion.angle(state.time) - near_angle) > near_angle_limit) {
+            forget_walls();  // the drum turned too far since the marking
         }
-        forces(0.5 * dt);
+        return false;
+    }
+
+    // `steps` steps. The steps between two rebuilds of the list run in one parallel region, each
+    // thread over its range of particles (work_split.hpp): the kick and drift over the ranges of
+    // pass 2 (a thread kicks the particles whose forces it gathered), a barrier, the serial end
+    // of the drift (one thread), pass 1, a barrier, pass 2 with the closing kick. The depths of a
+    // step's contacts are checked by the serial part of the next step, before its results are
+    // used, or after the region. A step that needs a rebuild ends the region: the list is rebuilt
+    // and its forces computed outside it (forces()).
+    void run(std::int64_t steps) {
+        const auto n = static_cast<std::ptrdiff_t>(p.size());
+        while (steps > 0) {
+            struct alignas(64) Moved {
+                bool value = false;
+            };
+            std::vector<Moved> moved(static_cast<std::size_t>(omp_get_max_threads()));
+            deepest.assign(moved.size(), DeepestContacts{});
+            WorkSplit pair_rows, gather_rows;
+            double limit = drift_limit();
+            std::int64_t done = 0;
+            bool rebuild = false, checked = true;
+            std::exception_ptr failure;
+            const ForceLoop<M, W> forces_of = loop();
+            slot.resize(list.pairs());
+#pragma omp parallel if (n >= parallel_min_particles)
+            {
+                const int thread = omp_get_thread_num();
+#pragma omp single
+                {
+                    ForceLoop<M, W>::plan(list, near_wall, n, omp_get_num_threads(), pair_rows,
+                                          gather_rows);
+                }
+                DeepestContacts& mine = deepest[static_cast<std::size_t>(thread)];
+                const auto pair_range = pair_rows.range(thread);
+                const auto range = gather_rows.range(thread);
+                for (;;) {
+                    moved[static_cast<std::size_t>(thread)].value =
+                        kick_drift(range, limit > 0.0 ? limit : 0.0);
+#pragma omp barrier
+#pragma omp single
+                    {
+                        try {
+                            if (!checked) check_depths();
+                            bool any = false;
+                            for (const Moved& m : moved) any = any || m.value;
+                            rebuild = end_drift(any, limit);
+                            ++done;
+                            limit = drift_limit();
+                            checked = rebuild;  // a rebuild's forces are checked by forces()
+                        } catch (...) {
+                            failure = std::current_exception();
+                        }
+                    }
+                    if (rebuild || failure) break;
+                    mine = DeepestContacts{};
+                    forces_of.pairs(p, list, slot, state.pair_state, mine, pair_range);
+#pragma omp barrier
+                    forces_of.gather(p, list, slot, state.wall_memory, near_wall, wall_plan,
+                                     state.time, 0.5 * dt, mine, range);
+                    if (done == steps) break;
+                }
+            }
+            if (failure) std::rethrow_exception(failure);
+            if (rebuild) {
+                check_positions();
+                build_list();
+                state.grown_since_build = 0.0;
+                forces(0.5 * dt);
+            } else {
+                check_depths();
+            }
+            steps -= done;
+        }
     }
 };
 
@@ -311,11 +406,11 @@ void Dem<W, M>::grow_radii(Eigen::VectorXd final_radius, double t0, double t1) {
 
 template <WallShape W, ContactModelType M>
 void Dem<W, M>::step() {
-    impl_->step();
+    impl_->run(1);
 }
 template <WallShape W, ContactModelType M>
 void Dem<W, M>::run(std::int64_t steps) {
-    for (std::int64_t s = 0; s < steps; ++s) impl_->step();
+    impl_->run(steps);
 }
 template <WallShape W, ContactModelType M>
 double Dem<W, M>::time() const {
@@ -397,7 +492,7 @@ void Dem<W, M>::restore(Particles particles, DemState<State> state) {
                 impl_->state.start_radius.size() == impl_->p.radius.size()
             ? (impl_->state.grown_radius - impl_->state.start_radius).cwiseAbs().maxCoeff()
             : 0.0;
-    impl_->near_wall.clear();  // every wall queried until the next rebuild marks them again
+    impl_->forget_walls();  // every wall queried until the next rebuild marks them again
     // The forces and torques were saved with the particles: recomputing them here would use
     // the velocities of the full step, not of the half step they came from, and advance the
     // springs twice.

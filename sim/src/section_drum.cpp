@@ -119,6 +119,14 @@ inline int SectionDrum::section_contacts(const Vec3& c, double zw, double r, int
                  r - q.distance, feature_id(slot, q.feature)});
         return 1;
     }
+    return inside_contacts(c, zw, r, j, side, nullptr, out);
+}
+
+inline int SectionDrum::inside_contacts(const Vec3& c, double zw, double r, int j,
+                                        const OutlinePoints& side, const Plan* plan,
+                                        WallContacts& out) const {
+    const auto ju = static_cast<std::size_t>(j);
+    const std::int64_t slot = 2 * static_cast<std::int64_t>(segment_[ju]);
     int added = 0;
     for (int i = 0; i < side.size; ++i) {
         const OutlinePoint& q = side.items[static_cast<std::size_t>(i)];
@@ -131,11 +139,11 @@ inline int SectionDrum::section_contacts(const Vec3& c, double zw, double r, int
     const int n = section_count();
     if (wall_[ju]) {
         const int across = j > 0 ? j - 1 : (periodic_ ? n - 1 : -1);
-        added += plane_contacts(c, zw, r, j, j, +1, across, out);
+        added += plane_contacts(c, zw, r, j, j, +1, across, out, plan);
     }
     if (wall_[ju + 1]) {
         const int across = j + 1 < n ? j + 1 : (periodic_ ? 0 : -1);
-        added += plane_contacts(c, zw, r, j, j + 1, -1, across, out);
+        added += plane_contacts(c, zw, r, j, j + 1, -1, across, out, plan);
     }
     return added;
 }
@@ -176,7 +184,7 @@ SectionDrum::Crossing SectionDrum::way_out(const Vec2& p, double zw, int j,
 }
 
 int SectionDrum::plane_contacts(const Vec3& c, double zw, double r, int j, int b, int side,
-                                int across, WallContacts& out) const {
+                                int across, WallContacts& out, const Plan* plan) const {
     const double zb = z_[static_cast<std::size_t>(b)];
     const double h = side * (zw - zb);  // height above the plane on the sphere's side
     if (h >= r) return 0;
@@ -198,8 +206,14 @@ int SectionDrum::plane_contacts(const Vec3& c, double zw, double r, int j, int b
     const CrossSection& own = section_[static_cast<std::size_t>(j)];
     const CrossSection& other = section_[static_cast<std::size_t>(across)];
     OutlinePoints ridge;
-    const NearestResult found = other.nearest(p, std::sqrt(r * r - h * h), ridge);
-    if (!found.inside) return plane();
+    const double reach = std::sqrt(r * r - h * h);
+    if (plan != nullptr) {
+        const auto k = static_cast<std::size_t>(side > 0 ? 0 : 1);
+        if (!plan->across_inside[k]) return plane();
+        other.nearest_among(p, reach, plan->ridge[k], ridge);
+    } else if (!other.nearest(p, reach, ridge).inside) {
+        return plane();
+    }
     int added = 0;
     for (int i = 0; i < ridge.size; ++i) {
         const OutlinePoint& q = ridge.items[static_cast<std::size_t>(i)];
@@ -211,6 +225,44 @@ int SectionDrum::plane_contacts(const Vec3& c, double zw, double r, int j, int b
         ++added;
     }
     return added;
+}
+
+SectionDrum::Plan SectionDrum::plan(const Vec3& c, double r, double margin) const {
+    const double zw = periodic_ ? wrap(c.z(), length_) : c.z();
+    const int j = section_at(zw);
+    const Vec2 p(c.x(), c.y());
+    const CrossSection& own = side_outline(j);
+    const auto plannable = [](const CrossSection& s) {
+        return s.vertex_count() <= CrossSection::most_planned_edges;
+    };
+    if (!plannable(own) || !(own.closest(p).distance > margin)) return {};
+    Plan plan;
+    plan.side = own.edges_within(p, r + margin);
+    const int n = section_count();
+    for (std::size_t k = 0; k < 2; ++k) {
+        const int b = k == 0 ? j : j + 1;
+        if (!wall_[static_cast<std::size_t>(b)]) continue;
+        const int across = k == 0 ? (j > 0 ? j - 1 : (periodic_ ? n - 1 : -1))
+                                  : (j + 1 < n ? j + 1 : (periodic_ ? 0 : -1));
+        if (across < 0) continue;  // an end wall: the plane alone, whatever the plan
+        const CrossSection& other = section_[static_cast<std::size_t>(across)];
+        if (!plannable(other)) return {};
+        const double d = other.closest(p).distance;
+        if (!(std::abs(d) > margin)) return {};
+        plan.across_inside[k] = d > 0.0 ? 1 : 0;
+        plan.ridge[k] = other.edges_within(p, r + margin);
+    }
+    plan.section = j;
+    return plan;
+}
+
+int SectionDrum::contacts(const Vec3& c, double r, const Plan& plan, WallContacts& out) const {
+    const double zw = periodic_ ? wrap(c.z(), length_) : c.z();
+    const int j = section_at(zw);
+    if (plan.section != j) return section_contacts<true>(c, zw, r, j, out);
+    OutlinePoints side;
+    side_outline(j).nearest_among(Vec2(c.x(), c.y()), r, plan.side, side);
+    return inside_contacts(c, zw, r, j, side, &plan, out);
 }
 
 }  // namespace peptkit::sim

@@ -233,6 +233,57 @@ TEST(DemRolling, SlidingSphereEndsRollingAtFiveSevenths) {
     }
 }
 
+TEST(DemDeterminism, SameResultOnOneAndTwoThreadsInATurningCompositeDrum) {
+    // 900 beads (above the engine's 512 for a second thread) falling into the pentagon half of
+    // the composite drum turning in walls mode: the ranges of equal work per thread, the steps
+    // between rebuilds in one parallel region and the walls' plans change nothing, on one
+    // thread or two, and against the plans forgotten every step (restore() drops them).
+    auto drum = [] {
+        DrumSpec d;
+        SectionSpec pentagon, pentagram;
+        pentagon.shape = SectionShape::polygon;
+        pentagon.n = 5;
+        pentagon.circumradius = 0.0595;
+        pentagon.width = 0.011;
+        pentagram = pentagon;
+        pentagram.shape = SectionShape::star;
+        pentagram.m = 2;
+        d.sections = {pentagon, pentagram};
+        return SectionDrum(d);
+    };
+    auto beads = [] {
+        const int n = 900;
+        Particles p;
+        p.resize(n);
+        peptkit::Rng rng(5);
+        for (int i = 0; i < n; ++i) {
+            p.set_sphere(static_cast<std::size_t>(i), i % 4 ? 0.00125 : 0.0015, density);
+            p.position.col(i) = Vec3(0.0034 * (i % 15) - 0.0238, 0.0034 * (i / 45) - 0.038,
+                                     0.0034 * ((i / 15) % 3) + 0.0025);
+            p.velocity.col(i) = 0.2 * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, 0.0);
+        }
+        return p;
+    };
+    DemConfig c = config(5e-4, 0.8, 0.5, 1e-5, 9.81);
+    c.motion_spec.omega = 3.0;
+    c.motion_spec.rotation = RotationMode::walls;
+    auto run = [&](int threads, bool forget_every_step) {
+        omp_set_num_threads(threads);
+        Dem<SectionDrum> dem(drum(), beads(), c);
+        for (int s = 0; s < 3000; ++s) {
+            dem.step();
+            if (forget_every_step) dem.restore(dem.particles(), dem.state());
+        }
+        return dem.particles().position;
+    };
+    const Eigen::Matrix3Xd one = run(1, false), two = run(2, false), full = run(1, true);
+    omp_set_num_threads(2);
+    EXPECT_EQ((one - two).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ((one - full).cwiseAbs().maxCoeff(), 0.0);
+    // The beads moved: a bed falling, not a lattice at rest.
+    EXPECT_GT((one - beads().position).cwiseAbs().maxCoeff(), 0.005);
+}
+
 TEST(DemDeterminism, SameResultOnOneAndTwoThreads) {
     // A settling heap of 400 beads: the engine's result does not depend on the thread count.
     auto run = [](int threads) {

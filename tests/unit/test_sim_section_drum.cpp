@@ -1016,3 +1016,112 @@ TEST(SectionDrum, ACentreJustOutsideASideWallGetsTheSideWallBack) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// The wall neighbour list: contacts through a plan are the full query's, bit for bit, for every
+// sphere moved and grown by less than the plan's margin.
+
+namespace {
+
+void expect_same_contacts(const sim::WallContacts& planned, const sim::WallContacts& full,
+                          const Vec3& c) {
+    ASSERT_EQ(planned.size, full.size) << "at " << c.transpose();
+    for (int i = 0; i < full.size; ++i) {
+        const sim::WallContact& a = planned.items[static_cast<std::size_t>(i)];
+        const sim::WallContact& b = full.items[static_cast<std::size_t>(i)];
+        EXPECT_EQ(a.feature, b.feature) << "at " << c.transpose();
+        EXPECT_EQ(a.overlap, b.overlap) << "at " << c.transpose();
+        EXPECT_EQ(a.point, b.point) << "at " << c.transpose();
+        EXPECT_EQ(a.normal, b.normal) << "at " << c.transpose();
+    }
+}
+
+// Spheres planned at random centres near the walls, then moved by up to 0.75 of the margin and
+// grown by up to 0.2 of it (the engine's bounds, dem_impl.hpp): planned and full queries agree.
+// Returns how many planned queries found contacts.
+int check_plans(const SectionDrum& drum, std::uint64_t seed, bool expect_plans = true) {
+    std::mt19937_64 rng(seed);
+    const Vec3 lo = drum.bounds_min(), hi = drum.bounds_max();
+    const double length = drum.length();
+    std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()),
+        uz(drum.periodic() ? -0.5 * length : 0.0, drum.periodic() ? 1.5 * length : length),
+        unit(-1.0, 1.0), radius(0.00125, 0.002);
+    const double margin = 0.0004;  // a skin of a tenth of the largest diameter
+    int planned = 0, touching = 0;
+    for (int trial = 0; trial < 40000; ++trial) {
+        const Vec3 c0(ux(rng), uy(rng), uz(rng));
+        const double r0 = radius(rng);
+        if (!drum.contains(c0)) continue;
+        sim::WallContacts near;
+        if (drum.contacts(c0, r0 + margin, near) == 0) continue;  // the engine plans only these
+        const SectionDrum::Plan plan = drum.plan(c0, r0, margin);
+        planned += plan.section >= 0;
+        for (int move = 0; move < 4; ++move) {
+            Vec3 step(unit(rng), unit(rng), unit(rng));
+            step *= 0.75 * margin * std::abs(unit(rng)) / step.norm();
+            const Vec3 c = c0 + step;
+            const double r = r0 + 0.2 * margin * std::abs(unit(rng));
+            sim::WallContacts through_plan;
+            const int n = drum.contacts(c, r, plan, through_plan);
+            EXPECT_EQ(n, through_plan.size);
+            expect_same_contacts(through_plan, contacts_of(drum, c, r), c);
+            touching += plan.section >= 0 && n > 0;
+        }
+    }
+    if (expect_plans) {
+        EXPECT_GT(planned, 1000);
+        EXPECT_GT(touching, 1000);
+    } else {
+        EXPECT_EQ(planned, 0);
+    }
+    return touching;
+}
+
+}  // namespace
+
+TEST(SectionDrumPlan, PlannedContactsAreTheFullQueryWalled) {
+    check_plans(SectionDrum(drum_spec({polygon_spec(5, R, W), star_spec(5, 2, R, W)})), 11);
+}
+
+TEST(SectionDrumPlan, PlannedContactsAreTheFullQueryPeriodic) {
+    check_plans(SectionDrum(drum_spec({star_spec(5, 2, R, W), polygon_spec(5, R, W)},
+                                      sim::AxialBoundary::periodic)),
+                12);
+}
+
+TEST(SectionDrumPlan, PlannedContactsAreTheFullQueryMixedShapes) {
+    // Outlines that cross: a circle, a rotated square and a {7/3} star, with narrow sections so
+    // that spheres reach both planes.
+    check_plans(SectionDrum(drum_spec({circle_spec(0.05, 0.004), polygon_spec(4, 0.06, 0.004, 0.3),
+                                       star_spec(7, 3, R, 0.004)})),
+                13);
+}
+
+TEST(SectionDrumPlan, AnOutlineOfMoreThan32EdgesIsNeverPlanned) {
+    // A 40-gon: no plan, and the query through the empty plan is the full one.
+    check_plans(SectionDrum(drum_spec({polygon_spec(40, R, W)})), 14, false);
+}
+
+TEST(SectionDrumPlan, NearestAmongEveryEdgeIsNearest) {
+    // nearest_among() with every edge is nearest() for points inside, bit for bit.
+    const CrossSection star = CrossSection::star(5, 2, R, 0.1);
+    std::mt19937_64 rng(15);
+    std::uniform_real_distribution<double> u(-R, R);
+    int found = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const Vec2 p(u(rng), u(rng));
+        if (!star.contains(p)) continue;
+        sim::OutlinePoints a, b;
+        star.nearest(p, 0.004, a);
+        star.nearest_among(p, 0.004, star.edges_within(p, 0.004), b);
+        ASSERT_EQ(a.size, b.size) << p.transpose();
+        for (int i = 0; i < a.size; ++i) {
+            EXPECT_EQ(a.items[static_cast<std::size_t>(i)].feature,
+                      b.items[static_cast<std::size_t>(i)].feature);
+            EXPECT_EQ(a.items[static_cast<std::size_t>(i)].distance,
+                      b.items[static_cast<std::size_t>(i)].distance);
+        }
+        found += a.size;
+    }
+    EXPECT_GT(found, 500);
+}

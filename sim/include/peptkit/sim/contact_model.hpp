@@ -74,7 +74,8 @@ class ContactModel {
     ContactModel(const ContactSpec& spec, const std::vector<std::string>& species, double dt);
 
     // The force and rolling torque on the particle of one contact; advances the state.
-    ContactForce operator()(const Pair& p, const ContactInput& in, State& s) const {
+    [[gnu::always_inline]] ContactForce operator()(const Pair& p, const ContactInput& in,
+                                                   State& s) const {
         const double v_dot_n = in.velocity.dot(in.normal);
         double f_n = N::force(p.normal, in, -v_dot_n);
         if (clip_) f_n = f_n > 0.0 ? f_n : 0.0;

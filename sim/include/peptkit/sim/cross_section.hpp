@@ -38,6 +38,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,14 @@ class CrossSection {
     // every local minimum of the distance closer than reach; for p on or outside, the closest
     // point. No allocation; points closer to the centre than inradius() - reach return at once.
     NearestResult nearest(const Vec2& p, double reach, OutlinePoints& out) const;
+    // For a wall neighbour list (section_drum.hpp): the edges whose segment lies closer than
+    // reach to p, as bits (edge k: bit k; a circle: bit 0; outlines of at most 32 edges); and
+    // nearest() for a p known to be strictly inside, testing only the edges given: the same
+    // points in the same order as nearest() whenever every edge within reach is among them.
+    static constexpr int most_planned_edges = 32;
+    std::uint32_t edges_within(const Vec2& p, double reach) const;
+    NearestResult nearest_among(const Vec2& p, double reach, std::uint32_t edges,
+                                OutlinePoints& out) const;
     // The closest outline point of any p (inside or not), with its signed distance.
     OutlinePoint closest(const Vec2& p) const;
 

@@ -25,8 +25,8 @@
 
 #include <cmath>
 
-#include "peptkit/sim/particles.hpp"
 #include "peptkit/sim/drum_spec.hpp"
+#include "peptkit/sim/particles.hpp"
 
 namespace peptkit::sim {
 

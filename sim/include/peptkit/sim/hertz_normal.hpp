@@ -37,7 +37,7 @@ struct HertzNormal {
     // Throws ParameterError for E <= 0, nu outside (-1, 0.5] or e outside (0, 1].
     static Pair make(const ResolvedPair& r);
 
-    static double force(const Pair& p, const ContactInput& in, double v_n) {
+    [[gnu::always_inline]] static double force(const Pair& p, const ContactInput& in, double v_n) {
         const double s = std::sqrt(in.radius * in.overlap);      // sqrt(R delta), m
         const double stiffness = 2.0 * p.effective_modulus * s;  // S_n, N/m
         return (2.0 / 3.0) * stiffness * in.overlap +

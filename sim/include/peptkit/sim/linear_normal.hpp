@@ -27,7 +27,7 @@ struct LinearNormal {
     static Pair make(const ResolvedPair& r);
 
     // The force before any clip, N (k_n delta + gamma_n v_n).
-    static double force(const Pair& p, const ContactInput& in, double v_n) {
+    [[gnu::always_inline]] static double force(const Pair& p, const ContactInput& in, double v_n) {
         return in.reduced_mass * (p.stiffness_per_mass * in.overlap + p.damping_per_mass * v_n);
     }
 

@@ -26,8 +26,8 @@ struct LinearTangential {
                      const ContactSpec& spec);
 
     // cap = mu f_n (N).
-    static Vec3 force(const Pair& p, double cap, const ContactInput& in, const Vec3& v_t, double dt,
-                      State& s) {
+    [[gnu::always_inline]] static Vec3 force(const Pair& p, double cap, const ContactInput& in,
+                                             const Vec3& v_t, double dt, State& s) {
         return tangential_spring_force(in.reduced_mass * p.stiffness_per_mass,
                                        in.reduced_mass * p.damping_per_mass, cap, in.normal, v_t,
                                        dt, s);

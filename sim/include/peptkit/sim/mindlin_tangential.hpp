@@ -26,8 +26,8 @@ struct MindlinTangential {
         return {8.0 * normal.shear_modulus, normal.damping};
     }
 
-    static Vec3 force(const Pair& p, double cap, const ContactInput& in, const Vec3& v_t, double dt,
-                      State& s) {
+    [[gnu::always_inline]] static Vec3 force(const Pair& p, double cap, const ContactInput& in,
+                                             const Vec3& v_t, double dt, State& s) {
         const double k = p.eight_shear_modulus * std::sqrt(in.radius * in.overlap);
         return tangential_spring_force(k, p.damping * std::sqrt(in.reduced_mass * k), cap,
                                        in.normal, v_t, dt, s);

@@ -23,7 +23,7 @@ struct ConstantTorqueRolling {
     // Throws ParameterError for mu_r < 0.
     static Pair make(const ResolvedPair& r);
 
-    static Vec3 torque(const Pair& p, const ContactInput& in, double f_n) {
+    [[gnu::always_inline]] static Vec3 torque(const Pair& p, const ContactInput& in, double f_n) {
         if (p.coefficient == 0.0) return Vec3::Zero();
         const Vec3 w = in.rolling_velocity - in.normal * in.normal.dot(in.rolling_velocity);
         const double w2 = w.squaredNorm();

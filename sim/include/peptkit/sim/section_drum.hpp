@@ -56,8 +56,20 @@
 // z_0 = 0, b = 0 and the last one are the same plane in a periodic drum) is slot 2 b + 1, local
 // 0 for its plane seen from below, 1 from above, 2 + 2 f for the ridge of the upper section's
 // outline feature f seen from below and 3 + 2 f for the lower section's seen from above.
+//
+// A wall neighbour list (as LIGGGHTS keeps one for its meshes): plan(c, r, margin) records what
+// a sphere can touch while it moves (in the drum frame) and grows by less than margin in all:
+// its section, the outline edges of its side wall within r + margin, and for each junction
+// plane of the section whether its centre is inside the outline across by more than margin
+// (the ridge's edges within r + margin then) or outside it by more (the plane alone). A
+// centre within margin of an outline, or in an outline of more than 32 edges, gets no plan
+// (every query full). contacts(c, r, plan, out) then tests only those edges: the same contacts
+// in the same order as contacts(c, r, out), bit for bit, while the plan holds; a sphere that
+// has left the plan's section gets the full query.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "peptkit/sim/cross_section.hpp"
@@ -73,6 +85,15 @@ class SectionDrum {
 
     int contacts(const Vec3& c, double r, WallContacts& out) const;
     bool contains(const Vec3& c) const;
+
+    struct Plan {
+        int section = -1;  // -1: no plan, every query full
+        std::uint32_t side = 0;
+        std::array<std::uint32_t, 2> ridge{0, 0};        // the planes below and above
+        std::array<std::int8_t, 2> across_inside{0, 0};  // 1: inside the outline across
+    };
+    Plan plan(const Vec3& c, double r, double margin) const;
+    int contacts(const Vec3& c, double r, const Plan& plan, WallContacts& out) const;
     double volume() const { return volume_; }
     Vec3 bounds_min() const { return lo_; }
     Vec3 bounds_max() const { return hi_; }
@@ -115,10 +136,16 @@ class SectionDrum {
     template <bool may_cross>
     [[gnu::always_inline]] inline int section_contacts(const Vec3& c, double zw, double r, int j,
                                                        WallContacts& out) const;
+    // The contacts of a sphere whose (x, y) is inside section j's outline: its side-wall points
+    // `side`, then the planes bounding the section (through the plan, if given).
+    [[gnu::always_inline]] inline int inside_contacts(const Vec3& c, double zw, double r, int j,
+                                                      const OutlinePoints& side, const Plan* plan,
+                                                      WallContacts& out) const;
     // The contacts with the plane z_b bounding section j (side = +1: the plane below the
-    // sphere, -1: above); across = the section beyond it, -1 for an end wall.
+    // sphere, -1: above); across = the section beyond it, -1 for an end wall; ridge: the
+    // plan's answer for this plane (nullptr: none).
     int plane_contacts(const Vec3& c, double zw, double r, int j, int b, int side, int across,
-                       WallContacts& out) const;
+                       WallContacts& out, const Plan* plan = nullptr) const;
 
     std::vector<CrossSection> section_;
     std::vector<double> z_;        // section_count() + 1 boundaries, z_0 = 0

@@ -36,8 +36,9 @@ struct TangentialElongation {
 
 // One step of the spring: updates the elongation, returns f_t (N). k (N/m) > 0, g (N s/m) >= 0,
 // cap = mu f_n >= 0 (N).
-inline Vec3 tangential_spring_force(double k, double g, double cap, const Vec3& normal,
-                                    const Vec3& v_t, double dt, TangentialElongation& s) {
+[[gnu::always_inline]] inline Vec3 tangential_spring_force(double k, double g, double cap,
+                                                           const Vec3& normal, const Vec3& v_t,
+                                                           double dt, TangentialElongation& s) {
     const double before = s.xi.squaredNorm();
     s.xi -= normal * normal.dot(s.xi);
     const double after = s.xi.squaredNorm();

@@ -59,4 +59,26 @@ concept WallShape = requires(const W& w, const Vec3& c, double r, WallContacts& 
 template <class W>
 inline constexpr bool wall_queries_far_are_fast = true;
 
+// A shape with a wall neighbour list (section_drum.hpp): plan(c, r, margin) tells which of its
+// features a sphere at c of radius r can touch while it moves and grows by less than margin,
+// and contacts(c, r, plan, out) answers contacts(c, r, out) through the plan, bit for bit.
+template <class W>
+concept PlannedWalls = requires(const W& w, const Vec3& c, double r, WallContacts& out,
+                                const typename W::Plan& plan) {
+    { w.plan(c, r, r) } -> std::same_as<typename W::Plan>;
+    { w.contacts(c, r, plan, out) } -> std::same_as<int>;
+};
+
+// The plan of a shape (an empty one where it has none).
+template <class W>
+struct WallPlanOf {
+    struct type {};
+};
+template <PlannedWalls W>
+struct WallPlanOf<W> {
+    using type = typename W::Plan;
+};
+template <class W>
+using WallPlan = typename WallPlanOf<W>::type;
+
 }  // namespace peptkit::sim
