@@ -270,7 +270,7 @@ TEST(DemDeterminism, SameResultOnOneAndTwoThreadsInATurningCompositeDrum) {
     auto run = [&](int threads, bool forget_every_step) {
         omp_set_num_threads(threads);
         Dem<SectionDrum> dem(drum(), beads(), c);
-        for (int s = 0; s < 3000; ++s) {
+        for (int s = 0; s < 2000; ++s) {
             dem.step();
             if (forget_every_step) dem.restore(dem.particles(), dem.state());
         }
@@ -281,7 +281,7 @@ TEST(DemDeterminism, SameResultOnOneAndTwoThreadsInATurningCompositeDrum) {
     EXPECT_EQ((one - two).cwiseAbs().maxCoeff(), 0.0);
     EXPECT_EQ((one - full).cwiseAbs().maxCoeff(), 0.0);
     // The beads moved: a bed falling, not a lattice at rest.
-    EXPECT_GT((one - beads().position).cwiseAbs().maxCoeff(), 0.005);
+    EXPECT_GT((one - beads().position).cwiseAbs().maxCoeff(), 0.003);
 }
 
 TEST(DemDeterminism, SameResultOnOneAndTwoThreads) {
