@@ -3,6 +3,7 @@
 # writes tracks, the forward model reads them, sim-tracer chains the two.
 peptkit_library(sim
     SOURCES
+        src/bed_fill.cpp
         src/bed_filling.cpp
         src/box_walls.cpp
         src/checkpoint.cpp
@@ -14,11 +15,14 @@ peptkit_library(sim
         src/dem_linear.cpp
         src/drum.cpp
         src/drum_mesh.cpp
+        src/drum_sections.cpp
+        src/drum_spec.cpp
         src/h5md_file.cpp
         src/h5md_series.cpp
         src/hertz_normal.cpp
         src/linear_normal.cpp
         src/linear_tangential.cpp
+        src/mesh_slab.cpp
         src/mesh_walls.cpp
         src/neighbour_list.cpp
         src/observables.cpp

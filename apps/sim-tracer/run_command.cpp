@@ -1,6 +1,8 @@
 #include "run_command.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "peptkit/app/number_checks.hpp"
 #include "peptkit/app/run_program.hpp"
@@ -63,6 +65,30 @@ CLI::App* add_run_command(CLI::App& app, RunCommand& c) {
     add_medium_options(*run, c.lors_options.medium);
     return run;
 }
+
+namespace {
+
+// "filling F of each section, nominal / measured at the end of settling: pentagon 0.5 / 0.483,
+// pentagram 0.5 / 0.512 (packing of the bed's core 0.587, over 1203 beads; assumed 0.6)"
+std::string fill_summary(const sim::RunSummary& sum) {
+    std::string out = "filling F of each section, nominal / measured at the end of settling:";
+    for (std::size_t j = 0; j < sum.section_names.size(); ++j) {
+        out += (j == 0 ? " " : ", ") + sum.section_names[j] + " " +
+               format_g(sum.fill_nominal[j], 4) + " / " +
+               (j < sum.fill_measured.size() ? format_g(sum.fill_measured[j], 4) : "-");
+    }
+    if (sum.fill_measured.empty()) return out + " (not measured)";
+    if (!std::isfinite(sum.packing_measured)) {
+        return out +
+               " (not measured: the bed has no core, 1.5 largest diameters from the walls "
+               "and below its surface)";
+    }
+    return out + " (packing of the bed's core " + format_g(sum.packing_measured, 4) + ", over " +
+           std::to_string(sum.core_particles) + " beads; assumed " +
+           format_g(sum.packing_nominal, 4) + ")";
+}
+
+}  // namespace
 
 void run_run(RunCommand& c) {
     if (c.keys) {
@@ -139,6 +165,7 @@ void run_run(RunCommand& c) {
             "deepest contacts: %.3g %% of a bead's radius with a wall, %.3g %% of the "
             "smaller radius between beads",
             100.0 * sum.largest_wall_overlap, 100.0 * sum.largest_pair_overlap);
+        report.summary("%s", fill_summary(sum).c_str());
     }
     if (!c.lors.empty()) {
         LorsCommand& l = c.lors_options;

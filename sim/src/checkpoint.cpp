@@ -15,7 +15,8 @@ namespace peptkit::sim {
 namespace {
 
 constexpr const char* format_name = "peptkit DEM checkpoint";
-constexpr std::int32_t format_version = 1;
+// 2: the kinetic energy's parts among the records, and the measured filling (/state/fill).
+constexpr std::int32_t format_version = 2;
 
 void put(h5::File& f, const std::string& path, const Eigen::Matrix3Xd& m) {
     const auto n = static_cast<hsize_t>(m.cols());
@@ -140,6 +141,12 @@ void write_checkpoint(const std::string& path, Simulation& sim, const SeriesReco
                 std::vector<double>{list.period(), static_cast<double>(list.builds())});
         },
         *sim.impl().engine);
+    if (const std::optional<BedFill>& fill = sim.measured_fill()) {
+        put(f, "/state/fill/section_fill", fill->section_fill);
+        put(f, "/state/fill/packing_core_volume",
+            std::vector<double>{fill->packing, fill->core_volume});
+        put(f, "/state/fill/core_particles", std::vector<std::int64_t>{fill->core_particles});
+    }
     for (const auto& [series, r] : records) {
         const std::string g = series_group(series);
         put(f, g + "/value", r.values);
@@ -266,6 +273,20 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             sim.impl().tracers = tracers;
         },
         *sim.impl().engine);
+    if (f.has("/state/fill/section_fill")) {
+        BedFill fill;
+        fill.section_fill = get<double>(f, "/state/fill/section_fill");
+        const std::vector<double> pv = get<double>(f, "/state/fill/packing_core_volume");
+        const std::vector<std::int64_t> cp = get<std::int64_t>(f, "/state/fill/core_particles");
+        if (fill.section_fill.size() != sim.sections().sections.size() || pv.size() != 2 ||
+            cp.size() != 1) {
+            throw InputError::in_file(path, "/state/fill: not one filling per section");
+        }
+        fill.packing = pv[0];
+        fill.core_volume = pv[1];
+        fill.core_particles = cp[0];
+        sim.impl().measured_fill = std::move(fill);
+    }
     SeriesRecords records;
     for (const std::string& name : series) {
         const std::string g = series_group(name);

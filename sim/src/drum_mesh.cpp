@@ -282,7 +282,7 @@ void side_wall(Builder& mesh, const Outline& o, const Ring& bottom, const Ring& 
 }  // namespace
 
 std::vector<double> drum_section_planes(const DrumSpec& spec) {
-    std::vector<double> z{0.0};
+    std::vector<double> z{spec.z_start};
     for (const SectionSpec& s : spec.sections) z.push_back(z.back() + s.width);
     return z;
 }

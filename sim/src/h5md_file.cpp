@@ -61,6 +61,26 @@ void H5mdFile::set_parameters(const std::vector<std::string>& species_names,
     diameter.close();
 }
 
+h5::Dataset H5mdFile::add_parameter(const std::string& name, const std::vector<hsize_t>& shape,
+                                    const std::vector<double>& values, const std::string& unit,
+                                    double scale) {
+    std::vector<double> scaled(values);
+    for (double& v : scaled) v *= scale;
+    h5::Dataset d = h5::Dataset::write(out_.file(), "/parameters/" + name, shape, scaled);
+    if (!unit.empty()) d.set_attribute("unit", unit);
+    return d;
+}
+
+h5::Dataset H5mdFile::add_parameter(const std::string& name,
+                                    const std::vector<std::int64_t>& values) {
+    return h5::Dataset::write(out_.file(), "/parameters/" + name, {values.size()}, values);
+}
+
+h5::Dataset H5mdFile::add_parameter(const std::string& name,
+                                    const std::vector<std::string>& values) {
+    return h5::Dataset::write_strings(out_.file(), "/parameters/" + name, values);
+}
+
 H5mdSeries& H5mdFile::add_series(const std::string& path, const std::vector<hsize_t>& row_shape,
                                  const std::string& unit, double scale, hsize_t chunk_rows) {
     series_.push_back(

@@ -10,6 +10,7 @@
 #include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/progress.hpp"
+#include "peptkit/sim/bed_fill.hpp"
 #include "peptkit/sim/checkpoint.hpp"
 #include "peptkit/sim/h5md_file.hpp"
 #include "peptkit/sim/observables.hpp"
@@ -64,6 +65,13 @@ class RunRecorder {
         energy_by_species_ = add("/observables/kinetic_energy_by_species", {ns}, "J", 1.0);
         centre_ = add("/observables/centre_of_mass", {ns, 3}, "mm", mm_per_m);
         sections_ = add("/observables/section_count", {nc, ns}, "", 1.0);
+        translational_ = add("/observables/kinetic_energy_translational", {}, "J", 1.0);
+        rotational_ = add("/observables/kinetic_energy_rotational", {}, "J", 1.0);
+        translational_by_species_ =
+            add("/observables/kinetic_energy_translational_by_species", {ns}, "J", 1.0);
+        rotational_by_species_ =
+            add("/observables/kinetic_energy_rotational_by_species", {ns}, "J", 1.0);
+        offset_ = sim.sections().axial_offset;
         std::vector<std::string> names;
         std::vector<double> diameters;
         for (const SpeciesSpec& sp : s.particles.species) {
@@ -73,6 +81,37 @@ class RunRecorder {
         // The scenario as run (overrides applied, every default filled in), the file's own text
         // and what made the file.
         file_.set_parameters(names, diameters, to_toml(s), s.source_text, options.provenance);
+        // The sections (drum frame, mm) and their nominal filling, the beads of each species.
+        std::vector<std::string> section_names;
+        std::vector<double> bounds;
+        for (const DrumSection& c : sim.sections().sections) {
+            section_names.push_back(c.name);
+            bounds.insert(bounds.end(), {c.z_min, c.z_max});
+        }
+        const hsize_t sections = section_names.size();
+        file_.add_parameter("section_name", section_names).close();
+        file_.add_parameter("section_bounds", {sections, 2}, bounds, "mm", mm_per_m).close();
+        file_
+            .add_parameter("section_fill_nominal", {sections},
+                           std::vector<double>(sections, sim.nominal_fill()))
+            .close();
+        file_.add_parameter("species_count", sim.species_counts()).close();
+    }
+
+    // /parameters/section_fill_measured, once the fill is measured (bed_fill.hpp).
+    void fill(const Simulation& sim) {
+        const BedFill& f = *sim.measured_fill();
+        h5::Dataset d =
+            file_.add_parameter("section_fill_measured", {f.section_fill.size()}, f.section_fill);
+        d.set_attribute("packing_measured", std::vector<double>{f.packing});
+        d.set_attribute("packing_nominal", std::vector<double>{sim.scenario().particles.packing});
+        d.set_attribute("core_particles", std::vector<std::int64_t>{f.core_particles});
+        d.set_attribute("method",
+                        "at the end of settling: the solid volume of the beads whose centres lie "
+                        "in the section, over its volume, divided by packing_measured, the solid "
+                        "fraction of the bed's core (1.5 largest diameters from the side walls "
+                        "and below the free surface; docs/dem.md)");
+        d.close();
     }
 
     void tracers(const Simulation& sim, std::int64_t step, double t) {
@@ -84,7 +123,7 @@ class RunRecorder {
         for (std::int64_t i : sim.tracers()) {
             const Vec3 x = p.position.col(i), v = p.velocity.col(i);
             const Vec3 xl = to_lab(x), vl = motion.lab_velocity(t, x, v);
-            values_.insert(values_.end(), {xl.x(), xl.y(), xl.z()});
+            values_.insert(values_.end(), {xl.x(), xl.y(), axial(xl.z())});
             velocities_.insert(velocities_.end(), {vl.x(), vl.y(), vl.z()});
         }
         tracer_position_->append(step, t, values_);
@@ -98,7 +137,9 @@ class RunRecorder {
         values_.resize(3 * p.size());
         for (std::size_t i = 0; i < p.size(); ++i) {
             const Vec3 xl = to_lab(p.position.col(static_cast<Eigen::Index>(i)));
-            for (int a = 0; a < 3; ++a) values_[3 * i + static_cast<std::size_t>(a)] = xl[a];
+            values_[3 * i] = xl.x();
+            values_[3 * i + 1] = xl.y();
+            values_[3 * i + 2] = axial(xl.z());
         }
         snapshot_->append(step, t, values_);
     }
@@ -109,6 +150,11 @@ class RunRecorder {
         energy_by_species_->append(step, t, o.kinetic_energy_by_species);
         centre_->append(step, t, o.centre_of_mass);
         sections_->append(step, t, o.section_count);
+        translational_->append(step, t,
+                               std::span<const double>(&o.kinetic_energy_translational, 1));
+        rotational_->append(step, t, std::span<const double>(&o.kinetic_energy_rotational, 1));
+        translational_by_species_->append(step, t, o.kinetic_energy_translational_by_species);
+        rotational_by_species_->append(step, t, o.kinetic_energy_rotational_by_species);
     }
 
     void commit() { file_.commit(); }
@@ -146,10 +192,17 @@ class RunRecorder {
                          (4.0 * 3.14159265358979323846 * sim.scenario().particles.density));
     }
 
+    // z of the simulation into the drum frame's (drum_sections.hpp); only where it moves, so
+    // that a drum without an offset keeps every bit (-0 + 0 would be +0).
+    double axial(double z) const { return offset_ != 0.0 ? z + offset_ : z; }
+
     H5mdFile file_;
     H5mdSeries *tracer_position_ = nullptr, *tracer_velocity_ = nullptr, *snapshot_ = nullptr;
     H5mdSeries *energy_ = nullptr, *energy_by_species_ = nullptr, *centre_ = nullptr,
                *sections_ = nullptr;
+    H5mdSeries *translational_ = nullptr, *rotational_ = nullptr,
+               *translational_by_species_ = nullptr, *rotational_by_species_ = nullptr;
+    double offset_ = 0.0;
     std::vector<double> values_, velocities_;
     std::vector<std::pair<std::string, H5mdSeries*>> named_;
 };
@@ -165,6 +218,8 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
     RunRecorder recorder(sim, options);
     if (!options.resume.empty()) {
         recorder.append_stored(read_checkpoint(options.resume, sim, recorder.series_names()));
+        // A checkpoint from after settling carries the filling measured then.
+        if (sim.measured_fill()) recorder.fill(sim);
     }
     auto last_checkpoint = std::chrono::steady_clock::now();
     const auto checkpoint = [&] {
@@ -189,6 +244,11 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
     while (true) {
         const std::int64_t k = sim.step();
         const std::int64_t rel = k - settle;
+        if (rel == 0 && !sim.measured_fill()) {
+            // The end of settling: the bed's filling as it settled.
+            sim.measure_fill();
+            recorder.fill(sim);
+        }
         if (rel >= 0 && !recorded) {
             const double t = static_cast<double>(rel) * dt;
             if (rel % tracer_every == 0) {
@@ -243,6 +303,16 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
     summary.steps = sim.step() - first;
     summary.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (std::size_t j = 0; j < sim.sections().sections.size(); ++j) {
+        summary.section_names.push_back(sim.sections().sections[j].name);
+        summary.fill_nominal.push_back(sim.nominal_fill());
+    }
+    if (sim.measured_fill()) {
+        summary.fill_measured = sim.measured_fill()->section_fill;
+        summary.packing_measured = sim.measured_fill()->packing;
+        summary.core_particles = sim.measured_fill()->core_particles;
+    }
+    summary.packing_nominal = scenario.particles.packing;
     summary.largest_wall_overlap = sim.statistics().largest_wall_overlap;
     summary.largest_pair_overlap = sim.statistics().largest_pair_overlap;
     summary.particle_steps_per_second = static_cast<double>(summary.steps) *

@@ -16,14 +16,15 @@
 // ("FILE: KEY: VALUE is out of range (allowed: 0 < fill <= 1)").
 //
 // The rules across keys, besides the rows' ranges: the species' volume fractions sum to 1 and a
-// count excludes a fraction; a polygon has n >= 3, a star n >= 5 and 2 <= m < n/2; a mesh is
-// the only section and is not periodic; the largest bead, d_max = max d (1 + spread) over the
-// species, fits every section (width >= d_max, inradius > d_max / 2: R, R cos(pi/n),
-// R cos(pi m/n) / cos(pi (m-1)/n)) and a periodic drum is at least 2.2 d_max long (the
-// neighbour list's minimum image needs a period of at least 2 (2 r_max + skin), its skin a fifth
-// of r_max: neighbour_list.hpp, dem.hpp); a [[contact.pair]] names known species or "wall", not
-// two walls, each pair once, with a value; the time step: a linear dt at most the shortest
-// contact time / 10, a Hertz scenario a dt > 0; records at least a step apart.
+// count excludes a fraction; the sections' names are unique ("section<i>" when not given); a
+// polygon has n >= 3, a star n >= 5 and 2 <= m < n/2; mesh sections are all of one file, with
+// no other shape, not periodic and without drum.z_start, each with a width unless alone; the
+// largest bead, d_max = max d (1 + spread) over the species, fits every section (width >= d_max,
+// inradius > d_max / 2: R, R cos(pi/n), R cos(pi m/n) / cos(pi (m-1)/n)) and a periodic drum is at
+// least 2.2 d_max long (the neighbour list's minimum image needs a period of at least 2 (2 r_max +
+// skin), its skin a fifth of r_max: neighbour_list.hpp, dem.hpp); a [[contact.pair]] names known
+// species or "wall", not two walls, each pair once, with a value; the time step: a linear dt at
+// most the shortest contact time / 10, a Hertz scenario a dt > 0; records at least a step apart.
 //
 // to_toml() writes numbers in their shortest exact form (std::to_chars), so reading its output
 // gives back the same scenario.
@@ -104,6 +105,14 @@ void read_drum(const TableReader& top, const std::string& file, const std::strin
         SectionSpec s;
         const TableReader sr(*sections->get(i)->as_table(), indexed("drum.section", i), file);
         read_keys(sr, section_schema(), s, shape_user);
+        if (s.shape != SectionShape::mesh && !sr.has("width")) {
+            sr.missing("width", "m, the axial length of the section");
+        }
+        if (!sr.has("name")) {
+            s.name = "section" + std::to_string(i);
+        } else if (s.name.empty()) {
+            sr.fail(sr.where("name"), "name", "empty (allowed: a non-empty name)");
+        }
         if (s.shape == SectionShape::mesh) s.file = resolve_mesh(scenario_path, s.file).string();
         d.sections.push_back(s);
     }
@@ -174,6 +183,13 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
     const SectionSpec& s = sc.drum.sections[i];
     const std::string key = indexed("drum.section", i);
     check_keys(c, key, section_schema(), s, shape_user(s));
+    const std::string name = section_name(sc.drum, i);
+    for (std::size_t j = 0; j < i; ++j) {
+        if (section_name(sc.drum, j) == name) {
+            c.fail(key + ".name", quoted_name(name) + " is already the name of " +
+                                      indexed("drum.section", j) + " (allowed: a name of its own)");
+        }
+    }
     if (s.shape == SectionShape::mesh) {
         if (s.file.empty()) {
             c.fail(key + ".file",
@@ -186,18 +202,38 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
                                       " does not exist (allowed: an STL file, relative to "
                                       "the scenario's folder)");
         }
-        if (sc.drum.sections.size() > 1) {
+        if (!is_mesh_drum(sc.drum)) {
             c.fail(key + ".shape",
-                   "\"mesh\" together with other sections (allowed: a mesh section alone, the mesh "
-                   "being the whole drum)");
+                   "\"mesh\" together with sections of other shapes (allowed: mesh sections "
+                   "only, slabs of one mesh along z, or none)");
+        }
+        const SectionSpec& first = sc.drum.sections[0];
+        if (i > 0 && resolve_mesh(sc.source_path, first.file) != p) {
+            const auto path = [](const std::string& f) {
+                return "\"" + quoted_text(f, 1000) + "\"";
+            };
+            c.fail(key + ".file", path(s.file) + " is not drum.section[0]'s file " +
+                                      path(first.file) +
+                                      " (allowed: one mesh, the same file in every section)");
         }
         if (sc.drum.axial == AxialBoundary::periodic) {
             c.fail("drum.axial",
                    "\"periodic\" with a mesh section (allowed: \"walls\": a mesh is "
                    "closed by its own surface)");
         }
+        if (sc.drum.z_start != 0.0) {
+            c.fail("drum.z_start",
+                   format_g(sc.drum.z_start) +
+                       " m with a mesh (allowed: 0 m: a mesh's sections start at its lowest z, "
+                       "in the mesh's own coordinates)");
+        }
+        // A lone mesh section may leave its width at 0 (the mesh's own extent).
+        if (s.width != 0.0 || sc.drum.sections.size() > 1) {
+            c.range(key + ".width", s.width, "m", above(0.0));
+        }
         return;
     }
+    c.range(key + ".width", s.width, "m", above(0.0));
     if (s.shape == SectionShape::polygon && s.n < 3) {
         c.fail(key + ".n",
                std::to_string(s.n) + " is out of range (allowed: n >= 3 for a polygon)");
@@ -510,9 +546,14 @@ std::string to_toml(const Scenario& s) {
 
     t.header("[drum]");
     write_keys(t, drum_schema(), s.drum, -1);
-    for (const SectionSpec& sec : s.drum.sections) {
+    for (std::size_t i = 0; i < s.drum.sections.size(); ++i) {
+        SectionSpec sec = s.drum.sections[i];
+        sec.name = section_name(s.drum, i);  // the default, when a spec made in code has none
         t.header("[[drum.section]]");
-        write_keys(t, section_schema(), sec, shape_user(sec));
+        write_keys(t, section_schema(), sec, shape_user(sec), [&](const Key<SectionSpec>& k) {
+            // A lone mesh section's width of 0 is its default: the mesh's own extent.
+            return sec.shape == SectionShape::mesh && sec.width == 0.0 && k.name == "width";
+        });
     }
 
     t.header("[particles]");

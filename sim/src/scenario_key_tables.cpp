@@ -94,12 +94,20 @@ const Schema<DrumSpec>& drum_schema() {
          .access = field<&D::axial>(),
          .rule = "`\"periodic\"`: a drum at least 2.2 d_max long, not a mesh",
          .comment = "\"walls\": solid end walls; \"periodic\": periodic along z"},
+        {.name = "z_start",
+         .access = field<&D::z_start>(),
+         .unit = "m",
+         .range = any_finite(),
+         .rule = "not with a mesh (its sections start at its lowest z)",
+         .comment = "where the first section starts along z, in the drum frame (the Letter's "
+                    "composite drum: minus the first section's width, its junction at z = 0)"},
         {.name = "section",
          .access = sub_tables<D>(),
          .rule = "one or more",
          .required = true,
          .missing = "one or more [[drum.section]] tables",
-         .comment = "the sections, one after another along +z from z = 0"},
+         .comment = "the sections, one after another along +z from z_start (a mesh's: from its "
+                    "lowest z)"},
     };
     static const Schema<D> schema{"drum", keys, {}};
     return schema;
@@ -108,10 +116,15 @@ const Schema<DrumSpec>& drum_schema() {
 const Schema<SectionSpec>& section_schema() {
     using S = SectionSpec;
     static const Key<S> keys[] = {
+        {.name = "name",
+         .access = field<&S::name>(),
+         .rule = "non-empty, unique",
+         .default_text = "`\"section0\"`, `\"section1\"`, ... (by index)",
+         .comment = "names the section in the outputs (/parameters/section_name)"},
         {.name = "shape",
          .access = field<&S::shape>(),
          .selects = true,
-         .comment = "the cross-section, or a mesh: the whole drum"},
+         .comment = "the cross-section, or a mesh: the whole drum, or a slab of it along z"},
         {.name = "n",
          .access = field<&S::n>(),
          .rule = "polygon: n >= 3; star: n >= 5",
@@ -141,18 +154,18 @@ const Schema<SectionSpec>& section_schema() {
          .range = any_finite(),
          .users = kPolygon | kStar,
          .comment = "first vertex from +y, counter-clockwise about +z"},
+        // Required for the analytic shapes (read_drum says so when it is missing): a mesh
+        // section alone may leave it out (the mesh's own extent along z).
         {.name = "width",
          .access = field<&S::width>(),
          .unit = "m",
-         .range = above(0.0),
-         .rule = "width >= d_max",
-         .users = kAnalytic,
-         .required = true,
-         .missing = "m, the axial length of the section",
+         .rule = "width > 0 m; width >= d_max; mesh: the sections' widths sum to the mesh's "
+                 "length along z (within 1 um)",
+         .default_text = "required (a lone mesh section: the mesh's length)",
          .comment = "axial length"},
         {.name = "file",
          .access = field<&S::file>(),
-         .rule = "an existing file; the only section",
+         .rule = "an existing file; every section a mesh section of this file",
          .users = kMesh,
          .required = true,
          .missing = "a mesh section needs the STL file, in metres",

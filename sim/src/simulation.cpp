@@ -13,6 +13,7 @@
 #include "peptkit/sim/contact_scales.hpp"
 #include "peptkit/sim/dem.hpp"
 #include "peptkit/sim/drum.hpp"
+#include "peptkit/sim/drum_sections.hpp"
 #include "peptkit/sim/species_counts.hpp"
 #include "simulation_impl.hpp"
 
@@ -40,6 +41,9 @@ template <ContactModelType M, WallShape W>
 Dem<W, M> start_engine(W walls, const Scenario& s, Simulation::Impl& m) {
     const std::string where = s.source_path.empty() ? "scenario" : s.source_path;
     const std::vector<std::int64_t> counts = species_counts(s, walls.volume());
+    m.species_counts = counts;
+    m.nominal_fill = nominal_fill(s, counts, walls.volume());
+    m.sections = drum_sections(s.drum, walls);
     std::vector<std::string> names;
     for (const SpeciesSpec& sp : s.particles.species) names.push_back(sp.name);
     const double dt = s.effective_dt();
@@ -102,7 +106,8 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
     for (const SpeciesSpec& sp : scenario.particles.species) {
         max_radius = std::max(max_radius, 0.5 * sp.diameter * (1.0 + sp.spread));
     }
-    Drum drum = make_drum(scenario.drum, max_radius);
+    Drum drum = make_drum(scenario.drum, max_radius,
+                          scenario.source_path.empty() ? "scenario" : scenario.source_path);
     m.volume = std::visit([](const auto& w) { return w.volume(); }, drum);
     m.engine = std::visit(
         [&](auto& w) -> Engine {
@@ -167,6 +172,30 @@ const std::vector<std::string>& Simulation::warnings() const {
 }
 DemStatistics Simulation::statistics() const {
     return std::visit([](const auto& dem) { return dem.statistics(); }, *impl_->engine);
+}
+const DrumSections& Simulation::sections() const {
+    return impl_->sections;
+}
+const std::vector<std::int64_t>& Simulation::species_counts() const {
+    return impl_->species_counts;
+}
+double Simulation::nominal_fill() const {
+    return impl_->nominal_fill;
+}
+void Simulation::measure_fill() {
+    const Particles& p = particles();
+    const double t = time();
+    Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(p.size()));
+    std::vector<int> section(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto k = static_cast<Eigen::Index>(i);
+        x.col(k) = motion().drum_position(t, p.position.col(k));
+        section[i] = section_of(x.col(k));
+    }
+    impl_->measured_fill = measure_bed_fill(impl_->sections, x, p.radius, section);
+}
+const std::optional<BedFill>& Simulation::measured_fill() const {
+    return impl_->measured_fill;
 }
 std::uint64_t Simulation::neighbour_builds() const {
     return std::visit([](const auto& dem) { return dem.neighbours().builds(); }, *impl_->engine);

@@ -26,6 +26,10 @@ struct Simulation::Impl {
     std::int64_t settle_steps = 0, record_steps = 0;
     std::optional<Engine> engine;  // set once the bed is filled
     std::vector<std::string> warnings;
+    DrumSections sections;
+    std::vector<std::int64_t> species_counts;
+    double nominal_fill = 0.0;
+    std::optional<BedFill> measured_fill;  // from the end of settling on (checkpoints keep it)
 };
 
 }  // namespace peptkit::sim

@@ -53,4 +53,17 @@ std::vector<std::int64_t> species_counts(const Scenario& s, double drum_volume_m
     return counts;
 }
 
+double nominal_fill(const Scenario& s, const std::vector<std::int64_t>& counts,
+                    double drum_volume_m3) {
+    const ParticlesSpec& p = s.particles;
+    bool counted = false;
+    double solid_m3 = 0.0;
+    for (std::size_t i = 0; i < p.species.size() && i < counts.size(); ++i) {
+        const SpeciesSpec& sp = p.species[i];
+        counted = counted || sp.count.has_value();
+        solid_m3 += static_cast<double>(counts[i]) * mean_sphere_volume(sp.diameter, sp.spread);
+    }
+    return counted ? solid_m3 / (p.packing * drum_volume_m3) : p.fill;
+}
+
 }  // namespace peptkit::sim

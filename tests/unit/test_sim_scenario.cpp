@@ -409,6 +409,7 @@ TEST(SimScenario, MeshSections) {
     peptkit::testing::TempDir dir;
     std::filesystem::create_directories(dir.file("scenarios/meshes"));
     dir.write("scenarios/meshes/drum.stl", "solid drum\nendsolid drum\n");
+    dir.write("scenarios/other.stl", "solid drum\nendsolid drum\n");
     const std::string path = dir.file("scenarios/mesh.toml");
     const std::string text = replaced(kMesh, "\"drum.stl\"", "\"meshes/drum.stl\"");
     // Resolved against the scenario's folder, whatever the working directory.
@@ -423,11 +424,21 @@ TEST(SimScenario, MeshSections) {
         {"file = \"meshes/drum.stl\"", "file = \"meshes/drun.stl\"", "drum.section[0].file",
          "drun.stl does not exist"},
         {"file = \"meshes/drum.stl\"\n", "", "drum.section[0].file", "missing"},
-        {"file = \"meshes/drum.stl\"", "file = \"meshes/drum.stl\"\nwidth = 0.01",
-         "drum.section[0].width", "not used by a mesh"},
+        {"file = \"meshes/drum.stl\"", "file = \"meshes/drum.stl\"\nwidth = -0.01",
+         "drum.section[0].width", "-0.01 m is out of range (allowed: width > 0 m)"},
         {"[drum]", "[drum]\naxial = \"periodic\"", "drum.axial", "\"periodic\" with a mesh"},
+        {"[drum]", "[drum]\nz_start = -0.01", "drum.z_start",
+         "-0.01 m with a mesh (allowed: 0 m: a mesh's sections start at its lowest z"},
         {"[[particles", "[[drum.section]]\ncircumradius = 0.05\nwidth = 0.01\n[[particles",
-         "drum.section[0].shape", "\"mesh\" together with other sections"},
+         "drum.section[0].shape", "\"mesh\" together with sections of other shapes"},
+        // Several mesh sections: slabs of one mesh, each with its width.
+        {"[[particles",
+         "[[drum.section]]\nshape = \"mesh\"\nfile = \"meshes/drum.stl\"\n[[particles",
+         "drum.section[0].width", "0 m is out of range (allowed: width > 0 m)"},
+        {"file = \"meshes/drum.stl\"",
+         "file = \"meshes/drum.stl\"\nwidth = 0.01\n[[drum.section]]\nshape = \"mesh\"\nfile = "
+         "\"other.stl\"\nwidth = 0.01",
+         "drum.section[1].file", "other.stl\" is not drum.section[0]'s file \""},
         {"shape = \"mesh\"", "shape = \"circle\"", "drum.section[0].file", "not used by a circle"},
         {"[[drum.section]]", "[drum.section]", "drum.section", "expected an array of tables"},
         {"[[particles.species]]", "[particles.species]", "particles.species",
@@ -500,9 +511,11 @@ TEST(SimScenario, ToTomlReadsBackToTheSameScenario) {
     s.drum.gravity = 0.1 + 0.2;
     s.drum.rotation = sim::RotationMode::walls;
     s.drum.axial = sim::AxialBoundary::periodic;
-    s.drum.sections = {{sim::SectionShape::circle, 0, 0, 1.0 / 30.0, 0.0, 0.0123, ""},
-                       {sim::SectionShape::polygon, 7, 0, 0.05, -std::numbers::pi / 7.0, 0.01, ""},
-                       {sim::SectionShape::star, 7, 3, 0.0595, 1e-300, 2.0 / 300.0, ""}};
+    s.drum.z_start = -0.1 / 3.0;
+    s.drum.sections = {{"round", sim::SectionShape::circle, 0, 0, 1.0 / 30.0, 0.0, 0.0123, ""},
+                       {"heptagon \"7\"", sim::SectionShape::polygon, 7, 0, 0.05,
+                        -std::numbers::pi / 7.0, 0.01, ""},
+                       {"star", sim::SectionShape::star, 7, 3, 0.0595, 1e-300, 2.0 / 300.0, ""}};
     s.particles.fill = 0.42;
     s.particles.packing = 0.74;
     s.particles.density = 2456.5;
@@ -532,6 +545,84 @@ TEST(SimScenario, ToTomlReadsBackToTheSameScenario) {
     changed = back;
     changed.run.seed += 1;
     EXPECT_FALSE(changed == s);
+}
+
+// Sections are named "section0", "section1", ... by index unless named; names are unique
+// (a default one included) and not empty; --print writes them and reads back; drum.z_start is
+// read, written and 0 unless given.
+TEST(SimScenarioSections, NamesDefaultByIndexAndAreUnique) {
+    const sim::Scenario base = sim::parse_scenario(kBase, "names.toml");
+    ASSERT_EQ(base.drum.sections.size(), 2u);
+    EXPECT_EQ(base.drum.sections[0].name, "section0");
+    EXPECT_EQ(base.drum.sections[1].name, "section1");
+    EXPECT_EQ(base.drum.z_start, 0.0);
+    EXPECT_NE(sim::to_toml(base).find("name = \"section1\""), std::string::npos);
+
+    const std::string named =
+        replaced(replaced(replaced(kBase, "omega = 0", "omega = 0\nz_start = -0.02"),
+                          "[[drum.section]]\nshape = \"polygon\"",
+                          "[[drum.section]]\nname = \"pentagon\"\nshape = \"polygon\""),
+                 "[[drum.section]]\nshape = \"star\"",
+                 "[[drum.section]]\nname = \"pentagram\"\nshape = \"star\"");
+    const sim::Scenario s = sim::parse_scenario(named, "names.toml");
+    EXPECT_EQ(s.drum.sections[0].name, "pentagon");
+    EXPECT_EQ(s.drum.sections[1].name, "pentagram");
+    EXPECT_EQ(s.drum.z_start, -0.02);
+    EXPECT_EQ(sim::parse_scenario(sim::to_toml(s), "names.toml"), s);
+    // One named, the other by default.
+    const sim::Scenario one =
+        sim::parse_scenario(replaced(kBase, "[[drum.section]]\nshape = \"star\"",
+                                     "[[drum.section]]\nname = \"legs\"\nshape = \"star\""),
+                            "names.toml");
+    EXPECT_EQ(one.drum.sections[0].name, "section0");
+    EXPECT_EQ(one.drum.sections[1].name, "legs");
+
+    // The first section named "pentagon", the second refused with it.
+    expect_refused(
+        replaced(replaced(kBase, "[[drum.section]]\nshape = \"polygon\"",
+                          "[[drum.section]]\nname = \"pentagon\"\nshape = \"polygon\""),
+                 "[[drum.section]]\nshape = \"star\"",
+                 "[[drum.section]]\nname = \"pentagon\"\nshape = \"star\""),
+        "names.toml",
+        {"", "", "drum.section[1].name",
+         "\"pentagon\" is already the name of drum.section[0] (allowed: a name of its own)"});
+    const BadCase cases[] = {
+        // A name that is another section's default.
+        {"[[drum.section]]\nshape = \"star\"",
+         "[[drum.section]]\nname = \"section0\"\nshape = \"star\"", "drum.section[1].name",
+         "\"section0\" is already the name of drum.section[0]"},
+        {"[[drum.section]]\nshape = \"star\"", "[[drum.section]]\nname = \"\"\nshape = \"star\"",
+         "drum.section[1].name", "empty (allowed: a non-empty name)"},
+        {"[[drum.section]]\nshape = \"star\"", "[[drum.section]]\nname = 3\nshape = \"star\"",
+         "drum.section[1].name", "expected a string, got an integer"},
+        {"omega = 0", "omega = 0\nz_start = nan", "drum.z_start", "out of range"},
+        {"m = 2\ncircumradius = 0.05\nwidth = 0.02\n", "m = 2\ncircumradius = 0.05\n",
+         "drum.section[1].width", "missing (m, the axial length of the section)"},
+    };
+    for (const BadCase& c : cases) expect_refused(replaced(kBase, c.from, c.to), "names.toml", c);
+}
+
+// A drum built in code without names gets the defaults in validate() and --print, and its names
+// refused the same way.
+TEST(SimScenarioSections, NamesOfADrumBuiltInCode) {
+    sim::Scenario s = sim::parse_scenario(kBase, "a.toml");
+    for (sim::SectionSpec& sec : s.drum.sections) sec.name.clear();
+    EXPECT_EQ(sim::section_name(s.drum, 0), "section0");
+    EXPECT_EQ(sim::section_name(s.drum, 1), "section1");
+    EXPECT_NO_THROW(sim::validate(s, "code"));
+    const sim::Scenario back = sim::parse_scenario(sim::to_toml(s), "code.toml");
+    EXPECT_EQ(back.drum.sections[0].name, "section0");
+    EXPECT_EQ(back.drum.sections[1].name, "section1");
+    s.drum.sections[0].name = "section1";
+    try {
+        sim::validate(s, "code");
+        FAIL() << "accepted";
+    } catch (const ParameterError& e) {
+        EXPECT_NE(std::string(e.what()).find("code: drum.section[1].name: \"section1\" is already "
+                                             "the name of drum.section[0]"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(SimScenario, ValidateChecksScenariosBuiltInCode) {

@@ -1,15 +1,18 @@
 // Checkpoints of a run (`sim-tracer run --checkpoint FILE`, `--resume FILE`): an HDF5 file
 // holding everything a run needs to go on exactly as if it had never stopped.
 //
-//   /              attributes format = "peptkit DEM checkpoint", version = 1, scenario (the
+//   /              attributes format = "peptkit DEM checkpoint", version = 2, scenario (the
 //                  scenario's TOML with every default, as the run used it), scenario_path and
 //                  scenario_text (the file it came from, and its text)
 //   /state/...     the step, the particles (positions, velocities, spins, forces and torques of
 //                  the last step, radii, masses), the tracers, each particle's wall springs, the
 //                  radius growth, and the neighbour list with its springs and the positions of
-//                  its last build
+//                  its last build; /state/fill the filling measured at the end of settling
+//                  (bed_fill.hpp), once it has been
 //   /records/PATH  the output's records so far, one group per series of the H5MD file (PATH is
 //                  the series' path with '/' as '.'), as stored there
+// (Version 2 added the kinetic energy's parts and /state/fill; a version 1 checkpoint is refused,
+// by its version.)
 // Saving the forces and the list (instead of recomputing them) is what makes a resumed run
 // identical, bit for bit, to an uninterrupted one on the same number of threads: a rebuild at
 // another step, or forces from the velocities of the full step instead of the half step, would

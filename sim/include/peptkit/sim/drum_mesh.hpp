@@ -9,12 +9,13 @@
 //    {5/2}: 0.382 R);
 //  - circle: the polygon of `circle_segments` sides inscribed in it (so its area is
 //    n/2 R^2 sin(2 pi / n), below pi R^2 by 1 - sin(2 pi/n) n / (2 pi): 0.04 % for n = 128).
-// Sections follow one another along +z from z = 0, each over its width.
+// Sections follow one another along +z from drum.z_start (0 unless given), each over its width:
+// the mesh is in the drum frame.
 //
 // Surfaces, every triangle's normal pointing out of the free space:
 //  - each section's side wall: one planar strip per outline edge, cut into triangles between
 //    the points its two ends share with the neighbouring surfaces;
-//  - the end caps at z = 0 and z = L (sum of widths): a fan from the axis;
+//  - the end caps at z = z_start and z = z_start + L (L the sum of widths): a fan from the axis;
 //  - at each junction of two different sections A (below) and B (above): the part of A outside
 //    B (the roof of A, normal +z) and the part of B outside A (the floor of B, normal -z). All
 //    outlines
@@ -38,7 +39,8 @@ namespace peptkit::sim {
 // circle_segments < 3).
 TriangleMesh drum_mesh(const DrumSpec& spec, int circle_segments = 128);
 
-// The z of the section ends, m: 0, w0, w0 + w1, ..., L (section_count + 1 values).
+// The z of the section ends, m: z_start, z_start + w0, z_start + w0 + w1, ..., z_start + L
+// (section_count + 1 values).
 std::vector<double> drum_section_planes(const DrumSpec& spec);
 
 }  // namespace peptkit::sim

@@ -2,6 +2,13 @@
 // placed one after another along its axis (scenario keys [drum] and [[drum.section]],
 // docs/scenarios.md). SI units: m, rad, rad/s, m/s^2.
 //
+// The drum frame's z: the analytic sections follow one another along +z from z_start (0 unless
+// given; the Letter's composite drum gives -w, so that its junction is at z = 0, the pentagon at
+// z < 0 and the pentagram at z > 0). The mesh sections of a mesh drum follow one another from
+// the mesh's lowest z, each over its width (a lone mesh section without a width: the whole
+// mesh). Each section has a name (unique; "section0", "section1", ... by index when not given)
+// for the outputs (/parameters/section_name, docs/formats.md).
+//
 // A section is a prism of a cross-section in the (x, y) plane, centred on the z axis: a circle
 // of radius R, a regular polygon {n} or a regular star polygon {n/m} of circumradius R (the
 // geometry and its formulas: cross_section.hpp), or the whole drum as a closed triangle mesh
@@ -22,14 +29,16 @@ enum class AxialBoundary { walls, periodic };
 // One section of the drum; the members its shape does not use stay 0 or empty (validate()
 // refuses others).
 struct SectionSpec {
+    std::string name;  // "" : "section<index>" (section_name(); read_scenario fills it)
     SectionShape shape = SectionShape::circle;
     int n = 0;                  // polygon, star: vertices (points)
     int m = 0;                  // star: connect every m-th point, 2 <= m < n/2
     double circumradius = 0.0;  // m, centre to vertex (tip)
     double angle = 0.0;         // rad, first vertex from +y, counter-clockwise about +z
-    double width = 0.0;         // m, axial length (not for a mesh: it has its own extent)
-    std::string file;           // mesh: the STL file; read_scenario stores it resolved against
-                                // the scenario's folder, as an absolute path
+    double width = 0.0;         // m, axial length (a lone mesh section: 0, the mesh's own extent)
+    std::string file;           // mesh: the STL file (the same in every mesh section);
+                                // read_scenario stores it resolved against the scenario's
+                                // folder, as an absolute path
 
     bool operator==(const SectionSpec&) const = default;
 };
@@ -41,9 +50,18 @@ struct DrumSpec {
     // Gravity mode: the drum frame's centrifugal and Coriolis forces too (drum_motion.hpp).
     bool fictitious_forces = false;
     AxialBoundary axial = AxialBoundary::walls;
-    std::vector<SectionSpec> sections;  // placed one after another along +z from z = 0
+    // m, drum frame: where the first analytic section starts (not with a mesh, whose sections
+    // start at its lowest z).
+    double z_start = 0.0;
+    std::vector<SectionSpec> sections;  // placed one after another along +z from z_start
 
     bool operator==(const DrumSpec&) const = default;
 };
+
+// The name of section i: its own, or "section<i>" when it has none.
+std::string section_name(const DrumSpec& drum, std::size_t i);
+
+// Whether the drum is a triangle mesh (its sections are all mesh sections).
+bool is_mesh_drum(const DrumSpec& drum);
 
 }  // namespace peptkit::sim

@@ -11,6 +11,8 @@
 //                               every default filled in), scenario_text (the scenario file's
 //                               text, when there is one) and provenance (program, version,
 //                               inputs and settings; core's provenance.hpp), when given
+//   /parameters/NAME            further parameters of the run (add_parameter: numbers, integers
+//                               or strings), with a `unit` attribute when they have one
 //
 // Quantities are given in SI and written in mm, ms and mm/ms (units.hpp).
 #pragma once
@@ -44,6 +46,13 @@ class H5mdFile {
     void set_parameters(const std::vector<std::string>& species_names,
                         const std::vector<double>& species_diameter_m, const std::string& scenario,
                         const std::string& scenario_text = {}, const std::string& provenance = {});
+    // /parameters/NAME of `shape`: `values` (SI) times `scale`, with the attribute unit =
+    // `unit` unless it is empty; integers; strings. Returns the dataset (for more attributes).
+    h5::Dataset add_parameter(const std::string& name, const std::vector<hsize_t>& shape,
+                              const std::vector<double>& values, const std::string& unit = {},
+                              double scale = 1.0);
+    h5::Dataset add_parameter(const std::string& name, const std::vector<std::int64_t>& values);
+    h5::Dataset add_parameter(const std::string& name, const std::vector<std::string>& values);
     // A time series in the group `path` ("/particles/tracers/position", "/observables/...").
     H5mdSeries& add_series(const std::string& path, const std::vector<hsize_t>& row_shape,
                            const std::string& unit, double scale, hsize_t chunk_rows = 256);

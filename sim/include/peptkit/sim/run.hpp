@@ -8,6 +8,10 @@
 //   tracers    /particles/tracers/{position,velocity}  every output.tracer_interval, lab frame
 //   snapshots  /particles/all/position                 every output.snapshot_interval (0: none)
 //   observables (observables.hpp)                      every output.observable_interval
+// Positions and centres of mass are written in the drum frame's z (drum_sections.hpp: the
+// sections' axial offset added). /parameters gains the sections (section_name, section_bounds
+// in mm, section_fill_nominal), species_count and, at the end of settling (t = 0), the measured
+// filling section_fill_measured (bed_fill.hpp), which a checkpoint carries over.
 // The stop flag is polled between blocks of steps: when set, a checkpoint is written if one was
 // asked for, and Interrupted is thrown (nothing is left under the output's name).
 #pragma once
@@ -16,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "peptkit/sim/scenario.hpp"
 
@@ -45,6 +50,12 @@ struct RunSummary {
     double particle_steps_per_second = 0.0;
     // The deepest contacts of this process's steps, as fractions of a radius (dem.hpp).
     double largest_wall_overlap = 0.0, largest_pair_overlap = 0.0;
+    // Each section's name, its nominal filling and the one measured at the end of settling
+    // (empty if the run did not reach it), the packing of the bed's core and the one assumed.
+    std::vector<std::string> section_names;
+    std::vector<double> fill_nominal, fill_measured;
+    double packing_measured = 0.0, packing_nominal = 0.0;
+    std::int64_t core_particles = 0;
 };
 
 RunSummary run_scenario(const Scenario& scenario, const RunOptions& options);

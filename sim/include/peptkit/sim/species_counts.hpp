@@ -24,4 +24,9 @@ double mean_sphere_volume(double diameter, double spread);
 // volume exceeds 0.74 of the drum (possible only with `count`).
 std::vector<std::int64_t> species_counts(const Scenario& s, double drum_volume_m3);
 
+// The nominal filling fraction of the drum: particles.fill when no species has a `count`;
+// otherwise the F those counts stand for at the assumed packing, sum N_s V_s / (p V).
+double nominal_fill(const Scenario& s, const std::vector<std::int64_t>& counts,
+                    double drum_volume_m3);
+
 }  // namespace peptkit::sim
