@@ -17,9 +17,11 @@
 #include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/track_reader.hpp"
 #include "peptkit/sim/checkpoint.hpp"
+#include "peptkit/sim/drum_mesh.hpp"
 #include "peptkit/sim/run.hpp"
 #include "peptkit/sim/scenario.hpp"
 #include "peptkit/sim/simulation.hpp"
+#include "peptkit/sim/stl_file.hpp"
 
 using namespace peptkit;
 using namespace peptkit::sim;
@@ -82,7 +84,13 @@ const std::vector<std::string> series = {
     "/particles/tracers/position/value", "/particles/tracers/position/time",
     "/particles/tracers/velocity/value", "/particles/all/position/value",
     "/observables/kinetic_energy/value", "/observables/kinetic_energy_by_species/value",
-    "/observables/centre_of_mass/value", "/observables/section_count/value"};
+    "/observables/centre_of_mass/value", "/observables/section_count/value",
+    "/observables/kinetic_energy_translational/value",
+    "/observables/kinetic_energy_rotational/value",
+    "/observables/kinetic_energy_translational_by_species/value",
+    "/observables/kinetic_energy_rotational_by_species/value",
+    // Measured at the end of settling, before the checkpoint: carried by it.
+    "/parameters/section_fill_measured"};
 
 }  // namespace
 
@@ -212,4 +220,215 @@ TEST(SimRun, ResumedRunEqualsUninterruptedOne) {
         for (const auto& f : {whole, resumed, check}) std::filesystem::remove(f);
     }
     omp_set_num_threads(2);
+}
+
+namespace {
+
+// Two sections (a hexagon, then a pentagon of the same circumradius) between end walls, their
+// drum frame starting at Z_START.
+const char* two_sections = R"(
+[drum]
+omega = 3.0
+rotation = "gravity"
+axial = "walls"
+z_start = Z_START
+[[drum.section]]
+name = "hexagon"
+shape = "polygon"
+n = 6
+circumradius = 0.012
+width = 0.005
+[[drum.section]]
+shape = "polygon"
+n = 5
+circumradius = 0.012
+width = 0.004
+[particles]
+fill = 0.4
+[[particles.species]]
+name = "large"
+diameter = 0.003
+volume_fraction = 0.5
+tracers = 2
+[[particles.species]]
+name = "small"
+diameter = 0.002
+volume_fraction = 0.5
+tracers = 1
+[contact]
+contact_time = 2.0e-4
+[run]
+settle = 0.05
+duration = 0.03
+dt = 1.0e-5
+seed = 4
+[output]
+tracer_interval = 0.002
+snapshot_interval = 0.01
+observable_interval = 0.005
+)";
+
+Scenario two_section_scenario(const std::string& z_start) {
+    std::string text = two_sections;
+    text.replace(text.find("Z_START"), 7, z_start);
+    return parse_scenario(text, "two.toml");
+}
+
+std::vector<std::string> strings(const std::string& file, const std::string& path) {
+    const h5::File f = h5::File::open(file);
+    return h5::Dataset::open(f, path).read_strings();
+}
+
+}  // namespace
+
+// /parameters of a run of two sections: their names (one given, one by default), their bounds
+// in mm in the drum frame (z_start = -5 mm: the junction at z = 0), the nominal F, the beads of
+// each species (counted here from the particles), and the F measured at the end of settling:
+// the simulation's at t = 0 (its state then, advanced here), not at the end of the run. Every
+// record's kinetic energy is its translational plus rotational parts, to rounding.
+TEST(SimRun, TheFileNamesAndBoundsTheSectionsAndHoldsTheFilling) {
+    const Scenario s = two_section_scenario("-0.005");
+    const std::string out = temp("two.h5");
+    RunOptions o;
+    o.output = out;
+    const RunSummary sum = run_scenario(s, o);
+    EXPECT_EQ(strings(out, "/parameters/section_name"),
+              (std::vector<std::string>{"hexagon", "section1"}));
+    const std::vector<double> bounds = values(out, "/parameters/section_bounds");
+    const std::vector<double> expected_bounds{-5.0, 0.0, 0.0, 4.0};
+    ASSERT_EQ(bounds.size(), 4u);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(bounds[i], expected_bounds[i], 1e-12) << i;
+    {
+        const h5::File f = h5::File::open(out);
+        EXPECT_EQ(h5::Dataset::open(f, "/parameters/section_bounds").shape(),
+                  (std::vector<hsize_t>{2, 2}));
+        EXPECT_EQ(h5::Dataset::open(f, "/parameters/section_bounds").string_attribute("unit"),
+                  "mm");
+        const h5::Dataset count = h5::Dataset::open(f, "/parameters/species_count");
+        EXPECT_EQ(count.type_class(), H5T_INTEGER);
+    }
+    EXPECT_EQ(values(out, "/parameters/section_fill_nominal"), (std::vector<double>{0.4, 0.4}));
+
+    Simulation sim(s);
+    std::vector<double> species(2, 0.0);
+    for (const std::int32_t sp : sim.particles().species)
+        species[static_cast<std::size_t>(sp)] += 1;
+    EXPECT_EQ(values(out, "/parameters/species_count"), species);
+    sim.advance(sim.settle_steps());
+    sim.measure_fill();
+    const std::vector<double> measured = values(out, "/parameters/section_fill_measured");
+    ASSERT_EQ(measured.size(), 2u);
+    EXPECT_EQ(measured, sim.measured_fill()->section_fill);
+    EXPECT_EQ(sum.fill_measured, measured);
+    EXPECT_EQ(sum.section_names, (std::vector<std::string>{"hexagon", "section1"}));
+
+    const std::vector<double> e = values(out, "/observables/kinetic_energy/value");
+    const std::vector<double> et = values(out, "/observables/kinetic_energy_translational/value");
+    const std::vector<double> er = values(out, "/observables/kinetic_energy_rotational/value");
+    const std::vector<double> ets =
+        values(out, "/observables/kinetic_energy_translational_by_species/value");
+    const std::vector<double> ers =
+        values(out, "/observables/kinetic_energy_rotational_by_species/value");
+    ASSERT_EQ(e.size(), 7u);  // t = 0, 5, ..., 30 ms
+    ASSERT_EQ(ets.size(), 14u);
+    for (std::size_t k = 0; k < e.size(); ++k) {
+        EXPECT_GT(er[k], 0.0);
+        EXPECT_NEAR(et[k] + er[k], e[k], 1e-14 * e[k]) << k;
+        EXPECT_NEAR(ets[2 * k] + ets[2 * k + 1], et[k], 1e-14 * et[k]) << k;
+        EXPECT_NEAR(ers[2 * k] + ers[2 * k + 1], er[k], 1e-14 * er[k]) << k;
+    }
+    std::filesystem::remove(out);
+}
+
+// z_start moves the drum frame and nothing else: the same run from z = 0 and from z = -5 mm
+// writes the same values, bit for bit, but the positions' and centres' z, which move by -5 mm
+// (to rounding), and the sections' bounds.
+TEST(SimRun, TheDrumsStartMovesTheFrameNotTheDynamics) {
+    const std::string at0 = temp("at0.h5"), moved = temp("moved.h5");
+    RunOptions o;
+    o.output = at0;
+    run_scenario(two_section_scenario("0.0"), o);
+    o.output = moved;
+    run_scenario(two_section_scenario("-0.005"), o);
+    for (const std::string path :
+         {"/observables/kinetic_energy/value", "/observables/kinetic_energy_by_species/value",
+          "/observables/section_count/value", "/particles/tracers/velocity/value",
+          "/parameters/section_fill_measured", "/observables/kinetic_energy_rotational/value"}) {
+        EXPECT_EQ(values(at0, path), values(moved, path)) << path;
+    }
+    for (const std::string path :
+         {"/particles/tracers/position/value", "/particles/all/position/value"}) {
+        const std::vector<double> a = values(at0, path), b = values(moved, path);
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            EXPECT_NEAR(b[i], i % 3 == 2 ? a[i] - 5.0 : a[i], 1e-12) << path << " " << i;
+            if (i % 3 != 2) {
+                EXPECT_EQ(b[i], a[i]);
+            }
+        }
+    }
+    const std::vector<double> a = values(at0, "/observables/centre_of_mass/value");
+    const std::vector<double> b = values(moved, "/observables/centre_of_mass/value");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_NEAR(b[i], i % 3 == 2 ? a[i] - 5.0 : a[i], 1e-12) << i;
+    }
+    const std::vector<double> bounds = values(at0, "/parameters/section_bounds");
+    const std::vector<double> expected{0.0, 5.0, 5.0, 9.0};
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(bounds[i], expected[i], 1e-12) << i;
+    std::filesystem::remove(at0);
+    std::filesystem::remove(moved);
+}
+
+// A mesh drum of two mesh sections (the mesh of the two-section drum, written as an STL file):
+// /observables/section_count holds, at every snapshot's time, the beads whose z lies below and
+// above the junction in that snapshot, counted here.
+TEST(SimRun, AMeshDrumCountsItsSections) {
+    const Scenario analytic = two_section_scenario("-0.005");
+    const std::string stl = temp("two.stl");
+    write_stl(stl, drum_mesh(analytic.drum));
+    std::string text = two_sections;
+    text.replace(text.find("z_start = Z_START\n"), 18, "");
+    const auto from = text.find("[[drum.section]]");
+    const auto to = text.find("[particles]");
+    text.replace(from, to - from,
+                 "[[drum.section]]\nname = \"hexagon\"\nshape = \"mesh\"\nfile = \"" + stl +
+                     "\"\nwidth = 0.005\n[[drum.section]]\nname = \"pentagon\"\nshape = "
+                     "\"mesh\"\nfile = \"" +
+                     stl + "\"\nwidth = 0.004\n");
+    const Scenario s = parse_scenario(text, "mesh.toml");
+    const std::string out = temp("mesh.h5");
+    RunOptions o;
+    o.output = out;
+    run_scenario(s, o);
+    EXPECT_EQ(strings(out, "/parameters/section_name"),
+              (std::vector<std::string>{"hexagon", "pentagon"}));
+    const std::vector<double> bounds = values(out, "/parameters/section_bounds");
+    ASSERT_EQ(bounds.size(), 4u);
+    EXPECT_NEAR(bounds[1], 0.0, 1e-5);  // mm; the STL's single precision
+    EXPECT_NEAR(bounds[3], 4.0, 1e-5);
+    const std::vector<double> count = values(out, "/observables/section_count/value");
+    const std::vector<double> snapshot = values(out, "/particles/all/position/value");
+    const std::vector<double> species = [&] {
+        const h5::File f = h5::File::open(out);
+        return h5::Dataset::open(f, "/particles/all/species").read_all<double>();
+    }();
+    const std::size_t n = species.size();
+    ASSERT_EQ(snapshot.size() % (3 * n), 0u);
+    const std::size_t frames = snapshot.size() / (3 * n);
+    ASSERT_EQ(frames, 4u);  // t = 0, 10, 20, 30 ms; observables every 5 ms
+    for (std::size_t f = 0; f < frames; ++f) {
+        std::vector<double> hand(4, 0.0);  // (C, S)
+        for (std::size_t i = 0; i < n; ++i) {
+            const double z = snapshot[(f * n + i) * 3 + 2];
+            const auto c = static_cast<std::size_t>(z < bounds[1] ? 0 : 1);
+            hand[2 * c + static_cast<std::size_t>(species[i])] += 1.0;
+        }
+        const std::vector<double> recorded(count.begin() + static_cast<std::ptrdiff_t>(8 * f),
+                                           count.begin() + static_cast<std::ptrdiff_t>(8 * f + 4));
+        EXPECT_EQ(recorded, hand) << "snapshot " << f;
+        EXPECT_GT(hand[0] + hand[1], 10.0);
+        EXPECT_GT(hand[2] + hand[3], 10.0);
+    }
+    std::filesystem::remove(out);
+    std::filesystem::remove(stl);
 }
