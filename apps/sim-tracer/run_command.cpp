@@ -83,8 +83,11 @@ std::string fill_summary(const sim::RunSummary& sum) {
                " (not measured: the bed has no core, 1.5 largest diameters from the walls "
                "and below its surface)";
     }
+    // Under a few hundred beads the core is a few diameters across and its packing follows the
+    // layers along the walls and the surface more than the bulk's (docs/dem.md).
+    const char* rough = sum.core_particles < 200 ? ": too few for more than a rough value" : "";
     return out + " (packing of the bed's core " + format_g(sum.packing_measured, 4) + ", over " +
-           std::to_string(sum.core_particles) + " beads; assumed " +
+           std::to_string(sum.core_particles) + " beads" + rough + "; assumed " +
            format_g(sum.packing_nominal, 4) + ")";
 }
 

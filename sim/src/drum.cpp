@@ -10,8 +10,7 @@ Drum make_drum(const DrumSpec& spec, double max_radius, const std::string& where
         MeshWalls walls(read_stl(spec.sections[0].file), max_radius);
         // The mesh sections as slabs of the mesh (drum_sections.hpp); one section by default.
         if (spec.sections.size() > 1 || spec.sections[0].width != 0.0) {
-            walls.set_section_planes(
-                mesh_section_planes(spec, walls.bounds_min().z(), walls.bounds_max().z(), where));
+            walls.set_section_planes(mesh_section_planes(spec, walls.mesh(), where));
         }
         return walls;
     }

@@ -35,14 +35,27 @@ DrumSections drum_sections(const DrumSpec& spec, const SectionDrum& drum) {
     return out;
 }
 
-std::vector<double> mesh_section_planes(const DrumSpec& spec, double z_lo, double z_hi,
+std::vector<double> mesh_section_planes(const DrumSpec& spec, const TriangleMesh& mesh,
                                         const std::string& where) {
+    const double z_lo = mesh.bounds_min().z(), z_hi = mesh.bounds_max().z();
     std::vector<double> z{z_lo};
     if (spec.sections.size() == 1 && spec.sections[0].width == 0.0) {
         z.push_back(z_hi);
         return z;
     }
     for (const SectionSpec& s : spec.sections) z.push_back(z.back() + s.width);
+    // Interior planes onto the nearest height of the mesh's vertices within the tolerance.
+    for (std::size_t j = 1; j + 1 < z.size(); ++j) {
+        double best = kMeshLengthTolerance;
+        double at = z[j];
+        for (const Vec3& v : mesh.vertices()) {
+            if (std::abs(v.z() - z[j]) < best) {
+                best = std::abs(v.z() - z[j]);
+                at = v.z();
+            }
+        }
+        z[j] = at;
+    }
     if (!(std::abs(z.back() - z_hi) <= kMeshLengthTolerance)) {
         throw ParameterError(where + ": drum.section: the mesh sections' widths add up to " +
                              format_g(z.back() - z_lo) + " m, the mesh is " +
@@ -57,8 +70,7 @@ std::vector<double> mesh_section_planes(const DrumSpec& spec, double z_lo, doubl
 DrumSections drum_sections(const DrumSpec& spec, const MeshWalls& walls) {
     DrumSections out;
     const TriangleMesh& mesh = walls.mesh();
-    const std::vector<double> z =
-        mesh_section_planes(spec, walls.bounds_min().z(), walls.bounds_max().z(), mesh.source());
+    const std::vector<double> z = mesh_section_planes(spec, mesh, mesh.source());
     for (std::size_t j = 0; j + 1 < z.size(); ++j) {
         DrumSection s;
         s.name = section_name(spec, j);

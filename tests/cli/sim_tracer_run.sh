@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end tests of `sim-tracer run` and `sim-tracer mesh`: the H5MD layout of docs/formats.md,
 # the scenario as run and the provenance recorded (--seed and --duration overrides), the
-# run -> lors -> pept-locate -> score chain, --print read back, determinism across thread counts,
+# run -> lors -> pept-locate -> score chain, the summary's filling, --print read back, determinism across thread counts,
 # an interrupted run resumed from its checkpoint giving the same file, the drum as an STL mesh
 # run like the analytic one, and bad scenarios (a message naming the file and the key, exit 1,
 # nothing left behind); the mesh's provenance beside it.
@@ -31,7 +31,13 @@ for d in "/particles/tracers/position/value 201/Inf, 1, 3" "/particles/tracers/p
          "/particles/all/position/value 3/Inf, [0-9]+, 3" "/particles/all/species [0-9]+" \
          "/observables/kinetic_energy/value 21/Inf" "/observables/kinetic_energy_by_species/value 21/Inf, 1" \
          "/observables/centre_of_mass/value 21/Inf, 1, 3" "/observables/section_count/value 21/Inf, 1, 1" \
-         "/parameters/species_name 1" "/parameters/species_diameter 1"; do
+         "/observables/kinetic_energy_translational/value 21/Inf" \
+         "/observables/kinetic_energy_rotational/value 21/Inf" \
+         "/observables/kinetic_energy_translational_by_species/value 21/Inf, 1" \
+         "/observables/kinetic_energy_rotational_by_species/value 21/Inf, 1" \
+         "/parameters/species_name 1" "/parameters/species_diameter 1" "/parameters/species_count 1" \
+         "/parameters/section_name 1" "/parameters/section_bounds 1, 2" \
+         "/parameters/section_fill_nominal 1" "/parameters/section_fill_measured 1"; do
     path=${d%% *}; dims=${d#* }
     layout_has "$w/ls" "$path" "$dims" || { ok=0; fail "layout: no $path {$dims}: $(grep -F "$path" "$w/ls")"; }
 done
@@ -42,6 +48,14 @@ if h5dump -a /particles/tracers/position/value/unit "$w/sim.h5" | grep -q '"mm"'
     pass "units and the scenario's text in the file"
 else
     fail "units or scenario attribute missing"
+fi
+
+# The summary gives each section's nominal and measured filling.
+"$bin" run "$w/tiny.toml" -o "$w/summary.h5" --duration 0.01 --threads 1 2>"$w/log"
+if grep -q "filling F of each section, nominal / measured at the end of settling: section0 0.5 / [0-9.]* (packing of the bed's core [0-9.]*, over [0-9]* beads: too few for more than a rough value; assumed 0.6)" "$w/log"; then
+    pass "the summary's filling: $(grep -o 'section0.*' "$w/log")"
+else
+    fail "summary's filling: $(head -c 600 "$w/log")"
 fi
 
 # The same run on two threads writes the same data.

@@ -186,8 +186,8 @@ TEST(SimDrumSections, AMeshDrumsSectionsAreSlabsOfTheMesh) {
     EXPECT_EQ(s.sections[1].name, "pentagram");
     const double single = 1e-8;  // m: a float's rounding of 0.011
     EXPECT_NEAR(s.sections[0].z_min, -W, single);
-    EXPECT_NEAR(s.sections[0].z_max, 0.0, single);
-    EXPECT_NEAR(s.sections[1].z_min, 0.0, single);
+    EXPECT_EQ(s.sections[0].z_max, 0.0);  // onto the junction's vertices
+    EXPECT_EQ(s.sections[1].z_min, 0.0);
     EXPECT_NEAR(s.sections[1].z_max, W, single);
     EXPECT_NEAR(s.sections[0].volume, polygon_area(5) * W, 1e-6 * polygon_area(5) * W);
     EXPECT_NEAR(s.sections[1].volume, star_area(5, 2) * W, 1e-6 * star_area(5, 2) * W);
@@ -236,19 +236,34 @@ TEST(SimDrumSections, AMeshDrumsSectionsAreSlabsOfTheMesh) {
     }
 }
 
-// The mesh section planes: from the mesh's lowest z, each width; within 1 um of its length.
+// The mesh section planes: from the mesh's lowest z, each width, within 1 um of its length;
+// a plane within 1 um of the mesh's vertices' height put at it (the mesh of three polygonal
+// sections from z = -0.1 m, of 10, 20 and 5 mm: vertices at -0.1, -0.09, -0.07, -0.065).
 TEST(SimDrumSections, MeshSectionPlanes) {
+    sim::DrumSpec analytic;
+    analytic.z_start = -0.1;
+    for (double w : {0.01, 0.02, 0.005}) {
+        analytic.sections.push_back(section(sim::SectionShape::polygon, 6, 0, ""));
+        analytic.sections.back().width = w;
+    }
+    const sim::TriangleMesh mesh = sim::drum_mesh(analytic);
+    const std::vector<double> vertices = sim::drum_section_planes(analytic);
     sim::DrumSpec spec;
     spec.sections.resize(3);
     for (auto& s : spec.sections) s.shape = sim::SectionShape::mesh;
-    spec.sections[0].width = 0.01;
-    spec.sections[1].width = 0.02;
+    spec.sections[0].width = 0.01 + 4e-7;  // off by under 1 um: onto the vertices
+    spec.sections[1].width = 0.02 - 4e-7;
     spec.sections[2].width = 0.005;
-    const std::vector<double> z = sim::mesh_section_planes(spec, -0.1, -0.065 + 5e-7, "m");
+    EXPECT_EQ(sim::mesh_section_planes(spec, mesh, "m"), vertices);
+    // Planes where the mesh has no vertices stay where the widths put them.
+    spec.sections[0].width = 0.015;
+    spec.sections[1].width = 0.015;
+    const std::vector<double> z = sim::mesh_section_planes(spec, mesh, "m");
     ASSERT_EQ(z.size(), 4u);
     EXPECT_EQ(z[0], -0.1);
-    EXPECT_NEAR(z[1], -0.09, 1e-15);
+    EXPECT_NEAR(z[1], -0.085, 1e-15);
     EXPECT_NEAR(z[2], -0.07, 1e-15);
-    EXPECT_EQ(z[3], -0.065 + 5e-7);  // the mesh's own end
-    EXPECT_THROW(sim::mesh_section_planes(spec, -0.1, -0.065 + 2e-6, "m"), peptkit::ParameterError);
+    EXPECT_EQ(z[3], vertices[3]);
+    spec.sections[2].width = 0.005 + 2e-6;
+    EXPECT_THROW(sim::mesh_section_planes(spec, mesh, "m"), peptkit::ParameterError);
 }

@@ -10,7 +10,8 @@
 // drum frame (axial_offset = 0); its sections are slabs of it, one after another along +z from
 // its lowest z, each over its width (a lone section without a width: the whole mesh), and
 // their widths must add up to the mesh's length along z within 1 um (an STL file stores single
-// precision: 0.011 m comes back as 0.010999999940 m).
+// precision: 0.011 m comes back as 0.010999999940 m); a plane within 1 um of the mesh's
+// vertices' height is put at it.
 //
 // Volumes: an analytic section's is its cross-section's area times its width; a mesh section's
 // the mesh's volume between its planes (mesh_slab.hpp, exact for the polygonal walls). The side
@@ -45,11 +46,13 @@ struct DrumSections {
 DrumSections drum_sections(const DrumSpec& spec, const SectionDrum& drum);
 DrumSections drum_sections(const DrumSpec& spec, const MeshWalls& walls);
 
-// The planes z_0 < z_1 < ... < z_C that bound the mesh sections of `spec` over a mesh spanning
-// [z_lo, z_hi] along z: z_0 = z_lo, z_(i+1) = z_i + width_i, a lone section without a width
-// the whole mesh. Throws ParameterError (prefixed with `where`) unless the widths add up to
-// z_hi - z_lo within 1 um.
-std::vector<double> mesh_section_planes(const DrumSpec& spec, double z_lo, double z_hi,
+// The planes z_0 < z_1 < ... < z_C that bound the mesh sections of `spec` over `mesh`, which
+// spans [z_lo, z_hi] along z: z_0 = z_lo, z_(i+1) = z_i + width_i, z_C = z_hi, a lone section
+// without a width the whole mesh; a plane within 1 um of a height where the mesh has vertices
+// is put there (the junction of a drum's mesh, 0 in the composite drum's rather than the 6e-11
+// m that z_lo + width gives in single precision). Throws ParameterError (prefixed with
+// `where`) unless the widths add up to z_hi - z_lo within 1 um.
+std::vector<double> mesh_section_planes(const DrumSpec& spec, const TriangleMesh& mesh,
                                         const std::string& where);
 
 }  // namespace peptkit::sim
