@@ -138,7 +138,7 @@ else
             if (np != 3 * n || nd != n || ns != n) { print "bench-dem: snapshot of " np / 3 " beads, expected " n > "/dev/stderr"; exit 1 }
             print "LIGGGHTS data file: the composite drum'"'"'s beads, grown, at rest (peptkit)\n"
             print n " atoms\n3 atom types\n"
-            print "-0.07 0.07 xlo xhi\n-0.07 0.07 ylo yhi\n-0.005 0.027 zlo zhi\n\nAtoms\n"
+            print "-0.07 0.07 xlo xhi\n-0.07 0.07 ylo yhi\n-0.016 0.016 zlo zhi\n\nAtoms\n"
             for (i = 0; i < n; i++)
                 printf "%d %d %.9g %g %.9g %.9g %.9g\n", i + 1, s[i] + 1, d[i] / 1000, rho,
                     p[3 * i] / 1000, p[3 * i + 1] / 1000, p[3 * i + 2] / 1000
