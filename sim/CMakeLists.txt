@@ -44,6 +44,8 @@ peptkit_library(sim
 
 # The validation study's figures: a target of its own above sim and fields.
 add_subdirectory(figures)
+# The analysis of a run's output (sim-tracer analyse): a target of its own above sim and fields.
+add_subdirectory(analysis)
 
 # The engine's instantiations are the heaviest files to compile: each in a translation unit of
 # its own, so that a parallel build compiles them side by side.

@@ -10,15 +10,18 @@
 //   sim-tracer run SCENARIO.toml -o SIM.h5 [--lors LORS] [--seed S] [--duration SECONDS]
 //              [--checkpoint FILE] [--resume FILE] [--print] [scanner options for --lors]
 //   sim-tracer mesh SCENARIO.toml -o DRUM.stl [--ascii] [--circle-segments N]
+//   sim-tracer analyse SIM.h5 [-o OUT.h5] [--png DIR] [--section NAME] [--order N]
+//              [--detrend mean|linear] [--padding F] [--min-frequency F]
 //
 // A thin front end: each subcommand (run_command, lors_command, score_command,
-// accuracy_command, count_rates_command) reads its options and calls peptkit::sim, peptkit::forward
-// and peptkit::studies; peptkit::app runs it and gives the exit codes (exit_codes.hpp). See
-// docs/scanner-model.md and docs/formats.md.
+// accuracy_command, count_rates_command, analyse_command) reads its options and calls
+// peptkit::sim, peptkit::sim_analysis, peptkit::forward and peptkit::studies; peptkit::app runs it
+// and gives the exit codes (exit_codes.hpp). See docs/scanner-model.md and docs/formats.md.
 #include <CLI/CLI.hpp>
 #include <string>
 
 #include "accuracy_command.hpp"
+#include "analyse_command.hpp"
 #include "count_rates_command.hpp"
 #include "lors_command.hpp"
 #include "mesh_command.hpp"
@@ -59,6 +62,8 @@ int main(int argc, char** argv) {
     const CLI::App* mesh = add_mesh_command(app, mc);
     RunCommand rc;
     const CLI::App* run = add_run_command(app, rc);
+    AnalyseCommand anc;
+    const CLI::App* analyse = add_analyse_command(app, anc);
 
     return peptkit::app::run_program(app, argc, argv, [&] {
         if (*lors) return run_lors(lc);
@@ -68,5 +73,6 @@ int main(int argc, char** argv) {
         if (*validate) return run_validate(vc);
         if (*run) return run_run(rc);
         if (*mesh) return run_mesh(mc);
+        if (*analyse) return run_analyse(anc);
     });
 }

@@ -1,0 +1,36 @@
+// The figures of `sim-tracer analyse --png DIR` (docs/analysis.md, "Figures"), as line charts of
+// the fields layer (plot.hpp; Cairo PNG):
+//   energy.png        E(t) and the fitted model A / cos^2(phi) (the Letter's Fig. 3), time in
+//                     revolutions since the end of settling, E in mJ
+//   spectrum.png      the power spectral density of E against f / f_rot (log scale), the
+//                     dominant frequency marked
+//   centre_of_mass.png  each species' axial centre of mass, z_s(t) - z_s(0) in mm (the
+//                     Letter's Fig. 6 left)
+//   number_ratio.png  R(t) / R(0) of the chosen section, from the snapshots and from the
+//                     observables (the Letter's Fig. 6 right, against time)
+//   radial_index.png  <r>_large / <r>_small of each section
+// A figure with nothing to show (no fit: energy.png still shows E; one species: no R, no radial
+// index; no snapshots: no radial index) is left out, and said in the notes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "peptkit/fields/plot.hpp"
+#include "peptkit/sim_analysis/analysis_run.hpp"
+
+namespace peptkit::sim_analysis {
+
+struct NamedChart {
+    std::string file;  // "energy.png"
+    plot::Chart chart;
+};
+
+struct AnalysisCharts {
+    std::vector<NamedChart> charts;
+    std::vector<std::string> notes;  // the figures left out, and why
+};
+
+AnalysisCharts analysis_charts(const Analysis& a);
+
+}  // namespace peptkit::sim_analysis
