@@ -8,7 +8,8 @@ set(PEPTKIT_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH
 
 # Every library target, for the tests and benchmarks (peptkit::app: the front ends' scaffolding).
 set(PEPTKIT_TEST_LIBS peptkit::core peptkit::locate peptkit::forward peptkit::fields
-                      peptkit::studies peptkit::sim peptkit::app OpenMP::OpenMP_CXX)
+                      peptkit::studies peptkit::sim peptkit::sim_analysis peptkit::app
+                      OpenMP::OpenMP_CXX)
 
 # What every test program is compiled with: include folders (white-box tests may also include
 # a target's private headers, its src/ folder), libraries, definitions. Under the sanitizers

@@ -20,8 +20,9 @@
 // peak), refined by a parabola through ln P at that bin and its two neighbours,
 //   delta = (ln P_{k-1} - ln P_{k+1}) / (2 (ln P_{k-1} - 2 ln P_k + ln P_{k+1})),
 //   f = (k + delta) fs / M
-// (exact for a Gaussian peak; the Hann lobe, sampled 8 times finer than 1 / T, is close to one:
-// the bias is below 1e-3 / T). Two peaks closer than about 2 / T are not told apart.
+// (exact for a Gaussian peak; the Hann lobe sampled finely is close to one: for a pure tone of
+// 7 to 50 cycles in the record the error measured is below 3e-4 / T padded 8 times, below
+// 1.4e-2 / T unpadded). Two peaks closer than about 2 / T are not told apart.
 #pragma once
 
 #include <cstddef>
