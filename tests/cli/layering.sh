@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The layers of docs/architecture.md: core <- locate, forward, fields, sim <- studies,
-# sim_figures <- apps (lib/ never depends on sim/). Each target's sources and headers include
+# sim_figures, sim_analysis <- apps (lib/ never depends on sim/). Each target's sources and headers include
 # only their own target's headers and those of the targets below it; the CMake link lines declare no other edge. (The build refuses an include outside a
 # target's include roots; this also catches a link line that would open one.)
 #   layering.sh BIN_DIR SOURCE_DIR [SHARED_DATA_DIR]
@@ -14,18 +14,20 @@ declare -A allowed=(
     [sim]="core"
     [studies]="core locate forward fields"
     [sim_figures]="core sim fields"
+    [sim_analysis]="core sim fields"
 )
 bad=0
 for target in "${!allowed[@]}"; do
     case $target in
         sim) dir=$src/sim ;;
         sim_figures) dir=$src/sim/figures ;;
+        sim_analysis) dir=$src/sim/analysis ;;
         *) dir=$src/lib/$target ;;
     esac
     [ -d "$dir" ] || continue
-    # sim's own files only: its figures are a target of their own, one layer up.
+    # sim's own files only: its figures and its analysis are targets of their own, one layer up.
     skip=()
-    [ "$target" = sim ] && skip=(--exclude-dir=figures)
+    [ "$target" = sim ] && skip=(--exclude-dir=figures --exclude-dir=analysis)
     ok=" $target ${allowed[$target]} "
     while IFS= read -r line; do
         file=${line%%:*}
