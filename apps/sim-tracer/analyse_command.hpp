@@ -17,7 +17,7 @@ struct AnalyseCommand {
     double start = 0.0;  // s
     int padding = 8;
     double search_floor = 0.0;  // f_rot
-    double prominence = 0.1, first_ratio = 1.2;
+    double prominence = 0.2, first_ratio = 1.2;
     bool quiet = false;
 };
 

@@ -1,8 +1,8 @@
 // The peak structure of E(t) (peak_structure.hpp) on signals built with a known structure: a
 // main peak per period with a smaller maximum before it, the first main peak 30 % higher than
 // the others; the same without the secondary maxima, or with ones below the prominence
-// threshold, or with noise; prominences worked out by hand on a short sequence; a short first
-// stretch joined to the next period.
+// threshold, or with noise; prominences worked out by hand on short sequences (one reaching
+// back over a period's boundary); a short first stretch joined to the next period.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,7 +71,7 @@ TEST(SimAnalysisPeaks, SecondaryMaximaBeforeEachPeakAndAHigherFirstPeakAreFound)
 }
 
 TEST(SimAnalysisPeaks, WithoutSecondaryBumpsOrBelowTheThresholdTheyAreAbsent) {
-    for (const double secondary : {0.0, 0.1}) {  // 0.1: 5 % of the rise or less, under 10 %
+    for (const double secondary : {0.0, 0.1}) {  // 0.1: 5 % of the rise or less, under 20 %
         const Signal s = pentagram_like(secondary, 0.0);
         const PeakStructure p = peak_structure(s.t, s.e, 0.005, pi / 2, 5, 0.0, {});
         EXPECT_EQ(p.with_secondary, 0u) << secondary;
@@ -86,7 +86,7 @@ TEST(SimAnalysisPeaks, WithoutSecondaryBumpsOrBelowTheThresholdTheyAreAbsent) {
 }
 
 TEST(SimAnalysisPeaks, NoiseMakesNoSecondaryMaxima) {
-    // Noise of 1 % of the rise: many local maxima of its own, none of 10 % prominence.
+    // Noise of 1 % of the rise: many local maxima of its own, none of 20 % prominence.
     const Signal s = pentagram_like(0.0, 0.02, 3);
     const PeakStructure p = peak_structure(s.t, s.e, 0.005, pi / 2, 5, 0.0, {});
     EXPECT_EQ(p.with_secondary, 0u);
@@ -101,7 +101,9 @@ TEST(SimAnalysisPeaks, ProminenceAsWorkedOutByHand) {
     // Index 4 (2.5): the 3 on its left with 2 between, 1 on its right: 2.5 - 2 = 0.5 (0.1).
     const std::vector<double> t{0, 1, 2, 3, 4, 5, 6, 7}, e{0, 1, 3, 2, 2.5, 1, 5, 0};
     const double omega = 2 * pi / 40;
-    const PeakStructure p = peak_structure(t, e, 1.0, omega, 5, 0.0, {});
+    PeakOptions tenth;
+    tenth.prominence = 0.1;
+    const PeakStructure p = peak_structure(t, e, 1.0, omega, 5, 0.0, tenth);
     ASSERT_EQ(p.periods.size(), 1u);
     const PeriodPeaks& pp = p.periods[0];
     EXPECT_EQ(pp.main_time, 6.0);
@@ -115,6 +117,19 @@ TEST(SimAnalysisPeaks, ProminenceAsWorkedOutByHand) {
     o.prominence = 0.15;
     EXPECT_EQ(peak_structure(t, e, 1.0, omega, 5, 0.0, o).periods[0].secondary.size(), 1u);
     EXPECT_TRUE(std::isnan(p.first_ratio));  // one period: nothing to compare with
+}
+
+TEST(SimAnalysisPeaks, ABumpJustAfterABoundaryIsMeasuredFromTheValleyBeforeIt) {
+    // Two periods of 4 samples: E = 0 5 0.5 0.2 | 2.5 1 4 0. The 2.5 opens the second period;
+    // its prominence reaches back over the boundary to the valley 0.2, bounded by the 5: it is
+    // 2.5 - max(0.2, 1) = 1.5, 0.375 of the period's rise of 4.
+    const std::vector<double> t{0, 1, 2, 3, 4, 5, 6, 7}, e{0, 5, 0.5, 0.2, 2.5, 1, 4, 0};
+    const PeakStructure p = peak_structure(t, e, 1.0, 2 * pi / 20, 5, 0.0, {});
+    ASSERT_EQ(p.periods.size(), 2u);
+    EXPECT_TRUE(p.periods[0].secondary.empty());
+    ASSERT_EQ(p.periods[1].secondary.size(), 1u);
+    EXPECT_EQ(p.periods[1].secondary[0].time, 4.0);
+    EXPECT_NEAR(p.periods[1].secondary[0].prominence, 0.375, 1e-12);
 }
 
 TEST(SimAnalysisPeaks, AShortFirstStretchIsJoinedToTheNextPeriod) {

@@ -11,15 +11,16 @@ namespace peptkit::sim_analysis {
 
 namespace {
 
-// The prominence of the local maximum at i among e[first .. last] (inclusive).
-double prominence(std::span<const double> e, std::size_t first, std::size_t last, std::size_t i) {
+// The topographic prominence of the local maximum at i: E_i less the higher of the lowest E
+// between i and the nearest higher sample on each side (or the record's end on that side).
+double prominence(std::span<const double> e, std::size_t i) {
     double left = e[i];
-    for (std::size_t j = i; j-- > first;) {
+    for (std::size_t j = i; j-- > 0;) {
         if (e[j] > e[i]) break;
         left = std::min(left, e[j]);
     }
     double right = e[i];
-    for (std::size_t j = i + 1; j <= last; ++j) {
+    for (std::size_t j = i + 1; j < e.size(); ++j) {
         if (e[j] > e[i]) break;
         right = std::min(right, e[j]);
     }
@@ -63,9 +64,9 @@ PeakStructure peak_structure(std::span<const double> t, std::span<const double> 
         pp.main_value = e[main];
         pp.rise = e[main] - low;
         if (pp.rise > 0.0) {
-            for (std::size_t i = first + 1; i < main; ++i) {
+            for (std::size_t i = std::max<std::size_t>(first, 1); i < main; ++i) {
                 if (!(e[i - 1] < e[i] && e[i] >= e[i + 1])) continue;
-                const double rel = prominence(e, first, main, i) / pp.rise;
+                const double rel = prominence(e, i) / pp.rise;
                 if (rel >= options.prominence) pp.secondary.push_back({t[i], e[i], rel});
             }
         }

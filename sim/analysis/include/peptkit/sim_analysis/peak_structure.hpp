@@ -5,20 +5,23 @@
 //
 // Periods. Their boundaries are the fitted model's minima (cos2_fit.hpp), omega t = theta_0 +
 // 2 pi k / n, so that each holds one of the model's maxima halfway. The record's first stretch,
-// from t = 0 to the first boundary, is a period of its own when it covers at least half a period,
-// and is joined to the next one otherwise (it holds the bed's start from rest, not a peak of its
-// own). A period is counted in the statistics below when the samples cover at least half of it
-// (the record's last stretch may not).
+// from its start to the first boundary, is a period of its own when it covers at least half a
+// period, and is joined to the next one otherwise (it holds the bed's start from rest, not a peak
+// of its own). A period is counted in the statistics below when the samples cover at least half of
+// it (the record's last stretch may not).
 //
 // Main peak: the largest E of the period (the first such sample). Its height h = E_main - E_min
 // over the period's lowest sample.
 //
-// Secondary maxima: the samples i between the period's start and its main peak that are local
-// maxima (E_{i-1} < E_i >= E_{i+1}) with a prominence of at least `prominence` x h (0.1 by
-// default). The prominence of a local maximum (the topographic one, as in scipy.signal's
-// peak_prominences), within the period's samples up to the main peak: E_i minus the higher of
-// the two lowest E between i and the nearest sample higher than E_i on each side (or the
-// period's start on the left, when there is none).
+// Secondary maxima: the samples i from the period's start to before its main peak that are local
+// maxima (E_{i-1} < E_i >= E_{i+1}) with a prominence of at least `prominence` x h (0.2 by
+// default: a DEM's E(t) carries bumps of 10 to 20 % of a period's rise lasting 50 to 100 ms,
+// the flowing layer's own fluctuations, measured in the Letter's pentagon at F = 50 %). The
+// prominence is the topographic one, as scipy.signal's peak_prominences computes it over the
+// whole record: E_i minus the higher of the two lowest E between i and the nearest sample
+// higher than E_i on each side (or the record's end on that side). On the right that sample is
+// at the latest the main peak; on the left it is usually the previous period's main peak, so
+// a bump just after a boundary is measured from the valley before it.
 //
 // Verdicts: secondary maxima are "present" when at least half of the counted periods have one.
 // The first peak's ratio: the main peak of the first counted period over the mean of the main
@@ -33,7 +36,7 @@
 namespace peptkit::sim_analysis {
 
 struct PeakOptions {
-    double prominence = 0.1;   // of the period's rise h, for a secondary maximum to count
+    double prominence = 0.2;   // of the period's rise h, for a secondary maximum to count
     double first_ratio = 1.2;  // the first peak's ratio from which it is "markedly higher"
 };
 
