@@ -149,6 +149,28 @@ TEST(SimAnalysisEndToEnd, OlderFileUsesTheTotalEnergyAndSaysSo) {
     EXPECT_TRUE(rotation);
 }
 
+TEST(SimAnalysisEndToEnd, AConstantEnergyIsTheModelsFlatLimitAndHasNoSpectrumFigure) {
+    // E = 1e-4 J throughout (a bed at rest relative to the drum): the spectrum is zero after the
+    // detrend, the fit finds A = E (the model at its minimum) with no correlation to speak of,
+    // and the figures leave the spectrum out, saying so.
+    peptkit::testing::TempDir dir;
+    peptkit::testing::SyntheticRun r = peptkit::testing::composite_run(true);
+    std::fill(r.energy_translational.begin(), r.energy_translational.end(), 1e-4);
+    peptkit::testing::write_run_file_new_layout(dir.file("flat.h5"), r);
+    const Analysis a = analyse_run(dir.file("flat.h5"), {});
+    for (double p : a.spectrum.power) EXPECT_LT(p, 1e-30);
+    EXPECT_NEAR(a.amplitude.std_over_mean, 0.0, 1e-12);
+    if (a.fit) {
+        EXPECT_LE(a.fit->amplitude, 1e-4 * (1 + 1e-9));
+        EXPECT_FALSE(a.fit->correlation > 0.5);
+    }
+    const AnalysisCharts charts = analysis_charts(a);
+    EXPECT_EQ(charts.charts.size(), 4u);
+    ASSERT_FALSE(charts.notes.empty());
+    EXPECT_NE(charts.notes[0].find("no spectrum.png"), std::string::npos);
+    write_analysis_file(dir.file("flat_analysis.h5"), a, "");
+}
+
 TEST(SimAnalysisEndToEnd, BadInputsGiveClearErrors) {
     peptkit::testing::TempDir dir;
     EXPECT_NE(error_of(dir.file("none.h5")).find("none.h5: no such file"), std::string::npos);

@@ -147,7 +147,12 @@ bool any_finite(const std::vector<double>& v) {
 AnalysisCharts analysis_charts(const Analysis& a) {
     AnalysisCharts out;
     out.charts.push_back({"energy.png", energy_chart(a)});
-    out.charts.push_back({"spectrum.png", spectrum_chart(a)});
+    // E less its trend zero to rounding (a relative spread below 1e-12): nothing to show.
+    const bool flat = !(a.spectrum.windowed_variance > 1e-24 * a.amplitude.mean * a.amplitude.mean);
+    if (!flat)
+        out.charts.push_back({"spectrum.png", spectrum_chart(a)});
+    else
+        out.notes.push_back("no spectrum.png: E(t) less its trend is zero to rounding");
     const SegregationSeries& g = a.segregation;
     if (!g.centre_time.empty())
         out.charts.push_back({"centre_of_mass.png", centre_chart(a)});

@@ -93,20 +93,30 @@ Analysis analyse_run(const std::string& input, const AnalysisOptions& options) {
         if (n == 0) a.notes.push_back("no fit and no peak structure: " + source);
     }
     if (a.order >= 3) {
-        a.fit = fit_cos2(a.time, a.energy, a.omega, a.order, what);
+        // A fit that fails (GSL finds no way forward) leaves the rest of the analysis standing.
+        try {
+            a.fit = fit_cos2(a.time, a.energy, a.omega, a.order, what);
+        } catch (const InputError& e) {
+            a.notes.push_back(std::string("no fit and no peak structure: ") + e.what());
+        }
         for (const Interval& r :
              split_record(a.time, a.interval, 0.0, 2.0 * std::numbers::pi / a.omega)) {
             RevolutionFit rf;
             rf.revolution = r;
-            if (r.count >= min_fit_samples) {
+            if (a.fit && r.count >= min_fit_samples) {
                 const std::span<const double> t(a.time.data() + r.first, r.count);
                 const std::span<const double> v(a.energy.data() + r.first, r.count);
-                rf.fit = fit_cos2(t, v, a.omega, a.order, what);
+                try {
+                    rf.fit = fit_cos2(t, v, a.omega, a.order, what);
+                } catch (const InputError& e) {
+                    a.notes.push_back("revolution " + std::to_string(r.index) + ": " + e.what());
+                }
             }
             a.revolution_fits.push_back(rf);
         }
-        a.peaks = peak_structure(a.time, a.energy, a.interval, a.omega, a.order, a.fit->theta0,
-                                 options.peaks);
+        if (a.fit)
+            a.peaks = peak_structure(a.time, a.energy, a.interval, a.omega, a.order, a.fit->theta0,
+                                     options.peaks);
     }
 
     a.segregation = segregation_series(file, section);

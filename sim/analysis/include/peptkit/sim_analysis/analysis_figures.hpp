@@ -9,8 +9,9 @@
 //   number_ratio.png  R(t) / R(0) of the chosen section, from the snapshots and from the
 //                     observables (the Letter's Fig. 6 right, against time)
 //   radial_index.png  <r>_large / <r>_small of each section
-// A figure with nothing to show (no fit: energy.png still shows E; one species: no R, no radial
-// index; no snapshots: no radial index) is left out, and said in the notes.
+// A figure with nothing to show (no fit: energy.png still shows E; E constant to rounding: no
+// spectrum; one species: no R, no radial index; no snapshots: no radial index) is left out, and
+// said in the notes.
 #pragma once
 
 #include <string>
