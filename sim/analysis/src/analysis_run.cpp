@@ -1,9 +1,8 @@
 #include "peptkit/sim_analysis/analysis_run.hpp"
 
 #include <cmath>
-#include <set>
-
 #include <numbers>
+#include <set>
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
@@ -69,7 +68,9 @@ Analysis analyse_run(const std::string& input, const AnalysisOptions& options) {
         a.time.push_back(e.time[k]);
         a.energy.push_back(e.value[k]);
     }
-    const std::string what = input + ": " + e.path;
+    const std::string what =
+        input + ": " + e.path +
+        (options.start > 0.0 ? " from t = " + format_g(options.start) + " s" : "");
     SpectrumOptions so;
     so.detrend = options.detrend;
     so.padding = options.padding;

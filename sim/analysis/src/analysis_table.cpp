@@ -1,10 +1,9 @@
 #include "peptkit/sim_analysis/analysis_table.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <utility>
 #include <vector>
-
-#include <numbers>
 
 #include "peptkit/core/number_format.hpp"
 
