@@ -1,7 +1,8 @@
 // The Letter's observables from real runs of the DEM (run.hpp) through the analysis, at CI size:
 // - a small pentagon drum (315 beads of 3 mm in a 25 mm pentagon, periodic, a revolution a
-//   second) for two revolutions: the spectrum of its E(t) peaks at 5 f_rot, the five avalanches
-//   of a revolution (the Letter's Fig. 3), within the resolution 1 / T;
+//   second; contacts of 2 ms stepped at t_c / 50, as the Letter's at 0.5 ms) for two revolutions:
+//   the spectrum of its E(t) peaks at 5 f_rot, the five avalanches of a revolution (the Letter's
+//   Fig. 3), within the resolution 1 / T;
 // - a small composite drum (a pentagon and a pentagram section of 8 mm, 4 and 2.5 mm beads):
 //   the counts per section of /observables/section_count, the analysis' own from the snapshots
 //   and a count by hand of the snapshot written, here, all agree.
@@ -43,14 +44,14 @@ spread = 0.05
 volume_fraction = 1.0
 tracers = 1
 [contact]
-contact_time = 1.0e-3
+contact_time = 2.0e-3
 restitution = 0.8
 friction = 0.5
 wall_friction = 0.5
 [run]
 settle = 0.3
 duration = 2.0
-dt = 2.0e-5
+dt = 4.0e-5
 seed = 3
 [output]
 tracer_interval = 0.1
@@ -118,7 +119,7 @@ TEST(SimAnalysisLetter, SmallPentagonEnergyPeaksAtFiveTimesTheRotationFrequency)
     EXPECT_EQ(r.order, 5);
     const double resolution = r.spectrum.resolution / r.f_rot;  // 1 / 1.8 revolutions
     EXPECT_NEAR(resolution, 1.0 / 1.805, 1e-9);
-    // Measured: 4.92 f_rot.
+    // Measured: 5.08 f_rot.
     EXPECT_NEAR(r.spectrum.dominant / r.f_rot, 5.0, resolution);
     // The model follows the five avalanches (measured r = 0.76 with the total energy).
     ASSERT_TRUE(r.fit);
