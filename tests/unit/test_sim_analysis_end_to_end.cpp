@@ -23,6 +23,13 @@
 #include "synthetic_run_file.hpp"
 #include "temp_dir.hpp"
 
+// Cairo's toy text API (the figures' labels) loads fontconfig's configuration once and keeps it
+// for the life of the process; LeakSanitizer reports that as a leak. Not ours: suppressed (only
+// read under LSan).
+extern "C" const char* __lsan_default_suppressions() {
+    return "leak:libfontconfig.so\n";
+}
+
 namespace {
 
 using namespace peptkit::sim_analysis;
