@@ -106,7 +106,9 @@ observable_interval = 0.01
 
 }  // namespace
 
-TEST(SimAnalysisLetter, SmallPentagonEnergyPeaksAtFiveTimesTheRotationFrequency) {
+// Heavy: 5 s in Release, 80 s under the sanitizers, over code the other tests run too (the DEM,
+// the analysis), so the sanitizer pass leaves it out (tests/CMakeLists.txt).
+TEST(HeavySimAnalysisLetter, SmallPentagonEnergyPeaksAtFiveTimesTheRotationFrequency) {
     peptkit::testing::TempDir dir;
     const std::string path = dir.file("pentagon.h5");
     sim::RunOptions o;
