@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end tests of `sim-tracer analyse` on a short run of the tiny drum: the table on stdout,
-# the HDF5 output's layout and units, the figures with their provenance, the notes on stderr for
-# a file without the translational energy and section names, --order for a drum without one;
+# the HDF5 output's layout and units, the figures with their provenance, no fallback note for a
+# current run's file (it has the translational energy and section names), --order for a drum
+# without a polygon or star;
 # and bad inputs (a missing file, a file that is not HDF5, an HDF5 file that is not H5MD, too
 # few samples for a spectrum, an unknown section, the output over the input, a bad flag): a
 # message naming the file and what was expected, exit 1 (2 for a flag), nothing left behind.
@@ -29,11 +30,10 @@ if grep -q "^dominant frequency / f_rot " "$w/table" && grep -q "^sigma / <E> " 
 else
     fail "table: $(cat "$w/table")"
 fi
-# The file predates the translational energy and the section names: both said on stderr.
-if grep -q "warning: no /observables/kinetic_energy_translational (the file predates it)" "$w/err" &&
-   grep -q "includes the beads' rotation" "$w/err" &&
-   grep -q "warning: no /parameters/section_name" "$w/err"; then
-    pass "the fallbacks said on stderr"
+# A run's file has the translational energy and the section names: no fallback said on stderr
+# (the fallbacks for older files are tested on synthetic files, test_sim_analysis_end_to_end).
+if ! grep -q "predates" "$w/err" && ! grep -q "no /parameters/section_name" "$w/err"; then
+    pass "no fallback for a current run's file"
 else
     fail "notes: $(cat "$w/err")"
 fi
@@ -84,7 +84,7 @@ echo "t,x,y,z" > "$w/text.h5"
 check_refused "not HDF5" "$w/text.h5: not a readable HDF5 file" 1 "$w/text.h5"
 check_refused "not H5MD (an analysis file)" "$w/an.h5: not an H5MD file" 1 "$w/an.h5"
 "$bin" run "$w/tiny.toml" -o "$w/short.h5" --duration 0.05 --threads 1 --quiet 2>"$w/log"
-check_refused "too few samples" "short.h5: /observables/kinetic_energy: 6 samples; a spectrum needs at least 16" 1 "$w/short.h5"
+check_refused "too few samples" "short.h5: /observables/kinetic_energy_translational: 6 samples; a spectrum needs at least 16" 1 "$w/short.h5"
 check_refused "unknown section" "section 'pentagon': no such section (the drum's sections: section0)" 1 "$w/sim.h5" --section pentagon
 check_refused "bad detrend" "--detrend" 2 "$w/sim.h5" --detrend cubic
 check_refused "order below 3" "--order" 2 "$w/sim.h5" --order 2
