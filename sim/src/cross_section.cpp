@@ -207,6 +207,22 @@ OutlinePoint CrossSection::closest(const Vec2& p) const {
     return q;
 }
 
+inline void CrossSection::add_candidates(int k, const Vec2& d, double u, double s, double u_prev,
+                                         double reach, OutlinePoints& found) const {
+    const auto e = static_cast<std::size_t>(k);
+    if (s > 0.0 && s < reach && u >= 0.0 && u < length_[e])
+        found.add({vertex_[e] + u * tangent_[e], inward_[e], s, k});
+    const int nv = vertex_count();
+    const auto b = static_cast<std::size_t>(k == 0 ? nv - 1 : k - 1);
+    if (reflex_[e] && u < 0.0 && u_prev >= length_[b]) {
+        const double dd = d.squaredNorm();
+        if (dd < reach * reach && dd > 0.0) {
+            const double dist = std::sqrt(dd);
+            found.add({vertex_[e], d / dist, dist, nv + k});
+        }
+    }
+}
+
 NearestResult CrossSection::nearest(const Vec2& p, double reach, OutlinePoints& out) const {
     const double r2 = p.squaredNorm();
     if (reach < surely_inside_) {
@@ -235,14 +251,11 @@ NearestResult CrossSection::nearest(const Vec2& p, double reach, OutlinePoints& 
     const Vec2* v = vertex_.data();
     const Vec2* t = tangent_.data();
     const Vec2* in = inward_.data();
-    const double* len = length_.data();
-    const double reach2 = reach * reach;
     OutlinePoints found;
     const Vec2 d_last = p - v[nv - 1];
     double u_prev = t[nv - 1].dot(d_last);  // along the edge before vertex k
     double s_prev = in[nv - 1].dot(d_last);
     double c_prev = cross(v[nv - 1], p);
-    double l_prev = len[nv - 1];
     bool sector_found = false;
     double s_sector = 0.0;
     for (int k = 0; k < nv; ++k) {
@@ -254,19 +267,10 @@ NearestResult CrossSection::nearest(const Vec2& p, double reach, OutlinePoints& 
             sector_found = true;
             s_sector = s_prev;
         }
-        if (s > 0.0 && s < reach && u >= 0.0 && u < len[k])
-            found.add({v[k] + u * t[k], in[k], s, k});
-        if (reflex_[static_cast<std::size_t>(k)] && u < 0.0 && u_prev >= l_prev) {
-            const double dd = d.squaredNorm();
-            if (dd < reach2 && dd > 0.0) {
-                const double dist = std::sqrt(dd);
-                found.add({v[k], d / dist, dist, nv + k});
-            }
-        }
+        add_candidates(k, d, u, s, u_prev, reach, found);
         u_prev = u;
         s_prev = s;
         c_prev = c;
-        l_prev = len[k];
     }
     const bool inside = r2 < surely_inside_ * surely_inside_ || !sector_found || s_sector > 0.0;
     if (!inside) {
@@ -299,8 +303,6 @@ NearestResult CrossSection::nearest_among(const Vec2& p, double reach, std::uint
     const Vec2* v = vertex_.data();
     const Vec2* t = tangent_.data();
     const Vec2* in = inward_.data();
-    const double* len = length_.data();
-    const double reach2 = reach * reach;
     OutlinePoints found;
     while (edges != 0) {
         const int k = std::countr_zero(edges);
@@ -308,18 +310,8 @@ NearestResult CrossSection::nearest_among(const Vec2& p, double reach, std::uint
         const Vec2 d = p - v[k];
         const double u = t[k].dot(d);
         const double s = in[k].dot(d);
-        if (s > 0.0 && s < reach && u >= 0.0 && u < len[k])
-            found.add({v[k] + u * t[k], in[k], s, k});
-        if (reflex_[static_cast<std::size_t>(k)] && u < 0.0) {
-            const int b = k == 0 ? nv - 1 : k - 1;
-            if (t[b].dot(p - v[b]) >= len[b]) {
-                const double dd = d.squaredNorm();
-                if (dd < reach2 && dd > 0.0) {
-                    const double dist = std::sqrt(dd);
-                    found.add({v[k], d / dist, dist, nv + k});
-                }
-            }
-        }
+        const int b = k == 0 ? nv - 1 : k - 1;
+        add_candidates(k, d, u, s, t[b].dot(p - v[b]), reach, found);
     }
     for (int i = 0; i < found.size; ++i) out.add(found.items[static_cast<std::size_t>(i)]);
     return {found.size, true};

@@ -128,6 +128,11 @@ class CrossSection {
     // The index of the edge whose angular range [v_k, v_k+1) about the centre holds p, -1 for
     // the centre itself.
     int sector_edge(const Vec2& p) const;
+    // nearest()'s candidate minima of edge k, for d = p - v_k with u along and s across it and
+    // u_prev along edge k - 1: its foot within reach, and the vertex k where it is reflex and
+    // the closest point of both edges.
+    void add_candidates(int k, const Vec2& d, double u, double s, double u_prev, double reach,
+                        OutlinePoints& found) const;
 
     Kind kind_ = Kind::circle;
     int n_ = 0, m_ = 0;
