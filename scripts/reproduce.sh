@@ -10,7 +10,9 @@
 #              all); `scripts/reproduce.sh build --list` lists the cases in their order.
 #
 # Environment: REPRODUCE_DIR (default out/reproduce), REPRODUCE_THREADS (threads per run,
-# default 1: the results are the same on any number), REPRODUCE_CHECKPOINT_MINUTES (default 10).
+# default 1: the results are the same on any number), REPRODUCE_CHECKPOINT_MINUTES (default 10),
+# REPRODUCE_DURATION (s recorded after settling, instead of the scenarios': to try the script;
+# use another REPRODUCE_DIR for it).
 #
 # Each case is NAME (a scenario of letter/ and a seed): its run writes DIR/NAME.h5, with a
 # checkpoint DIR/NAME.checkpoint.h5 every REPRODUCE_CHECKPOINT_MINUTES minutes and on SIGINT or
@@ -36,8 +38,12 @@ scenarios=data-samples/scenarios/letter
 dir=${REPRODUCE_DIR:-out/reproduce}
 threads=${REPRODUCE_THREADS:-1}
 every=${REPRODUCE_CHECKPOINT_MINUTES:-10}
+duration=()
+[ -z "${REPRODUCE_DURATION:-}" ] || duration=(--duration "$REPRODUCE_DURATION")
 
-# NAME SCENARIO SEED [analyse options...], in the order they run.
+# NAME SCENARIO SEED [analyse options...], in the order they run. Every analysis starts E(t) at
+# t = 2 s (half a revolution: the bed, at rest at the end of settling, takes about 0.4 s to start
+# flowing; the centres of mass and R are taken from t = 0).
 cases=(
     "segregation_F50_seed1 segregation_F50 1 --section pentagon"
     "segregation_F50_seed2 segregation_F50 2 --section pentagon"
@@ -105,7 +111,7 @@ for c in "${cases[@]}"; do
     fi
     if [ ! -s "$out.h5" ]; then
         run=("$sim" run "$scenarios/$scenario.toml" --seed "$seed" -o "$out.h5" --threads "$threads"
-             --checkpoint "$out.checkpoint.h5" --checkpoint-every "$every")
+             --checkpoint "$out.checkpoint.h5" --checkpoint-every "$every" "${duration[@]}")
         if [ -s "$out.checkpoint.h5" ]; then
             echo "reproduce: $name resumed from $out.checkpoint.h5"
             run+=(--resume "$out.checkpoint.h5")
@@ -121,7 +127,7 @@ for c in "${cases[@]}"; do
         rm -f "$out.checkpoint.h5"
     fi
     # shellcheck disable=SC2086 # the analysis options are words
-    if logged "$name" "$sim" analyse "$out.h5" -o "$out.analysis.h5" --png "$out" $options \
+    if logged "$name" "$sim" analyse "$out.h5" -o "$out.analysis.h5" --png "$out" --start 2 $options \
         >"$out.analysis.txt"; then
         cat "$out.analysis.txt"
     else
