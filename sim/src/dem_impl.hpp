@@ -93,10 +93,7 @@ struct Dem<W, M>::Impl {
     // Forces and torques at the present time, then the half kick half_step (0: none); then the
     // check of the deepest contacts.
     void forces(double half_step) {
-        if (!near_wall.empty() &&
-            std::abs(motion.angle(state.time) - near_angle) > near_angle_limit) {
-            forget_walls();  // the drum turned too far since the marking
-        }
+        forget_walls_if_turned();
         loop().forces(p, list, slot, state.pair_state, state.wall_memory, near_wall, wall_plan,
                       state.time, half_step, deepest);
         check_depths();
@@ -192,6 +189,14 @@ struct Dem<W, M>::Impl {
                                : HUGE_VAL;
     }
 
+    // The marks and plans dropped once the drum has turned too far since the marking.
+    void forget_walls_if_turned() {
+        if (!near_wall.empty() &&
+            std::abs(motion.angle(state.time) - near_angle) > near_angle_limit) {
+            forget_walls();
+        }
+    }
+
     // Every wall queried in full until the next rebuild marks the particles again.
     void forget_walls() {
         near_wall.clear();
@@ -283,10 +288,7 @@ struct Dem<W, M>::Impl {
         grow();
         if (moved || !(limit > 0.0)) return true;
         if (state.step % dem_detail::check_interval == 0) check_positions();
-        if (!near_wall.empty() &&
-            std::abs(motion.angle(state.time) - near_angle) > near_angle_limit) {
-            forget_walls();  // the drum turned too far since the marking
-        }
+        forget_walls_if_turned();
         return false;
     }
 
