@@ -6,12 +6,18 @@
 //               [--bounds x0:x1,y0:y1,z0:z1] [--max-error MM] [--max-gap MS] [--png DIR]
 //               [--threads N]
 //   pept-fields compare A.h5 B.h5 [-o DIFF.h5] [--png DIR]
+//   pept-fields record-time REFERENCE.h5 --recording NAME=FILE ... [-o TABLE.tsv] [--png DIR]
+//               [--tracers K,...] [--durations S,...] [--threshold L1] [--field F ...]
+//               [pept-fields' filter, velocity and frame options]
 //
-// A thin front end: options -> peptkit::fields::run_fields / compare_files; peptkit::app runs it
+// A thin front end: options -> peptkit::fields::run_fields / compare_files,
+// peptkit::studies::record_time; peptkit::app runs it
 // and gives the exit codes. See docs/fields.md and docs/formats.md.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,12 +33,14 @@
 #include "peptkit/core/provenance.hpp"
 #include "peptkit/core/same_file.hpp"
 #include "peptkit/core/version.hpp"
+#include "peptkit/core/write_text_file.hpp"
 #include "peptkit/fields/compare.hpp"
 #include "peptkit/fields/field_figures.hpp"
 #include "peptkit/fields/fields_run.hpp"
 #include "peptkit/fields/frame_transform.hpp"
 #include "peptkit/fields/tracer_input_formats.hpp"
 #include "peptkit/fields/xdmf.hpp"
+#include "peptkit/studies/record_time.hpp"
 
 // Cairo's text (the figures of --png) loads fontconfig's configuration once for the life of the
 // process, which LeakSanitizer reports as a leak: suppressed (read only under LSan).
@@ -203,6 +211,71 @@ int main(int argc, char** argv) {
     compare->add_option("--png", diff_png,
                         "write the difference maps into this folder (made if absent)");
 
+    std::string reference, table_file, study_png;
+    std::vector<std::string> recordings,
+        study_fields{"fields/phi_small", "projections/zy/phi_small", "profiles/z/phi_small",
+                     "fields/speed"};
+    std::vector<std::size_t> study_tracers;
+    std::vector<double> study_durations;
+    double threshold = 0.05, min_coverage = 0.9;
+    auto* record = cli.add_subcommand(
+        "record-time",
+        "how long must one record? The maps of one file per tracer (--recording), for growing "
+        "tracer counts and recorded times, against a reference fields file (the Eulerian truth: "
+        "pept-fields --snapshots of the simulation, or its true tracks), on the reference's grid: "
+        "per field the L1 difference against the time recorded, and the time from which it stays "
+        "below --threshold; pept-fields' filter, velocity and frame options (--origin, --rotate, "
+        "--max-error, ...) apply to the recordings");
+    record->fallthrough();  // the filter, velocity and frame options are pept-fields' own
+    record->add_option("REFERENCE", reference, "the reference fields file (pept-fields output)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    record
+        ->add_option("--recording", recordings,
+                     "NAME=FILE[:VOLUME_SHARE]: one tracer's recording (locations) of species "
+                     "NAME; give each tracer's file, in the order they are taken")
+        ->required();
+    record
+        ->add_option("--tracers", study_tracers,
+                     "tracer counts per species (comma list; default 1, 2, 4, ... up to all)")
+        ->delimiter(',')
+        ->transform(app::at_least(1));
+    record
+        ->add_option("--durations", study_durations,
+                     "recorded times (s, comma list; default: the shortest recording's span / "
+                     "32, / 16, ..., whole)")
+        ->delimiter(',')
+        ->transform(app::positive());
+    record
+        ->add_option("--threshold", threshold,
+                     "the L1 difference to stay below, in each field's unit (phi_S: a fraction; "
+                     "speed: mm/ms = m/s)")
+        ->capture_default_str()
+        ->transform(app::positive());
+    record
+        ->add_option("--field", study_fields,
+                     "the fields reported and drawn (as pept-fields compare names them)")
+        ->capture_default_str();
+    record->add_option("-o,--output", table_file,
+                       "write the table (tab-separated, every field compared) to this file");
+    record->add_option("--png", study_png,
+                       "write a figure per --field into this folder (made if absent)");
+
+    // The filter, velocity, frame and tracer options into o.tracer; the threads.
+    auto set_tracer_options = [&] {
+        o.tracer.filter.max_error = max_error;
+        o.tracer.filter.max_gap = max_gap;
+        o.tracer.filter.validate();
+        o.tracer.fit.validate();
+        if (!origin.empty()) o.tracer.transform.origin = {origin[0], origin[1], origin[2]};
+        o.tracer.transform.rotation = fields::parse_rotation(given(rotate_option), "--rotate");
+        o.tracer.tracers = tracers;
+        if (particle_id) o.tracer.particle_id = *particle_id;
+        if (!label_species.empty())
+            fields::parse_label_species(label_species, o.tracer, "--label-species");
+        app::use_threads(o.threads);
+    };
+
     return app::run_program(cli, argc, argv, [&] {
         const app::StopSignals stop;
         // Every output of a run is staged and appears, all together, only when the run is
@@ -237,6 +310,99 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "pept-fields compare: warning: %s\n", n.c_str());
             return;
         }
+        if (record->parsed()) {
+            if (!o.inputs.empty() || !o.species.empty() || !o.snapshots.empty() ||
+                !o.output.empty() || !o.png_dir.empty())
+                throw peptkit::ParameterError(
+                    "record-time: give the recordings with --recording NAME=FILE, and -o and "
+                    "--png after record-time (INPUT, --species, --snapshots are pept-fields' "
+                    "own)");
+            set_tracer_options();
+            namespace studies = peptkit::studies;
+            studies::RecordTimeOptions ro;
+            std::vector<std::string> inputs{reference};
+            for (const std::string& r : recordings) {
+                ro.recordings.push_back(fields::parse_species_option(r, "--recording"));
+                inputs.push_back(ro.recordings.back().file);
+            }
+            std::vector<std::string> written;
+            if (!table_file.empty()) written.push_back(table_file);
+            peptkit::refuse_outputs_over_inputs(inputs, written);
+            make_png_folder(outputs, study_png);
+            ro.tracer = o.tracer;
+            ro.tracer_counts = study_tracers;
+            for (double d : study_durations) ro.durations_ms.push_back(1000.0 * d);
+            ro.small = o.small;
+            ro.min_samples = o.min_samples;
+            ro.threads = o.threads;
+            app::RunReport report("pept-fields record-time", quiet);
+            const fields::FieldsFile ref = fields::read_fields_file(reference);
+            const studies::RecordTimeStudy study = studies::record_time(
+                ref, ro,
+                [&](const std::string& line) { report.progress(0, 0, "%s", line.c_str()); },
+                stop.flag());
+            const std::string prov = peptkit::provenance_text(
+                "pept-fields record-time", inputs,
+                {{"threshold", g17(threshold)},
+                 {"min coverage", g17(min_coverage)},
+                 {"velocity fit", "window " + std::to_string(o.tracer.fit.window) + ", degree " +
+                                      std::to_string(o.tracer.fit.degree)}});
+            // The fields asked for that some map compared (a reference of snapshots has no
+            // velocities, so no speed).
+            std::vector<std::string> drawn;
+            for (const std::string& f : study_fields) {
+                bool compared = false;
+                for (const auto& p : study.points)
+                    compared = compared || (p.find(f) != nullptr && std::isfinite(p.find(f)->l1));
+                if (compared)
+                    drawn.push_back(f);
+                else
+                    report.warning("%s: not compared (absent from the reference or the maps)",
+                                   f.c_str());
+            }
+            outputs.write([&] {
+                if (!table_file.empty())
+                    peptkit::write_text_file(outputs.stage(table_file),
+                                             studies::record_time_table(study));
+                if (!study_png.empty()) {
+                    const std::string dir = outputs.stage_folder(study_png);
+                    for (const std::string& f : drawn) {
+                        std::string name = f;
+                        for (char& c : name)
+                            if (c == '/') c = '_';
+                        studies::record_time_chart(study, f, threshold)
+                            .write_png(dir + "/record_time_" + name + ".png", 800, 560, prov);
+                        stop.throw_if_stopped();
+                    }
+                }
+            });
+            stop.throw_if_stopped();
+            outputs.commit();
+            report.finish();
+            // The answer, on stdout: per field and tracer count, the time from which L1 stays
+            // below the threshold.
+            std::printf(
+                "field\ttracers\tl1_at_longest\tcoverage_at_longest\ttime_below_s (L1 < %g, "
+                "coverage >= %g)\n",
+                threshold, min_coverage);
+            for (const std::string& f : drawn) {
+                for (std::size_t k : study.tracer_counts) {
+                    double last = std::numeric_limits<double>::quiet_NaN(), covered = 0.0;
+                    for (const auto& p : study.points) {
+                        const fields::FieldDifference* d = p.find(f);
+                        if (p.tracers != k || d == nullptr) continue;
+                        last = d->l1;
+                        covered = p.coverage[static_cast<std::size_t>(d - p.fields.data())];
+                    }
+                    const std::optional<double> t =
+                        studies::time_below(study, f, k, threshold, min_coverage);
+                    std::printf("%s\t%zu\t%.4g\t%.3g\t%s\n", f.c_str(), k, last, covered,
+                                t ? g17(*t / 1000.0).c_str() : "not reached");
+                }
+            }
+            for (const auto& n : study.notes) report.warning("%s", n.c_str());
+            return;
+        }
         if (o.output.empty()) throw peptkit::ParameterError("-o OUT.h5 is needed");
         const bool tracer_inputs = !o.inputs.empty() || !o.species.empty();
         if (tracer_inputs && !o.snapshots.empty())
@@ -252,17 +418,7 @@ int main(int argc, char** argv) {
                                           ": the particles per cell must be > 1");
         make_png_folder(outputs, o.png_dir);
         if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds, "--bounds");
-        o.tracer.filter.max_error = max_error;
-        o.tracer.filter.max_gap = max_gap;
-        o.tracer.filter.validate();
-        o.tracer.fit.validate();
-        if (!origin.empty()) o.tracer.transform.origin = {origin[0], origin[1], origin[2]};
-        o.tracer.transform.rotation = fields::parse_rotation(given(rotate_option), "--rotate");
-        o.tracer.tracers = tracers;
-        if (particle_id) o.tracer.particle_id = *particle_id;
-        if (!label_species.empty())
-            fields::parse_label_species(label_species, o.tracer, "--label-species");
-        app::use_threads(o.threads);
+        set_tracer_options();
         std::vector<std::string> all_inputs = o.inputs;
         for (const auto& s : o.species)
             all_inputs.push_back(fields::parse_species_option(s, "--species").file);

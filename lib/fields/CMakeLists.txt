@@ -9,6 +9,7 @@ peptkit_library(fields
         src/colour_map.cpp
         src/compare.cpp
         src/derive_fields.cpp
+        src/field_maps.cpp
         src/field_figures.cpp
         src/field_inputs.cpp
         src/fields_file.cpp

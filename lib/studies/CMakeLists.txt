@@ -4,4 +4,5 @@ peptkit_library(studies
         src/accuracy.cpp
         src/accuracy_report.cpp
         src/count_rate_report.cpp
+        src/record_time.cpp
     PUBLIC peptkit::locate peptkit::forward peptkit::fields)

@@ -16,8 +16,8 @@
 #include "peptkit/fields/bin_paths.hpp"
 #include "peptkit/fields/derive_fields.hpp"
 #include "peptkit/fields/field_figures.hpp"
+#include "peptkit/fields/field_maps.hpp"
 #include "peptkit/fields/mixing.hpp"
-#include "peptkit/fields/projection.hpp"
 #include "peptkit/fields/snapshot_source.hpp"
 #include "peptkit/fields/snapshot_sums.hpp"
 #include "peptkit/fields/tracer_input_formats.hpp"
@@ -299,13 +299,8 @@ FieldsRunSummary run_fields(const FieldsRunOptions& o, OutputGroup& outputs,
 
     say(progress, "deriving the fields, projections and profiles");
     FieldsFile& f = summary.result;
-    f.kind = sums.kind;
+    f = field_maps(sums, DeriveOptions{o.min_samples});
     f.provenance = o.provenance;
-    const DeriveOptions derive{o.min_samples};
-    f.fields = derive_fields(sums, derive);
-    for (Plane p : kPlanes) f.projections[plane_name(p)] = derive_fields(project(sums, p), derive);
-    const char* axes[3] = {"x", "y", "z"};
-    for (int a = 0; a < 3; ++a) f.profiles[axes[a]] = derive_fields(profile(sums, a), derive);
 
     double n = o.lacey_particles;
     if (n == 0.0 && !tracers && g.particles_per_cell > 1.0) n = g.particles_per_cell;
