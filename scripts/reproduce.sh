@@ -23,10 +23,13 @@
 # exit status go to DIR/log.tsv (tab-separated, one line per command).
 #
 # The cases, the main claims first (the run times are those of the scenarios' headers, one core):
-#   segregation_F50 seeds 1-3   Fig. 6 left, 10 revolutions, ~40 min each
-#   et_pentagram_F50, et_pentagon_F50, et_pentagram_F50_walls   Fig. 3, 5 revolutions
-#   segregation_F30 ... _F70    Fig. 6 right (F = 50 % is the seed 1 run above)
+#   segregation_F50 seeds 1-2   Fig. 6 left, 10 revolutions, ~40 min each
+#   et_pentagram_F50, et_pentagon_F50, et_pentagram_F50_walls   Fig. 3, 5 revolutions, 5-10 min
+#   segregation_F50 seed 3      Fig. 6 left's third seed
+#   pept_F60                    Fig. 5's drum (Delta z = 24 mm, F = 60 %, 8 tracers a species),
+#                               for scripts/reproduce-pept.sh, ~55 min
 #   et_*_F40, et_*_F60          Fig. 3's other fillings
+#   segregation_F30 ... _F70    Fig. 6 right (F = 50 % is the seed 1 run above)
 #   control_*                   the convex controls
 #   *_tc0.1ms, *_e0.88          the sensitivity to the contact parameters
 set -euo pipefail
@@ -47,18 +50,19 @@ duration=()
 cases=(
     "segregation_F50_seed1 segregation_F50 1 --section pentagon"
     "segregation_F50_seed2 segregation_F50 2 --section pentagon"
-    "segregation_F50_seed3 segregation_F50 3 --section pentagon"
     "et_pentagram_F50 et_pentagram_F50 1"
     "et_pentagon_F50 et_pentagon_F50 1"
     "et_pentagram_F50_walls et_pentagram_F50_walls 1"
-    "segregation_F30 segregation_F30 1 --section pentagon"
-    "segregation_F40 segregation_F40 1 --section pentagon"
-    "segregation_F60 segregation_F60 1 --section pentagon"
-    "segregation_F70 segregation_F70 1 --section pentagon"
+    "segregation_F50_seed3 segregation_F50 3 --section pentagon"
+    "pept_F60 pept_F60 1 --section pentagon"
     "et_pentagram_F40 et_pentagram_F40 1"
     "et_pentagram_F60 et_pentagram_F60 1"
     "et_pentagon_F40 et_pentagon_F40 1"
     "et_pentagon_F60 et_pentagon_F60 1"
+    "segregation_F30 segregation_F30 1 --section pentagon"
+    "segregation_F40 segregation_F40 1 --section pentagon"
+    "segregation_F60 segregation_F60 1 --section pentagon"
+    "segregation_F70 segregation_F70 1 --section pentagon"
     "control_circle_square control_circle_square 1"
     "control_pentagon_square control_pentagon_square 1"
     "control_square_square45 control_square_square45 1"
