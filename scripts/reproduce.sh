@@ -28,6 +28,7 @@
 #   segregation_F50 seed 3      Fig. 6 left's third seed
 #   pept_F60                    Fig. 5's drum (Delta z = 24 mm, F = 60 %, 8 tracers a species),
 #                               for scripts/reproduce-pept.sh, ~55 min
+#   segregation_F50_wide        Fig. 6 left with Delta z = 22 mm a section (44 mm in all), ~80 min
 #   et_*_F40, et_*_F60          Fig. 3's other fillings
 #   segregation_F30 ... _F70    Fig. 6 right (F = 50 % is the seed 1 run above)
 #   control_*                   the convex controls
@@ -55,6 +56,7 @@ cases=(
     "et_pentagram_F50_walls et_pentagram_F50_walls 1"
     "segregation_F50_seed3 segregation_F50 3 --section pentagon"
     "pept_F60 pept_F60 1 --section pentagon"
+    "segregation_F50_wide segregation_F50_wide 1 --section pentagon"
     "et_pentagram_F40 et_pentagram_F40 1"
     "et_pentagram_F60 et_pentagram_F60 1"
     "et_pentagon_F40 et_pentagon_F40 1"

@@ -53,7 +53,7 @@ TEST(SimShippedScenarios, EveryOneReadsAndValidates) {
         letter += f.parent_path().filename() == "letter";
     }
     EXPECT_GE(files.size(), 30u);
-    EXPECT_EQ(letter, 22);
+    EXPECT_EQ(letter, 23);
 }
 
 TEST(SimShippedScenarios, TheLettersCasesKeepToTheLetter) {
