@@ -27,9 +27,14 @@
 #     inside), located by pept-locate (Birmingham, its defaults), scored against its track
 #     (`sim-tracer score`); the LOR file is removed once located (about 2.6 million LORs, 150 MB
 #     a tracer); loc/tracer_K.csv and loc/tracer_K.score kept;
-#  3. pept.h5: the map of every tracer's locations, by species (`--origin` the field of view's
+#  3. two tracers at once (the first of each species), located together by PEPT-ML
+#     (`--method pept-ml --max-tracers 2`), scored per tracer (pept_ml.score: coverage, error,
+#     label switches), mapped with each label's species from the score (pept_ml.h5) and compared
+#     with the true tracks' map (compare_pept_ml_true_tracks.txt; the true tracks are of all the
+#     tracers, so the difference includes what two tracers did not see);
+#  4. pept.h5: the map of every tracer's locations, by species (`--origin` the field of view's
 #     centre), with its figures; compared with eulerian.h5 and true_tracks.h5 (compare_*.txt);
-#  4. `pept-fields record-time`: L1 and coverage against the recorded time for 1, 2, 4, ... all
+#  5. `pept-fields record-time`: L1 and coverage against the recorded time for 1, 2, 4, ... all
 #     tracers a species, against eulerian.h5 (phi_S) and true_tracks.h5 (phi_S and speed):
 #     record_time_*.tsv, record_time_*.txt (the answer), record_time_*/ (figures).
 set -euo pipefail
@@ -123,7 +128,41 @@ for ((k = 0; k < tracers; ++k)); do
     recordings+=(--recording "$name=$loc")
 done
 
-# 3. The PEPT map of every tracer, and its comparisons.
+# 3. Two tracers at once, located together by PEPT-ML: the first tracer of each species.
+first=()
+for ((s = 0; s < ${#names[@]}; ++s)); do
+    for ((k = 0; k < tracers; ++k)); do
+        if [ "${species_of[$k]}" = "$s" ]; then first+=("$k"); break; fi
+    done
+done
+if [ ${#first[@]} -ge 2 ] && [ ! -s "$dir/pept_ml.h5" ]; then
+    pair=$(IFS=,; echo "${first[*]}")
+    lors=$dir/loc/pept_ml.lors.h5
+    logged "lors $pair" "$bin/sim-tracer" lors "$run" --tracer "$pair" --activity "$activity" \
+        --seed 101 "${medium[@]}" "${duration[@]}" -o "$lors" --threads "$threads" -q
+    logged "pept-ml $pair" "$bin/pept-locate" "$lors" --method pept-ml --max-tracers ${#first[@]} \
+        -o "$dir/loc/pept_ml.csv" --threads "$threads" -q
+    rm -f "$lors"
+    logged "score $pair" "$bin/sim-tracer" score "$dir/loc/pept_ml.csv" "$run" --tracer "$pair" \
+        >"$dir/pept_ml.score"
+    # Each label's species: the species of the tracer the score matched it to.
+    label_species=$(awk -v pair="$pair" -v species="$(IFS=,; echo "${species_of[*]}")" \
+        -v names="$(IFS=,; echo "${names[*]}")" '
+        BEGIN { split(pair, p, ","); split(species, s, ","); split(names, n, ",") }
+        $1 ~ /^tracer=[0-9]+$/ {
+            k = substr($1, 8) + 1
+            split(substr($2, 8), labels, ",")
+            for (i in labels) if (labels[i] != "") out = out (out ? "," : "") labels[i] "=" n[s[p[k] + 1] + 1]
+        }
+        END { print out }' "$dir/pept_ml.score")
+    logged "pept-ml map" "$bin/pept-fields" "$dir/loc/pept_ml.csv" --label-species "$label_species" \
+        --small "$small" "${origin[@]}" "${grid[@]}" -o "$dir/pept_ml.h5" --png "$dir/pept_ml" \
+        --threads "$threads" -q
+    logged "compare pept-ml" "$bin/pept-fields" compare "$dir/true_tracks.h5" "$dir/pept_ml.h5" \
+        >"$dir/compare_pept_ml_true_tracks.txt"
+fi
+
+# 4. The PEPT map of every tracer, and its comparisons.
 if [ ! -s "$dir/pept.h5" ]; then
     logged pept_map "$bin/pept-fields" "${species_args[@]}" --small "$small" "${origin[@]}" "${grid[@]}" \
         -o "$dir/pept.h5" --png "$dir/pept" --threads "$threads" -q
@@ -134,7 +173,7 @@ for ref in eulerian true_tracks; do
             -o "$dir/compare_$ref.h5" --png "$dir/compare_$ref" >"$dir/compare_$ref.txt"
 done
 
-# 4. How long one must record.
+# 5. How long one must record.
 for ref in eulerian true_tracks; do
     [ -s "$dir/record_time_$ref.txt" ] ||
         logged "record-time $ref" "$bin/pept-fields" record-time "$dir/$ref.h5" "${recordings[@]}" \

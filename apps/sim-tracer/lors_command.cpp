@@ -48,8 +48,11 @@ CLI::App* add_lors_command(CLI::App& app, LorsCommand& c) {
                      "simulate at most this long from the first sample (seconds)")
         ->transform(app::positive());
     lors->add_option("--tracer", c.tracer,
-                     "one H5MD input: simulate only tracer K (0-based); LIGGGHTS dump: the "
-                     "particle of id K (needed); not with several TRACKS");
+                     "one H5MD input: simulate only tracer K (0-based), or the tracers K,L,... "
+                     "recorded at once, in that order; LIGGGHTS dump: the particle of id K "
+                     "(needed); not with several TRACKS")
+        ->delimiter(',')
+        ->type_name("UINT");
     lors->add_option("--dump-timestep", c.dump_timestep_s,
                      "LIGGGHTS dump: the run's timestep (s), times = step x timestep")
         ->transform(app::positive());
@@ -75,14 +78,16 @@ std::unique_ptr<TrackReader> open_tracks(const LorsCommand& c) {
         const std::string& path = c.tracks.front();
         TrackReaderOptions topt;
         if (is_liggghts_dump(path)) {
-            if (c.tracer) topt.particle_id = static_cast<std::int64_t>(*c.tracer);
+            if (c.tracer.size() > 1)
+                throw app::UsageError("--tracer: a LIGGGHTS dump gives one particle, by its id");
+            if (!c.tracer.empty()) topt.particle_id = static_cast<std::int64_t>(c.tracer[0]);
             topt.dump_timestep_s = c.dump_timestep_s;
         } else {
-            topt.tracer = c.tracer;
+            topt.tracers = c.tracer;
         }
         return open_track_reader(path, topt);
     }
-    if (c.tracer) {
+    if (!c.tracer.empty()) {
         throw app::UsageError(
             "--tracer chooses a tracer of a single track file; with several TRACKS each CSV "
             "is one tracer and an H5MD file gives all of its tracers");

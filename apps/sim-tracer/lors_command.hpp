@@ -25,7 +25,7 @@ struct LorsCommand {
     std::vector<double> activity{10.0};  // one for every tracer, or one per tracer
     std::uint64_t seed = 1;
     std::optional<double> duration_s;
-    std::optional<std::size_t> tracer;
+    std::vector<std::size_t> tracer;  // --tracer K[,K...]
     std::optional<double> dump_timestep_s;
     double chunk_ms = 20.0;
     int threads = 0;

@@ -34,8 +34,13 @@ CLI::App* add_score_command(CLI::App& app, ScoreCommand& c) {
     score->add_option("TRACKS", c.tracks, "the track files given to `sim-tracer lors`")
         ->required()
         ->check(CLI::ExistingFile);
-    score->add_option("--tracer", c.tracer,
-                      "one H5MD input: compare with tracer K only; not with several TRACKS");
+    score
+        ->add_option("--tracer", c.tracer,
+                     "one H5MD input: compare with tracer K only, or with the tracers K,L,... "
+                     "(as `sim-tracer lors --tracer K,L,...` recorded them); not with several "
+                     "TRACKS")
+        ->delimiter(',')
+        ->type_name("UINT");
     score
         ->add_option("--between", c.between_mm,
                      "several tracers: a location farther than this from every tracer is "
@@ -56,10 +61,10 @@ namespace {
 TrackSamples read_tracks(const ScoreCommand& c) {
     if (c.tracks.size() == 1) {
         TrackReaderOptions topt;
-        topt.tracer = c.tracer;
+        topt.tracers = c.tracer;
         return read_all_track(c.tracks.front(), topt);
     }
-    if (c.tracer) {
+    if (!c.tracer.empty()) {
         throw app::UsageError(
             "--tracer chooses a tracer of a single track file; with several TRACKS each CSV "
             "is one tracer and an H5MD file gives all of its tracers");

@@ -18,7 +18,7 @@ struct ScoreCommand {
     std::string locations;
     std::vector<std::string> tracks;
     ScannerOptions scanner;
-    std::optional<std::size_t> tracer;
+    std::vector<std::size_t> tracer;  // --tracer K[,K...]
     double between_mm = 5.0;
     double bin_ms = 10.0;
     bool per_tracer = false;

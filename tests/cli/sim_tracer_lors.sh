@@ -191,6 +191,16 @@ tr = np.genfromtxt(sys.argv[1], delimiter=",", comments="#", names=True)
 t = tr["kind"] == 0
 assert np.all(tr["tracer"][t] == 0) and tr["tracer_x"][t].min() > 239
 P
+"$bin" lors "$w/sim.h5" -o "$w/h10.csv" --tracer 1,0 --quiet && $py - "$w/h10.truth.csv" <<'P' &&
+import sys, numpy as np
+tr = np.genfromtxt(sys.argv[1], delimiter=",", comments="#", names=True)
+t = tr["kind"] == 0
+# In the order asked for: the file's tracer 1 (x = 50 mm and on: scanner x > 239) is tracer 0.
+a, b = t & (tr["tracer"] == 0), t & (tr["tracer"] == 1)
+assert a.sum() > 0 and b.sum() > 0
+assert tr["tracer_x"][a].min() > 239 and np.abs(tr["tracer_x"][b] - 140).max() < 1e-6
+P
+    pass "H5MD --tracer 1,0: both, in that order" || fail "H5MD --tracer 1,0"
 
 # --- a LIGGGHTS dump (written by LIGGGHTS: tests/data/liggghts/fall.in): one particle's track --
 dump=$2/tests/data/liggghts/fall.dump
@@ -208,6 +218,8 @@ assert np.ptp(x) < 1e-3 and np.ptp(z) < 0.05, (np.ptp(x), np.ptp(z))
 P
 expect_error "a dump without --dump-timestep" "the frames give steps, not times" "$dump" --tracer 2
 expect_error "a dump without --tracer" "needs the id of the particle to follow" "$dump" --dump-timestep 1e-5
+expect_usage "a dump with two --tracer ids" "a LIGGGHTS dump gives one particle, by its id" "$dump" \
+    --tracer 1,2 --dump-timestep 1e-5
 expect_error "a dump without the particle" "no frame of the dump (11 frames) holds the particle of id 9" "$dump" --tracer 9 --dump-timestep 1e-5
 expect_usage "a negative timestep" "--dump-timestep: must be > 0" "$dump" --tracer 2 --dump-timestep -1
 

@@ -75,7 +75,7 @@ void write_h5md(const std::string& path, std::size_t T, std::size_t P, const cha
     t.set_attribute("unit", "ms");
 }
 
-TEST(ForwardTrack, H5mdEveryTracerOrOne) {
+TEST(ForwardTrack, H5mdEveryTracerOrTheChosenOnes) {
     peptkit::testing::TempDir dir;
     const std::string path = dir.file("sim.h5");
     write_h5md(path, 10, 3);
@@ -86,10 +86,20 @@ TEST(ForwardTrack, H5mdEveryTracerOrOne) {
     EXPECT_EQ(all.x[4 * 3 + 2], 204.0);  // sample 4, tracer 2, x
     EXPECT_EQ(all.z[4 * 3 + 1], 124.0);
     TrackReaderOptions one;
-    one.tracer = 1;
+    one.tracers = {1};
     TrackSamples t1 = read_all_track(path, one);
     ASSERT_EQ(t1.tracers, 1u);
     EXPECT_EQ(t1.y[5], 115.0);
+    // Two of them, in the order asked for: tracer 2 first, then tracer 0.
+    TrackReaderOptions two;
+    two.tracers = {2, 0};
+    TrackSamples t20 = read_all_track(path, two);
+    ASSERT_EQ(t20.tracers, 2u);
+    ASSERT_EQ(t20.size(), 10u);
+    for (std::size_t i = 0; i < 10; ++i) {
+        EXPECT_EQ(t20.x[i * 2 + 0], all.x[i * 3 + 2]);
+        EXPECT_EQ(t20.z[i * 2 + 1], all.z[i * 3 + 0]);
+    }
     // Read in small pieces: the same samples.
     auto r = open_track_reader(path);
     TrackSamples pieces;
@@ -97,8 +107,13 @@ TEST(ForwardTrack, H5mdEveryTracerOrOne) {
     while (r->read(pieces, 3) > 0) {
     }
     EXPECT_EQ(pieces.x, all.x);
-    one.tracer = 3;
+    one.tracers = {3};
     EXPECT_NE(error_of([&] { open_track_reader(path, one); }).find("tracers 0..2"),
+              std::string::npos);
+    two.tracers = {0, 5};
+    EXPECT_NE(error_of([&] {
+                  open_track_reader(path, two);
+              }).find("tracer 5: the file holds tracers 0..2"),
               std::string::npos);
 }
 

@@ -59,7 +59,7 @@ TEST(SimH5md, TracersReadBackAsATrackInMillimetresAndMilliseconds) {
     EXPECT_NEAR(all.y[25 * 2 + 0], 30.0, 1e-12);   // tracer 0 at a quarter turn
     EXPECT_DOUBLE_EQ(all.z[7], 10.0);
     peptkit::TrackReaderOptions one;
-    one.tracer = 1;
+    one.tracers = {1};
     const peptkit::TrackSamples t1 = peptkit::read_all_track(path, one);
     EXPECT_NEAR(t1.x[0], 50.0, 1e-12);
 }

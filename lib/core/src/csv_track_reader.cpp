@@ -35,7 +35,7 @@ class CsvTrackReader final : public TrackReader {
 
 std::unique_ptr<TrackReader> open_csv_track_reader(const std::string& path,
                                                    const TrackReaderOptions& options) {
-    if (options.tracer && *options.tracer != 0) {
+    if (!options.tracers.empty() && options.tracers != std::vector<std::size_t>{0}) {
         throw InputError::in_file(path, "a CSV track holds one tracer (index 0)");
     }
     return std::make_unique<CsvTrackReader>(open_location_reader(path));

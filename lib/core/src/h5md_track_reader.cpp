@@ -15,8 +15,8 @@ namespace {
 
 class H5mdTrackReader final : public TrackReader {
   public:
-    H5mdTrackReader(const std::string& path, std::optional<std::size_t> tracer)
-        : path_(path), tracer_(tracer) {
+    H5mdTrackReader(const std::string& path, std::vector<std::size_t> chosen)
+        : path_(path), chosen_(std::move(chosen)) {
         file_ = h5::File::open(path);
         const std::string group = "/particles/tracers/position";
         if (!file_.has(group + "/value")) {
@@ -31,14 +31,18 @@ class H5mdTrackReader final : public TrackReader {
         rows_ = series.frames;
         particles_ = series.particles;
         if (particles_ == 0) throw InputError::in_file(path, "the file holds no tracers");
-        if (tracer_ && *tracer_ >= particles_) {
-            throw InputError::in_file(path, "tracer " + std::to_string(*tracer_) +
-                                                ": the file holds tracers 0.." +
-                                                std::to_string(particles_ - 1));
+        for (std::size_t k : chosen_) {
+            if (k >= particles_) {
+                throw InputError::in_file(path, "tracer " + std::to_string(k) +
+                                                    ": the file holds tracers 0.." +
+                                                    std::to_string(particles_ - 1));
+            }
         }
+        if (chosen_.empty())
+            for (std::size_t k = 0; k < particles_; ++k) chosen_.push_back(k);
     }
 
-    std::size_t tracers() const override { return tracer_ ? 1 : particles_; }
+    std::size_t tracers() const override { return chosen_.size(); }
     std::uint64_t done() const override { return row_; }
     std::uint64_t total() const override { return rows_; }
     const std::string& name() const override { return path_; }
@@ -58,7 +62,7 @@ class H5mdTrackReader final : public TrackReader {
             }
             out.t.push_back(times_buf_[r]);
             for (std::size_t k = 0; k < ntr; ++k) {
-                const std::size_t p = tracer_ ? *tracer_ : k;
+                const std::size_t p = chosen_[k];
                 const double* v = &buffer_[(r * particles_ + p) * 3];
                 if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
                     throw InputError::in_file(path_, "row " + std::to_string(row) + ", tracer " +
@@ -76,7 +80,7 @@ class H5mdTrackReader final : public TrackReader {
 
   private:
     std::string path_;
-    std::optional<std::size_t> tracer_;
+    std::vector<std::size_t> chosen_;  // the tracers read, in order
     h5::File file_;
     h5::Dataset value_, time_;
     hsize_t rows_ = 0, particles_ = 0, row_ = 0;
@@ -88,7 +92,7 @@ class H5mdTrackReader final : public TrackReader {
 
 std::unique_ptr<TrackReader> open_h5md_track_reader(const std::string& path,
                                                     const TrackReaderOptions& options) {
-    return std::make_unique<H5mdTrackReader>(path, options.tracer);
+    return std::make_unique<H5mdTrackReader>(path, options.tracers);
 }
 
 }  // namespace peptkit

@@ -62,7 +62,7 @@ LiggghtsDumpOptions dump_options(const TrackReaderOptions& options, const std::s
                                   "a LIGGGHTS dump as a track needs the id of the particle to "
                                   "follow");
     }
-    if (options.tracer) {
+    if (!options.tracers.empty()) {
         throw ParameterError(name +
                              ": a LIGGGHTS dump's particle is chosen by its id, not by "
                              "a tracer index");

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "peptkit/core/track.hpp"
 
@@ -39,8 +40,9 @@ class TrackReader {
 };
 
 struct TrackReaderOptions {
-    // H5MD: read only this tracer (0-based index along P); CSV tracks have only tracer 0.
-    std::optional<std::size_t> tracer;
+    // H5MD: read only these tracers, in this order (0-based indices along P; empty: all of
+    // them); CSV tracks have only tracer 0.
+    std::vector<std::size_t> tracers;
     // LIGGGHTS dump: the particle's id (needed), and the run's timestep in s (needed unless the
     // dump's frames carry ITEM: TIME).
     std::optional<std::int64_t> particle_id;
