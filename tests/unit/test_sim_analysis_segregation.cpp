@@ -130,6 +130,27 @@ TEST(SimAnalysisSegregation, KnownDriftAndCountsAreRecoveredExactly) {
     }
     // The large beads leave the pentagram for the pentagon over the 2 s: R rises there.
     EXPECT_GT(g.number_ratio.back(), 1.5);
+    // The exchange through the pentagon's bounds, by hand: each bead's section in successive
+    // snapshots; and entering - leaving summed is the count's change.
+    std::vector<double> in(20 * 2, 0.0), out(20 * 2, 0.0);
+    for (std::size_t f = 1; f < 21; ++f)
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool before = r.position_mm[((f - 1) * n + i) * 3 + 2] < 0.0;
+            const bool now = r.position_mm[(f * n + i) * 3 + 2] < 0.0;
+            if (now && !before) in[(f - 1) * 2 + r.species[i]] += 1.0;
+            if (before && !now) out[(f - 1) * 2 + r.species[i]] += 1.0;
+        }
+    EXPECT_EQ(g.entering, in);
+    EXPECT_EQ(g.leaving, out);
+    for (std::size_t sp = 0; sp < 2; ++sp) {
+        double net = 0.0;
+        for (std::size_t f = 0; f < 20; ++f) net += in[2 * f + sp] - out[2 * f + sp];
+        EXPECT_EQ(net, hand[4 * 20 + sp] - hand[sp]);
+    }
+    double large_in = 0.0;
+    for (std::size_t f = 0; f < 20; ++f) large_in += in[2 * f];
+    EXPECT_GT(large_in, 0.0);                // some large beads do cross (the check is not empty)
+    EXPECT_NEAR(g.revolutions, 2.0, 1e-12);  // 2 s at a revolution a second
     // The observables' counts, every 10 ms, agree with the snapshots' at their 21 steps.
     EXPECT_EQ(g.frames_compared, 21u);
     EXPECT_EQ(g.frames_differing, 0u);

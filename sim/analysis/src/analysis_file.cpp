@@ -228,6 +228,11 @@ void write_segregation(h5::File& f, const Analysis& a) {
     data(f, "/segregation/count", {F, C, S}, s.count, "1");
     data(f, "/segregation/number_ratio", s.number_ratio, "1");
     if (s.bidisperse) data(f, "/segregation/radial_index", {F, C}, s.radial_index, "1");
+    if (F > 1) {
+        data(f, "/segregation/entering", {F - 1, S}, s.entering, "1");
+        data(f, "/segregation/leaving", {F - 1, S}, s.leaving, "1");
+        put(g, "revolutions", s.revolutions);
+    }
     if (!s.observed_number_ratio.empty()) {
         data(f, "/segregation/observed_time", ms(s.observed_time), "ms");
         data(f, "/segregation/observed_number_ratio", s.observed_number_ratio, "1");

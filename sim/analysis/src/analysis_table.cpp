@@ -93,6 +93,18 @@ std::string analysis_table(const Analysis& a) {
             row("R final / R0, " + section + " (snapshots)", g(seg.number_ratio.back()));
         if (!seg.observed_number_ratio.empty())
             row("R final / R0, " + section + " (observables)", g(seg.observed_number_ratio.back()));
+        if (seg.revolutions > 0.0) {
+            for (std::size_t s : {seg.large, seg.small}) {
+                double in = 0.0, out = 0.0;
+                for (std::size_t k = s; k < seg.entering.size(); k += seg.species) {
+                    in += seg.entering[k];
+                    out += seg.leaving[k];
+                }
+                row("exchange, " + section + ": " + a.species_names[s] + " in / out",
+                    g(in / seg.revolutions) + " / " + g(out / seg.revolutions) +
+                        " beads a revolution (net " + g((in - out) / seg.revolutions) + ")");
+            }
+        }
         if (!seg.time.empty()) {
             for (std::size_t c = 0; c < seg.sections; ++c) {
                 row("radial index <r>_large/<r>_small, " + a.sections.names[c],

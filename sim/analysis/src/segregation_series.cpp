@@ -70,6 +70,7 @@ SegregationSeries segregation_series(const RunFile& file, std::size_t section) {
             weight[i] = di * di * di;
         }
         std::vector<double> xyz, mass(S), moment(S), radius(C * S);
+        std::vector<std::size_t> was(n);  // each bead's section in the frame before
         for (std::size_t f = 0; f < file.frames(); ++f) {
             file.read_frame(f, xyz);
             std::fill(mass.begin(), mass.end(), 0.0);
@@ -77,6 +78,11 @@ SegregationSeries segregation_series(const RunFile& file, std::size_t section) {
             std::fill(radius.begin(), radius.end(), 0.0);
             const std::size_t at = g.count.size();
             g.count.resize(at + C * S, 0.0);
+            const std::size_t ex = g.entering.size();
+            if (f > 0) {
+                g.entering.resize(ex + S, 0.0);
+                g.leaving.resize(ex + S, 0.0);
+            }
             for (std::size_t i = 0; i < n; ++i) {
                 const double x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
                 const std::size_t s = species[i];
@@ -84,6 +90,11 @@ SegregationSeries segregation_series(const RunFile& file, std::size_t section) {
                 moment[s] += weight[i] * z;
                 const std::size_t c = file.sections().section_of(z);
                 g.count[at + c * S + s] += 1.0;
+                if (f > 0 && c != was[i]) {
+                    if (c == section) g.entering[ex + s] += 1.0;
+                    if (was[i] == section) g.leaving[ex + s] += 1.0;
+                }
+                was[i] = c;
                 radius[c * S + s] += std::hypot(x, y);
             }
             g.time.push_back(file.snapshot_time()[f]);
@@ -99,6 +110,9 @@ SegregationSeries segregation_series(const RunFile& file, std::size_t section) {
             }
         }
         g.centre_source = "snapshots";
+        if (g.time.size() > 1)
+            g.revolutions =
+                (g.time.back() - g.time.front()) * file.omega() / (2.0 * std::numbers::pi);
         if (g.bidisperse)
             g.number_ratio =
                 normalised_ratio(g.count, g.time.size(), C, S, section, g.large, g.small);

@@ -13,7 +13,13 @@
 //   radial index of section c: <r>_large / <r>_small, r = sqrt(x^2 + y^2) the distance from the
 //       axis (frame-independent), over the beads of each species in the section: above 1 when
 //       the large beads are farther out (the small ones' core of radial segregation), 1 when
-//       mixed. NaN when a section holds no bead of one of them.
+//       mixed. NaN when a section holds no bead of one of them;
+//   exchange through section c's bounds: between two successive snapshots, the beads of each
+//       species found in c that were not in it before (entering) and the beads found out of it
+//       that were in it (leaving); each bead counted once per interval (a bead that went out and
+//       back between two snapshots is not seen); entering - leaving summed is N(t) - N(0). Per
+//       revolution: the totals over the revolutions the snapshots span. The Letter's mechanism
+//       is a flux both ways, larger into the pentagon for the large beads.
 // "large" and "small": the species of the largest and the smallest /parameters/species_diameter.
 //
 // With /observables/section_count (every observable interval, finer than the snapshots) the
@@ -43,6 +49,9 @@ struct SegregationSeries {
     std::vector<double> count;         // (F, C, S)
     std::vector<double> radial_index;  // (F, C)
     std::vector<double> number_ratio;  // (F): R(t) / R(0) of `section`
+    std::vector<double> entering;      // (F - 1, S): beads into `section` between frames
+    std::vector<double> leaving;       // (F - 1, S): beads out of it
+    double revolutions = 0.0;          // spanned by the snapshots
 
     // The centre of mass: from the snapshots, else from the observables.
     std::vector<double> centre_time;  // s
