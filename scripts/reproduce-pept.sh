@@ -34,7 +34,10 @@
 #     tracers, so the difference includes what two tracers did not see);
 #  4. pept.h5: the map of every tracer's locations, by species (`--origin` the field of view's
 #     centre), with its figures; compared with eulerian.h5 and true_tracks.h5 (compare_*.txt);
-#  5. `pept-fields record-time`: L1 and coverage against the recorded time for 1, 2, 4, ... all
+#  5. each section apart (sections/pept_NAME.h5, sections/true_tracks_NAME.h5 and their
+#     figures): the x-y velocity field of the convex and of the concave half, and the flowing
+#     layer's inclination in each (the summary in sections/*.txt);
+#  6. `pept-fields record-time`: L1 and coverage against the recorded time for 1, 2, 4, ... all
 #     tracers a species, against eulerian.h5 (phi_S) and true_tracks.h5 (phi_S and speed):
 #     record_time_*.tsv, record_time_*.txt (the answer), record_time_*/ (figures).
 set -euo pipefail
@@ -173,7 +176,27 @@ for ref in eulerian true_tracks; do
             -o "$dir/compare_$ref.h5" --png "$dir/compare_$ref" >"$dir/compare_$ref.txt"
 done
 
-# 5. How long one must record.
+# 5. Each section apart (the Letter's x-y velocity fields of the convex and the concave halves):
+# the PEPT map and the true tracks' map over its z range, with the flowing layer's inclination.
+IFS=, read -r -a sections <<<"$(dataset "$run" /parameters/section_name)"
+mkdir -p "$dir/sections"
+for ((c = 0; c < ${#sections[@]}; ++c)); do
+    box=(--bounds "-60:60,-60:60,${zb[$((2 * c))]}:${zb[$((2 * c + 1))]}" --cell "$cell")
+    for source in pept true_tracks; do
+        out=$dir/sections/${source}_${sections[$c]}
+        [ -s "$out.h5" ] && continue
+        if [ "$source" = pept ]; then
+            inputs=("${species_args[@]}" --small "$small" "${origin[@]}")
+        else
+            inputs=("$run")
+        fi
+        logged "$source ${sections[$c]}" "$bin/pept-fields" "${inputs[@]}" "${box[@]}" \
+            -o "$out.h5" --png "$out" --threads "$threads" 2>"$out.txt"
+    done
+done
+grep -H "flowing layer" "$dir"/sections/*.txt || true
+
+# 6. How long one must record.
 for ref in eulerian true_tracks; do
     [ -s "$dir/record_time_$ref.txt" ] ||
         logged "record-time $ref" "$bin/pept-fields" record-time "$dir/$ref.h5" "${recordings[@]}" \

@@ -477,6 +477,10 @@ int main(int argc, char** argv) {
                            ix.axial_centre_of_mass[k]);
         if (ix.intensity_of_segregation)
             report.summary("intensity of segregation: %.4f", *ix.intensity_of_segregation);
+        if (ix.flowing_layer_angle)
+            report.summary("flowing layer: inclined %.1f deg, descending towards %sx",
+                           std::abs(*ix.flowing_layer_angle),
+                           *ix.flowing_layer_angle >= 0.0 ? "+" : "-");
         if (ix.lacey)
             report.summary("Lacey index: %.4f (%.1f particles per cell)", *ix.lacey,
                            ix.lacey_particles_per_sample.value_or(0.0));

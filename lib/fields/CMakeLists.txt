@@ -10,6 +10,7 @@ peptkit_library(fields
         src/compare.cpp
         src/derive_fields.cpp
         src/field_maps.cpp
+        src/flowing_layer.cpp
         src/field_figures.cpp
         src/field_inputs.cpp
         src/fields_file.cpp

@@ -168,7 +168,7 @@ void write_set_attributes(h5::Object& g, const FieldSet& s) {
 
 void write_indices(h5::File& f, const FieldIndices& ix, const std::vector<std::string>& species) {
     const bool any = ix.lacey || ix.lacey_particles_per_sample || ix.intensity_of_segregation ||
-                     !ix.axial_centre_of_mass.empty();
+                     ix.flowing_layer_angle || !ix.axial_centre_of_mass.empty();
     if (!any) return;
     if (!ix.axial_centre_of_mass.empty() && ix.axial_centre_of_mass.size() != species.size()) {
         throw ParameterError("indices: " + std::to_string(ix.axial_centre_of_mass.size()) +
@@ -182,6 +182,7 @@ void write_indices(h5::File& f, const FieldIndices& ix, const std::vector<std::s
     scalar("lacey", ix.lacey);
     scalar("lacey_particles_per_sample", ix.lacey_particles_per_sample);
     scalar("intensity_of_segregation", ix.intensity_of_segregation);
+    scalar("flowing_layer_angle", ix.flowing_layer_angle);
     g.close();
     if (!ix.axial_centre_of_mass.empty()) {
         h5::Dataset d =
@@ -377,6 +378,7 @@ FieldsFile read_fields(const h5::File& f) {
         c.indices.lacey = read_scalar(f, g, "lacey");
         c.indices.lacey_particles_per_sample = read_scalar(f, g, "lacey_particles_per_sample");
         c.indices.intensity_of_segregation = read_scalar(f, g, "intensity_of_segregation");
+        c.indices.flowing_layer_angle = read_scalar(f, g, "flowing_layer_angle");
         const std::string path = "/indices/axial_centre_of_mass";
         if (f.has(path)) {
             const Grid one{{0, 0, 0}, {1, 1, 1}, {c.fields.species_names.size(), 1, 1}};

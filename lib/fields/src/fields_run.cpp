@@ -17,6 +17,7 @@
 #include "peptkit/fields/derive_fields.hpp"
 #include "peptkit/fields/field_figures.hpp"
 #include "peptkit/fields/field_maps.hpp"
+#include "peptkit/fields/flowing_layer.hpp"
 #include "peptkit/fields/mixing.hpp"
 #include "peptkit/fields/snapshot_source.hpp"
 #include "peptkit/fields/snapshot_sums.hpp"
@@ -301,6 +302,11 @@ FieldsRunSummary run_fields(const FieldsRunOptions& o, OutputGroup& outputs,
     FieldsFile& f = summary.result;
     f = field_maps(sums, DeriveOptions{o.min_samples});
     f.provenance = o.provenance;
+    if (sums.has_velocity) {
+        if (const auto layer = flowing_layer(f.projections.at("xy")))
+            f.indices.flowing_layer_angle =
+                layer->descends_towards_plus_x ? layer->angle_deg : -layer->angle_deg;
+    }
 
     double n = o.lacey_particles;
     if (n == 0.0 && !tracers && g.particles_per_cell > 1.0) n = g.particles_per_cell;

@@ -53,6 +53,10 @@ struct FieldIndices {
     std::optional<double> lacey_particles_per_sample;  // n in the random-mixture variance
     std::optional<double> intensity_of_segregation;    // Danckwerts' I (0 mixed, 1 segregated)
     std::vector<double> axial_centre_of_mass;          // mm along z, per species; or empty
+    // The free surface's inclination from the horizontal (flowing_layer.hpp, from the x-y
+    // projection), degrees: positive when the flowing layer descends towards +x, negative
+    // towards -x; absent without velocities.
+    std::optional<double> flowing_layer_angle;
 };
 
 // Everything a fields file holds.
