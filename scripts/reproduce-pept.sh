@@ -58,21 +58,7 @@ done
 command -v h5dump >/dev/null || { echo "reproduce-pept: h5dump (Debian's hdf5-tools) is needed" >&2; exit 2; }
 mkdir -p "$dir/loc"
 log=$dir/log.tsv
-[ -s "$log" ] || printf 'step\tcommand\tstart\tend\twall_s\texit\n' >"$log"
-
-# logged STEP CMD...: runs CMD, appends its line to the log; returns its exit status.
-logged() {
-    local step=$1
-    shift
-    local start t0 t1 status=0
-    start=$(date -u +%FT%TZ)
-    t0=$(date +%s.%N)
-    "$@" || status=$?
-    t1=$(date +%s.%N)
-    printf '%s\t%s\t%s\t%s\t%.1f\t%d\n' "$step" "$*" "$start" "$(date -u +%FT%TZ)" \
-        "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" "$status" >>"$log"
-    return "$status"
-}
+source scripts/logged.sh
 
 # dataset FILE PATH: the values of an HDF5 dataset, comma-separated (strings unquoted).
 dataset() {

@@ -86,22 +86,7 @@ fi
 [ -x "$sim" ] || { echo "reproduce: no $sim (build first: scripts/setup.sh)" >&2; exit 2; }
 mkdir -p "$dir"
 log=$dir/log.tsv
-[ -s "$log" ] || printf 'case\tcommand\tstart\tend\twall_s\texit\n' >"$log"
-
-# logged NAME CMD...: runs CMD, appends its line to the log; returns its exit status.
-logged() {
-    local name=$1
-    shift
-    local start end t0 t1 status=0
-    start=$(date -u +%FT%TZ)
-    t0=$(date +%s.%N)
-    "$@" || status=$?
-    t1=$(date +%s.%N)
-    end=$(date -u +%FT%TZ)
-    printf '%s\t%s\t%s\t%s\t%.1f\t%d\n' "$name" "$*" "$start" "$end" \
-        "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" "$status" >>"$log"
-    return "$status"
-}
+source scripts/logged.sh
 
 stopped=0
 trap 'stopped=1' INT TERM
