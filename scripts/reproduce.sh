@@ -11,8 +11,8 @@
 #
 # Environment: REPRODUCE_DIR (default out/reproduce), REPRODUCE_THREADS (threads per run,
 # default 1: the results are the same on any number), REPRODUCE_CHECKPOINT_MINUTES (default 10),
-# REPRODUCE_DURATION (s recorded after settling, instead of the scenarios': to try the script;
-# use another REPRODUCE_DIR for it).
+# REPRODUCE_DURATION (s recorded after settling, instead of the scenarios': to try the script,
+# at least 3, since E(t) is analysed from t = 2 s; use another REPRODUCE_DIR for it).
 #
 # Each case is NAME (a scenario of letter/ and a seed): its run writes DIR/NAME.h5, with a
 # checkpoint DIR/NAME.checkpoint.h5 every REPRODUCE_CHECKPOINT_MINUTES minutes and on SIGINT or
