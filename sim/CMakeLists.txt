@@ -29,6 +29,7 @@ peptkit_library(sim
         src/particles.cpp
         src/rolling_resistance.cpp
         src/run.cpp
+        src/run_size.cpp
         src/scenario.cpp
         src/scenario_key_tables.cpp
         src/scenario_reference.cpp

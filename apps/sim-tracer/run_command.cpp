@@ -1,5 +1,6 @@
 #include "run_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -13,9 +14,12 @@
 #include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/provenance.hpp"
+#include "peptkit/core/quoted_text.hpp"
+#include "peptkit/core/resource_limits.hpp"
 #include "peptkit/core/same_file.hpp"
 #include "peptkit/sim/checkpoint.hpp"
 #include "peptkit/sim/run.hpp"
+#include "peptkit/sim/run_size.hpp"
 #include "peptkit/sim/scenario.hpp"
 #include "peptkit/sim/scenario_reference.hpp"
 
@@ -46,7 +50,12 @@ CLI::App* add_run_command(CLI::App& app, RunCommand& c) {
                     "continue the run saved in this checkpoint (the same result, bit for bit, "
                     "as an uninterrupted run)")
         ->check(CLI::ExistingFile);
-    run->add_flag("--print", c.print, "print the scenario with every default filled in, and exit");
+    run->add_flag("--print", c.print,
+                  "print the scenario with every default filled in, and the beads and memory "
+                  "it will take, and exit");
+    run->add_flag("--force", c.force,
+                  "run a scenario above the limits of its size (10,000,000 beads, the memory "
+                  "available), which are refused otherwise");
     run->add_flag("--keys", c.keys,
                   "print the reference of every scenario key (Markdown tables: type, unit, "
                   "default, allowed values, meaning; docs/scenarios.md), and exit");
@@ -73,7 +82,8 @@ namespace {
 std::string fill_summary(const sim::RunSummary& sum) {
     std::string out = "filling F of each section, nominal / measured at the end of settling:";
     for (std::size_t j = 0; j < sum.section_names.size(); ++j) {
-        out += (j == 0 ? " " : ", ") + sum.section_names[j] + " " +
+        // Names come from the scenario's text: escaped, never raw terminal escape sequences.
+        out += (j == 0 ? " " : ", ") + quoted_text(sum.section_names[j], 80) + " " +
                format_g(sum.fill_nominal[j], 4) + " / " +
                (j < sum.fill_measured.size() ? format_g(sum.fill_measured[j], 4) : "-");
     }
@@ -91,6 +101,46 @@ std::string fill_summary(const sim::RunSummary& sum) {
            format_g(sum.packing_nominal, 4) + ")";
 }
 
+// The first line where two scenarios as written out differ: "LINE (here) / LINE (there)".
+std::string first_difference(const std::string& a, const std::string& b) {
+    std::size_t i = 0;
+    while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+    const auto line_at = [i](const std::string& s) {
+        const std::size_t begin = s.rfind('\n', i == 0 ? 0 : i - 1);
+        const std::size_t from = begin == std::string::npos ? 0 : begin + 1;
+        return s.substr(from, s.find('\n', from) - from);
+    };
+    return "'" + quoted_text(line_at(a), 200) + "' against the checkpoint's '" +
+           quoted_text(line_at(b), 200) + "'";
+}
+
+// A SCENARIO, --seed or --duration given with --resume must agree with the checkpoint: the
+// run goes on as the checkpoint's scenario says (its filling, made from its seed, is done),
+// only to a later end. The same ones are accepted (scripts that resume give the command again).
+void check_resume_agrees(const RunCommand& c, const sim::Scenario& checkpointed) {
+    if (c.seed && *c.seed != checkpointed.run.seed) {
+        throw ParameterError("--seed " + std::to_string(*c.seed) + ": the run in " + c.resume +
+                             " has seed " + std::to_string(checkpointed.run.seed) +
+                             ", which chose its filling before the checkpoint was made (resume "
+                             "without --seed, or start a new run with this seed)");
+    }
+    if (c.scenario.empty()) return;
+    sim::Scenario given = sim::read_scenario(c.scenario);
+    sim::Scenario had = checkpointed;
+    // Only the overridable keys may differ (they are checked above and by the checkpoint's
+    // step), and where the files are.
+    given.run.seed = had.run.seed;
+    given.run.duration = had.run.duration;
+    given.source_path.clear();
+    had.source_path.clear();
+    const std::string a = sim::to_toml(given), b = sim::to_toml(had);
+    if (a != b) {
+        throw ParameterError(c.scenario + ": not the scenario of the checkpoint " + c.resume +
+                             ", which the resumed run would follow: " + first_difference(a, b) +
+                             " (resume without SCENARIO, or give the checkpoint's)");
+    }
+}
+
 }  // namespace
 
 void run_run(RunCommand& c) {
@@ -106,6 +156,7 @@ void run_run(RunCommand& c) {
         c.resume.empty() ? sim::read_scenario(c.scenario) : sim::checkpoint_scenario(c.resume);
     // What the file records of its making: the overrides beside what the scenario said (the
     // scenario as run is recorded whole in the file too).
+    if (!c.resume.empty()) check_resume_agrees(c, scenario);
     std::vector<std::pair<std::string, std::string>> settings;
     if (c.seed) {
         settings.emplace_back("seed", std::to_string(*c.seed) + " (--seed; the scenario has " +
@@ -125,6 +176,17 @@ void run_run(RunCommand& c) {
     sim::validate(scenario, c.resume.empty() ? c.scenario : c.resume);
     if (c.print) {
         std::fputs(sim::to_toml(scenario).c_str(), stdout);
+        // The size as a comment, so that the output still reads back as the scenario.
+        const sim::RunSize size = sim::run_size(scenario);
+        const MemoryBudget budget = memory_budget();
+        std::string refused;
+        try {
+            sim::check_run_size(scenario, size, c.force, budget);
+        } catch (const ParameterError&) {
+            refused = c.force ? "" : " (above the limits: refused without --force)";
+        }
+        std::printf("\n# The run: %s%s.\n", sim::describe_run_size(size, budget).c_str(),
+                    refused.c_str());
         return;
     }
     if (c.output.empty()) throw app::UsageError("sim-tracer run needs -o SIM.h5");
@@ -153,11 +215,24 @@ void run_run(RunCommand& c) {
         options.checkpoint = c.checkpoint;
         options.checkpoint_interval_s = c.checkpoint_minutes * 60.0;
         options.resume = c.resume;
+        options.force_size = c.force;
         options.stop = stop.flag();
         options.progress = !c.quiet;
         options.provenance = provenance_text("sim-tracer run", inputs, settings);
         options.warn = [&report](const std::string& w) { report.warning("%s", w.c_str()); };
-        const sim::RunSummary sum = sim::run_scenario(scenario, options);
+        sim::RunSummary sum;
+        try {
+            sum = sim::run_scenario(scenario, options);
+        } catch (const Interrupted&) {
+            // The checkpoint was written on the signal: say where the run can go on from.
+            if (!c.checkpoint.empty()) {
+                std::fprintf(stderr,
+                             "sim-tracer run: the run's state is saved in %s; go on with "
+                             "`sim-tracer run --resume %s -o %s`\n",
+                             c.checkpoint.c_str(), c.checkpoint.c_str(), c.output.c_str());
+            }
+            throw;
+        }
         report.summary(
             "%lld particles, %lld steps (%.2f M particle-steps/s); %lld tracer records, "
             "%lld snapshots written to %s in %.1f s",
@@ -169,6 +244,14 @@ void run_run(RunCommand& c) {
             "smaller radius between beads",
             100.0 * sum.largest_wall_overlap, 100.0 * sum.largest_pair_overlap);
         report.summary("%s", fill_summary(sum).c_str());
+        // Beads that sink a tenth of their radius into each other are not the stiff glass the
+        // contact law stands for (a fill of 1, or soft contacts): the numbers are run, but said.
+        if (std::max(sum.largest_pair_overlap, sum.largest_wall_overlap) > 0.1) {
+            report.warning(
+                "contacts %.3g %% deep (of a radius), above 10 %%: the beads are squeezed (a "
+                "fill near 1, or contacts too soft for the load: a shorter contact_time)",
+                100.0 * std::max(sum.largest_pair_overlap, sum.largest_wall_overlap));
+        }
     }
     if (!c.lors.empty()) {
         LorsCommand& l = c.lors_options;

@@ -20,6 +20,7 @@ struct RunCommand {
     int threads = 0;
     bool quiet = false;
     bool print = false;
+    bool force = false;        // --force: past the limits of the run's size (run_size.hpp)
     bool keys = false;         // --keys: the scenario keys' reference
     LorsCommand lors_options;  // scanner, placement, physics and activity for --lors
 };

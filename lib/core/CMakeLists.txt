@@ -41,6 +41,7 @@ peptkit_library(core
         src/provenance.cpp
         src/quoted_text.cpp
         src/random.cpp
+        src/resource_limits.cpp
         src/same_file.cpp
         src/screens_lor_reader.cpp
         src/text_items.cpp

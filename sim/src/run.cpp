@@ -21,9 +21,13 @@ namespace peptkit::sim {
 
 namespace {
 
-// Steps between two records of an interval (at least one).
-std::int64_t every(double interval, double dt) {
-    return std::max<std::int64_t>(1, std::llround(interval / dt));
+// Steps between two records of an interval (at least one). An interval longer than the
+// recording gives its one record at time 0: beyond 2^63 steps llround is undefined, and an
+// interval of 1e300 s once gave a record every step.
+std::int64_t every(double interval, double dt, std::int64_t record_steps) {
+    const double steps = interval / dt;
+    if (!(steps < static_cast<double>(record_steps) + 1.0)) return record_steps + 1;
+    return std::max<std::int64_t>(1, std::llround(steps));
 }
 
 // The H5MD file of a run and its series, written record by record.
@@ -211,7 +215,7 @@ class RunRecorder {
 
 RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
     const auto start = std::chrono::steady_clock::now();
-    Simulation sim(scenario);
+    Simulation sim(scenario, options.force_size);
     if (options.warn) {
         for (const std::string& w : sim.warnings()) options.warn(w);
     }
@@ -227,12 +231,16 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
         last_checkpoint = std::chrono::steady_clock::now();
     };
     const double dt = sim.dt();
-    const std::int64_t tracer_every = every(scenario.output.tracer_interval, dt);
-    const std::int64_t snapshot_every =
-        scenario.output.snapshot_interval > 0.0 ? every(scenario.output.snapshot_interval, dt) : 0;
-    const std::int64_t observable_every = every(scenario.output.observable_interval, dt);
     const std::int64_t settle = sim.settle_steps();
     const std::int64_t total = sim.total_steps();
+    const std::int64_t recorded_steps = total - settle;
+    const std::int64_t tracer_every = every(scenario.output.tracer_interval, dt, recorded_steps);
+    const std::int64_t snapshot_every =
+        scenario.output.snapshot_interval > 0.0
+            ? every(scenario.output.snapshot_interval, dt, recorded_steps)
+            : 0;
+    const std::int64_t observable_every =
+        every(scenario.output.observable_interval, dt, recorded_steps);
     RunSummary summary;
     summary.particles = static_cast<std::int64_t>(sim.particles().size());
     Progress progress("sim-tracer run", options.progress);

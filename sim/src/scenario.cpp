@@ -46,6 +46,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/quoted_text.hpp"
+#include "peptkit/core/resource_limits.hpp"
 #include "peptkit/sim/cross_section.hpp"
 #include "scenario_key_tables.hpp"
 
@@ -56,6 +57,8 @@ namespace {
 constexpr double kVolumeFractionTolerance = 1e-9;
 // The shortest periodic drum, in largest diameters: 2 (2 r_max + r_max / 5) = 2.2 d_max.
 constexpr double kShortestPeriod = 2.2;
+// The most vertices of a polygon or star.
+constexpr int kMostVertices = 10000;
 
 std::string where_of(const std::string& path) {
     return path.empty() ? "scenario" : path;
@@ -197,10 +200,16 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
         }
         const std::filesystem::path p = resolve_mesh(sc.source_path, s.file);
         std::error_code ec;
-        if (!std::filesystem::is_regular_file(p, ec)) {
+        const std::filesystem::file_status st = std::filesystem::status(p, ec);
+        if (!std::filesystem::exists(st)) {
             c.fail(key + ".file", p.string() +
                                       " does not exist (allowed: an STL file, relative to "
                                       "the scenario's folder)");
+        }
+        if (!std::filesystem::is_regular_file(st)) {
+            c.fail(key + ".file", p.string() +
+                                      " is not a regular file (a device, a FIFO or a folder; "
+                                      "allowed: an STL file, relative to the scenario's folder)");
         }
         if (!is_mesh_drum(sc.drum)) {
             c.fail(key + ".shape",
@@ -210,7 +219,11 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
         const SectionSpec& first = sc.drum.sections[0];
         if (i > 0 && resolve_mesh(sc.source_path, first.file) != p) {
             const auto path = [](const std::string& f) {
-                return "\"" + quoted_text(f, 1000) + "\"";
+                // Appended, not "\"" + text: GCC 12 warns of a bogus overlap (-Wrestrict) there.
+                std::string quoted(1, '"');
+                quoted += quoted_text(f, 1000);
+                quoted += '"';
+                return quoted;
             };
             c.fail(key + ".file", path(s.file) + " is not drum.section[0]'s file " +
                                       path(first.file) +
@@ -237,6 +250,15 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
     if (s.shape == SectionShape::polygon && s.n < 3) {
         c.fail(key + ".n",
                std::to_string(s.n) + " is out of range (allowed: n >= 3 for a polygon)");
+    }
+    // Every vertex is a wall feature a bead is tested against; a polygon of 10,000 sides is a
+    // circle to 5e-8 of its radius.
+    if ((s.shape == SectionShape::polygon || s.shape == SectionShape::star) &&
+        s.n > kMostVertices) {
+        c.fail(key + ".n", std::to_string(s.n) +
+                               " is out of range (allowed: n <= " + std::to_string(kMostVertices) +
+                               "; a polygon of that many sides is a circle to 5e-8 of its "
+                               "radius: shape = \"circle\")");
     }
     if (s.shape == SectionShape::star) {
         if (s.n < 5) {
@@ -414,8 +436,25 @@ ShortestContact shortest_contact(const Scenario& sc) {
     return best;
 }
 
+// The most steps a run counts: 2^53, below which steps and their times t = k dt are exact in a
+// double (and far from the 2^63 where llround stops being defined: a duration of 1e14 s at
+// dt = 1e-5 s once rounded to 0 steps and wrote an empty file).
+constexpr double kMostSteps = 9007199254740992.0;
+
+void check_step_count(const Checker& c, const char* key, double seconds, double dt) {
+    if (!(dt > 0.0)) return;  // refused by its own check
+    const double steps = seconds / dt;
+    if (!(steps <= kMostSteps)) {
+        c.fail(key, format_g(seconds) + " s is " + format_g(steps, 3) + " steps of dt = " +
+                        format_g(dt) + " s (allowed: at most 2^53 = " + format_g(kMostSteps, 3) +
+                        " steps, the most a run counts exactly; a duration in ms?)");
+    }
+}
+
 void check_run(const Checker& c, const Scenario& s) {
     check_keys(c, "run", run_schema(), s.run, -1);
+    check_step_count(c, "run.settle", s.run.settle, s.effective_dt());
+    check_step_count(c, "run.duration", s.run.duration, s.effective_dt());
     if (s.run.seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
         c.fail("run.seed", std::to_string(s.run.seed) +
                                " is out of range (allowed: 0 <= seed <= 2^63 - 1, a TOML integer)");
@@ -525,17 +564,8 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
 }
 
 Scenario read_scenario(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        throw InputError::in_file(path, "is a directory, not a scenario file");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError::in_file(path, std::string("cannot open: ") + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad())
-        throw InputError::in_file(path, std::string("cannot read: ") + std::strerror(errno));
-    return parse_scenario(text.str(), path);
+    // A scenario is a few kB; /dev/zero or a recording given by mistake is refused at 16 MB.
+    return parse_scenario(read_file_within(path, 16'000'000, "a scenario file"), path);
 }
 
 std::string to_toml(const Scenario& s) {

@@ -14,6 +14,7 @@
 #include "peptkit/sim/dem.hpp"
 #include "peptkit/sim/drum.hpp"
 #include "peptkit/sim/drum_sections.hpp"
+#include "peptkit/sim/run_size.hpp"
 #include "peptkit/sim/species_counts.hpp"
 #include "simulation_impl.hpp"
 
@@ -38,8 +39,13 @@ double walls_reach(const Vec3& lo, const Vec3& hi) {
 }
 
 template <ContactModelType M, WallShape W>
-Dem<W, M> start_engine(W walls, const Scenario& s, Simulation::Impl& m) {
+Dem<W, M> start_engine(W walls, const Scenario& s, Simulation::Impl& m, bool force_size) {
     const std::string where = s.source_path.empty() ? "scenario" : s.source_path;
+    // Before anything is allocated for the beads (run_size.hpp).
+    check_run_size(s,
+                   run_size(s, walls.volume(), walls.bounds_min(), walls.bounds_max(),
+                            walls.periodic_length()),
+                   force_size, memory_budget());
     const std::vector<std::int64_t> counts = species_counts(s, walls.volume());
     m.species_counts = counts;
     m.nominal_fill = nominal_fill(s, counts, walls.volume());
@@ -96,7 +102,8 @@ Engine with_model(TypeList<M...>, std::size_t index, F&& f) {
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
+Simulation::Simulation(const Scenario& scenario, bool force_size)
+    : impl_(std::make_unique<Impl>()) {
     Impl& m = *impl_;
     m.scenario = scenario;
     const double dt = scenario.effective_dt();
@@ -111,9 +118,10 @@ Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(
     m.volume = std::visit([](const auto& w) { return w.volume(); }, drum);
     m.engine = std::visit(
         [&](auto& w) -> Engine {
-            return with_model(
-                ContactModels{}, static_cast<std::size_t>(scenario.contact.model),
-                [&]<class M>() -> Engine { return start_engine<M>(std::move(w), m.scenario, m); });
+            return with_model(ContactModels{}, static_cast<std::size_t>(scenario.contact.model),
+                              [&]<class M>() -> Engine {
+                                  return start_engine<M>(std::move(w), m.scenario, m, force_size);
+                              });
         },
         drum);
 }

@@ -14,6 +14,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/provenance.hpp"
+#include "peptkit/core/resource_limits.hpp"
 #include "peptkit/core/text_output.hpp"
 
 namespace peptkit::sim {
@@ -244,13 +245,8 @@ TriangleMesh parse_stl(std::string_view bytes, const std::string& path) {
 }
 
 TriangleMesh read_stl(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError::in_file(path, std::string("cannot open (") + std::strerror(errno) + ")");
-    std::ostringstream all;
-    all << in.rdbuf();
-    if (in.bad()) throw InputError::in_file(path, "cannot read");
-    return parse_stl(all.str(), path);
+    // A drum's mesh is a few MB; at 2 GB, some 40 million triangles, a device or the wrong file.
+    return parse_stl(read_file_within(path, 2'000'000'000, "an STL mesh"), path);
 }
 
 void write_stl(const std::string& path, const TriangleMesh& mesh, StlEncoding encoding,

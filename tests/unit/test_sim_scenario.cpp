@@ -296,6 +296,11 @@ TEST(SimScenario, ImpossibleInputsAreRefusedNamingTheFileAndTheKey) {
         {"m = 2\n", "", "drum.section[1].m", "missing"},
         {"diameter = 0.004", "", "particles.species[0].diameter", "missing"},
         // Values out of range.
+        {"n = 5\ncirc", "n = 100000\ncirc", "drum.section[0].n",
+         "100000 is out of range (allowed: n <= 10000"},
+        {"dt = 0.0", "dt = 0.0\nduration = 1e14", "run.duration",
+         "1e+14 s is 5e+19 steps of dt = 2e-06 s (allowed: at most 2^53"},
+        {"dt = 0.0", "dt = 0.0\nsettle = 1e300", "run.settle", "1e+300 s is"},
         {"diameter = 0.004", "diameter = -0.004", "particles.species[0].diameter",
          "-0.004 m is out of range (allowed: diameter > 0 m)"},
         {"diameter = 0.004", "diameter = 0", "particles.species[0].diameter", "out of range"},

@@ -2,6 +2,7 @@
 #include "peptkit/core/h5md_input.hpp"
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/resource_limits.hpp"
 
 namespace peptkit {
 
@@ -36,6 +37,12 @@ H5mdSeriesShape open_h5md_series(const h5::File& file, const std::string& group,
                                                         std::to_string(vs[0]) + "), found " +
                                                         s.time.shape_text());
     }
+    // Frames are read a few at a time: the file must hold what it declares, and memory a frame
+    // (and a value per particle, which readers keep, even of a file without frames).
+    s.value.check_declared_size(1, sizeof(double));
+    s.time.check_declared_size(1, sizeof(double));
+    checked_count({file.file_name(), s.value.path() + " " + s.value.shape_text(), "particles"},
+                  vs[1], 0, unknown_size, 3 * sizeof(double));
     check_h5md_unit(s.value, unit);
     check_h5md_unit(s.time, "ms");
     s.frames = vs[0];

@@ -13,6 +13,7 @@
 #include "peptkit/core/format_table.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/quoted_text.hpp"
+#include "peptkit/core/resource_limits.hpp"
 #include "peptkit/core/text_lines.hpp"
 
 namespace peptkit {
@@ -112,6 +113,24 @@ void LiggghtsDumpReader::fail_at_end(const std::string& expected) const {
         "the file ends here, inside a frame: expected " + expected + " (a truncated dump?)");
 }
 
+double LiggghtsDumpReader::read_time() {
+    const std::string_view line = next_line("the time after 'ITEM: TIME'");
+    double v = 0.0;
+    const FieldParse p = parse_number_fields(line, std::span<double>(&v, 1));
+    if (p.status != FieldStatus::ok || p.count != 1) {
+        fail("expected the time (s), found " + shown(line));
+    }
+    return v;
+}
+
+void LiggghtsDumpReader::read_units() {
+    const std::string_view line = next_line("the units after 'ITEM: UNITS'");
+    if (trim(line) != "si") {
+        fail("units " + shown(trim(line)) +
+             ": only SI dumps (`units si`) are read, their lengths in m");
+    }
+}
+
 std::string_view LiggghtsDumpReader::next_line(const char* expected) {
     std::string_view line;
     if (!lines_->next(line)) fail_at_end(expected);
@@ -180,6 +199,17 @@ bool LiggghtsDumpReader::next(DumpFrame& frame) {
         }
         if (!is_blank(line)) break;
     }
+    // LAMMPS writes ITEM: UNITS (`dump_modify units yes`, in the first frame) and ITEM: TIME
+    // (`dump_modify time yes`) before the frame's TIMESTEP.
+    std::optional<double> time_s;
+    while (item_name(line) == "UNITS" || item_name(line) == "TIME") {
+        if (item_name(line) == "UNITS") {
+            read_units();
+        } else {
+            time_s = read_time();
+        }
+        line = next_line("'ITEM: TIMESTEP'");
+    }
     if (item_name(line) != "TIMESTEP") {
         fail("expected 'ITEM: TIMESTEP' (the start of a LIGGGHTS dump frame), found " +
              shown(line));
@@ -193,27 +223,17 @@ bool LiggghtsDumpReader::next(DumpFrame& frame) {
     }
     frame.step = step;
 
-    std::optional<double> time_s;
     std::optional<std::int64_t> atoms;
+    std::uint64_t atoms_line = 0;
     bool box = false, triclinic = false;
     for (;;) {
         line = next_line("'ITEM: ATOMS ...' and the particles' rows");
         const std::string_view item = item_name(line);
         if (item.empty()) fail("expected an 'ITEM: ...' line, found " + shown(line));
         if (item == "TIME") {
-            line = next_line("the time after 'ITEM: TIME'");
-            double v = 0.0;
-            const FieldParse p = parse_number_fields(line, std::span<double>(&v, 1));
-            if (p.status != FieldStatus::ok || p.count != 1) {
-                fail("expected the time (s), found " + shown(line));
-            }
-            time_s = v;
+            time_s = read_time();
         } else if (item == "UNITS") {
-            line = next_line("the units after 'ITEM: UNITS'");
-            if (trim(line) != "si") {
-                fail("units " + shown(trim(line)) +
-                     ": only SI dumps (`units si`) are read, their lengths in m");
-            }
+            read_units();
         } else if (item == "NUMBER OF ATOMS") {
             line = next_line("the number of atoms");
             std::int64_t n = 0;
@@ -221,6 +241,7 @@ bool LiggghtsDumpReader::next(DumpFrame& frame) {
                 fail("expected the number of atoms (an integer >= 0), found " + shown(line));
             }
             atoms = n;
+            atoms_line = lines_->line_number();
         } else if (item.starts_with("BOX BOUNDS")) {
             triclinic = item.find("xy") != std::string_view::npos;
             for (int a = 0; a < 3; ++a) {
@@ -262,7 +283,17 @@ bool LiggghtsDumpReader::next(DumpFrame& frame) {
             "times");
     }
 
-    const auto n = static_cast<std::size_t>(*atoms);
+    // A row holds a number and a separator per column at least; a frame keeps nine values of
+    // at most 8 bytes per atom. A count whose frame would take more than 16 MB must fit in the
+    // bytes left in the file, and any in memory, before anything is reserved for it (a smaller
+    // frame cut short is told by its rows, "the file ends here, inside a frame").
+    const std::uint64_t total = lines_->bytes_total(), done = lines_->bytes_done();
+    const auto claimed = static_cast<std::uint64_t>(*atoms);
+    const bool large = static_cast<double>(claimed) * 9 * sizeof(double) > 16e6;
+    const auto n = static_cast<std::size_t>(checked_count(
+        {lines_->name(), "line " + std::to_string(atoms_line), "rows of atoms"}, claimed,
+        2 * static_cast<std::uint64_t>(c.count),
+        total == 0 || !large ? unknown_size : total - std::min(total, done), 9 * sizeof(double)));
     frame.has_diameter = c.diameter >= 0 || c.radius >= 0;
     frame.has_velocity = c.velocity[0] >= 0;
     frame.id.reserve(n);
@@ -351,7 +382,8 @@ bool is_liggghts_dump(const std::string& path) {
     std::string_view head(buffer, got);
     if (head.starts_with("\xEF\xBB\xBF")) head.remove_prefix(3);
     head = head.substr(0, head.find('\n'));
-    return item_name(head) == "TIMESTEP";
+    const std::string_view item = item_name(head);
+    return item == "TIMESTEP" || item == "UNITS" || item == "TIME";
 }
 
 }  // namespace peptkit

@@ -9,6 +9,7 @@
 #include "h5md_species.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
+#include "peptkit/core/resource_limits.hpp"
 #include "peptkit/core/time_order.hpp"
 #include "peptkit/fields/tracer_input_formats.hpp"
 
@@ -60,6 +61,11 @@ void read_h5md_tracers(const std::string& path, std::optional<std::size_t> speci
         for (std::size_t k = 0; k < particles; ++k)
             species_of[k] = species_index(names, s.names[s.index[k]]);
     }
+    // Every sample of the chosen tracers is kept (t, x, y, z and the velocity): that much memory.
+    checked_count(
+        {path, pos.value.path() + " " + pos.value.shape_text(), "tracer samples"},
+        static_cast<std::uint64_t>(static_cast<double>(rows) * static_cast<double>(chosen.size())),
+        0, unknown_size, 7 * sizeof(double));
     std::vector<TracerPath> whole(chosen.size());
     for (std::size_t j = 0; j < chosen.size(); ++j) {
         whole[j].species = species_of[chosen[j]];

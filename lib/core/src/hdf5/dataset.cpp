@@ -1,9 +1,11 @@
 #include "peptkit/core/hdf5/dataset.hpp"
 
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/resource_limits.hpp"
 
 namespace peptkit::h5 {
 
@@ -162,6 +164,36 @@ std::string Dataset::missing_filter() const {
         }
     }
     return {};
+}
+
+void Dataset::check_declared_size(hsize_t memory_rows, std::size_t memory_bytes) const {
+    // Counts in double: a crafted shape's product may not fit in 64 bits.
+    double values = 1.0;
+    for (hsize_t d : shape_) values *= static_cast<double>(d);
+    const double max_count = static_cast<double>(std::numeric_limits<std::uint64_t>::max());
+    const std::uint64_t count = values >= max_count ? std::numeric_limits<std::uint64_t>::max()
+                                                    : static_cast<std::uint64_t>(values);
+    Handle type(H5Dget_type(id()), H5Tclose);
+    const std::size_t stored = type.valid() ? H5Tget_size(type) : 1;
+    std::uint64_t file_bytes = unknown_size;
+    hsize_t size = 0;
+    if (const hid_t f = H5Iget_file_id(id()); f >= 0) {
+        if (H5Fget_filesize(f, &size) >= 0) file_bytes = size;
+        H5Fclose(f);
+    }
+    Handle dcpl(H5Dget_create_plist(id()), H5Pclose);
+    if (file_bytes != unknown_size && dcpl.valid() && H5Pget_nfilters(dcpl) > 0) {
+        file_bytes = file_bytes > unknown_size / 1032 ? unknown_size : file_bytes * 1032;
+    }
+    H5Eclear2(H5E_DEFAULT);
+    const CountSource source{file_name(), path() + " " + shape_text(), "values"};
+    checked_count(source, count, stored, file_bytes, 0);
+    const double row = values / std::max(1.0, static_cast<double>(rows()));
+    const double in_memory = row * static_cast<double>(memory_rows);
+    checked_count({file_name(), path() + " " + shape_text(), "values"},
+                  in_memory >= max_count ? std::numeric_limits<std::uint64_t>::max()
+                                         : static_cast<std::uint64_t>(in_memory),
+                  0, unknown_size, memory_bytes);
 }
 
 std::string Dataset::shape_text() const {

@@ -31,6 +31,7 @@ struct RunOptions {
     std::string checkpoint;                // "" : none; else written periodically and on a stop
     double checkpoint_interval_s = 600.0;  // wall-clock seconds between periodic checkpoints
     std::string resume;                    // "" : a fresh run; else continue this checkpoint
+    bool force_size = false;               // run above the limits of run_size.hpp
     const std::atomic<bool>* stop = nullptr;
     bool progress = false;  // a progress line on stderr (if it is a terminal)
     std::string author = "peptkit";

@@ -23,7 +23,8 @@ namespace peptkit::sim {
 
 class Simulation {
   public:
-    explicit Simulation(const Scenario& scenario);
+    // Throws ParameterError for a run above the limits of run_size.hpp, unless `force_size`.
+    explicit Simulation(const Scenario& scenario, bool force_size = false);
     ~Simulation();
 
     const Scenario& scenario() const;

@@ -23,7 +23,10 @@
 //   xlo); orthogonal boxes only, a triclinic one is refused);
 // - the velocity vx vy vz, optional (all three or none).
 // An optional "ITEM: TIME" section (newer LAMMPS, `dump_modify time yes`) gives the time in s;
-// an optional "ITEM: UNITS" must say "si".
+// an optional "ITEM: UNITS" (`dump_modify units yes`) must say "si". LAMMPS writes both before
+// the frame's ITEM: TIMESTEP (UNITS in the first frame only); either place is read.
+// NUMBER OF ATOMS is checked against the bytes left in the file (a row takes two bytes a
+// column at least) and the memory budget before a frame is reserved (resource_limits.hpp).
 //
 // Units: the dump is taken to be in SI (`units si`, as LIGGGHTS runs almost always are): m,
 // m/s, s. Positions and diameters are multiplied by 1000 (mm), velocities by 1 (m/s = mm/ms).
@@ -103,6 +106,9 @@ class LiggghtsDumpReader {
     [[noreturn]] void fail(const std::string& what) const;
     [[noreturn]] void fail_at_end(const std::string& expected) const;
     std::string_view next_line(const char* expected);
+    // The value after ITEM: TIME (s), and the check of ITEM: UNITS (si only).
+    double read_time();
+    void read_units();
     void read_atoms_header(std::string_view line);
 
     std::unique_ptr<TextLines> lines_;

@@ -64,6 +64,12 @@ class Dataset : public Object {
     std::string missing_filter() const;
     // The shape as text: "(2 x 6)".
     std::string shape_text() const;
+    // The declared shape against the file before anything is allocated for it
+    // (resource_limits.hpp): its values, of the stored type's size each, must fit in the
+    // file's bytes (a compressed dataset's in 1032 times them, deflate's largest ratio), and
+    // `memory_rows` rows of `memory_bytes` a value in the memory budget. Throws InputError
+    // naming the file, the dataset and the sizes.
+    void check_declared_size(hsize_t memory_rows, std::size_t memory_bytes) const;
 
     // Appends whole rows (values.size() a multiple of row_size()) to a table.
     template <Element T>
@@ -81,6 +87,7 @@ class Dataset : public Object {
     }
     template <Element T>
     std::vector<T> read_all() const {
+        check_declared_size(rows(), sizeof(T));
         std::vector<T> out(rows() * row_size());
         if (!out.empty()) read_rows(0, rows(), out.data());
         return out;
