@@ -1,5 +1,6 @@
 #include "peptkit/sim/checkpoint.hpp"
 
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -8,6 +9,7 @@
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/hdf5/file.hpp"
 #include "peptkit/core/hdf5_output.hpp"
+#include "peptkit/core/number_format.hpp"
 #include "simulation_impl.hpp"
 
 namespace peptkit::sim {
@@ -42,16 +44,16 @@ std::vector<T> get(const h5::File& f, const std::string& path) {
 Eigen::Matrix3Xd get3(const h5::File& f, const std::string& path, std::size_t n) {
     const std::vector<double> v = get<double>(f, path);
     if (v.size() != 3 * n) {
-        throw InputError::in_file(f.path(), path + ": " + std::to_string(v.size()) +
-                                                " values, expected " + std::to_string(3 * n));
+        throw InputError::in_file(f.file_name(), path + ": " + std::to_string(v.size()) +
+                                                     " values, expected " + std::to_string(3 * n));
     }
     return Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, static_cast<Eigen::Index>(n));
 }
 Eigen::VectorXd get1(const h5::File& f, const std::string& path, std::size_t n) {
     const std::vector<double> v = get<double>(f, path);
     if (v.size() != n) {
-        throw InputError::in_file(f.path(), path + ": " + std::to_string(v.size()) +
-                                                " values, expected " + std::to_string(n));
+        throw InputError::in_file(f.file_name(), path + ": " + std::to_string(v.size()) +
+                                                     " values, expected " + std::to_string(n));
     }
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(n));
 }
@@ -66,15 +68,58 @@ void get_field(const h5::File& f, const std::string& path, std::size_t n,
                std::vector<std::int32_t>& out) {
     out = get<std::int32_t>(f, path);
     if (out.size() != n) {
-        throw InputError::in_file(f.path(), path + ": " + std::to_string(out.size()) +
-                                                " values, expected one per particle (" +
-                                                std::to_string(n) + ")");
+        throw InputError::in_file(f.file_name(), path + ": " + std::to_string(out.size()) +
+                                                     " values, expected one per particle (" +
+                                                     std::to_string(n) + ")");
     }
 }
 
-std::vector<std::uint32_t> get_u32(const h5::File& f, const std::string& path) {
+// Indices stored as int64, each in [0, limit] (`what` says what they index), converted.
+std::vector<std::uint32_t> get_u32(const h5::File& f, const std::string& path, std::int64_t limit,
+                                   const std::string& what) {
     const std::vector<std::int64_t> v = get<std::int64_t>(f, path);
+    for (std::size_t e = 0; e < v.size(); ++e) {
+        if (v[e] < 0 || v[e] > limit) {
+            throw InputError::in_file(f.file_name(), path + ": entry " + std::to_string(e) +
+                                                         " is " + std::to_string(v[e]) +
+                                                         " (expected 0 to " +
+                                                         std::to_string(limit) + ", " + what + ")");
+        }
+    }
     return {v.begin(), v.end()};
+}
+
+// The step and the first step against the run the scenario describes: the engine starts at
+// -settle_steps and ends at total_steps (simulation.hpp).
+void check_steps(const std::string& path, const Simulation& sim, std::int64_t step,
+                 std::int64_t first_step) {
+    const double dt = sim.dt();
+    if (first_step != -sim.settle_steps()) {
+        throw InputError::in_file(
+            path, "/state/first_step: " + std::to_string(first_step) + ", expected " +
+                      std::to_string(-sim.settle_steps()) +
+                      " (run.settle = " + format_g(sim.scenario().run.settle) +
+                      " s in steps of dt = " + format_g(dt) + " s, before time 0)");
+    }
+    if (step < 0 || step > sim.total_steps()) {
+        const double t = static_cast<double>(first_step + step) * dt;
+        const double end = static_cast<double>(sim.total_steps() - sim.settle_steps()) * dt;
+        throw InputError::in_file(
+            path, "/state/step: " + std::to_string(step) + " (t = " + format_g(t) +
+                      " s), expected 0 to " + std::to_string(sim.total_steps()) +
+                      ", the steps of settling and of run.duration = " + format_g(end) +
+                      " s (a --duration shorter than what the checkpoint has done, or a corrupt "
+                      "step)");
+    }
+}
+
+// "[3, 17, 40]", the first 10 at most.
+std::string index_list(const std::vector<std::int64_t>& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size() && i < 10; ++i) {
+        out += (i > 0 ? ", " : "") + std::to_string(v[i]);
+    }
+    return out + (v.size() > 10 ? ", ... (" + std::to_string(v.size()) + ")]" : "]");
 }
 
 std::string series_group(const std::string& series_path) {
@@ -199,6 +244,7 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             if (step.size() != 1 || start.size() != 1 || growth.size() != 3) {
                 throw InputError::in_file(path, "/state: step, first_step or growth malformed");
             }
+            check_steps(path, sim, step[0], start[0]);
             s.step = step[0];
             s.first_step = start[0];
             s.time = static_cast<double>(s.first_step + s.step) * sim.dt();
@@ -243,8 +289,12 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
                     slot.state.load(w + 3);
                 }
             }
-            std::vector<std::uint32_t> offset = get_u32(f, "/state/list/offset");
-            std::vector<std::uint32_t> partner = get_u32(f, "/state/list/partner");
+            const auto last = static_cast<std::int64_t>(n) - 1;
+            std::vector<std::uint32_t> offset =
+                get_u32(f, "/state/list/offset", std::numeric_limits<std::uint32_t>::max(),
+                        "an entry of /state/list/partner");
+            std::vector<std::uint32_t> partner =
+                get_u32(f, "/state/list/partner", last, "a particle");
             const std::vector<double> states = get<double>(f, "/state/list/history");
             const std::vector<double> pb = get<double>(f, "/state/list/period_builds");
             if (offset.size() != n + 1 || states.size() != k * partner.size() || pb.size() != 2) {
@@ -258,8 +308,26 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             for (const std::int64_t t : tracers) {
                 if (t < 0 || t >= static_cast<std::int64_t>(n)) {
                     throw InputError::in_file(path, "/state/tracers: particle " +
-                                                        std::to_string(t) + " of " +
-                                                        std::to_string(n));
+                                                        std::to_string(t) + " (expected 0 to " +
+                                                        std::to_string(n - 1) + ", one of the " +
+                                                        std::to_string(n) + " particles)");
+                }
+            }
+            // The filling chose the tracers from the seed, and the output names them already.
+            if (tracers != sim.tracers()) {
+                throw InputError::in_file(
+                    path, "/state/tracers: particles " + index_list(tracers) +
+                              ", but the scenario's filling chose " + index_list(sim.tracers()) +
+                              " (a checkpoint of another scenario or seed, or a corrupt one)");
+            }
+            const int species = static_cast<int>(sim.scenario().particles.species.size());
+            for (std::size_t i = 0; i < n; ++i) {
+                if (p.species[i] < 0 || p.species[i] >= species) {
+                    throw InputError::in_file(
+                        path, "/state/species: particle " + std::to_string(i) + " is of species " +
+                                  std::to_string(p.species[i]) + " (expected 0 to " +
+                                  std::to_string(species - 1) + ": the scenario has " +
+                                  std::to_string(species) + " [[particles.species]])");
                 }
             }
             try {
