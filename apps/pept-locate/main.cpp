@@ -364,6 +364,13 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(summary.lors_read),
                 pept_ml ? ml.resolved().sample_size : opt.sample_size);
         }
+        if (summary.samples > 0 && summary.locations_written == 0) {
+            report.warning("%s located, but the output has no locations%s",
+                           peptkit::counted(summary.samples, "sample").c_str(),
+                           pept_ml ? ": no sample's cutpoints formed a cluster (try a larger "
+                                     "--max-distance, or fewer --max-tracers)"
+                                   : "");
+        }
         if (summary.samples_degenerate > 0) {
             report.warning(
                 "%s without a unique point (all their LORs parallel, or coordinates "

@@ -5,11 +5,15 @@
 // are checked.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <map>
 
 #include "memory_streams.hpp"
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/interrupt.hpp"
+#include "peptkit/locate/cutpoints.hpp"
+#include "peptkit/locate/pept_ml.hpp"
 #include "peptkit/locate/pept_ml_pipeline.hpp"
 #include "synthetic_tracers.hpp"
 
@@ -205,6 +209,12 @@ TEST(PeptMl, OptionsAreChecked) {
     o.sample_size = 100;
     o.overlap = 100;
     EXPECT_THROW(o.resolved().validate(), peptkit::ParameterError);
+    // A sample is at most Birmingham's 1,000,000 LORs (2e6 was accepted).
+    o = {};
+    o.sample_size = 1'000'000;
+    EXPECT_NO_THROW(o.resolved().validate());
+    o.sample_size = 2'000'000;
+    EXPECT_THROW(o.resolved().validate(), peptkit::ParameterError);
     o = {};
     o.first.true_fraction = 0.0;
     EXPECT_THROW(o.resolved().validate(), peptkit::ParameterError);
@@ -216,4 +226,23 @@ TEST(PeptMl, OptionsAreChecked) {
     EXPECT_EQ(h.min_cluster_size, 75u);
     EXPECT_EQ(h.min_samples, 75u);
     EXPECT_EQ(peptkit::ClusterPassOptions{}.for_points(5, 2).min_cluster_size, 2u);
+}
+
+// The stop flag is heard inside a sample, in its cutpoints and its clustering (a sample of a
+// few thousand LORs took over 10 s deaf to Ctrl-C), and through the passes' parallel loops.
+TEST(PeptMl, ASampleStopsWhenAsked) {
+    const std::vector<TracerMotion> tr{still({300, 250, 356})};
+    const auto rec = peptkit::testing::record_tracers(tr, 2000, 0.02, 1.0, 0.2, 1);
+    peptkit::PeptMlOptions o = options_for(1).resolved();
+    std::atomic<bool> stop{true};
+    o.stop = &stop;
+    peptkit::PeptMlWorkspace ws;
+    LocationBlock out;
+    EXPECT_THROW(ws.locate(rec.lors.view().sub(0, o.sample_size), o, out), peptkit::Interrupted);
+    EXPECT_THROW(peptkit::pept_ml_first_pass(rec.lors.view(), o, out), peptkit::Interrupted);
+    peptkit::CutpointOptions c;
+    c.stop = &stop;
+    EXPECT_THROW(peptkit::find_cutpoints(rec.lors.view().sub(0, 500), c), peptkit::Interrupted);
+    stop = false;
+    EXPECT_GT(ws.locate(rec.lors.view().sub(0, o.sample_size), o, out), 0u);
 }

@@ -8,6 +8,7 @@
 #include "line_cell_grid.hpp"
 #include "line_pair_cutpoint.hpp"
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/number_format.hpp"
 
 namespace peptkit {
@@ -131,8 +132,16 @@ struct CutpointWorkspace::Scratch {
     std::vector<std::uint8_t> flags;  // close_lines' answers
     std::vector<Found> found;
 
+    const std::atomic<bool>* stop = nullptr;
+
     void search_pairs(double max_distance2, const CutoffBox& box);
     bool search_grid(double max_distance, const CutoffBox& box, bool forced);
+    // Every 64th call of a loop's row (or cell) `i`, the stop flag.
+    void poll(std::size_t i) const {
+        if ((i & 63) == 0 && stop != nullptr && stop->load(std::memory_order_relaxed)) {
+            throw Interrupted();
+        }
+    }
 };
 
 void CutpointWorkspace::Scratch::search_pairs(double max_distance2, const CutoffBox& box) {
@@ -140,6 +149,7 @@ void CutpointWorkspace::Scratch::search_pairs(double max_distance2, const Cutoff
     flags.resize(n);
     PairCutpoint cut;
     for (std::size_t i = 0; i + 1 < n; ++i) {
+        poll(i);
         if (close_lines(lines.line(i), lines, i + 1, n, max_distance2, flags.data()) == 0) {
             continue;
         }
@@ -204,6 +214,7 @@ bool CutpointWorkspace::Scratch::search_grid(double max_distance, const CutoffBo
     const double max_distance2 = max_distance * max_distance;
     PairCutpoint cut;
     for (std::size_t c = 0; c < grid.cells(); ++c) {
+        poll(c);
         const auto in = grid.lines_in(c);
         const std::size_t k = in.size();
         if (k < 2) continue;
@@ -255,6 +266,7 @@ CutpointWorkspace& CutpointWorkspace::operator=(CutpointWorkspace&&) noexcept = 
 void CutpointWorkspace::find(const LorView& sample, const CutpointOptions& options,
                              CutpointBlock& out) {
     options.validate();
+    scratch_->stop = options.stop;
     if (sample.size > std::numeric_limits<std::uint32_t>::max()) {
         throw ParameterError("cutpoints: a sample holds at most 4294967295 LORs (got " +
                              std::to_string(sample.size) + ")");

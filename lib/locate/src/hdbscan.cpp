@@ -52,6 +52,7 @@
 #include "hdbscan_condensed_tree.hpp"
 #include "hdbscan_linkage.hpp"
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/interrupt.hpp"
 #include "vector_kernel.hpp"
 
 namespace peptkit {
@@ -254,6 +255,13 @@ struct HdbscanWorkspace::Scratch {
 
     void core_distances(std::span<const double> x, std::span<const double> y,
                         std::span<const double> z, std::size_t k);
+    const std::atomic<bool>* stop = nullptr;
+    // Every 64th `i` of a loop whose every step is O(n), the stop flag.
+    void poll(std::size_t i) const {
+        if ((i & 63) == 0 && stop != nullptr && stop->load(std::memory_order_relaxed)) {
+            throw Interrupted();
+        }
+    }
     void spanning_tree(std::span<const double> x, std::span<const double> y,
                        std::span<const double> z);
     void label(bool allow_single_cluster, HdbscanResult& out);
@@ -289,6 +297,7 @@ void HdbscanWorkspace::Scratch::core_distances(std::span<const double> x, std::s
     row.resize(n);
     band.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
+        poll(i);
         // Bounds from the last points done before this one in Z order (nearby, mostly), with a
         // margin that keeps exact ties (lattices) inside.
         double lower2 = 0.0, upper2 = kInf;
@@ -345,6 +354,7 @@ void HdbscanWorkspace::Scratch::spanning_tree(std::span<const double> x, std::sp
     std::size_t p = 0;
     double ax = x[0], ay = y[0], az = z[0], ac2 = core2[0];
     while (m > 0) {
+        poll(m);
         double w = relax(px.data(), py.data(), pz.data(), pcore2.data(), best.data(), from.data(),
                          m, ax, ay, az, ac2, static_cast<double>(p));
         auto q = static_cast<std::uint32_t>(first_index_at(best.data(), index.data(), m, w));
@@ -437,6 +447,7 @@ void HdbscanWorkspace::cluster(std::span<const double> x, std::span<const double
     k = std::max<std::size_t>(1, std::min(k, n - 1));
 
     Scratch& s = *scratch_;
+    s.stop = options.stop;
     s.core_distances(x, y, z, k);
     s.spanning_tree(x, y, z);
     s.linkage.build(n, s.edges);

@@ -7,6 +7,7 @@
 
 #include "cluster_centroids.hpp"
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/number_format.hpp"
 
 namespace peptkit {
@@ -60,6 +61,12 @@ void PeptMlOptions::validate() const {
     if (sample_size < 2) {
         throw ParameterError("sample size: must be at least 2 LORs, got " +
                              std::to_string(sample_size));
+    }
+    if (sample_size > max_sample_size) {
+        throw ParameterError("sample size: at most " + std::to_string(max_sample_size) +
+                             " LORs, got " + std::to_string(sample_size) +
+                             " (a sample's cutpoints and their clustering grow faster than its "
+                             "square)");
     }
     if (overlap >= sample_size) {
         throw ParameterError("overlap: must be smaller than the sample size (" +
@@ -129,8 +136,9 @@ namespace {
 // try finds none and the pass says so.
 void cluster_pass(HdbscanWorkspace& ws, std::span<const double> x, std::span<const double> y,
                   std::span<const double> z, const ClusterPassOptions& pass,
-                  std::size_t max_tracers, HdbscanResult& out) {
+                  std::size_t max_tracers, const std::atomic<bool>* stop, HdbscanResult& out) {
     HdbscanOptions h = pass.for_points(x.size(), max_tracers);
+    h.stop = stop;
     ws.cluster(x, y, z, h, out);
     if (out.clusters == 0 && pass.single == SingleCluster::when_none) {
         h.allow_single_cluster = true;
@@ -143,10 +151,12 @@ void cluster_pass(HdbscanWorkspace& ws, std::span<const double> x, std::span<con
 std::size_t PeptMlWorkspace::locate(const LorView& sample, const PeptMlOptions& o,
                                     LocationBlock& out) {
     Scratch& s = *scratch_;
-    s.cutpoints.find(sample, o.cutpoints, s.points);
+    CutpointOptions cutpoints = o.cutpoints;
+    cutpoints.stop = o.stop;
+    s.cutpoints.find(sample, cutpoints, s.points);
     const std::size_t n = s.points.size();
     if (n < 2) return n;
-    cluster_pass(s.clustering, s.points.x, s.points.y, s.points.z, o.first, o.max_tracers,
+    cluster_pass(s.clustering, s.points.x, s.points.y, s.points.z, o.first, o.max_tracers, o.stop,
                  s.result);
     auto c = cluster_centroids(s.points.t, s.points.x, s.points.y, s.points.z, {}, s.result.labels,
                                s.result.probabilities, s.result.clusters);
@@ -163,15 +173,24 @@ void pept_ml_first_pass(const LorView& lors, const PeptMlOptions& o, LocationBlo
     const std::size_t count =
         lors.size < o.sample_size ? 0 : (lors.size - o.sample_size) / step + 1;
     std::vector<LocationBlock> found(count);
+    // Interrupted cannot leave a parallel region: the samples after it are skipped, and it is
+    // thrown again once the region ends.
+    std::atomic<bool> interrupted{false};
 #pragma omp parallel
     {
         PeptMlWorkspace ws;
 #pragma omp for schedule(dynamic, 4)
         for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(count); ++k) {
+            if (interrupted.load(std::memory_order_relaxed)) continue;
             const auto i = static_cast<std::size_t>(k);
-            ws.locate(lors.sub(i * step, o.sample_size), o, found[i]);
+            try {
+                ws.locate(lors.sub(i * step, o.sample_size), o, found[i]);
+            } catch (const Interrupted&) {
+                interrupted = true;
+            }
         }
     }
+    if (interrupted) throw Interrupted();
     for (const auto& f : found) out.append(f);
 }
 
@@ -179,6 +198,7 @@ LocationBlock pept_ml_second_pass(const LocationBlock& first, const PeptMlOption
     const std::size_t w = o.second.window, step = o.second.window - o.second.overlap;
     const std::size_t count = first.size() < w ? 0 : (first.size() - w) / step + 1;
     std::vector<std::vector<ClusterCentroid>> found(count);
+    std::atomic<bool> interrupted{false};
 #pragma omp parallel
     {
         HdbscanWorkspace ws;
@@ -189,14 +209,21 @@ LocationBlock pept_ml_second_pass(const LocationBlock& first, const PeptMlOption
             auto span = [&](const std::vector<double>& v) {
                 return std::span<const double>(v).subspan(b, w);
             };
-            cluster_pass(ws, span(first.x), span(first.y), span(first.z), o.second.cluster,
-                         o.max_tracers, r);
+            if (interrupted.load(std::memory_order_relaxed)) continue;
+            try {
+                cluster_pass(ws, span(first.x), span(first.y), span(first.z), o.second.cluster,
+                             o.max_tracers, o.stop, r);
+            } catch (const Interrupted&) {
+                interrupted = true;
+                continue;
+            }
             auto c = cluster_centroids(span(first.t), span(first.x), span(first.y), span(first.z),
                                        span(first.error), r.labels, r.probabilities, r.clusters);
             keep_largest(c, o.max_tracers);
             found[static_cast<std::size_t>(k)] = std::move(c);
         }
     }
+    if (interrupted) throw Interrupted();
     LocationBlock out;
     for (const auto& window : found) {
         for (std::size_t k = 0; k < window.size(); ++k) {

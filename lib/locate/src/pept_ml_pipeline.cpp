@@ -48,8 +48,9 @@ PeptMlSummary pept_ml_stream(LorReader& reader, const PeptMlOptions& options,
                              const std::function<void(const LocateProgress&)>& progress,
                              const std::atomic<bool>* stop, std::size_t chunk_lors,
                              bool read_ahead) {
-    const PeptMlOptions o = options.resolved();
+    PeptMlOptions o = options.resolved();
     o.validate();
+    o.stop = stop;
     PeptMlSummary sum;
     LocationBlock first;
     {

@@ -24,6 +24,8 @@
 // plain double loop), and both screen the pairs with one vectorised loop.
 #pragma once
 
+#include <atomic>
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -58,6 +60,9 @@ struct CutpointOptions {
     double max_distance = 0.2;         // mm; pairs of LORs closer than this give a cutpoint
     std::optional<CutoffBox> cutoffs;  // none: each sample's own box
     CutpointSearch search = CutpointSearch::automatic;
+    // Polled every few dozen rows of pairs (a sample of 10^5 LORs takes seconds): when set,
+    // find() throws Interrupted. Not owned; none: not polled.
+    const std::atomic<bool>* stop = nullptr;
 
     // Throws ParameterError: max_distance finite and > 0; a box with min < max on each axis.
     void validate() const;

@@ -34,6 +34,8 @@
 // fly); fine for the few thousand cutpoints of a PEPT-ML sample.
 #pragma once
 
+#include <atomic>
+
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -46,6 +48,9 @@ struct HdbscanOptions {
     std::size_t min_cluster_size = 5;
     std::size_t min_samples = 0;  // 0: min_cluster_size; capped at n - 1 for n points
     bool allow_single_cluster = false;
+    // Polled every few dozen points of the core distances and the spanning tree (each O(n)):
+    // when set, cluster() throws Interrupted. Not owned; none: not polled.
+    const std::atomic<bool>* stop = nullptr;
 
     // Throws ParameterError: min_cluster_size >= 2.
     void validate() const;

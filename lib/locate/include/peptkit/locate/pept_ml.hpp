@@ -25,6 +25,8 @@
 // per sample or window.
 #pragma once
 
+#include <atomic>
+
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -71,6 +73,10 @@ struct PeptMlOptions {
     Separation separation = Separation::velocity;
     TrackLinkingOptions linking;
     SegregateOptions segregate = auto_window();  // window 0: 20 x max_tracers
+    // Polled within each sample's cutpoints and clustering (cutpoints.hpp, hdbscan.hpp), so
+    // that a sample of seconds stops within a fraction of one: the passes then throw
+    // Interrupted. Not owned; none: not polled.
+    const std::atomic<bool>* stop = nullptr;
 
     static SegregateOptions auto_window() {
         SegregateOptions s;
@@ -80,8 +86,10 @@ struct PeptMlOptions {
 
     // The options with every 0 default filled in from max_tracers.
     PeptMlOptions resolved() const;
-    // Throws ParameterError (after resolved()).
+    // Throws ParameterError (after resolved()): among others a sample of at most
+    // max_sample_size LORs, Birmingham's bound (a sample's cutpoints grow as its square).
     void validate() const;
+    static constexpr std::size_t max_sample_size = 1'000'000;
     std::size_t step() const { return sample_size - overlap; }
 };
 
