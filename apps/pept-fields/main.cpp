@@ -251,7 +251,14 @@ int main(int argc, char** argv) {
             throw peptkit::ParameterError("--lacey-particles " + g17(o.lacey_particles) +
                                           ": the particles per cell must be > 1");
         make_png_folder(outputs, o.png_dir);
-        if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds, "--bounds");
+        if (!bounds.empty()) {
+            // A flag's own value: a usage error (exit 2), as --cell's.
+            try {
+                o.bounds = fields::parse_bounds(bounds, "--bounds");
+            } catch (const peptkit::ParameterError& e) {
+                throw peptkit::app::UsageError(e.what());
+            }
+        }
         o.tracer.filter.max_error = max_error;
         o.tracer.filter.max_gap = max_gap;
         o.tracer.filter.validate();

@@ -51,9 +51,17 @@ class CsvLorReader final : public LorReader {
                     short_.hold(*lines_, p.count, 7, "t,x1,y1,z1,x2,y2,z2");
                     continue;
                 }
+                // pandas' to_csv() writes its index first, a column without a name.
+                const char* index =
+                    unnamed_first_
+                        ? ": the header's first column has no name, as pandas' to_csv() writes "
+                          "its index (write the file with to_csv(index=False), or drop that "
+                          "column)"
+                        : "";
                 throw InputError::at_line(
                     lines_->name(), lines_->line_number(),
-                    "expected 7 columns (t,x1,y1,z1,x2,y2,z2), found " + std::to_string(p.count));
+                    "expected 7 columns (t,x1,y1,z1,x2,y2,z2), found " + std::to_string(p.count) +
+                        (header_.empty() ? "" : " under the header '" + header_ + "'") + index);
             }
             if (permuted_) {
                 for (std::size_t k = 0; k < 7; ++k) v[k] = fields[column_[k]];
@@ -96,6 +104,9 @@ class CsvLorReader final : public LorReader {
         }
         permuted_ = false;
         for (std::size_t k = 0; k < 7; ++k) permuted_ |= column_[k] != k;
+        header_ = quoted_text(trim(line), 80);
+        const std::string_view head = trim(line);
+        unnamed_first_ = !head.empty() && head.front() == ',';
     }
 
     // Whether the file, from its header line on, is a parallel-screens export, as the format
@@ -123,6 +134,8 @@ class CsvLorReader final : public LorReader {
     bool seen_first_ = false;
     std::array<std::size_t, 7> column_{};  // field of t, x1, y1, z1, x2, y2, z2
     bool permuted_ = false;
+    std::string header_;          // the header line, quoted for messages ("" : none)
+    bool unnamed_first_ = false;  // its first column has no name (a pandas index)
 };
 
 }  // namespace

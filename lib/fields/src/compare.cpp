@@ -173,8 +173,13 @@ Comparison compare_fields(const FieldsFile& a, const FieldsFile& b, const std::s
     const FieldSet b_on_a = c.resampled ? resample(b.fields, a.fields.grid) : b.fields;
     c.difference.fields = comparer.compare("fields", a.fields, b_on_a);
     if (c.fields.front().cells == 0) {
+        // Equal grids always overlap: then every cell is empty (NaN) in one file or the other.
         throw InputError::in_file(
-            b_name, "its grid does not overlap the grid of " + a_name + ": nothing to compare");
+            b_name, c.resampled
+                        ? "its grid does not overlap the grid of " + a_name + ": nothing to compare"
+                        : "no cell has a value in both it and " + a_name +
+                              " (their grids are equal, but every cell of one is empty, NaN: "
+                              "a run that binned nothing?): nothing to compare");
     }
     comparer.compare_all("projections", a.projections, b.projections, c.difference.projections);
     comparer.compare_all("profiles", a.profiles, b.profiles, c.difference.profiles);
