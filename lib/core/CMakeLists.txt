@@ -16,6 +16,7 @@ peptkit_library(core
         src/error.cpp
         src/format_table.cpp
         src/h5md_input.cpp
+        src/input_head.cpp
         src/h5md_track_reader.cpp
         src/hdf5/dataset.cpp
         src/hdf5/file.cpp

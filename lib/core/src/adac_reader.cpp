@@ -47,6 +47,7 @@
 #include <vector>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/input_head.hpp"
 
 namespace peptkit {
 
@@ -184,7 +185,10 @@ class FileBytes final : public ByteSource {
         if (std::filesystem::is_directory(path, ec)) {
             throw InputError::in_file(path, "is a directory, not a file");
         }
-        file_ = std::fopen(path.c_str(), "rb");
+        // A pipe whose first bytes were read for its format comes back as that stream (it is
+        // refused below: a pipe cannot be read twice); a second open() of a FIFO could wait
+        // for ever.
+        file_ = open_input(path);
         if (file_ == nullptr) {
             throw InputError::in_file(path, std::string("cannot open: ") + std::strerror(errno));
         }

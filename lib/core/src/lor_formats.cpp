@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 
 #include "peptkit/core/adac_reader.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/format_table.hpp"
+#include "peptkit/core/input_head.hpp"
 #include "peptkit/core/text_lines.hpp"
 
 namespace peptkit {
@@ -22,16 +22,6 @@ bool is_hdf5(std::string_view head) {
 // Text: no NUL byte in the first bytes.
 bool is_text(std::string_view head) {
     return head.find('\0') == std::string_view::npos;
-}
-
-// Up to 64 KiB from the start of the file (empty if it cannot be read: the reader says why).
-std::string file_head(const std::string& path) {
-    std::string head(std::size_t{64} << 10, '\0');
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (f == nullptr) return {};
-    head.resize(std::fread(head.data(), 1, head.size(), f));
-    std::fclose(f);
-    return head;
 }
 
 // ADAC's coordinates are bounded by its 10-bit channels: it takes no options.
@@ -79,7 +69,7 @@ const LorFormat& lor_format_named(std::string_view name) {
 
 const LorFormat& lor_format_for(const std::string& path, const LorReaderOptions& options) {
     if (options.format != "auto") return lor_format_named(options.format);
-    const std::string head = file_head(path);
+    const std::string head = input_head(path);
     for (const LorFormat& f : lor_formats()) {
         if (f.recognise != nullptr && f.recognise(head)) return f;
     }

@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/input_head.hpp"
 #include "peptkit/core/quoted_text.hpp"
 
 namespace peptkit {
@@ -20,7 +21,8 @@ TextLines::TextLines(const std::string& path, std::size_t block_bytes) : name_(p
         throw InputError::in_file(path, std::string("cannot open: ") + std::strerror(errno));
     }
     if (S_ISDIR(st.st_mode)) throw InputError::in_file(path, "is a directory, not a file");
-    file_ = std::fopen(path.c_str(), "rb");
+    // The stream the format was recognised through, for a pipe (input_head.hpp).
+    file_ = open_input(path);
     if (file_ == nullptr) {
         throw InputError::in_file(path, std::string("cannot open: ") + std::strerror(errno));
     }
