@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,8 +25,8 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/output_group.hpp"
+#include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/provenance.hpp"
-#include "peptkit/core/same_file.hpp"
 #include "peptkit/core/version.hpp"
 #include "peptkit/fields/compare.hpp"
 #include "peptkit/fields/field_figures.hpp"
@@ -209,9 +210,21 @@ int main(int argc, char** argv) {
         // complete and not stopped: the .h5, its .xdmf and the figures.
         peptkit::OutputGroup outputs;
         if (compare->parsed()) {
-            make_png_folder(outputs, diff_png);
+            // Every file the comparison writes (the .xdmf, each map and its provenance file)
+            // against both inputs, before any work.
+            peptkit::OutputPlan plan;
+            plan.input(a_file, "A");
+            plan.input(b_file, "B");
+            plan.output(diff_file, "-o");
             if (!diff_file.empty())
-                peptkit::refuse_outputs_over_inputs({a_file, b_file}, {diff_file});
+                plan.output(fields::xdmf_path_for(diff_file), "the .xdmf of -o");
+            plan.outputs_in(diff_png, fields::difference_figure_files(), "a map of --png");
+            plan.check();
+            make_png_folder(outputs, diff_png);
+            if (!diff_png.empty()) {
+                for (const std::string& f : fields::difference_figure_files())
+                    outputs.own((std::filesystem::path(diff_png) / f).string());
+            }
             const fields::Comparison c = fields::compare_files(a_file, b_file);
             std::fputs(fields::comparison_report(c).c_str(), stdout);
             const std::string prov =
@@ -250,7 +263,6 @@ int main(int argc, char** argv) {
         if (o.lacey_particles != 0.0 && !(o.lacey_particles > 1.0))
             throw peptkit::ParameterError("--lacey-particles " + g17(o.lacey_particles) +
                                           ": the particles per cell must be > 1");
-        make_png_folder(outputs, o.png_dir);
         if (!bounds.empty()) o.bounds = fields::parse_bounds(bounds, "--bounds");
         o.tracer.filter.max_error = max_error;
         o.tracer.filter.max_gap = max_gap;
@@ -267,7 +279,22 @@ int main(int argc, char** argv) {
         for (const auto& s : o.species)
             all_inputs.push_back(fields::parse_species_option(s, "--species").file);
         all_inputs.insert(all_inputs.end(), o.snapshots.begin(), o.snapshots.end());
-        peptkit::refuse_outputs_over_inputs(all_inputs, {o.output});
+        // Every file the run writes (the .xdmf, each figure and its provenance file) against
+        // every input, before any is read: an input inside --png DIR named like a figure's
+        // provenance file would otherwise be replaced.
+        peptkit::OutputPlan plan;
+        plan.inputs(all_inputs);
+        plan.output(o.output, "-o");
+        plan.output(fields::xdmf_path_for(o.output), "the .xdmf of -o");
+        plan.outputs_in(o.png_dir, fields::field_figure_files(), "a figure of --png");
+        plan.check();
+        make_png_folder(outputs, o.png_dir);
+        // A figure of an earlier run into the same folder that this run does not draw (a second
+        // species' phi_S) is removed when the outputs are committed: the folder shows one run.
+        if (!o.png_dir.empty()) {
+            for (const std::string& f : fields::field_figure_files())
+                outputs.own((std::filesystem::path(o.png_dir) / f).string());
+        }
 
         app::RunReport report("pept-fields", quiet);
         std::vector<std::pair<std::string, std::string>> settings{

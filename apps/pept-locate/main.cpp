@@ -20,10 +20,11 @@
 #include "peptkit/app/stop_signals.hpp"
 #include "peptkit/app/threads_option.hpp"
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/location_writer.hpp"
 #include "peptkit/core/lor_formats.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/provenance.hpp"
-#include "peptkit/core/same_file.hpp"
 #include "peptkit/core/version.hpp"
 #include "peptkit/locate/locate_pipeline.hpp"
 #include "peptkit/locate/pept_ml_pipeline.hpp"
@@ -281,7 +282,13 @@ int main(int argc, char** argv) {
         if (separation) ropt.separation = *separation;
         ropt.max_coordinate = max_coordinate;
         app::use_threads(threads);
-        peptkit::refuse_outputs_over_inputs(inputs, {output});
+        // Every file the run writes (the CSV's provenance file too) against every input,
+        // before any is read.
+        peptkit::OutputPlan plan;
+        plan.inputs(inputs);
+        for (const std::string& path : peptkit::location_output_paths(output))
+            plan.output(path, path == output ? "-o" : "the provenance file of -o");
+        plan.check();
 
         app::RunReport report("pept-locate", quiet);
         if (separation) {

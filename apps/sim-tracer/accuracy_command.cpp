@@ -54,6 +54,7 @@ CLI::App* add_accuracy_command(CLI::App& app, AccuracyCommand& c) {
 }
 
 void run_accuracy(const AccuracyCommand& c) {
+    check_table_and_figure(c.table, c.png);
     app::use_threads(c.threads);
     const forward::ScannerSpec spec = scanner_spec(c.scanner);
     forward::Physics ph = physics(c.physics);

@@ -11,8 +11,8 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/output_group.hpp"
+#include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/provenance.hpp"
-#include "peptkit/core/same_file.hpp"
 #include "peptkit/sim_analysis/analysis_figures.hpp"
 #include "peptkit/sim_analysis/analysis_file.hpp"
 #include "peptkit/sim_analysis/analysis_run.hpp"
@@ -75,9 +75,12 @@ void run_analyse(const AnalyseCommand& c) {
     o.section = c.section;
     o.peaks.prominence = c.prominence;
     o.peaks.first_ratio = c.first_ratio;
-    std::vector<std::string> outputs;
-    if (!c.output.empty()) outputs.push_back(c.output);
-    refuse_outputs_over_inputs({c.input}, outputs);
+    // The results file and every figure (with its provenance file) against the input.
+    OutputPlan plan;
+    plan.input(c.input);
+    plan.output(c.output, "-o");
+    plan.outputs_in(c.png, sim_analysis::analysis_figure_files(), "a figure of --png");
+    plan.check();
 
     const app::StopSignals stop;
     app::RunReport report("sim-tracer analyse", c.quiet);
@@ -107,6 +110,8 @@ void run_analyse(const AnalyseCommand& c) {
             sim_analysis::write_analysis_file(group.stage(c.output), a, provenance);
         if (!c.png.empty()) {
             group.make_folder(c.png);
+            for (const std::string& f : sim_analysis::analysis_figure_files())
+                group.own((std::filesystem::path(c.png) / f).string());
             const std::string dir = group.stage_folder(c.png);
             const sim_analysis::AnalysisCharts charts = sim_analysis::analysis_charts(a);
             for (const std::string& n : charts.notes) report.warning("%s", n.c_str());

@@ -40,6 +40,7 @@ CLI::App* add_count_rates_command(CLI::App& app, CountRatesCommand& c) {
 }
 
 void run_count_rates(const CountRatesCommand& c) {
+    check_table_and_figure(c.table, c.png);
     app::use_threads(c.threads);
     const forward::CountRateTable curve = forward::read_count_rate_curve(c.curve);
     forward::Physics ph = physics(c.physics);

@@ -10,7 +10,7 @@
 #include "peptkit/app/threads_option.hpp"
 #include "peptkit/core/combined_track_reader.hpp"
 #include "peptkit/core/liggghts_dump.hpp"
-#include "peptkit/core/same_file.hpp"
+#include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/track_reader.hpp"
 #include "peptkit/forward/simulator.hpp"
 
@@ -117,7 +117,16 @@ void run_lors(const LorsCommand& c) {
         std::fprintf(stderr, "%s", scanner.describe().c_str());
     }
 
-    refuse_outputs_over_inputs(c.tracks, forward::forward_output_paths(c.output));
+    // The LOR file, and beside a CSV its truth and provenance files, against every track file.
+    OutputPlan plan;
+    plan.inputs(c.tracks);
+    for (const std::string& path : forward::forward_output_paths(c.output)) {
+        plan.output(path, path == c.output ? "-o"
+                          : path == forward::truth_path_for(c.output)
+                              ? "the truth file of -o"
+                              : "the provenance file of -o");
+    }
+    plan.check();
     auto reader = open_tracks(c);
     const std::size_t tracers = reader->tracers();
     if (!so.tracer_activity_mbq.empty() && so.tracer_activity_mbq.size() != tracers) {

@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
+#include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/provenance.hpp"
-#include "peptkit/core/same_file.hpp"
 #include "peptkit/sim/drum_mesh.hpp"
 #include "peptkit/sim/scenario.hpp"
 #include "peptkit/sim/stl_file.hpp"
@@ -30,7 +30,13 @@ CLI::App* add_mesh_command(CLI::App& app, MeshCommand& c) {
 void run_mesh(const MeshCommand& c) {
     const sim::Scenario s = sim::read_scenario(c.scenario);
     // The STL and the provenance file beside it (OUT.provenance.txt).
-    refuse_outputs_over_inputs({c.scenario}, {c.output, provenance_path_for(c.output)});
+    OutputPlan plan;
+    plan.input(c.scenario, "the scenario");
+    for (const sim::SectionSpec& section : s.drum.sections)
+        plan.input(section.file, "the scenario's mesh");
+    plan.output(c.output, "-o");
+    plan.output(provenance_path_for(c.output), "the provenance file of -o");
+    plan.check();
     const sim::TriangleMesh mesh = sim::drum_mesh(s.drum, c.circle_segments);
     const std::string provenance =
         provenance_text("sim-tracer mesh", {c.scenario},

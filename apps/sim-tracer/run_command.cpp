@@ -1,7 +1,9 @@
 #include "run_command.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "peptkit/app/number_checks.hpp"
@@ -12,8 +14,10 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/provenance.hpp"
 #include "peptkit/core/same_file.hpp"
+#include "peptkit/forward/forward_writer.hpp"
 #include "peptkit/sim/checkpoint.hpp"
 #include "peptkit/sim/run.hpp"
 #include "peptkit/sim/scenario.hpp"
@@ -93,6 +97,22 @@ std::string fill_summary(const sim::RunSummary& sum) {
 
 }  // namespace
 
+namespace {
+
+// sim-tracer run writes H5MD, an HDF5 file: a name that says otherwise (sim.csv) would be read
+// as text by the next program.
+void refuse_non_h5md_name(const std::string& output) {
+    std::string ext = std::filesystem::path(output).extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext != ".h5" && ext != ".hdf5" && ext != ".h5md") {
+        throw app::UsageError("-o " + output +
+                              ": sim-tracer run writes an H5MD (HDF5) file; give it a name "
+                              "ending in .h5 (or .hdf5, .h5md)");
+    }
+}
+
+}  // namespace
+
 void run_run(RunCommand& c) {
     if (c.keys) {
         std::fputs(sim::scenario_key_tables_markdown().c_str(), stdout);
@@ -128,8 +148,7 @@ void run_run(RunCommand& c) {
         return;
     }
     if (c.output.empty()) throw app::UsageError("sim-tracer run needs -o SIM.h5");
-    std::vector<std::string> outputs{c.output};
-    if (!c.lors.empty()) outputs.push_back(c.lors);
+    refuse_non_h5md_name(c.output);
     std::vector<std::string> inputs;
     for (const std::string& in : {c.scenario, c.resume}) {
         if (!in.empty()) inputs.push_back(in);
@@ -137,11 +156,28 @@ void run_run(RunCommand& c) {
     settings.insert(
         settings.begin(),
         {"scenario", "as run in /parameters/scenario (the file's text in scenario_text)"});
-    refuse_outputs_over_inputs(inputs, outputs);
-    // The checkpoint may be the one resumed (read whole at the start, then replaced).
-    if (!c.checkpoint.empty() && !c.scenario.empty()) {
-        refuse_outputs_over_inputs({c.scenario}, {c.checkpoint});
+    // Every file the run writes, checked against every file it reads before the DEM starts
+    // (hours of work must not end in "the output is the input"): the H5MD file, the checkpoint,
+    // the LOR file with its truth and provenance files; the scenario, its mesh, the checkpoint
+    // resumed.
+    OutputPlan plan;
+    plan.input(c.scenario, "the scenario");
+    for (const sim::SectionSpec& section : scenario.drum.sections)
+        plan.input(section.file, "the scenario's mesh");
+    // The checkpoint may be the one resumed: it is read whole at the start, then replaced.
+    if (c.checkpoint.empty() || !same_file(c.resume, c.checkpoint))
+        plan.input(c.resume, "--resume");
+    plan.output(c.output, "-o");
+    plan.output(c.checkpoint, "--checkpoint");
+    if (!c.lors.empty()) {
+        for (const std::string& path : forward::forward_output_paths(c.lors)) {
+            plan.output(path, path == c.lors ? "--lors"
+                              : path == forward::truth_path_for(c.lors)
+                                  ? "the truth file of --lors"
+                                  : "the provenance file of --lors");
+        }
     }
+    plan.check();
 
     app::use_threads(c.threads);
     {

@@ -7,6 +7,7 @@
 #include "peptkit/app/threads_option.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/output_group.hpp"
+#include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/write_text_file.hpp"
 #include "peptkit/sim/validation.hpp"
 #include "peptkit/sim_figures/validation_charts.hpp"
@@ -31,6 +32,10 @@ void run_validate(const ValidateCommand& c) {
     app::use_threads(c.threads);
     if (!c.png.empty() && !std::filesystem::is_directory(c.png))
         throw OutputError(c.png + ": not a folder (--png takes the folder of the figures)");
+    // The table's file is checked before the cases run (a device there is refused, not replaced).
+    OutputPlan plan;
+    plan.output(c.table, "--table");
+    plan.check();
     // The cases take a second or two and poll no flag: a signal is noticed when they are done,
     // before anything is written.
     const app::StopSignals stop;

@@ -37,6 +37,7 @@ peptkit_library(core
         src/markdown_table.cpp
         src/memory_track_reader.cpp
         src/output_group.cpp
+        src/output_plan.cpp
         src/printf_text.cpp
         src/progress.cpp
         src/provenance.cpp
@@ -44,6 +45,7 @@ peptkit_library(core
         src/random.cpp
         src/same_file.cpp
         src/screens_lor_reader.cpp
+        src/staging_lock.cpp
         src/text_items.cpp
         src/text_lines.cpp
         src/text_output.cpp

@@ -1,10 +1,15 @@
 // Several outputs that appear together or not at all: nothing under a final name before the
 // commit, everything after it; a group given up (an error, a signal) leaves the outputs of an
 // earlier run as they were; a folder in the way is found before any file moves; messages name
-// the final paths; the staging folders of killed runs are removed by the next group.
+// the final paths; the staging folders of killed runs are removed by the next group, and only
+// those no live run holds a lock on; an earlier run's files that this one does not write again
+// are removed at the commit.
 #include "peptkit/core/output_group.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -154,20 +159,64 @@ TEST(OutputGroup, FoldersMadeForTheOutputsGoWhenTheyAreNotCommitted) {
     EXPECT_THROW(g.make_folder(dir.file("file")), peptkit::OutputError);
 }
 
-TEST(OutputGroup, TheStagingFoldersOfKilledRunsAreRemoved) {
+TEST(OutputGroup, OnlyUnlockedStagingFoldersAreRemoved) {
     TempDir dir;
-    const std::string dead = ".peptkit-stage-" + std::to_string(dead_pid()) + "-1";
-    const std::string alive = ".peptkit-stage-" + std::to_string(::getppid()) + "-1";
-    fs::create_directory(dir.file(dead));
-    dir.write(dead + "/f.h5", "left by a killed run");
-    fs::create_directory(dir.file(alive));
+    const std::string killed = ".peptkit-stage-0123456789abcdef";  // no lock: its run is gone
+    const std::string running = ".peptkit-stage-fedcba9876543210";
+    // An earlier version's name, of a PID this process cannot see (a run in a container): it
+    // was removed with what it held; nothing proves it stale.
+    const std::string pid_named = ".peptkit-stage-" + std::to_string(dead_pid()) + "-1";
+    for (const std::string& d : {killed, running, pid_named}) {
+        fs::create_directory(dir.file(d));
+        dir.write(d + "/f.h5", "staged");
+    }
+    {
+        // The lock a live run holds on its staging folder (from another process it is the same).
+        const int fd = ::open(dir.file(running).c_str(), O_RDONLY | O_DIRECTORY);
+        ASSERT_GE(fd, 0);
+        ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+        OutputGroup g;
+        g.stage(dir.file("f.h5"));
+        const auto left = dir.entries();
+        EXPECT_EQ(std::count(left.begin(), left.end(), killed), 0);
+        EXPECT_EQ(std::count(left.begin(), left.end(), running), 1);
+        EXPECT_EQ(std::count(left.begin(), left.end(), pid_named), 1);
+        EXPECT_TRUE(fs::exists(dir.file(running + "/f.h5")));
+        g.discard();
+        ::close(fd);
+    }
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{pid_named, running}));
+}
+
+TEST(OutputGroup, AnEarlierRunsOwnedFilesNotWrittenAgainAreRemoved) {
+    TempDir dir;
+    dir.write("phi_small_xy.png", "an earlier run's, of two species");
+    dir.write("occupancy_xy.png", "an earlier run's");
+    dir.write("notes.txt", "the user's");
+    fs::create_directory(dir.file("velocity_xy.png"));  // not a regular file: stays
     OutputGroup g;
-    g.stage(dir.file("f.h5"));
-    const auto left = dir.entries();
-    EXPECT_EQ(std::count(left.begin(), left.end(), dead), 0);
-    EXPECT_EQ(std::count(left.begin(), left.end(), alive), 1);
-    g.discard();
-    EXPECT_EQ(dir.entries(), (std::vector<std::string>{alive}));
+    for (const char* f : {"phi_small_xy.png", "occupancy_xy.png", "velocity_xy.png"})
+        g.own(dir.file(f));
+    peptkit::write_text_file(g.stage(dir.file("occupancy_xy.png")), "this run's\n");
+    EXPECT_EQ(read(dir.file("phi_small_xy.png")), "an earlier run's, of two species");
+    g.commit();
+    EXPECT_EQ(dir.entries(),
+              (std::vector<std::string>{"notes.txt", "occupancy_xy.png", "velocity_xy.png"}));
+    EXPECT_EQ(read(dir.file("occupancy_xy.png")), "this run's\n");
+}
+
+TEST(OutputGroup, AFifoInTheWayIsFoundBeforeAnyFileMoves) {
+    TempDir dir;
+    ASSERT_EQ(::mkfifo(dir.file("b.png").c_str(), 0600), 0);
+    OutputGroup g;
+    peptkit::write_text_file(g.stage(dir.file("a.png")), "a\n");
+    peptkit::write_text_file(g.stage(dir.file("c.png")), "c\n");
+    // b.png staged as a regular file, then the FIFO there is found at the commit.
+    const std::string staged_b = g.stage(dir.file("b.png"));
+    std::ofstream(staged_b) << "b\n";
+    EXPECT_THROW(g.commit(), peptkit::OutputError);
+    EXPECT_FALSE(fs::exists(dir.file("a.png")));
+    EXPECT_TRUE(fs::is_fifo(fs::symlink_status(dir.file("b.png"))));
 }
 
 }  // namespace

@@ -1,47 +1,23 @@
 #include "peptkit/core/atomic_file.hpp"
 
-#include <signal.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/output_plan.hpp"
 
 namespace peptkit {
 
-namespace {
-
-// Removes the temporary files FINAL.part-PID left by runs that were killed (SIGKILL, a power
-// cut): those whose process no longer exists. A file of a run still going is left alone.
-void remove_stale_parts(const std::string& final_path) {
-    namespace fs = std::filesystem;
-    const fs::path final(final_path);
-    const fs::path dir = final.has_parent_path() ? final.parent_path() : fs::path(".");
-    const std::string prefix = final.filename().string() + ".part-";
-    std::error_code ec;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-        const std::string name = it->path().filename().string();
-        if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-        const std::string digits = name.substr(prefix.size());
-        if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) {
-            continue;
-        }
-        const auto pid = static_cast<pid_t>(std::stol(digits));
-        if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) {
-            std::error_code ignored;
-            fs::remove(it->path(), ignored);
-        }
-    }
-}
-
-}  // namespace
-
-AtomicFile::AtomicFile(std::string final_path)
-    : final_(std::move(final_path)), temp_(final_ + ".part-" + std::to_string(::getpid())) {
-    remove_stale_parts(final_);
+AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
+    refuse_special_output(final_);
+    const std::filesystem::path final(final_);
+    // The files of runs that were killed (no lock on them), this output's only.
+    remove_unlocked(final.parent_path().string(), final.filename().string() + ".part-");
+    // 64 random bits: no other run picks the same name (O_EXCL would refuse it anyway).
+    temp_ = final_ + ".part-" + unique_token();
+    lock_ = StagingLock::create_file(temp_, final_);
 }
 
 AtomicFile::~AtomicFile() {
@@ -50,18 +26,27 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
     if (done_) return;
+    try {
+        // Made after the constructor looked (a FIFO put there meanwhile): still not replaced.
+        refuse_special_output(final_);
+    } catch (...) {
+        discard();
+        throw;
+    }
     if (std::rename(temp_.c_str(), final_.c_str()) != 0) {
         int err = errno;
         discard();
         throw OutputError(final_ +
                           ": cannot move the finished output into place: " + std::strerror(err));
     }
+    lock_.release();
     done_ = true;
 }
 
 void AtomicFile::discard() {
     if (done_) return;
     std::remove(temp_.c_str());
+    lock_.release();
     done_ = true;
 }
 

@@ -5,6 +5,7 @@
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/format_table.hpp"
+#include "peptkit/core/provenance.hpp"
 
 namespace peptkit {
 
@@ -46,6 +47,12 @@ std::unique_ptr<LocationWriter> open_location_writer(const std::string& path,
                              format_extensions(location_formats()));
     }
     return f->open_writer(path, provenance, columns);
+}
+
+std::vector<std::string> location_output_paths(const std::string& path) {
+    const LocationFormat* f = format_by_path(location_formats(), path);
+    if (f != nullptr && f->name == "csv") return {path, provenance_path_for(path)};
+    return {path};
 }
 
 LocationBlock read_all_locations(LocationReader& reader) {

@@ -1,16 +1,13 @@
 #include "peptkit/core/output_group.hpp"
 
-#include <signal.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/output_plan.hpp"
 
 namespace peptkit {
 
@@ -20,39 +17,13 @@ namespace {
 
 constexpr const char* kPrefix = ".peptkit-stage-";
 
-// The groups made by this process so far: each gets its own staging folders.
-std::atomic<unsigned> g_groups{0};
-
-// Removes the staging folders DIR/.peptkit-stage-PID-N left by runs that were killed: those
-// whose process no longer exists. Folders of live processes, this one's included, are left.
-void remove_stale_staging(const fs::path& dir) {
-    const std::string prefix = kPrefix;
-    std::error_code ec;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-        const std::string name = it->path().filename().string();
-        if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-        const std::string rest = name.substr(prefix.size());
-        const std::string digits = rest.substr(0, rest.find('-'));
-        if (digits.empty() || digits.size() > 9 ||
-            digits.find_first_not_of("0123456789") != std::string::npos) {
-            continue;
-        }
-        const auto pid = static_cast<pid_t>(std::stol(digits));
-        if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) {
-            std::error_code ignored;
-            fs::remove_all(it->path(), ignored);
-        }
-    }
-}
-
 std::string joined(const std::string& dir, const std::string& name) {
     return dir.empty() ? name : (fs::path(dir) / name).string();
 }
 
 }  // namespace
 
-OutputGroup::OutputGroup()
-    : name_(kPrefix + std::to_string(::getpid()) + "-" + std::to_string(++g_groups)) {}
+OutputGroup::OutputGroup() : name_(kPrefix + unique_token()) {}
 
 OutputGroup::~OutputGroup() {
     discard();
@@ -70,13 +41,10 @@ const OutputGroup::Folder& OutputGroup::folder_for(const std::string& final_dir,
     for (const Folder& f : folders_) {
         if (f.canonical == canonical.string()) return f;
     }
-    remove_stale_staging(canonical);
-    Folder f{canonical.string(), final_dir, joined(final_dir, name_)};
-    fs::remove_all(f.staging, ec);  // a folder of a dead process that had this PID
-    if (!fs::create_directory(f.staging, ec) || ec) {
-        throw OutputError(for_what + ": cannot make the staging folder " + f.staging + " (" +
-                          (ec ? ec.message() : std::string("it exists")) + ")");
-    }
+    // The staging folders of runs that were killed: no lock on them (staging_lock.hpp).
+    remove_unlocked(canonical.string(), kPrefix);
+    Folder f{canonical.string(), final_dir, joined(final_dir, name_), {}};
+    f.lock = StagingLock::create_folder(f.staging, for_what);
     folders_.push_back(std::move(f));
     return folders_.back();
 }
@@ -151,6 +119,7 @@ void OutputGroup::commit() {
         if (fs::is_directory(m.to, ec)) {
             throw OutputError(m.to + ": a folder of that name is in the way of the output");
         }
+        refuse_special_output(m.to);  // a device or FIFO put there since the run began
     }
     for (std::size_t i = 0; i < moves.size(); ++i) {
         if (std::rename(moves[i].from.c_str(), moves[i].to.c_str()) != 0) {
@@ -160,18 +129,36 @@ void OutputGroup::commit() {
                               std::strerror(err));
         }
     }
-    for (const Folder& f : folders_) {
+    // The files of an earlier run that this one did not write again (a figure of a species it does
+    // not have): the folder now holds this run's outputs only. Regular files only, never one
+    // that was just moved into place.
+    for (const std::string& owned : owned_) {
+        const bool written = std::any_of(moves.begin(), moves.end(), [&](const Move& m) {
+            return fs::path(m.to).lexically_normal() == fs::path(owned).lexically_normal();
+        });
+        std::error_code ec;
+        if (!written && fs::is_regular_file(fs::symlink_status(owned, ec))) fs::remove(owned, ec);
+    }
+    for (Folder& f : folders_) {
         std::error_code ignored;
         fs::remove_all(f.staging, ignored);
+        f.lock.release();
     }
     done_ = true;
+}
+
+void OutputGroup::own(const std::string& final_path) {
+    owned_.push_back(final_path);
 }
 
 void OutputGroup::discard() {
     if (done_) return;
     done_ = true;
     std::error_code ignored;
-    for (const Folder& f : folders_) fs::remove_all(f.staging, ignored);
+    for (Folder& f : folders_) {
+        fs::remove_all(f.staging, ignored);
+        f.lock.release();
+    }
     for (auto it = made_.rbegin(); it != made_.rend(); ++it) fs::remove(*it, ignored);
 }
 

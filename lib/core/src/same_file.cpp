@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/output_plan.hpp"
 
 namespace peptkit {
 
@@ -15,15 +16,10 @@ bool same_file(const std::string& a, const std::string& b) {
 
 void refuse_outputs_over_inputs(const std::vector<std::string>& inputs,
                                 const std::vector<std::string>& outputs) {
-    for (const auto& out : outputs) {
-        for (const auto& in : inputs) {
-            if (same_file(in, out)) {
-                throw ParameterError(out + " is the input " + in +
-                                     ": writing it would destroy the input (choose another "
-                                     "output name)");
-            }
-        }
-    }
+    OutputPlan plan;
+    plan.inputs(inputs);
+    plan.outputs(outputs);
+    plan.check();
 }
 
 void refuse_repeated_inputs(const std::vector<std::string>& inputs) {

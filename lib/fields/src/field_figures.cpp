@@ -6,8 +6,10 @@
 #include <utility>
 
 #include "peptkit/core/interrupt.hpp"
+#include "peptkit/core/provenance.hpp"
 #include "peptkit/fields/heat_map.hpp"
 #include "peptkit/fields/profile_plot.hpp"
+#include "peptkit/fields/projection.hpp"
 
 namespace peptkit::fields {
 
@@ -153,6 +155,42 @@ FiguresWritten write_difference_figures(const Comparison& c, const std::string& 
                   "difference", std::nullopt, std::nullopt, nullptr, ColourScale::diverging);
     }
     return w.done();
+}
+
+namespace {
+
+// Each figure's name and its provenance file's (core's provenance.hpp).
+std::vector<std::string> with_provenance(const std::vector<std::string>& figures) {
+    std::vector<std::string> files;
+    for (const std::string& f : figures) {
+        files.push_back(f);
+        files.push_back(provenance_path_for(f));
+    }
+    return files;
+}
+
+}  // namespace
+
+std::vector<std::string> field_figure_files() {
+    std::vector<std::string> figures;
+    for (Plane p : kPlanes) {
+        for (const char* field : {"occupancy_", "velocity_", "phi_small_"})
+            figures.push_back(field + plane_name(p) + ".png");
+    }
+    for (const char* axis : {"x", "y", "z"}) {
+        for (const char* field : {"profile_occupancy_", "profile_phi_small_"})
+            figures.push_back(std::string(field) + axis + ".png");
+    }
+    return with_provenance(figures);
+}
+
+std::vector<std::string> difference_figure_files() {
+    std::vector<std::string> figures;
+    for (Plane p : kPlanes) {
+        for (const char* field : {"diff_occupancy_", "diff_speed_", "diff_phi_small_"})
+            figures.push_back(field + plane_name(p) + ".png");
+    }
+    return with_provenance(figures);
 }
 
 }  // namespace peptkit::fields

@@ -171,4 +171,14 @@ AnalysisCharts analysis_charts(const Analysis& a) {
     return out;
 }
 
+std::vector<std::string> analysis_figure_files() {
+    std::vector<std::string> files;
+    for (const char* figure :
+         {"energy", "spectrum", "centre_of_mass", "number_ratio", "radial_index"}) {
+        files.push_back(std::string(figure) + ".png");
+        files.push_back(std::string(figure) + ".provenance.txt");
+    }
+    return files;
+}
+
 }  // namespace peptkit::sim_analysis

@@ -1,8 +1,50 @@
 #include "peptkit/core/hdf5/file.hpp"
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/quoted_text.hpp"
 
 namespace peptkit::h5 {
+
+namespace {
+
+// What in a file would make the library read another file: a link to an object in another file,
+// a dataset stored in external files or made of other files' data (a virtual dataset). The first
+// found, as a message; empty if none.
+struct ExternalSearch {
+    std::string found;
+};
+
+herr_t find_external(hid_t group, const char* name, const H5L_info_t* info, void* data) {
+    auto& search = *static_cast<ExternalSearch*>(data);
+    const std::string shown = quoted_text(name, 200);
+    if (info->type == H5L_TYPE_EXTERNAL) {
+        search.found = "'/" + shown + "' is an external link (to an object in another file)";
+        return 1;
+    }
+    if (info->type != H5L_TYPE_HARD) return 0;  // a soft link names an object of this file
+    Handle object(H5Oopen(group, name, H5P_DEFAULT), H5Oclose);
+    if (!object.valid() || H5Iget_type(object) != H5I_DATASET) {
+        H5Eclear2(H5E_DEFAULT);
+        return 0;
+    }
+    Handle dcpl(H5Dget_create_plist(object), H5Pclose);
+    if (!dcpl.valid()) {
+        H5Eclear2(H5E_DEFAULT);
+        return 0;
+    }
+    if (H5Pget_external_count(dcpl) > 0) {
+        search.found =
+            "the dataset '/" + shown + "' keeps its data in external files (HDF5 external storage)";
+        return 1;
+    }
+    if (H5Pget_layout(dcpl) == H5D_VIRTUAL) {
+        search.found = "the dataset '/" + shown + "' is a virtual dataset (made of other files)";
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace
 
 File File::create(const std::string& path, const std::string& display_name) {
     silence_errors();
@@ -11,6 +53,9 @@ File File::create(const std::string& path, const std::string& display_name) {
     // dataset open cannot leave the file to HDF5's exit handler).
     Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
     H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
+    // The file is a staged output (atomic_file.hpp) that its writer already holds an flock() on,
+    // to show it is live; HDF5's own flock() on another descriptor would conflict with it.
+    H5Pset_file_locking(fapl, false, true);
     hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     if (f < 0) throw OutputError(name + ": cannot create HDF5 file" + error_cause());
     return File(Handle(f, H5Fclose), name, "/", true);
@@ -24,7 +69,22 @@ File File::open(const std::string& path) {
     }
     hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0) throw InputError::in_file(path, "cannot open as HDF5" + error_cause());
-    return File(Handle(f, H5Fclose), path, "/", false);
+    File file(Handle(f, H5Fclose), path, "/", false);
+    // Another file reached through this one is an input nobody named: it could be an output of
+    // the run (a link led pept-locate to overwrite the recording it read), or any file of the
+    // machine, whose bytes a message would then show. Refused, never followed.
+    ExternalSearch search;
+    if (H5Lvisit(file.id(), H5_INDEX_NAME, H5_ITER_NATIVE, find_external, &search) < 0) {
+        H5Eclear2(H5E_DEFAULT);
+        throw InputError::in_file(path, "cannot list the objects in the file" + error_cause());
+    }
+    if (!search.found.empty()) {
+        throw InputError::in_file(path, search.found +
+                                            ": data in other files is not read (it could be a "
+                                            "file this run writes, or any file); copy the data "
+                                            "into this file (h5repack, h5copy)");
+    }
+    return file;
 }
 
 bool File::has(const std::string& path) const {

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "peptkit/core/location_block.hpp"
 
@@ -31,5 +32,8 @@ class LocationWriter {
 std::unique_ptr<LocationWriter> open_location_writer(const std::string& path,
                                                      const std::string& provenance = {},
                                                      const LocationColumns& columns = {});
+// Every file open_location_writer(path) writes: `path`, and beside a CSV output its provenance
+// file (OUT.provenance.txt), for the check of outputs against inputs (output_plan.hpp).
+std::vector<std::string> location_output_paths(const std::string& path);
 
 }  // namespace peptkit

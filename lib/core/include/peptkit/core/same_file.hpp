@@ -11,7 +11,8 @@ namespace peptkit {
 bool same_file(const std::string& a, const std::string& b);
 
 // Throws ParameterError if an output would be written over an input: "OUT is the input IN:
-// writing it would destroy the input".
+// writing it would destroy the input"; the whole rule of output_plan.hpp (special files, outputs
+// written twice) for these paths.
 void refuse_outputs_over_inputs(const std::vector<std::string>& inputs,
                                 const std::vector<std::string>& outputs);
 

@@ -42,4 +42,11 @@ FiguresWritten write_difference_figures(const Comparison& c, const std::string& 
                                         const std::string& provenance,
                                         const std::atomic<bool>* stop = nullptr);
 
+// The names of every file write_field_figures (write_difference_figures) may write into its
+// folder, whatever the data: each figure and its provenance file. A run checks them against its
+// inputs before any work (core's output_plan.hpp), and removes an earlier run's that it does not
+// write again (core's output_group.hpp: own()).
+std::vector<std::string> field_figure_files();
+std::vector<std::string> difference_figure_files();
+
 }  // namespace peptkit::fields

@@ -34,4 +34,9 @@ struct AnalysisCharts {
 
 AnalysisCharts analysis_charts(const Analysis& a);
 
+// The names of every file the figures of analysis_charts may take in their folder, whatever the
+// run (each figure and its provenance file): checked against the input before any work, and an
+// earlier run's not drawn again removed (core's output_plan.hpp, output_group.hpp).
+std::vector<std::string> analysis_figure_files();
+
 }  // namespace peptkit::sim_analysis
