@@ -4,8 +4,8 @@
 # file, a figure's, the truth of --lors) is checked against every input before any work, and two
 # outputs of one name are found before the DEM runs; a pipe's first bytes, read to recognise its
 # format, still reach the reader; a live run's temporary file is kept even where its PID means
-# nothing (another PID namespace). docs/reliability.md ("Output safety, second round") lists what
-# each case holds.
+# nothing (another PID namespace); a doubled SIGTERM, as GNU timeout sends it, still leaves the
+# checkpoint. docs/reliability.md ("Output safety, second round") lists what each case holds.
 #   tests/cli/output_safety.sh BIN_DIR SOURCE_DIR [SHARED_DATA_DIR]
 set -u
 bin=$1
@@ -162,5 +162,35 @@ if unshare -r -p -f --mount-proc true 2>/dev/null; then
 else
     echo "skip a run in another PID namespace: unshare -r -p cannot make one here"
 fi
+
+# --- 8. a doubled SIGTERM (GNU timeout: the process, then its group) leaves the checkpoint -------
+sed 's/^duration = .*/duration = 100/' "$w/tiny.toml" >"$w/long.toml"
+for try in 1 2 3; do
+    rm -f "$w"/t.h5* "$w/t.ckpt"
+    timeout -s TERM 1.5 "$sim" run "$w/long.toml" -o "$w/t.h5" --checkpoint "$w/t.ckpt" \
+        --threads 1 -q >"$w/log" 2>&1
+    rc=$?
+    if [ $rc -eq 124 ] && [ -s "$w/t.ckpt" ] && ! ls "$w"/t.h5* >/dev/null 2>&1 &&
+       grep -q "interrupted by SIGTERM" "$w/log"; then
+        pass "timeout 1.5 sim-tracer run --checkpoint (try $try): a checkpoint, no output, said so"
+    else fail "timeout (try $try): exit $rc, $(ls "$w" | grep -E '^t\.' | tr '\n' ' ') $(head -c 300 "$w/log")"; fi
+done
+# Two signals delivered one on top of the other, deterministically: sent while the run is stopped,
+# both are pending when it continues (two of one kind would merge into one). The second one
+# handled, the echo, once ended the run at once, before its checkpoint.
+rm -f "$w"/t.h5* "$w/t.ckpt"
+"$sim" run "$w/long.toml" -o "$w/t.h5" --checkpoint "$w/t.ckpt" --threads 1 -q >"$w/log" 2>&1 &
+pid=$!
+for _ in $(seq 300); do ls "$w"/t.h5.part-* >/dev/null 2>&1 && break; sleep 0.1; done
+kill -STOP $pid
+kill -TERM $pid
+kill -HUP $pid
+kill -CONT $pid
+wait $pid
+rc=$?
+if { [ $rc -eq 129 ] || [ $rc -eq 143 ]; } && [ -s "$w/t.ckpt" ] && ! ls "$w"/t.h5* >/dev/null 2>&1 &&
+   grep -qE "interrupted by SIG(HUP|TERM); no output written" "$w/log"; then
+    pass "SIGTERM and SIGHUP at once: exit $rc (the first one's) with the checkpoint written"
+else fail "SIGTERM and SIGHUP at once: exit $rc, $(ls "$w" | grep -E '^t\.' | tr '\n' ' ') $(head -c 300 "$w/log")"; fi
 
 finish

@@ -1,10 +1,13 @@
 // StopSignals: SIGINT, SIGTERM and SIGHUP set the flag and are recorded; the handlers found
-// before come back afterwards; one at a time; a second signal ends the program at once.
+// before come back afterwards; one at a time; a second signal ends the program at once, unless
+// it comes within a second of the first (the same request delivered twice).
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <stdexcept>
+#include <thread>
 
 #include "peptkit/app/stop_signals.hpp"
 #include "peptkit/core/interrupt.hpp"
@@ -51,20 +54,30 @@ TEST(StopSignals, OneAtATime) {
     EXPECT_THROW(StopSignals another, std::logic_error);
 }
 
-TEST(StopSignalsDeathTest, ASecondSignalEndsTheProgramAtOnce) {
+// GNU timeout signals the process and then its process group: the same request, twice within a
+// moment. The second is ignored and the first one's work (a checkpoint) goes on; it once ended
+// the program at once.
+TEST(StopSignalsDeathTest, ASecondSignalWithinASecondIsTheFirstOnesEcho) {
     GTEST_FLAG_SET(death_test_style, "threadsafe");
     EXPECT_EXIT(
         {
             const StopSignals stop;
             std::raise(SIGTERM);  // the first: a clean stop is asked for
-            std::raise(SIGTERM);  // the second: the default action
-            std::exit(0);
+            std::raise(SIGTERM);  // its echo
+            std::raise(SIGHUP);   // another, as a group's kill may add
+            std::exit(StopSignals::received() == SIGTERM && stop.flag()->load() ? 3 : 4);
         },
-        testing::KilledBySignal(SIGTERM), "");
+        testing::ExitedWithCode(3), "");
+}
+
+TEST(StopSignalsDeathTest, ALaterSecondSignalEndsTheProgramAtOnce) {
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
     EXPECT_EXIT(
         {
             const StopSignals stop;
             std::raise(SIGHUP);
+            // Past the echo's second: a user who does not want to wait.
+            std::this_thread::sleep_for(std::chrono::milliseconds(1100));
             std::raise(SIGINT);
             std::exit(0);
         },

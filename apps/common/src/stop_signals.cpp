@@ -1,5 +1,7 @@
 #include "peptkit/app/stop_signals.hpp"
 
+#include <time.h>
+
 #include <csignal>
 #include <iterator>
 #include <stdexcept>
@@ -19,12 +21,28 @@ bool g_installed = false;
 constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
 struct sigaction g_previous[std::size(kStopSignals)];
 
+// When the first signal came (CLOCK_MONOTONIC, ns). A signal that follows it within kEcho is
+// the same request delivered twice: GNU timeout signals the process and then its process group,
+// a shell's kill may reach the group too. Taken as the user's second signal it skipped the
+// checkpoint and left a .part file.
+std::atomic<long long> g_first_ns{0};
+static_assert(std::atomic<long long>::is_always_lock_free);
+constexpr long long kEchoNs = 1'000'000'000;
+
+long long now_ns() {
+    timespec t{};
+    ::clock_gettime(CLOCK_MONOTONIC, &t);  // async-signal-safe
+    return static_cast<long long>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+
 extern "C" void on_stop_signal(int sig) {
     int none = 0;
     if (g_signal.compare_exchange_strong(none, sig)) {
+        g_first_ns.store(now_ns());
         g_stop.store(true);
         return;
     }
+    if (now_ns() - g_first_ns.load() < kEchoNs) return;  // the first one's echo
     // A second signal: the default action now (async-signal-safe calls only).
     std::signal(sig, SIG_DFL);
     std::raise(sig);

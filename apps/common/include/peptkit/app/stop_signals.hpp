@@ -5,8 +5,10 @@
 // peptkit::Interrupted, no output is committed, and run_program exits with 128 + the signal
 // number (130 SIGINT, 143 SIGTERM, 129 SIGHUP). A second signal, while the first is being
 // honoured, ends the program at once with the signal's default action (for a user who does
-// not want to wait). The destructor restores the handlers found before; the signal received
-// stays readable (received()) for the message and the exit code.
+// not want to wait), unless it comes within a second of the first: that is the same request
+// delivered twice (GNU timeout signals the process and then its process group), and the first
+// one's work (a checkpoint) goes on. The destructor restores the handlers found before; the signal
+// received stays readable (received()) for the message and the exit code.
 //
 // Signal handlers are process-wide: one StopSignals at a time (a second one throws
 // std::logic_error). Programs that poll no flag install none, and a signal ends them at once.
