@@ -156,7 +156,8 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     cli.add_flag("--refit-velocity", o.tracer.refit_velocity,
                  "fit velocities even where a simulation file has them");
-    cli.add_option("--tracer", tracers, "sim-tracer H5MD inputs: only these tracers (0-based)");
+    const CLI::Option* tracer_option =
+        cli.add_option("--tracer", tracers, "sim-tracer H5MD inputs: only these tracers (0-based)");
     cli.add_option("--particle-id", particle_id, "LIGGGHTS dump inputs: the particle to follow");
     cli.add_option("--labels", o.tracer.labels,
                    "labelled locations (pept-locate --method pept-ml): only these tracks (comma "
@@ -170,9 +171,10 @@ int main(int argc, char** argv) {
     cli.add_option("--dump-timestep", o.tracer.dump_timestep_s,
                    "LIGGGHTS dumps: the simulation's timestep (s), to turn steps into times")
         ->transform(app::positive());
-    cli.add_option("--type-names", o.type_names,
-                   "LIGGGHTS snapshots: names of particle types 1, 2, ... (comma separated)")
-        ->delimiter(',');
+    const CLI::Option* type_names_option =
+        cli.add_option("--type-names", o.type_names,
+                       "LIGGGHTS snapshots: names of particle types 1, 2, ... (comma separated)")
+            ->delimiter(',');
     cli.add_option("--small", o.small,
                    "the small species of phi_S (default: the smallest diameter where the "
                    "inputs state diameters, else the first species)");
@@ -315,6 +317,16 @@ int main(int argc, char** argv) {
             settings.emplace_back("labels", v);
         }
         if (!o.small.empty()) settings.emplace_back("small", o.small);
+        // What the inputs were read as, and the settings that read them.
+        for (const auto& f : o.snapshots) settings.emplace_back("snapshots", f);
+        if (!o.type_names.empty()) settings.emplace_back("type names", given(type_names_option));
+        if (o.tracer.dump_timestep_s)
+            settings.emplace_back("dump timestep", g17(*o.tracer.dump_timestep_s) + " s");
+        if (!tracers.empty()) settings.emplace_back("tracers", given(tracer_option));
+        if (particle_id) settings.emplace_back("particle id", std::to_string(*particle_id));
+        if (o.tracer.refit_velocity) settings.emplace_back("refit velocity", "yes");
+        if (o.lacey_particles != 0.0)
+            settings.emplace_back("lacey particles", g17(o.lacey_particles));
         o.provenance = peptkit::provenance_text("pept-fields", all_inputs, settings);
 
         const fields::FieldsRunSummary s = fields::run_fields(

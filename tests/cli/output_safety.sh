@@ -98,6 +98,13 @@ if "$fields" "$w/loc.csv" -o "$w/r.h5" --png "$w/reused" -q 2>"$w/log" &&
     pass "a reused --png folder: the earlier run's figures this run does not draw are removed, other files kept"
 else fail "reused --png: $(ls "$w/reused" | tr '\n' ' ') $(head -c 300 "$w/log")"; fi
 
+# --- 15. pept-fields' provenance names --snapshots ------------------------------------------------
+"$sim" run "$w/tiny.toml" -o "$w/snap.h5" --threads 1 -q 2>"$w/log"
+if "$fields" --snapshots "$w/snap.h5" -o "$w/sf.h5" --cell 4 -q 2>"$w/log" &&
+   h5dump -a /fields/occupancy/provenance "$w/sf.h5" 2>/dev/null | grep -qF "snapshots: $w/snap.h5"; then
+    pass "pept-fields --snapshots: the provenance says the input was read as snapshots"
+else fail "--snapshots provenance: $(h5dump -a /fields/occupancy/provenance "$w/sf.h5" 2>&1 | head -c 400) $(head -c 200 "$w/log")"; fi
+
 # --- 5. sim-tracer run --lors: a scenario named like the LOR file's truth or provenance ----------
 for side in truth.csv provenance.txt; do
     cp "$w/tiny.toml" "$w/L.$side"
