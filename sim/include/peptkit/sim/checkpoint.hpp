@@ -30,7 +30,7 @@ namespace peptkit::sim {
 
 using SeriesRecords = std::vector<std::pair<std::string, H5mdSeries::Records>>;
 
-// Writes the checkpoint atomically (PATH.part-PID, renamed). Throws OutputError.
+// Writes the checkpoint atomically (PATH.part-TOKEN, renamed). Throws OutputError.
 void write_checkpoint(const std::string& path, Simulation& sim, const SeriesRecords& records);
 // The scenario a checkpoint was made with (with the overrides of its command line). Throws
 // InputError if the file is not a checkpoint of this version.

@@ -1,5 +1,5 @@
 // The H5MD output of a simulation (H5MD 1.1; the layout of docs/formats.md, "Simulation
-// output: H5MD"), written atomically (FINAL.part-PID, renamed by commit()).
+// output: H5MD"), written atomically (FINAL.part-TOKEN, renamed by commit()).
 //
 //   /h5md                       attributes version = [1, 1]; groups author (name) and creator
 //                               (name = "peptkit", version)

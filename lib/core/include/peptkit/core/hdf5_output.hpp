@@ -1,4 +1,4 @@
-// An HDF5 output file that appears only when complete: created as FINAL.part-PID
+// An HDF5 output file that appears only when complete: created as FINAL.part-TOKEN
 // (atomic_file.hpp), closed (every write checked) and renamed by commit(). Messages name the
 // final name. Writers keep it as their first member and their datasets after it, so that on an
 // error path the datasets close before the file and the temporary file is then removed.

@@ -11,7 +11,7 @@ namespace peptkit {
 
 class TextOutput {
   public:
-    // Creates FINAL.part-PID; throws OutputError if it cannot.
+    // Creates FINAL.part-TOKEN (atomic_file.hpp); throws OutputError if it cannot.
     explicit TextOutput(const std::string& final_path);
     ~TextOutput();
     TextOutput(const TextOutput&) = delete;
