@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
@@ -30,8 +31,8 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/output_group.hpp"
+#include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/provenance.hpp"
-#include "peptkit/core/same_file.hpp"
 #include "peptkit/core/version.hpp"
 #include "peptkit/core/write_text_file.hpp"
 #include "peptkit/fields/compare.hpp"
@@ -85,6 +86,13 @@ std::string given(const CLI::Option* option) {
     std::string text;
     for (const std::string& v : option->results()) text += (text.empty() ? "" : ",") + v;
     return text;
+}
+
+// record-time's figure of a field: record_time_FIELD.png, the slashes as underscores.
+std::string record_time_figure(std::string field) {
+    for (char& c : field)
+        if (c == '/') c = '_';
+    return "record_time_" + field + ".png";
 }
 
 std::string g17(double v) {
@@ -163,7 +171,8 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     cli.add_flag("--refit-velocity", o.tracer.refit_velocity,
                  "fit velocities even where a simulation file has them");
-    cli.add_option("--tracer", tracers, "sim-tracer H5MD inputs: only these tracers (0-based)");
+    const CLI::Option* tracer_option =
+        cli.add_option("--tracer", tracers, "sim-tracer H5MD inputs: only these tracers (0-based)");
     cli.add_option("--particle-id", particle_id, "LIGGGHTS dump inputs: the particle to follow");
     cli.add_option("--labels", o.tracer.labels,
                    "labelled locations (pept-locate --method pept-ml): only these tracks (comma "
@@ -177,9 +186,10 @@ int main(int argc, char** argv) {
     cli.add_option("--dump-timestep", o.tracer.dump_timestep_s,
                    "LIGGGHTS dumps: the simulation's timestep (s), to turn steps into times")
         ->transform(app::positive());
-    cli.add_option("--type-names", o.type_names,
-                   "LIGGGHTS snapshots: names of particle types 1, 2, ... (comma separated)")
-        ->delimiter(',');
+    const CLI::Option* type_names_option =
+        cli.add_option("--type-names", o.type_names,
+                       "LIGGGHTS snapshots: names of particle types 1, 2, ... (comma separated)")
+            ->delimiter(',');
     cli.add_option("--small", o.small,
                    "the small species of phi_S (default: the smallest diameter where the "
                    "inputs state diameters, else the first species)");
@@ -282,9 +292,21 @@ int main(int argc, char** argv) {
         // complete and not stopped: the .h5, its .xdmf and the figures.
         peptkit::OutputGroup outputs;
         if (compare->parsed()) {
-            make_png_folder(outputs, diff_png);
+            // Every file the comparison writes (the .xdmf, each map and its provenance file)
+            // against both inputs, before any work.
+            peptkit::OutputPlan plan;
+            plan.input(a_file, "A");
+            plan.input(b_file, "B");
+            plan.output(diff_file, "-o");
             if (!diff_file.empty())
-                peptkit::refuse_outputs_over_inputs({a_file, b_file}, {diff_file});
+                plan.output(fields::xdmf_path_for(diff_file), "the .xdmf of -o");
+            plan.outputs_in(diff_png, fields::difference_figure_files(), "a map of --png");
+            plan.check();
+            make_png_folder(outputs, diff_png);
+            if (!diff_png.empty()) {
+                for (const std::string& f : fields::difference_figure_files())
+                    outputs.own((std::filesystem::path(diff_png) / f).string());
+            }
             const fields::Comparison c = fields::compare_files(a_file, b_file);
             std::fputs(fields::comparison_report(c).c_str(), stdout);
             const std::string prov =
@@ -325,9 +347,18 @@ int main(int argc, char** argv) {
                 ro.recordings.push_back(fields::parse_species_option(r, "--recording"));
                 inputs.push_back(ro.recordings.back().file);
             }
-            std::vector<std::string> written;
-            if (!table_file.empty()) written.push_back(table_file);
-            peptkit::refuse_outputs_over_inputs(inputs, written);
+            peptkit::OutputPlan plan;
+            plan.input(reference, "REFERENCE");
+            plan.inputs(std::vector<std::string>(inputs.begin() + 1, inputs.end()), "--recording");
+            if (!table_file.empty()) plan.output(table_file, "-o");
+            std::vector<std::string> figures;
+            for (const std::string& f : study_fields) {
+                const std::string name = record_time_figure(f);
+                figures.insert(figures.end(),
+                               {name, name.substr(0, name.size() - 4) + ".provenance.txt"});
+            }
+            plan.outputs_in(study_png, figures, "a figure of --png");
+            plan.check();
             make_png_folder(outputs, study_png);
             ro.tracer = o.tracer;
             ro.tracer_counts = study_tracers;
@@ -367,11 +398,8 @@ int main(int argc, char** argv) {
                 if (!study_png.empty()) {
                     const std::string dir = outputs.stage_folder(study_png);
                     for (const std::string& f : drawn) {
-                        std::string name = f;
-                        for (char& c : name)
-                            if (c == '/') c = '_';
                         studies::record_time_chart(study, f, threshold)
-                            .write_png(dir + "/record_time_" + name + ".png", 800, 560, prov);
+                            .write_png(dir + "/" + record_time_figure(f), 800, 560, prov);
                         stop.throw_if_stopped();
                     }
                 }
@@ -416,7 +444,6 @@ int main(int argc, char** argv) {
         if (o.lacey_particles != 0.0 && !(o.lacey_particles > 1.0))
             throw peptkit::ParameterError("--lacey-particles " + g17(o.lacey_particles) +
                                           ": the particles per cell must be > 1");
-        make_png_folder(outputs, o.png_dir);
         if (!bounds.empty()) {
             // A flag's own value: a usage error (exit 2), as --cell's.
             try {
@@ -430,7 +457,22 @@ int main(int argc, char** argv) {
         for (const auto& s : o.species)
             all_inputs.push_back(fields::parse_species_option(s, "--species").file);
         all_inputs.insert(all_inputs.end(), o.snapshots.begin(), o.snapshots.end());
-        peptkit::refuse_outputs_over_inputs(all_inputs, {o.output});
+        // Every file the run writes (the .xdmf, each figure and its provenance file) against
+        // every input, before any is read: an input inside --png DIR named like a figure's
+        // provenance file would otherwise be replaced.
+        peptkit::OutputPlan plan;
+        plan.inputs(all_inputs);
+        plan.output(o.output, "-o");
+        plan.output(fields::xdmf_path_for(o.output), "the .xdmf of -o");
+        plan.outputs_in(o.png_dir, fields::field_figure_files(), "a figure of --png");
+        plan.check();
+        make_png_folder(outputs, o.png_dir);
+        // A figure of an earlier run into the same folder that this run does not draw (a second
+        // species' phi_S) is removed when the outputs are committed: the folder shows one run.
+        if (!o.png_dir.empty()) {
+            for (const std::string& f : fields::field_figure_files())
+                outputs.own((std::filesystem::path(o.png_dir) / f).string());
+        }
 
         app::RunReport report("pept-fields", quiet);
         std::vector<std::pair<std::string, std::string>> settings{
@@ -451,6 +493,16 @@ int main(int argc, char** argv) {
             settings.emplace_back("labels", v);
         }
         if (!o.small.empty()) settings.emplace_back("small", o.small);
+        // What the inputs were read as, and the settings that read them.
+        for (const auto& f : o.snapshots) settings.emplace_back("snapshots", f);
+        if (!o.type_names.empty()) settings.emplace_back("type names", given(type_names_option));
+        if (o.tracer.dump_timestep_s)
+            settings.emplace_back("dump timestep", g17(*o.tracer.dump_timestep_s) + " s");
+        if (!tracers.empty()) settings.emplace_back("tracers", given(tracer_option));
+        if (particle_id) settings.emplace_back("particle id", std::to_string(*particle_id));
+        if (o.tracer.refit_velocity) settings.emplace_back("refit velocity", "yes");
+        if (o.lacey_particles != 0.0)
+            settings.emplace_back("lacey particles", g17(o.lacey_particles));
         o.provenance = peptkit::provenance_text("pept-fields", all_inputs, settings);
 
         const fields::FieldsRunSummary s = fields::run_fields(

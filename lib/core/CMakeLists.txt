@@ -16,6 +16,7 @@ peptkit_library(core
         src/error.cpp
         src/format_table.cpp
         src/h5md_input.cpp
+        src/input_head.cpp
         src/h5md_track_reader.cpp
         src/hdf5/dataset.cpp
         src/hdf5/file.cpp
@@ -36,6 +37,7 @@ peptkit_library(core
         src/markdown_table.cpp
         src/memory_track_reader.cpp
         src/output_group.cpp
+        src/output_plan.cpp
         src/printf_text.cpp
         src/progress.cpp
         src/provenance.cpp
@@ -44,6 +46,7 @@ peptkit_library(core
         src/resource_limits.cpp
         src/same_file.cpp
         src/screens_lor_reader.cpp
+        src/staging_lock.cpp
         src/text_items.cpp
         src/text_lines.cpp
         src/text_output.cpp

@@ -27,14 +27,28 @@ sed 's/^settle = .*/settle = 0.1/; s/^duration = .*/duration = 0.2/' \
     "$src/data-samples/scenarios/tiny.toml" > "$w/tiny.toml"
 mkdir "$w/out"
 
+# log_pipe: opens $log_fd, a pipe to a `cat` (its pid $log_cat) that writes $w/log: a command's
+# stderr, which the file size limit would cut if it went to a file. log_done closes the pipe
+# and waits for the cat, so that the log is whole before it is read (a bare `wait` did not
+# always wait for a process substitution, and the log was read empty under load).
+log_pipe() {
+    exec {log_fd}> >(cat >"$w/log")
+    log_cat=$!
+}
+log_done() {
+    exec {log_fd}>&-
+    wait "$log_cat" 2>/dev/null
+}
+
 # limited KB COMMAND...: runs COMMAND with files limited to KB kilobytes (of 1024 bytes); its
 # stderr goes through a pipe (not limited) to $w/log.
 limited() {
     local kb=$1
     shift
-    (trap '' XFSZ; ulimit -f "$kb"; exec "$@") >/dev/null 2> >(cat >"$w/log")
+    log_pipe
+    (trap '' XFSZ; ulimit -f "$kb"; exec "$@") >/dev/null 2>&"$log_fd"
     local rc=$?
-    wait
+    log_done
     return $rc
 }
 
@@ -102,7 +116,8 @@ check_later() {
     shift 2
     if [ $have_prlimit -eq 0 ]; then echo "skip $name: no prlimit"; return; fi
     rm -rf "$w/out" && mkdir "$w/out"
-    (trap '' XFSZ; exec "$@") >/dev/null 2> >(cat >"$w/log") &
+    log_pipe
+    (trap '' XFSZ; exec "$@") >/dev/null 2>&"$log_fd" &
     local pid=$! n=0
     for _ in $(seq 6000); do
         pngs_done
@@ -113,7 +128,7 @@ check_later() {
     prlimit --pid $pid --fsize=1024 2>/dev/null
     wait $pid
     local rc=$?
-    wait
+    log_done
     local left
     left=$(left_in_out)
     if [ "$n" -lt "$count" ]; then
