@@ -282,3 +282,23 @@ TEST(Hdf5Reader, ABadRowIsNamedWherePiecesMeet) {
             << e.what();
     }
 }
+
+TEST(Hdf5Reader, AFileBeingWrittenIsReadBackWhateverItsSizeOnTheDisk) {
+    // A run reads back its own output, still open for writing, to write a checkpoint: the rows
+    // appended are in HDF5's chunk cache, not yet on the disk, so the file is smaller than its
+    // datasets declare. That is not a truncated file (which a file opened to be read is
+    // checked for). 38 frames of 6,218 particles, as the run that found it.
+    peptkit::testing::TempDir dir;
+    auto f = peptkit::h5::File::create(dir.file("growing.h5"));
+    auto d =
+        peptkit::h5::Dataset::create_rows<double>(f, "/particles/all/position/value", {6218, 3}, 4);
+    std::vector<double> frame(6218 * 3);
+    for (int k = 0; k < 38; ++k) {
+        for (std::size_t i = 0; i < frame.size(); ++i) frame[i] = k + 1e-6 * double(i);
+        d.append(frame);
+    }
+    const auto back = peptkit::h5::Dataset::open(f, "/particles/all/position/value");
+    const std::vector<double> all = back.read_all<double>();
+    ASSERT_EQ(all.size(), 38u * 6218 * 3);
+    EXPECT_EQ(all[37 * 6218 * 3 + 5], 37 + 5e-6);
+}

@@ -178,7 +178,13 @@ void Dataset::check_declared_size(hsize_t memory_rows, std::size_t memory_bytes)
     std::uint64_t file_bytes = unknown_size;
     hsize_t size = 0;
     if (const hid_t f = H5Iget_file_id(id()); f >= 0) {
-        if (H5Fget_filesize(f, &size) >= 0) file_bytes = size;
+        // Only a file opened to be read is held to its size: one open for writing (a run
+        // reading back its own output for a checkpoint) has data in HDF5's cache that is not
+        // on the disk yet, and its size on the disk is less than its datasets declare.
+        unsigned intent = 0;
+        if (H5Fget_intent(f, &intent) >= 0 && (intent & H5F_ACC_RDWR) == 0 &&
+            H5Fget_filesize(f, &size) >= 0)
+            file_bytes = size;
         H5Fclose(f);
     }
     Handle dcpl(H5Dget_create_plist(id()), H5Pclose);
