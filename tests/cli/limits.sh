@@ -156,4 +156,29 @@ else
     fail "resume with the same scenario: $(head -c 300 "$w/err")"
 fi
 
+# A fill of 1 squeezes the beads: the run goes on, and says how deep its contacts went; the
+# ordinary fill does not warn.
+sed 's/^settle = .*/settle = 0.1/; s/^fill = .*/fill = 1.0/' "$w/t.toml" > "$w/full.toml"
+expect "a fill of 1: the squeezed contacts warned about" 0 \
+    "warning: contacts [0-9.]+ % deep \(of a radius\), above 10 %: the beads are squeezed" \
+    "$bin" run "$w/full.toml" -o "$w/full.h5"
+if "$bin" run "$w/t.toml" -o "$w/plain.h5" 2>"$w/err" && ! grep -q "above 10 %" "$w/err"; then
+    pass "the ordinary fill: no warning of squeezed contacts"
+else
+    fail "the ordinary fill: $(head -c 300 "$w/err")"
+fi
+
+# Names from a file's text (a species, a section) are shown escaped: a terminal escape sequence
+# in a species name reaches no terminal, from the run, from pept-fields reading its file, and
+# from sim-tracer analyse.
+sed 's/^name = "glass"/name = "gl\\u001B[31mass"/; s/^duration = .*/duration = 0.2/' "$w/t.toml" > "$w/esc.toml"
+"$bin" run "$w/esc.toml" -o "$w/esc.h5" >"$w/out" 2>"$w/err"
+"$fields" --snapshots "$w/esc.h5" -o "$w/escf.h5" --cell 4 >>"$w/out" 2>>"$w/err"
+"$bin" analyse "$w/esc.h5" -o "$w/esca.h5" --start 0 >>"$w/out" 2>>"$w/err"
+if grep -q 'gl\\x1B\[31mass' "$w/err" "$w/out" && ! grep -q $'\x1b' "$w/err" "$w/out"; then
+    pass "a species name's escape sequence is shown escaped (run, pept-fields, analyse)"
+else
+    fail "escape sequence: $(grep -a -c $'\x1b' "$w/err" "$w/out" | tr '\n' ' ') raw; $(cat -v "$w/err" | head -c 300)"
+fi
+
 finish

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "peptkit/core/number_format.hpp"
+#include "peptkit/core/quoted_text.hpp"
 
 namespace peptkit::sim_analysis {
 
@@ -83,12 +84,12 @@ std::string analysis_table(const Analysis& a) {
     }
     const SegregationSeries& seg = a.segregation;
     for (std::size_t k = 0; k < seg.species; ++k) {
-        row("centre of mass drift, " + a.species_names[k],
+        row("centre of mass drift, " + quoted_text(a.species_names[k], 80),
             g(seg.drift[k]) + " mm/revolution" +
                 (seg.centre_source.empty() ? "" : " (" + seg.centre_source + ")"));
     }
     if (seg.bidisperse) {
-        const std::string section = a.sections.names[seg.section];
+        const std::string section = quoted_text(a.sections.names[seg.section], 80);
         if (!seg.number_ratio.empty())
             row("R final / R0, " + section + " (snapshots)", g(seg.number_ratio.back()));
         if (!seg.observed_number_ratio.empty())
@@ -100,14 +101,15 @@ std::string analysis_table(const Analysis& a) {
                     in += seg.entering[k];
                     out += seg.leaving[k];
                 }
-                row("exchange, " + section + ": " + a.species_names[s] + " in / out",
+                row("exchange, " + section + ": " + quoted_text(a.species_names[s], 80) +
+                        " in / out",
                     g(in / seg.revolutions) + " / " + g(out / seg.revolutions) +
                         " beads a revolution (net " + g((in - out) / seg.revolutions) + ")");
             }
         }
         if (!seg.time.empty()) {
             for (std::size_t c = 0; c < seg.sections; ++c) {
-                row("radial index <r>_large/<r>_small, " + a.sections.names[c],
+                row("radial index <r>_large/<r>_small, " + quoted_text(a.sections.names[c], 80),
                     g(seg.radial_index[(seg.time.size() - 1) * seg.sections + c]) +
                         " (last snapshot; " + g(seg.radial_index[c]) + " at t = 0)");
             }
