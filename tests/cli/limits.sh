@@ -181,4 +181,25 @@ else
     fail "escape sequence: $(grep -a -c $'\x1b' "$w/err" "$w/out" | tr '\n' ' ') raw; $(cat -v "$w/err" | head -c 300)"
 fi
 
+# Interrupted with a checkpoint, the run says where its state is and how to go on.
+sed 's/^duration = .*/duration = 100/' "$w/t.toml" > "$w/long.toml"
+"$bin" run "$w/long.toml" -o "$w/long.h5" --checkpoint "$w/long.ckpt" --quiet 2>"$w/err" &
+pid=$!
+# Once its output is being written (the bed filled, the stepping begun), interrupt it.
+for _ in $(seq 300); do
+    compgen -G "$w/long.h5.part-*" >/dev/null && break
+    kill -0 $pid 2>/dev/null || break
+    sleep 0.1
+done
+sleep 0.3
+kill -INT $pid 2>/dev/null
+wait $pid
+rc=$?
+if [ $rc -eq 130 ] && [ -s "$w/long.ckpt" ] &&
+   grep -qF "the run's state is saved in $w/long.ckpt; go on with \`sim-tracer run --resume $w/long.ckpt -o $w/long.h5\`" "$w/err"; then
+    pass "interrupted with a checkpoint: where the state is, and the command to go on"
+else
+    fail "interrupted: exit $rc, $(head -c 300 "$w/err")"
+fi
+
 finish
