@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <numeric>
 
@@ -409,6 +411,25 @@ TEST(FieldsCompare, GridsThatDoNotOverlapAreAnError) {
     } catch (const peptkit::InputError& e) {
         EXPECT_EQ(std::string(e.what()),
                   "b.h5: its grid does not overlap the grid of a.h5: nothing to compare");
+    }
+}
+
+TEST(FieldsCompare, EqualGridsWithNoCommonValueSaySoNotThatTheyDoNotOverlap) {
+    // B's occupancy NaN in every cell (a run that binned nothing): the grids are the same, so
+    // the message must not say they do not overlap.
+    FieldsFile a, b;
+    a.fields = random_set(grid_of({0, 0, 0}, {1, 1, 1}, {2, 2, 2}), 1, 1);
+    b.fields = random_set(grid_of({0, 0, 0}, {1, 1, 1}, {2, 2, 2}), 1, 2);
+    std::fill(b.fields.occupancy.begin(), b.fields.occupancy.end(), std::nan(""));
+    try {
+        compare_fields(a, b, "a.h5", "b.h5");
+        ADD_FAILURE() << "compared a file with no value";
+    } catch (const peptkit::InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("b.h5: no cell has a value in both it and a.h5 (their grids are equal"),
+                  std::string::npos)
+            << m;
+        EXPECT_EQ(m.find("does not overlap"), std::string::npos) << m;
     }
 }
 
