@@ -169,14 +169,15 @@ else
 fi
 
 # Names from a file's text (a species, a section) are shown escaped: a terminal escape sequence
-# in a species name reaches no terminal, from the run, from pept-fields reading its file, and
-# from sim-tracer analyse.
+# in a species name reaches no terminal, from the run, from pept-fields reading its file, from
+# pept-fields compare's table and from sim-tracer analyse.
 sed 's/^name = "glass"/name = "gl\\u001B[31mass"/; s/^duration = .*/duration = 0.2/' "$w/t.toml" > "$w/esc.toml"
 "$bin" run "$w/esc.toml" -o "$w/esc.h5" >"$w/out" 2>"$w/err"
 "$fields" --snapshots "$w/esc.h5" -o "$w/escf.h5" --cell 4 >>"$w/out" 2>>"$w/err"
 "$bin" analyse "$w/esc.h5" -o "$w/esca.h5" --start 0 >>"$w/out" 2>>"$w/err"
+"$fields" compare "$w/escf.h5" "$w/escf.h5" >>"$w/out" 2>>"$w/err"
 if grep -q 'gl\\x1B\[31mass' "$w/err" "$w/out" && ! grep -q $'\x1b' "$w/err" "$w/out"; then
-    pass "a species name's escape sequence is shown escaped (run, pept-fields, analyse)"
+    pass "a species name's escape sequence is shown escaped (run, pept-fields, compare, analyse)"
 else
     fail "escape sequence: $(grep -a -c $'\x1b' "$w/err" "$w/out" | tr '\n' ' ') raw; $(cat -v "$w/err" | head -c 300)"
 fi

@@ -10,6 +10,7 @@
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/hdf5_output.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "peptkit/core/quoted_text.hpp"
 #include "peptkit/fields/resample.hpp"
 
 namespace peptkit::fields {
@@ -265,16 +266,23 @@ std::string comparison_report(const Comparison& c) {
     std::string out = "A: " + c.a_name + "\nB: " + c.b_name + "\n" + c.method + "\n" +
                       "L1: mean |B - A|, L2: RMS of B - A, correlation: Pearson's r, over the " +
                       "cells where both are finite\n";
+    // The field names hold species names from the files: escaped, never raw terminal escape
+    // sequences (quoted_text.hpp); so are the notes, which name species and fields.
+    std::vector<std::string> names;
     std::size_t width = 5;
-    for (const auto& x : c.fields) width = std::max(width, x.field.size());
+    for (const auto& x : c.fields) {
+        names.push_back(quoted_text(x.field, 200));
+        width = std::max(width, names.back().size());
+    }
     out += padded("field", width) + right("cells", 10) + right("L1", 13) + right("L2", 13) +
            right("correlation", 13) + "  unit\n";
-    for (const auto& x : c.fields) {
-        out += padded(x.field, width) + right(std::to_string(x.cells), 10) +
+    for (std::size_t i = 0; i < c.fields.size(); ++i) {
+        const auto& x = c.fields[i];
+        out += padded(names[i], width) + right(std::to_string(x.cells), 10) +
                right(format_g(x.l1, 5), 13) + right(format_g(x.l2, 5), 13) +
                right(format_g(x.correlation, 6), 13) + "  " + x.unit + "\n";
     }
-    for (const auto& n : c.notes) out += "note: " + n + "\n";
+    for (const auto& n : c.notes) out += "note: " + quoted_text(n, 400) + "\n";
     return out;
 }
 
