@@ -8,6 +8,7 @@ add_library(peptkit_app STATIC
     src/run_program.cpp
     src/run_report.cpp
     src/stop_signals.cpp
+    src/terminal_text.cpp
     src/threads_option.cpp
     src/width_height.cpp)
 add_library(peptkit::app ALIAS peptkit_app)

@@ -182,6 +182,14 @@ else
     fail "escape sequence: $(grep -a -c $'\x1b' "$w/err" "$w/out" | tr '\n' ' ') raw; $(cat -v "$w/err" | head -c 300)"
 fi
 
+# Every error and warning line is made safe for the terminal in one place (terminal_text.hpp):
+# an option's value with an escape sequence comes back escaped.
+printf 't,x,y,z\n0,0,0,0\n1,1,0,0\n' >"$w/one.csv"
+expect "an escape sequence in an option's value, shown escaped in the error" 1 \
+    '--species bad\\x1B\[31m: the volume share must be a positive number' \
+    "$fields" --species $'bad\e[31m='"$w/one.csv"':-1' -o "$w/x.h5"
+grep -q $'\x1b' "$w/err" && fail "the error line holds a raw escape byte"
+
 # Interrupted with a checkpoint, the run says where its state is and how to go on.
 sed 's/^duration = .*/duration = 100/' "$w/t.toml" > "$w/long.toml"
 "$bin" run "$w/long.toml" -o "$w/long.h5" --checkpoint "$w/long.ckpt" --quiet 2>"$w/err" &

@@ -8,6 +8,7 @@
 
 #include "peptkit/app/exit_codes.hpp"
 #include "peptkit/app/stop_signals.hpp"
+#include "peptkit/app/terminal_text.hpp"
 #include "peptkit/core/interrupt.hpp"
 
 namespace peptkit::app {
@@ -93,7 +94,7 @@ int run_program(CLI::App& app, int argc, const char* const* argv,
         std::string label;
         if (const std::string unknown = unknown_flag(app, argc, argv, label); !unknown.empty()) {
             std::fprintf(stderr, "%s: error: %s\nRun '%s --help' for the options.\n", label.c_str(),
-                         unknown.c_str(), label.c_str());
+                         terminal_text(unknown).c_str(), label.c_str());
             return exit_code::usage;
         }
         app.parse(argc, argv);
@@ -102,7 +103,7 @@ int run_program(CLI::App& app, int argc, const char* const* argv,
         if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
         const std::string label = program_label(app);
         std::fprintf(stderr, "%s: error: %s\nRun '%s --help' for the options.\n", label.c_str(),
-                     e.what(), label.c_str());
+                     terminal_text(e.what()).c_str(), label.c_str());
         return exit_code::usage;
     }
     const std::string label = program_label(app);
@@ -119,10 +120,11 @@ int run_program(CLI::App& app, int argc, const char* const* argv,
                      signal_name(sig).c_str());
         return exit_code::signal_base + sig;
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "%s: error: %s\n", label.c_str(), e.what());
+        std::fprintf(stderr, "%s: error: %s\n", label.c_str(), terminal_text(e.what()).c_str());
         return exit_code::usage;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: error: %s\n", label.c_str(), e.what());
+        // Messages name files and what they hold: no raw control bytes reach the terminal.
+        std::fprintf(stderr, "%s: error: %s\n", label.c_str(), terminal_text(e.what()).c_str());
         return exit_code::error;
     }
 }

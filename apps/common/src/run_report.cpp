@@ -3,6 +3,8 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "peptkit/app/terminal_text.hpp"
+
 namespace peptkit::app {
 
 namespace {
@@ -15,7 +17,8 @@ std::string vformat(const char* format, std::va_list args) {
     if (n <= 0) return {};
     std::string text(static_cast<std::size_t>(n), '\0');
     std::vsnprintf(text.data(), text.size() + 1, format, args);
-    return text;
+    // Names in the text may come from files: no raw control bytes reach the terminal.
+    return terminal_text(text);
 }
 
 }  // namespace
