@@ -382,8 +382,13 @@ Dem<W, M>::Dem(W walls, Particles particles, const DemConfig& config,
     settings.motion_spec = config.motion_spec;
     settings.skin = config.skin;
     settings.overlap_limit = config.overlap_limit;
-    impl_ = std::make_unique<Impl>(std::move(walls), std::move(particles),
-                                   uniform_linear_model(config, species), settings, first_step);
+    // Discarded for other models: clang 14 instantiates this constrained constructor's body in
+    // the explicit instantiation of Dem<W, HertzModel> (the fuzz build), where a linear model
+    // cannot make an Impl.
+    if constexpr (std::same_as<M, LinearModel>) {
+        impl_ = std::make_unique<Impl>(std::move(walls), std::move(particles),
+                                       uniform_linear_model(config, species), settings, first_step);
+    }
 }
 
 template <WallShape W, ContactModelType M>
