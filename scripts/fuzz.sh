@@ -5,11 +5,11 @@
 # UndefinedBehaviorSanitizer report leaves its input in out/fuzz/<target>/ and fails the run.
 #   scripts/fuzz.sh [BUILD_DIR] [SECONDS]     (BUILD_DIR relative to the current or the source folder)
 #
-# PEPTKIT_FUZZ_SKIP (default "fuzz_h5md fuzz_checkpoint"): targets left out. Those two give the
-# fuzzer's bytes to HDF5 as a file, and within seconds reach faults of libhdf5 itself (Debian
-# 12's 1.10.8), not of the readers: an allocation of 0x7f00000000000198 bytes in H5C_protect, a
-# loop without end in H5HG_read. Until they drive a valid file's datasets instead of its bytes,
-# they run by hand: `PEPTKIT_FUZZ_SKIP= scripts/fuzz.sh build-fuzz 60`.
+# PEPTKIT_FUZZ_SKIP (default "fuzz_checkpoint"): targets left out. That one gives the fuzzer's
+# bytes to HDF5 as a file, and within seconds reaches faults of libhdf5 itself (Debian 12's
+# 1.10.8), not of the reader: an allocation of 0x7f00000000000198 bytes in H5C_protect. Until it
+# drives a valid file's datasets instead of its bytes (as fuzz_h5md does), it runs by hand:
+# `PEPTKIT_FUZZ_SKIP= scripts/fuzz.sh build-fuzz 60`.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build-fuzz}
@@ -24,7 +24,7 @@ status=0
 shopt -s nullglob
 targets=("$build"/fuzz/fuzz_*)
 if [ ${#targets[@]} -eq 0 ]; then echo "fuzz: no targets in $build/fuzz"; exit 1; fi
-skip=" ${PEPTKIT_FUZZ_SKIP-fuzz_h5md fuzz_checkpoint} "
+skip=" ${PEPTKIT_FUZZ_SKIP-fuzz_checkpoint} "
 for target in "${targets[@]}"; do
     name=$(basename "$target")
     if [[ $skip == *" $name "* ]]; then
