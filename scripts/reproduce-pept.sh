@@ -156,6 +156,10 @@ if [ ! -s "$dir/pept.h5" ]; then
     logged pept_map "$bin/pept-fields" "${species_args[@]}" --small "$small" "${origin[@]}" "${grid[@]}" \
         -o "$dir/pept.h5" --png "$dir/pept" --threads "$threads" -q
 fi
+# The tracers' own maps against the bed's: the sampling error of a few tracers, without the camera.
+[ -s "$dir/compare_true_tracks_eulerian.txt" ] ||
+    logged "compare true_tracks eulerian" "$bin/pept-fields" compare "$dir/eulerian.h5" \
+        "$dir/true_tracks.h5" >"$dir/compare_true_tracks_eulerian.txt"
 for ref in eulerian true_tracks; do
     [ -s "$dir/compare_$ref.txt" ] ||
         logged "compare $ref" "$bin/pept-fields" compare "$dir/$ref.h5" "$dir/pept.h5" \

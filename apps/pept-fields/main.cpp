@@ -33,7 +33,6 @@
 #include "peptkit/core/output_group.hpp"
 #include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/provenance.hpp"
-#include "peptkit/core/quoted_text.hpp"
 #include "peptkit/core/version.hpp"
 #include "peptkit/core/write_text_file.hpp"
 #include "peptkit/fields/compare.hpp"
@@ -533,9 +532,8 @@ int main(int argc, char** argv) {
         const auto& ix = s.result.indices;
         const auto& names = s.result.fields.species_names;
         for (std::size_t k = 0; k < ix.axial_centre_of_mass.size() && k < names.size(); ++k)
-            // Names come from the input files: escaped, never raw terminal escape sequences.
-            report.summary("axial centre of mass of %s: %.3f mm",
-                           peptkit::quoted_text(names[k], 80).c_str(), ix.axial_centre_of_mass[k]);
+            report.summary("axial centre of mass of %s: %.3f mm", names[k].c_str(),
+                           ix.axial_centre_of_mass[k]);
         if (ix.intensity_of_segregation)
             report.summary("intensity of segregation: %.4f", *ix.intensity_of_segregation);
         if (ix.flowing_layer_angle)
