@@ -117,8 +117,10 @@ if(PEPTKIT_FUZZ)
         target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
         target_link_libraries(${name} PRIVATE peptkit::core)
         if(name STREQUAL "fuzz_checkpoint")
-            # The checkpoint reader is the DEM's.
+            # The checkpoint reader is the DEM's; the target changes a valid checkpoint.
             target_link_libraries(${name} PRIVATE peptkit::sim)
+            target_compile_definitions(${name} PRIVATE
+                PEPTKIT_FUZZ_CHECKPOINT_BASE="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/checkpoint_base.h5")
         endif()
         target_link_options(${name} PRIVATE -fsanitize=fuzzer)
         set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

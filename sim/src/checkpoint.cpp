@@ -1,5 +1,6 @@
 #include "peptkit/sim/checkpoint.hpp"
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -74,6 +75,26 @@ void get_field(const h5::File& f, const std::string& path, std::size_t n,
     }
 }
 
+// A particle field's values are finite: a run never saves NaN or infinities (it stops before),
+// and the engine would blame the time step for them.
+// A bead's size and masses (radius, mass, 1/m, 1/I) are > 0 besides.
+template <class Field>
+void check_finite(const std::string& file, const std::string& path, const Field& field,
+                  bool positive) {
+    if constexpr (!std::is_same_v<Field, std::vector<std::int32_t>>) {
+        const Eigen::Index rows = field.rows();
+        for (Eigen::Index k = 0; k < field.size(); ++k) {
+            const double v = field.data()[k];
+            if (!std::isfinite(v) || (positive && !(v > 0.0))) {
+                throw InputError::in_file(
+                    file, path + ": particle " + std::to_string(k / rows) + " has " + format_g(v) +
+                              (positive ? " (expected > 0" : " (expected finite") +
+                              ": a corrupt checkpoint)");
+            }
+        }
+    }
+}
+
 // Indices stored as int64, each in [0, limit] (`what` says what they index), converted.
 std::vector<std::uint32_t> get_u32(const h5::File& f, const std::string& path, std::int64_t limit,
                                    const std::string& what) {
@@ -102,7 +123,8 @@ void check_steps(const std::string& path, const Simulation& sim, std::int64_t st
                       " s in steps of dt = " + format_g(dt) + " s, before time 0)");
     }
     if (step < 0 || step > sim.total_steps()) {
-        const double t = static_cast<double>(first_step + step) * dt;
+        // In double: a corrupt step may be near the ends of int64.
+        const double t = (static_cast<double>(first_step) + static_cast<double>(step)) * dt;
         const double end = static_cast<double>(sim.total_steps() - sim.settle_steps()) * dt;
         throw InputError::in_file(
             path, "/state/step: " + std::to_string(step) + " (t = " + format_g(t) +
@@ -236,6 +258,10 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             p.resize(n);
             Particles::for_each_field(p, [&](const char* name, auto& field) {
                 get_field(f, std::string("/state/") + name, n, field);
+                const std::string what(name);
+                check_finite(path, "/state/" + what, field,
+                             what == "radius" || what == "mass" || what == "inv_mass" ||
+                                 what == "inv_inertia");
             });
             DemState<State> s;
             const std::vector<std::int64_t> step = get<std::int64_t>(f, "/state/step");
@@ -299,6 +325,11 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             const std::vector<double> pb = get<double>(f, "/state/list/period_builds");
             if (offset.size() != n + 1 || states.size() != k * partner.size() || pb.size() != 2) {
                 throw InputError::in_file(path, "/state/list: malformed neighbour list");
+            }
+            // The number of builds so far, stored as a double: a whole number of them.
+            if (!(pb[1] >= 0.0 && pb[1] <= 9007199254740992.0 && pb[1] == std::floor(pb[1]))) {
+                throw InputError::in_file(path, "/state/list/period_builds: " + format_g(pb[1]) +
+                                                    " builds (expected a whole number >= 0)");
             }
             s.pair_state.resize(partner.size());
             for (std::size_t e = 0; e < s.pair_state.size(); ++e) {

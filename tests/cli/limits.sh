@@ -102,7 +102,8 @@ src, dst, path, values = sys.argv[1:]
 shutil.copy(src, dst)
 with h5py.File(dst, "r+") as f:
     old = f[path][...]
-    new = np.array([int(v) for v in values.split(",")], dtype=old.dtype)
+    conv = float if old.dtype.kind == "f" else int
+    new = np.array([conv(v) for v in values.split(",")], dtype=old.dtype)
     if new.size == 1 and old.size > 1:
         old.flat[0] = new[0]
         new = old
@@ -137,6 +138,14 @@ EOF
     expect "checkpoint partner -7 shown as -7 (not 4294967289)" 1 \
         "partner.h5: /state/list/partner: entry 0 is -7 \(expected 0 to 95, a particle\)" \
         "$bin" run --resume "$w/partner.h5" -o "$w/r.h5" --quiet
+    craft position.h5 /state/position nan
+    expect "checkpoint position NaN refused as corrupt (the engine blamed the time step)" 1 \
+        "position.h5: /state/position: particle 0 has nan \(expected finite: a corrupt checkpoint\)" \
+        "$bin" run --resume "$w/position.h5" -o "$w/r.h5" --quiet
+    craft radius.h5 /state/radius -0.001
+    expect "checkpoint radius -1 mm refused" 1 \
+        "radius.h5: /state/radius: particle 0 has -0.001 \(expected > 0: a corrupt checkpoint\)" \
+        "$bin" run --resume "$w/radius.h5" -o "$w/r.h5" --quiet
     [ -e "$w/r.h5" ] && fail "a refused resume left r.h5"
 fi
 

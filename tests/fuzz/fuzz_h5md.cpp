@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_bytes.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/hdf5/file.hpp"
@@ -26,31 +27,7 @@
 
 namespace {
 
-// The fuzzer's bytes, taken in order; zeros once they run out.
-class Bytes {
-  public:
-    Bytes(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-    std::uint8_t byte() { return at_ < size_ ? data_[at_++] : 0; }
-    double number() {
-        std::uint8_t b[8];
-        for (auto& x : b) x = byte();
-        double v;
-        std::memcpy(&v, b, sizeof v);
-        return v;
-    }
-    std::string text() {
-        const std::size_t n = byte() % 8;
-        std::string s;
-        for (std::size_t i = 0; i < n; ++i) s += static_cast<char>(byte());
-        return s;
-    }
-
-  private:
-    const std::uint8_t* data_;
-    std::size_t size_, at_ = 0;
-};
-
-std::string unit(Bytes& in, const char* right) {
+std::string unit(FuzzBytes& in, const char* right) {
     switch (in.byte() % 4) {
         case 0:
             return right;
@@ -67,7 +44,7 @@ std::string unit(Bytes& in, const char* right) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const std::string path = "/tmp/fuzz_h5md." + std::to_string(::getpid()) + ".h5";
-    Bytes in(data, size);
+    FuzzBytes in(data, size);
     try {
         // The value's shape: usually (T, P, 3), sometimes another rank or last dimension.
         const hsize_t frames = in.byte() % 70, particles = in.byte() % 9;

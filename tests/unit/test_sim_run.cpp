@@ -4,6 +4,7 @@
 // core's track reader, and a run interrupted with a checkpoint and resumed writes the same file,
 // value for value, as an uninterrupted one.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <omp.h>
 
 #include <atomic>
@@ -11,7 +12,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "peptkit/core/error.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/hdf5/file.hpp"
 #include "peptkit/core/interrupt.hpp"
@@ -187,6 +190,25 @@ TEST(SimRun, FileHoldsTheSimulatedStateInTheLabFrame) {
     }
 }
 
+namespace {
+
+// Runs `s` towards OUTPUT, stopped (as by SIGINT) at the first block end at or after STEP: it
+// leaves its checkpoint in CHECK.
+void interrupt_at(const Scenario& s, std::int64_t step, const std::string& output,
+                  const std::string& check) {
+    std::atomic<bool> stop{false};
+    RunOptions o;
+    o.output = output;
+    o.checkpoint = check;
+    o.stop = &stop;
+    o.after_block = [&stop, step](std::int64_t k, std::int64_t) {
+        if (k >= step) stop = true;
+    };
+    EXPECT_THROW(run_scenario(s, o), Interrupted);
+}
+
+}  // namespace
+
 TEST(SimRun, ResumedRunEqualsUninterruptedOne) {
     for (int threads : {1, 2}) {
         omp_set_num_threads(threads);
@@ -197,16 +219,8 @@ TEST(SimRun, ResumedRunEqualsUninterruptedOne) {
         o.output = whole;
         run_scenario(s, o);
 
-        std::atomic<bool> stop{false};
-        RunOptions first;
-        first.output = resumed;
-        first.checkpoint = check;
-        first.stop = &stop;
-        // Stop in the middle of the recording, off any record's step.
-        first.after_block = [&stop](std::int64_t step, std::int64_t) {
-            if (step >= 5000 + 3123) stop = true;
-        };
-        EXPECT_THROW(run_scenario(s, first), Interrupted);
+        // Stopped in the middle of the recording, off any record's step.
+        interrupt_at(s, 5000 + 3123, resumed, check);
         EXPECT_FALSE(std::filesystem::exists(resumed));
         ASSERT_TRUE(std::filesystem::exists(check));
 
@@ -431,4 +445,80 @@ TEST(SimRun, AMeshDrumCountsItsSections) {
     }
     std::filesystem::remove(out);
     std::filesystem::remove(stl);
+}
+
+namespace {
+
+// Replaces value K of a double dataset of a checkpoint in place.
+void overwrite_value(const std::string& file, const std::string& path, double value,
+                     std::size_t k = 0) {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+    ASSERT_GE(d, 0);
+    const hid_t space = H5Dget_space(d);
+    std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+    v.at(k) = value;
+    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+    H5Sclose(space);
+    H5Dclose(d);
+    H5Fclose(f);
+}
+
+}  // namespace
+
+TEST(SimRun, ACheckpointWithANonFiniteOrNonPositiveBeadValueIsRefusedByName) {
+    const Scenario s = scenario("walls");
+    const std::string out = temp("nan_out.h5"), check = temp("nan_check.h5"),
+                      bad = temp("nan_bad.h5");
+    interrupt_at(s, 5000 + 1000, out, check);
+    ASSERT_TRUE(std::filesystem::exists(check));
+    // The untouched checkpoint loads (so that each refusal below is the value's).
+    {
+        Simulation sim(checkpoint_scenario(check));
+        EXPECT_NO_THROW(read_checkpoint(check, sim, {}));
+    }
+    const struct {
+        const char* path;
+        double value;
+        const char* message;
+    } cases[] = {
+        {"/state/position", std::nan(""), "/state/position: particle 0 has nan (expected finite"},
+        {"/state/velocity", INFINITY, "/state/velocity: particle 0 has inf (expected finite"},
+        {"/state/radius", -0.001, "/state/radius: particle 0 has -0.001 (expected > 0"},
+        {"/state/inv_mass", 0.0, "/state/inv_mass: particle 0 has 0 (expected > 0"},
+        {"/state/list/period_builds", 0.0, nullptr},  // the period may be 0: accepted
+    };
+    for (const auto& c : cases) {
+        std::filesystem::copy_file(check, bad, std::filesystem::copy_options::overwrite_existing);
+        overwrite_value(bad, c.path, c.value);
+        Simulation sim(checkpoint_scenario(bad));
+        if (c.message == nullptr) {
+            EXPECT_NO_THROW(read_checkpoint(bad, sim, {})) << c.path;
+            continue;
+        }
+        try {
+            read_checkpoint(bad, sim, {});
+            ADD_FAILURE() << c.path << " = " << c.value << " accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+        }
+    }
+    // The number of neighbour-list builds is a whole number >= 0 (it was cast unchecked).
+    {
+        std::filesystem::copy_file(check, bad, std::filesystem::copy_options::overwrite_existing);
+        overwrite_value(bad, "/state/list/period_builds", 4.26e257, 1);
+        Simulation sim(checkpoint_scenario(bad));
+        try {
+            read_checkpoint(bad, sim, {});
+            ADD_FAILURE() << "4.26e257 builds accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("/state/list/period_builds: 4.26e+257 builds "
+                                                 "(expected a whole number >= 0)"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+    for (const auto& f : {out, check, bad}) std::filesystem::remove(f);
 }
