@@ -393,6 +393,28 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
         r.values = get<double>(f, g + "/value");
         r.times_ms = get<double>(f, g + "/time");
         r.steps = get<std::int64_t>(f, g + "/step");
+        // The records go into the output as they are: one time per step, a whole row of values
+        // per step, the steps increasing from 0 (the end of settling) up to the checkpoint's.
+        const std::size_t rows = r.steps.size();
+        if (r.times_ms.size() != rows ||
+            (rows == 0 ? !r.values.empty() : r.values.size() % rows != 0)) {
+            throw InputError::in_file(
+                path, g + ": " + std::to_string(r.values.size()) + " values, " +
+                          std::to_string(r.times_ms.size()) + " times and " + std::to_string(rows) +
+                          " steps (expected a row of values and a time per step)");
+        }
+        for (std::size_t k = 0; k < rows; ++k) {
+            const bool in_order = r.steps[k] >= 0 &&
+                                  r.steps[k] <= sim.step() - sim.settle_steps() &&
+                                  (k == 0 || r.steps[k] > r.steps[k - 1]);
+            if (!in_order || !std::isfinite(r.times_ms[k])) {
+                throw InputError::in_file(
+                    path, g + "/step: record " + std::to_string(k) + " at step " +
+                              std::to_string(r.steps[k]) + ", time " + format_g(r.times_ms[k]) +
+                              " ms (expected increasing steps from 0 to the checkpoint's " +
+                              std::to_string(sim.step() - sim.settle_steps()) + ")");
+            }
+        }
         records.emplace_back(name, std::move(r));
     }
     return records;

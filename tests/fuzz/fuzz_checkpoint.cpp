@@ -263,21 +263,20 @@ void write_changed(const Base& base, FuzzBytes& in, const std::string& path, boo
         }
     }
     auto root = f.open_group("/");
+    // The root's attributes: 0 and 6-15 kept; 1 no format, 2 another format, 3 another version,
+    // 4 two versions, 5 no version.
     const std::uint8_t a = in.byte() % 16;
-    if (a == 1) {
-        changed = true;
-    } else {
+    if (a >= 1 && a <= 5) changed = true;
+    if (a != 1) {
         root.set_attribute("format", a == 2 ? std::string("peptkit DEM checkpoin") : base.format);
     }
     std::vector<std::int32_t> version = base.version;
     if (a == 3) version = {static_cast<std::int32_t>(odd_int(in, base.version.at(0)))};
     if (a == 4) version.push_back(2);
-    if (a >= 3 && a <= 4) changed = true;
     if (a != 5) root.set_attribute("version", version);
     root.set_attribute("scenario", changed_text(base.scenario, in, changed));
     root.set_attribute("scenario_path", base.scenario_path);
     root.set_attribute("scenario_text", changed_text(base.scenario_text, in, changed));
-    if (a == 5) changed = true;
     f.close();
 }
 

@@ -474,10 +474,12 @@ TEST(SimRun, ACheckpointWithANonFiniteOrNonPositiveBeadValueIsRefusedByName) {
                       bad = temp("nan_bad.h5");
     interrupt_at(s, 5000 + 1000, out, check);
     ASSERT_TRUE(std::filesystem::exists(check));
+    const std::vector<std::string> energy{"/observables/kinetic_energy"};
     // The untouched checkpoint loads (so that each refusal below is the value's).
     {
         Simulation sim(checkpoint_scenario(check));
-        EXPECT_NO_THROW(read_checkpoint(check, sim, {}));
+        EXPECT_EQ(read_checkpoint(check, sim, energy).at(0).second.steps.size(),
+                  3u);  // steps 0, 500, 1000
     }
     const struct {
         const char* path;
@@ -489,17 +491,21 @@ TEST(SimRun, ACheckpointWithANonFiniteOrNonPositiveBeadValueIsRefusedByName) {
         {"/state/radius", -0.001, "/state/radius: particle 0 has -0.001 (expected > 0"},
         {"/state/inv_mass", 0.0, "/state/inv_mass: particle 0 has 0 (expected > 0"},
         {"/state/list/period_builds", 0.0, nullptr},  // the period may be 0: accepted
+        {"/records/.observables.kinetic_energy/step", 4000.0,
+         "kinetic_energy/step: record 0 at step 4000, time 0 ms (expected increasing steps from 0 "
+         "to the checkpoint's"},
+        {"/records/.observables.kinetic_energy/time", NAN, "record 0 at step 0, time nan ms"},
     };
     for (const auto& c : cases) {
         std::filesystem::copy_file(check, bad, std::filesystem::copy_options::overwrite_existing);
         overwrite_value(bad, c.path, c.value);
         Simulation sim(checkpoint_scenario(bad));
         if (c.message == nullptr) {
-            EXPECT_NO_THROW(read_checkpoint(bad, sim, {})) << c.path;
+            EXPECT_NO_THROW(read_checkpoint(bad, sim, energy)) << c.path;
             continue;
         }
         try {
-            read_checkpoint(bad, sim, {});
+            read_checkpoint(bad, sim, energy);
             ADD_FAILURE() << c.path << " = " << c.value << " accepted";
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
