@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "peptkit/app/number_checks.hpp"
+#include "peptkit/app/parsed_by.hpp"
 #include "peptkit/app/run_program.hpp"
 #include "peptkit/app/run_report.hpp"
 #include "peptkit/app/stop_signals.hpp"
@@ -63,22 +64,6 @@ void make_png_folder(peptkit::OutputGroup& outputs, const std::string& dir) {
         throw peptkit::OutputError(std::string(e.what()) +
                                    " (--png takes the folder of the figures)");
     }
-}
-
-// --rotate: each item must be one the library's parser accepts.
-CLI::Validator rotation_item() {
-    return CLI::Validator(
-        [](std::string& item) -> std::string {
-            try {
-                (void)fields::parse_rotation(item, "--rotate");
-            } catch (const peptkit::ParameterError& e) {
-                // CLI11 names the flag itself.
-                const std::string m = e.what(), flag = "--rotate: ";
-                return m.starts_with(flag) ? m.substr(flag.size()) : m;
-            }
-            return {};
-        },
-        "", "AXIS:DEG");
 }
 
 // The values of a list option as given, joined by commas (for the provenance).
@@ -163,7 +148,9 @@ int main(int argc, char** argv) {
                        "that axis onto z), so that the drum axis becomes z")
             ->delimiter(',')
             ->type_name("AXIS:DEG")
-            ->check(rotation_item());
+            ->check(app::parsed_by(
+                [](const std::string& item) { return fields::parse_rotation(item, "--rotate"); },
+                "AXIS:DEG", "--rotate"));
     cli.add_option("--velocity-window", o.tracer.fit.window, "locations per velocity fit (odd)")
         ->capture_default_str();
     cli.add_option("--velocity-degree", o.tracer.fit.degree,

@@ -27,63 +27,10 @@
 #include "peptkit/core/provenance.hpp"
 #include "peptkit/core/version.hpp"
 #include "peptkit/locate/locate_pipeline.hpp"
+#include "peptkit/locate/method_settings.hpp"
 #include "peptkit/locate/pept_ml_pipeline.hpp"
 
 namespace {
-
-// The PEPT-ML settings for the provenance.
-void add_pept_ml_settings(const peptkit::PeptMlOptions& given,
-                          std::vector<std::pair<std::string, std::string>>& s) {
-    using peptkit::format_g;
-    const peptkit::PeptMlOptions o = given.resolved();
-    auto pass = [&](const char* name, const peptkit::ClusterPassOptions& p) {
-        std::string v = "true fraction " + format_g(p.true_fraction, 17);
-        if (p.min_cluster_size) v += ", min cluster size " + std::to_string(*p.min_cluster_size);
-        if (p.min_samples) v += ", min samples " + std::to_string(*p.min_samples);
-        s.emplace_back(name, v);
-    };
-    s.emplace_back("max tracers", std::to_string(o.max_tracers));
-    s.emplace_back("sample size", std::to_string(o.sample_size));
-    s.emplace_back("overlap", std::to_string(o.overlap));
-    s.emplace_back("max distance", format_g(o.cutpoints.max_distance, 17) + " mm");
-    if (o.cutpoints.cutoffs) {
-        const auto& b = *o.cutpoints.cutoffs;
-        std::string v;
-        for (int a = 0; a < 3; ++a) {
-            v += (a ? ", " : "") + format_g(b.min[a], 17) + " to " + format_g(b.max[a], 17);
-        }
-        s.emplace_back("cutoffs", v + " mm");
-    }
-    pass("first pass", o.first);
-    if (o.second.enabled) {
-        pass("second pass", o.second.cluster);
-        s.emplace_back("second pass window", std::to_string(o.second.window) + ", overlap " +
-                                                 std::to_string(o.second.overlap));
-    } else {
-        s.emplace_back("second pass", "off");
-    }
-    switch (o.separation) {
-        case peptkit::Separation::velocity:
-            s.emplace_back("separation",
-                           "velocity: cut distance " + format_g(o.linking.cut_distance, 17) +
-                               " mm, fit time " + format_g(o.linking.fit_time, 17) + " ms" +
-                               ", min track " + std::to_string(o.linking.min_trajectory_size) +
-                               ", max time interval " + format_g(o.linking.max_time_interval, 17) +
-                               " ms");
-            break;
-        case peptkit::Separation::segregate:
-            s.emplace_back("separation",
-                           "segregate: window " + std::to_string(o.segregate.window) +
-                               ", cut distance " + format_g(o.segregate.cut_distance, 17) +
-                               " mm, min track " + std::to_string(o.segregate.min_trajectory_size) +
-                               ", max time interval " +
-                               format_g(o.segregate.max_time_interval, 17) + " ms");
-            break;
-        case peptkit::Separation::none:
-            s.emplace_back("separation", "none");
-            break;
-    }
-}
 
 // Six numbers x_min,x_max,y_min,y_max,z_min,z_max (mm) as a box.
 peptkit::CutoffBox cutoff_box(const std::vector<double>& v) {
@@ -119,9 +66,8 @@ int main(int argc, char** argv) {
     std::vector<double> cutoffs;
     std::vector<std::int32_t> labels;
     bool one_pass = false;
-    std::string separation_method = "velocity";
-    double cut_distance = 10.0, max_time_interval = INFINITY;
-    std::size_t min_track = 5;
+    std::string separation_method = peptkit::separation_names().front();
+    peptkit::SeparationLimits limits;
     std::string format = "auto";
     std::optional<double> separation;
     double max_coordinate = peptkit::default_max_coordinate_mm;
@@ -196,19 +142,19 @@ int main(int argc, char** argv) {
                    "(pept's Segregate: by distance alone), or none (labels: the cluster's number "
                    "in its sample)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"velocity", "segregate", "none"}))
+        ->check(CLI::IsMember(peptkit::separation_names()))
         ->group(g);
-    cli.add_option("--cut-distance", cut_distance,
+    cli.add_option("--cut-distance", limits.cut_distance,
                    "separation: the farthest a location may lie from its track (velocity: from "
                    "the prediction; segregate: from a neighbour) (mm)")
         ->capture_default_str()
         ->transform(app::positive())
         ->group(g);
-    cli.add_option("--min-track", min_track,
+    cli.add_option("--min-track", limits.min_track,
                    "separation: shorter tracks are labelled -1 (locations)")
         ->capture_default_str()
         ->group(g);
-    cli.add_option("--max-time-interval", max_time_interval,
+    cli.add_option("--max-time-interval", limits.max_time_interval,
                    "separation: a track ends after this long unseen (ms; default: never)")
         ->transform(app::positive())
         ->group(g);
@@ -253,25 +199,18 @@ int main(int argc, char** argv) {
             if (overlap) ml.overlap = *overlap;
             if (!cutoffs.empty()) ml.cutpoints.cutoffs = cutoff_box(cutoffs);
             ml.second.enabled = !one_pass;
-            ml.separation = separation_method == "velocity"    ? peptkit::Separation::velocity
-                            : separation_method == "segregate" ? peptkit::Separation::segregate
-                                                               : peptkit::Separation::none;
-            ml.linking.cut_distance = ml.segregate.cut_distance = cut_distance;
-            ml.linking.min_trajectory_size = ml.segregate.min_trajectory_size = min_track;
-            ml.linking.max_time_interval = ml.segregate.max_time_interval = max_time_interval;
+            ml.separation = peptkit::separation_named(separation_method);
+            peptkit::set_separation_limits(ml, limits);
             ml.resolved().validate();
         } else {
             if (sample_size) opt.sample_size = *sample_size;
             if (overlap) opt.overlap = *overlap;
             opt.validate();
-            for (const char* flag :
-                 {"--max-tracers", "--max-distance", "--cutoffs", "--true-fraction",
-                  "--min-cluster-size", "--min-samples", "--one-pass", "--second-window",
-                  "--second-overlap", "--second-true-fraction", "--tracks", "--track-window",
-                  "--cut-distance", "--min-track", "--max-time-interval", "--fit-time",
-                  "--label"}) {
-                if (cli.count(flag) > 0) {
-                    throw peptkit::ParameterError(std::string(flag) +
+            // The options of PEPT-ML's group are its own.
+            for (const CLI::Option* o :
+                 cli.get_options([g](const CLI::Option* o) { return o->get_group() == g; })) {
+                if (o->count() > 0) {
+                    throw peptkit::ParameterError(o->get_name() +
                                                   ": applies to --method pept-ml only");
                 }
             }
@@ -303,16 +242,8 @@ int main(int argc, char** argv) {
         }
         auto reader = peptkit::open_lor_readers(inputs, ropt);
         // What decides the locations (not --threads or --quiet: they change none of them).
-        std::vector<std::pair<std::string, std::string>> settings;
-        if (pept_ml) {
-            settings.emplace_back("method", "PEPT-ML (Nicusan & Windows-Yule 2020)");
-            add_pept_ml_settings(ml, settings);
-        } else {
-            settings = {{"method", "Birmingham (Parker et al. 1993)"},
-                        {"sample size", std::to_string(opt.sample_size)},
-                        {"overlap", std::to_string(opt.overlap)},
-                        {"fopt", peptkit::format_g(opt.fopt, 17)}};
-        }
+        peptkit::Settings settings =
+            pept_ml ? peptkit::pept_ml_settings(ml) : peptkit::birmingham_settings(opt);
         settings.emplace_back("format", format);
         settings.emplace_back("max coordinate", peptkit::format_g(max_coordinate, 17) + " mm");
         if (separation)

@@ -1,28 +1,10 @@
 #include "medium_options.hpp"
 
+#include "peptkit/app/parsed_by.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/forward/material.hpp"
 
 namespace peptkit::sim_tracer {
-
-namespace {
-
-// A value the library's parser accepts (its message otherwise).
-template <class Parse>
-CLI::Validator parsed_by(Parse parse, const char* type) {
-    return CLI::Validator(
-        [parse](std::string& item) -> std::string {
-            try {
-                (void)parse(item);
-            } catch (const ParameterError& e) {
-                return e.what();
-            }
-            return {};
-        },
-        "", type);
-}
-
-}  // namespace
 
 void add_medium_options(CLI::App& app, MediumOptions& o) {
     app.add_option(
@@ -35,14 +17,14 @@ void add_medium_options(CLI::App& app, MediumOptions& o) {
                "attenuated and Compton-scattered in it; without one there is no object scatter")
         ->allow_extra_args(false)
         ->type_name("SPEC")
-        ->check(parsed_by([](const std::string& s) { return forward::parse_medium_region(s); },
-                          "SPEC"));
+        ->check(app::parsed_by([](const std::string& s) { return forward::parse_medium_region(s); },
+                               "SPEC"));
     app.add_option("--covers", o.covers,
                    "covers of the detector faces, MATERIAL:THICKNESS_MM (e.g. aluminium:1): "
                    "they attenuate photons entering the crystals")
         ->type_name("MATERIAL:MM")
-        ->check(parsed_by([](const std::string& s) { return forward::parse_head_covers(s); },
-                          "MATERIAL:MM"));
+        ->check(app::parsed_by([](const std::string& s) { return forward::parse_head_covers(s); },
+                               "MATERIAL:MM"));
 }
 
 forward::Medium medium(const MediumOptions& o, const forward::Placement& placement,

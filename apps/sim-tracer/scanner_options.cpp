@@ -3,28 +3,11 @@
 #include <span>
 
 #include "peptkit/app/number_checks.hpp"
+#include "peptkit/app/parsed_by.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/forward/scanner_table.hpp"
 
 namespace peptkit::sim_tracer {
-
-namespace {
-
-// --rotate: each item must be one the library's parser accepts.
-CLI::Validator rotation_item() {
-    return CLI::Validator(
-        [](std::string& item) -> std::string {
-            try {
-                (void)forward::parse_rotation(std::span<const std::string>(&item, 1));
-            } catch (const ParameterError& e) {
-                return e.what();
-            }
-            return {};
-        },
-        "", "AXIS:DEG");
-}
-
-}  // namespace
 
 void add_scanner_options(CLI::App& app, ScannerOptions& o) {
     using forward::ScannerOption;
@@ -67,7 +50,11 @@ void add_scanner_options(CLI::App& app, ScannerOptions& o) {
                    "(e.g. y:90)")
         ->delimiter(',')
         ->type_name("AXIS:DEG")
-        ->check(rotation_item());
+        ->check(app::parsed_by(
+            [](const std::string& item) {
+                return forward::parse_rotation(std::span<const std::string>(&item, 1));
+            },
+            "AXIS:DEG"));
     app.add_flag("--scanner-frame", o.scanner_frame,
                  "the track is already in scanner coordinates (no shift to the FOV centre)");
 }

@@ -11,6 +11,7 @@ peptkit_library(locate
         src/line_cell_grid.cpp
         src/line_pair_cutpoint.cpp
         src/locate_pipeline.cpp
+        src/method_settings.cpp
         src/pept_ml.cpp
         src/pept_ml_pipeline.cpp
         src/segregate.cpp
