@@ -6,6 +6,7 @@
 
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
+#include "peptkit/core/hdf5/object.hpp"  // the attributes of datasets and files
 #include "peptkit/core/location_reader.hpp"
 #include "peptkit/core/location_writer.hpp"
 #include "peptkit/core/lor_reader.hpp"
