@@ -87,7 +87,7 @@ foreach(name_and_cost IN ITEMS write_faults:175 sim_tracer_run:140 pept_fields:3
 endforeach()
 # Checks of the build itself (the layers' includes and links, the installed package): the same
 # in every build, so scripts/test.sh runs them in its first build only (label build).
-foreach(name IN ITEMS layering find_package)
+foreach(name IN ITEMS layering find_package public_headers)
     if(TEST cli.${name})
         set_tests_properties(cli.${name} PROPERTIES LABELS "cli;build")
     endif()
