@@ -23,7 +23,8 @@ namespace peptkit::sim_tracer {
 CLI::App* add_analyse_command(CLI::App& app, AnalyseCommand& c) {
     auto* a = app.add_subcommand(
         "analyse",
-        "the Letter's observables from a `sim-tracer run` output (docs/analysis.md): the "
+        "the observables of González et al.'s Letter (\"Shaping Segregation: Convexity vs. "
+        "concavity\"; docs/analysis.md) from a `sim-tracer run` output: the "
         "spectrum of the kinetic energy E(t) in units of the rotation frequency, the model "
         "A / cos^2 fitted to it, its peak structure, the centres of mass, the number ratio of a "
         "section and the radial segregation; a table on stdout");

@@ -3,6 +3,8 @@
 // 1/cos^2 fit and peak structure, and the axial and radial segregation. A plain-text table on
 // stdout; the HDF5 file and the figures, when asked, appear together or not at all (core's
 // output_group.hpp); the fallbacks taken for an older file, on stderr.
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -88,8 +88,10 @@ const Schema<DrumSpec>& drum_schema() {
         {.name = "fictitious_forces",
          .access = field<&D::fictitious_forces>(),
          .rule = "only with `rotation = \"gravity\"`",
-         .comment = "gravity mode: add the drum frame's centrifugal and Coriolis forces (false: "
-                    "the Letter's model; true: the physics of a turning drum, as walls mode)"},
+         .comment =
+             "gravity mode: add the drum frame's centrifugal and Coriolis forces (false: "
+             "the model of González et al.'s Letter; true: the physics of a turning drum, as "
+             "walls mode)"},
         {.name = "axial",
          .access = field<&D::axial>(),
          .rule = "`\"periodic\"`: a drum at least 2.2 d_max long, not a mesh",

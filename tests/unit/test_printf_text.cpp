@@ -1,6 +1,8 @@
 // printf_text: the text printf writes, whatever its length.
 #include <gtest/gtest.h>
 
+#include <cstdarg>
+
 #include <string>
 
 #include "peptkit/core/printf_text.hpp"
@@ -24,3 +26,22 @@ TEST(PrintfText, LongTextIsNotCut) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string through_varargs(const char* format, ...) {
+    std::va_list args;
+    va_start(args, format);
+    std::string text = peptkit::vprintf_text(format, args);
+    va_end(args);
+    return text;
+}
+
+}  // namespace
+
+TEST(PrintfText, TheVaListFormIsTheSameWhateverItsLength) {
+    EXPECT_EQ(through_varargs("%d LORs in %.2f s", 4000, 0.5), "4000 LORs in 0.50 s");
+    const std::string long_word(10000, 'q');
+    EXPECT_EQ(through_varargs("<%s>", long_word.c_str()), "<" + long_word + ">");
+    EXPECT_EQ(through_varargs("%s", ""), "");
+}

@@ -4,21 +4,15 @@
 #include <cstdio>
 
 #include "peptkit/app/terminal_text.hpp"
+#include "peptkit/core/printf_text.hpp"
 
 namespace peptkit::app {
 
 namespace {
 
 std::string vformat(const char* format, std::va_list args) {
-    std::va_list again;
-    va_copy(again, args);
-    const int n = std::vsnprintf(nullptr, 0, format, again);
-    va_end(again);
-    if (n <= 0) return {};
-    std::string text(static_cast<std::size_t>(n), '\0');
-    std::vsnprintf(text.data(), text.size() + 1, format, args);
     // Names in the text may come from files: no raw control bytes reach the terminal.
-    return terminal_text(text);
+    return terminal_text(vprintf_text(format, args));
 }
 
 }  // namespace

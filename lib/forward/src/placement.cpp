@@ -9,6 +9,7 @@
 
 #include "peptkit/core/axis_rotations.hpp"
 #include "peptkit/core/error.hpp"
+#include "peptkit/core/printf_text.hpp"
 #include "peptkit/core/text_items.hpp"
 
 namespace peptkit::forward {
@@ -39,12 +40,11 @@ void Placement::apply(double* x, double* y, double* z, std::size_t n,
 }
 
 std::string Placement::describe() const {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s + (%g, %g, %g) mm + R p, R = [%g %g %g; %g %g %g; %g %g %g]",
-                  centred ? "FOV centre" : "scanner origin", offset.x(), offset.y(), offset.z(),
-                  rotation(0, 0), rotation(0, 1), rotation(0, 2), rotation(1, 0), rotation(1, 1),
-                  rotation(1, 2), rotation(2, 0), rotation(2, 1), rotation(2, 2));
-    return buf;
+    return printf_text("%s + (%g, %g, %g) mm + R p, R = [%g %g %g; %g %g %g; %g %g %g]",
+                       centred ? "FOV centre" : "scanner origin", offset.x(), offset.y(),
+                       offset.z(), rotation(0, 0), rotation(0, 1), rotation(0, 2), rotation(1, 0),
+                       rotation(1, 1), rotation(1, 2), rotation(2, 0), rotation(2, 1),
+                       rotation(2, 2));
 }
 
 Eigen::Matrix3d parse_rotation(std::string_view text) {

@@ -21,6 +21,8 @@
 //    contact point q moves at omega z x q. Exact: no force is neglected.
 // Either way tracks and snapshots are written in the lab frame (what a camera sees), and the
 // kinetic energy and centre of mass are those of the motion relative to the drum.
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <cmath>

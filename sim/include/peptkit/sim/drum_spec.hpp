@@ -15,6 +15,8 @@
 // (drum_mesh.hpp, mesh_walls.hpp). A bead of radius r fits in a cross-section when r is below
 // its inradius: R for a circle, R cos(pi/n) for a polygon, R cos(pi m/n) / cos(pi (m-1)/n) for a
 // star (Coxeter, Regular Polytopes, 1973, ch. 2 for the star polygons).
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <string>

@@ -8,6 +8,8 @@
 // sigma is the population standard deviation, sqrt(<E^2> - <E>^2) (computed about the mean),
 // of the samples themselves, not detrended. A revolution the record only partly covers is
 // listed with its coverage. Times in s, energies in J.
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <span>

@@ -12,6 +12,8 @@
 // A figure with nothing to show (no fit: energy.png still shows E; E constant to rounding: no
 // spectrum; one species: no R, no radial index; no snapshots: no radial index) is left out, and
 // said in the notes.
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <string>

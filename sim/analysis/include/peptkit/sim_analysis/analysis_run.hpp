@@ -12,6 +12,8 @@
 // turn and the bed to flow). The order n of the cross-section: given, or that of the drum's polygon
 // and star sections when they share one, or else that of the chosen section; without one (circles,
 // meshes) there is no fit and no peak structure (a note says so).
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <optional>

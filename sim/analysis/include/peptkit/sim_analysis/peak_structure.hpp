@@ -27,6 +27,8 @@
 // The first peak's ratio: the main peak of the first counted period over the mean of the main
 // peaks of the other counted periods (NaN with fewer than two); "markedly higher" at a ratio of
 // `first_ratio` (1.2) or more.
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <cstddef>

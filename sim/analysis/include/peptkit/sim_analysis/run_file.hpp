@@ -20,6 +20,8 @@
 // Times are returned in s (the file's are ms); other values in the file's units. Snapshots are
 // read one frame at a time. Every problem is an InputError "FILE: what was found, what was
 // expected".
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <cstddef>

@@ -27,6 +27,8 @@
 // of the same step (or time): equal when the section bounds are the simulation's.
 // Without snapshots, the centre of mass comes from /observables/centre_of_mass and the counts
 // from /observables/section_count alone (no radial index).
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <cstddef>
