@@ -8,8 +8,8 @@ set(PEPTKIT_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH
 
 # Every library target, for the tests and benchmarks (peptkit::app: the front ends' scaffolding).
 set(PEPTKIT_TEST_LIBS peptkit::core peptkit::locate peptkit::forward peptkit::fields
-                      peptkit::studies peptkit::sim peptkit::sim_analysis peptkit::app
-                      OpenMP::OpenMP_CXX)
+                      peptkit::plot peptkit::fields_figures peptkit::studies peptkit::sim
+                      peptkit::sim_analysis peptkit::app OpenMP::OpenMP_CXX)
 
 # What every test program is compiled with: include folders (white-box tests may also include
 # a target's private headers, its src/ folder), libraries, definitions. Under the sanitizers
@@ -58,7 +58,7 @@ foreach(src IN LISTS unit_tests)
             PROPERTIES LABELS heavy ENVIRONMENT "OMP_WAIT_POLICY=passive")
     endif()
 endforeach()
-foreach(figure_test IN ITEMS test_plot test_fields_heat_map)
+foreach(figure_test IN ITEMS test_plot test_plot_heat_map)
     if(CAIRO_FOUND AND TARGET ${figure_test})
         # The figure tests read the PNG back with Cairo.
         target_link_libraries(${figure_test} PRIVATE PkgConfig::CAIRO)

@@ -1,2 +1,2 @@
 add_executable(pept-fields main.cpp)
-target_link_libraries(pept-fields PRIVATE peptkit::app peptkit::fields peptkit::studies)
+target_link_libraries(pept-fields PRIVATE peptkit::app peptkit::fields peptkit::fields_figures peptkit::studies)

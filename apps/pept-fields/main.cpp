@@ -36,11 +36,11 @@
 #include "peptkit/core/version.hpp"
 #include "peptkit/core/write_text_file.hpp"
 #include "peptkit/fields/compare.hpp"
-#include "peptkit/fields/field_figures.hpp"
 #include "peptkit/fields/fields_run.hpp"
 #include "peptkit/fields/frame_transform.hpp"
 #include "peptkit/fields/tracer_input_formats.hpp"
 #include "peptkit/fields/xdmf.hpp"
+#include "peptkit/fields_figures/field_figures.hpp"
 #include "peptkit/studies/record_time.hpp"
 
 // Cairo's text (the figures of --png) loads fontconfig's configuration once for the life of the
@@ -52,6 +52,7 @@ extern "C" const char* __lsan_default_suppressions() {
 namespace {
 
 namespace fields = peptkit::fields;
+namespace fields_figures = peptkit::fields_figures;
 
 // The figures' folder, made when absent (and removed again if the outputs are not committed);
 // a file of that name is an error.
@@ -116,6 +117,7 @@ int main(int argc, char** argv) {
     cli.require_subcommand(0, 1);
 
     fields::FieldsRunOptions o;
+    std::string png_dir;  // pept-fields' --png: the figures, drawn after run_fields
     std::string bounds;
     std::vector<double> origin;
     std::vector<std::string> rotate;
@@ -200,7 +202,7 @@ int main(int argc, char** argv) {
                    "particles per cell for the Lacey index (> 1; default: estimated for "
                    "snapshots; not computed for tracers)")
         ->transform(app::finite_number());
-    cli.add_option("--png", o.png_dir, "write the figures into this folder (made if absent)");
+    cli.add_option("--png", png_dir, "write the figures into this folder (made if absent)");
     app::add_threads_option(cli, o.threads);
     cli.add_flag("-q,--quiet", quiet, "no progress or summary on stderr");
 
@@ -300,11 +302,11 @@ int main(int argc, char** argv) {
             plan.output(diff_file, "-o");
             if (!diff_file.empty())
                 plan.output(fields::xdmf_path_for(diff_file), "the .xdmf of -o");
-            plan.outputs_in(diff_png, fields::difference_figure_files(), "a map of --png");
+            plan.outputs_in(diff_png, fields_figures::difference_figure_files(), "a map of --png");
             plan.check();
             make_png_folder(outputs, diff_png);
             if (!diff_png.empty()) {
-                for (const std::string& f : fields::difference_figure_files())
+                for (const std::string& f : fields_figures::difference_figure_files())
                     outputs.own((std::filesystem::path(diff_png) / f).string());
             }
             const fields::Comparison c = fields::compare_files(a_file, b_file);
@@ -321,8 +323,8 @@ int main(int argc, char** argv) {
                                        c.difference.fields);
                 }
                 if (!diff_png.empty()) {
-                    notes = fields::write_difference_figures(c, outputs.stage_folder(diff_png),
-                                                             prov, stop.flag())
+                    notes = fields_figures::write_difference_figures(
+                                c, outputs.stage_folder(diff_png), prov, stop.flag())
                                 .notes;
                 }
             });
@@ -334,7 +336,7 @@ int main(int argc, char** argv) {
         }
         if (record->parsed()) {
             if (!o.inputs.empty() || !o.species.empty() || !o.snapshots.empty() ||
-                !o.output.empty() || !o.png_dir.empty())
+                !o.output.empty() || !png_dir.empty())
                 throw peptkit::ParameterError(
                     "record-time: give the recordings with --recording NAME=FILE, and -o and "
                     "--png after record-time (INPUT, --species, --snapshots are pept-fields' "
@@ -464,14 +466,14 @@ int main(int argc, char** argv) {
         plan.inputs(all_inputs);
         plan.output(o.output, "-o");
         plan.output(fields::xdmf_path_for(o.output), "the .xdmf of -o");
-        plan.outputs_in(o.png_dir, fields::field_figure_files(), "a figure of --png");
+        plan.outputs_in(png_dir, fields_figures::field_figure_files(), "a figure of --png");
         plan.check();
-        make_png_folder(outputs, o.png_dir);
+        make_png_folder(outputs, png_dir);
         // A figure of an earlier run into the same folder that this run does not draw (a second
         // species' phi_S) is removed when the outputs are committed: the folder shows one run.
-        if (!o.png_dir.empty()) {
-            for (const std::string& f : fields::field_figure_files())
-                outputs.own((std::filesystem::path(o.png_dir) / f).string());
+        if (!png_dir.empty()) {
+            for (const std::string& f : fields_figures::field_figure_files())
+                outputs.own((std::filesystem::path(png_dir) / f).string());
         }
 
         app::RunReport report("pept-fields", quiet);
@@ -505,9 +507,20 @@ int main(int argc, char** argv) {
             settings.emplace_back("lacey particles", g17(o.lacey_particles));
         o.provenance = peptkit::provenance_text("pept-fields", all_inputs, settings);
 
-        const fields::FieldsRunSummary s = fields::run_fields(
-            o, outputs, [&](const std::string& line) { report.progress(0, 0, "%s", line.c_str()); },
-            stop.flag());
+        const auto progress = [&](const std::string& line) {
+            report.progress(0, 0, "%s", line.c_str());
+        };
+        fields::FieldsRunSummary s = fields::run_fields(o, outputs, progress, stop.flag());
+        if (!png_dir.empty()) {
+            // The figures of what run_fields wrote, staged into the same group.
+            progress("drawing the figures into " + png_dir);
+            outputs.write([&] {
+                const fields_figures::FiguresWritten w = fields_figures::write_field_figures(
+                    s.result, outputs.stage_folder(png_dir), o.provenance, stop.flag());
+                for (const std::string& file : w.files) s.files.push_back(outputs.final_text(file));
+                s.notes.insert(s.notes.end(), w.notes.begin(), w.notes.end());
+            });
+        }
         // A signal after the library's last look still leaves nothing.
         stop.throw_if_stopped();
         outputs.commit();
@@ -547,6 +560,6 @@ int main(int argc, char** argv) {
         if (!s.lacey_missing.empty())
             report.warning("%s with --lacey-particles N", s.lacey_missing.c_str());
         report.summary("%zu files written (%s and its .xdmf%s) in %.2f s", s.files.size(),
-                       o.output.c_str(), o.png_dir.empty() ? "" : ", figures", report.seconds());
+                       o.output.c_str(), png_dir.empty() ? "" : ", figures", report.seconds());
     });
 }

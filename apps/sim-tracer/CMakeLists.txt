@@ -5,6 +5,6 @@ add_executable(sim-tracer main.cpp accuracy_command.cpp analyse_command.cpp coun
                           scanner_options.cpp score_command.cpp table_and_figure.cpp
                           validate_command.cpp)
 target_link_libraries(sim-tracer PRIVATE peptkit::app peptkit::forward peptkit::studies
-                                         peptkit::fields
+                                         peptkit::fields peptkit::plot
                                          peptkit::sim peptkit::sim_figures
                                          peptkit::sim_analysis)

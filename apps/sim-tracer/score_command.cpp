@@ -8,8 +8,8 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/location_reader.hpp"
 #include "peptkit/core/track_reader.hpp"
-#include "peptkit/fields/multi_track_score.hpp"
-#include "peptkit/fields/track_error.hpp"
+#include "peptkit/studies/multi_track_score.hpp"
+#include "peptkit/studies/track_error.hpp"
 
 namespace peptkit::sim_tracer {
 
@@ -86,7 +86,7 @@ std::string label_list(const std::vector<std::int32_t>& labels) {
 }  // namespace
 
 void run_score(const ScoreCommand& c) {
-    MultiTrackScoreOptions mo;
+    studies::MultiTrackScoreOptions mo;
     mo.between_mm = c.between_mm;
     mo.bin_ms = c.bin_ms;
     mo.validate();
@@ -98,7 +98,7 @@ void run_score(const ScoreCommand& c) {
     auto reader = open_location_reader(c.locations);
     const auto locations = read_all_locations(*reader);
     if (track.tracers == 1 && !c.per_tracer) {
-        const TrackError e = track_error(locations, track, 0);
+        const studies::TrackError e = studies::track_error(locations, track, 0);
         if (e.compared == 0) {
             throw InputError(c.locations + ": no location lies within the track's time span");
         }
@@ -116,12 +116,12 @@ void run_score(const ScoreCommand& c) {
                      "as its nearest tracer's\n",
                      c.locations.c_str());
     }
-    const MultiTrackScore s = multi_track_score(locations, track, mo);
+    const studies::MultiTrackScore s = studies::multi_track_score(locations, track, mo);
     if (s.compared == 0) {
         throw InputError(c.locations + ": no location lies within the track's time span");
     }
     for (std::size_t k = 0; k < s.tracers.size(); ++k) {
-        const TracerScore& t = s.tracers[k];
+        const studies::TracerScore& t = s.tracers[k];
         std::printf(
             "tracer=%zu labels=%s locations=%zu coverage=%.4f rms_mm=%.4f rms_x_mm=%.4f "
             "rms_y_mm=%.4f rms_z_mm=%.4f switches=%zu between=%zu\n",

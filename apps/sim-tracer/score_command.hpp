@@ -1,8 +1,8 @@
 // `sim-tracer score`: the error of located positions against the track they came from, placed
-// in the scanner as `sim-tracer lors` placed it. One tracer: peptkit::track_error, one line of
-// key=value (mm) on stdout. Several tracers (several TRACKS, or an H5MD file of several, as
-// `sim-tracer lors` combined them; or --per-tracer): peptkit::multi_track_score, each label
-// matched to the tracer it follows, one line per tracer and a line of totals.
+// in the scanner as `sim-tracer lors` placed it. One tracer: peptkit::studies::track_error, one
+// line of key=value (mm) on stdout. Several tracers (several TRACKS, or an H5MD file of several, as
+// `sim-tracer lors` combined them; or --per-tracer): peptkit::studies::multi_track_score, each
+// label matched to the tracer it follows, one line per tracer and a line of totals.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "peptkit/fields/plot.hpp"
+#include "peptkit/plot/chart.hpp"
 
 namespace peptkit::sim_tracer {
 

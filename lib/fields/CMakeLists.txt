@@ -1,17 +1,14 @@
-# peptkit_fields: from located or simulated positions to what users publish: comparison with a
-# known track; grids, cell sums and the fields, projections, profiles and indices derived from
-# them; fields files, .xdmf and comparisons; figures (Cairo, private).
+# peptkit_fields: from located or simulated positions to what users publish: grids, cell sums
+# and the fields, projections, profiles and indices derived from them; fields files, .xdmf and
+# comparisons. Their figures are peptkit_fields_figures' (lib/fields_figures).
 peptkit_library(fields
     SOURCES
         src/bin_paths.cpp
-        src/cairo_canvas.cpp
         src/cell_sums.cpp
-        src/colour_map.cpp
         src/compare.cpp
         src/derive_fields.cpp
         src/field_maps.cpp
         src/flowing_layer.cpp
-        src/field_figures.cpp
         src/field_inputs.cpp
         src/fields_file.cpp
         src/fields_run.cpp
@@ -19,19 +16,14 @@ peptkit_library(fields
         src/grid.cpp
         src/h5md_species.cpp
         src/h5md_tracer_input.cpp
-        src/heat_map.cpp
         src/liggghts_tracer_input.cpp
         src/location_tracer_input.cpp
         src/mixing.cpp
-        src/multi_track_score.cpp
         src/path_filters.cpp
-        src/plot.cpp
-        src/profile_plot.cpp
         src/projection.cpp
         src/resample.cpp
         src/snapshot_source.cpp
         src/snapshot_sums.cpp
-        src/track_error.cpp
         src/tracer_input_formats.cpp
         src/velocity_fit.cpp
         src/xdmf.cpp
@@ -42,7 +34,3 @@ if(NOT GSL_FOUND)
     message(FATAL_ERROR "peptkit_fields needs GSL (Debian: libgsl-dev)")
 endif()
 target_link_libraries(peptkit_fields PRIVATE GSL::gsl)
-if(CAIRO_FOUND)
-    target_link_libraries(peptkit_fields PRIVATE PkgConfig::CAIRO)
-    target_compile_definitions(peptkit_fields PRIVATE PEPTKIT_HAVE_CAIRO=1)
-endif()

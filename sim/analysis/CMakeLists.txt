@@ -1,7 +1,7 @@
 # peptkit_sim_analysis: `sim-tracer analyse`, the analysis of a DEM run's H5MD output that gives
 # the Letter's observables (docs/analysis.md): the spectrum of E(t) (FFTW), the 1/cos^2 model
 # fitted to it (GSL), the structure of its peaks, and the axial and radial segregation from the
-# snapshots; its HDF5 file and figures. Above sim and fields (the charts), below the programs.
+# snapshots; its HDF5 file and figures. Above sim and plot (the charts), below the programs.
 peptkit_library(sim_analysis
     SOURCES
         src/amplitude.cpp
@@ -16,7 +16,7 @@ peptkit_library(sim_analysis
         src/section_table.cpp
         src/segregation_series.cpp
         src/spectrum.cpp
-    PUBLIC peptkit::sim peptkit::fields)
+    PUBLIC peptkit::sim peptkit::plot)
 # FFTW 3 (double): the spectrum (spectrum.cpp). Linked by its library paths, so that the
 # installed package needs no FFTW target of its own.
 pkg_check_modules(FFTW3 REQUIRED fftw3)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The layers of docs/architecture.md: core <- locate, forward, fields, sim <- studies,
-# sim_figures, sim_analysis <- apps (lib/ never depends on sim/). Each target's sources and headers include
+# The layers of docs/architecture.md: core <- locate, forward, fields, plot, sim <- studies,
+# fields_figures, sim_figures, sim_analysis <- apps (lib/ never depends on sim/; fields and
+# plot know nothing of each other). Each target's sources and headers include
 # only their own target's headers and those of the targets below it; the CMake link lines declare no other edge. (The build refuses an include outside a
 # target's include roots; this also catches a link line that would open one.)
 #   layering.sh BIN_DIR SOURCE_DIR [SHARED_DATA_DIR]
@@ -11,10 +12,12 @@ declare -A allowed=(
     [locate]="core"
     [forward]="core"
     [fields]="core"
+    [plot]="core"
     [sim]="core"
-    [studies]="core locate forward fields"
-    [sim_figures]="core sim fields"
-    [sim_analysis]="core sim fields"
+    [fields_figures]="core fields plot"
+    [studies]="core locate forward fields plot"
+    [sim_figures]="core sim plot"
+    [sim_analysis]="core sim plot"
 )
 bad=0
 for target in "${!allowed[@]}"; do

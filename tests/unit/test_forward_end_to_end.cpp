@@ -12,6 +12,8 @@ namespace {
 
 using namespace peptkit;
 using namespace peptkit::forward;
+using peptkit::studies::track_error;
+using peptkit::studies::TrackError;
 
 // Radius 40 mm, one revolution per second, in the plane through the FOV centre parallel to the
 // heads; 10 MBq; pept-locate's defaults (200 LORs per sample, fopt 0.5).

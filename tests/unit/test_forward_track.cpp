@@ -8,12 +8,14 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/track_reader.hpp"
-#include "peptkit/fields/track_error.hpp"
+#include "peptkit/studies/track_error.hpp"
 #include "temp_dir.hpp"
 
 namespace {
 
 using namespace peptkit;
+using peptkit::studies::track_error;
+using peptkit::studies::TrackError;
 
 using peptkit::testing::error_of;
 

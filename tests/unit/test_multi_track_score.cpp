@@ -12,11 +12,12 @@
 #include <vector>
 
 #include "peptkit/core/error.hpp"
-#include "peptkit/fields/multi_track_score.hpp"
+#include "peptkit/studies/multi_track_score.hpp"
 
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::studies;
 
 constexpr double kSpan = 400.0;  // ms
 

@@ -1,11 +1,14 @@
-// The PNG chart helper: ticks, and a figure that really has the axes and series in it.
+// The plot library's line charts: ticks, the series' colours, and a figure that really has the
+// axes and series in it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 
 #include "peptkit/core/error.hpp"
-#include "peptkit/fields/plot.hpp"
+#include "peptkit/plot/chart.hpp"
+#include "peptkit/plot/palette.hpp"
+#include "peptkit/plot/ticks.hpp"
 #include "temp_dir.hpp"
 
 #ifdef PEPTKIT_HAVE_CAIRO
@@ -35,6 +38,20 @@ TEST(Plot, NiceTicks) {
     EXPECT_EQ(tick_label(20.0), "20");
     EXPECT_EQ(tick_label(0.0), "0");
     EXPECT_EQ(tick_label(1e6), "1e+06");
+}
+
+TEST(Plot, SeriesColoursAreOkabeItoInTurn) {
+    // Blue, then vermilion (Okabe & Ito 2008), and the eight again from the ninth series.
+    EXPECT_EQ(series_colour(0).r, 0.0);
+    EXPECT_EQ(series_colour(0).g, 0.447);
+    EXPECT_EQ(series_colour(0).b, 0.698);
+    EXPECT_EQ(series_colour(1).r, 0.835);
+    EXPECT_EQ(series_colour(7).r + series_colour(7).g + series_colour(7).b, 0.0);  // black
+    for (std::size_t k = 0; k < 8; ++k) {
+        EXPECT_EQ(series_colour(k + 8).r, series_colour(k).r);
+        EXPECT_EQ(series_colour(k + 8).g, series_colour(k).g);
+        EXPECT_EQ(series_colour(k + 8).b, series_colour(k).b);
+    }
 }
 
 TEST(Plot, RejectsWhatCannotBeDrawn) {

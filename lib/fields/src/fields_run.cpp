@@ -15,7 +15,6 @@
 #include "peptkit/core/output_group.hpp"
 #include "peptkit/fields/bin_paths.hpp"
 #include "peptkit/fields/derive_fields.hpp"
-#include "peptkit/fields/field_figures.hpp"
 #include "peptkit/fields/field_maps.hpp"
 #include "peptkit/fields/flowing_layer.hpp"
 #include "peptkit/fields/mixing.hpp"
@@ -344,14 +343,6 @@ FieldsRunSummary run_fields(const FieldsRunOptions& o, OutputGroup& outputs,
         const std::string xdmf = xdmf_path_for(o.output);
         write_xdmf(outputs.stage(xdmf), h5, f.fields);
         summary.files.push_back(xdmf);
-        if (!o.png_dir.empty()) {
-            say(progress, "drawing the figures into " + o.png_dir);
-            FiguresWritten w =
-                write_field_figures(f, outputs.stage_folder(o.png_dir), o.provenance, stop);
-            for (const std::string& file : w.files)
-                summary.files.push_back(outputs.final_text(file));
-            summary.notes.insert(summary.notes.end(), w.notes.begin(), w.notes.end());
-        }
     });
     check_stop(stop);
     return summary;

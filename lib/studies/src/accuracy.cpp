@@ -62,7 +62,7 @@ AccuracyResult run_accuracy_case(const Scanner& scanner, const AccuracyCase& c,
     TrackSamples placed = track;
     so.placement.apply(placed.x.data(), placed.y.data(), placed.z.data(), placed.size(),
                        scanner.geometry().fov_centre());
-    r.error = track_error(locations, placed);
+    r.error = studies::track_error(locations, placed);
     return r;
 }
 

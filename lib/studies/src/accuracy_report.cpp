@@ -12,7 +12,7 @@ std::string accuracy_table(const std::vector<AccuracyResult>& results) {
                          "RMS error (mm)", "median (mm)", "p95 (mm)", "RMS x (mm)", "RMS y (mm)",
                          "RMS z (mm)", "bias x (mm)", "bias y (mm)", "bias z (mm)"});
     for (const AccuracyResult& r : results) {
-        const TrackError& e = r.error;
+        const studies::TrackError& e = r.error;
         table.add_row({printf_text("%g", r.c.activity_mbq), printf_text("%g", r.c.speed_m_per_s),
                        printf_text("%.0f", r.lor_rate_per_s), printf_text("%.2f", r.sample_ms),
                        printf_text("%zu", e.compared), printf_text("%.3f", e.rms),

@@ -1,5 +1,6 @@
 // pept-fields from end to end: inputs -> tracer paths (or all-particle frames) -> cell sums ->
-// fields, projections, profiles and indices -> OUT.h5 with its .xdmf, and the figures.
+// fields, projections, profiles and indices -> OUT.h5 with its .xdmf. The figures are drawn
+// after it from the result (peptkit_fields_figures' field_figures.hpp), by the caller.
 //
 // Two sources, one at a time:
 // - tracers: locations files from pept-locate, sim-tracer H5MD files (their tracers, species
@@ -17,9 +18,10 @@
 // species the Lacey index needs n, the particles per cell: `lacey_particles`, or, for
 // snapshots, the mean number of particles in the cells with solid (stated in the file).
 //
-// The outputs (OUT.h5, OUT.xdmf and the figures) are written staged into an OutputGroup
-// (core's output_group.hpp): they appear together when the caller commits the group, after its
-// last look at the stop flag, or not at all. Messages name parameters by their names here
+// The outputs (OUT.h5 and OUT.xdmf) are written staged into an OutputGroup (core's
+// output_group.hpp): they appear together, with whatever else the caller stages there (the
+// figures), when the caller commits the group, after its last look at the stop flag, or not at
+// all. Messages name parameters by their names here
 // (cell size, output, inputs, species, snapshots); a program adds its flags.
 #pragma once
 
@@ -49,7 +51,6 @@ struct FieldsRunOptions {
     std::string small;                    // the small species' name (empty: see above)
     std::uint64_t min_samples = 1;        // below: velocity and speed NaN
     double lacey_particles = 0.0;         // n; 0: estimated for snapshots, else not computed
-    std::string png_dir;                  // empty: no figures
     int threads = 0;
     std::string provenance;  // the program's provenance text (core's provenance.hpp)
 };
@@ -58,7 +59,7 @@ struct FieldsRunSummary {
     std::vector<TracerInputReport> inputs;  // one per tracer input
     std::size_t frames = 0;                 // snapshots
     std::size_t particles = 0;              // in the last frame
-    FieldsFile result;                      // what was written
+    FieldsFile result;                      // what was written (the figures' source)
     std::vector<std::string> files;         // everything written (final names, staged)
     std::vector<std::string> notes;         // what the user should know
     // Why two species have no Lacey index ("" when they have one, or there are not two): the
@@ -70,9 +71,8 @@ struct FieldsRunSummary {
 // Writes the outputs into `outputs`, staged; the caller commits them. Throws ParameterError for
 // bad options (naming them), InputError for bad inputs, OutputError when a file cannot be
 // written (naming its final path). `progress` gets a line per stage (may be empty); `stop`,
-// when set, ends the run with Interrupted (core's interrupt.hpp) between stages, frames and
-// figures. On any throw the group holds no complete set: discarding it (its destructor) leaves
-// nothing.
+// when set, ends the run with Interrupted (core's interrupt.hpp) between stages and frames. On any
+// throw the group holds no complete set: discarding it (its destructor) leaves nothing.
 FieldsRunSummary run_fields(const FieldsRunOptions& options, OutputGroup& outputs,
                             const std::function<void(const std::string&)>& progress = {},
                             const std::atomic<bool>* stop = nullptr);

@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "peptkit/core/track.hpp"
-#include "peptkit/fields/track_error.hpp"
 #include "peptkit/forward/scanner.hpp"
 #include "peptkit/forward/simulator.hpp"
 #include "peptkit/locate/birmingham.hpp"
+#include "peptkit/studies/track_error.hpp"
 
 namespace peptkit::forward {
 
@@ -42,8 +42,8 @@ struct AccuracyResult {
     AccuracyCase c;
     double duration_ms = 0.0;
     double lor_rate_per_s = 0.0;
-    double sample_ms = 0.0;  // time span of one sample of LORs
-    TrackError error;        // locations against the track
+    double sample_ms = 0.0;     // time span of one sample of LORs
+    studies::TrackError error;  // locations against the track
 };
 
 // A circle of radius r (mm) about the origin in the x-y plane, `speed` mm/ms, sampled every

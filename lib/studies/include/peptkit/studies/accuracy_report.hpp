@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "peptkit/fields/plot.hpp"
+#include "peptkit/plot/chart.hpp"
 #include "peptkit/studies/accuracy.hpp"
 
 namespace peptkit::forward {

@@ -13,8 +13,8 @@
 
 #include <string>
 
-#include "peptkit/fields/plot.hpp"
 #include "peptkit/forward/count_rate_fit.hpp"
+#include "peptkit/plot/chart.hpp"
 
 namespace peptkit::forward {
 

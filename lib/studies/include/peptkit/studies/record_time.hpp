@@ -35,7 +35,7 @@
 #include "peptkit/fields/compare.hpp"
 #include "peptkit/fields/field_inputs.hpp"
 #include "peptkit/fields/fields_file.hpp"
-#include "peptkit/fields/plot.hpp"
+#include "peptkit/plot/chart.hpp"
 
 namespace peptkit::studies {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "peptkit/fields/plot.hpp"
+#include "peptkit/plot/chart.hpp"
 #include "peptkit/sim_analysis/analysis_run.hpp"
 
 namespace peptkit::sim_analysis {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "peptkit/fields/plot.hpp"
+#include "peptkit/plot/chart.hpp"
 #include "peptkit/sim/validation.hpp"
 
 namespace peptkit::sim {

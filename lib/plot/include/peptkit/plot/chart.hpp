@@ -1,4 +1,4 @@
-// A small line / scatter chart written as PNG with Cairo: axes with "nice" ticks (linear or
+// A line / scatter chart written as PNG with Cairo: axes with "nice" ticks (linear or
 // logarithmic), axis labels, a title and a legend. For benchmark figures and quick looks, not
 // for publication typesetting.
 //
@@ -7,7 +7,8 @@
 //   c.add({"10 MBq", {0.1, 1.0}, {0.8, 2.1}});
 //   c.write_png("fig.png");   // atomically (temporary name, then renamed)
 //
-// Without Cairo (PEPTKIT_HAVE_CAIRO undefined) write_png throws OutputError.
+// Ticks: ticks.hpp; the series' colours: palette.hpp. Without Cairo (PEPTKIT_HAVE_CAIRO
+// undefined when the library was built) write_png throws OutputError.
 #pragma once
 
 #include <optional>
@@ -42,13 +43,5 @@ class Chart {
     void write_png(const std::string& path, int width = 800, int height = 560,
                    const std::string& provenance = {}) const;
 };
-
-// Tick positions at steps of 1, 2 or 5 x 10^k covering [lo, hi], about `target` of them.
-std::vector<double> nice_ticks(double lo, double hi, int target = 6);
-// Ticks for a log axis over [lo, hi] (lo > 0): the decades, and 2 and 5 times them when the
-// range spans fewer than three decades.
-std::vector<double> log_ticks(double lo, double hi);
-// A short label for a tick value ("0.1", "20", "1e+06").
-std::string tick_label(double v);
 
 }  // namespace peptkit::plot

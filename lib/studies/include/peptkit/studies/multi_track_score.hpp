@@ -33,7 +33,7 @@
 #include "peptkit/core/location_block.hpp"
 #include "peptkit/core/track.hpp"
 
-namespace peptkit {
+namespace peptkit::studies {
 
 struct MultiTrackScoreOptions {
     double between_mm = 5.0;
@@ -70,4 +70,4 @@ struct MultiTrackScore {
 MultiTrackScore multi_track_score(const LocationBlock& locations, const TrackSamples& track,
                                   const MultiTrackScoreOptions& options = {});
 
-}  // namespace peptkit
+}  // namespace peptkit::studies

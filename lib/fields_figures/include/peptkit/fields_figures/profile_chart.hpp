@@ -1,5 +1,5 @@
 // A 1D profile of pept-fields (a grid with one cell on the two other axes, projection.hpp) as a
-// line chart (plot.hpp): the cell centres along the axis (mm) against the values, one series
+// line chart (plot/chart.hpp): the cell centres along the axis (mm) against the values, one series
 // per field or species, lines broken where a value is NaN (no data), the horizontal axis
 // spanning exactly the grid.
 //
@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "peptkit/fields/grid.hpp"
-#include "peptkit/fields/plot.hpp"
+#include "peptkit/plot/chart.hpp"
 
-namespace peptkit::fields {
+namespace peptkit::fields_figures {
 
 struct ProfileSeries {
     std::string label;
@@ -23,6 +23,7 @@ struct ProfileSeries {
 
 // Throws ParameterError for an axis other than 0, 1, 2, a grid with more than one cell on
 // another axis, no series, or a series of the wrong size.
-plot::Chart profile_chart(const Grid& grid, int axis, const std::vector<ProfileSeries>& series);
+plot::Chart profile_chart(const fields::Grid& grid, int axis,
+                          const std::vector<ProfileSeries>& series);
 
-}  // namespace peptkit::fields
+}  // namespace peptkit::fields_figures

@@ -1,6 +1,7 @@
-// The drawing surface of the field figures (private; only with Cairo): an image surface with
-// its context, text with sub- and superscripts ("phi_S", "v_{xy}", "mm^3") anchored at a
-// point, and the PNG written atomically with its provenance beside it.
+// The one drawing surface of the figures (private; only with Cairo): an image surface with its
+// context, text anchored at a point (plain, or with sub- and superscripts: "phi_S", "v_{xy}",
+// "mm^3"), and the PNG written atomically with its provenance beside it. The charts
+// (chart.cpp) and the heat maps (heat_map.cpp) draw on it.
 #pragma once
 
 #ifdef PEPTKIT_HAVE_CAIRO
@@ -10,21 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "peptkit/fields/colour_map.hpp"
+#include "peptkit/plot/colour.hpp"
 
-namespace peptkit::fields::detail {
+namespace peptkit::plot::detail {
 
 // A run of text at one level: 0 the baseline, -1 a subscript, +1 a superscript.
 struct TextRun {
     std::string text;
     int level = 0;
 };
-
-// Writes `surface` to `path` as PNG atomically (temporary name, then renamed), with
-// `provenance` (if not empty) beside it as PATH's .provenance.txt; OutputError with the cause.
-// The one PNG writer of the fields figures and of the line charts (plot.hpp).
-void write_surface_png(cairo_surface_t* surface, const std::string& path,
-                       const std::string& provenance);
 
 // "phi_S" -> {"phi", 0}, {"S", -1}; "_{xy}" takes the group; "\_" is a plain underscore.
 std::vector<TextRun> parse_rich_text(const std::string& s);
@@ -50,6 +45,10 @@ class Canvas {
     // 1 bottom of the line. `angle` in radians, anticlockwise (pi/2: reading upwards).
     void text(const std::string& s, double x, double y, double ax, double ay,
               double angle = 0.0) const;
+    // The same for text as it is (no sub- or superscripts), unrotated, at the font size set
+    // last: its advance width, and the text anchored at (x, y) as above.
+    double plain_text_width(const std::string& s) const;
+    void plain_text(const std::string& s, double x, double y, double ax, double ay) const;
 
     // Writes the image to `path` (temporary name, then renamed) and the provenance (if any) to
     // PATH's .provenance.txt; throws OutputError on failure.
@@ -62,6 +61,6 @@ class Canvas {
     double font_size_ = 12.0;
 };
 
-}  // namespace peptkit::fields::detail
+}  // namespace peptkit::plot::detail
 
 #endif

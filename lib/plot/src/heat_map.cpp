@@ -1,48 +1,17 @@
-#include "peptkit/fields/heat_map.hpp"
+#include "peptkit/plot/heat_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 
-#include "cairo_canvas.hpp"
+#include "canvas.hpp"
 #include "peptkit/core/error.hpp"
-#include "peptkit/fields/plot.hpp"
+#include "peptkit/plot/ticks.hpp"
 
-namespace peptkit::fields {
+namespace peptkit::plot {
 
 namespace {
-
-const char* const kAxisNames[3] = {"x", "y", "z"};
-
-void check_axes(int horizontal, int vertical, const char* what) {
-    if (horizontal < 0 || horizontal > 2 || vertical < 0 || vertical > 2 ||
-        horizontal == vertical) {
-        throw ParameterError(std::string(what) + ": the map's axes must be two different of " +
-                             "0 (x), 1 (y), 2 (z); got " + std::to_string(horizontal) + " and " +
-                             std::to_string(vertical));
-    }
-}
-
-// The grid index of map cell (i, j) on the plane (horizontal, vertical) of a projection.
-std::size_t plane_index(const Grid& grid, int horizontal, int vertical, std::size_t i,
-                        std::size_t j) {
-    std::size_t ijk[3] = {0, 0, 0};
-    ijk[horizontal] = i;
-    ijk[vertical] = j;
-    return grid.index(ijk[0], ijk[1], ijk[2]);
-}
-
-void check_plane(const Grid& grid, int horizontal, int vertical, const char* what) {
-    check_axes(horizontal, vertical, what);
-    const int third = 3 - horizontal - vertical;
-    if (grid.shape[third] != 1) {
-        throw ParameterError(std::string(what) + ": the grid has " +
-                             std::to_string(grid.shape[third]) + " cells along " +
-                             kAxisNames[third] +
-                             "; a map needs a projection along it (one cell) first");
-    }
-}
 
 // The colour range: the fixed ends where given, the finite data's otherwise.
 std::pair<double, double> colour_range(const HeatMap& m) {
@@ -65,8 +34,8 @@ std::pair<double, double> colour_range(const HeatMap& m) {
     if (m.min) lo = *m.min;
     if (m.max) hi = *m.max;
     if (!(hi > lo)) {
-        throw ParameterError("heat map: empty colour range [" + plot::tick_label(lo) + ", " +
-                             plot::tick_label(hi) + "]");
+        throw ParameterError("heat map: empty colour range [" + tick_label(lo) + ", " +
+                             tick_label(hi) + "]");
     }
     return {lo, hi};
 }
@@ -104,7 +73,7 @@ std::vector<double> spaced_ticks(double lo, double hi, double length_px, double 
                                  const std::function<double(double)>& label_size) {
     for (int target = std::clamp(static_cast<int>(length_px / min_gap), 2, 8); target >= 2;
          --target) {
-        std::vector<double> t = plot::nice_ticks(lo, hi, target);
+        std::vector<double> t = nice_ticks(lo, hi, target);
         if (t.size() < 2) return t;
         const double gap = (t[1] - t[0]) / (hi - lo) * length_px;
         double widest = 0.0;
@@ -116,7 +85,7 @@ std::vector<double> spaced_ticks(double lo, double hi, double length_px, double 
 
 // A tick label as printed: a true minus sign (U+2212) instead of the hyphen.
 std::string printed(double v) {
-    std::string t = plot::tick_label(v);
+    std::string t = tick_label(v);
     if (!t.empty() && t[0] == '-') t.replace(0, 1, "\u2212");
     return t;
 }
@@ -131,57 +100,6 @@ int common_exponent(const std::vector<double>& ticks) {
 }
 
 }  // namespace
-
-HeatMap heat_map_of(const Grid& grid, const std::vector<double>& values, int horizontal,
-                    int vertical) {
-    check_plane(grid, horizontal, vertical, "heat map");
-    if (values.size() != grid.cells()) {
-        throw ParameterError("heat map: " + std::to_string(values.size()) +
-                             " values for a grid of " + std::to_string(grid.cells()) + " cells");
-    }
-    HeatMap m;
-    m.x_label = std::string(kAxisNames[horizontal]) + " (mm)";
-    m.y_label = std::string(kAxisNames[vertical]) + " (mm)";
-    m.x0 = grid.origin[horizontal];
-    m.y0 = grid.origin[vertical];
-    m.dx = grid.spacing[horizontal];
-    m.dy = grid.spacing[vertical];
-    m.nx = grid.shape[horizontal];
-    m.ny = grid.shape[vertical];
-    m.values.resize(m.nx * m.ny);
-    for (std::size_t i = 0; i < m.nx; ++i) {
-        for (std::size_t j = 0; j < m.ny; ++j) {
-            m.values[i * m.ny + j] = values[plane_index(grid, horizontal, vertical, i, j)];
-        }
-    }
-    return m;
-}
-
-void add_arrows(HeatMap& map, const Grid& grid, const std::vector<double>& vectors, int horizontal,
-                int vertical, std::size_t every) {
-    check_plane(grid, horizontal, vertical, "arrows");
-    if (vectors.size() != 3 * grid.cells()) {
-        throw ParameterError("arrows: " + std::to_string(vectors.size()) +
-                             " components for a grid of " + std::to_string(grid.cells()) +
-                             " cells (3 each expected)");
-    }
-    if (grid.shape[horizontal] != map.nx || grid.shape[vertical] != map.ny) {
-        throw ParameterError("arrows: the grid's plane has " +
-                             std::to_string(grid.shape[horizontal]) + " x " +
-                             std::to_string(grid.shape[vertical]) + " cells, the map " +
-                             std::to_string(map.nx) + " x " + std::to_string(map.ny));
-    }
-    map.arrow_u.assign(map.nx * map.ny, 0.0);
-    map.arrow_v.assign(map.nx * map.ny, 0.0);
-    for (std::size_t i = 0; i < map.nx; ++i) {
-        for (std::size_t j = 0; j < map.ny; ++j) {
-            const std::size_t n = plane_index(grid, horizontal, vertical, i, j);
-            map.arrow_u[i * map.ny + j] = vectors[3 * n + horizontal];
-            map.arrow_v[i * map.ny + j] = vectors[3 * n + vertical];
-        }
-    }
-    map.arrow_every = every;
-}
 
 #ifdef PEPTKIT_HAVE_CAIRO
 
@@ -524,4 +442,4 @@ HeatMapLayout HeatMap::write_png(const std::string& path, const std::string&, do
 
 #endif
 
-}  // namespace peptkit::fields
+}  // namespace peptkit::plot

@@ -1,4 +1,4 @@
-#include "peptkit/fields/plot.hpp"
+#include "peptkit/plot/chart.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,72 +7,16 @@
 #include <limits>
 
 #include "peptkit/core/error.hpp"
+#include "peptkit/plot/palette.hpp"
+#include "peptkit/plot/ticks.hpp"
 
 #ifdef PEPTKIT_HAVE_CAIRO
 #include <cairo.h>
 
-#include "cairo_canvas.hpp"
+#include "canvas.hpp"
 #endif
 
 namespace peptkit::plot {
-
-std::vector<double> nice_ticks(double lo, double hi, int target) {
-    std::vector<double> ticks;
-    if (!std::isfinite(lo) || !std::isfinite(hi)) return ticks;
-    if (hi < lo) std::swap(lo, hi);
-    if (hi == lo) {
-        ticks.push_back(lo);
-        return ticks;
-    }
-    target = std::max(target, 2);
-    // The step of 1, 2 or 5 x 10^k whose number of ticks is closest to the target.
-    const double raw = (hi - lo) / target;
-    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-    double step = mag;
-    double best = std::numeric_limits<double>::infinity();
-    for (double m : {0.5, 1.0, 2.0, 5.0, 10.0}) {
-        const double s = m * mag;
-        const double count = std::floor(hi / s + 1e-9) - std::ceil(lo / s - 1e-9) + 1.0;
-        if (std::abs(count - target) < best) {
-            best = std::abs(count - target);
-            step = s;
-        }
-    }
-    const double first = std::ceil(lo / step - 1e-9) * step;
-    for (double v = first; v <= hi + 1e-9 * step; v += step) {
-        ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
-    }
-    return ticks;
-}
-
-std::vector<double> log_ticks(double lo, double hi) {
-    std::vector<double> ticks;
-    if (!(lo > 0.0) || !(hi >= lo)) return ticks;
-    const int d0 = static_cast<int>(std::floor(std::log10(lo) + 1e-9));
-    const int d1 = static_cast<int>(std::ceil(std::log10(hi) - 1e-9));
-    const bool dense = std::log10(hi / lo) < 3.0;
-    for (int d = d0; d <= d1; ++d) {
-        const double base = std::pow(10.0, d);
-        for (double m : {1.0, 2.0, 5.0}) {
-            if (m != 1.0 && !dense) continue;
-            const double v = m * base;
-            if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) ticks.push_back(v);
-        }
-    }
-    return ticks;
-}
-
-std::string tick_label(double v) {
-    char buf[32];
-    if (v == 0.0) return "0";
-    const double a = std::abs(v);
-    if (a >= 1e5 || a < 1e-3) {
-        std::snprintf(buf, sizeof buf, "%.0e", v);
-    } else {
-        std::snprintf(buf, sizeof buf, "%.6g", v);
-    }
-    return buf;
-}
 
 namespace {
 
@@ -116,54 +60,7 @@ Range axis_range(const Axis& axis, const std::vector<double>& values) {
 
 #ifdef PEPTKIT_HAVE_CAIRO
 
-struct Rgb {
-    double r, g, b;
-};
-
-// A colour-blind-friendly palette (Okabe & Ito 2008).
-constexpr std::array<Rgb, 8> kPalette{{{0.0, 0.447, 0.698},
-                                       {0.835, 0.369, 0.0},
-                                       {0.0, 0.620, 0.451},
-                                       {0.800, 0.475, 0.655},
-                                       {0.902, 0.624, 0.0},
-                                       {0.337, 0.706, 0.914},
-                                       {0.941, 0.894, 0.259},
-                                       {0.0, 0.0, 0.0}}};
-
-class Painter {
-  public:
-    Painter(int w, int h) {
-        surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-        cr_ = cairo_create(surface_);
-    }
-    ~Painter() {
-        cairo_destroy(cr_);
-        cairo_surface_destroy(surface_);
-    }
-    Painter(const Painter&) = delete;
-    Painter& operator=(const Painter&) = delete;
-    cairo_t* cr() const { return cr_; }
-    cairo_surface_t* surface() const { return surface_; }
-
-    double text_width(const std::string& s) const {
-        cairo_text_extents_t e;
-        cairo_text_extents(cr_, s.c_str(), &e);
-        return e.x_advance;
-    }
-    // Text anchored at (x, y): ax = 0 left, 0.5 centre, 1 right; ay likewise from the top.
-    void text(const std::string& s, double x, double y, double ax, double ay) const {
-        cairo_text_extents_t e;
-        cairo_font_extents_t f;
-        cairo_text_extents(cr_, s.c_str(), &e);
-        cairo_font_extents(cr_, &f);
-        cairo_move_to(cr_, x - ax * e.x_advance, y - ay * (f.ascent + f.descent) + f.ascent);
-        cairo_show_text(cr_, s.c_str());
-    }
-
-  private:
-    cairo_surface_t* surface_ = nullptr;
-    cairo_t* cr_ = nullptr;
-};
+using detail::Canvas;
 
 void draw_marker(cairo_t* cr, double x, double y, std::size_t shape) {
     const double s = 4.5;
@@ -216,10 +113,10 @@ struct Frame {
 
 // The plot area: room on the left for the widest y tick label and the y label, below for the
 // x labels, above for the title.
-Frame lay_out(const Painter& p, const Chart& c, const Range& rx, const Range& ry,
+Frame lay_out(const Canvas& p, const Chart& c, const Range& rx, const Range& ry,
               const std::vector<double>& ty, int width, int height) {
     double ylabel_w = 0.0;
-    for (double v : ty) ylabel_w = std::max(ylabel_w, p.text_width(tick_label(v)));
+    for (double v : ty) ylabel_w = std::max(ylabel_w, p.plain_text_width(tick_label(v)));
     Frame f;
     f.rx = rx;
     f.ry = ry;
@@ -233,7 +130,7 @@ Frame lay_out(const Painter& p, const Chart& c, const Range& rx, const Range& ry
 }
 
 // Grid lines, ticks with their labels, and the frame of the plot area.
-void draw_axes(const Painter& p, const Frame& f, const std::vector<double>& tx,
+void draw_axes(const Canvas& p, const Frame& f, const std::vector<double>& tx,
                const std::vector<double>& ty) {
     cairo_t* cr = p.cr();
     cairo_set_line_width(cr, 1.0);
@@ -243,7 +140,7 @@ void draw_axes(const Painter& p, const Frame& f, const std::vector<double>& tx,
         stroke_line(cr, X, f.top, X, f.bottom);
         cairo_set_source_rgb(cr, 0, 0, 0);
         stroke_line(cr, X, f.bottom, X, f.bottom + 5);
-        p.text(tick_label(v), X, f.bottom + 8, 0.5, 0.0);
+        p.plain_text(tick_label(v), X, f.bottom + 8, 0.5, 0.0);
     }
     for (double v : ty) {
         const double Y = std::round(f.py(v)) + 0.5;
@@ -251,7 +148,7 @@ void draw_axes(const Painter& p, const Frame& f, const std::vector<double>& tx,
         stroke_line(cr, f.left, Y, f.right, Y);
         cairo_set_source_rgb(cr, 0, 0, 0);
         stroke_line(cr, f.left - 5, Y, f.left, Y);
-        p.text(tick_label(v), f.left - 8, Y, 1.0, 0.5);
+        p.plain_text(tick_label(v), f.left - 8, Y, 1.0, 0.5);
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_rectangle(cr, f.left + 0.5, f.top + 0.5, f.right - f.left, f.bottom - f.top);
@@ -259,32 +156,33 @@ void draw_axes(const Painter& p, const Frame& f, const std::vector<double>& tx,
 }
 
 // The axis labels (y rotated) and the title, a little larger.
-void draw_labels(const Painter& p, const Chart& c, const Frame& f, int height, double fs) {
+void draw_labels(Canvas& p, const Chart& c, const Frame& f, int height, double fs) {
     cairo_t* cr = p.cr();
-    if (!c.x.label.empty()) p.text(c.x.label, 0.5 * (f.left + f.right), height - 26.0, 0.5, 0.0);
+    if (!c.x.label.empty())
+        p.plain_text(c.x.label, 0.5 * (f.left + f.right), height - 26.0, 0.5, 0.0);
     if (!c.y.label.empty()) {
         cairo_save(cr);
         cairo_translate(cr, 16.0, 0.5 * (f.top + f.bottom));
         cairo_rotate(cr, -M_PI / 2);
-        p.text(c.y.label, 0.0, 0.0, 0.5, 0.5);
+        p.plain_text(c.y.label, 0.0, 0.0, 0.5, 0.5);
         cairo_restore(cr);
     }
     if (!c.title.empty()) {
-        cairo_set_font_size(cr, fs + 3);
-        p.text(c.title, 0.5 * (f.left + f.right), 14.0, 0.5, 0.0);
-        cairo_set_font_size(cr, fs);
+        p.set_font_size(fs + 3);
+        p.plain_text(c.title, 0.5 * (f.left + f.right), 14.0, 0.5, 0.0);
+        p.set_font_size(fs);
     }
 }
 
 // The series, clipped to the plot area: lines broken at non-finite points, then markers.
-void draw_series(const Painter& p, const Chart& c, const Frame& f) {
+void draw_series(const Canvas& p, const Chart& c, const Frame& f) {
     cairo_t* cr = p.cr();
     cairo_save(cr);
     cairo_rectangle(cr, f.left, f.top, f.right - f.left, f.bottom - f.top);
     cairo_clip(cr);
     for (std::size_t k = 0; k < c.series.size(); ++k) {
         const Series& s = c.series[k];
-        const Rgb col = kPalette[k % kPalette.size()];
+        const Rgb col = series_colour(k);
         cairo_set_source_rgb(cr, col.r, col.g, col.b);
         if (s.lines && s.x.size() > 1) {
             cairo_set_line_width(cr, 2.0);
@@ -338,10 +236,10 @@ int hidden_by_box(const Chart& c, const Frame& f, double cx, double cy, double b
 }
 
 // The legend inside the plot, in the corner that hides the fewest points of the series.
-void draw_legend(const Painter& p, const Chart& c, const Frame& f, double fs) {
+void draw_legend(const Canvas& p, const Chart& c, const Frame& f, double fs) {
     cairo_t* cr = p.cr();
     double lw = 0.0;
-    for (const auto& s : c.series) lw = std::max(lw, p.text_width(s.label));
+    for (const auto& s : c.series) lw = std::max(lw, p.plain_text_width(s.label));
     const double row = fs + 6.0;
     const double bw = lw + 46.0, bh = row * static_cast<double>(c.series.size()) + 8.0;
     double bx = f.left + 10.0, by = f.top + 10.0;
@@ -363,7 +261,7 @@ void draw_legend(const Painter& p, const Chart& c, const Frame& f, double fs) {
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
     for (std::size_t k = 0; k < c.series.size(); ++k) {
-        const Rgb col = kPalette[k % kPalette.size()];
+        const Rgb col = series_colour(k);
         const double yk = by + 4.0 + row * (static_cast<double>(k) + 0.5);
         cairo_set_source_rgb(cr, col.r, col.g, col.b);
         if (c.series[k].lines) {
@@ -372,7 +270,7 @@ void draw_legend(const Painter& p, const Chart& c, const Frame& f, double fs) {
         }
         if (c.series[k].markers) draw_marker(cr, bx + 19.0, yk, k);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        p.text(c.series[k].label, bx + 40.0, yk, 0.0, 0.5);
+        p.plain_text(c.series[k].label, bx + 40.0, yk, 0.0, 0.5);
     }
 }
 
@@ -413,13 +311,11 @@ void Chart::write_png(const std::string& path, int width, int height,
     (void)provenance;
     throw OutputError(path + ": this build has no Cairo, so it cannot write PNG figures");
 #else
-    Painter p(width, height);
-    cairo_t* cr = p.cr();
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    Canvas p(width, height);
+    cairo_set_source_rgb(p.cr(), 1, 1, 1);
+    cairo_paint(p.cr());
     const double fs = 13.0;
-    cairo_set_font_size(cr, fs);
+    p.set_font_size(fs);
 
     const std::vector<double> tx = x.log ? log_ticks(rx.lo, rx.hi) : nice_ticks(rx.lo, rx.hi);
     const std::vector<double> ty = y.log ? log_ticks(ry.lo, ry.hi) : nice_ticks(ry.lo, ry.hi);
@@ -429,7 +325,7 @@ void Chart::write_png(const std::string& path, int width, int height,
     draw_series(p, *this, f);
     draw_legend(p, *this, f, fs);
 
-    fields::detail::write_surface_png(p.surface(), path, provenance);
+    p.write_png(path, provenance);
 #endif
 }
 

@@ -1,4 +1,4 @@
-#include "peptkit/fields/track_error.hpp"
+#include "peptkit/studies/track_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "peptkit/core/error.hpp"
 
-namespace peptkit {
+namespace peptkit::studies {
 
 TrackError track_error(const LocationBlock& locations, const TrackSamples& track, std::size_t k) {
     TrackError e;
@@ -56,4 +56,4 @@ TrackError track_error(const LocationBlock& locations, const TrackSamples& track
     return e;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::studies

@@ -1,30 +1,13 @@
-#include "peptkit/fields/colour_map.hpp"
+#include "peptkit/plot/palette.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 
-namespace peptkit::fields {
+namespace peptkit::plot {
 
 namespace {
-
-constexpr std::array<double, 3> kWhite{0.95047, 1.0, 1.08883};  // D65
-constexpr double kDelta = 6.0 / 29.0;
-
-double to_linear(double c) {
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-double to_gamma(double c) {
-    c = std::clamp(c, 0.0, 1.0);
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-double lab_f(double t) {
-    return t > kDelta * kDelta * kDelta ? std::cbrt(t) : t / (3.0 * kDelta * kDelta) + 4.0 / 29.0;
-}
-double lab_f_inverse(double t) {
-    return t > kDelta ? t * t * t : 3.0 * kDelta * kDelta * (t - 4.0 / 29.0);
-}
 
 // viridis sampled at t = k / 17 (see the header), sRGB.
 constexpr std::array<Rgb, 18> kViridisSamples{{{0.2670, 0.0049, 0.3294},
@@ -55,6 +38,16 @@ Lab mix(const Lab& p, const Lab& q, double u) {
     return {p.l + u * (q.l - p.l), p.a + u * (q.a - p.a), p.b + u * (q.b - p.b)};
 }
 
+// The series' colours (Okabe & Ito 2008).
+constexpr std::array<Rgb, 8> kSeriesColours{{{0.0, 0.447, 0.698},
+                                             {0.835, 0.369, 0.0},
+                                             {0.0, 0.620, 0.451},
+                                             {0.800, 0.475, 0.655},
+                                             {0.902, 0.624, 0.0},
+                                             {0.337, 0.706, 0.914},
+                                             {0.941, 0.894, 0.259},
+                                             {0.0, 0.0, 0.0}}};
+
 // Piecewise-linear interpolation in CIELAB between the samples, converted once.
 class LabRamp {
   public:
@@ -74,26 +67,6 @@ class LabRamp {
 };
 
 }  // namespace
-
-Lab to_cielab(const Rgb& c) {
-    const double r = to_linear(c.r), g = to_linear(c.g), b = to_linear(c.b);
-    const double x = 0.4124564 * r + 0.3575761 * g + 0.1804375 * b;
-    const double y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * b;
-    const double z = 0.0193339 * r + 0.1191920 * g + 0.9503041 * b;
-    const double fx = lab_f(x / kWhite[0]), fy = lab_f(y / kWhite[1]), fz = lab_f(z / kWhite[2]);
-    return {116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)};
-}
-
-Rgb from_cielab(const Lab& c) {
-    const double fy = (c.l + 16.0) / 116.0;
-    const double x = kWhite[0] * lab_f_inverse(fy + c.a / 500.0);
-    const double y = kWhite[1] * lab_f_inverse(fy);
-    const double z = kWhite[2] * lab_f_inverse(fy - c.b / 200.0);
-    const double r = 3.2404542 * x - 1.5371385 * y - 0.4985314 * z;
-    const double g = -0.9692660 * x + 1.8760108 * y + 0.0415560 * z;
-    const double b = 0.0556434 * x - 0.2040259 * y + 1.0572252 * z;
-    return {to_gamma(r), to_gamma(g), to_gamma(b)};
-}
 
 Rgb viridis(double t) {
     if (std::isnan(t)) return nan_colour(ColourScale::viridis);
@@ -116,4 +89,8 @@ Rgb nan_colour(ColourScale scale) {
     return scale == ColourScale::viridis ? Rgb{0.84, 0.84, 0.84} : Rgb{0.55, 0.55, 0.55};
 }
 
-}  // namespace peptkit::fields
+Rgb series_colour(std::size_t k) {
+    return kSeriesColours[k % kSeriesColours.size()];
+}
+
+}  // namespace peptkit::plot

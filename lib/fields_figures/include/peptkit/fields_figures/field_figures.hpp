@@ -1,5 +1,5 @@
 // The figures of pept-fields (`--png DIR`): from a fields file's projections and profiles
-// (fields_file.hpp) to the maps a paper shows (heat_map.hpp, profile_plot.hpp).
+// (fields_file.hpp) to the maps a paper shows (grid_heat_map.hpp, profile_chart.hpp).
 //
 // Per plane (xy: summed along z; zy: along x, z across and y up as in the Letter's depth-averaged
 // maps; xz: along y):
@@ -21,7 +21,7 @@
 #include "peptkit/fields/compare.hpp"
 #include "peptkit/fields/fields_file.hpp"
 
-namespace peptkit::fields {
+namespace peptkit::fields_figures {
 
 // What was drawn, and what was not (a field with no finite cell: no figure, and a note).
 struct FiguresWritten {
@@ -33,12 +33,12 @@ struct FiguresWritten {
 // file cannot be written; `stop`, when set, ends the drawing with Interrupted (core's
 // interrupt.hpp) before the next figure. Each figure is written atomically; to have all of them
 // or none, write them into a staging folder (core's output_group.hpp).
-FiguresWritten write_field_figures(const FieldsFile& f, const std::string& dir,
+FiguresWritten write_field_figures(const fields::FieldsFile& f, const std::string& dir,
                                    const std::string& provenance,
                                    const std::atomic<bool>* stop = nullptr);
 
 // The difference maps of a comparison's projections, into `dir`.
-FiguresWritten write_difference_figures(const Comparison& c, const std::string& dir,
+FiguresWritten write_difference_figures(const fields::Comparison& c, const std::string& dir,
                                         const std::string& provenance,
                                         const std::atomic<bool>* stop = nullptr);
 
@@ -49,4 +49,4 @@ FiguresWritten write_difference_figures(const Comparison& c, const std::string& 
 std::vector<std::string> field_figure_files();
 std::vector<std::string> difference_figure_files();
 
-}  // namespace peptkit::fields
+}  // namespace peptkit::fields_figures

@@ -8,7 +8,7 @@
 #include "peptkit/core/location_block.hpp"
 #include "peptkit/core/track.hpp"
 
-namespace peptkit {
+namespace peptkit::studies {
 
 // How far located positions lie from a known track (both in the same frame).
 struct TrackError {
@@ -24,4 +24,4 @@ struct TrackError {
 TrackError track_error(const LocationBlock& locations, const TrackSamples& track,
                        std::size_t k = 0);
 
-}  // namespace peptkit
+}  // namespace peptkit::studies

@@ -1,7 +1,7 @@
 // The score of labelled locations against several tracers (multi_track_score.hpp): one pass
 // finds each location's nearest tracer (labels matched by majority, switches counted), a
 // second measures each location against the tracer its label is matched to.
-#include "peptkit/fields/multi_track_score.hpp"
+#include "peptkit/studies/multi_track_score.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,7 +12,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 
-namespace peptkit {
+namespace peptkit::studies {
 
 void MultiTrackScoreOptions::validate() const {
     if (!(between_mm > 0.0) || !std::isfinite(between_mm)) {
@@ -159,4 +159,4 @@ MultiTrackScore multi_track_score(const LocationBlock& locations, const TrackSam
     return s;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::studies

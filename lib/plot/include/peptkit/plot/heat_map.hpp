@@ -1,14 +1,16 @@
-// A heat map of a 2D field as a PNG figure for a paper: one value per cell (NaN: no data),
-// cells drawn as exact pixel-aligned rectangles at the same scale (pixels per mm) on both axes,
-// axes in mm with nice ticks, axis labels, a title, a colour bar with its label, NaN cells in a
-// neutral grey named "no data" under the colour bar, and optionally velocity arrows.
+// A heat map of values on a regular 2D lattice as a PNG figure for a paper: one value per cell
+// (NaN: no data), cells drawn as exact pixel-aligned rectangles at the same scale (pixels per
+// mm) on both axes, axes in mm with nice ticks (ticks.hpp), axis labels, a title, a colour bar
+// with its label, NaN cells in a neutral grey named "no data" under the colour bar, and
+// optionally arrows (a vector per cell).
 //
-//   HeatMap m = heat_map_of(projection.grid, projection.speed, 0, 1);   // x across, y up
-//   add_arrows(m, projection.grid, projection.velocity, 0, 1);
+//   HeatMap m;
+//   m.x0 = -40;  m.y0 = -40;  m.dx = m.dy = 2;  m.nx = m.ny = 40;  m.values = speeds;
 //   m.title = "Speed, x-y plane";  m.value_label = "speed (mm/ms)";
-//   m.write_png("speed_xy.png", {}, provenance);
+//   m.write_png("speed_xy.png", provenance);
 //
-// Colours: colour_map.hpp; a value v maps to t = (v - min) / (max - min), clamped, with
+// (The maps of a fields file's grid: peptkit_fields_figures' grid_heat_map.hpp.)
+// Colours: palette.hpp; a value v maps to t = (v - min) / (max - min), clamped, with
 // [min, max] the fixed range when given (so that two maps compare), otherwise the finite data's
 // range (for the diverging scale, symmetric about 0: [-m, m], m the largest |v|).
 //
@@ -33,10 +35,9 @@
 #include <string>
 #include <vector>
 
-#include "peptkit/fields/colour_map.hpp"
-#include "peptkit/fields/grid.hpp"
+#include "peptkit/plot/palette.hpp"
 
-namespace peptkit::fields {
+namespace peptkit::plot {
 
 // Where the figure's parts lie in the image, in pixels from the top-left corner (x right,
 // y down): returned by write_png, so that callers and tests can find a cell.
@@ -67,7 +68,7 @@ struct HeatMap {
     double dx = 1.0, dy = 1.0;
     std::size_t nx = 0, ny = 0;
     std::vector<double> values;  // nx * ny; cell (i, j) at i * ny + j (C order of an (nx, ny)
-                                 // array, as a grid stores it); NaN: no data
+                                 // array); NaN: no data
 
     ColourScale scale = ColourScale::viridis;
     std::optional<double> min, max;  // a fixed colour range (both or either)
@@ -87,18 +88,4 @@ struct HeatMap {
                             double plot_size = 300.0, double scale = 2.0) const;
 };
 
-// The map of a field over a plane of `grid`: `horizontal` and `vertical` are the grid axes
-// (0 x, 1 y, 2 z) across and up the figure; the third axis must have one cell (a projection,
-// projection.hpp). `values` has grid.cells() entries. The axis labels become "x (mm)" etc.
-// Throws ParameterError for equal or invalid axes, a third axis with more than one cell, or
-// values of the wrong size.
-HeatMap heat_map_of(const Grid& grid, const std::vector<double>& values, int horizontal,
-                    int vertical);
-
-// Adds arrows from a 3-component field (3 per cell of `grid`, as FieldSet::velocity): its
-// components along `horizontal` and `vertical`. Same checks as heat_map_of, and the grid must
-// have the map's shape.
-void add_arrows(HeatMap& map, const Grid& grid, const std::vector<double>& vectors, int horizontal,
-                int vertical, std::size_t every = 0);
-
-}  // namespace peptkit::fields
+}  // namespace peptkit::plot

@@ -1,4 +1,4 @@
-#include "peptkit/fields/field_figures.hpp"
+#include "peptkit/fields_figures/field_figures.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -7,11 +7,23 @@
 
 #include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/provenance.hpp"
-#include "peptkit/fields/heat_map.hpp"
-#include "peptkit/fields/profile_plot.hpp"
 #include "peptkit/fields/projection.hpp"
+#include "peptkit/fields_figures/grid_heat_map.hpp"
+#include "peptkit/fields_figures/profile_chart.hpp"
 
-namespace peptkit::fields {
+namespace peptkit::fields_figures {
+
+using fields::Comparison;
+using fields::FieldSet;
+using fields::FieldsFile;
+using fields::kPlanes;
+using fields::Plane;
+using fields::plane_name;
+using fields::profile_axes;
+using fields::projection_axes;
+using fields::WeightKind;
+using plot::ColourScale;
+using plot::HeatMap;
 
 namespace {
 
@@ -193,4 +205,4 @@ std::vector<std::string> difference_figure_files() {
     return with_provenance(figures);
 }
 
-}  // namespace peptkit::fields
+}  // namespace peptkit::fields_figures

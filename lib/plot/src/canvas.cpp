@@ -1,4 +1,4 @@
-#include "cairo_canvas.hpp"
+#include "canvas.hpp"
 
 #ifdef PEPTKIT_HAVE_CAIRO
 
@@ -9,7 +9,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/provenance.hpp"
 
-namespace peptkit::fields::detail {
+namespace peptkit::plot::detail {
 
 namespace {
 
@@ -120,13 +120,27 @@ void Canvas::text(const std::string& s, double x, double y, double ax, double ay
     cairo_set_font_size(cr_, font_size_);
 }
 
-void write_surface_png(cairo_surface_t* surface, const std::string& path,
-                       const std::string& provenance) {
-    cairo_surface_flush(surface);
+double Canvas::plain_text_width(const std::string& s) const {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr_, s.c_str(), &e);
+    return e.x_advance;
+}
+
+void Canvas::plain_text(const std::string& s, double x, double y, double ax, double ay) const {
+    cairo_text_extents_t e;
+    cairo_font_extents_t f;
+    cairo_text_extents(cr_, s.c_str(), &e);
+    cairo_font_extents(cr_, &f);
+    cairo_move_to(cr_, x - ax * e.x_advance, y - ay * (f.ascent + f.descent) + f.ascent);
+    cairo_show_text(cr_, s.c_str());
+}
+
+void Canvas::write_png(const std::string& path, const std::string& provenance) const {
+    cairo_surface_flush(surface_);
     ProvenanceFile side(path, provenance);
     AtomicFile file(path);
     errno = 0;
-    const cairo_status_t status = cairo_surface_write_to_png(surface, file.temp_path().c_str());
+    const cairo_status_t status = cairo_surface_write_to_png(surface_, file.temp_path().c_str());
     if (status != CAIRO_STATUS_SUCCESS) {
         const std::string cause =
             errno != 0 ? std::strerror(errno) : cairo_status_to_string(status);
@@ -141,10 +155,6 @@ void write_surface_png(cairo_surface_t* surface, const std::string& path,
     }
 }
 
-void Canvas::write_png(const std::string& path, const std::string& provenance) const {
-    write_surface_png(surface_, path, provenance);
-}
-
-}  // namespace peptkit::fields::detail
+}  // namespace peptkit::plot::detail
 
 #endif

@@ -1,10 +1,11 @@
-#include "peptkit/fields/profile_plot.hpp"
+#include "peptkit/fields_figures/profile_chart.hpp"
 
 #include "peptkit/core/error.hpp"
 
-namespace peptkit::fields {
+namespace peptkit::fields_figures {
 
-plot::Chart profile_chart(const Grid& grid, int axis, const std::vector<ProfileSeries>& series) {
+plot::Chart profile_chart(const fields::Grid& grid, int axis,
+                          const std::vector<ProfileSeries>& series) {
     static const char* const names[3] = {"x", "y", "z"};
     if (axis < 0 || axis > 2) {
         throw ParameterError("profile: the axis must be 0 (x), 1 (y) or 2 (z); got " +
@@ -36,4 +37,4 @@ plot::Chart profile_chart(const Grid& grid, int axis, const std::vector<ProfileS
     return chart;
 }
 
-}  // namespace peptkit::fields
+}  // namespace peptkit::fields_figures
