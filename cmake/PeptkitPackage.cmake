@@ -2,8 +2,9 @@
 # another project can write
 #     find_package(peptkit REQUIRED)
 #     target_link_libraries(app PRIVATE peptkit::locate)
-# (targets: peptkit::core, peptkit::locate, peptkit::forward, peptkit::fields,
-# peptkit::studies, peptkit::sim).
+# (targets: peptkit::core, peptkit::locate, peptkit::forward, peptkit::fields, peptkit::plot,
+# peptkit::fields_figures, peptkit::studies, peptkit::sim, peptkit::sim_figures,
+# peptkit::sim_analysis; `COMPONENTS locate` looks only for what locate needs).
 include(CMakePackageConfigHelpers)
 set(PEPTKIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/peptkit)
 install(EXPORT peptkitTargets NAMESPACE peptkit:: DESTINATION ${PEPTKIT_CMAKE_DIR})
