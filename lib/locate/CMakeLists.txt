@@ -13,6 +13,7 @@ peptkit_library(locate
         src/locate_pipeline.cpp
         src/pept_ml.cpp
         src/pept_ml_pipeline.cpp
+        src/sample_driver.cpp
         src/segregate.cpp
         src/track_linking.cpp
     PUBLIC peptkit::core

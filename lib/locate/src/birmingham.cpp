@@ -1,7 +1,5 @@
 #include "peptkit/locate/birmingham.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,6 +9,7 @@
 #include "birmingham_columns.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "peptkit/locate/sample_driver.hpp"
 #include "vector_kernel.hpp"
 
 namespace peptkit {
@@ -628,37 +627,21 @@ Location birmingham_locate(const LorView& sample, double fopt) {
     return ws.locate(sample, fopt);
 }
 
+static_assert(SampleStage<BirminghamStage>);
+
+std::size_t BirminghamStage::append(const Location& found, LocationBlock& out) const {
+    if (std::isnan(found.x)) return 0;
+    out.push_back(found);
+    return 1;
+}
+
 std::size_t birmingham_sample_count(std::size_t n, const BirminghamOptions& options) {
-    if (n < options.sample_size) return 0;
-    return (n - options.sample_size) / options.step() + 1;
+    return sample_count(n, BirminghamStage{options}.split());
 }
 
 std::size_t birmingham_locate_samples(const LorView& lors, const BirminghamOptions& options,
                                       LocationBlock& out) {
-    const std::size_t count = birmingham_sample_count(lors.size, options);
-    std::vector<Location> found(count);
-    const std::size_t step = options.step();
-    // Chunks small enough to balance the threads (samples cost very different times).
-    const auto chunk = static_cast<long>(std::clamp<std::size_t>(
-        count / (16 * static_cast<std::size_t>(omp_get_max_threads())), 1, 64));
-#pragma omp parallel
-    {
-        BirminghamWorkspace ws;
-#pragma omp for schedule(dynamic, chunk)
-        for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(count); ++k) {
-            auto sample = lors.sub(static_cast<std::size_t>(k) * step, options.sample_size);
-            found[static_cast<std::size_t>(k)] = ws.locate(sample, options.fopt);
-        }
-    }
-    std::size_t skipped = 0;
-    out.reserve(out.size() + count);
-    for (const auto& l : found) {
-        if (std::isnan(l.x))
-            ++skipped;
-        else
-            out.push_back(l);
-    }
-    return skipped;
+    return run_samples(BirminghamStage{options}, lors, out);
 }
 
 }  // namespace peptkit

@@ -7,6 +7,8 @@
 #include <future>
 
 #include "peptkit/core/hdf5/handle.hpp"
+#include "peptkit/locate/pept_ml.hpp"
+#include "peptkit/locate/sample_driver.hpp"
 
 namespace peptkit {
 
@@ -52,13 +54,15 @@ bool read_ahead_is_safe() {
 // other, after a room of one sample at its front. The LORs left over after the last complete
 // sample (fewer than a sample) are then copied into that room, just before the new chunk, so
 // the samples run on across chunks and no LOR is copied twice.
-LocateSummary locate_stream(LorReader& reader, SampleLocator& method, LocationWriter& writer,
+template <LorStage S>
+LocateSummary locate_stream(LorReader& reader, const S& stage, LocationWriter& writer,
                             const std::function<void(const LocateProgress&)>& progress,
                             const std::atomic<bool>* stop, std::size_t chunk_lors,
                             bool read_ahead) {
+    const SampleSplit split = stage.split();
     if (chunk_lors == 0) chunk_lors = auto_chunk_lors();
-    chunk_lors = std::max(chunk_lors, method.sample_size());
-    const std::size_t room = method.sample_size();
+    chunk_lors = std::max(chunk_lors, split.size);
+    const std::size_t room = split.size;
     LocateSummary sum;
     std::array<LorBuffer, 2> buffers{LorBuffer(room + chunk_lors), LorBuffer(room + chunk_lors)};
     LocationBlock found;
@@ -82,13 +86,13 @@ LocateSummary locate_stream(LorReader& reader, SampleLocator& method, LocationWr
         if (stop != nullptr && stop->load()) throw Interrupted();
         found.clear();
         const LorView lors = now.span(head, len).view();
-        const std::size_t count = method.sample_count(len);
-        sum.samples_degenerate += method.locate_samples(lors, found);
+        const std::size_t count = sample_count(len, split);
+        sum.samples_degenerate += run_samples(stage, lors, found);
         sum.samples += count;
         writer.write(found);
         sum.locations_written += found.size();
         // The LORs from the start of the next sample on go into the other buffer's room.
-        const std::size_t used = std::min(len, count * method.step());
+        const std::size_t used = std::min(len, count * split.step);
         const std::size_t tail = len - used;
         const auto src = now.span(head + used, tail).columns();
         const auto dst = other.span(room - tail, tail).columns();
@@ -103,22 +107,13 @@ LocateSummary locate_stream(LorReader& reader, SampleLocator& method, LocationWr
     return sum;
 }
 
-namespace {
-
-class BirminghamSamples final : public SampleLocator {
-  public:
-    explicit BirminghamSamples(const BirminghamOptions& o) : o_(o) {}
-    std::size_t sample_size() const override { return o_.sample_size; }
-    std::size_t step() const override { return o_.step(); }
-    std::size_t locate_samples(const LorView& lors, LocationBlock& out) override {
-        return birmingham_locate_samples(lors, o_, out);
-    }
-
-  private:
-    BirminghamOptions o_;
-};
-
-}  // namespace
+// The library's stages over LORs (a new stage: one line here).
+template LocateSummary locate_stream(LorReader&, const BirminghamStage&, LocationWriter&,
+                                     const std::function<void(const LocateProgress&)>&,
+                                     const std::atomic<bool>*, std::size_t, bool);
+template LocateSummary locate_stream(LorReader&, const PeptMlFirstPass&, LocationWriter&,
+                                     const std::function<void(const LocateProgress&)>&,
+                                     const std::atomic<bool>*, std::size_t, bool);
 
 LocateSummary locate_stream(LorReader& reader, const BirminghamOptions& options,
                             LocationWriter& writer,
@@ -126,8 +121,8 @@ LocateSummary locate_stream(LorReader& reader, const BirminghamOptions& options,
                             const std::atomic<bool>* stop, std::size_t chunk_lors,
                             bool read_ahead) {
     options.validate();
-    BirminghamSamples method(options);
-    return locate_stream(reader, method, writer, progress, stop, chunk_lors, read_ahead);
+    return locate_stream(reader, BirminghamStage{options}, writer, progress, stop, chunk_lors,
+                         read_ahead);
 }
 
 }  // namespace peptkit

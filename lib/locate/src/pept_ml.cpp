@@ -1,7 +1,5 @@
 #include "peptkit/locate/pept_ml.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -9,6 +7,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/number_format.hpp"
+#include "peptkit/locate/sample_driver.hpp"
 
 namespace peptkit {
 
@@ -168,70 +167,33 @@ std::size_t PeptMlWorkspace::locate(const LorView& sample, const PeptMlOptions& 
     return n;
 }
 
-void pept_ml_first_pass(const LorView& lors, const PeptMlOptions& o, LocationBlock& out) {
-    const std::size_t step = o.step();
-    const std::size_t count =
-        lors.size < o.sample_size ? 0 : (lors.size - o.sample_size) / step + 1;
-    std::vector<LocationBlock> found(count);
-    // Interrupted cannot leave a parallel region: the samples after it are skipped, and it is
-    // thrown again once the region ends.
-    std::atomic<bool> interrupted{false};
-#pragma omp parallel
-    {
-        PeptMlWorkspace ws;
-#pragma omp for schedule(dynamic, 4)
-        for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(count); ++k) {
-            if (interrupted.load(std::memory_order_relaxed)) continue;
-            const auto i = static_cast<std::size_t>(k);
-            try {
-                ws.locate(lors.sub(i * step, o.sample_size), o, found[i]);
-            } catch (const Interrupted&) {
-                interrupted = true;
-            }
-        }
+static_assert(SampleStage<PeptMlFirstPass>);
+static_assert(SampleStage<PeptMlSecondPass>);
+
+void PeptMlSecondPass::run(Workspace& ws, const LocationWindow& w,
+                           std::vector<Location>& found) const {
+    const PeptMlOptions& o = *resolved;
+    auto span = [&](const double* v) { return std::span<const double>(v, w.size); };
+    cluster_pass(ws.clustering, span(w.x), span(w.y), span(w.z), o.second.cluster, o.max_tracers,
+                 o.stop, ws.result);
+    auto c = cluster_centroids(span(w.t), span(w.x), span(w.y), span(w.z), span(w.error),
+                               ws.result.labels, ws.result.probabilities, ws.result.clusters);
+    keep_largest(c, o.max_tracers);
+    found.reserve(c.size());
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        const ClusterCentroid& g = c[k];
+        found.push_back({g.t, g.x, g.y, g.z, g.mean_error, 0, static_cast<std::int32_t>(k),
+                         static_cast<std::int32_t>(g.size)});
     }
-    if (interrupted) throw Interrupted();
-    for (const auto& f : found) out.append(f);
+}
+
+std::size_t pept_ml_first_pass(const LorView& lors, const PeptMlOptions& o, LocationBlock& out) {
+    return run_samples(PeptMlFirstPass{&o}, lors, out);
 }
 
 LocationBlock pept_ml_second_pass(const LocationBlock& first, const PeptMlOptions& o) {
-    const std::size_t w = o.second.window, step = o.second.window - o.second.overlap;
-    const std::size_t count = first.size() < w ? 0 : (first.size() - w) / step + 1;
-    std::vector<std::vector<ClusterCentroid>> found(count);
-    std::atomic<bool> interrupted{false};
-#pragma omp parallel
-    {
-        HdbscanWorkspace ws;
-        HdbscanResult r;
-#pragma omp for schedule(dynamic, 16)
-        for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(count); ++k) {
-            const std::size_t b = static_cast<std::size_t>(k) * step;
-            auto span = [&](const std::vector<double>& v) {
-                return std::span<const double>(v).subspan(b, w);
-            };
-            if (interrupted.load(std::memory_order_relaxed)) continue;
-            try {
-                cluster_pass(ws, span(first.x), span(first.y), span(first.z), o.second.cluster,
-                             o.max_tracers, o.stop, r);
-            } catch (const Interrupted&) {
-                interrupted = true;
-                continue;
-            }
-            auto c = cluster_centroids(span(first.t), span(first.x), span(first.y), span(first.z),
-                                       span(first.error), r.labels, r.probabilities, r.clusters);
-            keep_largest(c, o.max_tracers);
-            found[static_cast<std::size_t>(k)] = std::move(c);
-        }
-    }
-    if (interrupted) throw Interrupted();
     LocationBlock out;
-    for (const auto& window : found) {
-        for (std::size_t k = 0; k < window.size(); ++k) {
-            const ClusterCentroid& g = window[k];
-            out.push_back(g.t, g.x, g.y, g.z, g.mean_error, static_cast<std::int32_t>(k),
-                          static_cast<std::int32_t>(g.size));
-        }
-    }
+    run_samples(PeptMlSecondPass{&o}, LocationWindow::of(first), out);
     return out;
 }
 

@@ -2,29 +2,11 @@
 
 #include <algorithm>
 
+#include "peptkit/locate/sample_driver.hpp"
+
 namespace peptkit {
 
 namespace {
-
-// The first pass as locate_stream's method.
-class PeptMlSamples final : public SampleLocator {
-  public:
-    explicit PeptMlSamples(const PeptMlOptions& o) : o_(o) {}
-    std::size_t sample_size() const override { return o_.sample_size; }
-    std::size_t step() const override { return o_.step(); }
-    std::size_t locate_samples(const LorView& lors, LocationBlock& out) override {
-        const std::size_t before = out.size();
-        pept_ml_first_pass(lors, o_, out);
-        // Samples without a tracer: counted from the cluster numbers (each sample's start at 0).
-        const std::size_t samples = sample_count(lors.size);
-        std::size_t with = 0;
-        for (std::size_t i = before; i < out.size(); ++i) with += out.label[i] == 0 ? 1 : 0;
-        return samples - with;
-    }
-
-  private:
-    const PeptMlOptions& o_;
-};
 
 // Keeps what it is given, in memory.
 class KeepingWriter final : public LocationWriter {
@@ -35,6 +17,40 @@ class KeepingWriter final : public LocationWriter {
 
   private:
     LocationBlock& into_;
+};
+
+// Removes the first n locations.
+void drop_front(LocationBlock& l, std::size_t n) {
+    auto drop = [n](auto& column) { column.erase(column.begin(), column.begin() + n); };
+    drop(l.t), drop(l.x), drop(l.y), drop(l.z), drop(l.error), drop(l.label), drop(l.cluster_size);
+}
+
+// The second pass over the first pass's locations as they come, a chunk at a time: the windows
+// complete so far are clustered, and the locations from the start of the next window on are kept
+// for the next chunk. So only a chunk's first-pass locations (and a window) are held at once,
+// and the windows are those of the whole stream's first pass.
+class SecondPassWriter final : public LocationWriter {
+  public:
+    SecondPassWriter(const PeptMlOptions& resolved, LocationBlock& into)
+        : stage_{&resolved}, into_(into) {}
+    void write(const LocationBlock& l) override {
+        pending_.append(l);
+        first_pass_ += l.size();
+        found_.clear();
+        run_samples(stage_, LocationWindow::of(pending_), found_);
+        into_.append(found_);
+        const SampleSplit split = stage_.split();
+        drop_front(pending_,
+                   std::min(pending_.size(), sample_count(pending_.size(), split) * split.step));
+    }
+    void commit() override {}
+    std::uint64_t first_pass() const { return first_pass_; }
+
+  private:
+    PeptMlSecondPass stage_;
+    LocationBlock& into_;
+    LocationBlock pending_, found_;
+    std::uint64_t first_pass_ = 0;
 };
 
 }  // namespace
@@ -52,16 +68,21 @@ PeptMlSummary pept_ml_stream(LorReader& reader, const PeptMlOptions& options,
     o.validate();
     o.stop = stop;
     PeptMlSummary sum;
-    LocationBlock first;
-    {
-        PeptMlSamples method(o);
-        KeepingWriter keep(first);
-        sum.stream = locate_stream(reader, method, keep, progress, stop, chunk_lors, read_ahead);
+    LocationBlock located;
+    const PeptMlFirstPass first_pass{&o};
+    if (o.second.enabled) {
+        SecondPassWriter second(o, located);
+        sum.stream =
+            locate_stream(reader, first_pass, second, progress, stop, chunk_lors, read_ahead);
+        sum.first_pass = second.first_pass();
+        sum.second_pass = located.size();
+    } else {
+        KeepingWriter keep(located);
+        sum.stream =
+            locate_stream(reader, first_pass, keep, progress, stop, chunk_lors, read_ahead);
+        sum.first_pass = located.size();
     }
     sum.samples_empty = sum.stream.samples_degenerate;
-    sum.first_pass = first.size();
-    LocationBlock located = o.second.enabled ? pept_ml_second_pass(first, o) : std::move(first);
-    if (o.second.enabled) sum.second_pass = located.size();
     if (stop != nullptr && stop->load()) throw Interrupted();
     sum.tracks = separate_tracks(located, o);
     if (!selection.labels.empty()) {

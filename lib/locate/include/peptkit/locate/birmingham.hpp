@@ -37,6 +37,7 @@
 
 #include "peptkit/core/location_block.hpp"
 #include "peptkit/core/lor_block.hpp"
+#include "peptkit/locate/sample_stage.hpp"
 
 namespace peptkit {
 
@@ -79,13 +80,30 @@ class BirminghamWorkspace {
 // Locates one sample with a fresh workspace (convenience for tests and small jobs).
 Location birmingham_locate(const LorView& sample, double fopt);
 
+// The Birmingham method as a stage over samples of LORs (sample_stage.hpp): one location per
+// sample, none for a sample without a unique point (NaN coordinates).
+struct BirminghamStage {
+    using Input = LorView;
+    using Workspace = BirminghamWorkspace;
+    using Output = Location;
+    static constexpr std::size_t max_grain = 64;
+
+    BirminghamOptions options;
+
+    SampleSplit split() const { return {options.sample_size, options.step()}; }
+    void run(Workspace& workspace, const LorView& sample, Location& found) const {
+        found = workspace.locate(sample, options.fopt);
+    }
+    std::size_t append(const Location& found, LocationBlock& out) const;
+};
+
 // Locates every complete sample of `lors` (sample k covers [k*step, k*step + sample_size)),
-// in parallel with OpenMP, and appends the locations in sample order. Samples without a unique
-// point are skipped; their number is returned.
+// in parallel with OpenMP (run_samples, sample_driver.hpp), and appends the locations in sample
+// order. Samples without a unique point are skipped; their number is returned.
 std::size_t birmingham_locate_samples(const LorView& lors, const BirminghamOptions& options,
                                       LocationBlock& out);
 
-// Number of complete samples in n LORs.
+// Number of complete samples in n LORs (sample_count, sample_driver.hpp).
 std::size_t birmingham_sample_count(std::size_t n, const BirminghamOptions& options);
 
 }  // namespace peptkit

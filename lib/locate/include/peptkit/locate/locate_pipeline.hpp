@@ -1,10 +1,12 @@
 // The streaming driver of pept-locate: read LORs in chunks, locate samples in parallel, write
 // locations in input order. Memory stays bounded (a few chunks of LORs) whatever the input size.
-// One loop for every method: a method is a SampleLocator (the Birmingham method's is below;
-// PEPT-ML's in pept_ml_pipeline.hpp).
+// One loop for every method: a method is a stage over samples of LORs (sample_stage.hpp: the
+// Birmingham method's BirminghamStage, PEPT-ML's first pass PeptMlFirstPass), run over each
+// chunk by the driver (sample_driver.hpp).
 #pragma once
 
 #include <atomic>
+#include <concepts>
 #include <cstdint>
 #include <functional>
 
@@ -12,6 +14,7 @@
 #include "peptkit/core/location_writer.hpp"
 #include "peptkit/core/lor_reader.hpp"
 #include "peptkit/locate/birmingham.hpp"
+#include "peptkit/locate/sample_stage.hpp"
 
 namespace peptkit {
 
@@ -26,24 +29,15 @@ struct LocateProgress {
     std::uint64_t bytes_done = 0, bytes_total = 0, lors_read = 0, locations = 0;
 };
 
-// What locate_stream runs over the samples of each chunk: sample k of a chunk covers the LORs
-// [k step, k step + sample_size).
-class SampleLocator {
-  public:
-    virtual ~SampleLocator() = default;
-    virtual std::size_t sample_size() const = 0;
-    virtual std::size_t step() const = 0;
-    // Locates every complete sample of `lors` (in parallel), appending to `out` in sample order;
-    // returns the number of samples without an answer.
-    virtual std::size_t locate_samples(const LorView& lors, LocationBlock& out) = 0;
-    // Complete samples in n LORs.
-    std::size_t sample_count(std::size_t n) const {
-        return n < sample_size() ? 0 : (n - sample_size()) / step() + 1;
-    }
-};
+// A stage over samples of LORs (sample_stage.hpp): what locate_stream streams.
+template <class S>
+concept LorStage = SampleStage<S> && std::same_as<typename S::Input, LorView>;
 
-// Runs a method over the whole stream (as the Birmingham overload below).
-LocateSummary locate_stream(LorReader& reader, SampleLocator& method, LocationWriter& writer,
+// Runs a stage over the samples of the whole stream (as the Birmingham overload below): sample
+// k covers the stream's LORs [k step, k step + size), whatever the chunks. Defined in
+// src/locate_pipeline.cpp for the library's stages over LORs (a new stage adds its line there).
+template <LorStage S>
+LocateSummary locate_stream(LorReader& reader, const S& stage, LocationWriter& writer,
                             const std::function<void(const LocateProgress&)>& progress = {},
                             const std::atomic<bool>* stop = nullptr, std::size_t chunk_lors = 0,
                             bool read_ahead = false);

@@ -30,11 +30,13 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "peptkit/core/location_block.hpp"
 #include "peptkit/core/lor_block.hpp"
 #include "peptkit/locate/cutpoints.hpp"
 #include "peptkit/locate/hdbscan.hpp"
+#include "peptkit/locate/sample_stage.hpp"
 #include "peptkit/locate/segregate.hpp"
 #include "peptkit/locate/track_linking.hpp"
 
@@ -110,9 +112,69 @@ class PeptMlWorkspace {
     std::unique_ptr<Scratch> scratch_;
 };
 
+// The first pass as a stage over samples of LORs (sample_stage.hpp): a sample's centroids
+// (PeptMlWorkspace::locate); a sample in which no tracer is found is counted as skipped.
+struct PeptMlFirstPass {
+    using Input = LorView;
+    using Workspace = PeptMlWorkspace;
+    using Output = LocationBlock;
+    static constexpr std::size_t max_grain = 4;
+
+    const PeptMlOptions* resolved = nullptr;  // not owned
+
+    SampleSplit split() const { return {resolved->sample_size, resolved->step()}; }
+    void run(Workspace& workspace, const LorView& sample, LocationBlock& found) const {
+        workspace.locate(sample, *resolved, found);
+    }
+    std::size_t append(const LocationBlock& found, LocationBlock& out) const {
+        out.append(found);
+        return found.size();
+    }
+};
+
+// A window of first-pass locations, the second pass's input (read-only: a LocationBlock's
+// t, x, y, z and error).
+struct LocationWindow {
+    const double *t = nullptr, *x = nullptr, *y = nullptr, *z = nullptr, *error = nullptr;
+    std::size_t size = 0;
+
+    static LocationWindow of(const LocationBlock& l) {
+        return {l.t.data(), l.x.data(), l.y.data(), l.z.data(), l.error.data(), l.size()};
+    }
+    LocationWindow sub(std::size_t first, std::size_t count) const {
+        return {t + first, x + first, y + first, z + first, error + first, count};
+    }
+};
+
+// The second pass as a stage over windows of first-pass locations (in sample order): one
+// location per cluster of a window.
+struct PeptMlSecondPass {
+    using Input = LocationWindow;
+    struct Workspace {
+        HdbscanWorkspace clustering;
+        HdbscanResult result;
+    };
+    using Output = std::vector<Location>;
+    static constexpr std::size_t max_grain = 16;
+
+    const PeptMlOptions* resolved = nullptr;  // not owned
+
+    SampleSplit split() const {
+        return {resolved->second.window, resolved->second.window - resolved->second.overlap};
+    }
+    void run(Workspace& workspace, const LocationWindow& window,
+             std::vector<Location>& found) const;
+    std::size_t append(const std::vector<Location>& found, LocationBlock& out) const {
+        for (const Location& l : found) out.push_back(l);
+        return found.size();
+    }
+};
+
 // The first pass over every complete sample of `lors` (sample k covers [k step, k step +
-// sample_size)), in parallel with OpenMP, appended in sample order.
-void pept_ml_first_pass(const LorView& lors, const PeptMlOptions& resolved, LocationBlock& out);
+// sample_size)), in parallel with OpenMP (run_samples), appended in sample order. Returns the
+// number of samples in which no tracer was found.
+std::size_t pept_ml_first_pass(const LorView& lors, const PeptMlOptions& resolved,
+                               LocationBlock& out);
 
 // The second pass over first-pass locations (in sample order): one location per cluster per
 // window, in window order.
