@@ -1,7 +1,9 @@
 // PEPT-ML over a whole LOR stream (pept_ml.hpp): the first pass runs in locate_stream's loop
-// (chunks of LORs, samples in parallel, memory bounded in LORs); its locations (one per tracer
-// per sample, a few hundred bytes per sample) are kept, then the second pass, the sort by time
-// and the separation into labelled tracks run over them, and the result is written.
+// (chunks of LORs, samples in parallel, memory bounded in LORs); the second pass runs behind it
+// over each chunk's first-pass locations (the windows complete so far; the locations from the
+// next window's start on are kept for the next chunk), so the first pass's locations are never
+// all held. The second pass's locations (up to max_tracers per window) are kept, then the sort
+// by time and the separation into labelled tracks run over them, and the result is written.
 #pragma once
 
 #include <atomic>
