@@ -14,6 +14,7 @@ peptkit_library(locate
         src/method_settings.cpp
         src/pept_ml.cpp
         src/pept_ml_pipeline.cpp
+        src/sample_driver.cpp
         src/segregate.cpp
         src/track_linking.cpp
     PUBLIC peptkit::core
