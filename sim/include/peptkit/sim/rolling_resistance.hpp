@@ -27,7 +27,9 @@ struct ConstantTorqueRolling {
         if (p.coefficient == 0.0) return Vec3::Zero();
         const Vec3 w = in.rolling_velocity - in.normal * in.normal.dot(in.rolling_velocity);
         const double w2 = w.squaredNorm();
-        if (w2 == 0.0) return Vec3::Zero();
+        // A spin about the normal alone (twisting) leaves of the projection its rounding error,
+        // some 1e-16 of the spin, which is no rolling: below 1e-12 of the spin, no torque.
+        if (w2 <= 1e-24 * in.rolling_velocity.squaredNorm()) return Vec3::Zero();
         return -p.coefficient * in.radius * f_n / std::sqrt(w2) * w;
     }
 };
