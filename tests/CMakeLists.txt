@@ -58,7 +58,11 @@ foreach(src IN LISTS unit_tests)
             PROPERTIES LABELS heavy ENVIRONMENT "OMP_WAIT_POLICY=passive")
     endif()
 endforeach()
-foreach(figure_test IN ITEMS test_plot test_fields_heat_map)
+# The validation study's figures come from sim_figures, a layer above the test libraries.
+if(TARGET test_sim_validation)
+    target_link_libraries(test_sim_validation PRIVATE peptkit::sim_figures)
+endif()
+foreach(figure_test IN ITEMS test_plot test_fields_heat_map test_sim_validation)
     if(CAIRO_FOUND AND TARGET ${figure_test})
         # The figure tests read the PNG back with Cairo.
         target_link_libraries(${figure_test} PRIVATE PkgConfig::CAIRO)

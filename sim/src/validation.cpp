@@ -18,6 +18,7 @@
 #include "peptkit/sim/mesh_walls.hpp"
 #include "peptkit/sim/normal_contact_solution.hpp"
 #include "peptkit/sim/section_drum.hpp"
+#include "peptkit/sim/validation_cases.hpp"
 
 namespace peptkit::sim {
 
@@ -43,27 +44,6 @@ constexpr int fall_steps = 30000;
 // The collision of a 4 mm and a 2.5 mm bead.
 constexpr double collision_tc = 1e-4, collision_dt = collision_tc / 1000.0, collision_e = 0.8;
 constexpr int collision_steps = 3000;
-
-DemConfig config(double tc, double e, double mu, double dt, double g) {
-    DemConfig c;
-    c.contact.contact_time = tc;
-    c.contact.restitution = e;
-    c.contact.dt = dt;
-    c.friction = mu;
-    c.wall_friction = mu;
-    c.motion_spec.gravity = g;
-    c.motion_spec.omega = 0.0;
-    return c;
-}
-
-Particles one_sphere(const Vec3& x, const Vec3& v) {
-    Particles p;
-    p.resize(1);
-    p.set_sphere(0, radius, density);
-    p.position.col(0) = x;
-    p.velocity.col(0) = v;
-    return p;
-}
 
 double relative(double simulated, double expected) {
     return std::abs(simulated - expected) / std::abs(expected);
@@ -99,13 +79,15 @@ struct Bounce {
 // moving into it at bounce_speed, no gravity.
 template <WallShape W>
 Bounce bounce(W walls, const Vec3& face_point, const Vec3& normal, double e, bool record) {
-    Dem<W> dem(std::move(walls), one_sphere(face_point + radius * normal, -bounce_speed * normal),
-               config(bounce_tc, e, 0.5, bounce_dt, 0.0));
+    // The box floor's case, moved to the face.
+    ValidationCase c = bounce_case(e);
+    c.particles.position.col(0) = face_point + radius * normal;
+    c.particles.velocity.col(0) = -bounce_speed * normal;
+    Dem<W> dem(std::move(walls), c.particles, c.config);
     const NormalContactSolution osc(bounce_tc, e, bounce_speed);
     const double mass = dem.particles().mass[0];
-    const auto steps = static_cast<std::int64_t>(std::llround(1.2 * bounce_tc / bounce_dt));
     Bounce b;
-    for (std::int64_t k = 0; k < steps; ++k) {
+    for (std::int64_t k = 0; k < c.steps; ++k) {
         dem.step();
         const double t = dem.time();
         const Vec3 x = dem.particles().position.col(0);
@@ -151,9 +133,8 @@ std::pair<Vec3, Vec3> pentagon_face(const SectionDrum& drum) {
 struct Walls {
     SectionDrum drum{pentagon_drum()};
     std::pair<Vec3, Vec3> face = pentagon_face(drum);
-    BoxWalls box{Vec3(-0.05, 0.0, -0.05), Vec3(0.05, 0.05, 0.05)};
     Bounce on_box(double e, bool record) const {
-        return bounce(box, Vec3::Zero(), Vec3::UnitY(), e, record);
+        return bounce(bounce_case(e).box, Vec3::Zero(), Vec3::UnitY(), e, record);
     }
     Bounce on_pentagon(double e, bool record) const {
         return bounce(drum, face.first, face.second, e, record);
@@ -228,19 +209,15 @@ void bounces(DemValidation& v) {
 }
 
 void rolling(DemValidation& v) {
-    const double K = (pi * pi + std::pow(std::log(0.8), 2)) / (rolling_tc * rolling_tc);
     const double t_roll = 2.0 / 7.0 * rolling_speed / (rolling_mu * gravity);
-    const BoxWalls box(Vec3(-10, 0, -1), Vec3(10, 1, 1));
-    // Resting on the floor at its equilibrium overlap g / K.
-    Dem<BoxWalls> dem(box, one_sphere(Vec3(0, radius - gravity / K, 0), Vec3(rolling_speed, 0, 0)),
-                      config(rolling_tc, 0.8, rolling_mu, rolling_dt, gravity));
+    const ValidationCase c = rolling_case(rolling_mu);
+    Dem<BoxWalls> dem(c.box, c.particles, c.config);
     auto expected_v = [&](double t) {
         return t < t_roll ? rolling_speed - rolling_mu * gravity * t : 5.0 / 7.0 * rolling_speed;
     };
     auto expected_wr = [&](double t) {
         return t < t_roll ? 2.5 * rolling_mu * gravity * t : 5.0 / 7.0 * rolling_speed;
     };
-    const auto steps = static_cast<std::int64_t>(std::llround(2.0 * t_roll / rolling_dt));
     const auto half = static_cast<std::int64_t>(std::llround(0.5 * t_roll / rolling_dt));
     auto record = [&] {
         const double t = dem.time();
@@ -252,7 +229,7 @@ void rolling(DemValidation& v) {
         v.rolling_wr.expected.push_back(expected_wr(t));
     };
     record();
-    for (std::int64_t k = 1; k <= steps; ++k) {
+    for (std::int64_t k = 1; k <= c.steps; ++k) {
         dem.step();
         if (k == half) {
             v.rows.push_back(value_row("sliding to rolling, mu = 0.3: v at t_roll / 2 (m/s)",
@@ -272,49 +249,17 @@ void rolling(DemValidation& v) {
                                -dem.particles().angular_velocity(2, 0) * radius));
 }
 
-// Kinetic energy plus the springs' energy 1/2 k_n delta^2 of every contact (e = 1, mu = 0:
-// no damping, no tangential force), k_n = m K with m the pair's reduced mass (a wall's: m_i).
-double gas_energy(const Particles& s, double K) {
-    const auto n = static_cast<Eigen::Index>(s.size());
-    double e = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-        e += 0.5 * s.mass[i] * s.velocity.col(i).squaredNorm();
-        for (Eigen::Index j = i + 1; j < n; ++j) {
-            const double d =
-                s.radius[i] + s.radius[j] - (s.position.col(i) - s.position.col(j)).norm();
-            if (d > 0.0) e += 0.5 * s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]) * K * d * d;
-        }
-        for (int a = 0; a < 3; ++a) {
-            const double lo = s.radius[i] - s.position(a, i);
-            const double hi = s.position(a, i) + s.radius[i] - gas_box;
-            if (lo > 0.0) e += 0.5 * s.mass[i] * K * lo * lo;
-            if (hi > 0.0) e += 0.5 * s.mass[i] * K * hi * hi;
-        }
-    }
-    return e;
-}
-
 void gas(DemValidation& v) {
-    Particles p;
-    p.resize(gas_particles);
-    Rng rng(7);
-    for (int i = 0; i < gas_particles; ++i) {
-        p.set_sphere(static_cast<std::size_t>(i), i % 2 ? 0.002 : 0.00125, density);
-        p.position.col(i) =
-            Vec3(0.005 * (i % 6) + 0.003, 0.005 * ((i / 6) % 6) + 0.003, 0.005 * (i / 36) + 0.003);
-        p.velocity.col(i) = Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
-    }
-    const double K = pi * pi / (gas_tc * gas_tc);
-    const double e0 = gas_energy(p, K);
-    Dem<BoxWalls> dem(BoxWalls(Vec3::Zero(), Vec3::Constant(gas_box)), p,
-                      config(gas_tc, 1.0, 0.0, gas_dt, 0.0));
+    const ValidationCase c = elastic_gas_case();
+    const double e0 = elastic_gas_energy(c.particles);
+    Dem<BoxWalls> dem(c.box, c.particles, c.config);
     double worst = e0;
     v.energy.t.push_back(0.0);
     v.energy.simulated.push_back(0.0);
     v.energy.expected.push_back(0.0);
-    for (int k = 0; k < gas_steps; k += gas_record) {
+    for (std::int64_t k = 0; k < c.steps; k += gas_record) {
         dem.run(gas_record);
-        const double e = gas_energy(dem.particles(), K);
+        const double e = elastic_gas_energy(dem.particles());
         if (std::abs(e - e0) > std::abs(worst - e0)) worst = e;
         v.energy.t.push_back(dem.time());
         v.energy.simulated.push_back((e - e0) / e0);
@@ -326,14 +271,13 @@ void gas(DemValidation& v) {
 }
 
 void free_fall(DemValidation& v) {
-    const BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-    Dem<BoxWalls> dem(box, one_sphere(Vec3(0, fall_height, 0), Vec3(0.1, 0, 0)),
-                      config(1e-4, 0.8, 0.5, fall_dt, gravity));
+    const ValidationCase c = free_fall_case();
+    Dem<BoxWalls> dem(c.box, c.particles, c.config);
     auto height = [](double t) { return fall_height - 0.5 * gravity * t * t; };
     v.fall.t.push_back(0.0);
     v.fall.simulated.push_back(fall_height);
     v.fall.expected.push_back(fall_height);
-    for (int k = 0; k < fall_steps; k += 1000) {
+    for (std::int64_t k = 0; k < c.steps; k += 1000) {
         dem.run(1000);
         v.fall.t.push_back(dem.time());
         v.fall.simulated.push_back(dem.particles().position(1, 0));
@@ -347,24 +291,19 @@ void free_fall(DemValidation& v) {
 }
 
 void collision(DemValidation& v) {
-    Particles p;
-    p.resize(2);
-    p.set_sphere(0, 0.002, density);
-    p.set_sphere(1, 0.00125, density);
-    p.position.col(0) = Vec3(-0.00205, 0, 0);
-    p.position.col(1) = Vec3(0.0013, 0, 0);
-    p.velocity.col(0) = Vec3(0.7, 0, 0);
-    p.velocity.col(1) = Vec3(-0.5, 0, 0);
+    const ValidationCase c = head_on_case();
+    const Particles& p = c.particles;
     const double m0 = p.mass[0], m1 = p.mass[1], total = m0 + m1;
-    const double momentum = m0 * 0.7 + m1 * -0.5, v_cm = momentum / total;
-    const double approach = 1.2;
-    const double t0 = (0.0013 + 0.00205 - 0.00325) / approach;  // the first touch
+    const double u0 = p.velocity(0, 0), u1 = p.velocity(0, 1);
+    const double momentum = m0 * u0 + m1 * u1, v_cm = momentum / total;
+    const double approach = u0 - u1;
+    // The first touch.
+    const double t0 = (p.position(0, 1) - p.position(0, 0) - p.radius[0] - p.radius[1]) / approach;
     const NormalContactSolution osc(collision_tc, collision_e, approach);
     // The relative velocity v1 - v0 = -delta'.
     auto relative_velocity = [&](double t) { return -osc.rate(t - t0); };
-    const BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-    Dem<BoxWalls> dem(box, p, config(collision_tc, collision_e, 0.5, collision_dt, 0.0));
-    for (int k = 1; k <= collision_steps; ++k) {
+    Dem<BoxWalls> dem(c.box, p, c.config);
+    for (std::int64_t k = 1; k <= c.steps; ++k) {
         dem.step();
         if (k % 10 != 0) continue;
         const double t = dem.time();
@@ -385,6 +324,100 @@ void collision(DemValidation& v) {
 }
 
 }  // namespace
+
+DemConfig validation_config(double tc, double e, double mu, double dt, double g) {
+    DemConfig c;
+    c.contact.contact_time = tc;
+    c.contact.restitution = e;
+    c.contact.dt = dt;
+    c.friction = mu;
+    c.wall_friction = mu;
+    c.motion_spec.gravity = g;
+    c.motion_spec.omega = 0.0;
+    return c;
+}
+
+Particles validation_sphere(const Vec3& x, const Vec3& v, double r) {
+    Particles p;
+    p.resize(1);
+    p.set_sphere(0, r, density);
+    p.position.col(0) = x;
+    p.velocity.col(0) = v;
+    return p;
+}
+
+ValidationCase free_fall_case() {
+    return {BoxWalls(Vec3(-1, -1, -1), Vec3(1, 1, 1)),
+            validation_sphere(Vec3(0, fall_height, 0), Vec3(0.1, 0, 0)),
+            validation_config(1e-4, 0.8, 0.5, fall_dt, gravity), fall_steps};
+}
+
+ValidationCase bounce_case(double e) {
+    const Vec3 normal = Vec3::UnitY();
+    return {BoxWalls(Vec3(-0.05, 0.0, -0.05), Vec3(0.05, 0.05, 0.05)),
+            validation_sphere(radius * normal, -bounce_speed * normal),
+            validation_config(bounce_tc, e, 0.5, bounce_dt, 0.0),
+            static_cast<std::int64_t>(std::llround(1.2 * bounce_tc / bounce_dt))};
+}
+
+ValidationCase rolling_case(double mu) {
+    const double K = (pi * pi + std::pow(std::log(0.8), 2)) / (rolling_tc * rolling_tc);
+    const double t_roll = 2.0 / 7.0 * rolling_speed / (mu * gravity);
+    // Resting on the floor at its equilibrium overlap g / K.
+    return {BoxWalls(Vec3(-10, 0, -1), Vec3(10, 1, 1)),
+            validation_sphere(Vec3(0, radius - gravity / K, 0), Vec3(rolling_speed, 0, 0)),
+            validation_config(rolling_tc, 0.8, mu, rolling_dt, gravity),
+            static_cast<std::int64_t>(std::llround(2.0 * t_roll / rolling_dt))};
+}
+
+ValidationCase elastic_gas_case() {
+    Particles p;
+    p.resize(gas_particles);
+    Rng rng(7);
+    for (int i = 0; i < gas_particles; ++i) {
+        p.set_sphere(static_cast<std::size_t>(i), i % 2 ? 0.002 : 0.00125, density);
+        p.position.col(i) =
+            Vec3(0.005 * (i % 6) + 0.003, 0.005 * ((i / 6) % 6) + 0.003, 0.005 * (i / 36) + 0.003);
+        p.velocity.col(i) = Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+    }
+    return {BoxWalls(Vec3::Zero(), Vec3::Constant(gas_box)), std::move(p),
+            validation_config(gas_tc, 1.0, 0.0, gas_dt, 0.0), gas_steps};
+}
+
+// The springs' energy of every contact (e = 1, mu = 0: no damping, no tangential force).
+double elastic_gas_energy(const Particles& s) {
+    const double K = pi * pi / (gas_tc * gas_tc);
+    const auto n = static_cast<Eigen::Index>(s.size());
+    double e = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        e += 0.5 * s.mass[i] * s.velocity.col(i).squaredNorm();
+        for (Eigen::Index j = i + 1; j < n; ++j) {
+            const double d =
+                s.radius[i] + s.radius[j] - (s.position.col(i) - s.position.col(j)).norm();
+            if (d > 0.0) e += 0.5 * s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]) * K * d * d;
+        }
+        for (int a = 0; a < 3; ++a) {
+            const double lo = s.radius[i] - s.position(a, i);
+            const double hi = s.position(a, i) + s.radius[i] - gas_box;
+            if (lo > 0.0) e += 0.5 * s.mass[i] * K * lo * lo;
+            if (hi > 0.0) e += 0.5 * s.mass[i] * K * hi * hi;
+        }
+    }
+    return e;
+}
+
+ValidationCase head_on_case() {
+    Particles p;
+    p.resize(2);
+    p.set_sphere(0, 0.002, density);
+    p.set_sphere(1, 0.00125, density);
+    p.position.col(0) = Vec3(-0.00205, 0, 0);
+    p.position.col(1) = Vec3(0.0013, 0, 0);
+    p.velocity.col(0) = Vec3(0.7, 0, 0);
+    p.velocity.col(1) = Vec3(-0.5, 0, 0);
+    return {BoxWalls(Vec3(-1, -1, -1), Vec3(1, 1, 1)), std::move(p),
+            validation_config(collision_tc, collision_e, 0.5, collision_dt, 0.0), collision_steps};
+}
 
 DemValidation run_dem_validation() {
     DemValidation v;

@@ -24,6 +24,7 @@
 #include "peptkit/sim/dem.hpp"
 #include "peptkit/sim/normal_contact_solution.hpp"
 #include "peptkit/sim/section_drum.hpp"
+#include "peptkit/sim/validation_cases.hpp"
 
 using namespace peptkit::sim;
 
@@ -41,25 +42,15 @@ double stiffness_per_mass(double e) {
     return (pi * pi + l * l) / (tc * tc);
 }
 
+// The validation cases' settings (validation_cases.hpp) at t_c and the production step.
 DemConfig config(double e, double mu, double mu_r, double gravity) {
-    DemConfig c;
-    c.contact.contact_time = tc;
-    c.contact.restitution = e;
+    DemConfig c = validation_config(tc, e, mu, dt, gravity);
     c.contact.rolling_friction = mu_r;
-    c.contact.dt = dt;
-    c.friction = mu;
-    c.wall_friction = mu;
-    c.motion_spec.gravity = gravity;
-    c.motion_spec.omega = 0.0;
     return c;
 }
 
 Particles one_sphere(const Vec3& x, const Vec3& v, const Vec3& w, double r) {
-    Particles p;
-    p.resize(1);
-    p.set_sphere(0, r, density);
-    p.position.col(0) = x;
-    p.velocity.col(0) = v;
+    Particles p = validation_sphere(x, v, r);
     p.angular_velocity.col(0) = w;
     return p;
 }

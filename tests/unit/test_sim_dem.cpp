@@ -1,8 +1,10 @@
 // The DEM engine against closed-form answers (docs/dem.md, "Validation": the MFiX-DEM
 // verification cases DEM-01..06): free fall, a bounce off a wall, two-particle collisions,
 // energy conservation of an elastic frictionless gas, sliding to rolling at 5/7 of the initial
-// speed; and determinism across thread counts. The contacts here run at t_c / 1000 (t_c / 50
-// for rolling); test_sim_closed_forms.cpp holds the cases at the production step t_c / 50.
+// speed; and determinism across thread counts. DEM-01, 02, 03, 05 and 06 are the validation
+// study's own cases (validation_cases.hpp), run here with this file's tolerances. The contacts
+// here run at t_c / 1000 (t_c / 50 for rolling); test_sim_closed_forms.cpp holds the cases at
+// the production step t_c / 50.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -19,33 +21,13 @@
 #include "peptkit/sim/mesh_walls.hpp"
 #include "peptkit/sim/normal_contact_solution.hpp"
 #include "peptkit/sim/section_drum.hpp"
+#include "peptkit/sim/validation_cases.hpp"
 
 using namespace peptkit::sim;
 
 namespace {
 
 constexpr double density = 2500.0;
-
-DemConfig config(double tc, double e, double mu, double dt, double gravity) {
-    DemConfig c;
-    c.contact.contact_time = tc;
-    c.contact.restitution = e;
-    c.contact.dt = dt;
-    c.friction = mu;
-    c.wall_friction = mu;
-    c.motion_spec.gravity = gravity;
-    c.motion_spec.omega = 0.0;
-    return c;
-}
-
-Particles one_sphere(const Vec3& x, const Vec3& v, double r) {
-    Particles p;
-    p.resize(1);
-    p.set_sphere(0, r, density);
-    p.position.col(0) = x;
-    p.velocity.col(0) = v;
-    return p;
-}
 
 // The linear spring-dashpot's closed-form rebound (normal_contact_solution.hpp): {t*, speed}.
 std::pair<double, double> closed_form_rebound(double tc, double e, double v0) {
@@ -57,11 +39,13 @@ std::pair<double, double> closed_form_rebound(double tc, double e, double v0) {
 
 TEST(DemFreeFall, FollowsHalfGTSquared) {
     // DEM-01: no contact, constant gravity: velocity Verlet is exact up to rounding.
-    const double g = 9.81, dt = 1e-5;
-    BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-    Dem<BoxWalls> dem(box, one_sphere(Vec3(0, 0.5, 0), Vec3(0.1, 0, 0), 0.002),
-                      config(1e-4, 0.8, 0.5, dt, g));
-    dem.run(30000);
+    const ValidationCase c = free_fall_case();
+    const double g = c.config.motion_spec.gravity;
+    ASSERT_EQ(g, 9.81);
+    ASSERT_EQ(c.particles.position.col(0), Vec3(0, 0.5, 0));
+    ASSERT_EQ(c.particles.velocity.col(0), Vec3(0.1, 0, 0));
+    Dem<BoxWalls> dem(c.box, c.particles, c.config);
+    dem.run(c.steps);
     const double t = dem.time();
     EXPECT_NEAR(t, 0.3, 1e-15);
     const Vec3 x = dem.particles().position.col(0), v = dem.particles().velocity.col(0);
@@ -74,17 +58,19 @@ TEST(DemFreeFall, FollowsHalfGTSquared) {
 TEST(DemBounce, ReboundSpeedAndDurationOffAWall) {
     // DEM-02: a sphere hits the floor at 1 m/s (no gravity): it leaves at the closed-form speed
     // (about e v), after the closed-form contact time (about t_c); sideways, nothing changes.
-    const double tc = 1e-4, dt = tc / 1000.0, r = 0.002;
     for (double e : {0.5, 0.8, 0.95}) {
-        BoxWalls box(Vec3(-1, 0, -1), Vec3(1, 1, 1));
-        Dem<BoxWalls> dem(box, one_sphere(Vec3(0, r + 1e-6, 0), Vec3(0, -1.0, 0), r),
-                          config(tc, e, 0.5, dt, 0.0));
-        double start = -1, end = -1;
-        for (int s = 0; s < 4000; ++s) {
+        const ValidationCase c = bounce_case(e);
+        const double tc = c.config.contact.contact_time, dt = c.config.contact.dt;
+        const double r = c.particles.radius[0];
+        ASSERT_EQ(c.particles.velocity.col(0), Vec3(0, -1.0, 0));
+        ASSERT_EQ(c.particles.position(1, 0), r);  // touching the floor at t = 0
+        ASSERT_GT(c.steps * dt, tc);
+        Dem<BoxWalls> dem(c.box, c.particles, c.config);
+        // The contact starts at t = 0 and ends in the step after which the force is zero.
+        double end = -1;
+        for (std::int64_t s = 0; s < c.steps; ++s) {
             dem.step();
-            const double y = dem.particles().position(1, 0);
-            if (start < 0 && y < r) start = dem.time();
-            if (start >= 0 && end < 0 && dem.particles().force(1, 0) == 0.0) end = dem.time();
+            if (end < 0 && dem.particles().force(1, 0) == 0.0) end = dem.time();
         }
         const auto [t_star, speed] = closed_form_rebound(tc, e, 1.0);
         // Measured: within 5.1e-4, 2.0e-4 and 5.1e-5 of the closed form (e = 0.5, 0.8, 0.95).
@@ -95,7 +81,7 @@ TEST(DemBounce, ReboundSpeedAndDurationOffAWall) {
         if (e <= 0.8) {
             EXPECT_GT(rebound - e * 1.0, 5e-3 * speed) << "e = " << e;
         }
-        EXPECT_NEAR(end - start, t_star, 3 * dt) << "e = " << e;
+        EXPECT_NEAR(end, t_star, 3 * dt) << "e = " << e;
         EXPECT_EQ(dem.particles().velocity(0, 0), 0.0);
     }
 }
@@ -103,19 +89,14 @@ TEST(DemBounce, ReboundSpeedAndDurationOffAWall) {
 TEST(DemCollision, TwoSpheresConserveMomentumAndRebound) {
     // DEM-06: a head-on collision of a 4 mm and a 2.5 mm bead: momentum conserved, relative
     // speed after = the closed-form rebound of the reduced-mass oscillator.
-    const double tc = 1e-4, e = 0.8, dt = tc / 1000.0;
-    Particles p;
-    p.resize(2);
-    p.set_sphere(0, 0.002, density);
-    p.set_sphere(1, 0.00125, density);
-    p.position.col(0) = Vec3(-0.00205, 0, 0);
-    p.position.col(1) = Vec3(0.0013, 0, 0);
-    p.velocity.col(0) = Vec3(0.7, 0.0, 0);
-    p.velocity.col(1) = Vec3(-0.5, 0.0, 0);
+    const ValidationCase c = head_on_case();
+    const Particles& p = c.particles;
+    const double tc = c.config.contact.contact_time, e = c.config.contact.restitution;
+    ASSERT_EQ(p.velocity(0, 0) - p.velocity(0, 1), 1.2);
+    ASSERT_GT(c.steps * c.config.contact.dt, 2 * tc);
     const Vec3 momentum = p.mass[0] * p.velocity.col(0) + p.mass[1] * p.velocity.col(1);
-    BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-    Dem<BoxWalls> dem(box, p, config(tc, e, 0.5, dt, 0.0));
-    dem.run(3000);
+    Dem<BoxWalls> dem(c.box, p, c.config);
+    dem.run(c.steps);
     const Particles& q = dem.particles();
     const Vec3 after = q.mass[0] * q.velocity.col(0) + q.mass[1] * q.velocity.col(1);
     EXPECT_NEAR((after - momentum).norm(), 0.0, 1e-14 * momentum.norm() + 1e-18);
@@ -146,7 +127,7 @@ TEST(DemCollision, ObliqueImpactConservesAngularMomentum) {
     };
     const Vec3 l0 = angular(p);
     BoxWalls box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-    Dem<BoxWalls> dem(box, p, config(tc, 0.7, 0.4, dt, 0.0));
+    Dem<BoxWalls> dem(box, p, validation_config(tc, 0.7, 0.4, dt, 0.0));
     dem.run(10000);
     const Particles& q = dem.particles();
     EXPECT_GT(q.angular_velocity.col(0).norm(), 1.0);  // friction did spin them
@@ -155,45 +136,17 @@ TEST(DemCollision, ObliqueImpactConservesAngularMomentum) {
 
 TEST(DemEnergy, ElasticFrictionlessGasConservesEnergy) {
     // DEM-03: e = 1, mu = 0, no gravity: kinetic + spring energy stays within 1e-4.
-    const double tc = 1e-4, dt = tc / 100.0;
-    const int n = 200;
-    Particles p;
-    p.resize(n);
-    peptkit::Rng rng(7);
-    for (int i = 0; i < n; ++i) {
-        const double r = (i % 2 ? 0.002 : 0.00125);
-        p.set_sphere(static_cast<std::size_t>(i), r, density);
-        p.position.col(i) =
-            Vec3(0.005 * (i % 6) + 0.003, 0.005 * ((i / 6) % 6) + 0.003, 0.005 * (i / 36) + 0.003);
-        p.velocity.col(i) = Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
-    }
-    BoxWalls box(Vec3(0, 0, 0), Vec3(0.03, 0.03, 0.03));
-    const double K = std::numbers::pi * std::numbers::pi / (tc * tc);
-    auto energy = [&](const Particles& s) {
-        double e = 0.0;
-        for (int i = 0; i < n; ++i) {
-            e += 0.5 * s.mass[i] * s.velocity.col(i).squaredNorm();
-            for (int j = i + 1; j < n; ++j) {
-                const double d =
-                    s.radius[i] + s.radius[j] - (s.position.col(i) - s.position.col(j)).norm();
-                const double m = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
-                if (d > 0) e += 0.5 * m * K * d * d;
-            }
-            for (int a = 0; a < 3; ++a) {
-                const double lo = s.radius[i] - s.position(a, i);
-                const double hi = s.position(a, i) + s.radius[i] - 0.03;
-                if (lo > 0) e += 0.5 * s.mass[i] * K * lo * lo;
-                if (hi > 0) e += 0.5 * s.mass[i] * K * hi * hi;
-            }
-        }
-        return e;
-    };
-    const double e0 = energy(p);
-    Dem<BoxWalls> dem(box, p, config(tc, 1.0, 0.0, dt, 0.0));
+    const ValidationCase c = elastic_gas_case();
+    ASSERT_EQ(c.particles.size(), 200u);
+    ASSERT_EQ(c.config.contact.restitution, 1.0);
+    ASSERT_EQ(c.config.friction, 0.0);
+    ASSERT_EQ(c.config.wall_friction, 0.0);
+    const double e0 = elastic_gas_energy(c.particles);
+    Dem<BoxWalls> dem(c.box, c.particles, c.config);
     int contacts = 0;
-    for (int block = 0; block < 50; ++block) {
+    for (std::int64_t block = 0; block < c.steps / 200; ++block) {
         dem.run(200);
-        EXPECT_NEAR(energy(dem.particles()), e0, 1e-4 * e0) << "after " << dem.steps();
+        EXPECT_NEAR(elastic_gas_energy(dem.particles()), e0, 1e-4 * e0) << "after " << dem.steps();
         contacts = static_cast<int>(dem.neighbours().pairs());
     }
     EXPECT_GT(contacts, 0);
@@ -209,14 +162,19 @@ TEST(DemRolling, SlidingSphereEndsRollingAtFiveSevenths) {
     // at dt = t_c / 50: v and x to 1.5e-14 (velocity Verlet is exact for a constant force), w r
     // within 6.2e-5 of itself (2.2e-5 of v0: the lever arm is r - delta/2, delta / 2r = 6.2e-5),
     // the end state within 4.4e-5 of v0; tolerances 1e-12 and 1e-4 of v0.
-    const double tc = 5e-4, dt = tc / 50.0, r = 0.002, v0 = 0.5, g = 9.81;
     for (double mu : {0.3, 0.6}) {
-        BoxWalls box(Vec3(-10, 0, -1), Vec3(10, 1, 1));
-        // Resting at its equilibrium overlap m g / k_n.
+        const ValidationCase c = rolling_case(mu);
+        const double tc = c.config.contact.contact_time, dt = c.config.contact.dt;
+        const double r = c.particles.radius[0], v0 = c.particles.velocity(0, 0);
+        const double g = c.config.motion_spec.gravity;
+        // Resting at its equilibrium overlap m g / k_n (K = k_n / m), sliding without spin.
         const double K =
             (std::numbers::pi * std::numbers::pi + std::pow(std::log(0.8), 2)) / (tc * tc);
-        Dem<BoxWalls> dem(box, one_sphere(Vec3(0, r - g / K, 0), Vec3(v0, 0, 0), r),
-                          config(tc, 0.8, mu, dt, g));
+        ASSERT_EQ(c.config.contact.restitution, 0.8);
+        ASSERT_NEAR(c.particles.position(1, 0), r - g / K, 1e-15);
+        ASSERT_EQ(c.particles.angular_velocity.col(0).norm(), 0.0);
+        ASSERT_EQ(c.config.friction, mu);
+        Dem<BoxWalls> dem(c.box, c.particles, c.config);
         const double t_roll = 2.0 / 7.0 * v0 / (mu * g);
         dem.run(static_cast<std::int64_t>(std::llround(0.5 * t_roll / dt)));
         const double t = dem.time();
@@ -264,7 +222,7 @@ TEST(DemDeterminism, SameResultOnOneAndTwoThreadsInATurningCompositeDrum) {
         }
         return p;
     };
-    DemConfig c = config(5e-4, 0.8, 0.5, 1e-5, 9.81);
+    DemConfig c = validation_config(5e-4, 0.8, 0.5, 1e-5, 9.81);
     c.motion_spec.omega = 3.0;
     c.motion_spec.rotation = RotationMode::walls;
     auto run = [&](int threads, bool forget_every_step) {
@@ -299,7 +257,7 @@ TEST(DemDeterminism, SameResultOnOneAndTwoThreads) {
             p.velocity.col(i) = 0.1 * Vec3(rng.uniform() - 0.5, rng.uniform(), rng.uniform());
         }
         BoxWalls box(Vec3(0, 0, 0), Vec3(0.036, 0.1, 0.036));
-        Dem<BoxWalls> dem(box, p, config(1e-4, 0.7, 0.5, 2e-6, 9.81));
+        Dem<BoxWalls> dem(box, p, validation_config(1e-4, 0.7, 0.5, 2e-6, 9.81));
         dem.run(5000);
         return dem.particles().position;
     };
@@ -322,14 +280,16 @@ TEST(DemBounce, OffAPolygonFaceAndTheSameFaceAsAMesh) {
     pentagon.width = 0.02;
     spec.sections = {pentagon};
     const double floor = -R * std::cos(std::numbers::pi / 5.0);
-    const Particles start = one_sphere(Vec3(0.01, floor + r + 1e-6, 0.01), Vec3(0, -1, 0), r);
+    const Particles start =
+        validation_sphere(Vec3(0.01, floor + r + 1e-6, 0.01), Vec3(0, -1, 0), r);
     const auto [t_star, speed] = closed_form_rebound(tc, e, 1.0);
     (void)t_star;
-    Dem<SectionDrum> analytic(SectionDrum(spec), start, config(tc, e, 0.5, dt, 0.0));
+    Dem<SectionDrum> analytic(SectionDrum(spec), start, validation_config(tc, e, 0.5, dt, 0.0));
     analytic.run(3000);
     EXPECT_NEAR(analytic.particles().velocity(1, 0), speed, 2e-3 * speed);
     EXPECT_NEAR(analytic.particles().velocity(0, 0), 0.0, 1e-12);
-    Dem<MeshWalls> mesh(MeshWalls(drum_mesh(spec), r), start, config(tc, e, 0.5, dt, 0.0));
+    Dem<MeshWalls> mesh(MeshWalls(drum_mesh(spec), r), start,
+                        validation_config(tc, e, 0.5, dt, 0.0));
     mesh.run(3000);
     EXPECT_NEAR(mesh.particles().velocity(1, 0), speed, 2e-3 * speed);
     EXPECT_NEAR(mesh.particles().velocity(1, 0), analytic.particles().velocity(1, 0), 1e-9);
@@ -337,16 +297,16 @@ TEST(DemBounce, OffAPolygonFaceAndTheSameFaceAsAMesh) {
 
 TEST(DemChecks, AParticleOutsideTheDrumOrNotFiniteStopsTheRun) {
     BoxWalls box(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.1));
-    const DemConfig c = config(1e-4, 0.8, 0.5, 1e-6, 9.81);
+    const DemConfig c = validation_config(1e-4, 0.8, 0.5, 1e-6, 9.81);
     try {
-        Dem<BoxWalls> dem(box, one_sphere(Vec3(0.05, 0.2, 0.05), Vec3::Zero(), 0.002), c);
+        Dem<BoxWalls> dem(box, validation_sphere(Vec3(0.05, 0.2, 0.05), Vec3::Zero(), 0.002), c);
         FAIL() << "a particle outside was accepted";
     } catch (const peptkit::ParameterError& err) {
         const std::string what = err.what();
         EXPECT_NE(what.find("particle 0 left the drum at t = 0 s"), std::string::npos) << what;
         EXPECT_NE(what.find("(50, 200, 50) mm"), std::string::npos) << what;
     }
-    Dem<BoxWalls> dem(box, one_sphere(Vec3(0.05, 0.05, 0.05), Vec3::Zero(), 0.002), c);
+    Dem<BoxWalls> dem(box, validation_sphere(Vec3(0.05, 0.05, 0.05), Vec3::Zero(), 0.002), c);
     dem.particles().velocity(0, 0) = std::numeric_limits<double>::quiet_NaN();
     try {
         dem.run(200);
