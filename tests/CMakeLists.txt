@@ -89,9 +89,10 @@ foreach(name_and_cost IN ITEMS write_faults:175 sim_tracer_run:140 pept_fields:3
         set_tests_properties(cli.${name} PROPERTIES COST ${cost})
     endif()
 endforeach()
-# Checks of the build itself (the layers' includes and links, the installed package): the same
-# in every build, so scripts/test.sh runs them in its first build only (label build).
-foreach(name IN ITEMS layering find_package)
+# Checks of the build itself (the layers' includes and links, the installed package, a test for
+# every public header): the same in every build, so scripts/test.sh runs them in its first
+# build only (label build).
+foreach(name IN ITEMS layering find_package public_headers)
     if(TEST cli.${name})
         set_tests_properties(cli.${name} PROPERTIES LABELS "cli;build")
     endif()
