@@ -58,7 +58,11 @@ foreach(src IN LISTS unit_tests)
             PROPERTIES LABELS heavy ENVIRONMENT "OMP_WAIT_POLICY=passive")
     endif()
 endforeach()
-foreach(figure_test IN ITEMS test_plot test_plot_heat_map)
+# The validation study's figures come from sim_figures, a layer above the test libraries.
+if(TARGET test_sim_validation)
+    target_link_libraries(test_sim_validation PRIVATE peptkit::sim_figures)
+endif()
+foreach(figure_test IN ITEMS test_plot test_plot_heat_map test_sim_validation)
     if(CAIRO_FOUND AND TARGET ${figure_test})
         # The figure tests read the PNG back with Cairo.
         target_link_libraries(${figure_test} PRIVATE PkgConfig::CAIRO)
@@ -85,8 +89,9 @@ foreach(name_and_cost IN ITEMS write_faults:175 sim_tracer_run:140 pept_fields:3
         set_tests_properties(cli.${name} PROPERTIES COST ${cost})
     endif()
 endforeach()
-# Checks of the build itself (the layers' includes and links, the installed package): the same
-# in every build, so scripts/test.sh runs them in its first build only (label build).
+# Checks of the build itself (the layers' includes and links, the installed package, a test for
+# every public header): the same in every build, so scripts/test.sh runs them in its first
+# build only (label build).
 foreach(name IN ITEMS layering find_package public_headers)
     if(TEST cli.${name})
         set_tests_properties(cli.${name} PROPERTIES LABELS "cli;build")
