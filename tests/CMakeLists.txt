@@ -1,4 +1,4 @@
-# Tests: one GoogleTest program per tests/unit/test_*.cpp, CLI end-to-end scripts in tests/cli/,
+# Tests: one GoogleTest program per tests/unit/TARGET/test_*.cpp, CLI end-to-end scripts in tests/cli/,
 # benchmarks (Google Benchmark) in tests/bench/, libFuzzer targets in tests/fuzz/.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -34,9 +34,18 @@ add_library(peptkit_test_pch OBJECT support/precompiled.cpp)
 peptkit_test_settings(peptkit_test_pch)
 target_precompile_headers(peptkit_test_pch PRIVATE support/precompiled.hpp)
 
-file(GLOB unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+# tests/unit/TARGET/test_CONCEPT.cpp, one folder per library target (core, locate, ...): the
+# program test_TARGET_CONCEPT.
+file(GLOB_RECURSE unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 foreach(src IN LISTS unit_tests)
-    get_filename_component(name ${src} NAME_WE)
+    get_filename_component(stem ${src} NAME_WE)
+    get_filename_component(folder ${src} DIRECTORY)
+    get_filename_component(folder ${folder} NAME)
+    if(folder STREQUAL "unit")
+        message(FATAL_ERROR "${src}: a unit test goes in tests/unit/TARGET/ (its library target's folder)")
+    endif()
+    string(REGEX REPLACE "^test_" "" concept ${stem})
+    set(name test_${folder}_${concept})
     add_executable(${name} ${src})
     peptkit_test_settings(${name})
     target_precompile_headers(${name} REUSE_FROM peptkit_test_pch)
@@ -62,7 +71,7 @@ endforeach()
 if(TARGET test_sim_validation)
     target_link_libraries(test_sim_validation PRIVATE peptkit::sim_figures)
 endif()
-foreach(figure_test IN ITEMS test_plot test_plot_heat_map test_sim_validation)
+foreach(figure_test IN ITEMS test_plot_chart test_plot_heat_map test_sim_validation)
     if(CAIRO_FOUND AND TARGET ${figure_test})
         # The figure tests read the PNG back with Cairo.
         target_link_libraries(${figure_test} PRIVATE PkgConfig::CAIRO)

@@ -15,7 +15,7 @@
 // solution for the damped Hertzian spring", EPL 94 (2011) 50004), as for the linear law; with the
 // force clipped at zero (contact_model.hpp) it is the clipped linear law's rebound
 // (normal_contact_solution.hpp: 0.808 for e = 0.8), a match found by integrating both
-// (test_sim_contact_model.cpp). So e means the same in both models.
+// (tests/unit/sim/test_contact_model.cpp). So e means the same in both models.
 // Undamped, the largest overlap at impact speed v is delta_max = (15 m v^2 / (16 E* sqrt R))^(2/5)
 // and the contact lasts 2.9432 delta_max / v (the exact factor: 4/5 Gamma(2/5) Gamma(1/2) /
 // Gamma(9/10)).

@@ -28,7 +28,7 @@
 // default Forte back-projects to 6 mm FWHM (5.9 mm measured), the camera's resolution (about
 // 6 mm FWHM for the back-projected image of a point source: the University of Birmingham
 // Positron Imaging Centre's description of its ADAC Forte camera, docs/scanner-model.md, "The
-// terms"; checked in tests/unit/test_forward_simulation.cpp). The GATE model of the Forte
+// terms"; checked in tests/unit/forward/test_simulation.cpp). The GATE model of the Forte
 // (count_rates.hpp) blurs its hits by 5 mm FWHM, in 3D at the interaction point (the
 // `spblurring` of its digitizer macros, models/Forte/SimpleOptimisation/mac/Digitizer_*.mac):
 // with 5 mm per hit this model gives 4.7 mm overall (--blur-fwhm 5 to use it).

@@ -28,7 +28,7 @@
 // - the per-pass loops are small kernels built for SSE2 and AVX2 (GCC, x86-64), chosen at
 //   load time.
 // The used sets are those of the reference, so the answers agree to rounding (tested against
-// a plain transcription of it in tests/unit/test_birmingham.cpp).
+// a plain transcription of it in tests/unit/locate/test_birmingham.cpp).
 #pragma once
 
 #include <cstddef>
