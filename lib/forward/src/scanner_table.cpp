@@ -50,13 +50,14 @@ std::shared_ptr<const Geometry> cylinder(const ScannerSpec& spec) {
 // GATE model's curve at 525 mm (CountRateParams::adac_forte, count_rates.cpp: the command that
 // produced them is there).
 const std::array<ScannerKind, 3> kinds{{
-    {"forte", "adac-forte", "ADAC Forte, two heads 380 x 510 mm",
+    {"forte", "adac-forte", "ADAC Forte, two heads 380 x 510 mm", "ADAC Forte",
      ScannerOptionSet{Option::separation} | crystal_options, &forte, &CountRateParams::adac_forte},
-    {"plates", "", "two parallel heads of any size",
+    {"plates", "", "two parallel heads of any size", "plates",
      ScannerOptionSet{Option::separation, Option::area} | crystal_options, &plates,
      &CountRateParams::adac_forte},
-    {"cylinder", "", "a ring", ScannerOptionSet{Option::radius, Option::length} | crystal_options,
-     &cylinder, &CountRateParams::adac_forte},
+    {"cylinder", "", "a ring", "cylinder",
+     ScannerOptionSet{Option::radius, Option::length} | crystal_options, &cylinder,
+     &CountRateParams::adac_forte},
 }};
 
 // The options by the names the documentation gives them, in the order of ScannerOption.
@@ -129,6 +130,13 @@ const ScannerKind& find_scanner(std::string_view name) {
         names += k.name;
     }
     throw ParameterError("unknown scanner '" + std::string(name) + "' (known: " + names + ")");
+}
+
+std::string scanner_title(std::string_view name) {
+    for (const ScannerKind& k : kinds) {
+        if (name == k.name || (!k.alias.empty() && name == k.alias)) return std::string(k.title);
+    }
+    return std::string(name);
 }
 
 std::string_view scanner_option_flag(ScannerOption option) {

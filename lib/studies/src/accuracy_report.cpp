@@ -1,9 +1,8 @@
 #include "peptkit/studies/accuracy_report.hpp"
 
-#include <cstdio>
-
 #include "peptkit/core/markdown_table.hpp"
 #include "peptkit/core/printf_text.hpp"
+#include "peptkit/forward/scanner_table.hpp"
 
 namespace peptkit::forward {
 
@@ -27,21 +26,18 @@ std::string accuracy_table(const std::vector<AccuracyResult>& results) {
 plot::Chart accuracy_chart(const std::vector<AccuracyResult>& results,
                            const AccuracyOptions& options, const std::string& scanner_name) {
     plot::Chart chart;
-    const char* scanner = scanner_name == "forte" ? "ADAC Forte" : scanner_name.c_str();
-    char title[240];
-    if (options.plane_offset_mm == 0.0) {
-        std::snprintf(
-            title, sizeof title,
-            "Birmingham method (%zu LORs, fopt %g) on synthetic %s data, circle r = %g mm",
-            options.locate.sample_size, options.locate.fopt, scanner, options.radius_mm);
-    } else {  // shorter, to leave room for the plane
-        std::snprintf(
-            title, sizeof title,
-            "Birmingham (%zu LORs, fopt %g), synthetic %s, r = %g mm, %g mm off mid-plane",
-            options.locate.sample_size, options.locate.fopt, scanner, options.radius_mm,
-            options.plane_offset_mm);
-    }
-    chart.title = title;
+    const std::string scanner = forward::scanner_title(scanner_name);
+    chart.title =
+        options.plane_offset_mm == 0.0
+            ? printf_text(
+                  "Birmingham method (%zu LORs, fopt %g) on synthetic %s data, circle r = %g mm",
+                  options.locate.sample_size, options.locate.fopt, scanner.c_str(),
+                  options.radius_mm)
+            // Shorter, to leave room for the plane.
+            : printf_text(
+                  "Birmingham (%zu LORs, fopt %g), synthetic %s, r = %g mm, %g mm off mid-plane",
+                  options.locate.sample_size, options.locate.fopt, scanner.c_str(),
+                  options.radius_mm, options.plane_offset_mm);
     chart.x.label = "activity (MBq)";
     chart.x.log = true;
     chart.y.label = "RMS error per axis (mm)";

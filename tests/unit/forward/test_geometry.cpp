@@ -751,6 +751,11 @@ TEST(ForwardScannerTable, NamesAndLookUpComeFromTheTable) {
     ScannerSpec s;
     s.name = "hrrt";
     EXPECT_THROW(make_geometry(s), ParameterError);
+    // Titles in figures: the scanner's by either name, an unknown name as given.
+    EXPECT_EQ(scanner_title("forte"), "ADAC Forte");
+    EXPECT_EQ(scanner_title("adac-forte"), "ADAC Forte");
+    EXPECT_EQ(scanner_title("cylinder"), "cylinder");
+    EXPECT_EQ(scanner_title("hrrt"), "hrrt");
 }
 
 // What each built-in scanner takes, stated here independently of the table.

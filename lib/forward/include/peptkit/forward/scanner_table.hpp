@@ -64,6 +64,7 @@ struct ScannerKind {
     std::string_view name;         // what ScannerSpec::name takes
     std::string_view alias;        // another name it takes ("" if none)
     std::string_view description;  // one line, for help texts
+    std::string_view title;        // in figure titles and reports ("ADAC Forte")
     ScannerOptionSet options;      // the options of a ScannerSpec that apply
     // The geometry for a spec naming this scanner (its options checked already); throws
     // ParameterError for a value out of range.
@@ -77,6 +78,8 @@ std::span<const ScannerKind> scanner_table();
 
 // The entry of `name` (or of its alias). Throws ParameterError naming the known scanners.
 const ScannerKind& find_scanner(std::string_view name);
+// The title of the scanner of that name (or alias), or the name itself if it is none of them.
+std::string scanner_title(std::string_view name);
 
 // The option as the documentation names it ("separation", "crystal thickness"), as messages
 // name it (the command line's flags are these with dashes: --separation, --crystal-thickness).
