@@ -13,6 +13,7 @@
 #include "peptkit/core/hdf5/file.hpp"
 #include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/output_group.hpp"
+#include "peptkit/core/printf_text.hpp"
 #include "peptkit/fields/bin_paths.hpp"
 #include "peptkit/fields/derive_fields.hpp"
 #include "peptkit/fields/field_maps.hpp"
@@ -22,6 +23,7 @@
 #include "peptkit/fields/snapshot_sums.hpp"
 #include "peptkit/fields/tracer_input_formats.hpp"
 #include "peptkit/fields/xdmf.hpp"
+#include "h5md_species.hpp"
 
 namespace peptkit::fields {
 
@@ -36,61 +38,7 @@ void check_stop(const std::atomic<bool>* stop) {
 }
 
 std::string number(double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
-
-// The box holding every point, grown by `margin` (mm) on each side.
-class Extent {
-  public:
-    void add(double x, double y, double z, double margin = 0.0) {
-        const double p[3] = {x, y, z};
-        for (int a = 0; a < 3; ++a) {
-            lo_[a] = std::min(lo_[a], p[a] - margin);
-            hi_[a] = std::max(hi_[a], p[a] + margin);
-        }
-        any_ = true;
-    }
-    // The box, each axis at least one cell wide (a flat or single-point extent is centred in it).
-    Bounds bounds(double cell, const std::string& what) const {
-        if (!any_) throw InputError(what + ": no position to take the grid's extent from");
-        Bounds b;
-        for (int a = 0; a < 3; ++a) {
-            double lo = lo_[a], hi = hi_[a];
-            if (hi - lo < cell) {
-                const double mid = 0.5 * (lo + hi);
-                lo = mid - 0.5 * cell;
-                hi = mid + 0.5 * cell;
-            }
-            b.lo[a] = lo;
-            b.hi[a] = hi;
-        }
-        return b;
-    }
-
-  private:
-    double lo_[3] = {std::numeric_limits<double>::infinity(),
-                     std::numeric_limits<double>::infinity(),
-                     std::numeric_limits<double>::infinity()};
-    double hi_[3] = {-std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity()};
-    bool any_ = false;
-};
-
-// The species' diameters (mm) an H5MD file states (/parameters/species_name and
-// species_diameter), by name; none when it states none.
-std::map<std::string, double> h5md_species_diameters(const std::string& path) {
-    std::map<std::string, double> out;
-    const h5::File f = h5::File::open(path);
-    if (!f.has("/parameters/species_name") || !f.has("/parameters/species_diameter")) return out;
-    const std::vector<std::string> names =
-        h5::Dataset::open(f, "/parameters/species_name").read_strings();
-    const std::vector<double> d =
-        h5::Dataset::open(f, "/parameters/species_diameter").read_all<double>();
-    for (std::size_t s = 0; s < names.size() && s < d.size(); ++s) out[names[s]] = d[s];
-    return out;
+    return printf_text("%.6g", v);
 }
 
 // Moves species `first` to the front of the sums (the small one of phi_S), keeping the others'
@@ -249,21 +197,8 @@ Gathered gather_snapshots(const FieldsRunOptions& o, FieldsRunSummary& summary,
     if (summary.frames == 0) throw InputError(source->name() + ": no frame of particles");
     for (std::size_t s = 0; s < names.size(); ++s)
         if (count[s] > 0) g.diameters[names[s]] = diameter_sum[s] / count[s];
-    // n: the particles in a cell with solid, on average over frames: the solid volume per
-    // frame in such cells over the mean particle volume.
-    double solid = 0.0;
-    std::size_t cells = 0;
-    for (std::size_t c = 0; c < grid.cells(); ++c) {
-        double w = 0.0;
-        for (const SpeciesSums& s : g.sums.species) w += s.weight[c];
-        if (w > 0.0) {
-            solid += w;
-            ++cells;
-        }
-    }
-    if (cells > 0 && particles > 0.0)
-        g.particles_per_cell = solid / static_cast<double>(summary.frames) /
-                               static_cast<double>(cells) / (particle_volume_sum / particles);
+    g.particles_per_cell =
+        snapshot_particles_per_cell(g.sums, summary.frames, particle_volume_sum, particles);
     return g;
 }
 

@@ -115,4 +115,20 @@ Grid make_grid(const Bounds& bounds, double cell, std::size_t max_cells) {
     return g;
 }
 
+Bounds Extent::bounds(double cell, const std::string& what) const {
+    if (!any_) throw InputError(what + ": no position to take the grid's extent from");
+    Bounds b;
+    for (int a = 0; a < 3; ++a) {
+        double lo = lo_[a], hi = hi_[a];
+        if (hi - lo < cell) {
+            const double mid = 0.5 * (lo + hi);
+            lo = mid - 0.5 * cell;
+            hi = mid + 0.5 * cell;
+        }
+        b.lo[a] = lo;
+        b.hi[a] = hi;
+    }
+    return b;
+}
+
 }  // namespace peptkit::fields

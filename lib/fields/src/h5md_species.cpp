@@ -51,4 +51,16 @@ H5mdSpecies read_h5md_species(const h5::File& file, const std::string& group, st
     return s;
 }
 
+std::map<std::string, double> h5md_species_diameters(const std::string& path) {
+    std::map<std::string, double> out;
+    const h5::File f = h5::File::open(path);
+    if (!f.has("/parameters/species_name") || !f.has("/parameters/species_diameter")) return out;
+    const std::vector<std::string> names =
+        h5::Dataset::open(f, "/parameters/species_name").read_strings();
+    const std::vector<double> d =
+        h5::Dataset::open(f, "/parameters/species_diameter").read_all<double>();
+    for (std::size_t s = 0; s < names.size() && s < d.size(); ++s) out[names[s]] = d[s];
+    return out;
+}
+
 }  // namespace peptkit::fields

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,5 +21,8 @@ struct H5mdSpecies {
 // `missing_name` is empty.
 H5mdSpecies read_h5md_species(const h5::File& file, const std::string& group, std::size_t particles,
                               const std::string& missing_name);
+// The species' diameters (mm) an H5MD file states (/parameters/species_name and
+// species_diameter), by name; none when it states none.
+std::map<std::string, double> h5md_species_diameters(const std::string& path);
 
 }  // namespace peptkit::fields

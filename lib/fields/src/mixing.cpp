@@ -78,4 +78,21 @@ MixingIndices mixing_indices(const CellSums& sums, const MixingOptions& options)
     return m;
 }
 
+double snapshot_particles_per_cell(const CellSums& sums, std::size_t frames,
+                                   double particle_volume_sum, double particles) {
+    double solid = 0.0;
+    std::size_t cells = 0;
+    for (std::size_t c = 0; c < sums.grid.cells(); ++c) {
+        double w = 0.0;
+        for (const SpeciesSums& s : sums.species) w += s.weight[c];
+        if (w > 0.0) {
+            solid += w;
+            ++cells;
+        }
+    }
+    if (cells == 0 || !(particles > 0.0) || frames == 0) return 0.0;
+    return solid / static_cast<double>(frames) / static_cast<double>(cells) /
+           (particle_volume_sum / particles);
+}
+
 }  // namespace peptkit::fields

@@ -4,6 +4,7 @@
 // the line; finish() clears it.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -39,10 +40,18 @@ TEST(Progress, OnATerminalALineGivesTheShareDoneAndIsClearedAtTheEnd) {
     ::dup2(saved, STDERR_FILENO);
     ::close(saved);
     ::close(slave);
-    std::string got(256, '\0');
-    const ssize_t n = ::read(master, got.data(), got.size());
+    // The terminal may hand the bytes over in more than one read: read until they are all there
+    // (or nothing more comes within a second).
+    const std::string expected = "\rpept-locate:  25.0%  1.00 M LORs\x1b[K\r\x1b[K";
+    std::string got;
+    while (got.size() < expected.size()) {
+        pollfd ready{master, POLLIN, 0};
+        if (::poll(&ready, 1, 1000) <= 0) break;
+        char buf[256];
+        const ssize_t n = ::read(master, buf, sizeof buf);
+        if (n <= 0) break;
+        got.append(buf, static_cast<std::size_t>(n));
+    }
     ::close(master);
-    ASSERT_GT(n, 0);
-    got.resize(static_cast<std::size_t>(n));
-    EXPECT_EQ(got, "\rpept-locate:  25.0%  1.00 M LORs\x1b[K\r\x1b[K");
+    EXPECT_EQ(got, expected);
 }

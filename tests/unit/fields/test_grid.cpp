@@ -157,3 +157,24 @@ TEST(FieldsCellSums, ZeroedAndAdded) {
 }
 
 }  // namespace
+
+TEST(FieldsGrid, AnExtentIsTheBoxOfItsPointsAtLeastACellWide) {
+    Extent e;
+    EXPECT_THROW(e.bounds(1.0, "tracks"), peptkit::InputError);
+    e.add(1.0, -2.0, 5.0);
+    e.add(4.0, 3.0, 5.0, 0.5);  // grown by half a millimetre
+    const Bounds b = e.bounds(2.0, "tracks");
+    EXPECT_EQ(b.lo[0], 1.0);
+    EXPECT_EQ(b.hi[0], 4.5);
+    EXPECT_EQ(b.lo[1], -2.0);
+    EXPECT_EQ(b.hi[1], 3.5);
+    // z spans 4.5 .. 5.5, one millimetre: widened to the 2 mm cell about its middle.
+    EXPECT_EQ(b.lo[2], 4.0);
+    EXPECT_EQ(b.hi[2], 6.0);
+    try {
+        Extent().bounds(1.0, "--snapshots run.h5");
+        ADD_FAILURE() << "an empty extent gave bounds";
+    } catch (const peptkit::InputError& err) {
+        EXPECT_STREQ(err.what(), "--snapshots run.h5: no position to take the grid's extent from");
+    }
+}

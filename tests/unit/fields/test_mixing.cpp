@@ -117,3 +117,21 @@ TEST(FieldsMixing, WithoutParticlesPerSampleOrTwoSpecies) {
 }
 
 }  // namespace
+
+TEST(FieldsMixing, SnapshotsGiveTheirParticlesPerCell) {
+    // Three frames of a 2 x 2 x 2 grid: four cells hold solid, 6 mm^3 a frame each (two
+    // particles of 3 mm^3: 24 particles counted over the frames, 72 mm^3 in all), four are empty.
+    Grid g = cube(2);
+    CellSums s(g, WeightKind::solid_volume, {"small", "large"}, {});
+    for (std::size_t c = 0; c < 4; ++c) {
+        s.species[0].weight[c] = 3.0 * 6.0 / 2.0;  // half the solid small, half large
+        s.species[1].weight[c] = 3.0 * 6.0 / 2.0;
+    }
+    EXPECT_DOUBLE_EQ(snapshot_particles_per_cell(s, 3, 72.0, 24.0), 2.0);
+    // Particles half the volume: twice as many in the same solid.
+    EXPECT_DOUBLE_EQ(snapshot_particles_per_cell(s, 3, 36.0, 24.0), 4.0);
+    EXPECT_EQ(snapshot_particles_per_cell(s, 3, 72.0, 0.0), 0.0);
+    EXPECT_EQ(snapshot_particles_per_cell(CellSums(g, WeightKind::solid_volume, {"a"}, {}), 3, 72.0,
+                                          24.0),
+              0.0);  // no cell with solid
+}

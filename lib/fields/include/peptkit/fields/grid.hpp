@@ -6,8 +6,10 @@
 // cell n at 3 * n + c.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string>
 
 namespace peptkit::fields {
@@ -21,6 +23,31 @@ struct Bounds {
 // "x0:x1,y0:y1,z0:z1" (mm). Throws ParameterError naming `what` (a program names its option
 // there) for a malformed text, a value that is not finite, or an inverted or empty range.
 Bounds parse_bounds(const std::string& text, const std::string& what = "bounds");
+
+// The box holding every point, grown by `margin` (mm) on each side.
+class Extent {
+  public:
+    void add(double x, double y, double z, double margin = 0.0) {
+        const double p[3] = {x, y, z};
+        for (int a = 0; a < 3; ++a) {
+            lo_[a] = std::min(lo_[a], p[a] - margin);
+            hi_[a] = std::max(hi_[a], p[a] + margin);
+        }
+        any_ = true;
+    }
+    // The box, each axis at least one cell wide (a flat or single-point extent is centred in it).
+    // Throws InputError naming `what` when no point was added.
+    Bounds bounds(double cell, const std::string& what) const;
+
+  private:
+    double lo_[3] = {std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity()};
+    double hi_[3] = {-std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()};
+    bool any_ = false;
+};
 
 struct Grid {
     std::array<double, 3> origin{};      // mm, the corner of cell (0, 0, 0)

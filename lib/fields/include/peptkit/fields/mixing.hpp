@@ -49,4 +49,12 @@ struct MixingIndices {
 // ParameterError for particles_per_sample not 0 and not > 1 (or not finite).
 MixingIndices mixing_indices(const CellSums& sums, const MixingOptions& options = {});
 
+// The n of the Lacey index that snapshot sums (solid volume, summed over `frames` frames) give
+// themselves: the particles in a cell with solid, on average over frames, i.e. the solid volume
+// per frame in such cells over the mean particle volume (`particle_volume_sum` over
+// `particles`, the particles of every frame counted). 0 when no cell has solid or there are no
+// particles.
+double snapshot_particles_per_cell(const CellSums& sums, std::size_t frames,
+                                   double particle_volume_sum, double particles);
+
 }  // namespace peptkit::fields
