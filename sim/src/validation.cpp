@@ -31,6 +31,8 @@ constexpr double radius = 0.002;    // m
 constexpr double bounce_tc = 1e-4, bounce_dt = bounce_tc / 1000.0, bounce_speed = 1.0;
 constexpr double bounce_e = 0.8;
 // The Letter's pentagon.
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 constexpr double pentagon_circumradius = 0.0595, pentagon_width = 0.011;
 // Sliding to rolling.
 constexpr double rolling_tc = 5e-4, rolling_dt = rolling_tc / 50.0, rolling_speed = 0.5;

@@ -16,6 +16,8 @@
 // contact must be counted once). Glass spheres (2500 kg/m^3) of 2 mm radius; t_c = 1e-4 s and
 // dt = t_c / 1000 for the bounces (t_c / 100 for the gas, t_c = 5e-4 s and dt = t_c / 50 for
 // rolling). Single threaded or not, the results are the same (dem.hpp).
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <string>

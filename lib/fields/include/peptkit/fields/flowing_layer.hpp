@@ -9,6 +9,8 @@
 // the angle of V below the x axis: angle = atan2(-V_y, |V_x|) in degrees (positive when the
 // layer descends), and `descends_towards_plus_x` says which way it goes down. None when no cell
 // has a finite speed, or the mean velocity is zero.
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <cstddef>

@@ -12,6 +12,8 @@
 // Differences (`pept-fields compare --png DIR`): diff_FIELD_PLANE.png, B - A on the diverging
 // map, symmetric about 0.
 // Every figure gets its provenance text beside it (PATH's .provenance.txt).
+// (The Letter: S. González et al., "Shaping Segregation: Convexity vs. concavity", the paper
+// whose drums peptkit reproduces; docs/reproduction.md.)
 #pragma once
 
 #include <atomic>
