@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 
+#include "fontconfig_leak.hpp"  // the figures' text
 #include "peptkit/core/error.hpp"
 #include "peptkit/plot/colour.hpp"
 #include "peptkit/plot/heat_map.hpp"
@@ -18,12 +19,6 @@
 #ifdef PEPTKIT_HAVE_CAIRO
 #include <cairo.h>
 #endif
-
-// Cairo's toy text API loads fontconfig's configuration once and keeps it for the life of the
-// process; LeakSanitizer reports that as a leak. Not ours: suppressed (only read under LSan).
-extern "C" const char* __lsan_default_suppressions() {
-    return "leak:libfontconfig.so\n";
-}
 
 namespace {
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "fontconfig_leak.hpp"  // the figures' text
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/hdf5/file.hpp"
@@ -22,13 +23,6 @@
 #include "peptkit/sim_analysis/analysis_table.hpp"
 #include "synthetic_run_file.hpp"
 #include "temp_dir.hpp"
-
-// Cairo's toy text API (the figures' labels) loads fontconfig's configuration once and keeps it
-// for the life of the process; LeakSanitizer reports that as a leak. Not ours: suppressed (only
-// read under LSan).
-extern "C" const char* __lsan_default_suppressions() {
-    return "leak:libfontconfig.so\n";
-}
 
 namespace {
 
