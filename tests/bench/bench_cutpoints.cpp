@@ -2,7 +2,8 @@
 // pair by pair ("pairs": the plain double loop over i < j, vectorised) against the cell grid
 // ("grid"), and the automatic choice ("auto"), on samples of 100 to 8000 LORs with
 // max_distance 0.2 mm and the default box (each sample's LOR extent). All find the same
-// cutpoints (tests/unit/locate/test_cutpoints.cpp); the counter cutpoints_per_sample shows it here too.
+// cutpoints (tests/unit/locate/test_cutpoints.cpp); the counter cutpoints_per_sample shows it here
+// too.
 //
 // Data sets:
 //   synthetic  - parallel screens as the ADAC Forte's (z = 0 and 712 mm, x in [0, 600],

@@ -1,6 +1,7 @@
 // What the tests of the contact model's parts share (tests/unit/sim/test_linear_normal.cpp,
-// tests/unit/sim/test_hertz_normal.cpp, ...): a ContactInput of one contact, a pair of two materials, and
-// a binary collision integrated in the test, independently of the engine, with a part's force.
+// tests/unit/sim/test_hertz_normal.cpp, ...): a ContactInput of one contact, a pair of two
+// materials, and a binary collision integrated in the test, independently of the engine, with a
+// part's force.
 #pragma once
 
 #include <algorithm>

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <utility>
 
+#include "h5md_species.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/hdf5/file.hpp"
@@ -23,7 +24,6 @@
 #include "peptkit/fields/snapshot_sums.hpp"
 #include "peptkit/fields/tracer_input_formats.hpp"
 #include "peptkit/fields/xdmf.hpp"
-#include "h5md_species.hpp"
 
 namespace peptkit::fields {
 

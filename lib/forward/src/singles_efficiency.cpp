@@ -10,8 +10,8 @@
 // foot point and then at h, 2h, 4h, ... from it, and every cell takes 8-point Gauss-Legendre
 // nodes (the grid is the product of the two axes' nodes): a relative error below 1e-7 at any
 // height (checked against the rectangle's analytic solid angle when mu T is large, and
-// against a brute-force Monte Carlo, in tests/unit/forward/test_singles.cpp). About 256 evaluations at
-// the centre of the Forte (a few microseconds), more near a face.
+// against a brute-force Monte Carlo, in tests/unit/forward/test_singles.cpp). About 256 evaluations
+// at the centre of the Forte (a few microseconds), more near a face.
 //
 // Ring (Cylinder), inner face of radius R, crystal R..R+T, active length |z| <= L/2, the point
 // p inside the ring: a direction of azimuth phi and cos theta = u crosses the inner face at the

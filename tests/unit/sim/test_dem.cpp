@@ -3,8 +3,8 @@
 // energy conservation of an elastic frictionless gas, sliding to rolling at 5/7 of the initial
 // speed; and determinism across thread counts. DEM-01, 02, 03, 05 and 06 are the validation
 // study's own cases (validation_cases.hpp), run here with this file's tolerances. The contacts
-// here run at t_c / 1000 (t_c / 50 for rolling); tests/unit/sim/test_closed_forms.cpp holds the cases at
-// the production step t_c / 50.
+// here run at t_c / 1000 (t_c / 50 for rolling); tests/unit/sim/test_closed_forms.cpp holds the
+// cases at the production step t_c / 50.
 #include <gtest/gtest.h>
 #include <omp.h>
 

@@ -1,9 +1,9 @@
 // The cases of the DEM's validation study (validation.hpp) as starting points, written once: the
-// study runs them and compares with the closed forms; the engine's tests (tests/unit/sim/test_dem.cpp) run
-// the same cases and check the closed forms with their own tolerances. Each case is the box it
-// runs in, the particles at t = 0, the engine's settings (the uniform linear law, a still drum)
-// and the number of steps the study runs. Glass spheres (2500 kg/m^3) of 2 mm radius unless
-// said; SI units.
+// study runs them and compares with the closed forms; the engine's tests
+// (tests/unit/sim/test_dem.cpp) run the same cases and check the closed forms with their own
+// tolerances. Each case is the box it runs in, the particles at t = 0, the engine's settings (the
+// uniform linear law, a still drum) and the number of steps the study runs. Glass spheres (2500
+// kg/m^3) of 2 mm radius unless said; SI units.
 #pragma once
 
 #include <cstdint>
