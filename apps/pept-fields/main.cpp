@@ -57,13 +57,13 @@ namespace fields_figures = peptkit::fields_figures;
 
 // The figures' folder, made when absent (and removed again if the outputs are not committed);
 // a file of that name is an error.
-void make_png_folder(peptkit::OutputGroup& outputs, const std::string& dir) {
+void make_png_folder(peptkit::core::OutputGroup& outputs, const std::string& dir) {
     if (dir.empty()) return;
     try {
         outputs.make_folder(dir);
-    } catch (const peptkit::OutputError& e) {
-        throw peptkit::OutputError(std::string(e.what()) +
-                                   " (--png takes the folder of the figures)");
+    } catch (const peptkit::core::OutputError& e) {
+        throw peptkit::core::OutputError(std::string(e.what()) +
+                                         " (--png takes the folder of the figures)");
     }
 }
 
@@ -82,7 +82,7 @@ std::string record_time_figure(std::string field) {
 }
 
 std::string g17(double v) {
-    return peptkit::format_g(v, 17);
+    return peptkit::core::format_g(v, 17);
 }
 
 }  // namespace
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
         "(docs/fields.md).\n`pept-fields compare A.h5 B.h5` compares two such files.",
         "pept-fields"};
     cli.set_version_flag("--version",
-                         std::string("pept-fields (peptkit) ") + peptkit::version_string);
+                         std::string("pept-fields (peptkit) ") + peptkit::core::version_string);
     cli.require_subcommand(0, 1);
 
     fields::FieldsRunOptions o;
@@ -279,11 +279,11 @@ int main(int argc, char** argv) {
         const app::StopSignals stop;
         // Every output of a run is staged and appears, all together, only when the run is
         // complete and not stopped: the .h5, its .xdmf and the figures.
-        peptkit::OutputGroup outputs;
+        peptkit::core::OutputGroup outputs;
         if (compare->parsed()) {
             // Every file the comparison writes (the .xdmf, each map and its provenance file)
             // against both inputs, before any work.
-            peptkit::OutputPlan plan;
+            peptkit::core::OutputPlan plan;
             plan.input(a_file, "A");
             plan.input(b_file, "B");
             plan.output(diff_file, "-o");
@@ -299,7 +299,7 @@ int main(int argc, char** argv) {
             const fields::Comparison c = fields::compare_files(a_file, b_file);
             std::fputs(fields::comparison_report(c).c_str(), stdout);
             const std::string prov =
-                peptkit::provenance_text("pept-fields compare", {a_file, b_file}, {});
+                peptkit::core::provenance_text("pept-fields compare", {a_file, b_file}, {});
             std::vector<std::string> notes;
             outputs.write([&] {
                 if (!diff_file.empty()) {
@@ -324,7 +324,7 @@ int main(int argc, char** argv) {
         if (record->parsed()) {
             if (!o.inputs.empty() || !o.species.empty() || !o.snapshots.empty() ||
                 !o.output.empty() || !png_dir.empty())
-                throw peptkit::ParameterError(
+                throw peptkit::core::ParameterError(
                     "record-time: give the recordings with --recording NAME=FILE, and -o and "
                     "--png after record-time (INPUT, --species, --snapshots are pept-fields' "
                     "own)");
@@ -336,7 +336,7 @@ int main(int argc, char** argv) {
                 ro.recordings.push_back(fields::parse_species_option(r, "--recording"));
                 inputs.push_back(ro.recordings.back().file);
             }
-            peptkit::OutputPlan plan;
+            peptkit::core::OutputPlan plan;
             plan.input(reference, "REFERENCE");
             plan.inputs(std::vector<std::string>(inputs.begin() + 1, inputs.end()), "--recording");
             if (!table_file.empty()) plan.output(table_file, "-o");
@@ -361,7 +361,7 @@ int main(int argc, char** argv) {
                 ref, ro,
                 [&](const std::string& line) { report.progress(0, 0, "%s", line.c_str()); },
                 stop.flag());
-            const std::string prov = peptkit::provenance_text(
+            const std::string prov = peptkit::core::provenance_text(
                 "pept-fields record-time", inputs,
                 {{"threshold", g17(threshold)},
                  {"min coverage", g17(min_coverage)},
@@ -382,8 +382,8 @@ int main(int argc, char** argv) {
             }
             outputs.write([&] {
                 if (!table_file.empty())
-                    peptkit::write_text_file(outputs.stage(table_file),
-                                             studies::record_time_table(study));
+                    peptkit::core::write_text_file(outputs.stage(table_file),
+                                                   studies::record_time_table(study));
                 if (!study_png.empty()) {
                     const std::string dir = outputs.stage_folder(study_png);
                     for (const std::string& f : drawn) {
@@ -420,24 +420,24 @@ int main(int argc, char** argv) {
             for (const auto& n : study.notes) report.warning("%s", n.c_str());
             return;
         }
-        if (o.output.empty()) throw peptkit::ParameterError("-o OUT.h5 is needed");
+        if (o.output.empty()) throw peptkit::core::ParameterError("-o OUT.h5 is needed");
         const bool tracer_inputs = !o.inputs.empty() || !o.species.empty();
         if (tracer_inputs && !o.snapshots.empty())
-            throw peptkit::ParameterError(
+            throw peptkit::core::ParameterError(
                 "--snapshots: give either tracer inputs (INPUT, --species) or snapshots, not "
                 "both (run pept-fields twice and compare the files)");
         if (!tracer_inputs && o.snapshots.empty())
-            throw peptkit::ParameterError(
+            throw peptkit::core::ParameterError(
                 "no input: give locations or tracks (INPUT, --species NAME=FILE) "
                 "or --snapshots FILE");
         if (o.lacey_particles != 0.0 && !(o.lacey_particles > 1.0))
-            throw peptkit::ParameterError("--lacey-particles " + g17(o.lacey_particles) +
-                                          ": the particles per cell must be > 1");
+            throw peptkit::core::ParameterError("--lacey-particles " + g17(o.lacey_particles) +
+                                                ": the particles per cell must be > 1");
         if (!bounds.empty()) {
             // A flag's own value: a usage error (exit 2), as --cell's.
             try {
                 o.bounds = fields::parse_bounds(bounds, "--bounds");
-            } catch (const peptkit::ParameterError& e) {
+            } catch (const peptkit::core::ParameterError& e) {
                 throw peptkit::app::UsageError(e.what());
             }
         }
@@ -449,7 +449,7 @@ int main(int argc, char** argv) {
         // Every file the run writes (the .xdmf, each figure and its provenance file) against
         // every input, before any is read: an input inside --png DIR named like a figure's
         // provenance file would otherwise be replaced.
-        peptkit::OutputPlan plan;
+        peptkit::core::OutputPlan plan;
         plan.inputs(all_inputs);
         plan.output(o.output, "-o");
         plan.output(fields::xdmf_path_for(o.output), "the .xdmf of -o");
@@ -492,7 +492,7 @@ int main(int argc, char** argv) {
         if (o.tracer.refit_velocity) settings.emplace_back("refit velocity", "yes");
         if (o.lacey_particles != 0.0)
             settings.emplace_back("lacey particles", g17(o.lacey_particles));
-        o.provenance = peptkit::provenance_text("pept-fields", all_inputs, settings);
+        o.provenance = peptkit::core::provenance_text("pept-fields", all_inputs, settings);
 
         const auto progress = [&](const std::string& line) {
             report.progress(0, 0, "%s", line.c_str());

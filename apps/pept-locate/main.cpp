@@ -33,8 +33,8 @@
 namespace {
 
 // Six numbers x_min,x_max,y_min,y_max,z_min,z_max (mm) as a box.
-peptkit::CutoffBox cutoff_box(const std::vector<double>& v) {
-    peptkit::CutoffBox b;
+peptkit::locate::CutoffBox cutoff_box(const std::vector<double>& v) {
+    peptkit::locate::CutoffBox b;
     for (int a = 0; a < 3; ++a) b.min[a] = v[2 * a], b.max[a] = v[2 * a + 1];
     return b;
 }
@@ -56,21 +56,21 @@ int main(int argc, char** argv) {
         "cluster_size.",
         "pept-locate"};
     cli.set_version_flag("--version",
-                         std::string("pept-locate (peptkit) ") + peptkit::version_string);
+                         std::string("pept-locate (peptkit) ") + peptkit::core::version_string);
     std::vector<std::string> inputs;
     std::string output;
-    peptkit::BirminghamOptions opt;
+    peptkit::locate::BirminghamOptions opt;
     std::string method = "birmingham";
-    peptkit::PeptMlOptions ml;
+    peptkit::locate::PeptMlOptions ml;
     std::optional<std::size_t> sample_size, overlap;
     std::vector<double> cutoffs;
     std::vector<std::int32_t> labels;
     bool one_pass = false;
-    std::string separation_method = peptkit::separation_names().front();
-    peptkit::SeparationLimits limits;
+    std::string separation_method = peptkit::locate::separation_names().front();
+    peptkit::locate::SeparationLimits limits;
     std::string format = "auto";
     std::optional<double> separation;
-    double max_coordinate = peptkit::default_max_coordinate_mm;
+    double max_coordinate = peptkit::core::default_max_coordinate_mm;
     int threads = 0;
     bool quiet = false;
     cli.add_option("INPUT", inputs, "LOR files, read in the order given")
@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
                    "(pept's Segregate: by distance alone), or none (labels: the cluster's number "
                    "in its sample)")
         ->capture_default_str()
-        ->check(CLI::IsMember(peptkit::separation_names()))
+        ->check(CLI::IsMember(peptkit::locate::separation_names()))
         ->group(g);
     cli.add_option("--cut-distance", limits.cut_distance,
                    "separation: the farthest a location may lie from its track (velocity: from "
@@ -199,8 +199,8 @@ int main(int argc, char** argv) {
             if (overlap) ml.overlap = *overlap;
             if (!cutoffs.empty()) ml.cutpoints.cutoffs = cutoff_box(cutoffs);
             ml.second.enabled = !one_pass;
-            ml.separation = peptkit::separation_named(separation_method);
-            peptkit::set_separation_limits(ml, limits);
+            ml.separation = peptkit::locate::separation_named(separation_method);
+            peptkit::locate::set_separation_limits(ml, limits);
             ml.resolved().validate();
         } else {
             if (sample_size) opt.sample_size = *sample_size;
@@ -210,29 +210,29 @@ int main(int argc, char** argv) {
             for (const CLI::Option* o :
                  cli.get_options([g](const CLI::Option* o) { return o->get_group() == g; })) {
                 if (o->count() > 0) {
-                    throw peptkit::ParameterError(o->get_name() +
-                                                  ": applies to --method pept-ml only");
+                    throw peptkit::core::ParameterError(o->get_name() +
+                                                        ": applies to --method pept-ml only");
                 }
             }
         }
-        peptkit::LorReaderOptions ropt;
-        if (format != "auto") peptkit::lor_format_named(format);  // an unknown name: an error
+        peptkit::core::LorReaderOptions ropt;
+        if (format != "auto") peptkit::core::lor_format_named(format);  // an unknown name: an error
         ropt.format = format;
         if (separation) ropt.separation = *separation;
         ropt.max_coordinate = max_coordinate;
         app::use_threads(threads);
         // Every file the run writes (the CSV's provenance file too) against every input,
         // before any is read.
-        peptkit::OutputPlan plan;
+        peptkit::core::OutputPlan plan;
         plan.inputs(inputs);
-        for (const std::string& path : peptkit::location_output_paths(output))
+        for (const std::string& path : peptkit::core::location_output_paths(output))
             plan.output(path, path == output ? "-o" : "the provenance file of -o");
         plan.check();
 
         app::RunReport report("pept-locate", quiet);
         if (separation) {
             for (const auto& in : inputs) {
-                if (peptkit::lor_format_for(in, ropt).name != "screens") {
+                if (peptkit::core::lor_format_for(in, ropt).name != "screens") {
                     report.warning(
                         "--separation applies to parallel-screens input only; it is "
                         "ignored for %s",
@@ -240,38 +240,41 @@ int main(int argc, char** argv) {
                 }
             }
         }
-        auto reader = peptkit::open_lor_readers(inputs, ropt);
+        auto reader = peptkit::core::open_lor_readers(inputs, ropt);
         // What decides the locations (not --threads or --quiet: they change none of them).
-        peptkit::Settings settings =
-            pept_ml ? peptkit::pept_ml_settings(ml) : peptkit::birmingham_settings(opt);
+        peptkit::locate::Settings settings = pept_ml ? peptkit::locate::pept_ml_settings(ml)
+                                                     : peptkit::locate::birmingham_settings(opt);
         settings.emplace_back("format", format);
-        settings.emplace_back("max coordinate", peptkit::format_g(max_coordinate, 17) + " mm");
+        settings.emplace_back("max coordinate",
+                              peptkit::core::format_g(max_coordinate, 17) + " mm");
         if (separation)
-            settings.emplace_back("separation", peptkit::format_g(*separation, 17) + " mm");
+            settings.emplace_back("separation", peptkit::core::format_g(*separation, 17) + " mm");
         if (!labels.empty()) {
             std::string v;
             for (auto l : labels) v += (v.empty() ? "" : ",") + std::to_string(l);
             settings.emplace_back("labels written", v);
         }
-        const peptkit::LocationColumns columns{pept_ml, pept_ml};
-        auto writer = peptkit::open_location_writer(
-            output, peptkit::provenance_text("pept-locate", inputs, settings), columns);
-        const auto on_progress = [&](const peptkit::LocateProgress& p) {
+        const peptkit::core::LocationColumns columns{pept_ml, pept_ml};
+        auto writer = peptkit::core::open_location_writer(
+            output, peptkit::core::provenance_text("pept-locate", inputs, settings), columns);
+        const auto on_progress = [&](const peptkit::locate::LocateProgress& p) {
             report.progress(p.bytes_done, p.bytes_total, "%.2f M LORs read, %llu locations",
                             static_cast<double>(p.lors_read) * 1e-6,
                             static_cast<unsigned long long>(p.locations));
         };
-        peptkit::LocateSummary summary;
-        peptkit::PeptMlSummary ml_summary;
+        peptkit::locate::LocateSummary summary;
+        peptkit::locate::PeptMlSummary ml_summary;
         if (pept_ml) {
-            ml_summary = peptkit::pept_ml_stream(*reader, ml, *writer, {labels}, on_progress,
-                                                 stop.flag(), 0, peptkit::read_ahead_is_safe());
+            ml_summary = peptkit::locate::pept_ml_stream(*reader, ml, *writer, {labels},
+                                                         on_progress, stop.flag(), 0,
+                                                         peptkit::locate::read_ahead_is_safe());
             summary = ml_summary.stream;
             summary.locations_written = ml_summary.locations_written;
             summary.samples_degenerate = 0;
         } else {
-            summary = peptkit::locate_stream(*reader, opt, *writer, on_progress, stop.flag(), 0,
-                                             peptkit::read_ahead_is_safe());
+            summary =
+                peptkit::locate::locate_stream(*reader, opt, *writer, on_progress, stop.flag(), 0,
+                                               peptkit::locate::read_ahead_is_safe());
         }
         stop.throw_if_stopped();
         writer->commit();
@@ -280,17 +283,20 @@ int main(int argc, char** argv) {
         if (pept_ml) {
             if (ml_summary.samples_empty > 0) {
                 report.warning("%s in which no tracer was found",
-                               peptkit::counted(ml_summary.samples_empty, "sample").c_str());
+                               peptkit::core::counted(ml_summary.samples_empty, "sample").c_str());
             }
             const auto resolved = ml.resolved();
-            std::string passes = peptkit::counted(ml_summary.first_pass, "first-pass location");
+            std::string passes =
+                peptkit::core::counted(ml_summary.first_pass, "first-pass location");
             if (resolved.second.enabled) {
-                passes += ", " + peptkit::counted(ml_summary.second_pass, "second-pass location");
+                passes +=
+                    ", " + peptkit::core::counted(ml_summary.second_pass, "second-pass location");
             }
-            if (resolved.separation != peptkit::Separation::none) {
-                report.summary("%s; %s, %s in none", passes.c_str(),
-                               peptkit::counted(ml_summary.tracks.tracks, "track").c_str(),
-                               peptkit::counted(ml_summary.tracks.unlabelled, "location").c_str());
+            if (resolved.separation != peptkit::locate::Separation::none) {
+                report.summary(
+                    "%s; %s, %s in none", passes.c_str(),
+                    peptkit::core::counted(ml_summary.tracks.tracks, "track").c_str(),
+                    peptkit::core::counted(ml_summary.tracks.unlabelled, "location").c_str());
             } else {
                 report.summary("%s", passes.c_str());
             }
@@ -304,7 +310,7 @@ int main(int argc, char** argv) {
         }
         if (summary.samples > 0 && summary.locations_written == 0) {
             report.warning("%s located, but the output has no locations%s",
-                           peptkit::counted(summary.samples, "sample").c_str(),
+                           peptkit::core::counted(summary.samples, "sample").c_str(),
                            pept_ml ? ": no sample's cutpoints formed a cluster (try a larger "
                                      "--max-distance, or fewer --max-tracers)"
                                    : "");
@@ -313,11 +319,11 @@ int main(int argc, char** argv) {
             report.warning(
                 "%s without a unique point (all their LORs parallel, or coordinates "
                 "too large) skipped",
-                peptkit::counted(summary.samples_degenerate, "sample").c_str());
+                peptkit::core::counted(summary.samples_degenerate, "sample").c_str());
         }
         report.summary("%s read, %s written to %s in %.2f s (%.2f M LORs/s)",
-                       peptkit::counted(summary.lors_read, "LOR").c_str(),
-                       peptkit::counted(summary.locations_written, "location").c_str(),
+                       peptkit::core::counted(summary.lors_read, "LOR").c_str(),
+                       peptkit::core::counted(summary.locations_written, "location").c_str(),
                        output.c_str(), secs,
                        secs > 0 ? static_cast<double>(summary.lors_read) * 1e-6 / secs : 0.0);
     });

@@ -63,19 +63,19 @@ void run_accuracy(const AccuracyCommand& c) {
     around_circle.offset = Eigen::Vector3d(0.0, 0.0, c.plane_offset);
     ph.medium = medium(c.medium, around_circle, forward::make_geometry(spec)->fov_centre());
     const forward::Scanner scanner = forward::make_scanner(spec, ph);
-    forward::AccuracyOptions opt;
+    studies::AccuracyOptions opt;
     opt.radius_mm = c.radius;
     opt.plane_offset_mm = c.plane_offset;
     opt.locations = c.locations;
     opt.locate = c.locate;
     opt.seed = c.seed;
-    const auto results = forward::run_accuracy_study(scanner, c.activities, c.speeds, opt);
-    const std::string table = forward::accuracy_table(results);
+    const auto results = studies::run_accuracy_study(scanner, c.activities, c.speeds, opt);
+    const std::string table = studies::accuracy_table(results);
     std::fputs(table.c_str(), stdout);
     const std::string provenance =
-        forward::accuracy_provenance(scanner, c.activities, c.speeds, opt);
+        studies::accuracy_provenance(scanner, c.activities, c.speeds, opt);
     write_table_and_figure(c.table, table, c.png,
-                           forward::accuracy_chart(results, opt, c.scanner.spec.name), provenance);
+                           studies::accuracy_chart(results, opt, c.scanner.spec.name), provenance);
 }
 
 }  // namespace peptkit::sim_tracer

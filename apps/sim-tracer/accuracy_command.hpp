@@ -23,7 +23,7 @@ struct AccuracyCommand {
     double radius = 40.0;
     double plane_offset = 0.0;
     std::size_t locations = 300;
-    BirminghamOptions locate;  // pept-locate's defaults: 200 LORs, fopt 0.5
+    locate::BirminghamOptions locate;  // pept-locate's defaults: 200 LORs, fopt 0.5
     std::uint64_t seed = 1;
     std::string png, table;
     int threads = 0;

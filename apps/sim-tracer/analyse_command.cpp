@@ -77,7 +77,7 @@ void run_analyse(const AnalyseCommand& c) {
     o.peaks.prominence = c.prominence;
     o.peaks.first_ratio = c.first_ratio;
     // The results file and every figure (with its provenance file) against the input.
-    OutputPlan plan;
+    core::OutputPlan plan;
     plan.input(c.input);
     plan.output(c.output, "-o");
     plan.outputs_in(c.png, sim_analysis::analysis_figure_files(), "a figure of --png");
@@ -92,20 +92,20 @@ void run_analyse(const AnalyseCommand& c) {
 
     std::vector<std::pair<std::string, std::string>> settings{
         {"energy", a.energy_dataset},
-        {"start", format_g(c.start) + " s"},
+        {"start", core::format_g(c.start) + " s"},
         {"window", "Hann (DFT-even)"},
         {"detrend", c.detrend},
         {"padding", std::to_string(c.padding)},
         {"min frequency",
-         c.search_floor > 0.0 ? format_g(c.search_floor) + " f_rot" : "2 / T (default)"},
+         c.search_floor > 0.0 ? core::format_g(c.search_floor) + " f_rot" : "2 / T (default)"},
         {"order", std::to_string(a.order) + " (" + a.order_source + ")"},
         {"section", a.sections.names[a.segregation.section]},
         {"section bounds", a.sections.source},
-        {"prominence", format_g(c.prominence)},
-        {"first ratio", format_g(c.first_ratio)}};
-    const std::string provenance = provenance_text("sim-tracer analyse", {c.input}, settings);
+        {"prominence", core::format_g(c.prominence)},
+        {"first ratio", core::format_g(c.first_ratio)}};
+    const std::string provenance = core::provenance_text("sim-tracer analyse", {c.input}, settings);
 
-    OutputGroup group;
+    core::OutputGroup group;
     group.write([&] {
         if (!c.output.empty())
             sim_analysis::write_analysis_file(group.stage(c.output), a, provenance);

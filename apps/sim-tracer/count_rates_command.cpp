@@ -56,22 +56,22 @@ void run_count_rates(const CountRatesCommand& c) {
     options.fit_object_scatter = !c.no_object_scatter;
     const forward::CountRateFit fit = forward::fit_count_rates(curve, point, options);
 
-    std::string text = "# Count-rate fit: " + forward::count_rate_fit_summary(fit) + "\n";
-    text += "# reference point: centre of the Forte at " + format_g(c.separation) +
-            " mm: " + format_g(point.true_efficiency, 6) + " true and " +
-            format_g(point.scattered_efficiency, 6) +
+    std::string text = "# Count-rate fit: " + studies::count_rate_fit_summary(fit) + "\n";
+    text += "# reference point: centre of the Forte at " + core::format_g(c.separation) +
+            " mm: " + core::format_g(point.true_efficiency, 6) + " true and " +
+            core::format_g(point.scattered_efficiency, 6) +
             " scattered LORs per decay (before eta and dead time), singles efficiencies " +
-            format_g(point.omega[0], 6) + " and " + format_g(point.omega[1], 6) + "\n";
+            core::format_g(point.omega[0], 6) + " and " + core::format_g(point.omega[1], 6) + "\n";
     text += "# solver: " + std::to_string(fit.iterations) + " iterations, stopped on " +
             fit.stopped + "\n\n";
-    const std::string table = forward::count_rate_fit_table(fit);
+    const std::string table = studies::count_rate_fit_table(fit);
     std::fputs((text + table).c_str(), stdout);
-    std::string provenance = provenance_text("sim-tracer count-rates", {c.curve}, {});
-    provenance += "head separation: " + format_g(c.separation) + " mm\n";
+    std::string provenance = core::provenance_text("sim-tracer count-rates", {c.curve}, {});
+    provenance += "head separation: " + core::format_g(c.separation) + " mm\n";
     provenance += forte.describe();
     write_table_and_figure(
         c.table, text + table, c.png,
-        forward::count_rate_fit_chart(fit, "ADAC Forte at " + format_g(c.separation) +
+        studies::count_rate_fit_chart(fit, "ADAC Forte at " + core::format_g(c.separation) +
                                                " mm: reference curve and the "
                                                "singles model"),
         provenance);

@@ -73,11 +73,11 @@ CLI::App* add_lors_command(CLI::App& app, LorsCommand& c) {
 namespace {
 
 // The track of one file (a chosen tracer or dump particle), or of several at once.
-std::unique_ptr<TrackReader> open_tracks(const LorsCommand& c) {
+std::unique_ptr<core::TrackReader> open_tracks(const LorsCommand& c) {
     if (c.tracks.size() == 1) {
         const std::string& path = c.tracks.front();
-        TrackReaderOptions topt;
-        if (is_liggghts_dump(path)) {
+        core::TrackReaderOptions topt;
+        if (core::is_liggghts_dump(path)) {
             if (c.tracer.size() > 1)
                 throw app::UsageError("--tracer: a LIGGGHTS dump gives one particle, by its id");
             if (!c.tracer.empty()) topt.particle_id = static_cast<std::int64_t>(c.tracer[0]);
@@ -85,14 +85,14 @@ std::unique_ptr<TrackReader> open_tracks(const LorsCommand& c) {
         } else {
             topt.tracers = c.tracer;
         }
-        return open_track_reader(path, topt);
+        return core::open_track_reader(path, topt);
     }
     if (!c.tracer.empty()) {
         throw app::UsageError(
             "--tracer chooses a tracer of a single track file; with several TRACKS each CSV "
             "is one tracer and an H5MD file gives all of its tracers");
     }
-    return open_combined_track_reader(c.tracks);
+    return core::open_combined_track_reader(c.tracks);
 }
 
 }  // namespace
@@ -123,7 +123,7 @@ void run_lors(const LorsCommand& c) {
     }
 
     // The LOR file, and beside a CSV its truth and provenance files, against every track file.
-    OutputPlan plan;
+    core::OutputPlan plan;
     plan.inputs(c.tracks);
     for (const std::string& path : forward::forward_output_paths(c.output)) {
         plan.output(path, path == c.output ? "-o"
@@ -164,7 +164,7 @@ void run_lors(const LorsCommand& c) {
             static_cast<unsigned long long>(sum.samples_outside),
             static_cast<unsigned long long>(sum.samples * sum.tracers));
     }
-    if (const auto* combined = dynamic_cast<const CombinedTrackReader*>(reader.get());
+    if (const auto* combined = dynamic_cast<const core::CombinedTrackReader*>(reader.get());
         combined != nullptr && combined->trimmed()) {
         report.warning(
             "the track files share t = %g .. %g ms: the samples of the longer ones outside "

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
         "default) would record, with the truth beside it; see docs/scanner-model.md.",
         "sim-tracer"};
     app.set_version_flag("--version",
-                         std::string("sim-tracer (peptkit) ") + peptkit::version_string);
+                         std::string("sim-tracer (peptkit) ") + peptkit::core::version_string);
     app.require_subcommand(1);
 
     LorsCommand lc;

@@ -30,19 +30,19 @@ CLI::App* add_mesh_command(CLI::App& app, MeshCommand& c) {
 void run_mesh(const MeshCommand& c) {
     const sim::Scenario s = sim::read_scenario(c.scenario);
     // The STL and the provenance file beside it (OUT.provenance.txt).
-    OutputPlan plan;
+    core::OutputPlan plan;
     plan.input(c.scenario, "the scenario");
     for (const sim::SectionSpec& section : s.drum.sections)
         plan.input(section.file, "the scenario's mesh");
     plan.output(c.output, "-o");
-    plan.output(provenance_path_for(c.output), "the provenance file of -o");
+    plan.output(core::provenance_path_for(c.output), "the provenance file of -o");
     plan.check();
     const sim::TriangleMesh mesh = sim::drum_mesh(s.drum, c.circle_segments);
     const std::string provenance =
-        provenance_text("sim-tracer mesh", {c.scenario},
-                        {{"circle segments", std::to_string(c.circle_segments)},
-                         {"encoding", c.ascii ? "ASCII" : "binary (single precision)"},
-                         {"units", "m, normals out of the free space"}});
+        core::provenance_text("sim-tracer mesh", {c.scenario},
+                              {{"circle segments", std::to_string(c.circle_segments)},
+                               {"encoding", c.ascii ? "ASCII" : "binary (single precision)"},
+                               {"units", "m, normals out of the free space"}});
     sim::write_stl(c.output, mesh, c.ascii ? sim::StlEncoding::ascii : sim::StlEncoding::binary,
                    provenance);
     std::fprintf(stderr, "sim-tracer mesh: %zu triangles written to %s\n", mesh.triangles().size(),

@@ -87,9 +87,9 @@ std::string fill_summary(const sim::RunSummary& sum) {
     std::string out = "filling F of each section, nominal / measured at the end of settling:";
     for (std::size_t j = 0; j < sum.section_names.size(); ++j) {
         // Names come from the scenario's text: escaped, never raw terminal escape sequences.
-        out += (j == 0 ? " " : ", ") + quoted_text(sum.section_names[j], 80) + " " +
-               format_g(sum.fill_nominal[j], 4) + " / " +
-               (j < sum.fill_measured.size() ? format_g(sum.fill_measured[j], 4) : "-");
+        out += (j == 0 ? " " : ", ") + core::quoted_text(sum.section_names[j], 80) + " " +
+               core::format_g(sum.fill_nominal[j], 4) + " / " +
+               (j < sum.fill_measured.size() ? core::format_g(sum.fill_measured[j], 4) : "-");
     }
     if (sum.fill_measured.empty()) return out + " (not measured)";
     if (!std::isfinite(sum.packing_measured)) {
@@ -100,9 +100,9 @@ std::string fill_summary(const sim::RunSummary& sum) {
     // Under a few hundred beads the core is a few diameters across and its packing follows the
     // layers along the walls and the surface more than the bulk's (docs/dem.md).
     const char* rough = sum.core_particles < 200 ? ": too few for more than a rough value" : "";
-    return out + " (packing of the bed's core " + format_g(sum.packing_measured, 4) + ", over " +
-           std::to_string(sum.core_particles) + " beads" + rough + "; assumed " +
-           format_g(sum.packing_nominal, 4) + ")";
+    return out + " (packing of the bed's core " + core::format_g(sum.packing_measured, 4) +
+           ", over " + std::to_string(sum.core_particles) + " beads" + rough + "; assumed " +
+           core::format_g(sum.packing_nominal, 4) + ")";
 }
 
 // The first line where two scenarios as written out differ: "LINE (here) / LINE (there)".
@@ -114,8 +114,8 @@ std::string first_difference(const std::string& a, const std::string& b) {
         const std::size_t from = begin == std::string::npos ? 0 : begin + 1;
         return s.substr(from, s.find('\n', from) - from);
     };
-    return "'" + quoted_text(line_at(a), 200) + "' against the checkpoint's '" +
-           quoted_text(line_at(b), 200) + "'";
+    return "'" + core::quoted_text(line_at(a), 200) + "' against the checkpoint's '" +
+           core::quoted_text(line_at(b), 200) + "'";
 }
 
 // A SCENARIO, --seed or --duration given with --resume must agree with the checkpoint: the
@@ -123,10 +123,11 @@ std::string first_difference(const std::string& a, const std::string& b) {
 // only to a later end. The same ones are accepted (scripts that resume give the command again).
 void check_resume_agrees(const RunCommand& c, const sim::Scenario& checkpointed) {
     if (c.seed && *c.seed != checkpointed.run.seed) {
-        throw ParameterError("--seed " + std::to_string(*c.seed) + ": the run in " + c.resume +
-                             " has seed " + std::to_string(checkpointed.run.seed) +
-                             ", which chose its filling before the checkpoint was made (resume "
-                             "without --seed, or start a new run with this seed)");
+        throw core::ParameterError(
+            "--seed " + std::to_string(*c.seed) + ": the run in " + c.resume + " has seed " +
+            std::to_string(checkpointed.run.seed) +
+            ", which chose its filling before the checkpoint was made (resume "
+            "without --seed, or start a new run with this seed)");
     }
     if (c.scenario.empty()) return;
     sim::Scenario given = sim::read_scenario(c.scenario);
@@ -139,9 +140,10 @@ void check_resume_agrees(const RunCommand& c, const sim::Scenario& checkpointed)
     had.source_path.clear();
     const std::string a = sim::to_toml(given), b = sim::to_toml(had);
     if (a != b) {
-        throw ParameterError(c.scenario + ": not the scenario of the checkpoint " + c.resume +
-                             ", which the resumed run would follow: " + first_difference(a, b) +
-                             " (resume without SCENARIO, or give the checkpoint's)");
+        throw core::ParameterError(
+            c.scenario + ": not the scenario of the checkpoint " + c.resume +
+            ", which the resumed run would follow: " + first_difference(a, b) +
+            " (resume without SCENARIO, or give the checkpoint's)");
     }
 }
 
@@ -186,8 +188,8 @@ void run_run(RunCommand& c) {
     if (c.duration_s) {
         // Seconds in the shortest form that reads back the same, as the scenario writes them.
         std::string given, had;
-        append_number(given, *c.duration_s);
-        append_number(had, scenario.run.duration);
+        core::append_number(given, *c.duration_s);
+        core::append_number(had, scenario.run.duration);
         settings.emplace_back("duration",
                               given + " s (--duration; the scenario has " + had + " s)");
         scenario.run.duration = *c.duration_s;
@@ -198,11 +200,11 @@ void run_run(RunCommand& c) {
         std::fputs(sim::to_toml(scenario).c_str(), stdout);
         // The size as a comment, so that the output still reads back as the scenario.
         const sim::RunSize size = sim::run_size(scenario);
-        const MemoryBudget budget = memory_budget();
+        const core::MemoryBudget budget = core::memory_budget();
         std::string refused;
         try {
             sim::check_run_size(scenario, size, c.force, budget);
-        } catch (const ParameterError&) {
+        } catch (const core::ParameterError&) {
             refused = c.force ? "" : " (above the limits: refused without --force)";
         }
         std::printf("\n# The run: %s%s.\n", sim::describe_run_size(size, budget).c_str(),
@@ -222,12 +224,12 @@ void run_run(RunCommand& c) {
     // (hours of work must not end in "the output is the input"): the H5MD file, the checkpoint,
     // the LOR file with its truth and provenance files; the scenario, its mesh, the checkpoint
     // resumed.
-    OutputPlan plan;
+    core::OutputPlan plan;
     plan.input(c.scenario, "the scenario");
     for (const sim::SectionSpec& section : scenario.drum.sections)
         plan.input(section.file, "the scenario's mesh");
     // The checkpoint may be the one resumed: it is read whole at the start, then replaced.
-    if (c.checkpoint.empty() || !same_file(c.resume, c.checkpoint))
+    if (c.checkpoint.empty() || !core::same_file(c.resume, c.checkpoint))
         plan.input(c.resume, "--resume");
     plan.output(c.output, "-o");
     plan.output(c.checkpoint, "--checkpoint");
@@ -254,12 +256,12 @@ void run_run(RunCommand& c) {
         options.force_size = c.force;
         options.stop = stop.flag();
         options.progress = !c.quiet;
-        options.provenance = provenance_text("sim-tracer run", inputs, settings);
+        options.provenance = core::provenance_text("sim-tracer run", inputs, settings);
         options.warn = [&report](const std::string& w) { report.warning("%s", w.c_str()); };
         sim::RunSummary sum;
         try {
             sum = sim::run_scenario(scenario, options);
-        } catch (const Interrupted&) {
+        } catch (const core::Interrupted&) {
             // The checkpoint was written on the signal: say where the run can go on from.
             if (!c.checkpoint.empty()) {
                 std::fprintf(stderr,
@@ -304,7 +306,7 @@ void run_run(RunCommand& c) {
                                  c.output + " -o " + c.lors + "`";
         try {
             run_lors(l);
-        } catch (const Interrupted&) {
+        } catch (const core::Interrupted&) {
             std::fprintf(stderr, "sim-tracer run: the LOR file was not written; %s\n",
                          kept.c_str());
             throw;
@@ -313,7 +315,7 @@ void run_run(RunCommand& c) {
                          kept.c_str());
             throw;
         } catch (const std::exception& e) {
-            throw OutputError(std::string(e.what()) + " (" + kept + ")");
+            throw core::OutputError(std::string(e.what()) + " (" + kept + ")");
         }
     }
 }

@@ -58,19 +58,19 @@ CLI::App* add_score_command(CLI::App& app, ScoreCommand& c) {
 
 namespace {
 
-TrackSamples read_tracks(const ScoreCommand& c) {
+core::TrackSamples read_tracks(const ScoreCommand& c) {
     if (c.tracks.size() == 1) {
-        TrackReaderOptions topt;
+        core::TrackReaderOptions topt;
         topt.tracers = c.tracer;
-        return read_all_track(c.tracks.front(), topt);
+        return core::read_all_track(c.tracks.front(), topt);
     }
     if (!c.tracer.empty()) {
         throw app::UsageError(
             "--tracer chooses a tracer of a single track file; with several TRACKS each CSV "
             "is one tracer and an H5MD file gives all of its tracers");
     }
-    auto reader = open_combined_track_reader(c.tracks);
-    return read_all_track(*reader);
+    auto reader = core::open_combined_track_reader(c.tracks);
+    return core::read_all_track(*reader);
 }
 
 std::string label_list(const std::vector<std::int32_t>& labels) {
@@ -92,15 +92,15 @@ void run_score(const ScoreCommand& c) {
     mo.validate();
     const auto geometry = forward::make_geometry(scanner_spec(c.scanner));
     const forward::Placement pl = placement(c.scanner);
-    TrackSamples track = read_tracks(c);
+    core::TrackSamples track = read_tracks(c);
     pl.apply(track.x.data(), track.y.data(), track.z.data(), track.x.size(),
              geometry->fov_centre());
-    auto reader = open_location_reader(c.locations);
-    const auto locations = read_all_locations(*reader);
+    auto reader = core::open_location_reader(c.locations);
+    const auto locations = core::read_all_locations(*reader);
     if (track.tracers == 1 && !c.per_tracer) {
         const studies::TrackError e = studies::track_error(locations, track, 0);
         if (e.compared == 0) {
-            throw InputError(c.locations + ": no location lies within the track's time span");
+            throw core::InputError(c.locations + ": no location lies within the track's time span");
         }
         std::printf(
             "compared=%zu skipped=%zu rms_mm=%.4f mean_mm=%.4f median_mm=%.4f p95_mm=%.4f "
@@ -118,7 +118,7 @@ void run_score(const ScoreCommand& c) {
     }
     const studies::MultiTrackScore s = studies::multi_track_score(locations, track, mo);
     if (s.compared == 0) {
-        throw InputError(c.locations + ": no location lies within the track's time span");
+        throw core::InputError(c.locations + ": no location lies within the track's time span");
     }
     for (std::size_t k = 0; k < s.tracers.size(); ++k) {
         const studies::TracerScore& t = s.tracers[k];

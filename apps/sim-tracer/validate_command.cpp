@@ -31,9 +31,9 @@ CLI::App* add_validate_command(CLI::App& app, ValidateCommand& c) {
 void run_validate(const ValidateCommand& c) {
     app::use_threads(c.threads);
     if (!c.png.empty() && !std::filesystem::is_directory(c.png))
-        throw OutputError(c.png + ": not a folder (--png takes the folder of the figures)");
+        throw core::OutputError(c.png + ": not a folder (--png takes the folder of the figures)");
     // The table's file is checked before the cases run (a device there is refused, not replaced).
-    OutputPlan plan;
+    core::OutputPlan plan;
     plan.output(c.table, "--table");
     plan.check();
     // The cases take a second or two and poll no flag: a signal is noticed when they are done,
@@ -45,15 +45,15 @@ void run_validate(const ValidateCommand& c) {
     std::fputs(table.c_str(), stdout);
     const std::string provenance = sim::dem_validation_provenance();
     // The table's file and the figures appear together, or none of them.
-    OutputGroup outputs;
+    core::OutputGroup outputs;
     outputs.write([&] {
         // In the table's file as a Markdown comment (not shown where the table is rendered).
         if (!c.table.empty())
-            write_text_file(outputs.stage(c.table),
-                            table + "\n<!-- provenance\n" + provenance + "-->\n");
+            core::write_text_file(outputs.stage(c.table),
+                                  table + "\n<!-- provenance\n" + provenance + "-->\n");
         if (!c.png.empty()) {
             const std::string dir = outputs.stage_folder(c.png);
-            for (const sim::NamedChart& f : sim::validation_charts(v)) {
+            for (const sim_figures::NamedChart& f : sim_figures::validation_charts(v)) {
                 stop.throw_if_stopped();
                 f.chart.write_png((std::filesystem::path(dir) / f.file).string(), 800, 560,
                                   provenance);

@@ -58,7 +58,8 @@ BedFilling fill_bed(const Scenario& s, const std::vector<std::int64_t>& counts,
                     const Vec3& bounds_min, const Vec3& bounds_max, double period,
                     const std::function<bool(const Vec3&, double)>& fits) {
     const auto& species = s.particles.species;
-    if (counts.size() != species.size()) throw ParameterError("fill_bed: one count per species");
+    if (counts.size() != species.size())
+        throw core::ParameterError("fill_bed: one count per species");
     const std::int64_t total = std::accumulate(counts.begin(), counts.end(), std::int64_t{0});
     double d_max = 0.0;
     for (const SpeciesSpec& sp : species) d_max = std::max(d_max, sp.diameter * (1 + sp.spread));
@@ -69,9 +70,10 @@ BedFilling fill_bed(const Scenario& s, const std::vector<std::int64_t>& counts,
     while (static_cast<std::int64_t>(lattice.sites.size()) < total) {
         spacing *= 0.97;
         if (spacing < 0.5 * full_spacing) {
-            throw ParameterError(s.source_path + ": the drum cannot hold " + std::to_string(total) +
-                                 " particles (" + std::to_string(lattice.sites.size()) +
-                                 " places at half their size): lower particles.fill or the counts");
+            throw core::ParameterError(
+                s.source_path + ": the drum cannot hold " + std::to_string(total) + " particles (" +
+                std::to_string(lattice.sites.size()) +
+                " places at half their size): lower particles.fill or the counts");
         }
         lattice = lattice_sites(spacing, bounds_min, bounds_max, period, fits);
     }
@@ -80,7 +82,7 @@ BedFilling fill_bed(const Scenario& s, const std::vector<std::int64_t>& counts,
     const std::uint64_t seed = s.run.seed;
     std::vector<std::size_t> order(lattice.sites.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
-    Rng site_rng(seed, Stream::sites, 0);
+    core::Rng site_rng(seed, Stream::sites, 0);
     for (std::size_t i = 0; i < static_cast<std::size_t>(total); ++i) {
         const std::size_t k = i + static_cast<std::size_t>(site_rng.uniform() *
                                                            static_cast<double>(order.size() - i));
@@ -95,7 +97,7 @@ BedFilling fill_bed(const Scenario& s, const std::vector<std::int64_t>& counts,
         label.insert(label.end(), static_cast<std::size_t>(counts[sp]),
                      static_cast<std::int32_t>(sp));
     }
-    Rng species_rng(seed, Stream::species, 0);
+    core::Rng species_rng(seed, Stream::species, 0);
     for (std::size_t i = label.size(); i > 1; --i) {
         const auto k = static_cast<std::size_t>(species_rng.uniform() * static_cast<double>(i));
         std::swap(label[i - 1], label[std::min(k, i - 1)]);
@@ -106,8 +108,8 @@ BedFilling fill_bed(const Scenario& s, const std::vector<std::int64_t>& counts,
     Particles& p = bed.particles;
     p.resize(static_cast<std::size_t>(total));
     bed.final_radius.resize(total);
-    Rng diameter_rng(seed, Stream::diameter, 0);
-    Rng jitter_rng(seed, Stream::jitter, 0);
+    core::Rng diameter_rng(seed, Stream::diameter, 0);
+    core::Rng jitter_rng(seed, Stream::jitter, 0);
     for (std::size_t i = 0; i < static_cast<std::size_t>(total); ++i) {
         const SpeciesSpec& sp = species[static_cast<std::size_t>(label[i])];
         const double d = sp.diameter * (1.0 + sp.spread * (2.0 * diameter_rng.uniform() - 1.0));
@@ -124,7 +126,7 @@ BedFilling fill_bed(const Scenario& s, const std::vector<std::int64_t>& counts,
     // The tracers: a seeded sample of each species' particles without replacement (a partial
     // shuffle), so that they start anywhere in the bed, not where the lattice begins (against
     // one end wall), then sorted.
-    Rng tracer_rng(seed, Stream::tracers, 0);
+    core::Rng tracer_rng(seed, Stream::tracers, 0);
     for (std::size_t sp = 0; sp < species.size(); ++sp) {
         std::vector<std::int64_t> members;
         for (std::size_t i = 0; i < label.size(); ++i)

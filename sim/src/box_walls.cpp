@@ -6,7 +6,8 @@ namespace peptkit::sim {
 
 BoxWalls::BoxWalls(const Vec3& lo, const Vec3& hi, bool periodic_z)
     : lo_(lo), hi_(hi), periodic_z_(periodic_z) {
-    if (!(hi.array() > lo.array()).all()) throw ParameterError("box walls: hi must exceed lo");
+    if (!(hi.array() > lo.array()).all())
+        throw core::ParameterError("box walls: hi must exceed lo");
 }
 
 int BoxWalls::contacts(const Vec3& c, double r, WallContacts& out) const {

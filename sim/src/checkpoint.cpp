@@ -21,57 +21,61 @@ constexpr const char* format_name = "peptkit DEM checkpoint";
 // 2: the kinetic energy's parts among the records, and the measured filling (/state/fill).
 constexpr std::int32_t format_version = 2;
 
-void put(h5::File& f, const std::string& path, const Eigen::Matrix3Xd& m) {
+void put(core::h5::File& f, const std::string& path, const Eigen::Matrix3Xd& m) {
     const auto n = static_cast<hsize_t>(m.cols());
     std::vector<double> v(m.data(), m.data() + m.size());
-    h5::Dataset::write(f, path, {n, 3}, v).close();
+    core::h5::Dataset::write(f, path, {n, 3}, v).close();
 }
-void put(h5::File& f, const std::string& path, const Eigen::VectorXd& m) {
+void put(core::h5::File& f, const std::string& path, const Eigen::VectorXd& m) {
     std::vector<double> v(m.data(), m.data() + m.size());
-    h5::Dataset::write(f, path, {static_cast<hsize_t>(v.size())}, v).close();
+    core::h5::Dataset::write(f, path, {static_cast<hsize_t>(v.size())}, v).close();
 }
 template <class T>
-void put(h5::File& f, const std::string& path, const std::vector<T>& v) {
-    h5::Dataset::write(f, path, {static_cast<hsize_t>(v.size())}, v).close();
+void put(core::h5::File& f, const std::string& path, const std::vector<T>& v) {
+    core::h5::Dataset::write(f, path, {static_cast<hsize_t>(v.size())}, v).close();
 }
-void put_u32(h5::File& f, const std::string& path, std::span<const std::uint32_t> v) {
+void put_u32(core::h5::File& f, const std::string& path, std::span<const std::uint32_t> v) {
     put(f, path, std::vector<std::int64_t>(v.begin(), v.end()));
 }
 
 template <class T>
-std::vector<T> get(const h5::File& f, const std::string& path) {
-    return h5::Dataset::open(f, path).read_all<T>();
+std::vector<T> get(const core::h5::File& f, const std::string& path) {
+    return core::h5::Dataset::open(f, path).read_all<T>();
 }
-Eigen::Matrix3Xd get3(const h5::File& f, const std::string& path, std::size_t n) {
+Eigen::Matrix3Xd get3(const core::h5::File& f, const std::string& path, std::size_t n) {
     const std::vector<double> v = get<double>(f, path);
     if (v.size() != 3 * n) {
-        throw InputError::in_file(f.file_name(), path + ": " + std::to_string(v.size()) +
-                                                     " values, expected " + std::to_string(3 * n));
+        throw core::InputError::in_file(
+            f.file_name(),
+            path + ": " + std::to_string(v.size()) + " values, expected " + std::to_string(3 * n));
     }
     return Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, static_cast<Eigen::Index>(n));
 }
-Eigen::VectorXd get1(const h5::File& f, const std::string& path, std::size_t n) {
+Eigen::VectorXd get1(const core::h5::File& f, const std::string& path, std::size_t n) {
     const std::vector<double> v = get<double>(f, path);
     if (v.size() != n) {
-        throw InputError::in_file(f.file_name(), path + ": " + std::to_string(v.size()) +
-                                                     " values, expected " + std::to_string(n));
+        throw core::InputError::in_file(
+            f.file_name(),
+            path + ": " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
     }
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(n));
 }
 // A particle field read back, of the size of n particles.
-void get_field(const h5::File& f, const std::string& path, std::size_t n, Eigen::Matrix3Xd& out) {
+void get_field(const core::h5::File& f, const std::string& path, std::size_t n,
+               Eigen::Matrix3Xd& out) {
     out = get3(f, path, n);
 }
-void get_field(const h5::File& f, const std::string& path, std::size_t n, Eigen::VectorXd& out) {
+void get_field(const core::h5::File& f, const std::string& path, std::size_t n,
+               Eigen::VectorXd& out) {
     out = get1(f, path, n);
 }
-void get_field(const h5::File& f, const std::string& path, std::size_t n,
+void get_field(const core::h5::File& f, const std::string& path, std::size_t n,
                std::vector<std::int32_t>& out) {
     out = get<std::int32_t>(f, path);
     if (out.size() != n) {
-        throw InputError::in_file(f.file_name(), path + ": " + std::to_string(out.size()) +
-                                                     " values, expected one per particle (" +
-                                                     std::to_string(n) + ")");
+        throw core::InputError::in_file(f.file_name(), path + ": " + std::to_string(out.size()) +
+                                                           " values, expected one per particle (" +
+                                                           std::to_string(n) + ")");
     }
 }
 
@@ -86,8 +90,9 @@ void check_finite(const std::string& file, const std::string& path, const Field&
         for (Eigen::Index k = 0; k < field.size(); ++k) {
             const double v = field.data()[k];
             if (!std::isfinite(v) || (positive && !(v > 0.0))) {
-                throw InputError::in_file(
-                    file, path + ": particle " + std::to_string(k / rows) + " has " + format_g(v) +
+                throw core::InputError::in_file(
+                    file, path + ": particle " + std::to_string(k / rows) + " has " +
+                              core::format_g(v) +
                               (positive ? " (expected > 0" : " (expected finite") +
                               ": a corrupt checkpoint)");
             }
@@ -96,15 +101,15 @@ void check_finite(const std::string& file, const std::string& path, const Field&
 }
 
 // Indices stored as int64, each in [0, limit] (`what` says what they index), converted.
-std::vector<std::uint32_t> get_u32(const h5::File& f, const std::string& path, std::int64_t limit,
-                                   const std::string& what) {
+std::vector<std::uint32_t> get_u32(const core::h5::File& f, const std::string& path,
+                                   std::int64_t limit, const std::string& what) {
     const std::vector<std::int64_t> v = get<std::int64_t>(f, path);
     for (std::size_t e = 0; e < v.size(); ++e) {
         if (v[e] < 0 || v[e] > limit) {
-            throw InputError::in_file(f.file_name(), path + ": entry " + std::to_string(e) +
-                                                         " is " + std::to_string(v[e]) +
-                                                         " (expected 0 to " +
-                                                         std::to_string(limit) + ", " + what + ")");
+            throw core::InputError::in_file(f.file_name(),
+                                            path + ": entry " + std::to_string(e) + " is " +
+                                                std::to_string(v[e]) + " (expected 0 to " +
+                                                std::to_string(limit) + ", " + what + ")");
         }
     }
     return {v.begin(), v.end()};
@@ -116,20 +121,20 @@ void check_steps(const std::string& path, const Simulation& sim, std::int64_t st
                  std::int64_t first_step) {
     const double dt = sim.dt();
     if (first_step != -sim.settle_steps()) {
-        throw InputError::in_file(
+        throw core::InputError::in_file(
             path, "/state/first_step: " + std::to_string(first_step) + ", expected " +
                       std::to_string(-sim.settle_steps()) +
-                      " (run.settle = " + format_g(sim.scenario().run.settle) +
-                      " s in steps of dt = " + format_g(dt) + " s, before time 0)");
+                      " (run.settle = " + core::format_g(sim.scenario().run.settle) +
+                      " s in steps of dt = " + core::format_g(dt) + " s, before time 0)");
     }
     if (step < 0 || step > sim.total_steps()) {
         // In double: a corrupt step may be near the ends of int64.
         const double t = (static_cast<double>(first_step) + static_cast<double>(step)) * dt;
         const double end = static_cast<double>(sim.total_steps() - sim.settle_steps()) * dt;
-        throw InputError::in_file(
-            path, "/state/step: " + std::to_string(step) + " (t = " + format_g(t) +
+        throw core::InputError::in_file(
+            path, "/state/step: " + std::to_string(step) + " (t = " + core::format_g(t) +
                       " s), expected 0 to " + std::to_string(sim.total_steps()) +
-                      ", the steps of settling and of run.duration = " + format_g(end) +
+                      ", the steps of settling and of run.duration = " + core::format_g(end) +
                       " s (a --duration shorter than what the checkpoint has done, or a corrupt "
                       "step)");
     }
@@ -155,10 +160,10 @@ std::string series_group(const std::string& series_path) {
 }  // namespace
 
 void write_checkpoint(const std::string& path, Simulation& sim, const SeriesRecords& records) {
-    Hdf5Output out(path);
-    h5::File& f = out.file();
+    core::Hdf5Output out(path);
+    core::h5::File& f = out.file();
     {
-        h5::Group root = f.open_group("/");
+        core::h5::Group root = f.open_group("/");
         root.set_attribute("format", format_name);
         root.set_attribute("version", std::vector<std::int32_t>{format_version});
         root.set_attribute("scenario", to_toml(sim.scenario()));
@@ -224,15 +229,16 @@ void write_checkpoint(const std::string& path, Simulation& sim, const SeriesReco
 }
 
 Scenario checkpoint_scenario(const std::string& path) {
-    const h5::File f = h5::File::open(path);
-    const h5::Group root = f.open_group("/");
+    const core::h5::File f = core::h5::File::open(path);
+    const core::h5::Group root = f.open_group("/");
     if (root.string_attribute("format") != format_name) {
-        throw InputError::in_file(path, std::string("not a checkpoint of `sim-tracer run` (no ") +
+        throw core::InputError::in_file(path,
+                                        std::string("not a checkpoint of `sim-tracer run` (no ") +
                                             "attribute format = \"" + format_name + "\")");
     }
     const std::vector<std::int32_t> version = root.numeric_attribute<std::int32_t>("version");
     if (version.size() != 1 || version[0] != format_version) {
-        throw InputError::in_file(
+        throw core::InputError::in_file(
             path, "a checkpoint of another version of peptkit (version " +
                       (version.empty() ? std::string("?") : std::to_string(version[0])) +
                       ", this build reads " + std::to_string(format_version) + ")");
@@ -247,7 +253,7 @@ Scenario checkpoint_scenario(const std::string& path) {
 
 SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
                               const std::vector<std::string>& series) {
-    const h5::File f = h5::File::open(path);
+    const core::h5::File f = core::h5::File::open(path);
     const std::size_t n = sim.particles().size();
     std::visit(
         [&](auto& dem) {
@@ -268,7 +274,8 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             const std::vector<std::int64_t> start = get<std::int64_t>(f, "/state/first_step");
             const std::vector<double> growth = get<double>(f, "/state/growth");
             if (step.size() != 1 || start.size() != 1 || growth.size() != 3) {
-                throw InputError::in_file(path, "/state: step, first_step or growth malformed");
+                throw core::InputError::in_file(path,
+                                                "/state: step, first_step or growth malformed");
             }
             check_steps(path, sim, step[0], start[0]);
             s.step = step[0];
@@ -280,7 +287,7 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             const std::vector<double> gr = get<double>(f, "/state/grown_radius");
             const std::vector<double> sr = get<double>(f, "/state/start_radius");
             if (gr.size() != sr.size() || (!gr.empty() && gr.size() != n)) {
-                throw InputError::in_file(
+                throw core::InputError::in_file(
                     path, "/state/grown_radius, start_radius: " + std::to_string(gr.size()) +
                               " and " + std::to_string(sr.size()) +
                               " values, expected none or one per particle");
@@ -295,12 +302,12 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             constexpr auto slots = static_cast<std::size_t>(WallMemory<State>::slots);
             if (used.size() != n || feature.size() != n * slots ||
                 wall.size() != (3 + k) * n * slots) {
-                throw InputError::in_file(path, "/state/wall_*: not one set per particle");
+                throw core::InputError::in_file(path, "/state/wall_*: not one set per particle");
             }
             s.wall_memory.resize(n);
             for (std::size_t i = 0; i < n; ++i) {
                 if (used[i] < 0 || used[i] > static_cast<std::int64_t>(slots)) {
-                    throw InputError::in_file(
+                    throw core::InputError::in_file(
                         path, "/state/wall_used: particle " + std::to_string(i) + " has " +
                                   std::to_string(used[i]) + " wall contacts (0 to " +
                                   std::to_string(slots) + ")");
@@ -324,12 +331,13 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             const std::vector<double> states = get<double>(f, "/state/list/history");
             const std::vector<double> pb = get<double>(f, "/state/list/period_builds");
             if (offset.size() != n + 1 || states.size() != k * partner.size() || pb.size() != 2) {
-                throw InputError::in_file(path, "/state/list: malformed neighbour list");
+                throw core::InputError::in_file(path, "/state/list: malformed neighbour list");
             }
             // The number of builds so far, stored as a double: a whole number of them.
             if (!(pb[1] >= 0.0 && pb[1] <= 9007199254740992.0 && pb[1] == std::floor(pb[1]))) {
-                throw InputError::in_file(path, "/state/list/period_builds: " + format_g(pb[1]) +
-                                                    " builds (expected a whole number >= 0)");
+                throw core::InputError::in_file(
+                    path, "/state/list/period_builds: " + core::format_g(pb[1]) +
+                              " builds (expected a whole number >= 0)");
             }
             s.pair_state.resize(partner.size());
             for (std::size_t e = 0; e < s.pair_state.size(); ++e) {
@@ -338,15 +346,15 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             const std::vector<std::int64_t> tracers = get<std::int64_t>(f, "/state/tracers");
             for (const std::int64_t t : tracers) {
                 if (t < 0 || t >= static_cast<std::int64_t>(n)) {
-                    throw InputError::in_file(path, "/state/tracers: particle " +
-                                                        std::to_string(t) + " (expected 0 to " +
-                                                        std::to_string(n - 1) + ", one of the " +
-                                                        std::to_string(n) + " particles)");
+                    throw core::InputError::in_file(
+                        path, "/state/tracers: particle " + std::to_string(t) + " (expected 0 to " +
+                                  std::to_string(n - 1) + ", one of the " + std::to_string(n) +
+                                  " particles)");
                 }
             }
             // The filling chose the tracers from the seed, and the output names them already.
             if (tracers != sim.tracers()) {
-                throw InputError::in_file(
+                throw core::InputError::in_file(
                     path, "/state/tracers: particles " + index_list(tracers) +
                               ", but the scenario's filling chose " + index_list(sim.tracers()) +
                               " (a checkpoint of another scenario or seed, or a corrupt one)");
@@ -354,7 +362,7 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
             const int species = static_cast<int>(sim.scenario().particles.species.size());
             for (std::size_t i = 0; i < n; ++i) {
                 if (p.species[i] < 0 || p.species[i] >= species) {
-                    throw InputError::in_file(
+                    throw core::InputError::in_file(
                         path, "/state/species: particle " + std::to_string(i) + " is of species " +
                                   std::to_string(p.species[i]) + " (expected 0 to " +
                                   std::to_string(species - 1) + ": the scenario has " +
@@ -366,8 +374,8 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
                                          get3(f, "/state/list/reference", n), pb[0],
                                          static_cast<std::uint64_t>(pb[1]));
                 dem.restore(std::move(p), std::move(s));
-            } catch (const ParameterError& e) {
-                throw InputError::in_file(path, e.what());
+            } catch (const core::ParameterError& e) {
+                throw core::InputError::in_file(path, e.what());
             }
             sim.impl().tracers = tracers;
         },
@@ -379,7 +387,7 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
         const std::vector<std::int64_t> cp = get<std::int64_t>(f, "/state/fill/core_particles");
         if (fill.section_fill.size() != sim.sections().sections.size() || pv.size() != 2 ||
             cp.size() != 1) {
-            throw InputError::in_file(path, "/state/fill: not one filling per section");
+            throw core::InputError::in_file(path, "/state/fill: not one filling per section");
         }
         fill.packing = pv[0];
         fill.core_volume = pv[1];
@@ -398,7 +406,7 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
         const std::size_t rows = r.steps.size();
         if (r.times_ms.size() != rows ||
             (rows == 0 ? !r.values.empty() : r.values.size() % rows != 0)) {
-            throw InputError::in_file(
+            throw core::InputError::in_file(
                 path, g + ": " + std::to_string(r.values.size()) + " values, " +
                           std::to_string(r.times_ms.size()) + " times and " + std::to_string(rows) +
                           " steps (expected a row of values and a time per step)");
@@ -408,9 +416,10 @@ SeriesRecords read_checkpoint(const std::string& path, Simulation& sim,
                                   r.steps[k] <= sim.step() - sim.settle_steps() &&
                                   (k == 0 || r.steps[k] > r.steps[k - 1]);
             if (!in_order || !std::isfinite(r.times_ms[k])) {
-                throw InputError::in_file(
+                throw core::InputError::in_file(
                     path, g + "/step: record " + std::to_string(k) + " at step " +
-                              std::to_string(r.steps[k]) + ", time " + format_g(r.times_ms[k]) +
+                              std::to_string(r.steps[k]) + ", time " +
+                              core::format_g(r.times_ms[k]) +
                               " ms (expected increasing steps from 0 to the checkpoint's " +
                               std::to_string(sim.step() - sim.settle_steps()) + ")");
             }

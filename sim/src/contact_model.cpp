@@ -14,7 +14,7 @@ ContactModel<N, T, R>::ContactModel(const ContactSpec& spec,
                                     const std::vector<std::string>& species, double dt)
     : species_(static_cast<int>(species.size())), clip_(spec.clip_normal_force), dt_(dt) {
     if (!(dt > 0.0) || !std::isfinite(dt)) {
-        throw ParameterError("time step must be positive, not " + format_g(dt));
+        throw core::ParameterError("time step must be positive, not " + core::format_g(dt));
     }
     const int s = species_;
     table_.resize(static_cast<std::size_t>((s + 1) * (s + 1)));
@@ -25,19 +25,19 @@ ContactModel<N, T, R>::ContactModel(const ContactSpec& spec,
             Pair p;
             try {
                 if (!(r.friction >= 0.0) || !std::isfinite(r.friction)) {
-                    throw ParameterError("friction must not be negative, not " +
-                                         format_g(r.friction));
+                    throw core::ParameterError("friction must not be negative, not " +
+                                               core::format_g(r.friction));
                 }
                 p.normal = N::make(r);
                 p.tangential = T::make(r, p.normal, spec);
                 p.rolling = R::make(r);
                 p.friction = r.friction;
-            } catch (const ParameterError& e) {
+            } catch (const core::ParameterError& e) {
                 const std::string other =
                     wall ? std::string(wall_name) : species[static_cast<std::size_t>(b)];
-                throw ParameterError("contact between \"" +
-                                     quoted_text(species[static_cast<std::size_t>(a)]) +
-                                     "\" and \"" + quoted_text(other) + "\": " + e.what());
+                throw core::ParameterError(
+                    "contact between \"" + core::quoted_text(species[static_cast<std::size_t>(a)]) +
+                    "\" and \"" + core::quoted_text(other) + "\": " + e.what());
             }
             table_[static_cast<std::size_t>(a * (s + 1) + b)] = p;
             table_[static_cast<std::size_t>(b * (s + 1) + a)] = p;

@@ -18,12 +18,13 @@ constexpr double pi = std::numbers::pi;
 
 void require_radius(double r, const std::string& where) {
     if (!(r > 0.0) || !std::isfinite(r)) {
-        throw ParameterError(where + ": circumradius must be > 0 m, got " + format_g(r));
+        throw core::ParameterError(where + ": circumradius must be > 0 m, got " +
+                                   core::format_g(r));
     }
 }
 
 void require_angle(double a, const std::string& where) {
-    if (!std::isfinite(a)) throw ParameterError(where + ": angle must be finite");
+    if (!std::isfinite(a)) throw core::ParameterError(where + ": angle must be finite");
 }
 
 // The point at radius r and angle a from +y, counter-clockwise.
@@ -63,7 +64,7 @@ CrossSection CrossSection::circle(double radius) {
 
 CrossSection CrossSection::polygon(int n, double circumradius, double angle) {
     const std::string where = "polygon section";
-    if (n < 3) throw ParameterError(where + ": n must be >= 3, got " + std::to_string(n));
+    if (n < 3) throw core::ParameterError(where + ": n must be >= 3, got " + std::to_string(n));
     require_radius(circumradius, where);
     require_angle(angle, where);
     CrossSection s;
@@ -81,10 +82,10 @@ CrossSection CrossSection::polygon(int n, double circumradius, double angle) {
 
 CrossSection CrossSection::star(int n, int m, double circumradius, double angle) {
     const std::string where = "star section";
-    if (n < 5) throw ParameterError(where + ": n must be >= 5, got " + std::to_string(n));
+    if (n < 5) throw core::ParameterError(where + ": n must be >= 5, got " + std::to_string(n));
     if (m < 2 || 2 * m >= n) {
-        throw ParameterError(where + ": m must satisfy 2 <= m < n/2, got n = " + std::to_string(n) +
-                             ", m = " + std::to_string(m));
+        throw core::ParameterError(where + ": m must satisfy 2 <= m < n/2, got n = " +
+                                   std::to_string(n) + ", m = " + std::to_string(m));
     }
     require_radius(circumradius, where);
     require_angle(angle, where);
@@ -122,10 +123,10 @@ CrossSection CrossSection::from_spec(const SectionSpec& spec, const std::string&
             case SectionShape::mesh:
                 break;
         }
-    } catch (const ParameterError& e) {
-        throw ParameterError(where + ": " + e.what());
+    } catch (const core::ParameterError& e) {
+        throw core::ParameterError(where + ": " + e.what());
     }
-    throw ParameterError(where + ": a mesh section has no analytic cross-section");
+    throw core::ParameterError(where + ": a mesh section has no analytic cross-section");
 }
 
 void CrossSection::set_outline(std::vector<Vec2> vertices, std::vector<char> reflex) {

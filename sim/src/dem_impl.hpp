@@ -22,17 +22,17 @@ namespace dem_detail {
 constexpr std::int64_t check_interval = 64;
 
 inline std::string position_text(const Vec3& x) {
-    return "(" + format_g(x.x() * 1e3) + ", " + format_g(x.y() * 1e3) + ", " +
-           format_g(x.z() * 1e3) + ") mm";
+    return "(" + core::format_g(x.x() * 1e3) + ", " + core::format_g(x.y() * 1e3) + ", " +
+           core::format_g(x.z() * 1e3) + ") mm";
 }
 
 inline void check_species(const Particles& p, int species) {
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.species[i] < 0 || p.species[i] >= species) {
-            throw ParameterError("particle " + std::to_string(i) + " is of species " +
-                                 std::to_string(p.species[i]) + ", but the contact model has " +
-                                 std::to_string(species) + " (0 to " + std::to_string(species - 1) +
-                                 ")");
+            throw core::ParameterError("particle " + std::to_string(i) + " is of species " +
+                                       std::to_string(p.species[i]) +
+                                       ", but the contact model has " + std::to_string(species) +
+                                       " (0 to " + std::to_string(species - 1) + ")");
         }
     }
 }
@@ -71,12 +71,13 @@ struct Dem<W, M>::Impl {
           dt(s.dt),
           period(walls.periodic_length()) {
         if (!(dt > 0.0) || !std::isfinite(dt)) {
-            throw ParameterError("time step must be positive, not " + format_g(dt));
+            throw core::ParameterError("time step must be positive, not " + core::format_g(dt));
         }
         dem_detail::check_species(p, model.species());
         if (model.dt() != dt) {
-            throw ParameterError("the contact model integrates over " + format_g(model.dt()) +
-                                 " s, the engine steps by " + format_g(dt) + " s");
+            throw core::ParameterError("the contact model integrates over " +
+                                       core::format_g(model.dt()) + " s, the engine steps by " +
+                                       core::format_g(dt) + " s");
         }
         state.first_step = first_step;
         state.time = static_cast<double>(first_step) * dt;
@@ -116,20 +117,20 @@ struct Dem<W, M>::Impl {
         statistics.largest_wall_overlap = std::max(statistics.largest_wall_overlap, worst.wall);
         statistics.largest_pair_overlap = std::max(statistics.largest_pair_overlap, worst.pair);
         const auto fail = [&](std::int64_t i, const Vec3& x, const std::string& what) {
-            throw ParameterError("particle " + std::to_string(i) +
-                                 " at t = " + format_g(state.time) + " s (at " +
-                                 dem_detail::position_text(x) + ") " + what +
-                                 ": the contact is too soft for the speeds in this drum (a "
-                                 "shorter contact time or a stiffer material keeps it out)");
+            throw core::ParameterError("particle " + std::to_string(i) +
+                                       " at t = " + core::format_g(state.time) + " s (at " +
+                                       dem_detail::position_text(x) + ") " + what +
+                                       ": the contact is too soft for the speeds in this drum (a "
+                                       "shorter contact time or a stiffer material keeps it out)");
         };
         if (worst.wall > settings.overlap_limit) {
             fail(worst.wall_particle, worst.wall_position,
-                 "overlaps a wall by " + format_g(100.0 * worst.wall, 3) +
+                 "overlaps a wall by " + core::format_g(100.0 * worst.wall, 3) +
                      " % of its radius: its centre went through the wall");
         }
         if (worst.pair > settings.overlap_limit) {
             fail(worst.pair_particle, worst.pair_position,
-                 "overlaps a neighbour by " + format_g(100.0 * worst.pair, 3) +
+                 "overlaps a neighbour by " + core::format_g(100.0 * worst.pair, 3) +
                      " % of the smaller radius");
         }
     }
@@ -263,19 +264,19 @@ struct Dem<W, M>::Impl {
             const Vec3 x = p.position.col(i);
             const Vec3 v = p.velocity.col(i);
             if (!x.allFinite() || !v.allFinite() || !p.angular_velocity.col(i).allFinite()) {
-                throw ParameterError("particle " + std::to_string(i) +
-                                     " at t = " + format_g(state.time) +
-                                     " s has a non-finite position or velocity (position " +
-                                     dem_detail::position_text(x) +
-                                     "); the time step may be too long for "
-                                     "the contact stiffness");
+                throw core::ParameterError("particle " + std::to_string(i) +
+                                           " at t = " + core::format_g(state.time) +
+                                           " s has a non-finite position or velocity (position " +
+                                           dem_detail::position_text(x) +
+                                           "); the time step may be too long for "
+                                           "the contact stiffness");
             }
             if (!walls.contains(motion.to_drum(state.time)(x))) {
-                throw ParameterError("particle " + std::to_string(i) +
-                                     " left the drum at t = " + format_g(state.time) + " s, at " +
-                                     dem_detail::position_text(x) + " (drum frame " +
-                                     dem_detail::position_text(motion.to_drum(state.time)(x)) +
-                                     "); a shorter time step or a stiffer contact keeps it in");
+                throw core::ParameterError(
+                    "particle " + std::to_string(i) + " left the drum at t = " +
+                    core::format_g(state.time) + " s, at " + dem_detail::position_text(x) +
+                    " (drum frame " + dem_detail::position_text(motion.to_drum(state.time)(x)) +
+                    "); a shorter time step or a stiffer contact keeps it in");
             }
         }
     }
@@ -401,7 +402,7 @@ Dem<W, M>& Dem<W, M>::operator=(Dem&&) noexcept = default;
 template <WallShape W, ContactModelType M>
 void Dem<W, M>::grow_radii(Eigen::VectorXd final_radius, double t0, double t1) {
     if (final_radius.size() != impl_->p.radius.size()) {
-        throw ParameterError("grow_radii: one final radius per particle");
+        throw core::ParameterError("grow_radii: one final radius per particle");
     }
     impl_->state.start_radius = impl_->p.radius;
     impl_->state.grown_radius = std::move(final_radius);
@@ -470,26 +471,26 @@ DemStatistics Dem<W, M>::statistics() const {
 template <WallShape W, ContactModelType M>
 void Dem<W, M>::restore(Particles particles, DemState<State> state) {
     if (particles.size() != impl_->p.size()) {
-        throw ParameterError("restore: " + std::to_string(particles.size()) +
-                             " particles, the engine has " + std::to_string(impl_->p.size()));
+        throw core::ParameterError("restore: " + std::to_string(particles.size()) +
+                                   " particles, the engine has " + std::to_string(impl_->p.size()));
     }
     dem_detail::check_species(particles, impl_->model.species());
     if (state.pair_state.size() != impl_->list.pairs()) {
-        throw ParameterError("restore: " + std::to_string(state.pair_state.size()) +
-                             " contact states for the neighbour list's " +
-                             std::to_string(impl_->list.pairs()) + " pairs");
+        throw core::ParameterError("restore: " + std::to_string(state.pair_state.size()) +
+                                   " contact states for the neighbour list's " +
+                                   std::to_string(impl_->list.pairs()) + " pairs");
     }
     if (state.wall_memory.size() != particles.size()) {
-        throw ParameterError("restore: wall contact states for " +
-                             std::to_string(state.wall_memory.size()) + " particles, not " +
-                             std::to_string(particles.size()));
+        throw core::ParameterError("restore: wall contact states for " +
+                                   std::to_string(state.wall_memory.size()) + " particles, not " +
+                                   std::to_string(particles.size()));
     }
     for (std::size_t i = 0; i < state.wall_memory.size(); ++i) {
         const int used = state.wall_memory[i].used;
         if (used < 0 || used > WallMemory<State>::slots) {
-            throw ParameterError("restore: particle " + std::to_string(i) + " has " +
-                                 std::to_string(used) + " wall contacts (0 to " +
-                                 std::to_string(WallMemory<State>::slots) + ")");
+            throw core::ParameterError("restore: particle " + std::to_string(i) + " has " +
+                                       std::to_string(used) + " wall contacts (0 to " +
+                                       std::to_string(WallMemory<State>::slots) + ")");
         }
     }
     impl_->p = std::move(particles);

@@ -78,33 +78,34 @@ Outline make_outline(const SectionSpec& s, int circle_segments) {
 
 void check_spec(const DrumSpec& spec, int circle_segments) {
     if (spec.axial != AxialBoundary::walls) {
-        throw ParameterError("drum mesh: a periodic drum has no end walls to mesh");
+        throw core::ParameterError("drum mesh: a periodic drum has no end walls to mesh");
     }
-    if (spec.sections.empty()) throw ParameterError("drum mesh: the drum has no section");
+    if (spec.sections.empty()) throw core::ParameterError("drum mesh: the drum has no section");
     if (circle_segments < 3) {
-        throw ParameterError("drum mesh: circle_segments must be at least 3, not " +
-                             std::to_string(circle_segments));
+        throw core::ParameterError("drum mesh: circle_segments must be at least 3, not " +
+                                   std::to_string(circle_segments));
     }
     for (std::size_t i = 0; i < spec.sections.size(); ++i) {
         const SectionSpec& s = spec.sections[i];
         const std::string where = "drum mesh: section " + std::to_string(i + 1) + ": ";
         if (s.shape == SectionShape::mesh) {
-            throw ParameterError(where + "a mesh section has no analytic shape to mesh");
+            throw core::ParameterError(where + "a mesh section has no analytic shape to mesh");
         }
         if (!(s.circumradius > 0.0) || !std::isfinite(s.circumradius)) {
-            throw ParameterError(where + "circumradius must be positive, not " +
-                                 format_g(s.circumradius));
+            throw core::ParameterError(where + "circumradius must be positive, not " +
+                                       core::format_g(s.circumradius));
         }
         if (!(s.width > 0.0) || !std::isfinite(s.width)) {
-            throw ParameterError(where + "width must be positive, not " + format_g(s.width));
+            throw core::ParameterError(where + "width must be positive, not " +
+                                       core::format_g(s.width));
         }
-        if (!std::isfinite(s.angle)) throw ParameterError(where + "angle must be finite");
+        if (!std::isfinite(s.angle)) throw core::ParameterError(where + "angle must be finite");
         if (s.shape != SectionShape::circle && s.n < 3) {
-            throw ParameterError(where + "n must be at least 3, not " + std::to_string(s.n));
+            throw core::ParameterError(where + "n must be at least 3, not " + std::to_string(s.n));
         }
         if (s.shape == SectionShape::star && (s.m < 2 || 2 * s.m >= s.n)) {
-            throw ParameterError(where + "a star {n/m} needs 2 <= m < n/2, not {" +
-                                 std::to_string(s.n) + "/" + std::to_string(s.m) + "}");
+            throw core::ParameterError(where + "a star {n/m} needs 2 <= m < n/2, not {" +
+                                       std::to_string(s.n) + "/" + std::to_string(s.m) + "}");
         }
     }
 }

@@ -57,11 +57,11 @@ std::vector<double> mesh_section_planes(const DrumSpec& spec, const TriangleMesh
         z[j] = at;
     }
     if (!(std::abs(z.back() - z_hi) <= kMeshLengthTolerance)) {
-        throw ParameterError(where + ": drum.section: the mesh sections' widths add up to " +
-                             format_g(z.back() - z_lo) + " m, the mesh is " +
-                             format_g(z_hi - z_lo) + " m long along z (from " + format_g(z_lo) +
-                             " to " + format_g(z_hi) +
-                             " m) (allowed: widths that add up to its length, within 1 um)");
+        throw core::ParameterError(where + ": drum.section: the mesh sections' widths add up to " +
+                                   core::format_g(z.back() - z_lo) + " m, the mesh is " +
+                                   core::format_g(z_hi - z_lo) + " m long along z (from " +
+                                   core::format_g(z_lo) + " to " + core::format_g(z_hi) +
+                                   " m) (allowed: widths that add up to its length, within 1 um)");
     }
     z.back() = z_hi;
     return z;

@@ -14,12 +14,12 @@ namespace {
 
 void check_material(double youngs, double poisson, const std::string& whose) {
     if (!(youngs > 0.0) || !std::isfinite(youngs)) {
-        throw ParameterError(whose + "Young's modulus must be positive, not " + format_g(youngs) +
-                             " Pa");
+        throw core::ParameterError(whose + "Young's modulus must be positive, not " +
+                                   core::format_g(youngs) + " Pa");
     }
     if (!(poisson > -1.0 && poisson <= 0.5)) {
-        throw ParameterError(whose + "Poisson's ratio must lie in (-1, 0.5], not " +
-                             format_g(poisson));
+        throw core::ParameterError(whose + "Poisson's ratio must lie in (-1, 0.5], not " +
+                                   core::format_g(poisson));
     }
 }
 
@@ -35,7 +35,8 @@ HertzNormal::Pair HertzNormal::make(const ResolvedPair& r) {
     p.effective_modulus = 1.0 / ((1.0 - na * na) / ea + (1.0 - nb * nb) / eb);
     p.shear_modulus = 1.0 / ((2.0 - na) / ga + (2.0 - nb) / gb);
     if (!(r.restitution > 0.0 && r.restitution <= 1.0)) {
-        throw ParameterError("restitution must lie in (0, 1], not " + format_g(r.restitution));
+        throw core::ParameterError("restitution must lie in (0, 1], not " +
+                                   core::format_g(r.restitution));
     }
     const double ln_e = std::log(r.restitution);
     p.damping = 2.0 * std::sqrt(5.0 / 6.0) * -ln_e /

@@ -11,10 +11,12 @@ namespace peptkit::sim {
 
 LinearNormal::Pair LinearNormal::make(const ResolvedPair& r) {
     if (!(r.contact_time > 0.0) || !std::isfinite(r.contact_time)) {
-        throw ParameterError("contact time must be positive, not " + format_g(r.contact_time));
+        throw core::ParameterError("contact time must be positive, not " +
+                                   core::format_g(r.contact_time));
     }
     if (!(r.restitution > 0.0 && r.restitution <= 1.0)) {
-        throw ParameterError("restitution must lie in (0, 1], not " + format_g(r.restitution));
+        throw core::ParameterError("restitution must lie in (0, 1], not " +
+                                   core::format_g(r.restitution));
     }
     const double ln_e = std::log(r.restitution);
     const double tc = r.contact_time;

@@ -12,8 +12,8 @@ LinearTangential::Pair LinearTangential::make(const ResolvedPair&, const LinearN
                                               const ContactSpec& spec) {
     const double ratio = spec.tangential_stiffness_ratio;
     if (!(ratio > 0.0) || !std::isfinite(ratio)) {
-        throw ParameterError("the tangential stiffness ratio must be positive, not " +
-                             format_g(ratio));
+        throw core::ParameterError("the tangential stiffness ratio must be positive, not " +
+                                   core::format_g(ratio));
     }
     return {ratio * n.stiffness_per_mass, ratio * n.damping_per_mass};
 }

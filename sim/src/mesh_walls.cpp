@@ -56,12 +56,13 @@ Vec3 closest_point(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
 MeshWalls::MeshWalls(TriangleMesh mesh, double max_radius, double cell_size)
     : mesh_(std::move(mesh)), max_radius_(max_radius) {
     if (!(max_radius > 0.0) || !std::isfinite(max_radius)) {
-        throw ParameterError("mesh walls: the largest sphere radius must be positive, not " +
-                             format_g(max_radius));
+        throw core::ParameterError("mesh walls: the largest sphere radius must be positive, not " +
+                                   core::format_g(max_radius));
     }
     if (!(cell_size >= 0.0) || !std::isfinite(cell_size)) {
-        throw ParameterError("mesh walls: the grid cell must be positive (or 0: automatic), not " +
-                             format_g(cell_size));
+        throw core::ParameterError(
+            "mesh walls: the grid cell must be positive (or 0: automatic), not " +
+            core::format_g(cell_size));
     }
     mesh_.check_closed();
     const double signed_volume = mesh_.signed_volume();
@@ -69,7 +70,7 @@ MeshWalls::MeshWalls(TriangleMesh mesh, double max_radius, double cell_size)
     hi_ = mesh_.bounds_max();
     const double scale = (hi_ - lo_).prod();
     if (!(std::abs(signed_volume) > 1e-9 * scale)) {
-        throw InputError::in_file(mesh_.source(), "the closed surface encloses no volume");
+        throw core::InputError::in_file(mesh_.source(), "the closed surface encloses no volume");
     }
     volume_ = std::abs(signed_volume);
     inward_ = signed_volume > 0.0 ? -1.0 : 1.0;
@@ -268,7 +269,7 @@ void MeshWalls::set_section_planes(std::vector<double> z) {
     bool ok = z.size() >= 2;
     for (std::size_t i = 1; ok && i < z.size(); ++i) ok = z[i] > z[i - 1];
     if (!ok) {
-        throw ParameterError(
+        throw core::ParameterError(
             "mesh walls: section planes must be at least two z values, "
             "increasing");
     }

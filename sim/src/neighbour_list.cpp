@@ -25,14 +25,14 @@ std::size_t particles_in(std::span<const std::uint32_t> offset) {
 }
 
 [[noreturn]] void fail(const std::string& what) {
-    throw ParameterError("neighbour list: " + what);
+    throw core::ParameterError("neighbour list: " + what);
 }
 
 }  // namespace
 
 NeighbourList::NeighbourList(double skin) : skin_(skin), offset_{0}, rev_offset_{0} {
     if (!(skin > 0.0) || !std::isfinite(skin)) {
-        fail("the skin must be a positive distance, got " + format_g(skin) + " m");
+        fail("the skin must be a positive distance, got " + core::format_g(skin) + " m");
     }
 }
 
@@ -44,7 +44,7 @@ void NeighbourList::build(const Eigen::Matrix3Xd& position, const Eigen::VectorX
     }
     if (n >= max_index) fail("more than 2^32 - 2 particles");
     if (!(period >= 0.0) || !std::isfinite(period)) {
-        fail("the period must be >= 0 (0: not periodic), got " + format_g(period) + " m");
+        fail("the period must be >= 0 (0: not periodic), got " + core::format_g(period) + " m");
     }
     double r_max = 0.0;
     std::array<double, 3> lo{0.0, 0.0, 0.0}, hi{0.0, 0.0, 0.0};
@@ -55,7 +55,7 @@ void NeighbourList::build(const Eigen::Matrix3Xd& position, const Eigen::VectorX
         }
         if (!(radius(c) >= 0.0) || !std::isfinite(radius(c))) {
             fail("the radius of particle " + std::to_string(i) + " must be >= 0, got " +
-                 format_g(radius(c)) + " m");
+                 core::format_g(radius(c)) + " m");
         }
         r_max = std::max(r_max, radius(c));
         for (int a = 0; a < 3; ++a) {
@@ -285,7 +285,7 @@ void NeighbourList::restore(std::vector<std::uint32_t> offset, std::vector<std::
              std::to_string(partner.size()) + ")");
     }
     if (!(period >= 0.0) || !std::isfinite(period)) {
-        fail("restore: the period must be >= 0, got " + format_g(period) + " m");
+        fail("restore: the period must be >= 0, got " + core::format_g(period) + " m");
     }
     for (std::size_t i = 0; i < n; ++i) {
         if (offset[i + 1] < offset[i]) {

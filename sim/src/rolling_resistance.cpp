@@ -10,8 +10,8 @@ namespace peptkit::sim {
 
 ConstantTorqueRolling::Pair ConstantTorqueRolling::make(const ResolvedPair& r) {
     if (!(r.rolling_friction >= 0.0) || !std::isfinite(r.rolling_friction)) {
-        throw ParameterError("rolling friction must not be negative, not " +
-                             format_g(r.rolling_friction));
+        throw core::ParameterError("rolling friction must not be negative, not " +
+                                   core::format_g(r.rolling_friction));
     }
     return {r.rolling_friction};
 }

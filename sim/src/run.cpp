@@ -105,7 +105,7 @@ class RunRecorder {
     // /parameters/section_fill_measured, once the fill is measured (bed_fill.hpp).
     void fill(const Simulation& sim) {
         const BedFill& f = *sim.measured_fill();
-        h5::Dataset d =
+        core::h5::Dataset d =
             file_.add_parameter("section_fill_measured", {f.section_fill.size()}, f.section_fill);
         d.set_attribute("packing_measured", std::vector<double>{f.packing});
         d.set_attribute("packing_nominal", std::vector<double>{sim.scenario().particles.packing});
@@ -243,7 +243,7 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
         every(scenario.output.observable_interval, dt, recorded_steps);
     RunSummary summary;
     summary.particles = static_cast<std::int64_t>(sim.particles().size());
-    Progress progress("sim-tracer run", options.progress);
+    core::Progress progress("sim-tracer run", options.progress);
     // Blocks of steps end at every record and at least every 200 steps (for the stop flag).
     const std::int64_t block = 200;
     const std::int64_t first = sim.step();
@@ -276,7 +276,7 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
         if (k >= total) break;
         if (options.stop != nullptr && options.stop->load()) {
             if (!options.checkpoint.empty()) checkpoint();
-            throw Interrupted();
+            throw core::Interrupted();
         }
         if (!options.checkpoint.empty() &&
             std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint)
@@ -300,10 +300,10 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
             const double done = static_cast<double>(sim.step() - first);
             const double rate = done * static_cast<double>(summary.particles) / wall;
             const double left = wall / done * static_cast<double>(total - sim.step());
-            progress.update(static_cast<std::uint64_t>(sim.step()),
-                            static_cast<std::uint64_t>(total),
-                            "t = " + format_g(sim.time(), 4) + " s, " + format_g(rate / 1e6, 3) +
-                                " M particle-steps/s, " + format_g(left, 3) + " s left");
+            progress.update(
+                static_cast<std::uint64_t>(sim.step()), static_cast<std::uint64_t>(total),
+                "t = " + core::format_g(sim.time(), 4) + " s, " + core::format_g(rate / 1e6, 3) +
+                    " M particle-steps/s, " + core::format_g(left, 3) + " s left");
         }
     }
     progress.finish();

@@ -45,10 +45,10 @@ std::string origin_of(const Scenario& s, const std::vector<std::int64_t>& counts
             if (size(i) > size(big)) big = i;
         }
         drum = "drum.section[" + std::to_string(big) +
-               "]: circumradius = " + format_g(sections[big].circumradius) +
-               " m, width = " + format_g(sections[big].width) + " m";
+               "]: circumradius = " + core::format_g(sections[big].circumradius) +
+               " m, width = " + core::format_g(sections[big].width) + " m";
     }
-    std::string fill = "particles.fill = " + format_g(s.particles.fill);
+    std::string fill = "particles.fill = " + core::format_g(s.particles.fill);
     return counted.empty() ? drum + "; " + fill : counted + " (" + drum + ")";
 }
 
@@ -93,25 +93,26 @@ RunSize run_size(const Scenario& s) {
         drum);
 }
 
-std::string describe_run_size(const RunSize& size, const MemoryBudget& budget) {
-    return std::to_string(size.beads) + " beads, about " + format_bytes(size.memory_bytes) +
+std::string describe_run_size(const RunSize& size, const core::MemoryBudget& budget) {
+    return std::to_string(size.beads) + " beads, about " + core::format_bytes(size.memory_bytes) +
            " of memory (limits: " + std::to_string(max_beads) + " beads and the " +
-           format_bytes(budget.bytes) + " of " + budget.source + "; --force lifts them)";
+           core::format_bytes(budget.bytes) + " of " + budget.source + "; --force lifts them)";
 }
 
 void check_run_size(const Scenario& s, const RunSize& size, bool force,
-                    const MemoryBudget& budget) {
+                    const core::MemoryBudget& budget) {
     const std::string head = where_of(s) + ": " + size.origin + " give " +
                              std::to_string(size.beads) + " beads in a drum of " +
-                             format_g(size.drum_volume, 3) + " m^3, about " +
-                             format_bytes(size.memory_bytes) + " of memory";
+                             core::format_g(size.drum_volume, 3) + " m^3, about " +
+                             core::format_bytes(size.memory_bytes) + " of memory";
     if (size.beads > hard_max_beads) {
-        throw ParameterError(head + ", more than the " + std::to_string(hard_max_beads) +
-                             " beads the neighbour list's 32-bit entries can hold (lengths in "
-                             "millimetres where the scenario wants metres?)");
+        throw core::ParameterError(
+            head + ", more than the " + std::to_string(hard_max_beads) +
+            " beads the neighbour list's 32-bit entries can hold (lengths in "
+            "millimetres where the scenario wants metres?)");
     }
     if (force) return;
-    const std::string short_of = memory_shortfall(size.memory_bytes, budget);
+    const std::string short_of = core::memory_shortfall(size.memory_bytes, budget);
     if (size.beads <= max_beads && short_of.empty()) return;
     std::string why;
     if (size.beads > max_beads) {
@@ -120,10 +121,11 @@ void check_run_size(const Scenario& s, const RunSize& size, bool force,
     if (!short_of.empty()) {
         why += (why.empty() ? "" : ", and ") + std::string("the memory is ") + short_of;
     }
-    throw ParameterError(head + ": " + why +
-                         " (lengths in millimetres where the scenario wants metres? Give --force "
-                         "to run it anyway: it needs about " +
-                         format_bytes(size.memory_bytes) + ")");
+    throw core::ParameterError(
+        head + ": " + why +
+        " (lengths in millimetres where the scenario wants metres? Give --force "
+        "to run it anyway: it needs about " +
+        core::format_bytes(size.memory_bytes) + ")");
 }
 
 }  // namespace peptkit::sim

@@ -69,7 +69,7 @@ std::string indexed(std::string_view table, std::size_t i) {
 }
 
 std::string quoted_name(const std::string& name) {
-    return "\"" + quoted_text(name) + "\"";
+    return "\"" + core::quoted_text(name) + "\"";
 }
 
 int shape_user(const SectionSpec& s) {
@@ -221,7 +221,7 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
             const auto path = [](const std::string& f) {
                 // Appended, not "\"" + text: GCC 12 warns of a bogus overlap (-Wrestrict) there.
                 std::string quoted(1, '"');
-                quoted += quoted_text(f, 1000);
+                quoted += core::quoted_text(f, 1000);
                 quoted += '"';
                 return quoted;
             };
@@ -236,7 +236,7 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
         }
         if (sc.drum.z_start != 0.0) {
             c.fail("drum.z_start",
-                   format_g(sc.drum.z_start) +
+                   core::format_g(sc.drum.z_start) +
                        " m with a mesh (allowed: 0 m: a mesh's sections start at its lowest z, "
                        "in the mesh's own coordinates)");
         }
@@ -312,7 +312,7 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
     }
     if (any_fraction && std::abs(fraction_sum - 1.0) > kVolumeFractionTolerance) {
         c.fail("particles.species",
-               "the volume fractions sum to " + format_g(fraction_sum, 12) +
+               "the volume fractions sum to " + core::format_g(fraction_sum, 12) +
                    " (allowed: a sum of 1 within 1e-9, over the species without count)");
     }
 }
@@ -329,9 +329,9 @@ void check_bead_fits(const Checker& c, const Scenario& sc) {
         const std::string key = indexed("drum.section", i);
         length += s.width;
         if (s.width < d_max) {
-            c.fail(key + ".width", format_g(s.width) + " m is below d_max = " + format_g(d_max) +
-                                       " m, the largest bead's diameter (" + bead.origin() +
-                                       ") (allowed: width >= d_max)");
+            c.fail(key + ".width", core::format_g(s.width) + " m is below d_max = " +
+                                       core::format_g(d_max) + " m, the largest bead's diameter (" +
+                                       bead.origin() + ") (allowed: width >= d_max)");
         }
         const double inradius = CrossSection::from_spec(s, key).inradius();
         if (!(inradius > r_max)) {
@@ -340,18 +340,19 @@ void check_bead_fits(const Checker& c, const Scenario& sc) {
                                       ? "R cos(pi/n)"
                                       : "R cos(pi m/n) / cos(pi (m-1)/n)";
             c.fail(key + ".circumradius",
-                   format_g(s.circumradius) + " m gives the " + std::string(shape_name(s.shape)) +
-                       " an inradius of " + format_g(inradius) + " m, not above r_max = " +
-                       format_g(r_max) + " m, the largest bead's radius (" + bead.origin() +
+                   core::format_g(s.circumradius) + " m gives the " +
+                       std::string(shape_name(s.shape)) + " an inradius of " +
+                       core::format_g(inradius) + " m, not above r_max = " + core::format_g(r_max) +
+                       " m, the largest bead's radius (" + bead.origin() +
                        " / 2) (allowed: an inradius " + formula + " > r_max: the bead fits)");
         }
     }
     if (sc.drum.axial == AxialBoundary::periodic && length < kShortestPeriod * d_max) {
         c.fail("drum.axial",
-               "\"periodic\" with a drum " + format_g(length) +
+               "\"periodic\" with a drum " + core::format_g(length) +
                    " m long (its sections' widths), below 2.2 d_max = " +
-                   format_g(kShortestPeriod * d_max) + " m, d_max = " + format_g(d_max) +
-                   " m the largest bead's diameter (" + bead.origin() +
+                   core::format_g(kShortestPeriod * d_max) + " m, d_max = " +
+                   core::format_g(d_max) + " m the largest bead's diameter (" + bead.origin() +
                    ") (allowed: a length >= 2.2 d_max: the neighbour list's minimum image needs "
                    "a period of at least 2 (2 r_max + skin), its skin r_max / 5)");
     }
@@ -445,8 +446,9 @@ void check_step_count(const Checker& c, const char* key, double seconds, double 
     if (!(dt > 0.0)) return;  // refused by its own check
     const double steps = seconds / dt;
     if (!(steps <= kMostSteps)) {
-        c.fail(key, format_g(seconds) + " s is " + format_g(steps, 3) + " steps of dt = " +
-                        format_g(dt) + " s (allowed: at most 2^53 = " + format_g(kMostSteps, 3) +
+        c.fail(key, core::format_g(seconds) + " s is " + core::format_g(steps, 3) +
+                        " steps of dt = " + core::format_g(dt) +
+                        " s (allowed: at most 2^53 = " + core::format_g(kMostSteps, 3) +
                         " steps, the most a run counts exactly; a duration in ms?)");
     }
 }
@@ -471,8 +473,8 @@ void check_run(const Checker& c, const Scenario& s) {
     const ShortestContact shortest = shortest_contact(s);
     const double max_dt = shortest.time / 10.0;
     if (s.run.dt > max_dt) {
-        c.fail("run.dt", "run.dt = " + format_g(s.run.dt) + " s is above contact_time/10 = " +
-                             format_g(max_dt) + " s of the pair " + shortest.pair +
+        c.fail("run.dt", "run.dt = " + core::format_g(s.run.dt) + " s is above contact_time/10 = " +
+                             core::format_g(max_dt) + " s of the pair " + shortest.pair +
                              ": the contact would be integrated in fewer than 10 steps");
     }
 }
@@ -482,7 +484,7 @@ void check_output(const Checker& c, const Scenario& s) {
     const double dt = s.effective_dt();
     const auto interval = [&](const char* key, double v) {
         if (v > 0.0 && v < dt) {
-            c.fail(key, format_g(v) + " s is below the time step dt = " + format_g(dt) +
+            c.fail(key, core::format_g(v) + " s is below the time step dt = " + core::format_g(dt) +
                             " s (allowed: at least one step between records)");
         }
     };
@@ -527,9 +529,10 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
         const ShortestContact shortest = shortest_contact(s);
         const double limit = shortest.time / 20.0;
         if (s.run.dt > limit) {
-            out.push_back(where_of(s.source_path) + ": run.dt: run.dt = " + format_g(s.run.dt) +
-                          " s is above contact_time/20 = " + format_g(limit) + " s of the pair " +
-                          shortest.pair +
+            out.push_back(where_of(s.source_path) +
+                          ": run.dt: run.dt = " + core::format_g(s.run.dt) +
+                          " s is above contact_time/20 = " + core::format_g(limit) +
+                          " s of the pair " + shortest.pair +
                           ": contacts are integrated in fewer than 20 steps; t_c/50 is the "
                           "usual choice");
         }
@@ -545,8 +548,8 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
         root = toml::parse(std::string_view(text), std::string_view(path));
     } catch (const toml::parse_error& e) {
         const toml::source_position& at = e.source().begin;
-        throw InputError(where + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
-                         ": " + std::string(e.description()));
+        throw core::InputError(where + ":" + std::to_string(at.line) + ":" +
+                               std::to_string(at.column) + ": " + std::string(e.description()));
     }
     Scenario s;
     s.source_path = path;
@@ -565,14 +568,15 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
 
 Scenario read_scenario(const std::string& path) {
     // A scenario is a few kB; /dev/zero or a recording given by mistake is refused at 16 MB.
-    return parse_scenario(read_file_within(path, 16'000'000, "a scenario file"), path);
+    return parse_scenario(core::read_file_within(path, 16'000'000, "a scenario file"), path);
 }
 
 std::string to_toml(const Scenario& s) {
     using namespace detail;
     TomlText t;
     t.comment("A sim-tracer scenario with every key given (docs/scenarios.md); SI units.");
-    if (!s.source_path.empty()) t.comment("Read from " + quoted_text(s.source_path, 200) + ".");
+    if (!s.source_path.empty())
+        t.comment("Read from " + core::quoted_text(s.source_path, 200) + ".");
 
     t.header("[drum]");
     write_keys(t, drum_schema(), s.drum, -1);

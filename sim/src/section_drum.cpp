@@ -18,7 +18,7 @@ std::int64_t feature_id(std::int64_t slot, std::int64_t local) {
 }  // namespace
 
 SectionDrum::SectionDrum(const DrumSpec& spec) {
-    if (spec.sections.empty()) throw ParameterError("drum: at least one section is needed");
+    if (spec.sections.empty()) throw core::ParameterError("drum: at least one section is needed");
     periodic_ = spec.axial == AxialBoundary::periodic;
     z_.push_back(0.0);
     for (std::size_t i = 0; i < spec.sections.size(); ++i) {
@@ -26,7 +26,8 @@ SectionDrum::SectionDrum(const DrumSpec& spec) {
         const SectionSpec& s = spec.sections[i];
         section_.push_back(CrossSection::from_spec(s, where));
         if (!(s.width > 0.0) || !std::isfinite(s.width)) {
-            throw ParameterError(where + ": width must be > 0 m, got " + format_g(s.width));
+            throw core::ParameterError(where + ": width must be > 0 m, got " +
+                                       core::format_g(s.width));
         }
         z_.push_back(z_.back() + s.width);
         volume_ += section_.back().area() * s.width;

@@ -45,7 +45,7 @@ Dem<W, M> start_engine(W walls, const Scenario& s, Simulation::Impl& m, bool for
     check_run_size(s,
                    run_size(s, walls.volume(), walls.bounds_min(), walls.bounds_max(),
                             walls.periodic_length()),
-                   force_size, memory_budget());
+                   force_size, core::memory_budget());
     const std::vector<std::int64_t> counts = species_counts(s, walls.volume());
     m.species_counts = counts;
     m.nominal_fill = nominal_fill(s, counts, walls.volume());
@@ -56,8 +56,8 @@ Dem<W, M> start_engine(W walls, const Scenario& s, Simulation::Impl& m, bool for
     M model = [&] {
         try {
             return M(s.contact, names, dt);
-        } catch (const ParameterError& e) {
-            throw ParameterError(where + ": " + e.what());
+        } catch (const core::ParameterError& e) {
+            throw core::ParameterError(where + ": " + e.what());
         }
     }();
     const double speed =
@@ -81,9 +81,9 @@ Dem<W, M> start_engine(W walls, const Scenario& s, Simulation::Impl& m, bool for
                   -m.settle_steps);
     if (bed.start_scale < 1.0) {
         if (m.settle_steps == 0) {
-            throw ParameterError(where + ": run.settle = 0, but the bed only fits at " +
-                                 format_g(bed.start_scale) +
-                                 " of its size and must grow while settling: give it time");
+            throw core::ParameterError(where + ": run.settle = 0, but the bed only fits at " +
+                                       core::format_g(bed.start_scale) +
+                                       " of its size and must grow while settling: give it time");
         }
         // Grow over the first half of settling, and let the second half settle the bed.
         dem.grow_radii(bed.final_radius, t0, 0.5 * t0);

@@ -17,8 +17,8 @@ double mean_sphere_volume(double diameter, double spread) {
 std::vector<std::int64_t> species_counts(const Scenario& s, double drum_volume_m3) {
     const std::string where = s.source_path.empty() ? "scenario" : s.source_path;
     if (!(drum_volume_m3 > 0.0) || !std::isfinite(drum_volume_m3)) {
-        throw ParameterError(where + ": the drum volume " + format_g(drum_volume_m3) +
-                             " m^3 is out of range (allowed: a finite volume above 0)");
+        throw core::ParameterError(where + ": the drum volume " + core::format_g(drum_volume_m3) +
+                                   " m^3 is out of range (allowed: a finite volume above 0)");
     }
     const ParticlesSpec& p = s.particles;
     const double solid_m3 = p.fill * drum_volume_m3 * p.packing;
@@ -31,24 +31,26 @@ std::vector<std::int64_t> species_counts(const Scenario& s, double drum_volume_m
         const std::int64_t n =
             sp.count ? *sp.count : std::llround(solid_m3 * sp.volume_fraction / v);
         if (n < 1) {
-            throw ParameterError(where + ": " + key + ": fill " + format_g(p.fill) +
-                                 " of a drum of " + format_g(drum_volume_m3) +
-                                 " m^3 gives no particle of this species (allowed: a fill, "
-                                 "volume fraction and diameter that give one or more)");
+            throw core::ParameterError(where + ": " + key + ": fill " + core::format_g(p.fill) +
+                                       " of a drum of " + core::format_g(drum_volume_m3) +
+                                       " m^3 gives no particle of this species (allowed: a fill, "
+                                       "volume fraction and diameter that give one or more)");
         }
         if (sp.tracers > n) {
-            throw ParameterError(where + ": " + key + ".tracers: " + std::to_string(sp.tracers) +
-                                 " is more than the " + std::to_string(n) +
-                                 " particles of this species (allowed: tracers <= particles)");
+            throw core::ParameterError(
+                where + ": " + key + ".tracers: " + std::to_string(sp.tracers) +
+                " is more than the " + std::to_string(n) +
+                " particles of this species (allowed: tracers <= particles)");
         }
         total_solid_m3 += static_cast<double>(n) * v;
         counts.push_back(n);
     }
     if (total_solid_m3 > max_packing * drum_volume_m3) {
-        throw ParameterError(where + ": particles.species: the particles' solid volume " +
-                             format_g(total_solid_m3) + " m^3 is above " + format_g(max_packing) +
-                             " of the drum's " + format_g(drum_volume_m3) +
-                             " m^3 (allowed: at most the densest packing of spheres)");
+        throw core::ParameterError(where + ": particles.species: the particles' solid volume " +
+                                   core::format_g(total_solid_m3) + " m^3 is above " +
+                                   core::format_g(max_packing) + " of the drum's " +
+                                   core::format_g(drum_volume_m3) +
+                                   " m^3 (allowed: at most the densest packing of spheres)");
     }
     return counts;
 }

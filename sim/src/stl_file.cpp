@@ -56,16 +56,16 @@ Corners read_binary(std::string_view b, const std::string& path) {
                 const std::uint64_t at = record + 12 * (k + 1) + 4 * j;
                 const float v = f32_at(b, at);
                 if (!std::isfinite(v)) {
-                    throw InputError::at_byte(path, at,
-                                              "triangle " + std::to_string(t + 1) + ", corner " +
-                                                  std::to_string(k + 1) +
-                                                  ": a non-finite coordinate");
+                    throw core::InputError::at_byte(path, at,
+                                                    "triangle " + std::to_string(t + 1) +
+                                                        ", corner " + std::to_string(k + 1) +
+                                                        ": a non-finite coordinate");
                 }
                 corners[t][k][j] = v;
             }
         }
         if (degenerate_triangle(corners[t][0], corners[t][1], corners[t][2])) {
-            throw InputError::at_byte(
+            throw core::InputError::at_byte(
                 path, record,
                 "triangle " + std::to_string(t + 1) + " is degenerate (its corners on one line)");
         }
@@ -143,7 +143,7 @@ class AsciiParser {
 
   private:
     [[noreturn]] void fail(const std::string& what) const {
-        throw InputError::at_line(path_, tok_.line(), what);
+        throw core::InputError::at_line(path_, tok_.line(), what);
     }
 
     void expect(std::string_view word, const char* context) {
@@ -187,9 +187,9 @@ class AsciiParser {
             expect("endloop", " (a facet has exactly three vertices)");
             expect("endfacet", " after 'endloop'");
             if (degenerate_triangle(tri[0], tri[1], tri[2])) {
-                throw InputError::at_line(path_, facet_line,
-                                          "facet " + std::to_string(corners.size() + 1) +
-                                              " is degenerate (its corners on one line)");
+                throw core::InputError::at_line(path_, facet_line,
+                                                "facet " + std::to_string(corners.size() + 1) +
+                                                    " is degenerate (its corners on one line)");
             }
             corners.push_back(tri);
         }
@@ -221,7 +221,7 @@ TriangleMesh parse_stl(std::string_view bytes, const std::string& path) {
             const std::uint64_t expected = header_bytes + 4 + record_bytes * n;
             if (size < expected) {
                 const std::uint64_t whole = (size - header_bytes - 4) / record_bytes;
-                throw InputError::at_byte(
+                throw core::InputError::at_byte(
                     path, header_bytes + 4 + record_bytes * whole,
                     "binary STL cut short: triangle " + std::to_string(whole + 1) + " of " +
                         std::to_string(n) + " (50 bytes each after an 84-byte start, " +
@@ -229,37 +229,38 @@ TriangleMesh parse_stl(std::string_view bytes, const std::string& path) {
                         " bytes in all) ends past the end of the file (" + std::to_string(size) +
                         " bytes)");
             }
-            throw InputError::at_byte(path, expected,
-                                      "binary STL of " + counted(n, "triangle") +
-                                          " ends here, but the file goes on to " +
-                                          std::to_string(size) + " bytes");
+            throw core::InputError::at_byte(path, expected,
+                                            "binary STL of " + core::counted(n, "triangle") +
+                                                " ends here, but the file goes on to " +
+                                                std::to_string(size) + " bytes");
         }
     } else if (!begins_with_solid(bytes)) {
-        throw InputError::at_byte(path, size,
-                                  "not an STL file: too short for a binary one (an 80-byte header "
-                                  "and a 4-byte triangle count) and not beginning with 'solid'");
+        throw core::InputError::at_byte(
+            path, size,
+            "not an STL file: too short for a binary one (an 80-byte header "
+            "and a 4-byte triangle count) and not beginning with 'solid'");
     }
     corners = binary ? read_binary(bytes, path) : AsciiParser(bytes, path).parse();
-    if (corners.empty()) throw InputError::in_file(path, "holds no triangles");
+    if (corners.empty()) throw core::InputError::in_file(path, "holds no triangles");
     return TriangleMesh::from_corners(corners, path);
 }
 
 TriangleMesh read_stl(const std::string& path) {
     // A drum's mesh is a few MB; at 2 GB, some 40 million triangles, a device or the wrong file.
-    return parse_stl(read_file_within(path, 2'000'000'000, "an STL mesh"), path);
+    return parse_stl(core::read_file_within(path, 2'000'000'000, "an STL mesh"), path);
 }
 
 void write_stl(const std::string& path, const TriangleMesh& mesh, StlEncoding encoding,
                const std::string& provenance) {
-    ProvenanceFile side(path, provenance);
-    TextOutput out(path);
+    core::ProvenanceFile side(path, provenance);
+    core::TextOutput out(path);
     std::string& b = out.buffer();
     if (encoding == StlEncoding::binary) {
         const double limit = std::numeric_limits<float>::max();
         for (const Vec3& v : mesh.vertices()) {
             if (v.cwiseAbs().maxCoeff() > limit) {
-                throw ParameterError(path + ": a coordinate beyond the range of a float (" +
-                                     format_g(v.cwiseAbs().maxCoeff()) + " m)");
+                throw core::ParameterError(path + ": a coordinate beyond the range of a float (" +
+                                           core::format_g(v.cwiseAbs().maxCoeff()) + " m)");
             }
         }
         std::string header = "peptkit triangle mesh, metres";

@@ -44,7 +44,7 @@ std::string TableReader::path(std::string_view key) const {
 void TableReader::fail(const toml::source_region& at, std::string_view key,
                        const std::string& what) const {
     const std::string line = at.begin.line > 0 ? ":" + std::to_string(at.begin.line) : "";
-    throw ParameterError(file_ + line + ": " + path(key) + ": " + what);
+    throw core::ParameterError(file_ + line + ": " + path(key) + ": " + what);
 }
 
 void TableReader::missing(std::string_view key, const std::string& why) const {
@@ -56,7 +56,7 @@ void TableReader::allow_only(std::span<const std::string_view> allowed) const {
         bool known = false;
         for (std::string_view a : allowed) known = known || k.str() == a;
         if (!known) {
-            fail(k.source(), quoted_text(k.str()),
+            fail(k.source(), core::quoted_text(k.str()),
                  "unknown key (allowed " +
                      (path_.empty() ? std::string("at the top") : "in " + path_) + ": " +
                      joined(allowed) + ")");
@@ -126,7 +126,8 @@ int TableReader::choice(std::string_view key, std::span<const std::string_view> 
     for (std::string_view name : names)
         allowed += (allowed.empty() ? "\"" : ", \"") + std::string(name) + "\"";
     fail(where(key), key,
-         "\"" + quoted_text(v) + "\" is not " + std::string(what) + " (allowed: " + allowed + ")");
+         "\"" + core::quoted_text(v) + "\" is not " + std::string(what) + " (allowed: " + allowed +
+             ")");
 }
 
 bool TableReader::two_names(std::string_view key, std::string& first, std::string& second,

@@ -9,7 +9,7 @@ namespace peptkit::sim::detail {
 
 std::string toml_number(double v) {
     std::string s;
-    append_number(s, v);
+    core::append_number(s, v);
     if (s.find_first_of(".en") == std::string::npos) s += ".0";
     return s;
 }

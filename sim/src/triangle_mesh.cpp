@@ -14,8 +14,8 @@ namespace peptkit::sim {
 namespace {
 
 std::string point_text(const Vec3& p) {
-    return "(" + format_g(p.x(), 10) + ", " + format_g(p.y(), 10) + ", " + format_g(p.z(), 10) +
-           ") m";
+    return "(" + core::format_g(p.x(), 10) + ", " + core::format_g(p.y(), 10) + ", " +
+           core::format_g(p.z(), 10) + ") m";
 }
 
 std::string name_of(const std::string& source) {
@@ -46,11 +46,11 @@ TriangleMesh::TriangleMesh(std::vector<Vec3> vertices, std::vector<Triangle> tri
     const std::string where = name_of(source_);
     if (vertices.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
         triangles.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / 3)) {
-        throw InputError::in_file(where, "too many vertices or triangles for 32-bit indices");
+        throw core::InputError::in_file(where, "too many vertices or triangles for 32-bit indices");
     }
     for (std::size_t i = 0; i < vertices.size(); ++i) {
         if (!vertices[i].allFinite()) {
-            throw InputError::in_file(
+            throw core::InputError::in_file(
                 where, "vertex " + std::to_string(i + 1) + " has a non-finite coordinate");
         }
     }
@@ -58,10 +58,10 @@ TriangleMesh::TriangleMesh(std::vector<Vec3> vertices, std::vector<Triangle> tri
     for (std::size_t t = 0; t < triangles.size(); ++t) {
         for (std::int32_t v : triangles[t]) {
             if (v < 0 || v >= n_vertices) {
-                throw InputError::in_file(where, "triangle " + std::to_string(t + 1) +
-                                                     " refers to vertex " + std::to_string(v) +
-                                                     ", not one of the " +
-                                                     std::to_string(n_vertices) + " vertices");
+                throw core::InputError::in_file(
+                    where, "triangle " + std::to_string(t + 1) + " refers to vertex " +
+                               std::to_string(v) + ", not one of the " +
+                               std::to_string(n_vertices) + " vertices");
             }
         }
     }
@@ -96,7 +96,7 @@ TriangleMesh::TriangleMesh(std::vector<Vec3> vertices, std::vector<Triangle> tri
         }
         const Vec3 &a = vertices_[tri[0]], &b = vertices_[tri[1]], &c = vertices_[tri[2]];
         if (degenerate_triangle(a, b, c)) {
-            throw InputError::in_file(
+            throw core::InputError::in_file(
                 where, "triangle " + std::to_string(t + 1) + " is degenerate (no area): corners " +
                            point_text(a) + ", " + point_text(b) + ", " + point_text(c));
         }
@@ -222,7 +222,7 @@ bool TriangleMesh::is_closed() const {
 
 void TriangleMesh::check_closed() const {
     const std::string where = name_of(source_);
-    if (triangles_.empty()) throw InputError::in_file(where, "holds no triangles");
+    if (triangles_.empty()) throw core::InputError::in_file(where, "holds no triangles");
     std::size_t bad = 0, first = 0;
     std::string why;
     for (std::size_t e = 0; e < edges_.size(); ++e) {
@@ -230,7 +230,7 @@ void TriangleMesh::check_closed() const {
         const auto [a, b] = edges_[e];
         std::string problem;
         if (tris.size() != 2) {
-            problem = "is in " + counted(tris.size(), "triangle") + " (" +
+            problem = "is in " + core::counted(tris.size(), "triangle") + " (" +
                       (tris.size() < 2 ? "a hole" : "a non-manifold edge") + ")";
         } else if (runs_forward(triangles_[tris[0]], a, b) ==
                    runs_forward(triangles_[tris[1]], a, b)) {
@@ -244,11 +244,11 @@ void TriangleMesh::check_closed() const {
     }
     if (bad > 0) {
         const auto [a, b] = edges_[first];
-        throw InputError::in_file(
+        throw core::InputError::in_file(
             where,
             "not a closed surface (every edge in exactly two triangles, in opposite "
             "directions): " +
-                counted(bad, "edge") + " fail, the first from " + point_text(vertices_[a]) +
+                core::counted(bad, "edge") + " fail, the first from " + point_text(vertices_[a]) +
                 " to " + point_text(vertices_[b]) + " " + why);
     }
 }

@@ -201,9 +201,10 @@ void bounces(DemValidation& v) {
         v.closed_form_ratio.push_back(NormalContactSolution(bounce_tc, e, 1.0).rebound_speed());
     }
     auto worst_row = [&](const char* wall, const Worst& w) {
-        v.rows.push_back(value_row(
-            printf_text("rebound speed ratio, e = 0.1 .. 1, %s: the worst (e = %.1f)", wall, w.e),
-            w.expected, w.simulated));
+        v.rows.push_back(
+            value_row(core::printf_text(
+                          "rebound speed ratio, e = 0.1 .. 1, %s: the worst (e = %.1f)", wall, w.e),
+                      w.expected, w.simulated));
     };
     worst_row("box floor", worst_box);
     worst_row("pentagon face", worst_pentagon);
@@ -375,7 +376,7 @@ ValidationCase rolling_case(double mu) {
 ValidationCase elastic_gas_case() {
     Particles p;
     p.resize(gas_particles);
-    Rng rng(7);
+    core::Rng rng(7);
     for (int i = 0; i < gas_particles; ++i) {
         p.set_sphere(static_cast<std::size_t>(i), i % 2 ? 0.002 : 0.00125, density);
         p.position.col(i) =
@@ -438,16 +439,17 @@ DemValidation run_dem_validation() {
 }
 
 std::string dem_validation_table(const DemValidation& v) {
-    MarkdownTable table({"case", "expected", "simulated", "relative error"});
+    core::MarkdownTable table({"case", "expected", "simulated", "relative error"});
     for (const ValidationRow& r : v.rows) {
-        table.add_row({r.name, printf_text("%.7g", r.expected), printf_text("%.7g", r.simulated),
-                       printf_text("%.1e", r.relative_error)});
+        table.add_row({r.name, core::printf_text("%.7g", r.expected),
+                       core::printf_text("%.7g", r.simulated),
+                       core::printf_text("%.1e", r.relative_error)});
     }
     return table.str();
 }
 
 std::string dem_validation_provenance() {
-    return provenance_text(
+    return core::provenance_text(
         "sim-tracer validate", {},
         {{"spheres", "glass, 2500 kg/m^3, radius 2 mm (collision: 2 and 1.25 mm)"},
          {"bounces", "1 m/s, t_c = 1e-4 s, dt = t_c / 1000, no gravity; e = 0.8 and 0.1 .. 1"},

@@ -41,10 +41,10 @@
 
 namespace {
 
-using peptkit::BirminghamOptions;
-using peptkit::Location;
-using peptkit::LorBlock;
-using peptkit::LorView;
+using peptkit::core::Location;
+using peptkit::core::LorBlock;
+using peptkit::core::LorView;
+using peptkit::locate::BirminghamOptions;
 
 // ---------------------------------------------------------------------------------------------
 // Synthetic data
@@ -219,7 +219,7 @@ Location locate(const LorView& s, double fopt, Scratch& w) {
 
 // Every complete sample, like birmingham_locate_samples (same sample split and threads).
 std::vector<Location> locate_samples(const LorView& lors, const BirminghamOptions& opt) {
-    const std::size_t count = peptkit::birmingham_sample_count(lors.size, opt);
+    const std::size_t count = peptkit::locate::birmingham_sample_count(lors.size, opt);
     std::vector<Location> found(count);
 #pragma omp parallel
     {
@@ -247,8 +247,8 @@ struct Case {
 
 void set_rates(benchmark::State& state, const Case& c) {
     BirminghamOptions opt{c.sample_size, 0, c.fopt};
-    double lors =
-        static_cast<double>(peptkit::birmingham_sample_count(c.lors->size(), opt) * c.sample_size);
+    double lors = static_cast<double>(
+        peptkit::locate::birmingham_sample_count(c.lors->size(), opt) * c.sample_size);
     state.SetItemsProcessed(static_cast<std::int64_t>(lors) * state.iterations());
     state.counters["lors_per_s_per_thread"] =
         benchmark::Counter(lors / c.threads, benchmark::Counter::kIsIterationInvariantRate);
@@ -257,10 +257,10 @@ void set_rates(benchmark::State& state, const Case& c) {
 void bench_ours(benchmark::State& state, Case c) {
     omp_set_num_threads(c.threads);
     BirminghamOptions opt{c.sample_size, 0, c.fopt};
-    peptkit::LocationBlock out;
+    peptkit::core::LocationBlock out;
     for (auto _ : state) {
         out.clear();
-        peptkit::birmingham_locate_samples(c.lors->view(), opt, out);
+        peptkit::locate::birmingham_locate_samples(c.lors->view(), opt, out);
         benchmark::DoNotOptimize(out.x.data());
         benchmark::ClobberMemory();
     }
@@ -278,8 +278,8 @@ void bench_reference(benchmark::State& state, Case c) {
     }
     set_rates(state, c);
     // Same answers? Every sample of ours against the reference's.
-    peptkit::LocationBlock ours;
-    std::size_t skipped = peptkit::birmingham_locate_samples(c.lors->view(), opt, ours);
+    peptkit::core::LocationBlock ours;
+    std::size_t skipped = peptkit::locate::birmingham_locate_samples(c.lors->view(), opt, ours);
     double max_diff = 0.0, mismatch = static_cast<double>(skipped);
     if (skipped == 0 && ours.size() == ref.size()) {
         for (std::size_t k = 0; k < ref.size(); ++k) {
@@ -327,7 +327,7 @@ int main(int argc, char** argv) {
     static LorBlock real;
     const std::string path = std::string(PEPTKIT_SHARED_DATA) + "/pept-example/sample_2p_42rpm.csv";
     if (std::filesystem::exists(path)) {
-        real = peptkit::read_all_lors(path, {.format = "screens", .separation = {}});
+        real = peptkit::core::read_all_lors(path, {.format = "screens", .separation = {}});
         register_all("real", &real);
     } else {
         std::fprintf(stderr, "bench_birmingham: %s not found: real-data benchmarks left out\n",

@@ -32,11 +32,11 @@
 
 namespace {
 
-using peptkit::CutpointBlock;
-using peptkit::CutpointOptions;
-using peptkit::CutpointSearch;
-using peptkit::CutpointWorkspace;
-using peptkit::LorBlock;
+using peptkit::core::LorBlock;
+using peptkit::locate::CutpointBlock;
+using peptkit::locate::CutpointOptions;
+using peptkit::locate::CutpointSearch;
+using peptkit::locate::CutpointWorkspace;
 
 constexpr std::size_t kLors = 20000;
 
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     static LorBlock real;
     const std::string path = std::string(PEPTKIT_SHARED_DATA) + "/pept-example/sample_2p_42rpm.csv";
     if (std::filesystem::exists(path)) {
-        real = peptkit::read_all_lors(path, {.format = "screens", .separation = {}});
+        real = peptkit::core::read_all_lors(path, {.format = "screens", .separation = {}});
         if (real.size() > kLors) real.resize(kLors);
         register_set("real", &real);
     } else {

@@ -19,6 +19,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::forward;
 
 // A circle of radius 40 mm about the FOV centre, one revolution per second, sampled every ms.

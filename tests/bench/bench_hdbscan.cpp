@@ -47,10 +47,10 @@ Points two_blobs(std::size_t n, std::uint64_t seed) {
 void BM_Hdbscan(benchmark::State& state) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const Points p = two_blobs(n, 20260214);
-    peptkit::HdbscanOptions options;
+    peptkit::locate::HdbscanOptions options;
     options.min_cluster_size = n / 10;
-    peptkit::HdbscanWorkspace workspace;
-    peptkit::HdbscanResult result;
+    peptkit::locate::HdbscanWorkspace workspace;
+    peptkit::locate::HdbscanResult result;
     for (auto _ : state) {
         workspace.cluster(p.x, p.y, p.z, options, result);
         benchmark::DoNotOptimize(result.labels.data());

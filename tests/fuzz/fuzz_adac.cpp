@@ -19,10 +19,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::span<const std::uint8_t> bytes(data, size);
     auto small_buffer = [bytes] {
-        return peptkit::make_adac_lor_reader_from_memory("fuzz.da01", bytes, 3);
+        return peptkit::core::make_adac_lor_reader_from_memory("fuzz.da01", bytes, 3);
     };
     auto default_buffer = [bytes] {
-        return peptkit::make_adac_lor_reader_from_memory("fuzz.da01", bytes);
+        return peptkit::core::make_adac_lor_reader_from_memory("fuzz.da01", bytes);
     };
     peptkit::testing::trap_if_inconsistent(peptkit::testing::read_everything(small_buffer, 1),
                                            peptkit::testing::read_everything(default_buffer, 0));

@@ -77,7 +77,7 @@ herr_t visit_link(hid_t root, const char* name, const H5L_info_t*, void* data) {
 
 Base load_base(const std::string& path) {
     Base b;
-    const auto f = peptkit::h5::File::open(path);
+    const auto f = peptkit::core::h5::File::open(path);
     Visit v;
     const hid_t root = H5Gopen2(f.id(), "/", H5P_DEFAULT);
     if (root < 0 || H5Lvisit(root, H5_INDEX_NAME, H5_ITER_INC, visit_link, &v) < 0) {
@@ -87,7 +87,7 @@ Base load_base(const std::string& path) {
     H5Gclose(root);
     b.groups = v.groups;
     for (const std::string& p : v.datasets) {
-        const auto d = peptkit::h5::Dataset::open(f, p);
+        const auto d = peptkit::core::h5::Dataset::open(f, p);
         Item it;
         it.path = p;
         it.shape = d.shape();
@@ -249,17 +249,17 @@ void write_changed(const Base& base, FuzzBytes& in, const std::string& path, boo
     for (const Item& it : base.items) {
         if (it.path == "/state/radius") particles = static_cast<std::int64_t>(it.size());
     }
-    auto f = peptkit::h5::File::create(path);
+    auto f = peptkit::core::h5::File::create(path);
     for (const std::string& g : base.groups) f.create_group(g);
     for (Item it : base.items) {
         if (!change(it, in, particles, changed)) continue;
         if (!it.integer) {
-            peptkit::h5::Dataset::write(f, it.path, it.shape, it.reals).close();
+            peptkit::core::h5::Dataset::write(f, it.path, it.shape, it.reals).close();
         } else if (it.narrow) {
             const std::vector<std::int32_t> v(it.ints.begin(), it.ints.end());
-            peptkit::h5::Dataset::write(f, it.path, it.shape, v).close();
+            peptkit::core::h5::Dataset::write(f, it.path, it.shape, v).close();
         } else {
-            peptkit::h5::Dataset::write(f, it.path, it.shape, it.ints).close();
+            peptkit::core::h5::Dataset::write(f, it.path, it.shape, it.ints).close();
         }
     }
     auto root = f.open_group("/");
@@ -308,9 +308,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             sim.advance(5);
             if (verbose) std::fprintf(stderr, "fuzz_checkpoint: accepted, 5 steps run\n");
         }
-    } catch (const peptkit::InputError& e) {
+    } catch (const peptkit::core::InputError& e) {
         refused(e.what(), changed, verbose);
-    } catch (const peptkit::ParameterError& e) {
+    } catch (const peptkit::core::ParameterError& e) {
         refused(e.what(), changed, verbose);
     }
     std::remove(path.c_str());

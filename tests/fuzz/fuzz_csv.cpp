@@ -16,7 +16,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::string_view text(reinterpret_cast<const char*>(data), size);
-    auto make = [text] { return peptkit::make_csv_lor_reader_from_memory("fuzz.csv", text); };
+    auto make = [text] { return peptkit::core::make_csv_lor_reader_from_memory("fuzz.csv", text); };
     peptkit::testing::trap_if_inconsistent(peptkit::testing::read_everything(make, 1),
                                            peptkit::testing::read_everything(make, 0));
     return 0;

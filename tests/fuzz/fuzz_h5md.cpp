@@ -74,28 +74,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (double& v : time) v = (in.byte() % 8 == 0) ? in.number() : (t += in.byte() % 3);
         const std::string value_unit = unit(in, "mm"), time_unit = unit(in, "ms");
         {
-            auto f = peptkit::h5::File::create(path);
+            auto f = peptkit::core::h5::File::create(path);
             if (in.byte() % 8 != 0) f.create_group("/h5md");
-            auto v = peptkit::h5::Dataset::write(f, "/particles/tracers/position/value", shape,
-                                                 position);
+            auto v = peptkit::core::h5::Dataset::write(f, "/particles/tracers/position/value",
+                                                       shape, position);
             if (!value_unit.empty()) v.set_attribute("unit", value_unit);
             if (in.byte() % 16 != 0) {
-                auto tt = peptkit::h5::Dataset::write(f, "/particles/tracers/position/time",
-                                                      {time.size()}, time);
+                auto tt = peptkit::core::h5::Dataset::write(f, "/particles/tracers/position/time",
+                                                            {time.size()}, time);
                 if (!time_unit.empty()) tt.set_attribute("unit", time_unit);
             }
         }
-        peptkit::TrackReaderOptions options;
+        peptkit::core::TrackReaderOptions options;
         for (std::size_t k = in.byte() % 3; k > 0; --k) options.tracers.push_back(in.byte() % 10);
-        auto reader = peptkit::open_track_reader(path, options);
-        peptkit::TrackSamples samples;
+        auto reader = peptkit::core::open_track_reader(path, options);
+        peptkit::core::TrackSamples samples;
         samples.tracers = reader->tracers();
         while (reader->read(samples, 1 + in.byte() % 64) > 0) {
             samples = {};
             samples.tracers = reader->tracers();
         }
-    } catch (const peptkit::InputError&) {
-    } catch (const peptkit::ParameterError&) {
+    } catch (const peptkit::core::InputError&) {
+    } catch (const peptkit::core::ParameterError&) {
     }
     std::remove(path.c_str());
     return 0;

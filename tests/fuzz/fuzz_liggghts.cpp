@@ -15,10 +15,10 @@
 
 namespace {
 
-void read_all(std::string_view text, const peptkit::LiggghtsDumpOptions& o) {
+void read_all(std::string_view text, const peptkit::core::LiggghtsDumpOptions& o) {
     try {
-        peptkit::LiggghtsDumpReader r("fuzz.dump", text, o);
-        peptkit::DumpFrame f;
+        peptkit::core::LiggghtsDumpReader r("fuzz.dump", text, o);
+        peptkit::core::DumpFrame f;
         while (r.next(f)) {
             const std::size_t n = f.id.size();
             if (f.type.size() != n || f.x.size() != n || f.y.size() != n || f.z.size() != n ||
@@ -26,7 +26,7 @@ void read_all(std::string_view text, const peptkit::LiggghtsDumpOptions& o) {
                 __builtin_trap();
             if (!std::isfinite(f.t)) __builtin_trap();
         }
-    } catch (const peptkit::InputError&) {
+    } catch (const peptkit::core::InputError&) {
     }
 }
 
@@ -34,7 +34,7 @@ void read_all(std::string_view text, const peptkit::LiggghtsDumpOptions& o) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    peptkit::LiggghtsDumpOptions o;
+    peptkit::core::LiggghtsDumpOptions o;
     read_all(text, o);
     o.timestep_s = 1e-5;
     o.need_diameter = false;

@@ -20,8 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::string_view text(reinterpret_cast<const char*>(data), size);
     for (std::optional<double> separation : {std::optional<double>(), std::optional(100.0)}) {
         auto make = [text, separation] {
-            return peptkit::make_screens_lor_reader_from_memory("fuzz.txt", text,
-                                                                {.separation = separation});
+            return peptkit::core::make_screens_lor_reader_from_memory("fuzz.txt", text,
+                                                                      {.separation = separation});
         };
         peptkit::testing::trap_if_inconsistent(peptkit::testing::read_everything(make, 1),
                                                peptkit::testing::read_everything(make, 0));

@@ -16,7 +16,7 @@
 namespace peptkit::testing {
 
 struct Reading {
-    LorBlock lors;
+    core::LorBlock lors;
     std::string error;  // the InputError's message, empty if none
     std::vector<std::string> warnings;
     bool bytes_consistent = true;
@@ -29,14 +29,14 @@ Reading read_everything(const Make& make, std::size_t chunk) {
     try {
         auto reader = make();
         if (chunk == 0) {
-            r.lors = read_all_lors(*reader);
+            r.lors = core::read_all_lors(*reader);
         } else {
             while (reader->read(r.lors, chunk) > 0) {
             }
         }
         r.warnings = reader->warnings();
         r.bytes_consistent = reader->bytes_done() <= reader->bytes_total();
-    } catch (const InputError& e) {
+    } catch (const core::InputError& e) {
         r.error = e.what();
         if (r.error.empty()) r.error = "(an InputError without a message)";
     }

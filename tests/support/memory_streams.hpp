@@ -10,10 +10,10 @@
 namespace peptkit::testing {
 
 // Hands out the block's LORs, at most `max_read` per call.
-class BlockReader final : public LorReader {
+class BlockReader final : public core::LorReader {
   public:
-    BlockReader(const LorBlock& b, std::size_t max_read) : b_(b), max_(max_read) {}
-    std::size_t read(LorBlock& out, std::size_t max_lors) override {
+    BlockReader(const core::LorBlock& b, std::size_t max_read) : b_(b), max_(max_read) {}
+    std::size_t read(core::LorBlock& out, std::size_t max_lors) override {
         const std::size_t n = std::min({max_lors, max_, b_.size() - next_});
         out.append(b_, next_, n);
         next_ += n;
@@ -23,16 +23,16 @@ class BlockReader final : public LorReader {
     std::uint64_t bytes_total() const override { return b_.size(); }
 
   private:
-    const LorBlock& b_;
+    const core::LorBlock& b_;
     std::size_t max_;
     std::size_t next_ = 0;
 };
 
-class MemoryWriter final : public LocationWriter {
+class MemoryWriter final : public core::LocationWriter {
   public:
-    void write(const LocationBlock& l) override { all.append(l); }
+    void write(const core::LocationBlock& l) override { all.append(l); }
     void commit() override {}
-    LocationBlock all;
+    core::LocationBlock all;
 };
 
 }  // namespace peptkit::testing

@@ -18,7 +18,7 @@ struct PlatesGeometry {
 // Appends n LORs from `source`: each passes through source + N(0, blur) per axis, with an
 // isotropic direction restricted to those crossing both planes; a fraction `randoms` are
 // replaced by lines between uniform points on the two planes. Times advance by dt.
-inline void add_source_lors(LorBlock& out, const Eigen::Vector3d& source, std::size_t n,
+inline void add_source_lors(core::LorBlock& out, const Eigen::Vector3d& source, std::size_t n,
                             double blur, double randoms, std::mt19937_64& rng, double t0 = 0.0,
                             double dt = 0.02, PlatesGeometry g = {}) {
     std::normal_distribution<double> gauss(0.0, 1.0);

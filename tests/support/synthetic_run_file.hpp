@@ -44,35 +44,36 @@ struct SyntheticRun {
 
 namespace synthetic_detail {
 
-inline void series(h5::File& f, const std::string& group, const std::vector<hsize_t>& row,
+inline void series(core::h5::File& f, const std::string& group, const std::vector<hsize_t>& row,
                    const std::vector<double>& value, const std::vector<double>& time_ms,
                    const std::vector<std::int64_t>& step, const std::string& unit) {
     std::vector<hsize_t> shape{static_cast<hsize_t>(time_ms.size())};
     shape.insert(shape.end(), row.begin(), row.end());
-    h5::Dataset v = h5::Dataset::write(f, group + "/value", shape, value);
+    core::h5::Dataset v = core::h5::Dataset::write(f, group + "/value", shape, value);
     if (!unit.empty()) v.set_attribute("unit", unit);
-    h5::Dataset t = h5::Dataset::write(f, group + "/time", {shape[0]}, time_ms);
+    core::h5::Dataset t = core::h5::Dataset::write(f, group + "/time", {shape[0]}, time_ms);
     t.set_attribute("unit", "ms");
-    h5::Dataset::write(f, group + "/step", {shape[0]}, step);
+    core::h5::Dataset::write(f, group + "/step", {shape[0]}, step);
 }
 
 }  // namespace synthetic_detail
 
 inline void write_run_file_new_layout(const std::string& path, const SyntheticRun& r) {
     using synthetic_detail::series;
-    h5::File f = h5::File::create(path);
+    core::h5::File f = core::h5::File::create(path);
     {
-        h5::Group g = f.create_group("/h5md");
+        core::h5::Group g = f.create_group("/h5md");
         g.set_attribute("version", std::vector<std::int32_t>{1, 1});
-        h5::Group p = f.create_group("/parameters");
+        core::h5::Group p = f.create_group("/parameters");
         p.set_attribute("scenario", r.scenario);
-        h5::Dataset::write_strings(f, "/parameters/species_name", r.species_names);
-        h5::Dataset d = h5::Dataset::write(f, "/parameters/species_diameter",
-                                           {r.species_diameter_mm.size()}, r.species_diameter_mm);
+        core::h5::Dataset::write_strings(f, "/parameters/species_name", r.species_names);
+        core::h5::Dataset d =
+            core::h5::Dataset::write(f, "/parameters/species_diameter",
+                                     {r.species_diameter_mm.size()}, r.species_diameter_mm);
         d.set_attribute("unit", "mm");
-        h5::Dataset::write_strings(f, "/parameters/section_name", r.section_names);
-        h5::Dataset b = h5::Dataset::write(f, "/parameters/section_bounds", {r.sections(), 2},
-                                           r.section_bounds_mm);
+        core::h5::Dataset::write_strings(f, "/parameters/section_name", r.section_names);
+        core::h5::Dataset b = core::h5::Dataset::write(f, "/parameters/section_bounds",
+                                                       {r.sections(), 2}, r.section_bounds_mm);
         b.set_attribute("unit", "mm");
         const hsize_t s = r.species_names.size(), c = r.sections();
         series(f, "/observables/kinetic_energy", {}, r.energy_total, r.time_ms, r.step, "J");
@@ -87,8 +88,9 @@ inline void write_run_file_new_layout(const std::string& path, const SyntheticRu
             const hsize_t n = r.species.size();
             series(f, "/particles/all/position", {n, 3}, r.position_mm, r.snapshot_time_ms,
                    r.snapshot_step, "mm");
-            h5::Dataset::write(f, "/particles/all/species", {n}, r.species);
-            h5::Dataset dd = h5::Dataset::write(f, "/particles/all/diameter", {n}, r.diameter_mm);
+            core::h5::Dataset::write(f, "/particles/all/species", {n}, r.species);
+            core::h5::Dataset dd =
+                core::h5::Dataset::write(f, "/particles/all/diameter", {n}, r.diameter_mm);
             dd.set_attribute("unit", "mm");
         }
     }

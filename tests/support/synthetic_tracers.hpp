@@ -18,7 +18,7 @@ namespace peptkit::testing {
 using TracerMotion = std::function<Eigen::Vector3d(double t)>;
 
 struct SyntheticRecording {
-    LorBlock lors;
+    core::LorBlock lors;
     std::vector<int> tracer;  // per LOR: the tracer, or -1 for a random coincidence
 };
 

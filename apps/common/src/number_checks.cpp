@@ -39,7 +39,7 @@ CLI::Validator non_negative() {
 }
 
 CLI::Validator at_least(double min) {
-    return number_check([min](double v) { return v >= min; }, "at least " + format_g(min),
+    return number_check([min](double v) { return v >= min; }, "at least " + core::format_g(min),
                         "at least");
 }
 

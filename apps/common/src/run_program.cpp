@@ -110,7 +110,7 @@ int run_program(CLI::App& app, int argc, const char* const* argv,
     try {
         body();
         return exit_code::success;
-    } catch (const Interrupted&) {
+    } catch (const core::Interrupted&) {
         const int sig = StopSignals::received();
         if (sig == 0) {
             std::fprintf(stderr, "%s: interrupted; no output written\n", label.c_str());

@@ -12,7 +12,7 @@ namespace {
 
 std::string vformat(const char* format, std::va_list args) {
     // Names in the text may come from files: no raw control bytes reach the terminal.
-    return terminal_text(vprintf_text(format, args));
+    return terminal_text(core::vprintf_text(format, args));
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ const std::atomic<bool>* StopSignals::flag() const {
 }
 
 void StopSignals::throw_if_stopped() const {
-    if (g_stop.load()) throw Interrupted();
+    if (g_stop.load()) throw core::Interrupted();
 }
 
 int StopSignals::received() {

@@ -50,7 +50,7 @@ CLI::Option* add_threads_option(CLI::App& app, int& threads, const std::string& 
 
 void use_threads(int threads) {
     const std::string problem = threads_problem(std::to_string(threads), omp_get_num_procs());
-    if (!problem.empty()) throw ParameterError("--threads: " + problem);
+    if (!problem.empty()) throw core::ParameterError("--threads: " + problem);
     if (threads > 0) omp_set_num_threads(threads);
 }
 

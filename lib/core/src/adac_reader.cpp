@@ -49,7 +49,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/input_head.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -525,4 +525,4 @@ std::unique_ptr<LorReader> make_adac_lor_reader_from_memory(std::string name,
                                            buffer_words);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -8,7 +8,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/output_plan.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
     refuse_special_output(final_);
@@ -50,4 +50,4 @@ void AtomicFile::discard() {
     done_ = true;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

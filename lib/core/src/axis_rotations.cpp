@@ -10,7 +10,7 @@
 #include "peptkit/core/text_items.hpp"
 #include "peptkit/core/text_lines.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -112,4 +112,4 @@ std::array<double, 9> rotation_matrix(std::span<const AxisRotation> rotations) {
     return r;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

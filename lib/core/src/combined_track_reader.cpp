@@ -14,7 +14,7 @@
 #include "peptkit/core/liggghts_dump.hpp"
 #include "peptkit/core/number_format.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 // One file: its block of samples read ahead (the next one at `next`) and the last sample it
 // has passed (`prev`, at or before the time being written).
@@ -203,4 +203,4 @@ std::unique_ptr<CombinedTrackReader> open_combined_track_reader(
     return std::make_unique<CombinedTrackReader>(std::move(parts));
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

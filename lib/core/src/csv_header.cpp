@@ -4,7 +4,7 @@
 
 #include "peptkit/core/quoted_text.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -36,4 +36,4 @@ int CsvHeader::find(std::string_view name) const {
     return -1;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -8,7 +8,7 @@
 #include "peptkit/core/text_lines.hpp"
 #include "peptkit/core/time_order.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -97,4 +97,4 @@ std::unique_ptr<LocationReader> make_csv_location_reader_from_memory(std::string
         std::make_unique<TextLines>(std::move(name), contents));
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

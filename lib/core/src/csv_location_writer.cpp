@@ -5,7 +5,7 @@
 #include "peptkit/core/csv_table_output.hpp"
 #include "peptkit/core/location_formats.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -37,4 +37,4 @@ std::unique_ptr<LocationWriter> open_csv_location_writer(const std::string& path
     return std::make_unique<CsvLocationWriter>(path, provenance, columns);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

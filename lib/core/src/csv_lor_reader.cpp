@@ -16,7 +16,7 @@
 #include "peptkit/core/quoted_text.hpp"
 #include "text_rows.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -152,4 +152,4 @@ std::unique_ptr<LorReader> make_csv_lor_reader_from_memory(std::string name,
                                           options);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

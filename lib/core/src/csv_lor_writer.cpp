@@ -3,7 +3,7 @@
 #include "peptkit/core/csv_table_output.hpp"
 #include "peptkit/core/lor_writer.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -28,4 +28,4 @@ std::unique_ptr<LorWriter> make_csv_lor_writer(const std::string& path,
     return std::make_unique<CsvLorWriter>(path, provenance);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

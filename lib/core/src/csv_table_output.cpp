@@ -3,7 +3,7 @@
 
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 CsvTableOutput::CsvTableOutput(const std::string& path, const std::string& header,
                                const std::string& provenance)
@@ -38,4 +38,4 @@ void CsvTableOutput::commit() {
     }
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

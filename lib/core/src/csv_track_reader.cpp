@@ -4,7 +4,7 @@
 #include "peptkit/core/text_lines.hpp"
 #include "peptkit/core/track_reader.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -47,4 +47,4 @@ std::unique_ptr<TrackReader> make_csv_track_reader_from_memory(std::string name,
         make_csv_location_reader_from_memory(std::move(name), contents));
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

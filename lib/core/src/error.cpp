@@ -1,6 +1,6 @@
 #include "peptkit/core/error.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 InputError InputError::at_line(const std::string& file, std::uint64_t line,
                                const std::string& what) {
@@ -16,4 +16,4 @@ InputError InputError::in_file(const std::string& file, const std::string& what)
     return InputError(file + ": " + what);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

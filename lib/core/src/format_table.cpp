@@ -4,7 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
-namespace peptkit {
+namespace peptkit::core {
 
 std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
@@ -52,4 +52,4 @@ std::string join_alternatives(const std::vector<std::string>& items) {
     return s;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

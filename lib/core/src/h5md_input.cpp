@@ -4,7 +4,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/resource_limits.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 void check_h5md_unit(const h5::Dataset& dataset, const std::string& want) {
     const std::string unit = dataset.string_attribute("unit");
@@ -50,4 +50,4 @@ H5mdSeriesShape open_h5md_series(const h5::File& file, const std::string& group,
     return s;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -9,7 +9,7 @@
 #include "peptkit/core/time_order.hpp"
 #include "peptkit/core/track_reader.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -95,4 +95,4 @@ std::unique_ptr<TrackReader> open_h5md_track_reader(const std::string& path,
     return std::make_unique<H5mdTrackReader>(path, options.tracers);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -9,7 +9,7 @@
 #include "peptkit/core/location_formats.hpp"
 #include "peptkit/core/time_order.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -104,4 +104,4 @@ std::unique_ptr<LocationReader> open_hdf5_location_reader(const std::string& pat
     return std::make_unique<Hdf5LocationReader>(path);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

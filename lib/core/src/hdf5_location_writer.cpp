@@ -4,7 +4,7 @@
 #include "peptkit/core/hdf5_output.hpp"
 #include "peptkit/core/location_formats.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -55,4 +55,4 @@ std::unique_ptr<LocationWriter> open_hdf5_location_writer(const std::string& pat
     return std::make_unique<Hdf5LocationWriter>(path, provenance, columns);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -10,7 +10,7 @@
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/lor_reader.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -79,4 +79,4 @@ std::unique_ptr<LorReader> make_hdf5_lor_reader(const std::string& path,
     return std::make_unique<Hdf5LorReader>(path, options);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

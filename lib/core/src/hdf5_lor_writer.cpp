@@ -2,7 +2,7 @@
 #include "peptkit/core/hdf5_output.hpp"
 #include "peptkit/core/lor_writer.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 Hdf5LorTable::Hdf5LorTable(h5::File& file, const std::string& provenance)
     : table_(h5::Dataset::create_rows<double>(file, "/lors", {7}, 8192)) {
@@ -45,4 +45,4 @@ std::unique_ptr<LorWriter> make_hdf5_lor_writer(const std::string& path,
     return std::make_unique<Hdf5LorWriter>(path, provenance);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -1,6 +1,6 @@
 #include "peptkit/core/hdf5_output.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 Hdf5Output::Hdf5Output(const std::string& final_path)
     : atomic_(final_path), file_(h5::File::create(atomic_.temp_path(), final_path)) {}
@@ -10,4 +10,4 @@ void Hdf5Output::commit() {
     atomic_.commit();
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

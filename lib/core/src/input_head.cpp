@@ -8,7 +8,7 @@
 #include <map>
 #include <mutex>
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -108,4 +108,4 @@ std::FILE* open_input(const std::string& path) {
     return std::fopen(path.c_str(), "rb");
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -9,7 +9,7 @@
 
 #include "peptkit/core/number_format.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 // Empty when `v` is a whole number in range (stored in `out`), else what is wrong with it.
 inline std::string read_integer_value(const char* column, double v, std::int32_t lowest,
@@ -23,4 +23,4 @@ inline std::string read_integer_value(const char* column, double v, std::int32_t
     return {};
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -16,7 +16,7 @@
 #include "peptkit/core/resource_limits.hpp"
 #include "peptkit/core/text_lines.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -386,4 +386,4 @@ bool is_liggghts_dump(const std::string& path) {
     return item == "TIMESTEP" || item == "UNITS" || item == "TIME";
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -6,7 +6,7 @@
 #include "peptkit/core/liggghts_dump.hpp"
 #include "peptkit/core/track_reader.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -89,4 +89,4 @@ std::unique_ptr<TrackReader> make_liggghts_track_reader_from_memory(
         std::make_unique<LiggghtsDumpReader>(std::move(name), contents, d), *options.particle_id);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

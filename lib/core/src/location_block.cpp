@@ -1,6 +1,6 @@
 #include "peptkit/core/location_block.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 void LocationBlock::clear() {
     for (auto* c : columns()) c->clear();
@@ -50,4 +50,4 @@ std::array<const std::vector<double>*, LocationBlock::columns_count> LocationBlo
     return {&t, &x, &y, &z, &error};
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

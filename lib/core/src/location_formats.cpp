@@ -7,7 +7,7 @@
 #include "peptkit/core/format_table.hpp"
 #include "peptkit/core/provenance.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -67,4 +67,4 @@ LocationBlock read_all_locations(const std::string& path) {
     return read_all_locations(*reader);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

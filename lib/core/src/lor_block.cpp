@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace peptkit {
+namespace peptkit::core {
 
 LorView LorView::sub(std::size_t begin, std::size_t count) const {
     return {t + begin,  x1 + begin, y1 + begin, z1 + begin,
@@ -67,4 +67,4 @@ std::array<const std::vector<double>*, 7> LorBlock::columns() const {
     return {&t, &x1, &y1, &z1, &x2, &y2, &z2};
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -10,7 +10,7 @@
 #include "peptkit/core/input_head.hpp"
 #include "peptkit/core/text_lines.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -84,4 +84,4 @@ std::string lor_format_choices() {
     return "auto, " + format_names(lor_formats());
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

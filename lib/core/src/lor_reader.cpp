@@ -13,7 +13,7 @@
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/same_file.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 void LorStreamCheck::fail(const LorRow& r, const char* kind, std::uint64_t position) const {
     const std::string where = std::string(kind) + " " + std::to_string(position) + ": ";
@@ -218,4 +218,4 @@ LorBlock read_all_lors(const std::string& path, const LorReaderOptions& options)
     return read_all_lors(*r);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

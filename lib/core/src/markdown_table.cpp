@@ -2,7 +2,7 @@
 
 #include "peptkit/core/error.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -48,4 +48,4 @@ std::string MarkdownTable::str() const {
     return out;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -5,7 +5,7 @@
 #include "peptkit/core/time_order.hpp"
 #include "peptkit/core/track_reader.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -58,4 +58,4 @@ std::unique_ptr<TrackReader> make_memory_track_reader(TrackSamples samples, std:
     return std::make_unique<MemoryTrackReader>(std::move(samples), std::move(name));
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -9,7 +9,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/output_plan.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace fs = std::filesystem;
 
@@ -162,4 +162,4 @@ void OutputGroup::discard() {
     for (auto it = made_.rbegin(); it != made_.rend(); ++it) fs::remove(*it, ignored);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

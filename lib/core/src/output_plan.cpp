@@ -9,7 +9,7 @@
 #include "peptkit/core/hdf5/file.hpp"
 #include "peptkit/core/same_file.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace fs = std::filesystem;
 
@@ -123,4 +123,4 @@ void refuse_special_output(const std::string& path) {
                       "regular file, or of none)");
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

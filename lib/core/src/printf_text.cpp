@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace peptkit {
+namespace peptkit::core {
 
 std::string vprintf_text(const char* format, std::va_list args) {
     std::va_list again;
@@ -28,4 +28,4 @@ std::string printf_text(const char* format, ...) {
     return text;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-namespace peptkit {
+namespace peptkit::core {
 
 Progress::Progress(std::string label, bool wanted)
     : label_(std::move(label)), enabled_(wanted && ::isatty(STDERR_FILENO) == 1) {}
@@ -29,4 +29,4 @@ void Progress::finish() {
     shown_ = false;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -5,7 +5,7 @@
 
 #include "peptkit/core/version.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 std::string provenance_text(const std::string& program, const std::vector<std::string>& inputs,
                             const std::vector<std::pair<std::string, std::string>>& settings) {
@@ -39,4 +39,4 @@ void ProvenanceFile::withdraw() {
     committed_ = false;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

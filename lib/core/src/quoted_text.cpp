@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace peptkit {
+namespace peptkit::core {
 
 std::string quoted_text(std::string_view text, std::size_t max_bytes) {
     std::string out;
@@ -21,4 +21,4 @@ std::string quoted_text(std::string_view text, std::size_t max_bytes) {
     return cut ? out + "..." : out;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -1,6 +1,6 @@
 #include "peptkit/core/random.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -80,4 +80,4 @@ bool Rng::normal_edge(unsigned i, double u, double limit, double& x) {
     return z.f[i] + uniform() * (z.f[i + 1] - z.f[i]) < std::exp(-0.5 * x * x);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -13,7 +13,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -184,4 +184,4 @@ std::uint64_t regular_file_size(const std::string& path) {
     return static_cast<std::uint64_t>(st.st_size);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

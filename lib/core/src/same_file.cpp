@@ -5,7 +5,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/output_plan.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 bool same_file(const std::string& a, const std::string& b) {
     struct stat sa {
@@ -33,4 +33,4 @@ void refuse_repeated_inputs(const std::vector<std::string>& inputs) {
     }
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

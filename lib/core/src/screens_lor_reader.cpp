@@ -7,7 +7,7 @@
 #include "peptkit/core/lor_reader.hpp"
 #include "text_rows.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -124,4 +124,4 @@ std::unique_ptr<LorReader> make_screens_lor_reader_from_memory(std::string name,
         std::make_unique<TextLines>(std::move(name), contents), options);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

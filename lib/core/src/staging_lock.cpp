@@ -13,7 +13,7 @@
 
 #include "peptkit/core/error.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace fs = std::filesystem;
 
@@ -156,4 +156,4 @@ void remove_unlocked(const std::string& dir, const std::string& prefix, const st
     }
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -6,7 +6,7 @@
 
 #include "peptkit/core/text_lines.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 std::vector<std::string_view> split_items(std::string_view text, char separator) {
     std::vector<std::string_view> items;
@@ -33,4 +33,4 @@ std::optional<double> parse_number(std::string_view text) {
     return v;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -13,7 +13,7 @@
 #include "peptkit/core/input_head.hpp"
 #include "peptkit/core/quoted_text.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 TextLines::TextLines(const std::string& path, std::size_t block_bytes) : name_(path) {
     struct stat st {};
@@ -193,4 +193,4 @@ std::string describe_field_problem(const FieldParse& p) {
     return "no problem";
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

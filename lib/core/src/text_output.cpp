@@ -5,7 +5,7 @@
 
 #include "peptkit/core/error.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 TextOutput::TextOutput(const std::string& final_path) : file_(final_path) {
     out_ = std::fopen(file_.temp_path().c_str(), "wb");
@@ -37,4 +37,4 @@ void TextOutput::commit() {
     file_.commit();
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -10,7 +10,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/text_lines.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 inline bool is_comment(std::string_view line) {
     std::string_view s = trim(line);
@@ -54,4 +54,4 @@ class ShortRowGuard {
     std::string message_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -2,7 +2,7 @@
 
 #include "peptkit/core/number_format.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 std::string TimeOrder::describe_backwards(double t) const {
     std::string s = "time goes backwards: t = ";
@@ -12,4 +12,4 @@ std::string TimeOrder::describe_backwards(double t) const {
     return s + " ms";
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -7,7 +7,7 @@
 #include "peptkit/core/format_table.hpp"
 #include "peptkit/core/liggghts_dump.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 namespace {
 
@@ -58,4 +58,4 @@ TrackSamples read_all_track(const std::string& path, const TrackReaderOptions& o
     return read_all_track(*r);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

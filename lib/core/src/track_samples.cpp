@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace peptkit {
+namespace peptkit::core {
 
 void TrackSamples::clear() {
     t.clear();
@@ -72,4 +72,4 @@ void track_position_at(const TrackSamples& track, std::size_t k, double t, std::
     z = track.z[a] + w * (track.z[b] - track.z[a]);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -2,7 +2,7 @@
 
 #include "peptkit/core/text_output.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 void write_text_file(const std::string& path, std::string_view text) {
     TextOutput out(path);
@@ -10,4 +10,4 @@ void write_text_file(const std::string& path, std::string_view text) {
     out.commit();
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

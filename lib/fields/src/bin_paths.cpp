@@ -60,28 +60,29 @@ void check_samples(const TracerPath& p, std::size_t first, std::size_t last, Blo
 
 void check_columns(const CellSums& sums, const std::vector<TracerPath>& paths) {
     if (sums.kind != WeightKind::tracer_time) {
-        throw ParameterError("bin_paths: the cell sums are not of tracer time");
+        throw core::ParameterError("bin_paths: the cell sums are not of tracer time");
     }
     for (std::size_t k = 0; k < paths.size(); ++k) {
         const TracerPath& p = paths[k];
         const std::size_t n = p.size();
         const std::string name = "tracer path " + std::to_string(k);
         if (p.x.size() != n || p.y.size() != n || p.z.size() != n) {
-            throw ParameterError(name + ": " + std::to_string(n) + " times but " +
-                                 std::to_string(p.x.size()) + ", " + std::to_string(p.y.size()) +
-                                 ", " + std::to_string(p.z.size()) + " x, y, z positions");
+            throw core::ParameterError(name + ": " + std::to_string(n) + " times but " +
+                                       std::to_string(p.x.size()) + ", " +
+                                       std::to_string(p.y.size()) + ", " +
+                                       std::to_string(p.z.size()) + " x, y, z positions");
         }
         const bool any_v = !p.vx.empty() || !p.vy.empty() || !p.vz.empty();
         if (any_v && !(p.vx.size() == n && p.vy.size() == n && p.vz.size() == n)) {
-            throw ParameterError(name + ": " + std::to_string(n) + " times but " +
-                                 std::to_string(p.vx.size()) + ", " + std::to_string(p.vy.size()) +
-                                 ", " + std::to_string(p.vz.size()) +
-                                 " vx, vy, vz velocities (none or one per time expected)");
+            throw core::ParameterError(
+                name + ": " + std::to_string(n) + " times but " + std::to_string(p.vx.size()) +
+                ", " + std::to_string(p.vy.size()) + ", " + std::to_string(p.vz.size()) +
+                " vx, vy, vz velocities (none or one per time expected)");
         }
         if (p.species >= sums.species.size()) {
-            throw ParameterError(name + ": species " + std::to_string(p.species) +
-                                 ", but there are only " +
-                                 counted(sums.species.size(), "species", "species"));
+            throw core::ParameterError(name + ": species " + std::to_string(p.species) +
+                                       ", but there are only " +
+                                       core::counted(sums.species.size(), "species", "species"));
         }
     }
 }
@@ -181,8 +182,9 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
     }
     for (std::size_t b = 0; b < blocks.size(); ++b) {
         if (results[b].bad != kNone) {
-            throw ParameterError("tracer path " + std::to_string(blocks[b].path) + ", sample " +
-                                 std::to_string(results[b].bad) + ": " + results[b].why);
+            throw core::ParameterError("tracer path " + std::to_string(blocks[b].path) +
+                                       ", sample " + std::to_string(results[b].bad) + ": " +
+                                       results[b].why);
         }
     }
 

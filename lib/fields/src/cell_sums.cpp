@@ -13,26 +13,28 @@ namespace peptkit::fields {
 CellSums::CellSums(Grid grid_, WeightKind kind_, std::vector<std::string> names,
                    std::vector<double> shares)
     : grid(grid_), kind(kind_), species_names(std::move(names)), volume_share(std::move(shares)) {
-    if (species_names.empty()) throw ParameterError("cell sums need at least one species");
+    if (species_names.empty()) throw core::ParameterError("cell sums need at least one species");
     if (volume_share.empty()) {
         // Equal shares by default (phi_S depends only on their ratio).
         volume_share.assign(species_names.size(), 1.0 / static_cast<double>(species_names.size()));
     }
     if (volume_share.size() != species_names.size()) {
-        throw ParameterError("cell sums: " + std::to_string(volume_share.size()) +
-                             " volume shares for " + std::to_string(species_names.size()) +
-                             " species");
+        throw core::ParameterError("cell sums: " + std::to_string(volume_share.size()) +
+                                   " volume shares for " + std::to_string(species_names.size()) +
+                                   " species");
     }
     for (std::size_t s = 0; s < volume_share.size(); ++s) {
         const double w = volume_share[s];
         if (!(w > 0.0 && w <= 1e300)) {
-            throw ParameterError("the volume share of species \"" + species_names[s] +
-                                 "\" must be a positive number (got " + format_g(w) + ")");
+            throw core::ParameterError("the volume share of species \"" + species_names[s] +
+                                       "\" must be a positive number (got " + core::format_g(w) +
+                                       ")");
         }
     }
     for (int a = 0; a < 3; ++a) {
         if (grid.shape[a] == 0 || !(grid.spacing[a] > 0.0)) {
-            throw ParameterError("cell sums: the grid has no cells or a spacing <= 0 on an axis");
+            throw core::ParameterError(
+                "cell sums: the grid has no cells or a spacing <= 0 on an axis");
         }
     }
     const std::size_t n = grid.cells();
@@ -47,12 +49,12 @@ CellSums::CellSums(Grid grid_, WeightKind kind_, std::vector<std::string> names,
 
 void CellSums::add(const CellSums& other) {
     if (!(other.grid == grid))
-        throw ParameterError("cell sums over different grids cannot be added");
+        throw core::ParameterError("cell sums over different grids cannot be added");
     if (other.kind != kind) {
-        throw ParameterError("cell sums of tracer time and of solid volume cannot be added");
+        throw core::ParameterError("cell sums of tracer time and of solid volume cannot be added");
     }
     if (other.species_names != species_names || other.volume_share != volume_share) {
-        throw ParameterError("cell sums of different species cannot be added");
+        throw core::ParameterError("cell sums of different species cannot be added");
     }
     for (std::size_t s = 0; s < species.size(); ++s) {
         SpeciesSums& a = species[s];

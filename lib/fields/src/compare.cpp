@@ -175,7 +175,7 @@ Comparison compare_fields(const FieldsFile& a, const FieldsFile& b, const std::s
     c.difference.fields = comparer.compare("fields", a.fields, b_on_a);
     if (c.fields.front().cells == 0) {
         // Equal grids always overlap: then every cell is empty (NaN) in one file or the other.
-        throw InputError::in_file(
+        throw core::InputError::in_file(
             b_name, c.resampled
                         ? "its grid does not overlap the grid of " + a_name + ": nothing to compare"
                         : "no cell has a value in both it and " + a_name +
@@ -193,12 +193,12 @@ Comparison compare_files(const std::string& a_path, const std::string& b_path) {
 }
 
 void write_comparison(const std::string& path, const Comparison& c, const std::string& provenance) {
-    Hdf5Output out(path);
-    h5::File& f = out.file();
+    core::Hdf5Output out(path);
+    core::h5::File& f = out.file();
     FieldsFile d = c.difference;
     d.provenance = provenance;
     write_fields(f, d);
-    h5::Group g = f.create_group("/comparison");
+    core::h5::Group g = f.create_group("/comparison");
     g.set_attribute("a", c.a_name);
     g.set_attribute("b", c.b_name);
     g.set_attribute("method", c.method);
@@ -218,33 +218,33 @@ void write_comparison(const std::string& path, const Comparison& c, const std::s
         r.push_back(x.correlation);
         cells.push_back(x.cells);
     }
-    h5::Dataset::write_strings(f, "/comparison/field", names).close();
-    h5::Dataset::write_strings(f, "/comparison/unit", units).close();
-    h5::Dataset::write(f, "/comparison/l1", {n}, l1).close();
-    h5::Dataset::write(f, "/comparison/l2", {n}, l2).close();
-    h5::Dataset::write(f, "/comparison/correlation", {n}, r).close();
-    h5::Dataset::write(f, "/comparison/cells", {n}, cells).close();
-    if (!c.notes.empty()) h5::Dataset::write_strings(f, "/comparison/notes", c.notes).close();
+    core::h5::Dataset::write_strings(f, "/comparison/field", names).close();
+    core::h5::Dataset::write_strings(f, "/comparison/unit", units).close();
+    core::h5::Dataset::write(f, "/comparison/l1", {n}, l1).close();
+    core::h5::Dataset::write(f, "/comparison/l2", {n}, l2).close();
+    core::h5::Dataset::write(f, "/comparison/correlation", {n}, r).close();
+    core::h5::Dataset::write(f, "/comparison/cells", {n}, cells).close();
+    if (!c.notes.empty()) core::h5::Dataset::write_strings(f, "/comparison/notes", c.notes).close();
     out.commit();
 }
 
 Comparison read_comparison(const std::string& path) {
-    const h5::File f = h5::File::open(path);
+    const core::h5::File f = core::h5::File::open(path);
     Comparison c;
     c.difference = read_fields(f);
-    const h5::Group g = f.open_group("/comparison");
+    const core::h5::Group g = f.open_group("/comparison");
     c.a_name = g.string_attribute("a");
     c.b_name = g.string_attribute("b");
     c.method = g.string_attribute("method");
     c.weights = g.string_attribute("weights");
-    const auto names = h5::Dataset::open(f, "/comparison/field").read_strings();
-    const auto units = h5::Dataset::open(f, "/comparison/unit").read_strings();
+    const auto names = core::h5::Dataset::open(f, "/comparison/field").read_strings();
+    const auto units = core::h5::Dataset::open(f, "/comparison/unit").read_strings();
     auto column = [&](const std::string& name) {
-        h5::Dataset d = h5::Dataset::open(f, "/comparison/" + name);
+        core::h5::Dataset d = core::h5::Dataset::open(f, "/comparison/" + name);
         if (d.rank() != 1 || d.rows() != names.size()) {
-            throw InputError::in_file(path, "/comparison/" + name + ": expected " +
-                                                std::to_string(names.size()) + " values, found " +
-                                                d.shape_text());
+            throw core::InputError::in_file(path, "/comparison/" + name + ": expected " +
+                                                      std::to_string(names.size()) +
+                                                      " values, found " + d.shape_text());
         }
         return d;
     };
@@ -256,7 +256,7 @@ Comparison read_comparison(const std::string& path) {
     for (std::size_t i = 0; i < names.size(); ++i)
         c.fields.push_back({names[i], units[i], l1[i], l2[i], r[i], cells[i]});
     if (f.has("/comparison/notes"))
-        c.notes = h5::Dataset::open(f, "/comparison/notes").read_strings();
+        c.notes = core::h5::Dataset::open(f, "/comparison/notes").read_strings();
     const auto resampled = g.numeric_attribute<std::int8_t>("resampled");
     c.resampled = !resampled.empty() && resampled[0] != 0;
     return c;
@@ -271,7 +271,7 @@ std::string comparison_report(const Comparison& c) {
     std::vector<std::string> names;
     std::size_t width = 5;
     for (const auto& x : c.fields) {
-        names.push_back(quoted_text(x.field, 200));
+        names.push_back(core::quoted_text(x.field, 200));
         width = std::max(width, names.back().size());
     }
     out += padded("field", width) + right("cells", 10) + right("L1", 13) + right("L2", 13) +
@@ -279,10 +279,10 @@ std::string comparison_report(const Comparison& c) {
     for (std::size_t i = 0; i < c.fields.size(); ++i) {
         const auto& x = c.fields[i];
         out += padded(names[i], width) + right(std::to_string(x.cells), 10) +
-               right(format_g(x.l1, 5), 13) + right(format_g(x.l2, 5), 13) +
-               right(format_g(x.correlation, 6), 13) + "  " + x.unit + "\n";
+               right(core::format_g(x.l1, 5), 13) + right(core::format_g(x.l2, 5), 13) +
+               right(core::format_g(x.correlation, 6), 13) + "  " + x.unit + "\n";
     }
-    for (const auto& n : c.notes) out += "note: " + quoted_text(n, 400) + "\n";
+    for (const auto& n : c.notes) out += "note: " + core::quoted_text(n, 400) + "\n";
     return out;
 }
 

@@ -17,9 +17,10 @@ FieldSet derive_fields(const CellSums& sums, const DeriveOptions& options) {
         outside += s.weight_outside;
     }
     if (!(total > 0.0)) {
-        throw ParameterError(sums.kind == WeightKind::tracer_time
-                                 ? "no tracer time to derive fields from (no path of two samples)"
-                                 : "no solid volume to derive fields from (no particle)");
+        throw core::ParameterError(
+            sums.kind == WeightKind::tracer_time
+                ? "no tracer time to derive fields from (no path of two samples)"
+                : "no solid volume to derive fields from (no particle)");
     }
 
     FieldSet f;

@@ -38,7 +38,7 @@ void require_paths(const std::vector<TracerPath>& p, const TracerInputReport& r)
         why += ", " + std::to_string(f.dropped_short) + " in " + std::to_string(f.short_paths) +
                " paths too short";
     }
-    throw InputError::in_file(r.file, "no tracer path of at least 2 locations (" + why + ")");
+    throw core::InputError::in_file(r.file, "no tracer path of at least 2 locations (" + why + ")");
 }
 
 bool parse_share(std::string_view text, double& out) {
@@ -54,17 +54,17 @@ void parse_label_species(const std::string& text, TracerInputOptions& o, const s
         o.species_per_label = true;
         return;
     }
-    for (std::string_view item : split_items(text)) {
+    for (std::string_view item : core::split_items(text)) {
         const std::size_t eq = item.find('=');
         std::int32_t label = -1;
         const char* end = item.data() + (eq == std::string_view::npos ? item.size() : eq);
         const auto [p, ec] = std::from_chars(item.data(), end, label);
         if (eq == std::string_view::npos || eq + 1 >= item.size() || ec != std::errc() ||
             p != end || label < 0) {
-            throw ParameterError(what +
-                                 ": expected 'each' or LABEL=NAME items (label 0, 1, ...), "
-                                 "got '" +
-                                 std::string(item) + "'");
+            throw core::ParameterError(what +
+                                       ": expected 'each' or LABEL=NAME items (label 0, 1, ...), "
+                                       "got '" +
+                                       std::string(item) + "'");
         }
         o.label_species[label] = std::string(item.substr(eq + 1));
     }
@@ -73,7 +73,8 @@ void parse_label_species(const std::string& text, TracerInputOptions& o, const s
 SpeciesOption parse_species_option(const std::string& text, const std::string& what) {
     const std::size_t eq = text.find('=');
     if (eq == std::string::npos || eq == 0) {
-        throw ParameterError(what + ": expected NAME=FILE[:VOLUME_SHARE], got '" + text + "'");
+        throw core::ParameterError(what + ": expected NAME=FILE[:VOLUME_SHARE], got '" + text +
+                                   "'");
     }
     SpeciesOption s;
     s.name = text.substr(0, eq);
@@ -83,15 +84,16 @@ SpeciesOption parse_species_option(const std::string& text, const std::string& w
     if (colon != std::string::npos &&
         parse_share(std::string_view(s.file).substr(colon + 1), share)) {
         if (!(std::isfinite(share) && share > 0.0)) {
-            throw ParameterError(what + " " + s.name + ": the volume share must be a positive " +
-                                 "number, got " + s.file.substr(colon + 1));
+            throw core::ParameterError(what + " " + s.name +
+                                       ": the volume share must be a positive " + "number, got " +
+                                       s.file.substr(colon + 1));
         }
         s.volume_share = share;
         s.file.resize(colon);
     }
     if (s.file.empty()) {
-        throw ParameterError(what + ": no file for species '" + s.name +
-                             "' (expected NAME=FILE[:VOLUME_SHARE])");
+        throw core::ParameterError(what + ": no file for species '" + s.name +
+                                   "' (expected NAME=FILE[:VOLUME_SHARE])");
     }
     return s;
 }
@@ -114,8 +116,9 @@ TracerInputReport read_tracer_paths(const std::string& path, std::optional<std::
     options.filter.validate();
     options.fit.validate();
     if (species && *species >= species_names.size()) {
-        throw ParameterError("species index " + std::to_string(*species) + " for " + path +
-                             ": only " + std::to_string(species_names.size()) + " species named");
+        throw core::ParameterError("species index " + std::to_string(*species) + " for " + path +
+                                   ": only " + std::to_string(species_names.size()) +
+                                   " species named");
     }
     TracerInputReport report;
     report.file = path;

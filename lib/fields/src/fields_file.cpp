@@ -42,7 +42,7 @@ std::string join(const std::vector<std::string>& items) {
 std::vector<std::string> split(const std::string& text) {
     std::vector<std::string> out;
     if (text.empty()) return out;
-    for (std::string_view item : split_items(text)) out.emplace_back(item);
+    for (std::string_view item : core::split_items(text)) out.emplace_back(item);
     return out;
 }
 
@@ -67,8 +67,9 @@ void check_grid(const Grid& g, const std::string& what) {
     for (int a = 0; a < 3; ++a) {
         if (!std::isfinite(g.origin[a]) || !(g.spacing[a] > 0.0) || !std::isfinite(g.spacing[a]) ||
             g.shape[a] == 0) {
-            throw ParameterError(what + ": the grid needs a finite origin, spacing > 0 and at " +
-                                 "least one cell on every axis");
+            throw core::ParameterError(what +
+                                       ": the grid needs a finite origin, spacing > 0 and at " +
+                                       "least one cell on every axis");
         }
     }
 }
@@ -76,15 +77,16 @@ void check_grid(const Grid& g, const std::string& what) {
 void check_size(const std::vector<double>& v, std::size_t expected, bool optional,
                 const std::string& what) {
     if ((optional && v.empty()) || v.size() == expected) return;
-    throw ParameterError(what + ": " + std::to_string(v.size()) + " values for " +
-                         std::to_string(expected) + " expected");
+    throw core::ParameterError(what + ": " + std::to_string(v.size()) + " values for " +
+                               std::to_string(expected) + " expected");
 }
 
 void check_species_name(const std::string& name, const std::string& what) {
     if (name.empty() || name == "." || name == ".." ||
         name.find_first_of("/,") != std::string::npos) {
-        throw ParameterError(what + ": species name '" + name +
-                             "' cannot name an HDF5 group (empty, '.', '..', or with '/' or ',')");
+        throw core::ParameterError(
+            what + ": species name '" + name +
+            "' cannot name an HDF5 group (empty, '.', '..', or with '/' or ',')");
     }
 }
 
@@ -96,15 +98,15 @@ void check_set(const FieldSet& s, const std::string& what) {
     check_size(s.speed, n, true, what + ": speed");
     check_size(s.phi_small, n, true, what + ": phi_small");
     if (!s.species_occupancy.empty() && s.species_occupancy.size() != s.species_names.size()) {
-        throw ParameterError(what + ": " + std::to_string(s.species_occupancy.size()) +
-                             " species occupancies for " + std::to_string(s.species_names.size()) +
-                             " species");
+        throw core::ParameterError(what + ": " + std::to_string(s.species_occupancy.size()) +
+                                   " species occupancies for " +
+                                   std::to_string(s.species_names.size()) + " species");
     }
     std::set<std::string> seen;
     for (const auto& name : s.species_names) {
         check_species_name(name, what);
         if (!seen.insert(name).second) {
-            throw ParameterError(what + ": species '" + name + "' named twice");
+            throw core::ParameterError(what + ": species '" + name + "' named twice");
         }
     }
     for (std::size_t i = 0; i < s.species_occupancy.size(); ++i)
@@ -120,26 +122,28 @@ void check_collapsed(const FieldSet& s, const Grid& full, const std::vector<int>
         const bool is_kept = std::find(kept.begin(), kept.end(), a) != kept.end();
         const std::size_t expected = is_kept ? full.shape[a] : 1;
         if (s.grid.shape[a] != expected) {
-            throw ParameterError(what + ": " + std::to_string(s.grid.shape[a]) + " cells along " +
-                                 axis_names[a] + ", " + std::to_string(expected) + " expected");
+            throw core::ParameterError(what + ": " + std::to_string(s.grid.shape[a]) +
+                                       " cells along " + axis_names[a] + ", " +
+                                       std::to_string(expected) + " expected");
         }
     }
 }
 
 // --- writing --------------------------------------------------------------------------------
 
-void write_grid_attributes(h5::Object& o, const Grid& g) {
+void write_grid_attributes(core::h5::Object& o, const Grid& g) {
     o.set_attribute("origin", std::vector<double>(g.origin.begin(), g.origin.end()));
     o.set_attribute("spacing", std::vector<double>(g.spacing.begin(), g.spacing.end()));
     o.set_attribute("shape", std::vector<std::uint64_t>(g.shape.begin(), g.shape.end()));
     o.set_attribute("unit", "mm");
 }
 
-void write_dataset(h5::File& f, const std::string& path, const FieldSet& s,
+void write_dataset(core::h5::File& f, const std::string& path, const FieldSet& s,
                    const std::vector<int>& axes, const std::vector<double>& values,
                    std::size_t components, const char* unit, const std::string& provenance = {}) {
-    h5::Dataset d = h5::Dataset::write(f, path, dataset_shape(s.grid, axes, components),
-                                       detail::to_array(s.grid, values, components, axes));
+    core::h5::Dataset d =
+        core::h5::Dataset::write(f, path, dataset_shape(s.grid, axes, components),
+                                 detail::to_array(s.grid, values, components, axes));
     d.set_attribute("unit", unit);
     if (components == 3) d.set_attribute("components", "x,y,z");
     if (!provenance.empty()) d.set_attribute("provenance", provenance);
@@ -147,7 +151,7 @@ void write_dataset(h5::File& f, const std::string& path, const FieldSet& s,
 }
 
 // The datasets of a field set into `group` (which exists), its arrays along `axes`.
-void write_set(h5::File& f, const std::string& group, const FieldSet& s,
+void write_set(core::h5::File& f, const std::string& group, const FieldSet& s,
                const std::vector<int>& axes, const std::string& provenance) {
     write_dataset(f, group + "/occupancy", s, axes, s.occupancy, 1, "1", provenance);
     if (!s.velocity.empty())
@@ -161,21 +165,22 @@ void write_set(h5::File& f, const std::string& group, const FieldSet& s,
     }
 }
 
-void write_set_attributes(h5::Object& g, const FieldSet& s) {
+void write_set_attributes(core::h5::Object& g, const FieldSet& s) {
     if (!s.species_names.empty()) g.set_attribute("species", join(s.species_names));
     g.set_attribute("outside_fraction", std::vector<double>{s.outside_fraction});
 }
 
-void write_indices(h5::File& f, const FieldIndices& ix, const std::vector<std::string>& species) {
+void write_indices(core::h5::File& f, const FieldIndices& ix,
+                   const std::vector<std::string>& species) {
     const bool any = ix.lacey || ix.lacey_particles_per_sample || ix.intensity_of_segregation ||
                      ix.flowing_layer_angle || !ix.axial_centre_of_mass.empty();
     if (!any) return;
     if (!ix.axial_centre_of_mass.empty() && ix.axial_centre_of_mass.size() != species.size()) {
-        throw ParameterError("indices: " + std::to_string(ix.axial_centre_of_mass.size()) +
-                             " axial centres of mass for " + std::to_string(species.size()) +
-                             " species");
+        throw core::ParameterError("indices: " + std::to_string(ix.axial_centre_of_mass.size()) +
+                                   " axial centres of mass for " + std::to_string(species.size()) +
+                                   " species");
     }
-    h5::Group g = f.create_group("/indices");
+    core::h5::Group g = f.create_group("/indices");
     auto scalar = [&](const char* name, const std::optional<double>& v) {
         if (v) g.set_attribute(name, std::vector<double>{*v});
     };
@@ -185,9 +190,9 @@ void write_indices(h5::File& f, const FieldIndices& ix, const std::vector<std::s
     scalar("flowing_layer_angle", ix.flowing_layer_angle);
     g.close();
     if (!ix.axial_centre_of_mass.empty()) {
-        h5::Dataset d =
-            h5::Dataset::write(f, "/indices/axial_centre_of_mass", {ix.axial_centre_of_mass.size()},
-                               ix.axial_centre_of_mass);
+        core::h5::Dataset d =
+            core::h5::Dataset::write(f, "/indices/axial_centre_of_mass",
+                                     {ix.axial_centre_of_mass.size()}, ix.axial_centre_of_mass);
         d.set_attribute("unit", "mm");
         d.set_attribute("axis", "z");
         d.set_attribute("species", join(species));
@@ -197,11 +202,11 @@ void write_indices(h5::File& f, const FieldIndices& ix, const std::vector<std::s
 
 // --- reading --------------------------------------------------------------------------------
 
-[[noreturn]] void bad(const h5::File& f, const std::string& path, const std::string& what) {
-    throw InputError::in_file(f.file_name(), path + ": " + what);
+[[noreturn]] void bad(const core::h5::File& f, const std::string& path, const std::string& what) {
+    throw core::InputError::in_file(f.file_name(), path + ": " + what);
 }
 
-Grid read_grid(const h5::File& f, const h5::Object& o) {
+Grid read_grid(const core::h5::File& f, const core::h5::Object& o) {
     const auto origin = o.numeric_attribute<double>("origin");
     const auto spacing = o.numeric_attribute<double>("spacing");
     const auto shape = o.numeric_attribute<std::uint64_t>("shape");
@@ -229,14 +234,14 @@ Grid read_grid(const h5::File& f, const h5::Object& o) {
 }
 
 // The dataset at `path` as a field over `grid` (grid order), or empty if absent and optional.
-std::vector<double> read_field(const h5::File& f, const std::string& path, const Grid& grid,
+std::vector<double> read_field(const core::h5::File& f, const std::string& path, const Grid& grid,
                                const std::vector<int>& axes, std::size_t components,
                                bool required) {
     if (!f.has(path)) {
         if (required) bad(f, path, "missing");
         return {};
     }
-    const h5::Dataset d = h5::Dataset::open(f, path);
+    const core::h5::Dataset d = core::h5::Dataset::open(f, path);
     const std::vector<hsize_t> expected = dataset_shape(grid, axes, components);
     if (d.shape() != expected) {
         bad(f, path, "expected shape " + shape_text(expected) + ", found " + d.shape_text());
@@ -245,11 +250,11 @@ std::vector<double> read_field(const h5::File& f, const std::string& path, const
     return detail::from_array(grid, d.read_all<double>(), components, axes);
 }
 
-FieldSet read_set(const h5::File& f, const std::string& group, const Grid& grid,
+FieldSet read_set(const core::h5::File& f, const std::string& group, const Grid& grid,
                   const std::vector<int>& axes) {
     FieldSet s;
     s.grid = grid;
-    const h5::Group g = f.open_group(group);
+    const core::h5::Group g = f.open_group(group);
     s.species_names = split(g.string_attribute("species"));
     const auto outside = g.numeric_attribute<double>("outside_fraction");
     if (outside.size() > 1) bad(f, group, "expected one value of outside_fraction");
@@ -270,8 +275,9 @@ FieldSet read_set(const h5::File& f, const std::string& group, const Grid& grid,
 }
 
 // A projection or profile group: its grid from its own attributes, checked against `axes`.
-FieldSet read_collapsed(const h5::File& f, const std::string& group, const std::vector<int>& axes) {
-    const h5::Group g = f.open_group(group);
+FieldSet read_collapsed(const core::h5::File& f, const std::string& group,
+                        const std::vector<int>& axes) {
+    const core::h5::Group g = f.open_group(group);
     const std::string stated = g.string_attribute("axes");
     if (stated != axes_text(axes)) {
         bad(f, group,
@@ -286,7 +292,8 @@ FieldSet read_collapsed(const h5::File& f, const std::string& group, const std::
     return read_set(f, group, grid, axes);
 }
 
-std::optional<double> read_scalar(const h5::File& f, const h5::Group& g, const char* name) {
+std::optional<double> read_scalar(const core::h5::File& f, const core::h5::Group& g,
+                                  const char* name) {
     const auto v = g.numeric_attribute<double>(name);
     if (v.empty()) return std::nullopt;
     if (v.size() != 1) bad(f, g.path(), std::string("expected one value of ") + name);
@@ -299,21 +306,21 @@ std::vector<int> projection_axes(const std::string& plane) {
     if (plane == "xy") return {0, 1};
     if (plane == "zy") return {2, 1};
     if (plane == "xz") return {0, 2};
-    throw ParameterError("projection plane '" + plane + "': expected xy, zy or xz");
+    throw core::ParameterError("projection plane '" + plane + "': expected xy, zy or xz");
 }
 
 std::vector<int> profile_axes(const std::string& axis) {
     if (axis == "x") return {0};
     if (axis == "y") return {1};
     if (axis == "z") return {2};
-    throw ParameterError("profile axis '" + axis + "': expected x, y or z");
+    throw core::ParameterError("profile axis '" + axis + "': expected x, y or z");
 }
 
 const char* weight_kind_name(WeightKind kind) {
     return kind == WeightKind::solid_volume ? "solid_volume" : "tracer_time";
 }
 
-void write_fields(h5::File& f, const FieldsFile& c) {
+void write_fields(core::h5::File& f, const FieldsFile& c) {
     const FieldSet& s = c.fields;
     check_set(s, "fields");
     for (const auto& [plane, p] : c.projections)
@@ -321,10 +328,10 @@ void write_fields(h5::File& f, const FieldsFile& c) {
     for (const auto& [axis, p] : c.profiles)
         check_collapsed(p, s.grid, profile_axes(axis), "profile " + axis);
 
-    h5::Group grid = f.create_group("/grid");
+    core::h5::Group grid = f.create_group("/grid");
     write_grid_attributes(grid, s.grid);
     grid.close();
-    h5::Group fields = f.create_group("/fields");
+    core::h5::Group fields = f.create_group("/fields");
     write_set_attributes(fields, s);
     fields.set_attribute("weight", weight_kind_name(c.kind));
     fields.close();
@@ -332,7 +339,7 @@ void write_fields(h5::File& f, const FieldsFile& c) {
 
     auto write_collapsed = [&](const std::string& group, const FieldSet& p,
                                const std::vector<int>& axes) {
-        h5::Group g = f.create_group(group);
+        core::h5::Group g = f.create_group(group);
         g.set_attribute("axes", axes_text(axes));
         write_grid_attributes(g, p.grid);
         write_set_attributes(g, p);
@@ -348,12 +355,12 @@ void write_fields(h5::File& f, const FieldsFile& c) {
 }
 
 void write_fields_file(const std::string& path, const FieldsFile& content) {
-    Hdf5Output out(path);
+    core::Hdf5Output out(path);
     write_fields(out.file(), content);
     out.commit();
 }
 
-FieldsFile read_fields(const h5::File& f) {
+FieldsFile read_fields(const core::h5::File& f) {
     FieldsFile c;
     const Grid grid = read_grid(f, f.open_group("/grid"));
     c.fields = read_set(f, "/fields", grid, {0, 1, 2});
@@ -364,7 +371,7 @@ FieldsFile read_fields(const h5::File& f) {
         bad(f, "/fields",
             "attribute weight \"" + weight + "\": expected tracer_time or solid_volume");
     }
-    c.provenance = h5::Dataset::open(f, "/fields/occupancy").string_attribute("provenance");
+    c.provenance = core::h5::Dataset::open(f, "/fields/occupancy").string_attribute("provenance");
     for (const auto& plane : plane_names) {
         const std::string group = "/projections/" + plane;
         if (f.has(group)) c.projections[plane] = read_collapsed(f, group, projection_axes(plane));
@@ -374,7 +381,7 @@ FieldsFile read_fields(const h5::File& f) {
         if (f.has(group)) c.profiles[axis] = read_collapsed(f, group, profile_axes(axis));
     }
     if (f.has("/indices")) {
-        const h5::Group g = f.open_group("/indices");
+        const core::h5::Group g = f.open_group("/indices");
         c.indices.lacey = read_scalar(f, g, "lacey");
         c.indices.lacey_particles_per_sample = read_scalar(f, g, "lacey_particles_per_sample");
         c.indices.intensity_of_segregation = read_scalar(f, g, "intensity_of_segregation");
@@ -389,7 +396,7 @@ FieldsFile read_fields(const h5::File& f) {
 }
 
 FieldsFile read_fields_file(const std::string& path) {
-    return read_fields(h5::File::open(path));
+    return read_fields(core::h5::File::open(path));
 }
 
 }  // namespace peptkit::fields

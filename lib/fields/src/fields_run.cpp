@@ -34,11 +34,11 @@ void say(const std::function<void(const std::string&)>& progress, const std::str
 }
 
 void check_stop(const std::atomic<bool>* stop) {
-    if (stop && stop->load()) throw Interrupted();
+    if (stop && stop->load()) throw core::Interrupted();
 }
 
 std::string number(double v) {
-    return printf_text("%.6g", v);
+    return core::printf_text("%.6g", v);
 }
 
 // Moves species `first` to the front of the sums (the small one of phi_S), keeping the others'
@@ -61,8 +61,8 @@ std::size_t small_species(const std::vector<std::string>& names, const std::stri
             if (names[s] == small) return s;
         std::string known;
         for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-        throw ParameterError("the small species '" + small + "' is none of the species (they are " +
-                             known + ")");
+        throw core::ParameterError("the small species '" + small +
+                                   "' is none of the species (they are " + known + ")");
     }
     std::size_t best = 0;
     double best_d = std::numeric_limits<double>::infinity();
@@ -114,7 +114,7 @@ Gathered gather_tracers(const FieldsRunOptions& o, FieldsRunSummary& summary,
         check_stop(stop);
     }
     share_of(0, std::nullopt);
-    if (paths.empty()) throw InputError("no tracer path to bin (every input was empty)");
+    if (paths.empty()) throw core::InputError("no tracer path to bin (every input was empty)");
     Grid grid;
     if (o.bounds) {
         grid = make_grid(*o.bounds, o.cell);
@@ -194,7 +194,7 @@ Gathered gather_snapshots(const FieldsRunOptions& o, FieldsRunSummary& summary,
                               std::to_string(source->frames_total()) + " added");
         check_stop(stop);
     }
-    if (summary.frames == 0) throw InputError(source->name() + ": no frame of particles");
+    if (summary.frames == 0) throw core::InputError(source->name() + ": no frame of particles");
     for (std::size_t s = 0; s < names.size(); ++s)
         if (count[s] > 0) g.diameters[names[s]] = diameter_sum[s] / count[s];
     g.particles_per_cell =
@@ -204,23 +204,23 @@ Gathered gather_snapshots(const FieldsRunOptions& o, FieldsRunSummary& summary,
 
 }  // namespace
 
-FieldsRunSummary run_fields(const FieldsRunOptions& o, OutputGroup& outputs,
+FieldsRunSummary run_fields(const FieldsRunOptions& o, core::OutputGroup& outputs,
                             const std::function<void(const std::string&)>& progress,
                             const std::atomic<bool>* stop) {
-    if (o.output.empty()) throw ParameterError("output: the output file is needed");
+    if (o.output.empty()) throw core::ParameterError("output: the output file is needed");
     if (!(o.cell > 0.0) || !std::isfinite(o.cell))
-        throw ParameterError("cell size " + number(o.cell) + " mm: must be > 0 mm");
+        throw core::ParameterError("cell size " + number(o.cell) + " mm: must be > 0 mm");
     const bool tracers = !o.inputs.empty() || !o.species.empty();
     if (tracers && !o.snapshots.empty())
-        throw ParameterError(
+        throw core::ParameterError(
             "give either tracer inputs (inputs, species) or snapshots, not both (compare the "
             "fields of each instead)");
     if (!tracers && o.snapshots.empty())
-        throw ParameterError(
+        throw core::ParameterError(
             "no input: give tracer inputs (locations or tracks: inputs, species) or snapshots");
     if (o.lacey_particles != 0.0 && !(o.lacey_particles > 1.0))
-        throw ParameterError("particles per cell for the Lacey index " + number(o.lacey_particles) +
-                             ": must be > 1");
+        throw core::ParameterError("particles per cell for the Lacey index " +
+                                   number(o.lacey_particles) + ": must be > 1");
 
     FieldsRunSummary summary;
     Gathered g = tracers ? gather_tracers(o, summary, progress, stop)

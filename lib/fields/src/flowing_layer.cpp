@@ -11,12 +11,13 @@ namespace peptkit::fields {
 
 std::optional<FlowingLayer> flowing_layer(const FieldSet& xy, double fraction) {
     if (!(fraction > 0.0 && fraction < 1.0))
-        throw ParameterError("flowing layer: the fraction of the fast speed must be in (0, 1)");
+        throw core::ParameterError(
+            "flowing layer: the fraction of the fast speed must be in (0, 1)");
     const std::size_t n = xy.grid.cells();
     if (xy.grid.shape[2] != 1)
-        throw ParameterError("flowing layer: needs a projection along z (one cell along z)");
+        throw core::ParameterError("flowing layer: needs a projection along z (one cell along z)");
     if (xy.speed.size() != n || xy.velocity.size() != 3 * n || xy.occupancy.size() != n)
-        throw ParameterError("flowing layer: the map has no velocities");
+        throw core::ParameterError("flowing layer: the map has no velocities");
     std::vector<double> speeds;
     for (std::size_t c = 0; c < n; ++c)
         if (std::isfinite(xy.speed[c])) speeds.push_back(xy.speed[c]);

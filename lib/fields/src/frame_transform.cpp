@@ -60,16 +60,17 @@ void FrameTransform::apply(TracerPath& path) const {
 }
 
 std::array<double, 3> parse_origin(const std::string& text, const std::string& what) {
-    const std::vector<std::string_view> items = split_items(text);
+    const std::vector<std::string_view> items = core::split_items(text);
     std::array<double, 3> o{};
     if (items.size() != 3) {
-        throw ParameterError(what + ": expected X,Y,Z (three numbers in mm), got '" + text + "'");
+        throw core::ParameterError(what + ": expected X,Y,Z (three numbers in mm), got '" + text +
+                                   "'");
     }
     for (std::size_t a = 0; a < 3; ++a) {
-        const std::optional<double> v = parse_number(items[a]);
+        const std::optional<double> v = core::parse_number(items[a]);
         if (!v || !std::isfinite(*v)) {
-            throw ParameterError(what + ": '" + std::string(trim(items[a])) +
-                                 "' is not a finite number (expected X,Y,Z in mm)");
+            throw core::ParameterError(what + ": '" + std::string(core::trim(items[a])) +
+                                       "' is not a finite number (expected X,Y,Z in mm)");
         }
         o[a] = *v;
     }
@@ -77,14 +78,14 @@ std::array<double, 3> parse_origin(const std::string& text, const std::string& w
 }
 
 std::array<double, 9> parse_rotation(const std::string& text, const std::string& what) {
-    return rotation_matrix(parse_axis_rotations(text, what));
+    return core::rotation_matrix(core::parse_axis_rotations(text, what));
 }
 
 FrameTransform make_frame_transform(const std::string& origin_text, const std::string& rotate_text,
                                     const std::string& origin_what,
                                     const std::string& rotate_what) {
     FrameTransform f;
-    if (!trim(origin_text).empty()) f.origin = parse_origin(origin_text, origin_what);
+    if (!core::trim(origin_text).empty()) f.origin = parse_origin(origin_text, origin_what);
     f.rotation = parse_rotation(rotate_text, rotate_what);
     return f;
 }

@@ -27,8 +27,8 @@ constexpr const char* kAxes = "xyz";
 std::string sums_memory(double cells) {
     const double bytes = cells * 6.0 * 8.0;
     if (bytes >= 1024.0 * 1024.0 * 1024.0)
-        return format_g(bytes / (1024.0 * 1024.0 * 1024.0), 3) + " GiB";
-    return format_g(bytes / (1024.0 * 1024.0), 3) + " MiB";
+        return core::format_g(bytes / (1024.0 * 1024.0 * 1024.0), 3) + " GiB";
+    return core::format_g(bytes / (1024.0 * 1024.0), 3) + " MiB";
 }
 
 }  // namespace
@@ -36,24 +36,25 @@ std::string sums_memory(double cells) {
 Bounds parse_bounds(const std::string& text, const std::string& what) {
     const std::string expected =
         what + ": expected x0:x1,y0:y1,z0:z1 in mm (e.g. -60:60,-60:60,0:40), got \"" + text + "\"";
-    const std::vector<std::string_view> ranges = split_items(text);
-    if (ranges.size() != 3) throw ParameterError(expected);
+    const std::vector<std::string_view> ranges = core::split_items(text);
+    if (ranges.size() != 3) throw core::ParameterError(expected);
     Bounds b;
     for (int a = 0; a < 3; ++a) {
         const std::string_view range = ranges[static_cast<std::size_t>(a)];
         const std::size_t colon = range.find(':');
-        if (colon == std::string_view::npos) throw ParameterError(expected);
-        const std::optional<double> lo = parse_number(range.substr(0, colon));
-        const std::optional<double> hi = parse_number(range.substr(colon + 1));
-        if (!lo || !hi) throw ParameterError(expected);
+        if (colon == std::string_view::npos) throw core::ParameterError(expected);
+        const std::optional<double> lo = core::parse_number(range.substr(0, colon));
+        const std::optional<double> hi = core::parse_number(range.substr(colon + 1));
+        if (!lo || !hi) throw core::ParameterError(expected);
         if (!std::isfinite(*lo) || !std::isfinite(*hi)) {
-            throw ParameterError(what + ": the " + kAxes[a] + " range is not finite (got \"" +
-                                 std::string(range) + "\")");
+            throw core::ParameterError(what + ": the " + kAxes[a] + " range is not finite (got \"" +
+                                       std::string(range) + "\")");
         }
         if (!(*lo < *hi)) {
-            throw ParameterError(what + ": the " + std::string(1, kAxes[a]) +
-                                 " range is inverted or empty (" + format_g(*lo) + ":" +
-                                 format_g(*hi) + "; the lower end must be below the upper end)");
+            throw core::ParameterError(what + ": the " + std::string(1, kAxes[a]) +
+                                       " range is inverted or empty (" + core::format_g(*lo) + ":" +
+                                       core::format_g(*hi) +
+                                       "; the lower end must be below the upper end)");
         }
         b.lo[a] = *lo;
         b.hi[a] = *hi;
@@ -72,8 +73,8 @@ Bounds Grid::bounds() const {
 
 Grid make_grid(const Bounds& bounds, double cell, std::size_t max_cells) {
     if (!(std::isfinite(cell) && cell > 0.0)) {
-        throw ParameterError("the cell size must be a positive number of mm (got " +
-                             format_g(cell) + ")");
+        throw core::ParameterError("the cell size must be a positive number of mm (got " +
+                                   core::format_g(cell) + ")");
     }
     Grid g;
     std::array<double, 3> count{};
@@ -81,14 +82,15 @@ Grid make_grid(const Bounds& bounds, double cell, std::size_t max_cells) {
     for (int a = 0; a < 3; ++a) {
         const double lo = bounds.lo[a], hi = bounds.hi[a];
         if (!(std::isfinite(lo) && std::isfinite(hi))) {
-            throw ParameterError(std::string("the grid's ") + kAxes[a] +
-                                 " bounds are not finite (" + format_g(lo) + ":" + format_g(hi) +
-                                 ")");
+            throw core::ParameterError(std::string("the grid's ") + kAxes[a] +
+                                       " bounds are not finite (" + core::format_g(lo) + ":" +
+                                       core::format_g(hi) + ")");
         }
         if (!(lo < hi)) {
-            throw ParameterError(std::string("the grid's ") + kAxes[a] +
-                                 " bounds are inverted or empty (" + format_g(lo) + ":" +
-                                 format_g(hi) + "; the lower end must be below the upper end)");
+            throw core::ParameterError(std::string("the grid's ") + kAxes[a] +
+                                       " bounds are inverted or empty (" + core::format_g(lo) +
+                                       ":" + core::format_g(hi) +
+                                       "; the lower end must be below the upper end)");
         }
         const double q = (hi - lo) / cell;
         double n = std::ceil(q);
@@ -98,12 +100,12 @@ Grid make_grid(const Bounds& bounds, double cell, std::size_t max_cells) {
         cells *= n;
     }
     if (!(cells <= static_cast<double>(max_cells))) {
-        throw ParameterError("a grid of " + format_g(count[0], 10) + " x " +
-                             format_g(count[1], 10) + " x " + format_g(count[2], 10) + " = " +
-                             format_g(cells, 4) + " cells of " + format_g(cell) +
-                             " mm is too large (at most " + std::to_string(max_cells) +
-                             " cells; its sums alone would take " + sums_memory(cells) +
-                             " per species): choose a larger cell size or smaller bounds");
+        throw core::ParameterError(
+            "a grid of " + core::format_g(count[0], 10) + " x " + core::format_g(count[1], 10) +
+            " x " + core::format_g(count[2], 10) + " = " + core::format_g(cells, 4) + " cells of " +
+            core::format_g(cell) + " mm is too large (at most " + std::to_string(max_cells) +
+            " cells; its sums alone would take " + sums_memory(cells) +
+            " per species): choose a larger cell size or smaller bounds");
     }
     for (int a = 0; a < 3; ++a) {
         const double n = count[a];
@@ -116,7 +118,7 @@ Grid make_grid(const Bounds& bounds, double cell, std::size_t max_cells) {
 }
 
 Bounds Extent::bounds(double cell, const std::string& what) const {
-    if (!any_) throw InputError(what + ": no position to take the grid's extent from");
+    if (!any_) throw core::InputError(what + ": no position to take the grid's extent from");
     Bounds b;
     for (int a = 0; a < 3; ++a) {
         double lo = lo_[a], hi = hi_[a];

@@ -19,8 +19,8 @@ struct H5mdSpecies {
 // GROUP/species (N) named by /parameters/species_name (or "species K" without names). Without
 // GROUP/species: every particle of one species named `missing_name`, or InputError when
 // `missing_name` is empty.
-H5mdSpecies read_h5md_species(const h5::File& file, const std::string& group, std::size_t particles,
-                              const std::string& missing_name);
+H5mdSpecies read_h5md_species(const core::h5::File& file, const std::string& group,
+                              std::size_t particles, const std::string& missing_name);
 // The species' diameters (mm) an H5MD file states (/parameters/species_name and
 // species_diameter), by name; none when it states none.
 std::map<std::string, double> h5md_species_diameters(const std::string& path);

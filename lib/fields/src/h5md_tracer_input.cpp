@@ -25,21 +25,21 @@ constexpr const char* tracer_velocity = "/particles/tracers/velocity";
 void read_h5md_tracers(const std::string& path, std::optional<std::size_t> species,
                        std::vector<std::string>& names, const TracerInputOptions& o,
                        TracerInputReport& report, std::vector<TracerPath>& out) {
-    const h5::File file = h5::File::open(path);
-    const H5mdSeriesShape pos = open_h5md_series(file, tracer_position, "mm");
+    const core::h5::File file = core::h5::File::open(path);
+    const core::H5mdSeriesShape pos = core::open_h5md_series(file, tracer_position, "mm");
     const std::size_t rows = pos.frames, particles = pos.particles;
-    if (particles == 0) throw InputError::in_file(path, "the file holds no tracers");
-    h5::Dataset velocity;
+    if (particles == 0) throw core::InputError::in_file(path, "the file holds no tracers");
+    core::h5::Dataset velocity;
     const bool use_velocity =
         !o.refit_velocity && file.has(std::string(tracer_velocity) + "/value");
     if (use_velocity) {
-        velocity = h5::Dataset::open(file, std::string(tracer_velocity) + "/value");
+        velocity = core::h5::Dataset::open(file, std::string(tracer_velocity) + "/value");
         if (velocity.shape() != pos.value.shape()) {
-            throw InputError::in_file(path, velocity.path() + " has shape " +
-                                                velocity.shape_text() + ", the positions " +
-                                                pos.value.shape_text());
+            throw core::InputError::in_file(path, velocity.path() + " has shape " +
+                                                      velocity.shape_text() + ", the positions " +
+                                                      pos.value.shape_text());
         }
-        check_h5md_unit(velocity, "mm ms-1");
+        core::check_h5md_unit(velocity, "mm ms-1");
     }
     std::vector<std::size_t> chosen = o.tracers;
     if (chosen.empty()) {
@@ -47,9 +47,9 @@ void read_h5md_tracers(const std::string& path, std::optional<std::size_t> speci
     }
     for (std::size_t k : chosen) {
         if (k >= particles) {
-            throw InputError::in_file(path, "tracer " + std::to_string(k) +
-                                                ": the file holds tracers 0.." +
-                                                std::to_string(particles - 1));
+            throw core::InputError::in_file(path, "tracer " + std::to_string(k) +
+                                                      ": the file holds tracers 0.." +
+                                                      std::to_string(particles - 1));
         }
     }
     // Species of the tracers, mapped into the run's list.
@@ -62,10 +62,10 @@ void read_h5md_tracers(const std::string& path, std::optional<std::size_t> speci
             species_of[k] = species_index(names, s.names[s.index[k]]);
     }
     // Every sample of the chosen tracers is kept (t, x, y, z and the velocity): that much memory.
-    checked_count(
+    core::checked_count(
         {path, pos.value.path() + " " + pos.value.shape_text(), "tracer samples"},
         static_cast<std::uint64_t>(static_cast<double>(rows) * static_cast<double>(chosen.size())),
-        0, unknown_size, 7 * sizeof(double));
+        0, core::unknown_size, 7 * sizeof(double));
     std::vector<TracerPath> whole(chosen.size());
     for (std::size_t j = 0; j < chosen.size(); ++j) {
         whole[j].species = species_of[chosen[j]];
@@ -73,7 +73,7 @@ void read_h5md_tracers(const std::string& path, std::optional<std::size_t> speci
     }
     const std::size_t chunk = std::max<std::size_t>(1, (std::size_t{1} << 20) / (3 * particles));
     std::vector<double> p, v, t(chunk);
-    TimeOrder times;
+    core::TimeOrder times;
     for (std::size_t r0 = 0; r0 < rows; r0 += chunk) {
         const std::size_t m = std::min(chunk, rows - r0);
         p.resize(m * particles * 3);
@@ -85,7 +85,7 @@ void read_h5md_tracers(const std::string& path, std::optional<std::size_t> speci
         }
         for (std::size_t r = 0; r < m; ++r) {
             if (auto problem = times.check(t[r]); !problem.empty()) {
-                throw InputError::in_file(
+                throw core::InputError::in_file(
                     path, pos.time.path() + " row " + std::to_string(r0 + r) + ": " + problem);
             }
             for (std::size_t j = 0; j < chosen.size(); ++j) {
@@ -93,10 +93,10 @@ void read_h5md_tracers(const std::string& path, std::optional<std::size_t> speci
                 TracerPath& w = whole[j];
                 for (int a = 0; a < 3; ++a) {
                     if (!std::isfinite(p[at + a]) || (use_velocity && !std::isfinite(v[at + a]))) {
-                        throw InputError::in_file(path, "row " + std::to_string(r0 + r) +
-                                                            ", tracer " +
-                                                            std::to_string(chosen[j]) +
-                                                            ": position or velocity is not finite");
+                        throw core::InputError::in_file(
+                            path, "row " + std::to_string(r0 + r) + ", tracer " +
+                                      std::to_string(chosen[j]) +
+                                      ": position or velocity is not finite");
                     }
                 }
                 w.t.push_back(t[r]);

@@ -12,15 +12,16 @@ void read_liggghts_tracer(const std::string& path, std::optional<std::size_t> sp
                           std::vector<std::string>& names, const TracerInputOptions& o,
                           TracerInputReport& report, std::vector<TracerPath>& out) {
     if (!o.particle_id) {
-        throw InputError::in_file(path,
-                                  "a LIGGGHTS dump as a tracer needs the id of the particle to "
-                                  "follow");
+        throw core::InputError::in_file(
+            path,
+            "a LIGGGHTS dump as a tracer needs the id of the particle to "
+            "follow");
     }
-    LiggghtsDumpOptions d;
+    core::LiggghtsDumpOptions d;
     d.timestep_s = o.dump_timestep_s;
     d.need_diameter = false;
-    LiggghtsDumpReader reader(path, d);
-    DumpFrame f;
+    core::LiggghtsDumpReader reader(path, d);
+    core::DumpFrame f;
     TracerPath w;
     w.species = default_species(species, names);
     bool velocity = true;
@@ -28,9 +29,10 @@ void read_liggghts_tracer(const std::string& path, std::optional<std::size_t> sp
         const std::ptrdiff_t row = f.find(*o.particle_id);
         if (row < 0) {
             if (w.empty()) continue;
-            throw InputError::in_file(path, "the particle of id " + std::to_string(*o.particle_id) +
-                                                " is missing from the frame of step " +
-                                                std::to_string(f.step) + ", after it appeared");
+            throw core::InputError::in_file(
+                path, "the particle of id " + std::to_string(*o.particle_id) +
+                          " is missing from the frame of step " + std::to_string(f.step) +
+                          ", after it appeared");
         }
         const auto i = static_cast<std::size_t>(row);
         velocity = velocity && f.has_velocity;
@@ -45,9 +47,9 @@ void read_liggghts_tracer(const std::string& path, std::optional<std::size_t> sp
         }
     }
     if (w.empty()) {
-        throw InputError::in_file(path, "no frame of the dump (" + std::to_string(reader.frames()) +
-                                            " frames) holds the particle of id " +
-                                            std::to_string(*o.particle_id));
+        throw core::InputError::in_file(
+            path, "no frame of the dump (" + std::to_string(reader.frames()) +
+                      " frames) holds the particle of id " + std::to_string(*o.particle_id));
     }
     if (!velocity) {  // some frame lacked them: fitted instead
         w.vx.clear();

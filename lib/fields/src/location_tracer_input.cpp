@@ -30,10 +30,10 @@ std::size_t label_species(std::int32_t label, std::optional<std::size_t> file_sp
 void read_location_tracers(const std::string& path, std::optional<std::size_t> species,
                            std::vector<std::string>& names, const TracerInputOptions& o,
                            TracerInputReport& report, std::vector<TracerPath>& out) {
-    auto reader = open_location_reader(path);
+    auto reader = core::open_location_reader(path);
     std::map<std::int32_t, PathSplitter> splitters;
-    std::map<std::int32_t, LocationBlock> parts;
-    LocationBlock block;
+    std::map<std::int32_t, core::LocationBlock> parts;
+    core::LocationBlock block;
     for (;;) {
         block.clear();
         if (reader->read(block, std::size_t{1} << 16) == 0) break;
@@ -75,7 +75,7 @@ void read_location_tracers(const std::string& path, std::optional<std::size_t> s
     report.tracers = std::max<std::size_t>(1, splitters.size());
     for (auto l : o.labels) {
         if (reader->has_labels() && splitters.find(l) == splitters.end()) {
-            throw InputError::in_file(path, "no location has the label " + std::to_string(l));
+            throw core::InputError::in_file(path, "no location has the label " + std::to_string(l));
         }
     }
 }

@@ -13,9 +13,9 @@ MixingIndices mixing_indices(const CellSums& sums, const MixingOptions& options)
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     const double n = options.particles_per_sample;
     if (!(n == 0.0 || (n > 1.0 && std::isfinite(n)))) {
-        throw ParameterError(
-            "the particles per sample of the Lacey index must be more than 1 (got " + format_g(n) +
-            ")");
+        throw core::ParameterError(
+            "the particles per sample of the Lacey index must be more than 1 (got " +
+            core::format_g(n) + ")");
     }
     const Grid& g = sums.grid;
     MixingIndices m;

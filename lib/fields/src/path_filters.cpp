@@ -13,8 +13,8 @@ namespace {
 
 void check_positive(const std::optional<double>& v, const char* name, const char* unit) {
     if (v && !(std::isfinite(*v) && *v > 0.0)) {
-        throw ParameterError(std::string(name) + ": must be a positive number of " + unit +
-                             ", got " + format_g(*v));
+        throw core::ParameterError(std::string(name) + ": must be a positive number of " + unit +
+                                   ", got " + core::format_g(*v));
     }
 }
 
@@ -36,8 +36,8 @@ void PathFilterOptions::validate() const {
     check_positive(max_error, "max error", "mm");
     check_positive(max_gap, "max gap", "ms");
     if (min_points < 2) {
-        throw ParameterError("a path needs at least 2 locations (min_points), got " +
-                             std::to_string(min_points));
+        throw core::ParameterError("a path needs at least 2 locations (min_points), got " +
+                                   std::to_string(min_points));
     }
 }
 
@@ -73,7 +73,7 @@ void PathSplitter::close_path(std::vector<TracerPath>& out) {
     current_.species = species_;
 }
 
-void PathSplitter::add(const LocationBlock& block, std::vector<TracerPath>& out) {
+void PathSplitter::add(const core::LocationBlock& block, std::vector<TracerPath>& out) {
     for (std::size_t i = 0; i < block.size(); ++i) {
         ++report_.locations;
         if (options_.max_error && block.error[i] > *options_.max_error) {
@@ -96,7 +96,7 @@ void PathSplitter::finish(std::vector<TracerPath>& out) {
     close_path(out);
 }
 
-std::vector<TracerPath> split_into_paths(const LocationBlock& locations, std::size_t species,
+std::vector<TracerPath> split_into_paths(const core::LocationBlock& locations, std::size_t species,
                                          const PathFilterOptions& options,
                                          PathFilterReport* report) {
     PathSplitter s(options, species);

@@ -72,8 +72,8 @@ CellSums project(const CellSums& sums, Plane plane) {
 
 CellSums profile(const CellSums& sums, int axis) {
     if (axis < 0 || axis > 2) {
-        throw ParameterError("a profile is along axis 0 (x), 1 (y) or 2 (z), not " +
-                             std::to_string(axis));
+        throw core::ParameterError("a profile is along axis 0 (x), 1 (y) or 2 (z), not " +
+                                   std::to_string(axis));
     }
     std::array<bool, 3> along{true, true, true};
     along[axis] = false;

@@ -50,7 +50,8 @@ std::vector<std::vector<Overlap>> axis_overlaps(const Grid& source, const Grid& 
 FieldSet resample(const FieldSet& src, const Grid& target, const std::array<bool, 3>& whole_axes) {
     for (int a = 0; a < 3; ++a) {
         if (whole_axes[a] && (src.grid.shape[a] != 1 || target.shape[a] != 1)) {
-            throw ParameterError("resample: an axis taken whole needs one cell in both grids");
+            throw core::ParameterError(
+                "resample: an axis taken whole needs one cell in both grids");
         }
     }
     std::array<std::vector<std::vector<Overlap>>, 3> ov;

@@ -33,43 +33,45 @@ class H5mdSnapshots final : public SnapshotSource {
   public:
     H5mdSnapshots(const std::string& path, const SnapshotSourceOptions& options)
         : path_(path), transform_(options.transform) {
-        file_ = h5::File::open(path);
+        file_ = core::h5::File::open(path);
         const std::string group = "/particles/all";
         if (!file_.has(group + "/position/value")) {
-            throw InputError::in_file(path,
-                                      "no snapshots: no /particles/all/position/value (sim-tracer "
-                                      "run writes them with output.snapshot_interval > 0)");
+            throw core::InputError::in_file(
+                path,
+                "no snapshots: no /particles/all/position/value (sim-tracer "
+                "run writes them with output.snapshot_interval > 0)");
         }
-        series_ = open_h5md_series(file_, group + "/position", "mm");
+        series_ = core::open_h5md_series(file_, group + "/position", "mm");
         const std::size_t n = series_.particles;
-        if (series_.frames == 0) throw InputError::in_file(path, "no snapshot frames");
+        if (series_.frames == 0) throw core::InputError::in_file(path, "no snapshot frames");
         const H5mdSpecies s = read_h5md_species(file_, group, n, "");
         species_ = s.index;
         names_ = s.names;
         if (!file_.has(group + "/diameter")) {
-            throw InputError::in_file(path, "no dataset " + group + "/diameter (mm)");
+            throw core::InputError::in_file(path, "no dataset " + group + "/diameter (mm)");
         }
-        const h5::Dataset d = h5::Dataset::open(file_, group + "/diameter");
+        const core::h5::Dataset d = core::h5::Dataset::open(file_, group + "/diameter");
         if (d.shape().size() != 1 || d.shape()[0] != n) {
-            throw InputError::in_file(path, d.path() + " must have shape (" + std::to_string(n) +
-                                                "), found " + d.shape_text());
+            throw core::InputError::in_file(
+                path,
+                d.path() + " must have shape (" + std::to_string(n) + "), found " + d.shape_text());
         }
-        check_h5md_unit(d, "mm");
+        core::check_h5md_unit(d, "mm");
         diameter_ = d.read_all<double>();
         for (std::size_t k = 0; k < n; ++k) {
             if (!(std::isfinite(diameter_[k]) && diameter_[k] > 0.0)) {
-                throw InputError::in_file(
+                throw core::InputError::in_file(
                     path, d.path() + "[" + std::to_string(k) + "]: a diameter must be > 0");
             }
         }
         if (file_.has(group + "/velocity/value")) {
-            velocity_ = h5::Dataset::open(file_, group + "/velocity/value");
+            velocity_ = core::h5::Dataset::open(file_, group + "/velocity/value");
             if (velocity_.shape() != series_.value.shape()) {
-                throw InputError::in_file(path, velocity_.path() + " has shape " +
-                                                    velocity_.shape_text() + ", the positions " +
-                                                    series_.value.shape_text());
+                throw core::InputError::in_file(
+                    path, velocity_.path() + " has shape " + velocity_.shape_text() +
+                              ", the positions " + series_.value.shape_text());
             }
-            check_h5md_unit(velocity_, "mm ms-1");
+            core::check_h5md_unit(velocity_, "mm ms-1");
         }
     }
 
@@ -81,7 +83,7 @@ class H5mdSnapshots final : public SnapshotSource {
         series_.value.read_rows(frame_, 1, buffer_.data());
         series_.time.read_rows(frame_, 1, &f.t);
         if (auto problem = times_.check(f.t); !problem.empty()) {
-            throw InputError::in_file(
+            throw core::InputError::in_file(
                 path_, series_.time.path() + " row " + std::to_string(frame_) + ": " + problem);
         }
         unpack(f.x, f.y, f.z, "position");
@@ -113,39 +115,40 @@ class H5mdSnapshots final : public SnapshotSource {
             y[k] = buffer_[3 * k + 1];
             z[k] = buffer_[3 * k + 2];
             if (!std::isfinite(x[k]) || !std::isfinite(y[k]) || !std::isfinite(z[k])) {
-                throw InputError::in_file(path_, "snapshot " + std::to_string(frame_) +
-                                                     ", particle " + std::to_string(k) + ": " +
-                                                     what + " is not finite");
+                throw core::InputError::in_file(path_, "snapshot " + std::to_string(frame_) +
+                                                           ", particle " + std::to_string(k) +
+                                                           ": " + what + " is not finite");
             }
         }
     }
 
     std::string path_;
     FrameTransform transform_;
-    h5::File file_;
-    H5mdSeriesShape series_;
-    h5::Dataset velocity_;
+    core::h5::File file_;
+    core::H5mdSeriesShape series_;
+    core::h5::Dataset velocity_;
     std::vector<std::size_t> species_;
     std::vector<std::string> names_;
     std::vector<double> diameter_, buffer_;
     std::size_t frame_ = 0;
-    TimeOrder times_;
+    core::TimeOrder times_;
 };
 
 // The first step of a dump file: the line after its first "ITEM: TIMESTEP".
 std::int64_t first_step(const std::string& path) {
-    TextLines lines(path);
+    core::TextLines lines(path);
     std::string_view line;
-    if (!lines.next(line) || trim(line) != "ITEM: TIMESTEP") {
-        throw InputError::at_line(path, lines.line_number(),
-                                  "expected 'ITEM: TIMESTEP' (a LIGGGHTS dump)");
+    if (!lines.next(line) || core::trim(line) != "ITEM: TIMESTEP") {
+        throw core::InputError::at_line(path, lines.line_number(),
+                                        "expected 'ITEM: TIMESTEP' (a LIGGGHTS dump)");
     }
     std::int64_t step = 0;
-    const std::string_view s = lines.next(line) ? trim(line) : std::string_view();
+    const std::string_view s = lines.next(line) ? core::trim(line) : std::string_view();
     const char* end = s.data() + s.size();
     auto [ptr, ec] = std::from_chars(s.data(), end, step);
     if (s.empty() || ec != std::errc() || ptr != end) {
-        throw InputError::at_line(path, lines.line_number(), "expected the step (an integer)");
+        throw core::InputError::at_line(path, lines.line_number(),
+                                        "expected the step (an integer)");
     }
     return step;
 }
@@ -177,19 +180,19 @@ class DumpSnapshots final : public SnapshotSource {
                 held_.push_back(std::move(ahead_));
                 if (top > 0) break;
             }
-            if (held_.empty()) throw InputError::in_file(name_, "no frames");
+            if (held_.empty()) throw core::InputError::in_file(name_, "no frames");
         }
     }
 
     bool next(SnapshotFrame& f) override {
         f.clear();
-        DumpFrame d;
+        core::DumpFrame d;
         if (!held_.empty()) {
             d = std::move(held_.front());
             held_.pop_front();
         } else {
             if (!pull()) {
-                if (frames_ == 0) throw InputError::in_file(name_, "no frames");
+                if (frames_ == 0) throw core::InputError::in_file(name_, "no frames");
                 return false;
             }
             d = std::move(ahead_);
@@ -210,15 +213,15 @@ class DumpSnapshots final : public SnapshotSource {
         for (;;) {
             if (!reader_) {
                 if (file_ >= paths_.size()) return false;
-                reader_ = std::make_unique<LiggghtsDumpReader>(paths_[file_], dump_options_);
+                reader_ = std::make_unique<core::LiggghtsDumpReader>(paths_[file_], dump_options_);
             }
             if (reader_->next(ahead_)) {
                 if (last_step_ && ahead_.step <= *last_step_) {
-                    throw InputError::in_file(reader_->name(), "its frame of step " +
-                                                                   std::to_string(ahead_.step) +
-                                                                   " does not follow step " +
-                                                                   std::to_string(*last_step_) +
-                                                                   " of the dump files before it");
+                    throw core::InputError::in_file(
+                        reader_->name(), "its frame of step " + std::to_string(ahead_.step) +
+                                             " does not follow step " +
+                                             std::to_string(*last_step_) +
+                                             " of the dump files before it");
                 }
                 last_step_ = ahead_.step;
                 have_ahead_ = true;
@@ -229,7 +232,7 @@ class DumpSnapshots final : public SnapshotSource {
         }
     }
 
-    void convert(DumpFrame& d, SnapshotFrame& f) const {
+    void convert(core::DumpFrame& d, SnapshotFrame& f) const {
         f.t = d.t;
         f.x = std::move(d.x);
         f.y = std::move(d.y);
@@ -239,7 +242,7 @@ class DumpSnapshots final : public SnapshotSource {
         for (std::size_t i = 0; i < d.size(); ++i) {
             const auto k = static_cast<std::size_t>(d.type[i]);
             if (k > names_.size()) {
-                throw InputError::in_file(
+                throw core::InputError::in_file(
                     name_, "the frame of step " + std::to_string(d.step) + " holds type " +
                                std::to_string(k) + " but only " + std::to_string(names_.size()) +
                                " species are known: name every type (type names)");
@@ -256,40 +259,41 @@ class DumpSnapshots final : public SnapshotSource {
     }
 
     SnapshotSourceOptions options_;
-    LiggghtsDumpOptions dump_options_;
+    core::LiggghtsDumpOptions dump_options_;
     std::vector<std::string> paths_;
     std::string name_;
     std::vector<std::string> names_;
     std::size_t file_ = 0, frames_ = 0;
-    std::unique_ptr<LiggghtsDumpReader> reader_;
+    std::unique_ptr<core::LiggghtsDumpReader> reader_;
     std::optional<std::int64_t> last_step_;
-    DumpFrame ahead_;
+    core::DumpFrame ahead_;
     bool have_ahead_ = false;
-    std::deque<DumpFrame> held_;  // frames read ahead while finding the species
+    std::deque<core::DumpFrame> held_;  // frames read ahead while finding the species
 };
 
 }  // namespace
 
 std::unique_ptr<SnapshotSource> open_snapshot_source(const std::vector<std::string>& paths,
                                                      const SnapshotSourceOptions& options) {
-    if (paths.empty()) throw ParameterError("no snapshot file given");
+    if (paths.empty()) throw core::ParameterError("no snapshot file given");
     std::size_t dumps = 0;
-    for (const std::string& p : paths) dumps += is_liggghts_dump(p) ? 1 : 0;
+    for (const std::string& p : paths) dumps += core::is_liggghts_dump(p) ? 1 : 0;
     if (dumps == paths.size()) return std::make_unique<DumpSnapshots>(paths, options);
     if (dumps > 0) {
-        throw InputError::in_file(paths.front(),
-                                  "snapshots: give either one H5MD file or "
-                                  "LIGGGHTS dumps only, not a mix");
+        throw core::InputError::in_file(paths.front(),
+                                        "snapshots: give either one H5MD file or "
+                                        "LIGGGHTS dumps only, not a mix");
     }
     if (paths.size() > 1) {
-        throw InputError::in_file(paths[1], "snapshots: one H5MD file at a time");
+        throw core::InputError::in_file(paths[1], "snapshots: one H5MD file at a time");
     }
-    const std::string ext = lower_extension(paths.front());
-    if (!extension_matches(".h5 .hdf5", ext)) {
-        throw InputError::in_file(paths.front(),
-                                  "unknown snapshot source: expected a sim-tracer H5MD file (.h5) "
-                                  "or LIGGGHTS dumps (.liggghts, .dump, .lammpstrj; first line "
-                                  "'ITEM: TIMESTEP')");
+    const std::string ext = core::lower_extension(paths.front());
+    if (!core::extension_matches(".h5 .hdf5", ext)) {
+        throw core::InputError::in_file(
+            paths.front(),
+            "unknown snapshot source: expected a sim-tracer H5MD file (.h5) "
+            "or LIGGGHTS dumps (.liggghts, .dump, .lammpstrj; first line "
+            "'ITEM: TIMESTEP')");
     }
     return std::make_unique<H5mdSnapshots>(paths.front(), options);
 }

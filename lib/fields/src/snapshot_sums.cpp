@@ -206,44 +206,46 @@ double sphere_volumes(const Grid& g, const std::array<double, 3>& p, double radi
 
 void check_nodes(int nodes) {
     if (nodes < 1 || nodes > kMaxNodes) {
-        throw ParameterError("the quadrature nodes per piece must be 1 to " +
-                             std::to_string(kMaxNodes) + " (got " + std::to_string(nodes) + ")");
+        throw core::ParameterError("the quadrature nodes per piece must be 1 to " +
+                                   std::to_string(kMaxNodes) + " (got " + std::to_string(nodes) +
+                                   ")");
     }
 }
 
 void check_frame(const CellSums& sums, const ParticleFrame& f) {
     if (sums.kind != WeightKind::solid_volume) {
-        throw ParameterError("add_snapshot: the cell sums are not of solid volume");
+        throw core::ParameterError("add_snapshot: the cell sums are not of solid volume");
     }
     const std::size_t n = f.size();
     if (f.y.size() != n || f.z.size() != n || f.diameter.size() != n || f.species.size() != n) {
-        throw ParameterError("particle frame: " + std::to_string(n) + " x but " +
-                             std::to_string(f.y.size()) + " y, " + std::to_string(f.z.size()) +
-                             " z, " + std::to_string(f.diameter.size()) + " diameters, " +
-                             std::to_string(f.species.size()) + " species");
+        throw core::ParameterError(
+            "particle frame: " + std::to_string(n) + " x but " + std::to_string(f.y.size()) +
+            " y, " + std::to_string(f.z.size()) + " z, " + std::to_string(f.diameter.size()) +
+            " diameters, " + std::to_string(f.species.size()) + " species");
     }
     const bool vel = f.has_velocity();
     if (vel && !(f.vx.size() == n && f.vy.size() == n && f.vz.size() == n)) {
-        throw ParameterError("particle frame: " + std::to_string(n) + " particles but " +
-                             std::to_string(f.vx.size()) + ", " + std::to_string(f.vy.size()) +
-                             ", " + std::to_string(f.vz.size()) + " vx, vy, vz");
+        throw core::ParameterError("particle frame: " + std::to_string(n) + " particles but " +
+                                   std::to_string(f.vx.size()) + ", " +
+                                   std::to_string(f.vy.size()) + ", " +
+                                   std::to_string(f.vz.size()) + " vx, vy, vz");
     }
     for (std::size_t i = 0; i < n; ++i) {
         const std::string at = "particle frame, particle " + std::to_string(i) + ": ";
         if (!(std::isfinite(f.x[i]) && std::isfinite(f.y[i]) && std::isfinite(f.z[i]))) {
-            throw ParameterError(at + "a position that is not finite");
+            throw core::ParameterError(at + "a position that is not finite");
         }
         if (!(f.diameter[i] > 0.0 && std::isfinite(f.diameter[i]))) {
-            throw ParameterError(at + "the diameter must be a positive number of mm (got " +
-                                 format_g(f.diameter[i]) + ")");
+            throw core::ParameterError(at + "the diameter must be a positive number of mm (got " +
+                                       core::format_g(f.diameter[i]) + ")");
         }
         if (f.species[i] >= sums.species.size()) {
-            throw ParameterError(at + "species " + std::to_string(f.species[i]) +
-                                 ", but there are only " +
-                                 counted(sums.species.size(), "species", "species"));
+            throw core::ParameterError(at + "species " + std::to_string(f.species[i]) +
+                                       ", but there are only " +
+                                       core::counted(sums.species.size(), "species", "species"));
         }
         if (vel && !(std::isfinite(f.vx[i]) && std::isfinite(f.vy[i]) && std::isfinite(f.vz[i]))) {
-            throw ParameterError(at + "a velocity that is not finite");
+            throw core::ParameterError(at + "a velocity that is not finite");
         }
     }
 }
@@ -254,8 +256,8 @@ double sphere_cell_volumes(const Grid& grid, const std::array<double, 3>& centre
                            std::vector<std::pair<std::size_t, double>>& out, int quadrature_nodes) {
     check_nodes(quadrature_nodes);
     if (!(radius > 0.0 && std::isfinite(radius))) {
-        throw ParameterError("a sphere's radius must be a positive number of mm (got " +
-                             format_g(radius) + ")");
+        throw core::ParameterError("a sphere's radius must be a positive number of mm (got " +
+                                   core::format_g(radius) + ")");
     }
     Scratch sc;
     return sphere_volumes(grid, centre, radius, quadrature_nodes, sc, out);
@@ -263,9 +265,9 @@ double sphere_cell_volumes(const Grid& grid, const std::array<double, 3>& centre
 
 std::vector<double> solid_fraction(const CellSums& sums, std::size_t frames) {
     if (sums.kind != WeightKind::solid_volume) {
-        throw ParameterError("solid_fraction: the cell sums are not of solid volume");
+        throw core::ParameterError("solid_fraction: the cell sums are not of solid volume");
     }
-    if (frames == 0) throw ParameterError("solid_fraction: no frames");
+    if (frames == 0) throw core::ParameterError("solid_fraction: no frames");
     std::vector<double> f(sums.grid.cells(), 0.0);
     for (const SpeciesSums& s : sums.species) {
         for (std::size_t c = 0; c < f.size(); ++c) f[c] += s.weight[c];

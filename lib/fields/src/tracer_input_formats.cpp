@@ -14,13 +14,13 @@ namespace {
 
 // The content probes of the HDF5 entries.
 bool holds_h5md_tracers(const std::string& path) {
-    return h5::File::open(path).has("/particles/tracers/position/value");
+    return core::h5::File::open(path).has("/particles/tracers/position/value");
 }
 
 // A locations file: a text one by its name, an HDF5 one by /locations.
 bool holds_locations(const std::string& path) {
-    return !extension_matches(".h5 .hdf5", lower_extension(path)) ||
-           h5::File::open(path).has("/locations");
+    return !core::extension_matches(".h5 .hdf5", core::lower_extension(path)) ||
+           core::h5::File::open(path).has("/locations");
 }
 
 // sim-tracer's tracers come before locations: an .h5 file with both is the tracers.
@@ -36,7 +36,7 @@ constexpr std::array<TracerInputFormat, 3> tracer_input_format_table{{
      "LIGGGHTS dump",
      "a LIGGGHTS dump (.liggghts, .dump, .lammpstrj; first line 'ITEM: TIMESTEP')",
      read_liggghts_tracer,
-     is_liggghts_dump,
+     core::is_liggghts_dump,
      nullptr,
      {}},
 }};
@@ -45,7 +45,7 @@ constexpr std::array<TracerInputFormat, 3> tracer_input_format_table{{
 std::string none_of(const std::vector<std::string>& items) {
     if (items.size() == 1) return "not " + items[0];
     if (items.size() == 2) return "neither " + items[0] + " nor " + items[1];
-    return "none of " + join_alternatives(items);
+    return "none of " + core::join_alternatives(items);
 }
 
 }  // namespace
@@ -58,25 +58,25 @@ const TracerInputFormat& tracer_input_format_for(const std::string& path) {
     for (const TracerInputFormat& f : tracer_input_formats()) {
         if (f.recognise != nullptr && f.recognise(path)) return f;
     }
-    const std::string ext = lower_extension(path);
+    const std::string ext = core::lower_extension(path);
     std::vector<std::string> lacking;
     for (const TracerInputFormat& f : tracer_input_formats()) {
-        if (!extension_matches(f.extensions, ext)) continue;
+        if (!core::extension_matches(f.extensions, ext)) continue;
         if (f.holds == nullptr || f.holds(path)) return f;
         lacking.emplace_back(f.lacking);
     }
-    if (!lacking.empty()) throw InputError::in_file(path, none_of(lacking));
-    throw InputError::in_file(path, "unknown input: expected " + tracer_input_choices());
+    if (!lacking.empty()) throw core::InputError::in_file(path, none_of(lacking));
+    throw core::InputError::in_file(path, "unknown input: expected " + tracer_input_choices());
 }
 
 const TracerInputFormat* tracer_input_format_named(std::string_view name) {
-    return format_by_name(tracer_input_formats(), name);
+    return core::format_by_name(tracer_input_formats(), name);
 }
 
 std::string tracer_input_choices() {
     std::vector<std::string> all;
     for (const TracerInputFormat& f : tracer_input_formats()) all.emplace_back(f.expected);
-    return join_alternatives(all);
+    return core::join_alternatives(all);
 }
 
 }  // namespace peptkit::fields

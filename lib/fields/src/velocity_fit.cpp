@@ -150,13 +150,13 @@ void size_velocities(TracerPath& path) {
 
 void VelocityFitOptions::validate() const {
     if (window < 3 || window % 2 == 0) {
-        throw ParameterError(
+        throw core::ParameterError(
             "velocity window: the window of a velocity fit must be an odd number of locations "
             ">= 3, got " +
             std::to_string(window));
     }
     if (degree < 1 || degree >= window) {
-        throw ParameterError(
+        throw core::ParameterError(
             "velocity degree: the degree of a velocity fit must be >= 1 and below the window (" +
             std::to_string(window) + "), got " + std::to_string(degree));
     }

@@ -60,7 +60,7 @@ std::string escaped(const std::string& text) {
 std::string zyx(const std::array<double, 3>& v) {
     std::string out;
     for (int a = 2; a >= 0; --a) {
-        append_number(out, v[a]);
+        core::append_number(out, v[a]);
         if (a > 0) out += ' ';
     }
     return out;
@@ -72,15 +72,15 @@ std::string xdmf_path_for(const std::string& h5_path) {
     return std::filesystem::path(h5_path).replace_extension(".xdmf").string();
 }
 
-void write_xdmf_arrays(h5::File& file, const FieldSet& s) {
+void write_xdmf_arrays(core::h5::File& file, const FieldSet& s) {
     file.create_group("/xdmf").close();
     const auto& n = s.grid.shape;
     for (const XdmfField& f : xdmf_fields(s)) {
         std::vector<hsize_t> shape{n[2], n[1], n[0]};
         if (f.components > 1) shape.push_back(f.components);
-        h5::Dataset d =
-            h5::Dataset::write(file, "/xdmf/" + f.name, shape,
-                               detail::to_array(s.grid, *f.values, f.components, xdmf_axes));
+        core::h5::Dataset d =
+            core::h5::Dataset::write(file, "/xdmf/" + f.name, shape,
+                                     detail::to_array(s.grid, *f.values, f.components, xdmf_axes));
         d.set_attribute("axes", "z,y,x");
         d.close();
     }
@@ -128,7 +128,7 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const 
     const fs::path dir = fs::absolute(xdmf_path).lexically_normal().parent_path();
     std::string reference = h5.lexically_relative(dir).generic_string();
     if (reference.empty()) reference = h5.generic_string();
-    write_text_file(xdmf_path, xdmf_text(s, reference));
+    core::write_text_file(xdmf_path, xdmf_text(s, reference));
 }
 
 }  // namespace peptkit::fields

@@ -95,7 +95,7 @@ class Writer {
   private:
     // Before each figure, and after the last: a signal while drawing is noticed.
     void check_stop() const {
-        if (stop_ != nullptr && stop_->load()) throw Interrupted();
+        if (stop_ != nullptr && stop_->load()) throw core::Interrupted();
     }
 
     std::string dir_, provenance_;
@@ -176,7 +176,7 @@ std::vector<std::string> with_provenance(const std::vector<std::string>& figures
     std::vector<std::string> files;
     for (const std::string& f : figures) {
         files.push_back(f);
-        files.push_back(provenance_path_for(f));
+        files.push_back(core::provenance_path_for(f));
     }
     return files;
 }

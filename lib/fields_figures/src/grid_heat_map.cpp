@@ -15,9 +15,10 @@ const char* const kAxisNames[3] = {"x", "y", "z"};
 void check_axes(int horizontal, int vertical, const char* what) {
     if (horizontal < 0 || horizontal > 2 || vertical < 0 || vertical > 2 ||
         horizontal == vertical) {
-        throw ParameterError(std::string(what) + ": the map's axes must be two different of " +
-                             "0 (x), 1 (y), 2 (z); got " + std::to_string(horizontal) + " and " +
-                             std::to_string(vertical));
+        throw core::ParameterError(std::string(what) +
+                                   ": the map's axes must be two different of " +
+                                   "0 (x), 1 (y), 2 (z); got " + std::to_string(horizontal) +
+                                   " and " + std::to_string(vertical));
     }
 }
 
@@ -34,10 +35,10 @@ void check_plane(const Grid& grid, int horizontal, int vertical, const char* wha
     check_axes(horizontal, vertical, what);
     const int third = 3 - horizontal - vertical;
     if (grid.shape[third] != 1) {
-        throw ParameterError(std::string(what) + ": the grid has " +
-                             std::to_string(grid.shape[third]) + " cells along " +
-                             kAxisNames[third] +
-                             "; a map needs a projection along it (one cell) first");
+        throw core::ParameterError(std::string(what) + ": the grid has " +
+                                   std::to_string(grid.shape[third]) + " cells along " +
+                                   kAxisNames[third] +
+                                   "; a map needs a projection along it (one cell) first");
     }
 }
 
@@ -47,8 +48,9 @@ plot::HeatMap heat_map_of(const Grid& grid, const std::vector<double>& values, i
                           int vertical) {
     check_plane(grid, horizontal, vertical, "heat map");
     if (values.size() != grid.cells()) {
-        throw ParameterError("heat map: " + std::to_string(values.size()) +
-                             " values for a grid of " + std::to_string(grid.cells()) + " cells");
+        throw core::ParameterError("heat map: " + std::to_string(values.size()) +
+                                   " values for a grid of " + std::to_string(grid.cells()) +
+                                   " cells");
     }
     plot::HeatMap m;
     m.x_label = std::string(kAxisNames[horizontal]) + " (mm)";
@@ -72,15 +74,15 @@ void add_arrows(plot::HeatMap& map, const Grid& grid, const std::vector<double>&
                 int horizontal, int vertical, std::size_t every) {
     check_plane(grid, horizontal, vertical, "arrows");
     if (vectors.size() != 3 * grid.cells()) {
-        throw ParameterError("arrows: " + std::to_string(vectors.size()) +
-                             " components for a grid of " + std::to_string(grid.cells()) +
-                             " cells (3 each expected)");
+        throw core::ParameterError("arrows: " + std::to_string(vectors.size()) +
+                                   " components for a grid of " + std::to_string(grid.cells()) +
+                                   " cells (3 each expected)");
     }
     if (grid.shape[horizontal] != map.nx || grid.shape[vertical] != map.ny) {
-        throw ParameterError("arrows: the grid's plane has " +
-                             std::to_string(grid.shape[horizontal]) + " x " +
-                             std::to_string(grid.shape[vertical]) + " cells, the map " +
-                             std::to_string(map.nx) + " x " + std::to_string(map.ny));
+        throw core::ParameterError("arrows: the grid's plane has " +
+                                   std::to_string(grid.shape[horizontal]) + " x " +
+                                   std::to_string(grid.shape[vertical]) + " cells, the map " +
+                                   std::to_string(map.nx) + " x " + std::to_string(map.ny));
     }
     map.arrow_u.assign(map.nx * map.ny, 0.0);
     map.arrow_v.assign(map.nx * map.ny, 0.0);

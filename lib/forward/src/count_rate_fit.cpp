@@ -19,36 +19,38 @@
 namespace peptkit::forward {
 
 CountRateTable read_count_rate_curve(const std::string& path) {
-    TextLines lines(path);
+    core::TextLines lines(path);
     std::string_view line;
     int ca = -1, ct = -1, cr = -1;
     std::size_t columns = 0;
     CountRateTable table;
     table.source = path;
     while (lines.next(line)) {
-        const std::string_view l = trim(line);
+        const std::string_view l = core::trim(line);
         if (l.empty() || l.front() == '#') continue;
         if (ca < 0) {
-            const CsvHeader header(l);
+            const core::CsvHeader header(l);
             ca = header.find("activity_mbq");
             ct = header.find("total_kcps");
             cr = header.find("true_kcps");
             if (ca < 0 || ct < 0 || cr < 0) {
-                throw InputError::at_line(path, lines.line_number(),
-                                          "expected a header naming activity_MBq, total_kcps and "
-                                          "true_kcps, got '" +
-                                              header.shown() + "'");
+                throw core::InputError::at_line(
+                    path, lines.line_number(),
+                    "expected a header naming activity_MBq, total_kcps and "
+                    "true_kcps, got '" +
+                        header.shown() + "'");
             }
             columns = header.size();
             continue;
         }
         std::vector<double> v(columns);
-        const FieldParse p = parse_number_fields(l, v);
-        if (p.status != FieldStatus::ok) {
-            throw InputError::at_line(path, lines.line_number(), describe_field_problem(p));
+        const core::FieldParse p = core::parse_number_fields(l, v);
+        if (p.status != core::FieldStatus::ok) {
+            throw core::InputError::at_line(path, lines.line_number(),
+                                            core::describe_field_problem(p));
         }
         if (p.count != columns) {
-            throw InputError::at_line(
+            throw core::InputError::at_line(
                 path, lines.line_number(),
                 "expected " + std::to_string(columns) + " columns, got " + std::to_string(p.count));
         }
@@ -58,15 +60,17 @@ CountRateTable read_count_rate_curve(const std::string& path) {
         q.true_per_s = 1e3 * v[static_cast<std::size_t>(cr)];
         const double last = table.points.empty() ? 0.0 : table.points.back().activity_mbq;
         if (!(q.activity_mbq > last)) {
-            throw InputError::at_line(path, lines.line_number(),
-                                      "activities must increase from > 0 MBq");
+            throw core::InputError::at_line(path, lines.line_number(),
+                                            "activities must increase from > 0 MBq");
         }
         if (!(q.true_per_s > 0.0 && q.total_per_s >= q.true_per_s)) {
-            throw InputError::at_line(path, lines.line_number(), "expected 0 < true <= total");
+            throw core::InputError::at_line(path, lines.line_number(),
+                                            "expected 0 < true <= total");
         }
         table.points.push_back(q);
     }
-    if (table.points.empty()) throw InputError::in_file(path, "no rows of a count-rate curve");
+    if (table.points.empty())
+        throw core::InputError::in_file(path, "no rows of a count-rate curve");
     return table;
 }
 
@@ -124,11 +128,12 @@ CountRateFit fit_count_rates(const CountRateTable& reference, const ReferencePoi
     reference.validate();
     options.start.validate();
     if (!(point.true_efficiency > 0.0)) {
-        throw ParameterError("count-rate fit: a source at the reference point is never recorded");
+        throw core::ParameterError(
+            "count-rate fit: a source at the reference point is never recorded");
     }
     const std::size_t n = 2 * reference.points.size();
     const std::size_t np = options.fit_object_scatter ? 4 : 3;
-    if (n <= np) throw ParameterError("count-rate fit: needs at least 2 rows");
+    if (n <= np) throw core::ParameterError("count-rate fit: needs at least 2 rows");
     static std::once_flag once;
     std::call_once(once, [] { gsl_set_error_handler_off(); });
 
@@ -161,7 +166,7 @@ CountRateFit fit_count_rates(const CountRateTable& reference, const ReferencePoi
         gsl_matrix_free(covar);
         gsl_vector_free(x);
         gsl_multifit_nlinear_free(w);
-        throw ParameterError("count-rate fit failed: " + what);
+        throw core::ParameterError("count-rate fit failed: " + what);
     }
     fit.stopped = status == GSL_EMAXITER ? "the iteration limit"
                   : info == 1            ? "small steps"
@@ -186,9 +191,10 @@ CountRateFit fit_count_rates(const CountRateTable& reference, const ReferencePoi
     gsl_vector_free(x);
     gsl_multifit_nlinear_free(w);
     if (!(fit.params.efficiency <= 1.0)) {
-        throw ParameterError("count-rate fit: the per-photon efficiency came out at " +
-                             format_g(fit.params.efficiency) +
-                             " (> 1): the model cannot describe this curve with these physics");
+        throw core::ParameterError(
+            "count-rate fit: the per-photon efficiency came out at " +
+            core::format_g(fit.params.efficiency) +
+            " (> 1): the model cannot describe this curve with these physics");
     }
 
     double sum2 = 0.0;

@@ -9,16 +9,16 @@
 namespace peptkit::forward {
 
 void CountRateTable::validate() const {
-    if (points.empty()) throw ParameterError("count-rate table: no rows");
+    if (points.empty()) throw core::ParameterError("count-rate table: no rows");
     double last = 0.0;
     for (const auto& p : points) {
         if (!(p.activity_mbq > last)) {
-            throw ParameterError("count-rate table: activities must increase from > 0 MBq");
+            throw core::ParameterError("count-rate table: activities must increase from > 0 MBq");
         }
         if (!(p.true_per_s > 0.0 && p.total_per_s >= p.true_per_s) ||
             !std::isfinite(p.total_per_s)) {
-            throw ParameterError("count-rate table: need 0 < true <= total at " +
-                                 format_g(p.activity_mbq) + " MBq");
+            throw core::ParameterError("count-rate table: need 0 < true <= total at " +
+                                       core::format_g(p.activity_mbq) + " MBq");
         }
         last = p.activity_mbq;
     }
@@ -26,37 +26,38 @@ void CountRateTable::validate() const {
 
 void CountRateParams::validate() const {
     if (!(efficiency > 0.0 && efficiency <= 1.0)) {
-        throw ParameterError("count rates: the per-photon efficiency must be in (0, 1], got " +
-                             format_g(efficiency));
+        throw core::ParameterError(
+            "count rates: the per-photon efficiency must be in (0, 1], got " +
+            core::format_g(efficiency));
     }
     if (!(dead_time_us >= 0.0) || !std::isfinite(dead_time_us)) {
-        throw ParameterError("count rates: the dead time must be >= 0 us, got " +
-                             format_g(dead_time_us));
+        throw core::ParameterError("count rates: the dead time must be >= 0 us, got " +
+                                   core::format_g(dead_time_us));
     }
     if (!(window_ns >= 0.0) || !std::isfinite(window_ns)) {
-        throw ParameterError("count rates: the coincidence window must be >= 0 ns, got " +
-                             format_g(window_ns));
+        throw core::ParameterError("count rates: the coincidence window must be >= 0 ns, got " +
+                                   core::format_g(window_ns));
     }
 }
 
 SinglesRates singles_rates(const CountRateParams& params, std::span<const TracerSingles> tracers,
                            int heads, const RandomCoincidences& randoms, double positron_fraction) {
-    if (heads != 1 && heads != 2) throw ParameterError("count rates: 1 or 2 detectors");
-    if (tracers.empty()) throw ParameterError("no tracers to simulate");
+    if (heads != 1 && heads != 2) throw core::ParameterError("count rates: 1 or 2 detectors");
+    if (tracers.empty()) throw core::ParameterError("no tracers to simulate");
     double total = 0.0;
     for (std::size_t k = 0; k < tracers.size(); ++k) {
         const double a = tracers[k].activity_mbq;
         if (!(a > 0.0) || !std::isfinite(a)) {
-            throw ParameterError("activity of tracer " + std::to_string(k) +
-                                 " must be > 0 MBq, got " + format_g(a));
+            throw core::ParameterError("activity of tracer " + std::to_string(k) +
+                                       " must be > 0 MBq, got " + core::format_g(a));
         }
         total += a;
     }
     if (total > max_activity_mbq) {
-        throw ParameterError("activity " + format_g(total) + " MBq in all is beyond " +
-                             format_g(max_activity_mbq) +
-                             " MBq, the sanity bound of the count-rate model (the camera is "
-                             "saturated long before)");
+        throw core::ParameterError("activity " + core::format_g(total) + " MBq in all is beyond " +
+                                   core::format_g(max_activity_mbq) +
+                                   " MBq, the sanity bound of the count-rate model (the camera is "
+                                   "saturated long before)");
     }
     SinglesRates r;
     r.heads = heads;

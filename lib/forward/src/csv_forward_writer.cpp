@@ -17,16 +17,16 @@ class CsvTruthWriter {
                "t,kind,tracer,annihilation_x,annihilation_y,annihilation_z,tracer_x,tracer_y,"
                "tracer_z",
                "") {}
-    void write(const LorView& lors, const TruthBlock& t) {
-        const CsvColumn columns[9] = {lors.t,      t.kind.data(), t.tracer.data(),
-                                      t.ax.data(), t.ay.data(),   t.az.data(),
-                                      t.px.data(), t.py.data(),   t.pz.data()};
+    void write(const core::LorView& lors, const TruthBlock& t) {
+        const core::CsvColumn columns[9] = {lors.t,      t.kind.data(), t.tracer.data(),
+                                            t.ax.data(), t.ay.data(),   t.az.data(),
+                                            t.px.data(), t.py.data(),   t.pz.data()};
         out_.write_rows(columns, t.size());
     }
     void commit() { out_.commit(); }
 
   private:
-    CsvTableOutput out_;
+    core::CsvTableOutput out_;
 };
 
 // The provenance of the pair of files, and what the truth file's kind column means.
@@ -39,9 +39,9 @@ std::string with_truth_codes(const std::string& provenance) {
 class CsvForwardWriter final : public ForwardWriter {
   public:
     CsvForwardWriter(const std::string& path, const std::string& provenance)
-        : lors_(make_csv_lor_writer(path, with_truth_codes(provenance))),
+        : lors_(core::make_csv_lor_writer(path, with_truth_codes(provenance))),
           truth_(truth_path_for(path)) {}
-    void write(const LorView& lors, const TruthBlock& truth) override {
+    void write(const core::LorView& lors, const TruthBlock& truth) override {
         lors_->write(lors);
         truth_.write(lors, truth);
     }
@@ -51,7 +51,7 @@ class CsvForwardWriter final : public ForwardWriter {
     }
 
   private:
-    std::unique_ptr<LorWriter> lors_;
+    std::unique_ptr<core::LorWriter> lors_;
     CsvTruthWriter truth_;
 };
 

@@ -10,15 +10,17 @@ namespace peptkit::forward {
 
 void Crystal::validate() const {
     if (!(thickness > 0.0) || !std::isfinite(thickness)) {
-        throw ParameterError("crystal thickness must be > 0 mm, got " + format_g(thickness));
+        throw core::ParameterError("crystal thickness must be > 0 mm, got " +
+                                   core::format_g(thickness));
     }
     if (!(mu > 0.0) || !std::isfinite(mu)) {
-        throw ParameterError("crystal attenuation coefficient must be > 0 /mm, got " +
-                             format_g(mu));
+        throw core::ParameterError("crystal attenuation coefficient must be > 0 /mm, got " +
+                                   core::format_g(mu));
     }
     if (!(recorded_depth >= 0.0 && recorded_depth <= thickness)) {
-        throw ParameterError("recorded depth must lie in the crystal, 0.." + format_g(thickness) +
-                             " mm, got " + format_g(recorded_depth));
+        throw core::ParameterError("recorded depth must lie in the crystal, 0.." +
+                                   core::format_g(thickness) + " mm, got " +
+                                   core::format_g(recorded_depth));
     }
 }
 
@@ -28,7 +30,8 @@ double Crystal::interaction_probability(double path) const {
 
 void DetectorBlur::validate() const {
     if (!(fwhm >= 0.0 && fwhm <= 100.0)) {
-        throw ParameterError("detector blur FWHM must be in [0, 100] mm, got " + format_g(fwhm));
+        throw core::ParameterError("detector blur FWHM must be in [0, 100] mm, got " +
+                                   core::format_g(fwhm));
     }
 }
 

@@ -261,9 +261,9 @@ struct SamplerFor<ParallelPlates> {
 // either way).
 template <class S, class G>
 concept DirectionSamplerFor = std::default_initializable<S> &&
-    requires(S& s, const S& cs, const G& g, const Box3& box, const SamplerParams& sp, Rng& rng,
-             const Eigen::Vector3d& p, bool with_a, Eigen::Vector3d& d, double& pmax,
-             BlurWindow& window, MediumBounds& medium) {
+    requires(S& s, const S& cs, const G& g, const Box3& box, const SamplerParams& sp,
+             core::Rng& rng, const Eigen::Vector3d& p, bool with_a, Eigen::Vector3d& d,
+             double& pmax, BlurWindow& window, MediumBounds& medium) {
     s.prepare(g, box, sp);
     { cs.share(with_a) } -> std::same_as<double>;
     { cs.sample(rng, p, with_a, d, pmax, pmax, window, medium) } -> std::same_as<bool>;

@@ -9,8 +9,8 @@ namespace peptkit::forward {
 
 void Acollinearity::validate() const {
     if (!(fwhm_deg >= 0.0 && fwhm_deg <= 10.0)) {
-        throw ParameterError("acollinearity FWHM must be in [0, 10] degrees, got " +
-                             format_g(fwhm_deg));
+        throw core::ParameterError("acollinearity FWHM must be in [0, 10] degrees, got " +
+                                   core::format_g(fwhm_deg));
     }
 }
 

@@ -57,7 +57,7 @@ template <class G>
 concept EventGeometry = std::is_final_v<G> && std::copy_constructible<G> &&
     requires(const G& g, const Eigen::Vector3d& a, const Eigen::Vector3d& d, PhotonEntry& entry,
              const PhotonEntry& e, const Box3& box, const DirectionBand& band, double x, int head,
-             Rng& rng, Eigen::Vector3d& out) {
+             core::Rng& rng, Eigen::Vector3d& out) {
     { g.crystal() } -> std::same_as<const Crystal&>;
     { g.enter(a, d, entry) } -> std::same_as<bool>;
     { g.path_to_depth(e, d, x) } -> std::same_as<double>;

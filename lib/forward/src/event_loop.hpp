@@ -72,7 +72,7 @@ namespace peptkit::forward {
 
 // The streams of one chunk, one per term.
 struct ChunkStreams {
-    Rng decay, range, emission, acollinearity, depth, blur, scatter, randoms, attenuation;
+    core::Rng decay, range, emission, acollinearity, depth, blur, scatter, randoms, attenuation;
     ChunkStreams(std::uint64_t seed, std::uint64_t chunk)
         : decay(seed, Stream::decay, chunk),
           range(seed, Stream::positron_range, chunk),
@@ -328,7 +328,7 @@ class EngineFor final : public EventEngine {
     // band holds every recordable direction, so the recorded point follows the detector's
     // singles distribution exactly. (After 2^20 failures, which needs a tracer that hardly
     // sees the detector, a uniform point of the active area.)
-    V singles_endpoint(const V& p, int head, const DirectionBand& band, Rng& rng) const {
+    V singles_endpoint(const V& p, int head, const DirectionBand& band, core::Rng& rng) const {
         const bool two_heads = g_.heads() == 2;
         for (int tries = 0; tries < (1 << 20); ++tries) {
             const double u = band.lo + (band.hi - band.lo) * rng.uniform();
@@ -513,7 +513,7 @@ class EngineFor final : public EventEngine {
             const V& a = w.a[j];
             const V& da = w.da[j];
             // tau ~ Exp(1) within the bound of A's optical depth (the rest cannot scatter).
-            const double tau = -fast_log(1.0 - st.scatter.uniform() * w.mb[j].scatter);
+            const double tau = -core::fast_log(1.0 - st.scatter.uniform() * w.mb[j].scatter);
             const double kind = st.scatter.uniform();
             const double reach = g_.distance_to_surface(a, da);
             double s = 0.0;
@@ -593,7 +593,7 @@ class EngineFor final : public EventEngine {
         for (std::size_t i = 0; i < w.n_live; ++i) u[i] = st.depth.uniform();
         keep_if(w, [&](std::size_t i, std::uint32_t j) {
             const bool entered = g_.enter(o[j], d[j], e[j]);
-            l[j] = -fast_log(1.0 - u[i] * pmax[j]) * inv_mu_;
+            l[j] = -core::fast_log(1.0 - u[i] * pmax[j]) * inv_mu_;
             return entered & (l[j] < e[j].path);
         });
     }
@@ -626,7 +626,7 @@ class EngineFor final : public EventEngine {
     // Writes row `row` (already allocated) of the output.
     static void put(ChunkResult& out, std::size_t row, double t, const V& r1, const V& r2,
                     LorKind kind, int tracer, const V& a, const V& p) {
-        LorBlock& l = out.lors;
+        core::LorBlock& l = out.lors;
         l.t[row] = t;
         l.x1[row] = r1.x();
         l.y1[row] = r1.y();

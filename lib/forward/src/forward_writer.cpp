@@ -34,10 +34,10 @@ constexpr std::array<ForwardFormat, 2> forward_format_table{{
 
 const ForwardFormat& forward_format(const std::string& lor_path) {
     const auto table = std::span<const ForwardFormat>(forward_format_table);
-    const ForwardFormat* f = format_by_path(table, lor_path);
+    const ForwardFormat* f = core::format_by_path(table, lor_path);
     if (f == nullptr) {
-        throw ParameterError(lor_path + ": the output name must end in " +
-                             format_extensions(table));
+        throw core::ParameterError(lor_path + ": the output name must end in " +
+                                   core::format_extensions(table));
     }
     return *f;
 }
@@ -46,7 +46,7 @@ const ForwardFormat& forward_format(const std::string& lor_path) {
 
 std::vector<std::string> forward_output_paths(const std::string& lor_path) {
     if (forward_format(lor_path).truth_beside) {
-        return {lor_path, truth_path_for(lor_path), provenance_path_for(lor_path)};
+        return {lor_path, truth_path_for(lor_path), core::provenance_path_for(lor_path)};
     }
     return {lor_path};
 }
@@ -56,7 +56,7 @@ std::unique_ptr<ForwardWriter> open_forward_writer(const std::string& lor_path,
     return forward_format(lor_path).open(lor_path, provenance);
 }
 
-void MemoryForwardWriter::write(const LorView& l, const TruthBlock& t) {
+void MemoryForwardWriter::write(const core::LorView& l, const TruthBlock& t) {
     auto add = [&](std::vector<double>& dst, const double* src) {
         dst.insert(dst.end(), src, src + l.size);
     };

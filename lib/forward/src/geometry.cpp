@@ -11,7 +11,7 @@ namespace {
 
 void require_positive(double v, const std::string& what) {
     if (!(v > 0.0) || !std::isfinite(v)) {
-        throw ParameterError(what + " must be > 0 mm, got " + format_g(v));
+        throw core::ParameterError(what + " must be > 0 mm, got " + core::format_g(v));
     }
 }
 
@@ -22,7 +22,7 @@ ParallelPlates::ParallelPlates(const Params& p) : p_(p) {
     require_positive(p.width, "active area width");
     require_positive(p.height, "active area height");
     if (!std::isfinite(p.x0) || !std::isfinite(p.y0)) {
-        throw ParameterError("active area corner must be finite");
+        throw core::ParameterError("active area corner must be finite");
     }
     p.crystal.validate();
     x1_ = p.x0 + p.width;
@@ -32,9 +32,9 @@ ParallelPlates::ParallelPlates(const Params& p) : p_(p) {
 }
 
 std::string ParallelPlates::describe() const {
-    return "parallel plates: active area " + format_g(p_.width) + " x " + format_g(p_.height) +
-           " mm, " + format_g(p_.separation) + " mm apart, crystals " +
-           format_g(p_.crystal.thickness) + " mm";
+    return "parallel plates: active area " + core::format_g(p_.width) + " x " +
+           core::format_g(p_.height) + " mm, " + core::format_g(p_.separation) +
+           " mm apart, crystals " + core::format_g(p_.crystal.thickness) + " mm";
 }
 
 bool ParallelPlates::on_active_area(const Eigen::Vector3d& p, double tol) const {
@@ -54,8 +54,9 @@ Cylinder::Cylinder(const Params& p) : p_(p) {
 }
 
 std::string Cylinder::describe() const {
-    return "cylinder: ring radius " + format_g(p_.radius) + " mm, axial length " +
-           format_g(p_.length) + " mm, crystals " + format_g(p_.crystal.thickness) + " mm";
+    return "cylinder: ring radius " + core::format_g(p_.radius) + " mm, axial length " +
+           core::format_g(p_.length) + " mm, crystals " + core::format_g(p_.crystal.thickness) +
+           " mm";
 }
 
 bool Cylinder::on_active_area(const Eigen::Vector3d& p, double tol) const {

@@ -13,25 +13,25 @@ class Hdf5ForwardWriter final : public ForwardWriter {
   public:
     Hdf5ForwardWriter(const std::string& path, const std::string& provenance)
         : out_(path), lors_(out_.file(), provenance) {
-        h5::File& f = out_.file();
+        core::h5::File& f = out_.file();
         {
-            h5::Group group = f.create_group("/truth");
+            core::h5::Group group = f.create_group("/truth");
             group.set_attribute("kind_codes", truth_kind_codes);
             group.set_attribute("provenance", provenance);
             group.close();
         }
-        kind_ = h5::Dataset::create_rows<std::int8_t>(f, "/truth/kind", {}, 16384);
+        kind_ = core::h5::Dataset::create_rows<std::int8_t>(f, "/truth/kind", {}, 16384);
         kind_.set_attribute("codes", truth_kind_codes);
-        tracer_ = h5::Dataset::create_rows<std::int32_t>(f, "/truth/tracer", {}, 16384);
+        tracer_ = core::h5::Dataset::create_rows<std::int32_t>(f, "/truth/tracer", {}, 16384);
         tracer_.set_attribute("description", "tracer index; -1 for random coincidences");
-        annihilation_ = h5::Dataset::create_rows<double>(f, "/truth/annihilation", {3}, 8192);
-        position_ = h5::Dataset::create_rows<double>(f, "/truth/tracer_position", {3}, 8192);
-        for (h5::Dataset* d : {&annihilation_, &position_}) {
+        annihilation_ = core::h5::Dataset::create_rows<double>(f, "/truth/annihilation", {3}, 8192);
+        position_ = core::h5::Dataset::create_rows<double>(f, "/truth/tracer_position", {3}, 8192);
+        for (core::h5::Dataset* d : {&annihilation_, &position_}) {
             d->set_attribute("columns", "x,y,z");
             d->set_attribute("units", "mm,mm,mm");
         }
     }
-    void write(const LorView& lors, const TruthBlock& t) override {
+    void write(const core::LorView& lors, const TruthBlock& t) override {
         lors_.write(lors);
         kind_.append(t.kind);
         tracer_.append(t.tracer);
@@ -40,13 +40,13 @@ class Hdf5ForwardWriter final : public ForwardWriter {
     }
     void commit() override {
         lors_.close();
-        for (h5::Dataset* d : {&kind_, &tracer_, &annihilation_, &position_}) d->close();
+        for (core::h5::Dataset* d : {&kind_, &tracer_, &annihilation_, &position_}) d->close();
         out_.commit();
     }
 
   private:
-    void append_points(h5::Dataset& d, const std::vector<double>& x, const std::vector<double>& y,
-                       const std::vector<double>& z) {
+    void append_points(core::h5::Dataset& d, const std::vector<double>& x,
+                       const std::vector<double>& y, const std::vector<double>& z) {
         rows_.resize(3 * x.size());
         for (std::size_t i = 0; i < x.size(); ++i) {
             rows_[3 * i] = x[i];
@@ -56,9 +56,9 @@ class Hdf5ForwardWriter final : public ForwardWriter {
         d.append(rows_);
     }
 
-    Hdf5Output out_;
-    Hdf5LorTable lors_;
-    h5::Dataset kind_, tracer_, annihilation_, position_;
+    core::Hdf5Output out_;
+    core::Hdf5LorTable lors_;
+    core::h5::Dataset kind_, tracer_, annihilation_, position_;
     std::vector<double> rows_;
 };
 

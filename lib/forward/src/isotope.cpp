@@ -33,15 +33,15 @@ std::string folded(std::string_view s) {
 }
 
 std::string half_life_text(double s) {
-    return s >= 2 * hour ? format_g(s / hour) + " h" : format_g(s / minute) + " min";
+    return s >= 2 * hour ? core::format_g(s / hour) + " h" : core::format_g(s / minute) + " min";
 }
 
 }  // namespace
 
 std::string Isotope::describe() const {
-    return name + " (half-life " + half_life_text(half_life_s) + ", E_max " + format_g(e_max_mev) +
-           " MeV, mean " + format_g(e_mean_mev) + " MeV, " + format_g(positron_fraction) +
-           " positrons per decay)";
+    return name + " (half-life " + half_life_text(half_life_s) + ", E_max " +
+           core::format_g(e_max_mev) + " MeV, mean " + core::format_g(e_mean_mev) + " MeV, " +
+           core::format_g(positron_fraction) + " positrons per decay)";
 }
 
 std::span<const Isotope> isotopes() {
@@ -59,8 +59,8 @@ const Isotope& find_isotope(std::string_view name) {
     for (const Isotope& i : isotope_table()) {
         if (!key.empty() && folded(i.name) == key) return i;
     }
-    throw ParameterError("unknown isotope '" + std::string(name) + "' (known: " + isotope_names() +
-                         ")");
+    throw core::ParameterError("unknown isotope '" + std::string(name) +
+                               "' (known: " + isotope_names() + ")");
 }
 
 const Isotope& default_isotope() {

@@ -61,8 +61,8 @@ const Material& find_material(std::string_view name) {
     for (const Material& m : material_table) {
         if (m.name == name) return m;
     }
-    throw ParameterError("unknown material '" + std::string(name) +
-                         "' (known: " + material_names() + ")");
+    throw core::ParameterError("unknown material '" + std::string(name) +
+                               "' (known: " + material_names() + ")");
 }
 
 std::string material_names() {

@@ -18,7 +18,7 @@ namespace {
 
 // X:Y:Z, rounding errors of a rotation (below 1e-12) shown as 0.
 std::string vec3(const Eigen::Vector3d& v) {
-    auto f = [](double x) { return format_g(std::abs(x) < 1e-12 ? 0.0 : x); };
+    auto f = [](double x) { return core::format_g(std::abs(x) < 1e-12 ? 0.0 : x); };
     return f(v.x()) + ":" + f(v.y()) + ":" + f(v.z());
 }
 
@@ -28,7 +28,7 @@ struct Items {
     std::vector<std::pair<std::string, std::string>> kv;
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw ParameterError("medium '" + std::string(spec) + "': " + what);
+        throw core::ParameterError("medium '" + std::string(spec) + "': " + what);
     }
     const std::string* find(std::string_view key) const {
         for (const auto& [k, v] : kv) {
@@ -37,7 +37,7 @@ struct Items {
         return nullptr;
     }
     double number(std::string_view key, const std::string& v, bool positive) const {
-        const auto x = parse_number(v);
+        const auto x = core::parse_number(v);
         if (!x || !std::isfinite(*x) || (positive && !(*x > 0.0))) {
             fail(std::string(key) + ": expected " + (positive ? "a number > 0" : "a number") +
                  ", got '" + v + "'");
@@ -56,7 +56,7 @@ struct Items {
     std::optional<Eigen::Vector3d> triple(std::string_view key, bool positive_values) const {
         const std::string* v = find(key);
         if (!v) return std::nullopt;
-        const auto parts = split_items(*v, ':');
+        const auto parts = core::split_items(*v, ':');
         if (parts.size() != 3) {
             fail(std::string(key) + ": expected three numbers X:Y:Z, got '" + *v + "'");
         }
@@ -74,18 +74,18 @@ Items split_spec(std::string_view spec, std::string_view& kind) {
     if (colon == std::string_view::npos) {
         it.fail("expected SHAPE:KEY=VALUE,... with SHAPE cylinder or box");
     }
-    kind = trim(spec.substr(0, colon));
+    kind = core::trim(spec.substr(0, colon));
     if (kind != "cylinder" && kind != "box") {
         it.fail("unknown shape '" + std::string(kind) + "' (expected cylinder or box)");
     }
-    for (std::string_view item : split_items(spec.substr(colon + 1), ',')) {
-        item = trim(item);
+    for (std::string_view item : core::split_items(spec.substr(colon + 1), ',')) {
+        item = core::trim(item);
         const std::size_t eq = item.find('=');
         if (eq == std::string_view::npos) {
             it.fail("expected KEY=VALUE, got '" + std::string(item) + "'");
         }
-        const std::string key(trim(item.substr(0, eq)));
-        const std::string value(trim(item.substr(eq + 1)));
+        const std::string key(core::trim(item.substr(0, eq)));
+        const std::string value(core::trim(item.substr(eq + 1)));
         static constexpr std::array<std::string_view, 6> cylinder_keys = {
             "radius", "length", "material", "fill", "axis", "centre"};
         static constexpr std::array<std::string_view, 4> box_keys = {"size", "material", "fill",
@@ -110,13 +110,13 @@ Items split_spec(std::string_view spec, std::string_view& kind) {
 }  // namespace
 
 std::string CylinderShape::describe() const {
-    return "cylinder radius " + format_g(radius) + " mm, length " + format_g(length) +
+    return "cylinder radius " + core::format_g(radius) + " mm, length " + core::format_g(length) +
            " mm, centre " + vec3(centre) + ", axis " + vec3(axis);
 }
 
 std::string BoxShape::describe() const {
-    std::string s = "box " + format_g(2 * half.x()) + " x " + format_g(2 * half.y()) + " x " +
-                    format_g(2 * half.z()) + " mm, centre " + vec3(centre);
+    std::string s = "box " + core::format_g(2 * half.x()) + " x " + core::format_g(2 * half.y()) +
+                    " x " + core::format_g(2 * half.z()) + " mm, centre " + vec3(centre);
     if (!axes.isIdentity(1e-12)) {
         s += ", axes " + vec3(axes.col(0)) + " " + vec3(axes.col(1)) + " " + vec3(axes.col(2));
     }
@@ -125,7 +125,8 @@ std::string BoxShape::describe() const {
 
 MediumRegion MediumRegion::make(Shape shape, const Material& material, double fill) {
     if (!(fill > 0.0 && fill <= 1.0)) {
-        throw ParameterError("medium: fill fraction must be in (0, 1], got " + format_g(fill));
+        throw core::ParameterError("medium: fill fraction must be in (0, 1], got " +
+                                   core::format_g(fill));
     }
     const bool ok = std::visit(
         [](const auto& s) {
@@ -138,7 +139,7 @@ MediumRegion MediumRegion::make(Shape shape, const Material& material, double fi
             }
         },
         shape);
-    if (!ok) throw ParameterError("medium: a region's sizes must be finite and > 0");
+    if (!ok) throw core::ParameterError("medium: a region's sizes must be finite and > 0");
     MediumRegion r;
     r.shape = std::move(shape);
     r.material = &material;
@@ -149,14 +150,15 @@ MediumRegion MediumRegion::make(Shape shape, const Material& material, double fi
 
 std::string MediumRegion::describe() const {
     return std::visit([](const auto& s) { return s.describe(); }, shape) + ", " +
-           std::string(material->name) + (fill < 1.0 ? " at fill " + format_g(fill) : "") +
-           " (mu " + format_g(mu.total()) + " /mm at 511 keV, Compton " + format_g(mu.compton) +
-           ")";
+           std::string(material->name) + (fill < 1.0 ? " at fill " + core::format_g(fill) : "") +
+           " (mu " + core::format_g(mu.total()) + " /mm at 511 keV, Compton " +
+           core::format_g(mu.compton) + ")";
 }
 
 HeadCovers HeadCovers::make(const Material& material, double thickness) {
     if (!(thickness > 0.0) || !std::isfinite(thickness)) {
-        throw ParameterError("covers: thickness must be > 0 mm, got " + format_g(thickness));
+        throw core::ParameterError("covers: thickness must be > 0 mm, got " +
+                                   core::format_g(thickness));
     }
     HeadCovers c;
     c.material = &material;
@@ -167,14 +169,14 @@ HeadCovers HeadCovers::make(const Material& material, double thickness) {
 
 std::string HeadCovers::describe() const {
     if (!present()) return "none";
-    return format_g(thickness) + " mm of " + std::string(material->name) + " (mu " +
-           format_g(mu.total()) + " /mm at 511 keV; attenuation only)";
+    return core::format_g(thickness) + " mm of " + std::string(material->name) + " (mu " +
+           core::format_g(mu.total()) + " /mm at 511 keV; attenuation only)";
 }
 
 void Medium::validate() const {
     if (regions.size() > max_regions) {
-        throw ParameterError("medium: at most " + std::to_string(max_regions) + " regions, got " +
-                             std::to_string(regions.size()));
+        throw core::ParameterError("medium: at most " + std::to_string(max_regions) +
+                                   " regions, got " + std::to_string(regions.size()));
     }
 }
 
@@ -253,7 +255,7 @@ MediumRegion parse_medium_region(std::string_view spec) {
     const Material* material = nullptr;
     try {
         material = &find_material(*name);
-    } catch (const ParameterError& e) {
+    } catch (const core::ParameterError& e) {
         it.fail(std::string("material: ") + e.what());
     }
     double fill = 1.0;
@@ -271,7 +273,7 @@ MediumRegion parse_medium_region(std::string_view spec) {
             if (*a == "x" || *a == "y" || *a == "z") {
                 c.axis = Eigen::Vector3d::Unit(*a == "x" ? 0 : *a == "y" ? 1 : 2);
             } else {
-                const auto parts = split_items(*a, ':');
+                const auto parts = core::split_items(*a, ':');
                 if (parts.size() != 3) {
                     it.fail("axis: expected x, y, z or AX:AY:AZ, got '" + *a + "'");
                 }
@@ -297,15 +299,15 @@ MediumRegion parse_medium_region(std::string_view spec) {
 HeadCovers parse_head_covers(std::string_view spec) {
     const std::size_t colon = spec.rfind(':');
     if (colon == std::string_view::npos) {
-        throw ParameterError("covers '" + std::string(spec) +
-                             "': expected MATERIAL:THICKNESS_MM (e.g. aluminium:1)");
+        throw core::ParameterError("covers '" + std::string(spec) +
+                                   "': expected MATERIAL:THICKNESS_MM (e.g. aluminium:1)");
     }
-    const Material& m = find_material(trim(spec.substr(0, colon)));
-    const auto t = parse_number(spec.substr(colon + 1));
+    const Material& m = find_material(core::trim(spec.substr(0, colon)));
+    const auto t = core::parse_number(spec.substr(colon + 1));
     if (!t || !(*t > 0.0) || !std::isfinite(*t)) {
-        throw ParameterError("covers '" + std::string(spec) +
-                             "': thickness: expected a number > 0 (mm), got '" +
-                             std::string(spec.substr(colon + 1)) + "'");
+        throw core::ParameterError("covers '" + std::string(spec) +
+                                   "': thickness: expected a number > 0 (mm), got '" +
+                                   std::string(spec.substr(colon + 1)) + "'");
     }
     return HeadCovers::make(m, *t);
 }

@@ -10,8 +10,9 @@ namespace peptkit::forward {
 void Physics::validate() const {
     const double f = isotope.positron_fraction;
     if (!(f > 0.0 && f <= 1.0)) {
-        throw ParameterError("isotope " + isotope.name +
-                             ": positrons per decay must be in (0, 1], got " + format_g(f));
+        throw core::ParameterError("isotope " + isotope.name +
+                                   ": positrons per decay must be in (0, 1], got " +
+                                   core::format_g(f));
     }
     positron_range.validate();
     acollinearity.validate();

@@ -20,8 +20,8 @@ constexpr int quadrature_steps = 20000;             // of mean_energy()
 
 void require_positive(double v, const char* what) {
     if (!(v > 0.0) || !std::isfinite(v)) {
-        throw ParameterError(std::string("positron range: ") + what + " must be > 0, got " +
-                             format_g(v));
+        throw core::ParameterError(std::string("positron range: ") + what + " must be > 0, got " +
+                                   core::format_g(v));
     }
 }
 
@@ -61,11 +61,12 @@ void PositronRange::validate() const {
     require_positive(a_eff, "A");
     require_positive(density, "density (g/cm^3)");
     if (!(2.873 - 0.02309 * z_eff > 0.0)) {
-        throw ParameterError("positron range: Z must be below 124 for the Palmer fit");
+        throw core::ParameterError("positron range: Z must be below 124 for the Palmer fit");
     }
     if (daughter_z < 0 || daughter_z > 120) {
-        throw ParameterError("positron range: the daughter's atomic number must be 0-120, got " +
-                             std::to_string(daughter_z));
+        throw core::ParameterError(
+            "positron range: the daughter's atomic number must be 0-120, got " +
+            std::to_string(daughter_z));
     }
 }
 

@@ -46,7 +46,7 @@ EfficiencyEstimate efficiency_at(const EventEngine& engine, const Eigen::Vector3
 Scanner::Scanner(std::shared_ptr<const Geometry> geometry, const Physics& physics,
                  CountRateParams count_rates)
     : geometry_(std::move(geometry)), physics_(physics), rates_(std::move(count_rates)) {
-    if (!geometry_) throw ParameterError("scanner: no geometry");
+    if (!geometry_) throw core::ParameterError("scanner: no geometry");
     physics_.validate();
     rates_.validate();
     engine_ = geometry_->make_engine(physics_);
@@ -54,8 +54,9 @@ Scanner::Scanner(std::shared_ptr<const Geometry> geometry, const Physics& physic
 
 ParallelPlates::Params Scanner::adac_forte_params(double separation) {
     if (!(separation >= 250.0 && separation <= 800.0)) {
-        throw ParameterError("ADAC Forte: head separation must be 250-800 mm, got " +
-                             format_g(separation) + " (the 'plates' scanner takes any separation)");
+        throw core::ParameterError("ADAC Forte: head separation must be 250-800 mm, got " +
+                                   core::format_g(separation) +
+                                   " (the 'plates' scanner takes any separation)");
     }
     ParallelPlates::Params p;
     p.separation = separation;
@@ -73,8 +74,9 @@ Scanner Scanner::adac_forte(double separation, const Physics& physics) {
 SinglesRates Scanner::singles_rates(std::span<const Eigen::Vector3d> positions,
                                     std::span<const double> activities_mbq) const {
     if (positions.size() != activities_mbq.size()) {
-        throw ParameterError("count rates: " + std::to_string(activities_mbq.size()) +
-                             " activities for " + std::to_string(positions.size()) + " tracers");
+        throw core::ParameterError("count rates: " + std::to_string(activities_mbq.size()) +
+                                   " activities for " + std::to_string(positions.size()) +
+                                   " tracers");
     }
     const int heads = geometry_->heads();
     std::vector<TracerSingles> t(positions.size());
@@ -122,7 +124,7 @@ EmissionRates Scanner::emission_rates(std::span<const double> activities_mbq) co
 }
 
 EmissionRates Scanner::emission_rates(double activity_mbq, std::size_t tracers) const {
-    if (tracers == 0) throw ParameterError("no tracers to simulate");
+    if (tracers == 0) throw core::ParameterError("no tracers to simulate");
     const std::vector<double> a(tracers, activity_mbq);
     return emission_rates(a);
 }
@@ -133,7 +135,8 @@ ReferencePoint Scanner::reference_point(const Eigen::Vector3d& point, std::uint6
     for (int h = 0; h < r.heads; ++h) {
         r.omega[static_cast<std::size_t>(h)] = geometry_->singles_efficiency(point, h);
     }
-    if (draws < 1000) throw ParameterError("scanner: at least 1000 efficiency draws are needed");
+    if (draws < 1000)
+        throw core::ParameterError("scanner: at least 1000 efficiency draws are needed");
     r.true_efficiency =
         efficiency_at(*engine_, point, LorKind::true_coincidence, draws, efficiency_seed)
             .efficiency;
@@ -159,25 +162,26 @@ std::string Scanner::describe() const {
     const Crystal& c = geometry_->crystal();
     std::string s;
     s += "geometry: " + geometry_->describe() + "\n";
-    s += "count rates: singles model, per-photon efficiency " + format_g(rates_.efficiency) +
-         ", paralysable dead time " + format_g(rates_.dead_time_us) +
-         " us per detector, coincidence window " + format_g(rates_.window_ns) + " ns (" +
+    s += "count rates: singles model, per-photon efficiency " + core::format_g(rates_.efficiency) +
+         ", paralysable dead time " + core::format_g(rates_.dead_time_us) +
+         " us per detector, coincidence window " + core::format_g(rates_.window_ns) + " ns (" +
          rates_.source + ")\n";
     s += "isotope: " + p.isotope.describe() + "\n";
     s += "positron range: " + on_off(p.positron_range.enabled) + " (E_max " +
-         format_g(p.positron_range.e_max_mev) + " MeV, Z " + format_g(p.positron_range.z_eff) +
-         ", A " + format_g(p.positron_range.a_eff) + ", density " +
-         format_g(p.positron_range.density) + " g/cm3)\n";
+         core::format_g(p.positron_range.e_max_mev) + " MeV, Z " +
+         core::format_g(p.positron_range.z_eff) + ", A " + core::format_g(p.positron_range.a_eff) +
+         ", density " + core::format_g(p.positron_range.density) + " g/cm3)\n";
     s += "acollinearity: " + on_off(p.acollinearity.enabled) + " (" +
-         format_g(p.acollinearity.fwhm_deg) + " deg FWHM)\n";
-    s += "depth of interaction: " + on_off(p.depth.enabled) + " (crystal " + format_g(c.thickness) +
-         " mm, mu " + format_g(c.mu) + " /mm, recorded at " + format_g(c.recorded_depth) + " mm)\n";
-    s += "detector blur: " + on_off(p.blur.enabled) + " (" + format_g(p.blur.fwhm) +
+         core::format_g(p.acollinearity.fwhm_deg) + " deg FWHM)\n";
+    s += "depth of interaction: " + on_off(p.depth.enabled) + " (crystal " +
+         core::format_g(c.thickness) + " mm, mu " + core::format_g(c.mu) + " /mm, recorded at " +
+         core::format_g(c.recorded_depth) + " mm)\n";
+    s += "detector blur: " + on_off(p.blur.enabled) + " (" + core::format_g(p.blur.fwhm) +
          " mm FWHM per hit)\n";
     s += "medium: " + p.medium.describe() + "\n";
     s += "scatter: " + on_off(p.scatter.enabled) +
          (p.medium.has_regions() ? " (single Compton scatter in the medium" : " (no medium") +
-         ", energy threshold " + format_g(p.scatter.energy_threshold_kev) + " keV)\n";
+         ", energy threshold " + core::format_g(p.scatter.energy_threshold_kev) + " keV)\n";
     s += "randoms: " + on_off(p.randoms.enabled) + "\n";
     return s;
 }

@@ -129,7 +129,8 @@ const ScannerKind& find_scanner(std::string_view name) {
         if (!names.empty()) names += ", ";
         names += k.name;
     }
-    throw ParameterError("unknown scanner '" + std::string(name) + "' (known: " + names + ")");
+    throw core::ParameterError("unknown scanner '" + std::string(name) + "' (known: " + names +
+                               ")");
 }
 
 std::string scanner_title(std::string_view name) {
@@ -184,9 +185,9 @@ void check_scanner_options(const ScannerKind& kind, const ScannerSpec& spec) {
     for (std::size_t i = 0; i < scanner_option_count; ++i) {
         const auto o = static_cast<ScannerOption>(i);
         if (kind.options.contains(o) || !scanner_option_given(spec, o)) continue;
-        throw ParameterError("the " + std::string(scanner_option_flag(o)) +
-                             " does not apply to scanner " + spec.name + " (only to " +
-                             scanners_taking(o) + ")");
+        throw core::ParameterError("the " + std::string(scanner_option_flag(o)) +
+                                   " does not apply to scanner " + spec.name + " (only to " +
+                                   scanners_taking(o) + ")");
     }
 }
 

@@ -21,13 +21,13 @@ double kn_integral(double u) {
 
 void ScatterModel::validate() const {
     if (!(per_true >= 0.0 && per_true <= 10.0)) {
-        throw ParameterError("scatter: scattered per true LOR must be in [0, 10], got " +
-                             format_g(per_true));
+        throw core::ParameterError("scatter: scattered per true LOR must be in [0, 10], got " +
+                                   core::format_g(per_true));
     }
     if (!(energy_threshold_kev > 511.0 / 3.0 && energy_threshold_kev < 511.0)) {
-        throw ParameterError(
+        throw core::ParameterError(
             "scatter: energy threshold must be between 170.3 keV (backscatter) and 511 keV, got " +
-            format_g(energy_threshold_kev));
+            core::format_g(energy_threshold_kev));
     }
 }
 

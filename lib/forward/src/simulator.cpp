@@ -18,27 +18,31 @@ namespace peptkit::forward {
 
 void SimulationOptions::validate() const {
     if (!(activity_mbq > 0.0) || !std::isfinite(activity_mbq)) {
-        throw ParameterError("activity must be > 0 MBq, got " + format_g(activity_mbq, 10));
+        throw core::ParameterError("activity must be > 0 MBq, got " +
+                                   core::format_g(activity_mbq, 10));
     }
     if (!(chunk_ms > 0.0) || !std::isfinite(chunk_ms)) {
-        throw ParameterError("chunk length must be > 0 ms, got " + format_g(chunk_ms, 10));
+        throw core::ParameterError("chunk length must be > 0 ms, got " +
+                                   core::format_g(chunk_ms, 10));
     }
     if (duration_ms && !(*duration_ms > 0.0)) {
-        throw ParameterError("duration must be > 0, got " + format_g(*duration_ms, 10) + " ms");
+        throw core::ParameterError("duration must be > 0, got " + core::format_g(*duration_ms, 10) +
+                                   " ms");
     }
     // The bound a track's span has without a duration: a duration of 1e300 s would be simulated
     // until the disk fills.
     if (duration_ms && !(*duration_ms <= max_span_ms)) {
-        throw ParameterError("duration must be at most " + format_g(max_span_ms / 3.6e6) + " h (" +
-                             format_g(max_span_ms / 1e3, 10) + " s), got " +
-                             format_g(*duration_ms / 1e3, 10) + " s");
+        throw core::ParameterError("duration must be at most " +
+                                   core::format_g(max_span_ms / 3.6e6) + " h (" +
+                                   core::format_g(max_span_ms / 1e3, 10) + " s), got " +
+                                   core::format_g(*duration_ms / 1e3, 10) + " s");
     }
-    if (read_samples == 0) throw ParameterError("read_samples must be > 0");
+    if (read_samples == 0) throw core::ParameterError("read_samples must be > 0");
     for (std::size_t k = 0; k < tracer_activity_mbq.size(); ++k) {
         const double a = tracer_activity_mbq[k];
         if (!(a > 0.0) || !std::isfinite(a)) {
-            throw ParameterError("activity of tracer " + std::to_string(k) +
-                                 " must be > 0 MBq, got " + format_g(a, 10));
+            throw core::ParameterError("activity of tracer " + std::to_string(k) +
+                                       " must be > 0 MBq, got " + core::format_g(a, 10));
         }
     }
 }
@@ -59,9 +63,9 @@ std::vector<double> tracer_activities(const SimulationOptions& options, std::siz
         return std::vector<double>(tracers, options.activity_mbq);
     }
     if (options.tracer_activity_mbq.size() != tracers) {
-        throw ParameterError(std::to_string(options.tracer_activity_mbq.size()) +
-                             " activities for " + std::to_string(tracers) +
-                             " tracers: give one activity for all, or one per tracer");
+        throw core::ParameterError(std::to_string(options.tracer_activity_mbq.size()) +
+                                   " activities for " + std::to_string(tracers) +
+                                   " tracers: give one activity for all, or one per tracer");
     }
     return options.tracer_activity_mbq;
 }
@@ -77,8 +81,8 @@ namespace {
 // ones outside the space between the detectors counted.
 class PlacedTrack {
   public:
-    PlacedTrack(TrackReader& reader, const SimulationOptions& options, const Geometry& geometry,
-                SimulationSummary& sum)
+    PlacedTrack(core::TrackReader& reader, const SimulationOptions& options,
+                const Geometry& geometry, SimulationSummary& sum)
         : reader_(reader), options_(options), geometry_(geometry), sum_(sum) {
         buf.tracers = sum.tracers;
     }
@@ -107,18 +111,18 @@ class PlacedTrack {
         buf.erase_front(it == buf.t.begin() ? 0 : static_cast<std::size_t>(it - buf.t.begin()) - 1);
     }
 
-    TrackSamples buf;
+    core::TrackSamples buf;
     bool eof = false;
 
   private:
-    TrackReader& reader_;
+    core::TrackReader& reader_;
     const SimulationOptions& options_;
     const Geometry& geometry_;
     SimulationSummary& sum_;
 };
 
 // The job of chunk k over [t0, t1): its streams' key and the samples bracketing it.
-ChunkJob chunk_job(const TrackSamples& buf, std::uint64_t seed, std::uint64_t k, double t0,
+ChunkJob chunk_job(const core::TrackSamples& buf, std::uint64_t seed, std::uint64_t k, double t0,
                    double t1) {
     auto lo_it = std::upper_bound(buf.t.begin(), buf.t.end(), t0);
     std::size_t lo =
@@ -187,7 +191,7 @@ void run_batch(const Scanner& scanner, const std::vector<double>& activities,
 
 }  // namespace
 
-SimulationSummary simulate_stream(const Scanner& scanner, TrackReader& track,
+SimulationSummary simulate_stream(const Scanner& scanner, core::TrackReader& track,
                                   const SimulationOptions& options, ForwardWriter& out,
                                   const std::function<void(const SimulationProgress&)>& progress,
                                   const std::atomic<bool>* stop) {
@@ -198,13 +202,14 @@ SimulationSummary simulate_stream(const Scanner& scanner, TrackReader& track,
     (void)scanner.emission_rates(activities);  // the activities checked before any work
 
     PlacedTrack placed(track, options, scanner.geometry(), sum);
-    TrackSamples& buf = placed.buf;
+    core::TrackSamples& buf = placed.buf;
     while (buf.size() < 2 && placed.read_more()) {
     }
     if (buf.size() < 2) {
-        throw InputError::in_file(track.name(), "the track has " + std::to_string(buf.size()) +
-                                                    " sample(s); at least two are needed (a "
-                                                    "track must span some time)");
+        throw core::InputError::in_file(track.name(), "the track has " +
+                                                          std::to_string(buf.size()) +
+                                                          " sample(s); at least two are needed (a "
+                                                          "track must span some time)");
     }
 
     const double t_begin = buf.t.front();
@@ -223,17 +228,17 @@ SimulationSummary simulate_stream(const Scanner& scanner, TrackReader& track,
 
     std::uint64_t k = 0;  // next chunk
     for (;;) {
-        if (stop != nullptr && stop->load()) throw Interrupted();
+        if (stop != nullptr && stop->load()) throw core::Interrupted();
         // Samples up to the end of the batch (or of the track), then the batch's jobs.
         const double batch_end = t_begin + static_cast<double>(k + batch) * dt;
         while (!placed.eof && buf.t.back() < std::min(batch_end, limit)) placed.read_more();
         if (!options.duration_ms && buf.t.back() - t_begin > options.max_span_ms) {
             std::string what = "the track spans more than ";
-            what += format_g(options.max_span_ms / 3.6e6) + " h (a time of ";
-            append_number(what, buf.t.back());
-            throw InputError::in_file(track.name(), what +
-                                                        " ms): check its times, or give the "
-                                                        "duration to simulate");
+            what += core::format_g(options.max_span_ms / 3.6e6) + " h (a time of ";
+            core::append_number(what, buf.t.back());
+            throw core::InputError::in_file(track.name(), what +
+                                                              " ms): check its times, or give the "
+                                                              "duration to simulate");
         }
         const double t_stop = placed.eof ? std::min(buf.t.back(), limit) : limit;
         jobs.clear();
@@ -263,10 +268,10 @@ SimulationSummary simulate_stream(const Scanner& scanner, TrackReader& track,
     return sum;
 }
 
-SimulationSummary simulate_track(const Scanner& scanner, const TrackSamples& track,
-                                 const SimulationOptions& options, LorBlock& lors,
+SimulationSummary simulate_track(const Scanner& scanner, const core::TrackSamples& track,
+                                 const SimulationOptions& options, core::LorBlock& lors,
                                  TruthBlock& truth) {
-    auto reader = make_memory_track_reader(track, "track");
+    auto reader = core::make_memory_track_reader(track, "track");
     MemoryForwardWriter w;
     auto s = simulate_stream(scanner, *reader, options, w);
     lors = std::move(w.lors);
@@ -281,17 +286,17 @@ std::string provenance(const Scanner& scanner, const SimulationOptions& options,
 
 std::string provenance(const Scanner& scanner, const SimulationOptions& options,
                        const std::vector<std::string>& track_names, std::size_t tracers) {
-    std::string s = provenance_text("sim-tracer lors", track_names, {});
+    std::string s = core::provenance_text("sim-tracer lors", track_names, {});
     s += "tracers: " + std::to_string(tracers) + "\n";
-    s += "seed: " + std::to_string(options.seed) + "; chunk: " + format_g(options.chunk_ms, 10) +
-         " ms\n";
+    s += "seed: " + std::to_string(options.seed) +
+         "; chunk: " + core::format_g(options.chunk_ms, 10) + " ms\n";
     if (options.tracer_activity_mbq.empty()) {
-        s += "activity: " + format_g(options.activity_mbq, 10) + " MBq per tracer\n";
+        s += "activity: " + core::format_g(options.activity_mbq, 10) + " MBq per tracer\n";
     } else {
         s += "activity: ";
         for (std::size_t k = 0; k < options.tracer_activity_mbq.size(); ++k) {
             if (k > 0) s += ", ";
-            s += format_g(options.tracer_activity_mbq[k], 10);
+            s += core::format_g(options.tracer_activity_mbq[k], 10);
         }
         s += " MBq (tracers 0, 1, ... in order)\n";
     }

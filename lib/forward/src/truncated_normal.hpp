@@ -28,13 +28,13 @@ inline constexpr double tail_sigmas = 6.0;
 
 // Fills out[0..n) with normal deviates truncated at +-6 from `rng`, two per draw; out must
 // have room for n + 1 values (the last pair may spill one).
-inline void fill_truncated_normals(Rng& rng, std::size_t n, double* out) {
+inline void fill_truncated_normals(core::Rng& rng, std::size_t n, double* out) {
     for (std::size_t k = 0; k < n; k += 2)
         rng.truncated_normal_pair(tail_sigmas, out[k], out[k + 1]);
 }
 
 // N(0, 1) restricted to [a, limit], 0 < a < limit (Robert's method, see the file comment).
-inline double normal_tail(Rng& rng, double a, double limit) {
+inline double normal_tail(core::Rng& rng, double a, double limit) {
     const double alpha = 0.5 * (a + std::sqrt(a * a + 4.0));
     for (;;) {
         const double z = a + rng.exponential() / alpha;
@@ -53,7 +53,7 @@ struct DeviateWindow {
 // A deviate in the window w of the normal truncated at +-tail_sigmas, from z, a deviate of that
 // truncated normal: z itself without a window, |z| or -|z| for a window from 0, else a draw of
 // the tail beyond the window's edge from `rng`.
-inline double windowed_deviate(double z, const DeviateWindow& w, Rng& rng) {
+inline double windowed_deviate(double z, const DeviateWindow& w, core::Rng& rng) {
     if (!w.bounded()) return z;
     const bool upper = w.lo > -HUGE_VAL;  // the window lies above its edge
     const double edge = upper ? w.lo : -w.hi;

@@ -12,7 +12,7 @@
 #include "peptkit/locate/sample_driver.hpp"
 #include "vector_kernel.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 // The largest sample: a million LORs (ten seconds of a strong source). Its scratch is about
 // 200 bytes a LOR per thread, and the reader's two buffers hold two samples each: 200 MB a
@@ -24,26 +24,27 @@ constexpr std::size_t kMaxSampleSize = 1'000'000;
 // fopt by format_g.
 void BirminghamOptions::validate() const {
     if (sample_size < 2) {
-        throw ParameterError("sample size must be at least 2 (got " + std::to_string(sample_size) +
-                             ")");
+        throw core::ParameterError("sample size must be at least 2 (got " +
+                                   std::to_string(sample_size) + ")");
     }
     if (sample_size > kMaxSampleSize) {
-        throw ParameterError("sample size must be at most " + std::to_string(kMaxSampleSize) +
-                             " LORs (got " + std::to_string(sample_size) +
-                             "): a sample's scratch takes about 200 bytes a LOR per thread");
+        throw core::ParameterError("sample size must be at most " + std::to_string(kMaxSampleSize) +
+                                   " LORs (got " + std::to_string(sample_size) +
+                                   "): a sample's scratch takes about 200 bytes a LOR per thread");
     }
     if (!(fopt > 0.0 && fopt <= 1.0)) {
-        throw ParameterError("fopt must be in (0, 1] (got " + format_g(fopt) + ")");
+        throw core::ParameterError("fopt must be in (0, 1] (got " + core::format_g(fopt) + ")");
     }
     if (overlap >= sample_size) {
-        throw ParameterError("overlap must be smaller than the sample size (got overlap " +
-                             std::to_string(overlap) + ", sample size " +
-                             std::to_string(sample_size) + ")");
+        throw core::ParameterError("overlap must be smaller than the sample size (got overlap " +
+                                   std::to_string(overlap) + ", sample size " +
+                                   std::to_string(sample_size) + ")");
     }
     if (birmingham_nfin(sample_size, fopt) < 2) {
-        throw ParameterError("fopt * sample size must keep at least 2 LORs (got floor(" +
-                             format_g(fopt) + " * " + std::to_string(sample_size) +
-                             ") = " + std::to_string(birmingham_nfin(sample_size, fopt)) + ")");
+        throw core::ParameterError("fopt * sample size must keep at least 2 LORs (got floor(" +
+                                   core::format_g(fopt) + " * " + std::to_string(sample_size) +
+                                   ") = " + std::to_string(birmingham_nfin(sample_size, fopt)) +
+                                   ")");
     }
 }
 
@@ -197,8 +198,8 @@ struct Sums {
 // per-LOR columns are the workspace's BirminghamColumns.
 class BirminghamLocator {
   public:
-    BirminghamLocator(BirminghamColumns& c, const LorView& s, double fopt);
-    Location run();
+    BirminghamLocator(BirminghamColumns& c, const core::LorView& s, double fopt);
+    core::Location run();
 
   private:
     using Col = BirminghamColumns::Col;
@@ -228,7 +229,7 @@ class BirminghamLocator {
     }
     bool solve(Point& p) const;
     void restore_all();
-    Step pass(const Point& p, double tmean, Plan& plan, Location& loc);
+    Step pass(const Point& p, double tmean, Plan& plan, core::Location& loc);
     bool add_back(std::size_t k, double lim2, double reach, Plan& plan);
     void drop_farthest(Threshold th, std::size_t k, double lim2, Plan& plan);
     void drop_by_scan(std::size_t r, double lim2, Plan& plan);
@@ -237,7 +238,7 @@ class BirminghamLocator {
     void narrow(double keep_r2, const Point& p);
 
     BirminghamColumns& c_;
-    const LorView& s_;
+    const core::LorView& s_;
     const std::size_t n_, nfin_;
     const double t0_;
     Sums sum_;
@@ -250,7 +251,7 @@ class BirminghamLocator {
     double guess_ = 2.0;        // candidates sought, relative to the uniform-density share
 };
 
-BirminghamLocator::BirminghamLocator(BirminghamColumns& c, const LorView& s, double fopt)
+BirminghamLocator::BirminghamLocator(BirminghamColumns& c, const core::LorView& s, double fopt)
     : c_(c),
       s_(s),
       n_(s.size),
@@ -326,7 +327,7 @@ void BirminghamLocator::restore_all() {
 // `plan` says). Step::done when exactly nfin LORs are in use; Step::redo when the working set
 // could not hold the LORs the pass needs (it has been restored: the pass is done again).
 BirminghamLocator::Step BirminghamLocator::pass(const Point& p, double tmean, Plan& plan,
-                                                Location& loc) {
+                                                core::Location& loc) {
     double reach = std::numeric_limits<double>::infinity();  // LORs outside W are farther
     if (m_ < n_) {
         double dx = p.x - pref_.x, dy = p.y - pref_.y, dz = p.z - pref_.z;
@@ -573,9 +574,9 @@ void BirminghamLocator::narrow(double keep_r2, const Point& p) {
     pref_ = p;
 }
 
-Location BirminghamLocator::run() {
+core::Location BirminghamLocator::run() {
     load();
-    Location loc;
+    core::Location loc;
     // Every pass uses fewer LORs than the one before (or exactly nfin, the last), so there are at
     // most n of them; the bound makes that plain whatever the numbers.
     for (std::size_t passes = 0; passes <= n_; ++passes) {
@@ -616,20 +617,20 @@ BirminghamWorkspace::~BirminghamWorkspace() = default;
 BirminghamWorkspace::BirminghamWorkspace(BirminghamWorkspace&&) noexcept = default;
 BirminghamWorkspace& BirminghamWorkspace::operator=(BirminghamWorkspace&&) noexcept = default;
 
-Location BirminghamWorkspace::locate(const LorView& s, double fopt) {
+core::Location BirminghamWorkspace::locate(const core::LorView& s, double fopt) {
     if (!columns_) columns_ = std::make_unique<BirminghamColumns>();
     BirminghamLocator locator(*columns_, s, fopt);
     return locator.run();
 }
 
-Location birmingham_locate(const LorView& sample, double fopt) {
+core::Location birmingham_locate(const core::LorView& sample, double fopt) {
     BirminghamWorkspace ws;
     return ws.locate(sample, fopt);
 }
 
 static_assert(SampleStage<BirminghamStage>);
 
-std::size_t BirminghamStage::append(const Location& found, LocationBlock& out) const {
+std::size_t BirminghamStage::append(const core::Location& found, core::LocationBlock& out) const {
     if (std::isnan(found.x)) return 0;
     out.push_back(found);
     return 1;
@@ -639,9 +640,9 @@ std::size_t birmingham_sample_count(std::size_t n, const BirminghamOptions& opti
     return sample_count(n, BirminghamStage{options}.split());
 }
 
-std::size_t birmingham_locate_samples(const LorView& lors, const BirminghamOptions& options,
-                                      LocationBlock& out) {
+std::size_t birmingham_locate_samples(const core::LorView& lors, const BirminghamOptions& options,
+                                      core::LocationBlock& out) {
     return run_samples(BirminghamStage{options}, lors, out);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

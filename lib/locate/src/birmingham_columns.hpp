@@ -21,7 +21,7 @@
 
 #include "peptkit/core/lor_block.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 class BirminghamColumns {
   public:
@@ -117,7 +117,7 @@ class BirminghamColumns {
 
     // Refills W with every LOR of the sample s, in index order; each keeps the flag in use it
     // had in W's first m rows, and those that were outside W are not in use.
-    void restore(const LorView& s, std::size_t m) {
+    void restore(const core::LorView& s, std::size_t m) {
         auto& c = *this;
         const std::size_t n = s.size;
         double* to = c.next();
@@ -153,4 +153,4 @@ class BirminghamColumns {
     Lines lines_{};
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace peptkit {
+namespace peptkit::locate {
 
 std::vector<ClusterCentroid> cluster_centroids(std::span<const double> t, std::span<const double> x,
                                                std::span<const double> y, std::span<const double> z,
@@ -70,4 +70,4 @@ void keep_largest(std::vector<ClusterCentroid>& c, std::size_t keep) {
                      [](const ClusterCentroid& a, const ClusterCentroid& b) { return a.t < b.t; });
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

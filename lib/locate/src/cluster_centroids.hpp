@@ -13,7 +13,7 @@
 #include <span>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::locate {
 
 struct ClusterCentroid {
     double t = 0.0, x = 0.0, y = 0.0, z = 0.0;
@@ -37,4 +37,4 @@ std::vector<ClusterCentroid> cluster_centroids(std::span<const double> t, std::s
 // Keeps the `keep` largest (by size; equal sizes by label), in their order of time.
 void keep_largest(std::vector<ClusterCentroid>& centroids, std::size_t keep);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -11,21 +11,22 @@
 #include "peptkit/core/interrupt.hpp"
 #include "peptkit/core/number_format.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 void CutpointOptions::validate() const {
     if (!(std::isfinite(max_distance) && max_distance > 0.0)) {
-        throw ParameterError("cutpoints: max_distance must be finite and > 0 mm (got " +
-                             format_g(max_distance) + ")");
+        throw core::ParameterError("cutpoints: max_distance must be finite and > 0 mm (got " +
+                                   core::format_g(max_distance) + ")");
     }
     if (cutoffs) {
         static const char* const axes[3] = {"x", "y", "z"};
         for (int a = 0; a < 3; ++a) {
             if (!(cutoffs->min[a] < cutoffs->max[a])) {
                 const std::string name = axes[a];
-                throw ParameterError("cutpoints: the cutoff box needs " + name + "_min < " + name +
-                                     "_max (got " + name + "_min = " + format_g(cutoffs->min[a]) +
-                                     ", " + name + "_max = " + format_g(cutoffs->max[a]) + ")");
+                throw core::ParameterError(
+                    "cutpoints: the cutoff box needs " + name + "_min < " + name + "_max (got " +
+                    name + "_min = " + core::format_g(cutoffs->min[a]) + ", " + name +
+                    "_max = " + core::format_g(cutoffs->max[a]) + ")");
             }
         }
     }
@@ -37,7 +38,7 @@ void CutpointBlock::clear() {
     second.clear();
 }
 
-CutoffBox lor_extent(const LorView& sample) {
+CutoffBox lor_extent(const core::LorView& sample) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     CutoffBox box{{inf, inf, inf}, {-inf, -inf, -inf}};
     const std::array<std::array<const double*, 2>, 3> ends{
@@ -139,7 +140,7 @@ struct CutpointWorkspace::Scratch {
     // Every 64th call of a loop's row (or cell) `i`, the stop flag.
     void poll(std::size_t i) const {
         if ((i & 63) == 0 && stop != nullptr && stop->load(std::memory_order_relaxed)) {
-            throw Interrupted();
+            throw core::Interrupted();
         }
     }
 };
@@ -263,13 +264,13 @@ CutpointWorkspace::~CutpointWorkspace() = default;
 CutpointWorkspace::CutpointWorkspace(CutpointWorkspace&&) noexcept = default;
 CutpointWorkspace& CutpointWorkspace::operator=(CutpointWorkspace&&) noexcept = default;
 
-void CutpointWorkspace::find(const LorView& sample, const CutpointOptions& options,
+void CutpointWorkspace::find(const core::LorView& sample, const CutpointOptions& options,
                              CutpointBlock& out) {
     options.validate();
     scratch_->stop = options.stop;
     if (sample.size > std::numeric_limits<std::uint32_t>::max()) {
-        throw ParameterError("cutpoints: a sample holds at most 4294967295 LORs (got " +
-                             std::to_string(sample.size) + ")");
+        throw core::ParameterError("cutpoints: a sample holds at most 4294967295 LORs (got " +
+                                   std::to_string(sample.size) + ")");
     }
     out.clear();
     if (!scratch_) scratch_ = std::make_unique<Scratch>();
@@ -305,10 +306,10 @@ void CutpointWorkspace::find(const LorView& sample, const CutpointOptions& optio
     }
 }
 
-CutpointBlock find_cutpoints(const LorView& sample, const CutpointOptions& options) {
+CutpointBlock find_cutpoints(const core::LorView& sample, const CutpointOptions& options) {
     CutpointBlock out;
     CutpointWorkspace().find(sample, options, out);
     return out;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

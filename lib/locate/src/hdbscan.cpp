@@ -55,12 +55,12 @@
 #include "peptkit/core/interrupt.hpp"
 #include "vector_kernel.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 void HdbscanOptions::validate() const {
     if (min_cluster_size < 2) {
-        throw ParameterError("HDBSCAN: min_cluster_size must be at least 2 (got " +
-                             std::to_string(min_cluster_size) + ")");
+        throw core::ParameterError("HDBSCAN: min_cluster_size must be at least 2 (got " +
+                                   std::to_string(min_cluster_size) + ")");
     }
 }
 
@@ -259,7 +259,7 @@ struct HdbscanWorkspace::Scratch {
     // Every 64th `i` of a loop whose every step is O(n), the stop flag.
     void poll(std::size_t i) const {
         if ((i & 63) == 0 && stop != nullptr && stop->load(std::memory_order_relaxed)) {
-            throw Interrupted();
+            throw core::Interrupted();
         }
     }
     void spanning_tree(std::span<const double> x, std::span<const double> y,
@@ -423,18 +423,18 @@ void HdbscanWorkspace::cluster(std::span<const double> x, std::span<const double
                                HdbscanResult& out) {
     options.validate();
     if (y.size() != x.size() || z.size() != x.size()) {
-        throw ParameterError("HDBSCAN: the coordinate arrays differ in length (x " +
-                             std::to_string(x.size()) + ", y " + std::to_string(y.size()) + ", z " +
-                             std::to_string(z.size()) + ")");
+        throw core::ParameterError("HDBSCAN: the coordinate arrays differ in length (x " +
+                                   std::to_string(x.size()) + ", y " + std::to_string(y.size()) +
+                                   ", z " + std::to_string(z.size()) + ")");
     }
     const std::size_t n = x.size();
     if (n >= std::numeric_limits<std::uint32_t>::max() / 2) {
-        throw ParameterError("HDBSCAN: too many points (" + std::to_string(n) + ")");
+        throw core::ParameterError("HDBSCAN: too many points (" + std::to_string(n) + ")");
     }
     for (std::size_t i = 0; i < n; ++i) {
         if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i])) {
-            throw ParameterError("HDBSCAN: point " + std::to_string(i) +
-                                 " has a coordinate that is not a finite number");
+            throw core::ParameterError("HDBSCAN: point " + std::to_string(i) +
+                                       " has a coordinate that is not a finite number");
         }
     }
     out.labels.assign(n, -1);
@@ -464,4 +464,4 @@ HdbscanResult hdbscan(std::span<const double> x, std::span<const double> y,
     return out;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -45,7 +45,7 @@
 
 #include "hdbscan_linkage.hpp"
 
-namespace peptkit::hdbscan_detail {
+namespace peptkit::locate::hdbscan_detail {
 
 inline double lambda_of(double w2) {
     return w2 > 0.0 ? 1.0 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
@@ -205,4 +205,4 @@ class CondensedTree {
     std::vector<std::uint32_t> children_, stack_;
 };
 
-}  // namespace peptkit::hdbscan_detail
+}  // namespace peptkit::locate::hdbscan_detail

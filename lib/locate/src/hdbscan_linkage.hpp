@@ -16,7 +16,7 @@
 #include <numeric>
 #include <vector>
 
-namespace peptkit::hdbscan_detail {
+namespace peptkit::locate::hdbscan_detail {
 
 // An edge of the spanning tree: endpoints a < b, squared weight w2.
 struct MstEdge {
@@ -91,4 +91,4 @@ class SingleLinkage {
     std::vector<std::uint32_t> uf_, uf_size_, node_of_;
 };
 
-}  // namespace peptkit::hdbscan_detail
+}  // namespace peptkit::locate::hdbscan_detail

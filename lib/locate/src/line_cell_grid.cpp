@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-namespace peptkit {
+namespace peptkit::locate {
 
 std::array<std::size_t, 3> LineCellGrid::counts(const CutoffBox& box, double side) {
     const double inv = 1.0 / side;
@@ -111,4 +111,4 @@ void LineCellGrid::fill(const LineColumns& lines, std::span<const std::uint32_t>
     start_[0] = 0;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -27,7 +27,7 @@
 #include "line_pair_cutpoint.hpp"
 #include "peptkit/locate/cutpoints.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 class LineCellGrid {
   public:
@@ -72,4 +72,4 @@ class LineCellGrid {
     std::vector<std::uint32_t> lines_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -2,7 +2,7 @@
 
 #include "vector_kernel.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 // The loop is built for AVX2 and the portable default (vector_kernel.hpp).
 
@@ -42,4 +42,4 @@ PEPTKIT_KERNEL std::size_t close_lines(const SampleLine& first, const LineColumn
     return flagged;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -23,7 +23,7 @@
 #include "peptkit/core/lor_block.hpp"
 #include "peptkit/locate/cutpoints.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 // One line: a point P and the direction U.
 struct SampleLine {
@@ -37,7 +37,7 @@ struct LineColumns {
     std::size_t size() const { return px.size(); }
     SampleLine line(std::size_t i) const { return {px[i], py[i], pz[i], ux[i], uy[i], uz[i]}; }
 
-    void assign(const LorView& sample) {
+    void assign(const core::LorView& sample) {
         const std::size_t n = sample.size;
         for (auto* c : {&t, &px, &py, &pz, &ux, &uy, &uz}) c->resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -90,4 +90,4 @@ inline bool line_pair_cutpoint(const LineColumns& lines, std::size_t i, std::siz
 std::size_t close_lines(const SampleLine& first, const LineColumns& block, std::size_t begin,
                         std::size_t end, double max_distance2, std::uint8_t* flags);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

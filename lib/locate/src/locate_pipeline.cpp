@@ -10,7 +10,7 @@
 #include "peptkit/locate/pept_ml.hpp"
 #include "peptkit/locate/sample_driver.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 namespace {
 
@@ -22,9 +22,9 @@ struct ChunkRead {
 };
 
 // Fills `into` (fewer only at the end of the stream).
-ChunkRead read_chunk(LorReader& reader, LorSpan into) {
+ChunkRead read_chunk(core::LorReader& reader, core::LorSpan into) {
     // On a thread of its own, HDF5 would print its error stack besides our message.
-    h5::silence_errors();
+    core::h5::silence_errors();
     ChunkRead c;
     while (c.count < into.size) {
         const std::size_t n = reader.read_into(into.sub(c.count, into.size - c.count));
@@ -47,7 +47,7 @@ std::size_t auto_chunk_lors() {
 }
 
 bool read_ahead_is_safe() {
-    return h5::library_is_threadsafe();
+    return core::h5::library_is_threadsafe();
 }
 
 // Two buffers take turns: while the LORs of one are located, the next chunk is read into the
@@ -55,7 +55,7 @@ bool read_ahead_is_safe() {
 // sample (fewer than a sample) are then copied into that room, just before the new chunk, so
 // the samples run on across chunks and no LOR is copied twice.
 template <LorStage S>
-LocateSummary locate_stream(LorReader& reader, const S& stage, LocationWriter& writer,
+LocateSummary locate_stream(core::LorReader& reader, const S& stage, core::LocationWriter& writer,
                             const std::function<void(const LocateProgress&)>& progress,
                             const std::atomic<bool>* stop, std::size_t chunk_lors,
                             bool read_ahead) {
@@ -64,10 +64,11 @@ LocateSummary locate_stream(LorReader& reader, const S& stage, LocationWriter& w
     chunk_lors = std::max(chunk_lors, split.size);
     const std::size_t room = split.size;
     LocateSummary sum;
-    std::array<LorBuffer, 2> buffers{LorBuffer(room + chunk_lors), LorBuffer(room + chunk_lors)};
-    LocationBlock found;
+    std::array<core::LorBuffer, 2> buffers{core::LorBuffer(room + chunk_lors),
+                                           core::LorBuffer(room + chunk_lors)};
+    core::LocationBlock found;
     const auto launch = read_ahead ? std::launch::async : std::launch::deferred;
-    auto start_read = [&](const LorBuffer& into) {
+    auto start_read = [&](const core::LorBuffer& into) {
         return std::async(launch, read_chunk, std::ref(reader), into.span(room, chunk_lors));
     };
     std::size_t cur = 0;
@@ -80,12 +81,12 @@ LocateSummary locate_stream(LorReader& reader, const S& stage, LocationWriter& w
         more = !chunk.end;
         len += chunk.count;
         sum.lors_read += chunk.count;
-        const LorBuffer& now = buffers[cur];
-        const LorBuffer& other = buffers[1 - cur];
+        const core::LorBuffer& now = buffers[cur];
+        const core::LorBuffer& other = buffers[1 - cur];
         if (more) next = start_read(other);
-        if (stop != nullptr && stop->load()) throw Interrupted();
+        if (stop != nullptr && stop->load()) throw core::Interrupted();
         found.clear();
-        const LorView lors = now.span(head, len).view();
+        const core::LorView lors = now.span(head, len).view();
         const std::size_t count = sample_count(len, split);
         sum.samples_degenerate += run_samples(stage, lors, found);
         sum.samples += count;
@@ -108,15 +109,17 @@ LocateSummary locate_stream(LorReader& reader, const S& stage, LocationWriter& w
 }
 
 // The library's stages over LORs (a new stage: one line here).
-template LocateSummary locate_stream(LorReader&, const BirminghamStage&, LocationWriter&,
+template LocateSummary locate_stream(core::LorReader&, const BirminghamStage&,
+                                     core::LocationWriter&,
                                      const std::function<void(const LocateProgress&)>&,
                                      const std::atomic<bool>*, std::size_t, bool);
-template LocateSummary locate_stream(LorReader&, const PeptMlFirstPass&, LocationWriter&,
+template LocateSummary locate_stream(core::LorReader&, const PeptMlFirstPass&,
+                                     core::LocationWriter&,
                                      const std::function<void(const LocateProgress&)>&,
                                      const std::atomic<bool>*, std::size_t, bool);
 
-LocateSummary locate_stream(LorReader& reader, const BirminghamOptions& options,
-                            LocationWriter& writer,
+LocateSummary locate_stream(core::LorReader& reader, const BirminghamOptions& options,
+                            core::LocationWriter& writer,
                             const std::function<void(const LocateProgress&)>& progress,
                             const std::atomic<bool>* stop, std::size_t chunk_lors,
                             bool read_ahead) {
@@ -125,4 +128,4 @@ LocateSummary locate_stream(LorReader& reader, const BirminghamOptions& options,
                          read_ahead);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -3,19 +3,19 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/number_format.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 Settings birmingham_settings(const BirminghamOptions& o) {
     return {{"method", "Birmingham (Parker et al. 1993)"},
             {"sample size", std::to_string(o.sample_size)},
             {"overlap", std::to_string(o.overlap)},
-            {"fopt", format_g(o.fopt, 17)}};
+            {"fopt", core::format_g(o.fopt, 17)}};
 }
 
 namespace {
 
 std::string pass_text(const ClusterPassOptions& p) {
-    std::string v = "true fraction " + format_g(p.true_fraction, 17);
+    std::string v = "true fraction " + core::format_g(p.true_fraction, 17);
     if (p.min_cluster_size) v += ", min cluster size " + std::to_string(*p.min_cluster_size);
     if (p.min_samples) v += ", min samples " + std::to_string(*p.min_samples);
     return v;
@@ -24,15 +24,15 @@ std::string pass_text(const ClusterPassOptions& p) {
 std::string separation_text(const PeptMlOptions& o) {
     switch (o.separation) {
         case Separation::velocity:
-            return "velocity: cut distance " + format_g(o.linking.cut_distance, 17) +
-                   " mm, fit time " + format_g(o.linking.fit_time, 17) + " ms, min track " +
+            return "velocity: cut distance " + core::format_g(o.linking.cut_distance, 17) +
+                   " mm, fit time " + core::format_g(o.linking.fit_time, 17) + " ms, min track " +
                    std::to_string(o.linking.min_trajectory_size) + ", max time interval " +
-                   format_g(o.linking.max_time_interval, 17) + " ms";
+                   core::format_g(o.linking.max_time_interval, 17) + " ms";
         case Separation::segregate:
             return "segregate: window " + std::to_string(o.segregate.window) + ", cut distance " +
-                   format_g(o.segregate.cut_distance, 17) + " mm, min track " +
+                   core::format_g(o.segregate.cut_distance, 17) + " mm, min track " +
                    std::to_string(o.segregate.min_trajectory_size) + ", max time interval " +
-                   format_g(o.segregate.max_time_interval, 17) + " ms";
+                   core::format_g(o.segregate.max_time_interval, 17) + " ms";
         case Separation::none:
             break;
     }
@@ -47,12 +47,13 @@ Settings pept_ml_settings(const PeptMlOptions& given) {
                {"max tracers", std::to_string(o.max_tracers)},
                {"sample size", std::to_string(o.sample_size)},
                {"overlap", std::to_string(o.overlap)},
-               {"max distance", format_g(o.cutpoints.max_distance, 17) + " mm"}};
+               {"max distance", core::format_g(o.cutpoints.max_distance, 17) + " mm"}};
     if (o.cutpoints.cutoffs) {
         const CutoffBox& b = *o.cutpoints.cutoffs;
         std::string v;
         for (int a = 0; a < 3; ++a) {
-            v += (a ? ", " : "") + format_g(b.min[a], 17) + " to " + format_g(b.max[a], 17);
+            v += (a ? ", " : "") + core::format_g(b.min[a], 17) + " to " +
+                 core::format_g(b.max[a], 17);
         }
         s.emplace_back("cutoffs", v + " mm");
     }
@@ -77,7 +78,7 @@ Separation separation_named(const std::string& name) {
     if (name == "velocity") return Separation::velocity;
     if (name == "segregate") return Separation::segregate;
     if (name == "none") return Separation::none;
-    throw ParameterError("unknown separation '" + name + "' (velocity, segregate or none)");
+    throw core::ParameterError("unknown separation '" + name + "' (velocity, segregate or none)");
 }
 
 void set_separation_limits(PeptMlOptions& o, const SeparationLimits& limits) {
@@ -86,4 +87,4 @@ void set_separation_limits(PeptMlOptions& o, const SeparationLimits& limits) {
     o.linking.max_time_interval = o.segregate.max_time_interval = limits.max_time_interval;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -9,7 +9,7 @@
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/locate/sample_driver.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 HdbscanOptions ClusterPassOptions::for_points(std::size_t n, std::size_t max_tracers) const {
     HdbscanOptions h;
@@ -28,15 +28,15 @@ HdbscanOptions ClusterPassOptions::for_points(std::size_t n, std::size_t max_tra
 void ClusterPassOptions::validate(const char* pass) const {
     const std::string p(pass);
     if (!(true_fraction > 0.0 && true_fraction <= 1.0)) {
-        throw ParameterError(p + " true fraction: must be in (0, 1], got " +
-                             format_g(true_fraction));
+        throw core::ParameterError(p + " true fraction: must be in (0, 1], got " +
+                                   core::format_g(true_fraction));
     }
     if (min_cluster_size && *min_cluster_size < 2) {
-        throw ParameterError(p + " min cluster size: must be at least 2, got " +
-                             std::to_string(*min_cluster_size));
+        throw core::ParameterError(p + " min cluster size: must be at least 2, got " +
+                                   std::to_string(*min_cluster_size));
     }
     if (min_samples && *min_samples < 1) {
-        throw ParameterError(p + " min samples: must be at least 1");
+        throw core::ParameterError(p + " min samples: must be at least 1");
     }
 }
 
@@ -56,32 +56,34 @@ PeptMlOptions PeptMlOptions::resolved() const {
 }
 
 void PeptMlOptions::validate() const {
-    if (max_tracers < 1) throw ParameterError("max tracers: must be at least 1");
+    if (max_tracers < 1) throw core::ParameterError("max tracers: must be at least 1");
     if (sample_size < 2) {
-        throw ParameterError("sample size: must be at least 2 LORs, got " +
-                             std::to_string(sample_size));
+        throw core::ParameterError("sample size: must be at least 2 LORs, got " +
+                                   std::to_string(sample_size));
     }
     if (sample_size > max_sample_size) {
-        throw ParameterError("sample size: at most " + std::to_string(max_sample_size) +
-                             " LORs, got " + std::to_string(sample_size) +
-                             " (a sample's cutpoints and their clustering grow faster than its "
-                             "square)");
+        throw core::ParameterError(
+            "sample size: at most " + std::to_string(max_sample_size) + " LORs, got " +
+            std::to_string(sample_size) +
+            " (a sample's cutpoints and their clustering grow faster than its "
+            "square)");
     }
     if (overlap >= sample_size) {
-        throw ParameterError("overlap: must be smaller than the sample size (" +
-                             std::to_string(sample_size) + "), got " + std::to_string(overlap));
+        throw core::ParameterError("overlap: must be smaller than the sample size (" +
+                                   std::to_string(sample_size) + "), got " +
+                                   std::to_string(overlap));
     }
     cutpoints.validate();
     first.validate("first pass");
     if (second.enabled) {
         if (second.window < 2) {
-            throw ParameterError("second pass window: must be at least 2 locations, got " +
-                                 std::to_string(second.window));
+            throw core::ParameterError("second pass window: must be at least 2 locations, got " +
+                                       std::to_string(second.window));
         }
         if (second.overlap >= second.window) {
-            throw ParameterError("second pass overlap: must be smaller than its window (" +
-                                 std::to_string(second.window) + "), got " +
-                                 std::to_string(second.overlap));
+            throw core::ParameterError("second pass overlap: must be smaller than its window (" +
+                                       std::to_string(second.window) + "), got " +
+                                       std::to_string(second.overlap));
         }
         second.cluster.validate("second pass");
     }
@@ -89,7 +91,7 @@ void PeptMlOptions::validate() const {
     if (separation == Separation::velocity) linking.validate();
 }
 
-std::vector<std::size_t> frame_starts(const LocationBlock& l) {
+std::vector<std::size_t> frame_starts(const core::LocationBlock& l) {
     std::vector<std::size_t> f;
     for (std::size_t i = 0; i < l.size(); ++i) {
         if (l.label[i] == 0) f.push_back(i);
@@ -97,7 +99,7 @@ std::vector<std::size_t> frame_starts(const LocationBlock& l) {
     return f;
 }
 
-SegregateSummary separate_tracks(LocationBlock& l, const PeptMlOptions& o) {
+SegregateSummary separate_tracks(core::LocationBlock& l, const PeptMlOptions& o) {
     SegregateSummary sum;
     switch (o.separation) {
         case Separation::none:
@@ -147,8 +149,8 @@ void cluster_pass(HdbscanWorkspace& ws, std::span<const double> x, std::span<con
 
 }  // namespace
 
-std::size_t PeptMlWorkspace::locate(const LorView& sample, const PeptMlOptions& o,
-                                    LocationBlock& out) {
+std::size_t PeptMlWorkspace::locate(const core::LorView& sample, const PeptMlOptions& o,
+                                    core::LocationBlock& out) {
     Scratch& s = *scratch_;
     CutpointOptions cutpoints = o.cutpoints;
     cutpoints.stop = o.stop;
@@ -171,7 +173,7 @@ static_assert(SampleStage<PeptMlFirstPass>);
 static_assert(SampleStage<PeptMlSecondPass>);
 
 void PeptMlSecondPass::run(Workspace& ws, const LocationWindow& w,
-                           std::vector<Location>& found) const {
+                           std::vector<core::Location>& found) const {
     const PeptMlOptions& o = *resolved;
     auto span = [&](const double* v) { return std::span<const double>(v, w.size); };
     cluster_pass(ws.clustering, span(w.x), span(w.y), span(w.z), o.second.cluster, o.max_tracers,
@@ -187,14 +189,15 @@ void PeptMlSecondPass::run(Workspace& ws, const LocationWindow& w,
     }
 }
 
-std::size_t pept_ml_first_pass(const LorView& lors, const PeptMlOptions& o, LocationBlock& out) {
+std::size_t pept_ml_first_pass(const core::LorView& lors, const PeptMlOptions& o,
+                               core::LocationBlock& out) {
     return run_samples(PeptMlFirstPass{&o}, lors, out);
 }
 
-LocationBlock pept_ml_second_pass(const LocationBlock& first, const PeptMlOptions& o) {
-    LocationBlock out;
+core::LocationBlock pept_ml_second_pass(const core::LocationBlock& first, const PeptMlOptions& o) {
+    core::LocationBlock out;
     run_samples(PeptMlSecondPass{&o}, LocationWindow::of(first), out);
     return out;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

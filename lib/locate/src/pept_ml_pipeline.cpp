@@ -4,23 +4,23 @@
 
 #include "peptkit/locate/sample_driver.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 namespace {
 
 // Keeps what it is given, in memory.
-class KeepingWriter final : public LocationWriter {
+class KeepingWriter final : public core::LocationWriter {
   public:
-    explicit KeepingWriter(LocationBlock& into) : into_(into) {}
-    void write(const LocationBlock& l) override { into_.append(l); }
+    explicit KeepingWriter(core::LocationBlock& into) : into_(into) {}
+    void write(const core::LocationBlock& l) override { into_.append(l); }
     void commit() override {}
 
   private:
-    LocationBlock& into_;
+    core::LocationBlock& into_;
 };
 
 // Removes the first n locations.
-void drop_front(LocationBlock& l, std::size_t n) {
+void drop_front(core::LocationBlock& l, std::size_t n) {
     auto drop = [n](auto& column) { column.erase(column.begin(), column.begin() + n); };
     drop(l.t), drop(l.x), drop(l.y), drop(l.z), drop(l.error), drop(l.label), drop(l.cluster_size);
 }
@@ -29,11 +29,11 @@ void drop_front(LocationBlock& l, std::size_t n) {
 // complete so far are clustered, and the locations from the start of the next window on are kept
 // for the next chunk. So only a chunk's first-pass locations (and a window) are held at once,
 // and the windows are those of the whole stream's first pass.
-class SecondPassWriter final : public LocationWriter {
+class SecondPassWriter final : public core::LocationWriter {
   public:
-    SecondPassWriter(const PeptMlOptions& resolved, LocationBlock& into)
+    SecondPassWriter(const PeptMlOptions& resolved, core::LocationBlock& into)
         : stage_{&resolved}, into_(into) {}
-    void write(const LocationBlock& l) override {
+    void write(const core::LocationBlock& l) override {
         pending_.append(l);
         first_pass_ += l.size();
         found_.clear();
@@ -48,8 +48,8 @@ class SecondPassWriter final : public LocationWriter {
 
   private:
     PeptMlSecondPass stage_;
-    LocationBlock& into_;
-    LocationBlock pending_, found_;
+    core::LocationBlock& into_;
+    core::LocationBlock pending_, found_;
     std::uint64_t first_pass_ = 0;
 };
 
@@ -59,8 +59,8 @@ bool LabelSelection::keeps(std::int32_t label) const {
     return labels.empty() || std::find(labels.begin(), labels.end(), label) != labels.end();
 }
 
-PeptMlSummary pept_ml_stream(LorReader& reader, const PeptMlOptions& options,
-                             LocationWriter& writer, const LabelSelection& selection,
+PeptMlSummary pept_ml_stream(core::LorReader& reader, const PeptMlOptions& options,
+                             core::LocationWriter& writer, const LabelSelection& selection,
                              const std::function<void(const LocateProgress&)>& progress,
                              const std::atomic<bool>* stop, std::size_t chunk_lors,
                              bool read_ahead) {
@@ -68,7 +68,7 @@ PeptMlSummary pept_ml_stream(LorReader& reader, const PeptMlOptions& options,
     o.validate();
     o.stop = stop;
     PeptMlSummary sum;
-    LocationBlock located;
+    core::LocationBlock located;
     const PeptMlFirstPass first_pass{&o};
     if (o.second.enabled) {
         SecondPassWriter second(o, located);
@@ -83,10 +83,10 @@ PeptMlSummary pept_ml_stream(LorReader& reader, const PeptMlOptions& options,
         sum.first_pass = located.size();
     }
     sum.samples_empty = sum.stream.samples_degenerate;
-    if (stop != nullptr && stop->load()) throw Interrupted();
+    if (stop != nullptr && stop->load()) throw core::Interrupted();
     sum.tracks = separate_tracks(located, o);
     if (!selection.labels.empty()) {
-        LocationBlock kept;
+        core::LocationBlock kept;
         for (std::size_t i = 0; i < located.size(); ++i) {
             if (selection.keeps(located.label[i])) kept.push_back(located.at(i));
         }
@@ -97,4 +97,4 @@ PeptMlSummary pept_ml_stream(LorReader& reader, const PeptMlOptions& options,
     return sum;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -7,16 +7,17 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/location_block.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
-inline void require_time_order(const LocationBlock& l, const char* what) {
+inline void require_time_order(const core::LocationBlock& l, const char* what) {
     for (std::size_t i = 1; i < l.size(); ++i) {
         if (l.t[i] < l.t[i - 1]) {
-            throw InputError(std::string(what) + ": location " + std::to_string(i) +
-                             " is earlier than the one before it (the locations must be in time "
-                             "order)");
+            throw core::InputError(
+                std::string(what) + ": location " + std::to_string(i) +
+                " is earlier than the one before it (the locations must be in time "
+                "order)");
         }
     }
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

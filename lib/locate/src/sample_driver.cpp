@@ -10,10 +10,10 @@
 #include "peptkit/locate/birmingham.hpp"
 #include "peptkit/locate/pept_ml.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 template <SampleStage S>
-std::size_t run_samples(const S& stage, const typename S::Input& input, LocationBlock& out) {
+std::size_t run_samples(const S& stage, const typename S::Input& input, core::LocationBlock& out) {
     const SampleSplit split = stage.split();
     const std::size_t count = sample_count(input.size, split);
     std::vector<typename S::Output> found(count);
@@ -48,8 +48,11 @@ std::size_t run_samples(const S& stage, const typename S::Input& input, Location
 }
 
 // The library's stages (a new stage: one line here).
-template std::size_t run_samples(const BirminghamStage&, const LorView&, LocationBlock&);
-template std::size_t run_samples(const PeptMlFirstPass&, const LorView&, LocationBlock&);
-template std::size_t run_samples(const PeptMlSecondPass&, const LocationWindow&, LocationBlock&);
+template std::size_t run_samples(const BirminghamStage&, const core::LorView&,
+                                 core::LocationBlock&);
+template std::size_t run_samples(const PeptMlFirstPass&, const core::LorView&,
+                                 core::LocationBlock&);
+template std::size_t run_samples(const PeptMlSecondPass&, const LocationWindow&,
+                                 core::LocationBlock&);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

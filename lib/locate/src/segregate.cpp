@@ -8,7 +8,7 @@
 #include "peptkit/core/number_format.hpp"
 #include "require_time_order.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 namespace {
 
@@ -41,18 +41,18 @@ class DisjointSets {
 }  // namespace
 
 void SegregateOptions::validate() const {
-    if (window < 1) throw ParameterError("segregate window: must be at least 1 location");
+    if (window < 1) throw core::ParameterError("segregate window: must be at least 1 location");
     if (!(cut_distance > 0.0)) {
-        throw ParameterError("segregate cut distance: must be positive, got " +
-                             format_g(cut_distance) + " mm");
+        throw core::ParameterError("segregate cut distance: must be positive, got " +
+                                   core::format_g(cut_distance) + " mm");
     }
     if (!(max_time_interval > 0.0)) {
-        throw ParameterError("segregate max time interval: must be positive, got " +
-                             format_g(max_time_interval) + " ms");
+        throw core::ParameterError("segregate max time interval: must be positive, got " +
+                                   core::format_g(max_time_interval) + " ms");
     }
 }
 
-SegregateSummary segregate(LocationBlock& l, const SegregateOptions& o) {
+SegregateSummary segregate(core::LocationBlock& l, const SegregateOptions& o) {
     o.validate();
     const std::size_t n = l.size();
     require_time_order(l, "segregate");
@@ -81,15 +81,15 @@ SegregateSummary segregate(LocationBlock& l, const SegregateOptions& o) {
     return sum;
 }
 
-void sort_by_time(LocationBlock& l) {
+void sort_by_time(core::LocationBlock& l) {
     std::vector<std::size_t> order(l.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return l.t[a] < l.t[b]; });
-    LocationBlock sorted;
+    core::LocationBlock sorted;
     sorted.reserve(l.size());
     for (std::size_t i : order) sorted.push_back(l.at(i));
     l = std::move(sorted);
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

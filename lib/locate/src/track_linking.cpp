@@ -9,20 +9,20 @@
 #include "peptkit/core/number_format.hpp"
 #include "require_time_order.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 void TrackLinkingOptions::validate() const {
     if (!(cut_distance > 0.0)) {
-        throw ParameterError("track linking cut distance: must be positive, got " +
-                             format_g(cut_distance) + " mm");
+        throw core::ParameterError("track linking cut distance: must be positive, got " +
+                                   core::format_g(cut_distance) + " mm");
     }
     if (!(max_time_interval > 0.0)) {
-        throw ParameterError("track linking max time interval: must be positive, got " +
-                             format_g(max_time_interval) + " ms");
+        throw core::ParameterError("track linking max time interval: must be positive, got " +
+                                   core::format_g(max_time_interval) + " ms");
     }
     if (!(fit_time > 0.0 && std::isfinite(fit_time))) {
-        throw ParameterError("track linking fit time: must be a positive number of ms, got " +
-                             format_g(fit_time));
+        throw core::ParameterError("track linking fit time: must be a positive number of ms, got " +
+                                   core::format_g(fit_time));
     }
 }
 
@@ -43,7 +43,7 @@ struct OpenTrack {
 // by a fraction only). Its slope is the velocity only when they span at least half of
 // fit_time: the slope of a few locations close in time is noise (pass-two locations of
 // consecutive windows may even coincide).
-void fit_line(OpenTrack& k, const LocationBlock& l, double fit_time) {
+void fit_line(OpenTrack& k, const core::LocationBlock& l, double fit_time) {
     const std::size_t size = k.members.size();
     const std::size_t* all = k.members.data();
     k.last_t = l.t[all[size - 1]];
@@ -70,7 +70,7 @@ void fit_line(OpenTrack& k, const LocationBlock& l, double fit_time) {
 
 }  // namespace
 
-SegregateSummary link_tracks(LocationBlock& l, std::span<const std::size_t> frame_starts,
+SegregateSummary link_tracks(core::LocationBlock& l, std::span<const std::size_t> frame_starts,
                              const TrackLinkingOptions& o) {
     o.validate();
     const std::size_t n = l.size();
@@ -153,4 +153,4 @@ SegregateSummary link_tracks(LocationBlock& l, std::span<const std::size_t> fram
     return sum;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -137,14 +137,14 @@ void Canvas::plain_text(const std::string& s, double x, double y, double ax, dou
 
 void Canvas::write_png(const std::string& path, const std::string& provenance) const {
     cairo_surface_flush(surface_);
-    ProvenanceFile side(path, provenance);
-    AtomicFile file(path);
+    core::ProvenanceFile side(path, provenance);
+    core::AtomicFile file(path);
     errno = 0;
     const cairo_status_t status = cairo_surface_write_to_png(surface_, file.temp_path().c_str());
     if (status != CAIRO_STATUS_SUCCESS) {
         const std::string cause =
             errno != 0 ? std::strerror(errno) : cairo_status_to_string(status);
-        throw OutputError(path + ": cannot write the PNG (" + cause + ")");
+        throw core::OutputError(path + ": cannot write the PNG (" + cause + ")");
     }
     side.commit();
     try {

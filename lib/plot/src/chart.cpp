@@ -54,7 +54,8 @@ Range axis_range(const Axis& axis, const std::vector<double>& values) {
     }
     if (axis.min) r.lo = *axis.min;
     if (axis.max) r.hi = *axis.max;
-    if (!(r.hi > r.lo)) throw ParameterError("plot: empty axis range for '" + axis.label + "'");
+    if (!(r.hi > r.lo))
+        throw core::ParameterError("plot: empty axis range for '" + axis.label + "'");
     return r;
 }
 
@@ -278,17 +279,17 @@ void draw_legend(const Canvas& p, const Chart& c, const Frame& f, double fs) {
 
 // Checks that the series can be drawn, and collects all their x and y values.
 void collect_values(const Chart& c, std::vector<double>& xs, std::vector<double>& ys) {
-    if (c.series.empty()) throw ParameterError("plot: no series to draw");
+    if (c.series.empty()) throw core::ParameterError("plot: no series to draw");
     for (const auto& s : c.series) {
         if (s.x.size() != s.y.size()) {
-            throw ParameterError("plot: series '" + s.label + "' has " +
-                                 std::to_string(s.x.size()) + " x values and " +
-                                 std::to_string(s.y.size()) + " y values");
+            throw core::ParameterError("plot: series '" + s.label + "' has " +
+                                       std::to_string(s.x.size()) + " x values and " +
+                                       std::to_string(s.y.size()) + " y values");
         }
         for (std::size_t i = 0; i < s.x.size(); ++i) {
             if ((c.x.log && !(s.x[i] > 0.0)) || (c.y.log && !(s.y[i] > 0.0))) {
-                throw ParameterError("plot: series '" + s.label +
-                                     "' has a value <= 0 on a logarithmic axis");
+                throw core::ParameterError("plot: series '" + s.label +
+                                           "' has a value <= 0 on a logarithmic axis");
             }
         }
         xs.insert(xs.end(), s.x.begin(), s.x.end());
@@ -302,14 +303,14 @@ void Chart::write_png(const std::string& path, int width, int height,
                       const std::string& provenance) const {
     std::vector<double> xs, ys;
     collect_values(*this, xs, ys);
-    if (width < 200 || height < 150) throw ParameterError("plot: image too small");
+    if (width < 200 || height < 150) throw core::ParameterError("plot: image too small");
     const Range rx = axis_range(x, xs);
     const Range ry = axis_range(y, ys);
 #ifndef PEPTKIT_HAVE_CAIRO
     (void)rx;
     (void)ry;
     (void)provenance;
-    throw OutputError(path + ": this build has no Cairo, so it cannot write PNG figures");
+    throw core::OutputError(path + ": this build has no Cairo, so it cannot write PNG figures");
 #else
     Canvas p(width, height);
     cairo_set_source_rgb(p.cr(), 1, 1, 1);

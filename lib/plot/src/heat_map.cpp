@@ -34,37 +34,38 @@ std::pair<double, double> colour_range(const HeatMap& m) {
     if (m.min) lo = *m.min;
     if (m.max) hi = *m.max;
     if (!(hi > lo)) {
-        throw ParameterError("heat map: empty colour range [" + tick_label(lo) + ", " +
-                             tick_label(hi) + "]");
+        throw core::ParameterError("heat map: empty colour range [" + tick_label(lo) + ", " +
+                                   tick_label(hi) + "]");
     }
     return {lo, hi};
 }
 
 void validate(const HeatMap& m, double plot_size, double scale) {
-    if (m.nx == 0 || m.ny == 0) throw ParameterError("heat map: no cells to draw");
+    if (m.nx == 0 || m.ny == 0) throw core::ParameterError("heat map: no cells to draw");
     if (m.values.size() != m.nx * m.ny) {
-        throw ParameterError("heat map: " + std::to_string(m.values.size()) + " values for " +
-                             std::to_string(m.nx) + " x " + std::to_string(m.ny) + " cells");
+        throw core::ParameterError("heat map: " + std::to_string(m.values.size()) + " values for " +
+                                   std::to_string(m.nx) + " x " + std::to_string(m.ny) + " cells");
     }
     if (!(m.dx > 0.0) || !(m.dy > 0.0) || !std::isfinite(m.dx) || !std::isfinite(m.dy) ||
         !std::isfinite(m.x0) || !std::isfinite(m.y0)) {
-        throw ParameterError("heat map: the cell size must be > 0 and the corner finite");
+        throw core::ParameterError("heat map: the cell size must be > 0 and the corner finite");
     }
     if (std::none_of(m.values.begin(), m.values.end(), [](double v) { return std::isfinite(v); })) {
-        throw ParameterError("heat map '" + m.title + "': no cell has a value (all NaN)");
+        throw core::ParameterError("heat map '" + m.title + "': no cell has a value (all NaN)");
     }
     if (m.arrow_u.size() != m.arrow_v.size() ||
         (!m.arrow_u.empty() && m.arrow_u.size() != m.values.size())) {
-        throw ParameterError("heat map: arrows need two components per cell (" +
-                             std::to_string(m.values.size()) + " each), got " +
-                             std::to_string(m.arrow_u.size()) + " and " +
-                             std::to_string(m.arrow_v.size()));
+        throw core::ParameterError("heat map: arrows need two components per cell (" +
+                                   std::to_string(m.values.size()) + " each), got " +
+                                   std::to_string(m.arrow_u.size()) + " and " +
+                                   std::to_string(m.arrow_v.size()));
     }
     if ((m.min && !std::isfinite(*m.min)) || (m.max && !std::isfinite(*m.max))) {
-        throw ParameterError("heat map: a fixed colour range must be finite");
+        throw core::ParameterError("heat map: a fixed colour range must be finite");
     }
     if (!(plot_size >= 50.0 && plot_size <= 4000.0) || !(scale > 0.0 && scale <= 8.0)) {
-        throw ParameterError("heat map: plot size must be in [50, 4000] points, scale in (0, 8]");
+        throw core::ParameterError(
+            "heat map: plot size must be in [50, 4000] points, scale in (0, 8]");
     }
 }
 
@@ -437,7 +438,7 @@ HeatMapLayout HeatMap::write_png(const std::string& path, const std::string&, do
                                  double scale) const {
     validate(*this, plot_size, scale);
     (void)colour_range(*this);
-    throw OutputError(path + ": this build has no Cairo, so it cannot write PNG figures");
+    throw core::OutputError(path + ": this build has no Cairo, so it cannot write PNG figures");
 }
 
 #endif

@@ -7,15 +7,16 @@
 #include "peptkit/core/number_format.hpp"
 #include "peptkit/core/provenance.hpp"
 
-namespace peptkit::forward {
+namespace peptkit::studies {
 
-TrackSamples circle_track(double radius_mm, double speed_mm_per_ms, double duration_ms,
-                          double step_ms) {
+core::TrackSamples circle_track(double radius_mm, double speed_mm_per_ms, double duration_ms,
+                                double step_ms) {
     if (!(radius_mm > 0.0) || !(speed_mm_per_ms >= 0.0) || !(duration_ms > 0.0) ||
         !(step_ms > 0.0)) {
-        throw ParameterError("circle track: radius, duration and step must be > 0, speed >= 0");
+        throw core::ParameterError(
+            "circle track: radius, duration and step must be > 0, speed >= 0");
     }
-    TrackSamples s;
+    core::TrackSamples s;
     const double omega = speed_mm_per_ms / radius_mm;  // rad/ms
     const auto n = static_cast<std::size_t>(std::ceil(duration_ms / step_ms));
     for (std::size_t i = 0; i <= n; ++i) {
@@ -25,13 +26,13 @@ TrackSamples circle_track(double radius_mm, double speed_mm_per_ms, double durat
     return s;
 }
 
-AccuracyResult run_accuracy_case(const Scanner& scanner, const AccuracyCase& c,
+AccuracyResult run_accuracy_case(const forward::Scanner& scanner, const AccuracyCase& c,
                                  const AccuracyOptions& options) {
     options.locate.validate();
     AccuracyResult r;
     r.c = c;
     // Estimate the duration from the rate at the centre (the actual rate is lower off centre).
-    const Rates centre =
+    const forward::Rates centre =
         scanner.point_rates(scanner.geometry().fov_centre(), c.activity_mbq, 1 << 16);
     const double rate_per_ms = centre.total_per_s() * 1e-3;
     const double wanted = static_cast<double>(options.locations * options.locate.step()) /
@@ -41,37 +42,38 @@ AccuracyResult run_accuracy_case(const Scanner& scanner, const AccuracyCase& c,
     const double omega = c.speed_m_per_s / options.radius_mm;
     const double step =
         omega > 0.0 ? std::min(1.0, std::sqrt(8e-3 / options.radius_mm) / omega) : 1.0;
-    const TrackSamples track =
+    const core::TrackSamples track =
         circle_track(options.radius_mm, c.speed_m_per_s, r.duration_ms, step);
 
-    SimulationOptions so;
+    forward::SimulationOptions so;
     so.activity_mbq = c.activity_mbq;
     so.seed = options.seed;
     so.placement.offset = Eigen::Vector3d(0.0, 0.0, options.plane_offset_mm);
-    LorBlock lors;
-    TruthBlock truth;
-    const SimulationSummary sum = simulate_track(scanner, track, so, lors, truth);
+    core::LorBlock lors;
+    forward::TruthBlock truth;
+    const forward::SimulationSummary sum = forward::simulate_track(scanner, track, so, lors, truth);
     r.lor_rate_per_s = sum.lor_rate_per_s();
     r.sample_ms = r.lor_rate_per_s > 0.0
                       ? static_cast<double>(options.locate.sample_size) / r.lor_rate_per_s * 1e3
                       : 0.0;
 
-    LocationBlock locations;
-    birmingham_locate_samples(lors.view(), options.locate, locations);
+    core::LocationBlock locations;
+    locate::birmingham_locate_samples(lors.view(), options.locate, locations);
     // The track in the scanner frame, as the simulation placed it.
-    TrackSamples placed = track;
+    core::TrackSamples placed = track;
     so.placement.apply(placed.x.data(), placed.y.data(), placed.z.data(), placed.size(),
                        scanner.geometry().fov_centre());
     r.error = studies::track_error(locations, placed);
     return r;
 }
 
-std::vector<AccuracyResult> run_accuracy_study(const Scanner& scanner,
+std::vector<AccuracyResult> run_accuracy_study(const forward::Scanner& scanner,
                                                std::span<const double> activities_mbq,
                                                std::span<const double> speeds_m_per_s,
                                                const AccuracyOptions& options) {
     if (activities_mbq.empty() || speeds_m_per_s.empty()) {
-        throw ParameterError("accuracy study: at least one activity and one speed are needed");
+        throw core::ParameterError(
+            "accuracy study: at least one activity and one speed are needed");
     }
     std::vector<AccuracyResult> results;
     results.reserve(activities_mbq.size() * speeds_m_per_s.size());
@@ -83,29 +85,31 @@ std::vector<AccuracyResult> run_accuracy_study(const Scanner& scanner,
     return results;
 }
 
-std::string accuracy_provenance(const Scanner& scanner, std::span<const double> activities_mbq,
+std::string accuracy_provenance(const forward::Scanner& scanner,
+                                std::span<const double> activities_mbq,
                                 std::span<const double> speeds_m_per_s,
                                 const AccuracyOptions& options) {
     auto list = [](std::span<const double> v) {
         std::string s;
         for (double x : v) {
             if (!s.empty()) s += ',';
-            s += format_g(x, 10);
+            s += core::format_g(x, 10);
         }
         return s;
     };
-    std::string s = provenance_text("sim-tracer accuracy", {},
-                                    {{"activities", list(activities_mbq) + " MBq"},
-                                     {"speeds", list(speeds_m_per_s) + " m/s"},
-                                     {"circle radius", format_g(options.radius_mm, 10) + " mm"},
-                                     {"circle plane", format_g(options.plane_offset_mm, 10) +
-                                                          " mm from the mid-plane (scanner z)"},
-                                     {"locations per case", std::to_string(options.locations)},
-                                     {"sample size", std::to_string(options.locate.sample_size)},
-                                     {"overlap", std::to_string(options.locate.overlap)},
-                                     {"fopt", format_g(options.locate.fopt, 17)},
-                                     {"seed", std::to_string(options.seed)}});
+    std::string s =
+        core::provenance_text("sim-tracer accuracy", {},
+                              {{"activities", list(activities_mbq) + " MBq"},
+                               {"speeds", list(speeds_m_per_s) + " m/s"},
+                               {"circle radius", core::format_g(options.radius_mm, 10) + " mm"},
+                               {"circle plane", core::format_g(options.plane_offset_mm, 10) +
+                                                    " mm from the mid-plane (scanner z)"},
+                               {"locations per case", std::to_string(options.locations)},
+                               {"sample size", std::to_string(options.locate.sample_size)},
+                               {"overlap", std::to_string(options.locate.overlap)},
+                               {"fopt", core::format_g(options.locate.fopt, 17)},
+                               {"seed", std::to_string(options.seed)}});
     return s + scanner.describe();
 }
 
-}  // namespace peptkit::forward
+}  // namespace peptkit::studies

@@ -4,21 +4,23 @@
 #include "peptkit/core/printf_text.hpp"
 #include "peptkit/forward/scanner_table.hpp"
 
-namespace peptkit::forward {
+namespace peptkit::studies {
 
 std::string accuracy_table(const std::vector<AccuracyResult>& results) {
-    MarkdownTable table({"activity (MBq)", "speed (m/s)", "LOR/s", "sample (ms)", "locations",
-                         "RMS error (mm)", "median (mm)", "p95 (mm)", "RMS x (mm)", "RMS y (mm)",
-                         "RMS z (mm)", "bias x (mm)", "bias y (mm)", "bias z (mm)"});
+    core::MarkdownTable table({"activity (MBq)", "speed (m/s)", "LOR/s", "sample (ms)", "locations",
+                               "RMS error (mm)", "median (mm)", "p95 (mm)", "RMS x (mm)",
+                               "RMS y (mm)", "RMS z (mm)", "bias x (mm)", "bias y (mm)",
+                               "bias z (mm)"});
     for (const AccuracyResult& r : results) {
         const studies::TrackError& e = r.error;
-        table.add_row({printf_text("%g", r.c.activity_mbq), printf_text("%g", r.c.speed_m_per_s),
-                       printf_text("%.0f", r.lor_rate_per_s), printf_text("%.2f", r.sample_ms),
-                       printf_text("%zu", e.compared), printf_text("%.3f", e.rms),
-                       printf_text("%.3f", e.median), printf_text("%.3f", e.p95),
-                       printf_text("%.3f", e.rms_axis[0]), printf_text("%.3f", e.rms_axis[1]),
-                       printf_text("%.3f", e.rms_axis[2]), printf_text("%.3f", e.bias[0]),
-                       printf_text("%.3f", e.bias[1]), printf_text("%.3f", e.bias[2])});
+        table.add_row(
+            {core::printf_text("%g", r.c.activity_mbq), core::printf_text("%g", r.c.speed_m_per_s),
+             core::printf_text("%.0f", r.lor_rate_per_s), core::printf_text("%.2f", r.sample_ms),
+             core::printf_text("%zu", e.compared), core::printf_text("%.3f", e.rms),
+             core::printf_text("%.3f", e.median), core::printf_text("%.3f", e.p95),
+             core::printf_text("%.3f", e.rms_axis[0]), core::printf_text("%.3f", e.rms_axis[1]),
+             core::printf_text("%.3f", e.rms_axis[2]), core::printf_text("%.3f", e.bias[0]),
+             core::printf_text("%.3f", e.bias[1]), core::printf_text("%.3f", e.bias[2])});
     }
     return table.str();
 }
@@ -29,12 +31,12 @@ plot::Chart accuracy_chart(const std::vector<AccuracyResult>& results,
     const std::string scanner = forward::scanner_title(scanner_name);
     chart.title =
         options.plane_offset_mm == 0.0
-            ? printf_text(
+            ? core::printf_text(
                   "Birmingham method (%zu LORs, fopt %g) on synthetic %s data, circle r = %g mm",
                   options.locate.sample_size, options.locate.fopt, scanner.c_str(),
                   options.radius_mm)
             // Shorter, to leave room for the plane.
-            : printf_text(
+            : core::printf_text(
                   "Birmingham (%zu LORs, fopt %g), synthetic %s, r = %g mm, %g mm off mid-plane",
                   options.locate.sample_size, options.locate.fopt, scanner.c_str(),
                   options.radius_mm, options.plane_offset_mm);
@@ -51,7 +53,8 @@ plot::Chart accuracy_chart(const std::vector<AccuracyResult>& results,
         if (k == speeds.size()) {
             speeds.push_back(r.c.speed_m_per_s);
             for (const char* a : axis_names) {
-                chart.add(plot::Series{printf_text("%g m/s, %s", r.c.speed_m_per_s, a), {}, {}});
+                chart.add(
+                    plot::Series{core::printf_text("%g m/s, %s", r.c.speed_m_per_s, a), {}, {}});
             }
         }
         for (std::size_t a = 0; a < 3; ++a) {
@@ -62,4 +65,4 @@ plot::Chart accuracy_chart(const std::vector<AccuracyResult>& results,
     return chart;
 }
 
-}  // namespace peptkit::forward
+}  // namespace peptkit::studies

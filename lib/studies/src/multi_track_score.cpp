@@ -16,11 +16,12 @@ namespace peptkit::studies {
 
 void MultiTrackScoreOptions::validate() const {
     if (!(between_mm > 0.0) || !std::isfinite(between_mm)) {
-        throw ParameterError("score: the distance 'between tracers' must be > 0 mm, got " +
-                             format_g(between_mm));
+        throw core::ParameterError("score: the distance 'between tracers' must be > 0 mm, got " +
+                                   core::format_g(between_mm));
     }
     if (!(bin_ms > 0.0) || !std::isfinite(bin_ms)) {
-        throw ParameterError("score: the coverage bin must be > 0 ms, got " + format_g(bin_ms));
+        throw core::ParameterError("score: the coverage bin must be > 0 ms, got " +
+                                   core::format_g(bin_ms));
     }
 }
 
@@ -29,13 +30,14 @@ namespace {
 // Tracer positions at increasing times (one interpolation hint per tracer).
 class TracerPositions {
   public:
-    explicit TracerPositions(const TrackSamples& track) : track_(track), hints_(track.tracers, 0) {}
+    explicit TracerPositions(const core::TrackSamples& track)
+        : track_(track), hints_(track.tracers, 0) {}
     void at(std::size_t k, double t, double& x, double& y, double& z) {
-        track_position_at(track_, k, t, hints_[k], x, y, z);
+        core::track_position_at(track_, k, t, hints_[k], x, y, z);
     }
 
   private:
-    const TrackSamples& track_;
+    const core::TrackSamples& track_;
     std::vector<std::size_t> hints_;
 };
 
@@ -46,11 +48,12 @@ struct Nearest {
 
 }  // namespace
 
-MultiTrackScore multi_track_score(const LocationBlock& locations, const TrackSamples& track,
+MultiTrackScore multi_track_score(const core::LocationBlock& locations,
+                                  const core::TrackSamples& track,
                                   const MultiTrackScoreOptions& options) {
     options.validate();
     const std::size_t P = track.tracers;
-    if (P == 0) throw ParameterError("score: the track has no tracers");
+    if (P == 0) throw core::ParameterError("score: the track has no tracers");
     MultiTrackScore s;
     s.tracers.resize(P);
     const std::size_t n = locations.size();

@@ -66,7 +66,7 @@ RecordTimeStudy record_time(const fields::FieldsFile& reference, const RecordTim
         if (progress) progress(line);
     };
     if (o.recordings.empty())
-        throw ParameterError("recordings: none given (one file per tracer, NAME=FILE)");
+        throw core::ParameterError("recordings: none given (one file per tracer, NAME=FILE)");
     RecordTimeStudy study;
     // The species in the order named, the small one first.
     std::vector<std::string> names;
@@ -75,7 +75,7 @@ RecordTimeStudy record_time(const fields::FieldsFile& reference, const RecordTim
     if (!o.small.empty() &&
         std::none_of(o.recordings.begin(), o.recordings.end(),
                      [&](const fields::SpeciesOption& r) { return r.name == o.small; }))
-        throw ParameterError("small species '" + o.small + "': no recording of that species");
+        throw core::ParameterError("small species '" + o.small + "': no recording of that species");
     std::vector<double> shares(names.size(), 1.0);
     for (const fields::SpeciesOption& r : o.recordings)
         if (r.volume_share) shares[fields::species_index(names, r.name)] = *r.volume_share;
@@ -93,7 +93,7 @@ RecordTimeStudy record_time(const fields::FieldsFile& reference, const RecordTim
             rec.t1 = std::max(rec.t1, p.t.back());
         }
         recordings.push_back(std::move(rec));
-        if (stop && stop->load()) throw Interrupted();
+        if (stop && stop->load()) throw core::Interrupted();
     }
     study.species = names;
     study.recordings.assign(names.size(), 0);
@@ -105,18 +105,18 @@ RecordTimeStudy record_time(const fields::FieldsFile& reference, const RecordTim
     study.tracer_counts.erase(std::unique(study.tracer_counts.begin(), study.tracer_counts.end()),
                               study.tracer_counts.end());
     for (std::size_t k : study.tracer_counts) {
-        if (k == 0) throw ParameterError("tracer counts: 0 is not a count of tracers (>= 1)");
+        if (k == 0) throw core::ParameterError("tracer counts: 0 is not a count of tracers (>= 1)");
         if (k > most)
-            throw ParameterError(printf_text(
+            throw core::ParameterError(core::printf_text(
                 "tracer counts: %zu tracers of a species, but no species has more than %zu "
                 "recordings",
                 k, most));
     }
     for (std::size_t s = 0; s < names.size(); ++s)
         if (study.recordings[s] < study.tracer_counts.back())
-            study.notes.push_back(
-                printf_text("species %s has %zu recordings: counts above that use all of them",
-                            names[s].c_str(), study.recordings[s]));
+            study.notes.push_back(core::printf_text(
+                "species %s has %zu recordings: counts above that use all of them",
+                names[s].c_str(), study.recordings[s]));
 
     double span = std::numeric_limits<double>::infinity();
     for (const Recording& r : recordings) span = std::min(span, r.t1 - r.t0);
@@ -129,9 +129,10 @@ RecordTimeStudy record_time(const fields::FieldsFile& reference, const RecordTim
                                  study.durations_ms.end());
         for (double t : study.durations_ms)
             if (!(t > 0.0) || !std::isfinite(t))
-                throw ParameterError(printf_text("durations: %g ms is not a time > 0", t));
+                throw core::ParameterError(
+                    core::printf_text("durations: %g ms is not a time > 0", t));
         if (study.durations_ms.back() > span)
-            study.notes.push_back(printf_text(
+            study.notes.push_back(core::printf_text(
                 "the longest duration, %g s, is longer than the shortest recording (%g s): "
                 "that recording is used whole there",
                 study.durations_ms.back() / 1000.0, span / 1000.0));
@@ -159,8 +160,8 @@ RecordTimeStudy record_time(const fields::FieldsFile& reference, const RecordTim
             point.tracers = k;
             point.duration_ms = duration;
             for (const fields::TracerPath& p : paths) point.locations += p.size();
-            say(printf_text("%zu tracers a species, %g s: %zu locations", k, duration / 1000.0,
-                            point.locations));
+            say(core::printf_text("%zu tracers a species, %g s: %zu locations", k,
+                                  duration / 1000.0, point.locations));
             const fields::CellSums sums =
                 fields::bin_paths(grid, names, shares, paths, fields::BinOptions{o.threads});
             const fields::FieldsFile maps =
@@ -175,7 +176,7 @@ RecordTimeStudy record_time(const fields::FieldsFile& reference, const RecordTim
                                                    static_cast<double>(r->second));
             }
             study.points.push_back(std::move(point));
-            if (stop && stop->load()) throw Interrupted();
+            if (stop && stop->load()) throw core::Interrupted();
         }
     }
     return study;
@@ -206,11 +207,11 @@ std::string record_time_table(const RecordTimeStudy& study) {
     for (const RecordTimePoint& p : study.points)
         for (std::size_t i = 0; i < p.fields.size(); ++i) {
             const fields::FieldDifference& d = p.fields[i];
-            out += printf_text("%zu\t%.6g\t%.6g\t%zu\t%s\t%s\t%.6g\t%.6g\t%.6g\t%zu\t%.4g\n",
-                               p.tracers, p.duration_ms / 1000.0,
-                               static_cast<double>(p.tracers) * p.duration_ms / 1000.0, p.locations,
-                               d.field.c_str(), d.unit.c_str(), d.l1, d.l2, d.correlation, d.cells,
-                               i < p.coverage.size() ? p.coverage[i] : 1.0);
+            out += core::printf_text(
+                "%zu\t%.6g\t%.6g\t%zu\t%s\t%s\t%.6g\t%.6g\t%.6g\t%zu\t%.4g\n", p.tracers,
+                p.duration_ms / 1000.0, static_cast<double>(p.tracers) * p.duration_ms / 1000.0,
+                p.locations, d.field.c_str(), d.unit.c_str(), d.l1, d.l2, d.correlation, d.cells,
+                i < p.coverage.size() ? p.coverage[i] : 1.0);
         }
     return out;
 }
@@ -223,7 +224,7 @@ plot::Chart record_time_chart(const RecordTimeStudy& study, const std::string& f
     chart.x.log = true;
     std::string unit;
     for (std::size_t k : study.tracer_counts) {
-        plot::Series s{printf_text("%zu tracer%s a species", k, k == 1 ? "" : "s"), {}, {}};
+        plot::Series s{core::printf_text("%zu tracer%s a species", k, k == 1 ? "" : "s"), {}, {}};
         for (const RecordTimePoint& p : study.points) {
             const fields::FieldDifference* d = p.find(field);
             if (p.tracers != k || d == nullptr || !std::isfinite(d->l1)) continue;
@@ -234,11 +235,11 @@ plot::Chart record_time_chart(const RecordTimeStudy& study, const std::string& f
         if (!s.x.empty()) chart.add(std::move(s));
     }
     if (chart.series.empty())
-        throw ParameterError("field " + field + ": not compared at any point of the study");
+        throw core::ParameterError("field " + field + ": not compared at any point of the study");
     chart.y.label = "L1 difference" + (unit.empty() || unit == "1" ? "" : " (" + unit + ")");
     chart.y.min = 0.0;
     if (threshold > 0.0 && !study.durations_ms.empty()) {
-        plot::Series t{printf_text("threshold %g", threshold),
+        plot::Series t{core::printf_text("threshold %g", threshold),
                        {study.durations_ms.front() / 1000.0, study.durations_ms.back() / 1000.0},
                        {threshold, threshold}};
         t.markers = false;

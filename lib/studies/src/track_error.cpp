@@ -8,22 +8,24 @@
 
 namespace peptkit::studies {
 
-TrackError track_error(const LocationBlock& locations, const TrackSamples& track, std::size_t k) {
+TrackError track_error(const core::LocationBlock& locations, const core::TrackSamples& track,
+                       std::size_t k) {
     TrackError e;
-    if (k >= track.tracers) throw ParameterError("track_error: no tracer " + std::to_string(k));
+    if (k >= track.tracers)
+        throw core::ParameterError("track_error: no tracer " + std::to_string(k));
     std::vector<double> d;
     d.reserve(locations.size());
     double sum2 = 0.0, sum = 0.0;
     std::size_t hint = 0;
     for (std::size_t i = 0; i < locations.size(); ++i) {
-        const Location l = locations.at(i);
+        const core::Location l = locations.at(i);
         const bool finite = std::isfinite(l.x) && std::isfinite(l.y) && std::isfinite(l.z);
         if (track.empty() || !finite || l.t < track.t.front() || l.t > track.t.back()) {
             ++e.skipped;
             continue;
         }
         double x = 0.0, y = 0.0, z = 0.0;
-        track_position_at(track, k, l.t, hint, x, y, z);
+        core::track_position_at(track, k, l.t, hint, x, y, z);
         const double dx = l.x - x, dy = l.y - y, dz = l.z - z;
         const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
         d.push_back(r);

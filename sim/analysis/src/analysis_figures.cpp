@@ -49,9 +49,9 @@ plot::Chart energy_chart(const Analysis& a) {
             mx.push_back(t * a.f_rot);
             my.push_back(1e3 * cos2_model(t, a.omega, a.order, a.fit->amplitude, a.fit->theta0));
         }
-        c.add(line("model, A = " + format_g(a.fit->amplitude * 1e3, 3) +
-                       " mJ, theta_0 = " + format_g(a.fit->theta0 * 180.0 / std::numbers::pi, 3) +
-                       " deg, r = " + format_g(a.fit->correlation, 3),
+        c.add(line("model, A = " + core::format_g(a.fit->amplitude * 1e3, 3) + " mJ, theta_0 = " +
+                       core::format_g(a.fit->theta0 * 180.0 / std::numbers::pi, 3) +
+                       " deg, r = " + core::format_g(a.fit->correlation, 3),
                    mx, my));
     }
     return c;
@@ -79,7 +79,7 @@ plot::Chart spectrum_chart(const Analysis& a) {
     c.x.min = 0.0;
     c.x.max = x.empty() ? top : x.back();
     c.add(line("P(f)", x, y));
-    c.add(dots("dominant: f = " + format_g(s.dominant / a.f_rot, 4) + " f_rot",
+    c.add(dots("dominant: f = " + core::format_g(s.dominant / a.f_rot, 4) + " f_rot",
                {s.dominant / a.f_rot}, {std::max(s.power[s.peak_bin], 1e-12 * peak)}));
     return c;
 }
@@ -97,8 +97,8 @@ plot::Chart centre_chart(const Analysis& a) {
         const double z0 = g.centre_z[s];
         for (std::size_t k = 0; k < g.centre_time.size(); ++k)
             y.push_back(g.centre_z[k * g.species + s] - z0);
-        c.add(plot::Series{a.species_names[s] + " (" + format_g(a.species_diameter[s], 3) +
-                               " mm), drift " + format_g(g.drift[s], 3) + " mm/rev",
+        c.add(plot::Series{a.species_names[s] + " (" + core::format_g(a.species_diameter[s], 3) +
+                               " mm), drift " + core::format_g(g.drift[s], 3) + " mm/rev",
                            x, y, true, g.centre_time.size() <= 60});
     }
     return c;

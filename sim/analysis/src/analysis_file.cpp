@@ -13,28 +13,28 @@ namespace {
 const double no_value = std::numeric_limits<double>::quiet_NaN();
 
 // A scalar attribute, and its unit beside it when it has one.
-void put(h5::Object& o, const std::string& name, double v, const std::string& unit = {}) {
+void put(core::h5::Object& o, const std::string& name, double v, const std::string& unit = {}) {
     o.set_attribute(name, std::vector<double>{v});
     if (!unit.empty()) o.set_attribute(name + "_unit", unit);
 }
-void put_int(h5::Object& o, const std::string& name, std::int64_t v) {
+void put_int(core::h5::Object& o, const std::string& name, std::int64_t v) {
     o.set_attribute(name, std::vector<std::int64_t>{v});
 }
 
 // A dataset with its unit (nothing when there are no values).
-void data(h5::File& f, const std::string& path, const std::vector<hsize_t>& shape,
+void data(core::h5::File& f, const std::string& path, const std::vector<hsize_t>& shape,
           const std::vector<double>& v, const std::string& unit) {
     if (v.empty()) return;
-    h5::Dataset d = h5::Dataset::write(f, path, shape, v);
+    core::h5::Dataset d = core::h5::Dataset::write(f, path, shape, v);
     d.set_attribute("unit", unit);
 }
-void data(h5::File& f, const std::string& path, const std::vector<double>& v,
+void data(core::h5::File& f, const std::string& path, const std::vector<double>& v,
           const std::string& unit) {
     data(f, path, {static_cast<hsize_t>(v.size())}, v, unit);
 }
-void counts(h5::File& f, const std::string& path, const std::vector<std::int64_t>& v) {
+void counts(core::h5::File& f, const std::string& path, const std::vector<std::int64_t>& v) {
     if (v.empty()) return;
-    h5::Dataset d = h5::Dataset::write(f, path, {static_cast<hsize_t>(v.size())}, v);
+    core::h5::Dataset d = core::h5::Dataset::write(f, path, {static_cast<hsize_t>(v.size())}, v);
     d.set_attribute("unit", "1");
 }
 std::vector<double> ms(const std::vector<double>& s) {
@@ -43,8 +43,8 @@ std::vector<double> ms(const std::vector<double>& s) {
     return out;
 }
 
-void write_energy(h5::File& f, const Analysis& a) {
-    h5::Group g = f.create_group("/energy");
+void write_energy(core::h5::File& f, const Analysis& a) {
+    core::h5::Group g = f.create_group("/energy");
     g.set_attribute("source", a.energy_dataset);
     put_int(g, "translational", a.translational ? 1 : 0);
     put(g, "start", a.options.start * 1e3, "ms");
@@ -79,9 +79,9 @@ void write_energy(h5::File& f, const Analysis& a) {
     data(f, "/energy/revolution/std_over_mean", rel, "1");
 }
 
-void write_spectrum(h5::File& f, const Analysis& a) {
+void write_spectrum(core::h5::File& f, const Analysis& a) {
     const Spectrum& s = a.spectrum;
-    h5::Group g = f.create_group("/spectrum");
+    core::h5::Group g = f.create_group("/spectrum");
     g.set_attribute("window", "Hann, DFT-even: w_n = sin^2(pi n / N)");
     g.set_attribute("detrend",
                     std::string(detrend_name(a.options.detrend)) +
@@ -107,8 +107,8 @@ void write_spectrum(h5::File& f, const Analysis& a) {
     data(f, "/spectrum/power", s.power, "J2 Hz-1");
 }
 
-void write_fit(h5::File& f, const Analysis& a) {
-    h5::Group g = f.create_group("/fit");
+void write_fit(core::h5::File& f, const Analysis& a) {
+    core::h5::Group g = f.create_group("/fit");
     put_int(g, "order", a.order);
     g.set_attribute("order_source", a.order_source);
     g.set_attribute("model",
@@ -152,8 +152,8 @@ void write_fit(h5::File& f, const Analysis& a) {
     data(f, "/fit/revolution/rms", rms, "J");
 }
 
-void write_peaks(h5::File& f, const Analysis& a) {
-    h5::Group g = f.create_group("/peaks");
+void write_peaks(core::h5::File& f, const Analysis& a) {
+    core::h5::Group g = f.create_group("/peaks");
     if (!a.peaks) return;
     const PeakStructure& p = *a.peaks;
     put(g, "prominence_threshold", p.options.prominence);
@@ -200,10 +200,10 @@ void write_peaks(h5::File& f, const Analysis& a) {
     }
 }
 
-void write_segregation(h5::File& f, const Analysis& a) {
+void write_segregation(core::h5::File& f, const Analysis& a) {
     const SegregationSeries& s = a.segregation;
     const auto S = static_cast<hsize_t>(s.species), C = static_cast<hsize_t>(s.sections);
-    h5::Group g = f.create_group("/segregation");
+    core::h5::Group g = f.create_group("/segregation");
     g.set_attribute("species", a.species_names);
     g.set_attribute("large_species", a.species_names[s.large]);
     g.set_attribute("small_species", a.species_names[s.small]);
@@ -215,7 +215,7 @@ void write_segregation(h5::File& f, const Analysis& a) {
     put_int(g, "frames_compared", static_cast<std::int64_t>(s.frames_compared));
     put_int(g, "frames_differing", static_cast<std::int64_t>(s.frames_differing));
     put(g, "largest_count_difference", s.largest_count_difference);
-    h5::Dataset::write_strings(f, "/segregation/section_name", a.sections.names);
+    core::h5::Dataset::write_strings(f, "/segregation/section_name", a.sections.names);
     std::vector<double> bounds;
     for (const auto& b : a.sections.bounds) bounds.insert(bounds.end(), {b[0], b[1]});
     data(f, "/segregation/section_bounds", {C, 2}, bounds, "mm");
@@ -243,8 +243,8 @@ void write_segregation(h5::File& f, const Analysis& a) {
 
 void write_analysis_file(const std::string& path, const Analysis& a,
                          const std::string& provenance) {
-    Hdf5Output out(path);
-    h5::File& f = out.file();
+    core::Hdf5Output out(path);
+    core::h5::File& f = out.file();
     f.set_attribute("input", a.input);
     if (!provenance.empty()) f.set_attribute("provenance", provenance);
     if (!a.notes.empty()) f.set_attribute("notes", a.notes);

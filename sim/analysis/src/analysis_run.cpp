@@ -40,18 +40,18 @@ std::pair<int, std::string> drum_order(const sim::Scenario& s, std::size_t secti
 
 Analysis analyse_run(const std::string& input, const AnalysisOptions& options) {
     if (!(options.start >= 0.0) || !std::isfinite(options.start))
-        throw ParameterError("start " + format_g(options.start) + " s: must be >= 0");
+        throw core::ParameterError("start " + core::format_g(options.start) + " s: must be >= 0");
     if (options.padding < 1)
-        throw ParameterError("padding " + std::to_string(options.padding) + ": must be >= 1");
+        throw core::ParameterError("padding " + std::to_string(options.padding) + ": must be >= 1");
     if (options.search_floor < 0.0)
-        throw ParameterError("search floor " + format_g(options.search_floor) +
-                             " f_rot: must be >= 0");
+        throw core::ParameterError("search floor " + core::format_g(options.search_floor) +
+                                   " f_rot: must be >= 0");
     if (!(options.peaks.prominence >= 0.0 && options.peaks.prominence <= 1.0))
-        throw ParameterError("prominence " + format_g(options.peaks.prominence) +
-                             ": must be in [0, 1] (a fraction of the period's rise)");
+        throw core::ParameterError("prominence " + core::format_g(options.peaks.prominence) +
+                                   ": must be in [0, 1] (a fraction of the period's rise)");
     if (options.order && *options.order < 3)
-        throw ParameterError("order " + std::to_string(*options.order) +
-                             ": must be >= 3 (the model A / cos^2 needs n >= 3)");
+        throw core::ParameterError("order " + std::to_string(*options.order) +
+                                   ": must be >= 3 (the model A / cos^2 needs n >= 3)");
 
     const RunFile file(input);
     Analysis a;
@@ -70,7 +70,7 @@ Analysis analyse_run(const std::string& input, const AnalysisOptions& options) {
     }
     const std::string what =
         input + ": " + e.path +
-        (options.start > 0.0 ? " from t = " + format_g(options.start) + " s" : "");
+        (options.start > 0.0 ? " from t = " + core::format_g(options.start) + " s" : "");
     SpectrumOptions so;
     so.detrend = options.detrend;
     so.padding = options.padding;
@@ -97,7 +97,7 @@ Analysis analyse_run(const std::string& input, const AnalysisOptions& options) {
         // A fit that fails (GSL finds no way forward) leaves the rest of the analysis standing.
         try {
             a.fit = fit_cos2(a.time, a.energy, a.omega, a.order, what);
-        } catch (const InputError& e) {
+        } catch (const core::InputError& e) {
             a.notes.push_back(std::string("no fit and no peak structure: ") + e.what());
         }
         for (const Interval& r :
@@ -109,7 +109,7 @@ Analysis analyse_run(const std::string& input, const AnalysisOptions& options) {
                 const std::span<const double> v(a.energy.data() + r.first, r.count);
                 try {
                     rf.fit = fit_cos2(t, v, a.omega, a.order, what);
-                } catch (const InputError& e) {
+                } catch (const core::InputError& e) {
                     a.notes.push_back("revolution " + std::to_string(r.index) + ": " + e.what());
                 }
             }
@@ -130,15 +130,16 @@ Analysis analyse_run(const std::string& input, const AnalysisOptions& options) {
                                      : g.centre_source));
     }
     if (!g.bidisperse) {
-        a.notes.push_back("one size of bead (" + counted(g.species, "species", "species") +
+        a.notes.push_back("one size of bead (" + core::counted(g.species, "species", "species") +
                           "): no number ratio R nor radial index");
     }
     if (g.frames_differing > 0) {
         a.notes.push_back("the counts per section of " + std::to_string(g.frames_differing) +
                           " of " + std::to_string(g.frames_compared) +
                           " snapshots differ from /observables/section_count (by up to " +
-                          format_g(g.largest_count_difference) + " beads): the section bounds (" +
-                          a.sections.source + ") are not the simulation's");
+                          core::format_g(g.largest_count_difference) +
+                          " beads): the section bounds (" + a.sections.source +
+                          ") are not the simulation's");
     }
     return a;
 }

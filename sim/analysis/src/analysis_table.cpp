@@ -15,7 +15,8 @@ namespace {
 constexpr double degrees = 180.0 / std::numbers::pi;
 
 std::string g(double v, int digits = 4) {
-    return std::isfinite(v) ? format_g(v, digits) : (std::isnan(v) ? "n/a" : format_g(v));
+    return std::isfinite(v) ? core::format_g(v, digits)
+                            : (std::isnan(v) ? "n/a" : core::format_g(v));
 }
 
 // "1.23 +- 0.04" with the error to 2 significant digits.
@@ -84,12 +85,12 @@ std::string analysis_table(const Analysis& a) {
     }
     const SegregationSeries& seg = a.segregation;
     for (std::size_t k = 0; k < seg.species; ++k) {
-        row("centre of mass drift, " + quoted_text(a.species_names[k], 80),
+        row("centre of mass drift, " + core::quoted_text(a.species_names[k], 80),
             g(seg.drift[k]) + " mm/revolution" +
                 (seg.centre_source.empty() ? "" : " (" + seg.centre_source + ")"));
     }
     if (seg.bidisperse) {
-        const std::string section = quoted_text(a.sections.names[seg.section], 80);
+        const std::string section = core::quoted_text(a.sections.names[seg.section], 80);
         if (!seg.number_ratio.empty())
             row("R final / R0, " + section + " (snapshots)", g(seg.number_ratio.back()));
         if (!seg.observed_number_ratio.empty())
@@ -101,7 +102,7 @@ std::string analysis_table(const Analysis& a) {
                     in += seg.entering[k];
                     out += seg.leaving[k];
                 }
-                row("exchange, " + section + ": " + quoted_text(a.species_names[s], 80) +
+                row("exchange, " + section + ": " + core::quoted_text(a.species_names[s], 80) +
                         " in / out",
                     g(in / seg.revolutions) + " / " + g(out / seg.revolutions) +
                         " beads a revolution (net " + g((in - out) / seg.revolutions) + ")");
@@ -109,7 +110,8 @@ std::string analysis_table(const Analysis& a) {
         }
         if (!seg.time.empty()) {
             for (std::size_t c = 0; c < seg.sections; ++c) {
-                row("radial index <r>_large/<r>_small, " + quoted_text(a.sections.names[c], 80),
+                row("radial index <r>_large/<r>_small, " +
+                        core::quoted_text(a.sections.names[c], 80),
                     g(seg.radial_index[(seg.time.size() - 1) * seg.sections + c]) +
                         " (last snapshot; " + g(seg.radial_index[c]) + " at t = 0)");
             }

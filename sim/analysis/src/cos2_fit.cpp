@@ -68,22 +68,23 @@ double cos2_model(double t, double omega, int order, double amplitude, double th
 Cos2Fit fit_cos2(std::span<const double> t, std::span<const double> e, double omega, int order,
                  const std::string& what) {
     if (order < 3) {
-        throw ParameterError("the order of the cross-section is " + std::to_string(order) +
-                             ": the model A / cos^2(phi) needs n >= 3 (with |phi| <= pi / n, n = 2 "
-                             "reaches its pole at 90 degrees)");
+        throw core::ParameterError(
+            "the order of the cross-section is " + std::to_string(order) +
+            ": the model A / cos^2(phi) needs n >= 3 (with |phi| <= pi / n, n = 2 "
+            "reaches its pole at 90 degrees)");
     }
     if (!(omega > 0.0) || !std::isfinite(omega)) {
-        throw ParameterError("omega " + format_g(omega) +
-                             " rad/s: the model needs a drum turning at omega > 0");
+        throw core::ParameterError("omega " + core::format_g(omega) +
+                                   " rad/s: the model needs a drum turning at omega > 0");
     }
     if (t.size() != e.size() || e.size() < min_fit_samples) {
-        throw InputError(what + ": " + counted(e.size(), "sample") +
-                         "; the fit of A / cos^2 needs at least " +
-                         std::to_string(min_fit_samples));
+        throw core::InputError(what + ": " + core::counted(e.size(), "sample") +
+                               "; the fit of A / cos^2 needs at least " +
+                               std::to_string(min_fit_samples));
     }
     for (std::size_t i = 0; i < e.size(); ++i) {
         if (!std::isfinite(e[i]) || !std::isfinite(t[i]))
-            throw InputError(what + ": sample " + std::to_string(i) + " is not finite");
+            throw core::InputError(what + ": sample " + std::to_string(i) + " is not finite");
     }
     const std::size_t n = e.size();
 
@@ -141,7 +142,7 @@ Cos2Fit fit_cos2(std::span<const double> t, std::span<const double> e, double om
         gsl_matrix_free(covar);
         gsl_vector_free(x);
         gsl_multifit_nlinear_free(w);
-        throw InputError(what + ": the fit of A / cos^2 failed (" + why + ")");
+        throw core::InputError(what + ": the fit of A / cos^2 failed (" + why + ")");
     }
     Cos2Fit fit;
     fit.samples = n;

@@ -28,8 +28,8 @@ std::size_t SectionTable::index_of(const std::string& name) const {
     }
     std::string known;
     for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw ParameterError("section '" + name + "': no such section (the drum's sections: " + known +
-                         ")");
+    throw core::ParameterError("section '" + name +
+                               "': no such section (the drum's sections: " + known + ")");
 }
 
 SectionTable sections_of_scenario(const sim::Scenario& s) {

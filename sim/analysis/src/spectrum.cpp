@@ -52,22 +52,24 @@ const char* detrend_name(Detrend d) {
 
 double even_interval(std::span<const double> t, const std::string& what) {
     if (t.size() < 2) {
-        throw InputError(what + ": " + counted(t.size(), "sample") +
-                         ": an evenly sampled record needs at least 2");
+        throw core::InputError(what + ": " + core::counted(t.size(), "sample") +
+                               ": an evenly sampled record needs at least 2");
     }
     const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
     if (!(dt > 0.0) || !std::isfinite(dt)) {
-        throw InputError(what + ": the times do not increase (from " + format_g(t.front() * 1e3) +
-                         " to " + format_g(t.back() * 1e3) + " ms)");
+        throw core::InputError(what + ": the times do not increase (from " +
+                               core::format_g(t.front() * 1e3) + " to " +
+                               core::format_g(t.back() * 1e3) + " ms)");
     }
     for (std::size_t i = 0; i < t.size(); ++i) {
         const double expected = t.front() + static_cast<double>(i) * dt;
         if (!(std::abs(t[i] - expected) <= 1e-6 * dt)) {
-            throw InputError(what + ": sample " + std::to_string(i) +
-                             " is at t = " + format_g(t[i] * 1e3, 10) + " ms, expected " +
-                             format_g(expected * 1e3, 10) +
-                             " ms: the samples are not evenly spaced (the spectrum needs them "
-                             "so)");
+            throw core::InputError(
+                what + ": sample " + std::to_string(i) +
+                " is at t = " + core::format_g(t[i] * 1e3, 10) + " ms, expected " +
+                core::format_g(expected * 1e3, 10) +
+                " ms: the samples are not evenly spaced (the spectrum needs them "
+                "so)");
         }
     }
     return dt;
@@ -76,20 +78,21 @@ double even_interval(std::span<const double> t, const std::string& what) {
 Spectrum power_spectrum(std::span<const double> t, std::span<const double> x,
                         const SpectrumOptions& options, const std::string& what) {
     if (t.size() != x.size()) {
-        throw InputError(what + ": " + std::to_string(x.size()) + " values but " +
-                         std::to_string(t.size()) + " times");
+        throw core::InputError(what + ": " + std::to_string(x.size()) + " values but " +
+                               std::to_string(t.size()) + " times");
     }
     if (x.size() < min_spectrum_samples) {
-        throw InputError(what + ": " + counted(x.size(), "sample") +
-                         "; a spectrum needs at least " + std::to_string(min_spectrum_samples) +
-                         " (a longer run, or a shorter output.observable_interval)");
+        throw core::InputError(what + ": " + core::counted(x.size(), "sample") +
+                               "; a spectrum needs at least " +
+                               std::to_string(min_spectrum_samples) +
+                               " (a longer run, or a shorter output.observable_interval)");
     }
     if (options.padding < 1) {
-        throw ParameterError("padding " + std::to_string(options.padding) + ": must be >= 1");
+        throw core::ParameterError("padding " + std::to_string(options.padding) + ": must be >= 1");
     }
     for (std::size_t i = 0; i < x.size(); ++i) {
         if (!std::isfinite(x[i])) {
-            throw InputError(what + ": sample " + std::to_string(i) + " is not finite");
+            throw core::InputError(what + ": sample " + std::to_string(i) + " is not finite");
         }
     }
     Spectrum s;
@@ -103,9 +106,9 @@ Spectrum power_spectrum(std::span<const double> t, std::span<const double> x,
     s.padded = m;
     s.search_floor = options.search_floor > 0.0 ? options.search_floor : 2.0 * s.resolution;
     if (!(s.search_floor < 0.5 * fs)) {
-        throw ParameterError("the peak's search floor " + format_g(s.search_floor) +
-                             " Hz is at or above the Nyquist frequency " + format_g(0.5 * fs) +
-                             " Hz of " + what);
+        throw core::ParameterError("the peak's search floor " + core::format_g(s.search_floor) +
+                                   " Hz is at or above the Nyquist frequency " +
+                                   core::format_g(0.5 * fs) + " Hz of " + what);
     }
 
     const std::vector<double> y = detrended(t, x, options.detrend);

@@ -4,7 +4,7 @@
 
 #include "peptkit/sim/normal_contact_solution.hpp"
 
-namespace peptkit::sim {
+namespace peptkit::sim_figures {
 
 namespace {
 
@@ -37,10 +37,11 @@ plot::Series curve(std::string label, double t0, double t1, int points, double t
 
 }  // namespace
 
-std::vector<NamedChart> validation_charts(const DemValidation& v) {
+std::vector<NamedChart> validation_charts(const sim::DemValidation& v) {
     std::vector<NamedChart> out;
     const double us = 1e6, ms = 1e3;
-    const NormalContactSolution osc(v.bounce_contact_time, v.bounce_restitution, v.bounce_speed);
+    const sim::NormalContactSolution osc(v.bounce_contact_time, v.bounce_restitution,
+                                         v.bounce_speed);
     const double t_end = v.overlap_box.t.empty() ? v.bounce_contact_time : v.overlap_box.t.back();
     {
         plot::Chart c;
@@ -156,4 +157,4 @@ std::vector<NamedChart> validation_charts(const DemValidation& v) {
     return out;
 }
 
-}  // namespace peptkit::sim
+}  // namespace peptkit::sim_figures

@@ -8,12 +8,12 @@
 int main() {
     const double p[3] = {1.0, 2.0, 3.0};
     const double d[6][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
-    peptkit::LorBlock lors;
+    peptkit::core::LorBlock lors;
     for (int k = 0; k < 6; ++k) {
         lors.push_back(k, p[0] - 100 * d[k][0], p[1] - 100 * d[k][1], p[2] - 100 * d[k][2],
                        p[0] + 100 * d[k][0], p[1] + 100 * d[k][1], p[2] + 100 * d[k][2]);
     }
-    const peptkit::Location l = peptkit::birmingham_locate(lors.view(), 0.5);
+    const peptkit::core::Location l = peptkit::locate::birmingham_locate(lors.view(), 0.5);
     std::printf("location %.6f %.6f %.6f\n", l.x, l.y, l.z);
     return std::abs(l.x - p[0]) + std::abs(l.y - p[1]) + std::abs(l.z - p[2]) < 1e-9 ? 0 : 1;
 }

@@ -66,9 +66,9 @@ TEST(ThreadsOption, TheOptionChecksAndUseThreadsSetsOpenMP) {
     EXPECT_EQ(omp_get_max_threads(), 3);
     app::use_threads(0);  // 0 leaves OpenMP's choice alone
     EXPECT_EQ(omp_get_max_threads(), 3);
-    EXPECT_THROW(app::use_threads(-1), peptkit::ParameterError);
+    EXPECT_THROW(app::use_threads(-1), peptkit::core::ParameterError);
     EXPECT_THROW(app::use_threads(app::max_threads(omp_get_num_procs()) + 1),
-                 peptkit::ParameterError);
+                 peptkit::core::ParameterError);
 }
 
 TEST(NumberChecks, MessagesNameTheFlagAndTheBound) {

@@ -16,7 +16,7 @@ namespace {
 // Accepts "ok" and "fine"; refuses anything else as the library's parsers do.
 int parse_word(const std::string& s) {
     if (s == "ok" || s == "fine") return 1;
-    throw peptkit::ParameterError("--word: '" + s + "' is not a word this parser knows");
+    throw peptkit::core::ParameterError("--word: '" + s + "' is not a word this parser knows");
 }
 
 // Parses ARGS into an app with --word checked by parse_word; the error message, or "".

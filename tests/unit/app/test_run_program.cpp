@@ -105,14 +105,14 @@ TEST(RunProgram, ParseErrorsAreUsageErrors) {
 }
 
 TEST(RunProgram, ErrorsOfTheLibrariesExitOne) {
-    Outcome r = run({}, [] { throw peptkit::InputError::at_line("f.csv", 3, "bad"); });
+    Outcome r = run({}, [] { throw peptkit::core::InputError::at_line("f.csv", 3, "bad"); });
     EXPECT_TRUE(r.ran);
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(r.err, "prog: error: f.csv:3: bad\n");
-    r = run({"sub", "--m", "1"}, [] { throw peptkit::ParameterError("--x must be > 0"); });
+    r = run({"sub", "--m", "1"}, [] { throw peptkit::core::ParameterError("--x must be > 0"); });
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(r.err, "prog sub: error: --x must be > 0\n");
-    r = run({}, [] { throw peptkit::OutputError("o.csv: write failed"); });
+    r = run({}, [] { throw peptkit::core::OutputError("o.csv: write failed"); });
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(r.err, "prog: error: o.csv: write failed\n");
     r = run({}, [] { throw std::runtime_error("anything else"); });
@@ -127,7 +127,7 @@ TEST(RunProgram, UsageErrorFromTheBodyExitsTwo) {
 }
 
 TEST(RunProgram, InterruptedWithoutASignal) {
-    const Outcome r = run({}, [] { throw peptkit::Interrupted(); });
+    const Outcome r = run({}, [] { throw peptkit::core::Interrupted(); });
     EXPECT_EQ(r.code, 130);
     EXPECT_EQ(r.err, "prog: interrupted; no output written\n");
 }

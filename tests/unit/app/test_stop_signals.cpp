@@ -30,7 +30,7 @@ TEST(StopSignals, EachSignalSetsTheFlagAndIsRecorded) {
         std::raise(sig);
         EXPECT_TRUE(stop.flag()->load());
         EXPECT_EQ(StopSignals::received(), sig);
-        EXPECT_THROW(stop.throw_if_stopped(), peptkit::Interrupted);
+        EXPECT_THROW(stop.throw_if_stopped(), peptkit::core::Interrupted);
     }
     // The signal stays readable after the handlers are gone (for the exit code).
     EXPECT_EQ(StopSignals::received(), SIGHUP);

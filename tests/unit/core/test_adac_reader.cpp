@@ -29,9 +29,9 @@
 
 namespace {
 
-using peptkit::InputError;
-using peptkit::LorBlock;
-using peptkit::LorReader;
+using peptkit::core::InputError;
+using peptkit::core::LorBlock;
+using peptkit::core::LorReader;
 
 // ---- an encoder for ADAC Forte list mode ---------------------------------------------------
 
@@ -145,7 +145,7 @@ class AdacFile {
 
 LorBlock decode(const std::vector<std::uint8_t>& bytes, std::size_t buffer_words = 1 << 16,
                 std::size_t chunk = 1 << 16) {
-    auto reader = peptkit::make_adac_lor_reader_from_memory("test.da01", bytes, buffer_words);
+    auto reader = peptkit::core::make_adac_lor_reader_from_memory("test.da01", bytes, buffer_words);
     LorBlock all;
     while (reader->read(all, chunk) > 0) {
     }
@@ -511,8 +511,8 @@ TEST(AdacReader, WarnsWhenNoLorIsComplete) {
     f.begin(0);
     f.event(event_bits(Kind::x, Head::a, false, 1));
     f.finish();
-    auto reader = peptkit::make_adac_lor_reader_from_memory("empty.da01", f.bytes);
-    EXPECT_EQ(peptkit::read_all_lors(*reader).size(), 0u);
+    auto reader = peptkit::core::make_adac_lor_reader_from_memory("empty.da01", f.bytes);
+    EXPECT_EQ(peptkit::core::read_all_lors(*reader).size(), 0u);
     ASSERT_EQ(reader->warnings().size(), 1u);
     EXPECT_NE(reader->warnings()[0].find("no complete LOR"), std::string::npos);
 }
@@ -570,11 +570,11 @@ TEST(AdacFiles, ADa01FileIsFoundByItsNameAndReadInChunks) {
     TempFolder dir;
     AdacFile f = random_file(11, 5000);
     std::string path = dir.write("run.da01", f.bytes);
-    EXPECT_EQ(peptkit::lor_format_for(path).name, "adac");
+    EXPECT_EQ(peptkit::core::lor_format_for(path).name, "adac");
     LorBlock from_memory = decode(f.bytes);
-    expect_same(peptkit::read_all_lors(path), from_memory);
+    expect_same(peptkit::core::read_all_lors(path), from_memory);
 
-    auto reader = peptkit::make_adac_lor_reader(path, 5);  // a 20-byte buffer
+    auto reader = peptkit::core::make_adac_lor_reader(path, 5);  // a 20-byte buffer
     EXPECT_EQ(reader->bytes_total(), f.bytes.size());
     LorBlock chunked;
     while (reader->read(chunked, 3) > 0) {
@@ -583,10 +583,10 @@ TEST(AdacFiles, ADa01FileIsFoundByItsNameAndReadInChunks) {
     expect_same(chunked, from_memory);
     EXPECT_EQ(reader->bytes_done(), reader->bytes_total());
 
-    peptkit::LorReaderOptions explicit_format;
+    peptkit::core::LorReaderOptions explicit_format;
     explicit_format.format = "adac";
     std::string other = dir.write("run.bin", f.bytes);
-    expect_same(peptkit::read_all_lors(other, explicit_format), from_memory);
+    expect_same(peptkit::core::read_all_lors(other, explicit_format), from_memory);
 }
 
 TEST(AdacFiles, FilesOfOneAcquisitionAreJoinedInTime) {
@@ -595,8 +595,8 @@ TEST(AdacFiles, FilesOfOneAcquisitionAreJoinedInTime) {
     AdacFile second = two_lor_file({9, 10, 11, 12}, {13, 14, 15, 16}, 712);
     std::string p1 = dir.write("run.da01", first.bytes);
     std::string p2 = dir.write("run.da02", second.bytes);
-    auto reader = peptkit::open_lor_readers({p1, p2});
-    LorBlock got = peptkit::read_all_lors(*reader);
+    auto reader = peptkit::core::open_lor_readers({p1, p2});
+    LorBlock got = peptkit::core::read_all_lors(*reader);
     ASSERT_EQ(got.size(), 4u);
     // As pept: the second file's times get the first file's last time (1.5 ms) added.
     expect_lor(got, 0, expected_lor(0.25, {1, 2, 3, 4}, 712));
@@ -611,7 +611,7 @@ TEST(AdacFiles, FilesOfOneAcquisitionAreJoinedInTime) {
 // Decodes `bytes` and returns the InputError's message ("" if none was thrown).
 std::string error_of(const std::vector<std::uint8_t>& bytes, const std::string& name = "bad.da01") {
     try {
-        auto reader = peptkit::make_adac_lor_reader_from_memory(name, bytes, 3);
+        auto reader = peptkit::core::make_adac_lor_reader_from_memory(name, bytes, 3);
         LorBlock b;
         while (reader->read(b, 2) > 0) {
         }
@@ -737,7 +737,7 @@ TEST(AdacErrors, MissingFilesAndFolders) {
     TempFolder dir;
     for (const std::string& path : {dir.path("missing.da01"), dir.path("")}) {
         try {
-            peptkit::make_adac_lor_reader(path);
+            peptkit::core::make_adac_lor_reader(path);
             ADD_FAILURE() << "no error for " << path;
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
@@ -751,7 +751,7 @@ TEST(AdacErrors, AFileErrorNamesTheFile) {
     f.lor({1, 2, 3, 4});
     std::string path = dir.write("broken.da03", f.bytes);
     try {
-        peptkit::read_all_lors(path);
+        peptkit::core::read_all_lors(path);
         ADD_FAILURE() << "no error";
     } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()).rfind(path + ": byte 1008: ", 0), 0u) << e.what();

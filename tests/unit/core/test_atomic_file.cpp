@@ -54,21 +54,21 @@ bool count_is(const std::vector<std::string>& names, const std::string& name, lo
 TEST(AtomicFile, CommitRenamesAndDiscardRemoves) {
     TempDir dir;
     {
-        peptkit::AtomicFile f(dir.file("a.csv"));
+        peptkit::core::AtomicFile f(dir.file("a.csv"));
         const std::string prefix = dir.file("a.csv") + ".part-";
         ASSERT_EQ(f.temp_path().compare(0, prefix.size(), prefix), 0);
-        EXPECT_TRUE(peptkit::is_unique_token(f.temp_path().substr(prefix.size())));
+        EXPECT_TRUE(peptkit::core::is_unique_token(f.temp_path().substr(prefix.size())));
         EXPECT_TRUE(fs::is_regular_file(f.temp_path()));  // made (and locked) at once
         dir.write(fs::path(f.temp_path()).filename().string(), "done\n");
         f.commit();
     }
-    { peptkit::AtomicFile g(dir.file("b.csv")); }  // destroyed without commit
+    { peptkit::core::AtomicFile g(dir.file("b.csv")); }  // destroyed without commit
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.csv"}));
 }
 
 TEST(AtomicFile, TwoWritersOfOneOutputNeverShareATemporaryName) {
     TempDir dir;
-    peptkit::AtomicFile a(dir.file("o.h5")), b(dir.file("o.h5"));
+    peptkit::core::AtomicFile a(dir.file("o.h5")), b(dir.file("o.h5"));
     EXPECT_NE(a.temp_path(), b.temp_path());
     // The second writer's cleanup left the first one's file: it is locked.
     EXPECT_TRUE(fs::exists(a.temp_path()));
@@ -89,7 +89,7 @@ TEST(AtomicFile, OnlyUnlockedTemporaryFilesOfThisOutputAreRemoved) {
     {
         HeldLock live(dir.file(running));
         HeldLock elsewhere(dir.file(pid_named));
-        peptkit::AtomicFile f(dir.file("out.h5"));
+        peptkit::core::AtomicFile f(dir.file("out.h5"));
         const auto left = dir.entries();
         EXPECT_TRUE(count_is(left, killed, 0));
         EXPECT_TRUE(count_is(left, running, 1));
@@ -98,7 +98,7 @@ TEST(AtomicFile, OnlyUnlockedTemporaryFilesOfThisOutputAreRemoved) {
         EXPECT_TRUE(count_is(left, "other.h5.part-00112233445566aa", 1));
     }
     // Unlocked now, the PID-named file is still not ours to remove: it has no token.
-    { peptkit::AtomicFile f(dir.file("out.h5")); }
+    { peptkit::core::AtomicFile f(dir.file("out.h5")); }
     const auto left = dir.entries();
     EXPECT_TRUE(count_is(left, running, 0));
     EXPECT_TRUE(count_is(left, pid_named, 1));
@@ -111,9 +111,9 @@ TEST(AtomicFile, AnOutputThatIsNotARegularFileIsRefusedAndKept) {
     fs::create_directory(dir.file("folder.csv"));
     for (const char* name : {"fifo.csv", "null.csv", "folder.csv"}) {
         try {
-            peptkit::AtomicFile f(dir.file(name));
+            peptkit::core::AtomicFile f(dir.file(name));
             ADD_FAILURE() << name << " accepted";
-        } catch (const peptkit::OutputError& e) {
+        } catch (const peptkit::core::OutputError& e) {
             EXPECT_NE(std::string(e.what()).find(dir.file(name) + ": "), std::string::npos);
             const std::string m = e.what();
             EXPECT_TRUE(m.find("not a regular file") != std::string::npos ||
@@ -130,9 +130,9 @@ TEST(AtomicFile, AnOutputThatIsNotARegularFileIsRefusedAndKept) {
 
 TEST(AtomicFile, AFifoMadeWhileTheOutputIsWrittenIsNotReplaced) {
     TempDir dir;
-    peptkit::AtomicFile f(dir.file("late.csv"));
+    peptkit::core::AtomicFile f(dir.file("late.csv"));
     ASSERT_EQ(::mkfifo(dir.file("late.csv").c_str(), 0600), 0);
-    EXPECT_THROW(f.commit(), peptkit::OutputError);
+    EXPECT_THROW(f.commit(), peptkit::core::OutputError);
     EXPECT_TRUE(fs::is_fifo(fs::symlink_status(dir.file("late.csv"))));
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"late.csv"}));
 }

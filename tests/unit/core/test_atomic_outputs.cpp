@@ -15,7 +15,7 @@
 #include "peptkit/core/text_output.hpp"
 #include "temp_dir.hpp"
 
-using namespace peptkit;
+using namespace peptkit::core;
 
 namespace {
 

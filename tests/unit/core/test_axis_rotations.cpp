@@ -17,10 +17,10 @@
 
 namespace {
 
-using peptkit::AxisRotation;
-using peptkit::ParameterError;
-using peptkit::parse_axis_rotations;
-using peptkit::rotation_matrix;
+using peptkit::core::AxisRotation;
+using peptkit::core::ParameterError;
+using peptkit::core::parse_axis_rotations;
+using peptkit::core::rotation_matrix;
 
 std::string error_of(const std::string& text, const std::string& what = {}) {
     try {

@@ -19,7 +19,7 @@
 
 namespace {
 
-using namespace peptkit;
+using namespace peptkit::core;
 
 using peptkit::testing::error_of;
 

@@ -8,7 +8,7 @@
 
 #include "peptkit/core/csv_header.hpp"
 
-using peptkit::CsvHeader;
+using peptkit::core::CsvHeader;
 
 TEST(CsvHeader, CommasAndWhiteSpaceSeparateTheSameNames) {
     const std::vector<std::string> expected{"t", "x", "y", "z"};

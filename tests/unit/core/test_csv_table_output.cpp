@@ -16,8 +16,8 @@
 
 namespace {
 
-using peptkit::CsvColumn;
-using peptkit::CsvTableOutput;
+using peptkit::core::CsvColumn;
+using peptkit::core::CsvTableOutput;
 
 std::string contents(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -54,7 +54,7 @@ TEST(CsvTableOutput, IntegerColumnsAreExactDecimals) {
               "-2.5,9223372036854775807,2147483647,-1,12345678901234567890\n"
               "1e+300,-9223372036854775808,0,127,18446744073709551615\n");
     // No provenance given: no file beside the table.
-    EXPECT_FALSE(std::filesystem::exists(peptkit::provenance_path_for(path)));
+    EXPECT_FALSE(std::filesystem::exists(peptkit::core::provenance_path_for(path)));
 }
 
 TEST(CsvTableOutput, FloatingPointColumnsAsBeforeAndTheProvenanceBeside) {
@@ -74,7 +74,7 @@ TEST(CsvTableOutput, FloatingPointColumnsAsBeforeAndTheProvenanceBeside) {
         out.commit();
         EXPECT_EQ(contents(path),
                   "x,y\n1,2\n0.3333333333333333,1e-07\n-0,5e-324\n123456789.125,100\n");
-        EXPECT_EQ(contents(peptkit::provenance_path_for(path)), "program: test\n");
+        EXPECT_EQ(contents(peptkit::core::provenance_path_for(path)), "program: test\n");
     }
 }
 

@@ -25,8 +25,8 @@
 
 namespace {
 
-using peptkit::LorBlock;
-using peptkit::LorReader;
+using peptkit::core::LorBlock;
+using peptkit::core::LorReader;
 
 using peptkit::testing::Reading;
 using MakeReader = std::function<std::unique_ptr<LorReader>()>;
@@ -48,7 +48,7 @@ Reading run_target(Target target, const std::string& bytes) {
     switch (target) {
         case Target::csv: {
             MakeReader make = [text] {
-                return peptkit::make_csv_lor_reader_from_memory("fuzz.csv", text);
+                return peptkit::core::make_csv_lor_reader_from_memory("fuzz.csv", text);
             };
             return read_checked(make, make);
         }
@@ -57,17 +57,17 @@ Reading run_target(Target target, const std::string& bytes) {
             std::optional<double> separation;
             if (target == Target::screens_100) separation = 100.0;
             MakeReader make = [text, separation] {
-                return peptkit::make_screens_lor_reader_from_memory("fuzz.txt", text,
-                                                                    {.separation = separation});
+                return peptkit::core::make_screens_lor_reader_from_memory(
+                    "fuzz.txt", text, {.separation = separation});
             };
             return read_checked(make, make);
         }
         case Target::adac: {
             MakeReader small = [raw] {
-                return peptkit::make_adac_lor_reader_from_memory("fuzz.da01", raw, 3);
+                return peptkit::core::make_adac_lor_reader_from_memory("fuzz.da01", raw, 3);
             };
             MakeReader large = [raw] {
-                return peptkit::make_adac_lor_reader_from_memory("fuzz.da01", raw);
+                return peptkit::core::make_adac_lor_reader_from_memory("fuzz.da01", raw);
             };
             return read_checked(small, large);
         }

@@ -11,7 +11,7 @@
 #include "peptkit/core/hdf5/handle.hpp"
 #include "temp_dir.hpp"
 
-using peptkit::h5::Handle;
+using peptkit::core::h5::Handle;
 
 namespace {
 
@@ -60,12 +60,12 @@ TEST(Hdf5Handle, CloseReportsWhetherClosingWorked) {
 
 TEST(Hdf5Handle, TheCauseOfAFailedCallIsRecovered) {
     const peptkit::testing::TempDir dir;
-    peptkit::h5::silence_errors();
+    peptkit::core::h5::silence_errors();
     const std::string missing = dir.file("missing.h5");
     const hid_t f = H5Fopen(missing.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     ASSERT_LT(f, 0);
-    const std::string cause = peptkit::h5::error_stack_message();
+    const std::string cause = peptkit::core::h5::error_stack_message();
     EXPECT_NE(cause.find("No such file or directory"), std::string::npos) << cause;
-    EXPECT_EQ(peptkit::h5::error_stack_message(), "");  // the stack was cleared
-    EXPECT_EQ(peptkit::h5::error_cause(), "");
+    EXPECT_EQ(peptkit::core::h5::error_stack_message(), "");  // the stack was cleared
+    EXPECT_EQ(peptkit::core::h5::error_cause(), "");
 }

@@ -14,7 +14,7 @@
 #include "peptkit/core/input_head.hpp"
 #include "temp_dir.hpp"
 
-using namespace peptkit;
+using namespace peptkit::core;
 
 namespace {
 

@@ -17,7 +17,7 @@
 
 namespace {
 
-using namespace peptkit;
+using namespace peptkit::core;
 
 const std::string fixture = std::string(PEPTKIT_SOURCE_DIR) + "/tests/data/liggghts/fall.dump";
 

@@ -5,7 +5,7 @@
 
 #include "peptkit/core/location_block.hpp"
 
-using namespace peptkit;
+using namespace peptkit::core;
 
 TEST(LocationBlock, ALocationComesBackWholeButForUsed) {
     LocationBlock b;

@@ -6,7 +6,7 @@
 
 #include "peptkit/core/lor_block.hpp"
 
-using namespace peptkit;
+using namespace peptkit::core;
 
 namespace {
 

@@ -7,7 +7,7 @@
 
 namespace {
 
-using peptkit::MarkdownTable;
+using peptkit::core::MarkdownTable;
 
 TEST(MarkdownTable, HeaderSeparatorAndRows) {
     MarkdownTable t({"a", "speed (m/s)", "c"});
@@ -38,15 +38,15 @@ TEST(MarkdownTable, PipesAreEscapedAndLineBreaksBecomeSpaces) {
 
 TEST(MarkdownTable, RefusesRowsOfTheWrongWidthAndNoColumns) {
     MarkdownTable t({"a", "b"});
-    EXPECT_THROW(t.add_row({"1"}), peptkit::ParameterError);
-    EXPECT_THROW(t.add_row({"1", "2", "3"}), peptkit::ParameterError);
+    EXPECT_THROW(t.add_row({"1"}), peptkit::core::ParameterError);
+    EXPECT_THROW(t.add_row({"1", "2", "3"}), peptkit::core::ParameterError);
     EXPECT_EQ(t.rows(), 0u);
     try {
         t.add_row({"1"});
-    } catch (const peptkit::ParameterError& e) {
+    } catch (const peptkit::core::ParameterError& e) {
         EXPECT_STREQ(e.what(), "Markdown table: a row of 1 cells in a table of 2 columns");
     }
-    EXPECT_THROW(MarkdownTable({}), peptkit::ParameterError);
+    EXPECT_THROW(MarkdownTable({}), peptkit::core::ParameterError);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@
 
 namespace {
 
-using peptkit::OutputGroup;
+using peptkit::core::OutputGroup;
 using peptkit::testing::TempDir;
 namespace fs = std::filesystem;
 
@@ -50,9 +50,9 @@ TEST(OutputGroup, NothingAppearsBeforeTheCommitAndEverythingAfter) {
     const std::string b = g.stage(dir.file("f.xdmf"));
     EXPECT_EQ(fs::path(a).parent_path(), fs::path(b).parent_path());  // one staging folder
     EXPECT_NE(fs::path(a).parent_path(), fs::path(dir.file("")).parent_path());
-    peptkit::write_text_file(a, "fields\n");
-    peptkit::write_text_file(b, "xdmf\n");
-    peptkit::write_text_file(g.stage_folder(dir.file("png")) + "/map.png", "png\n");
+    peptkit::core::write_text_file(a, "fields\n");
+    peptkit::core::write_text_file(b, "xdmf\n");
+    peptkit::core::write_text_file(g.stage_folder(dir.file("png")) + "/map.png", "png\n");
     EXPECT_FALSE(fs::exists(dir.file("f.h5")));
     EXPECT_FALSE(fs::exists(dir.file("f.xdmf")));
     EXPECT_FALSE(fs::exists(dir.file("png/map.png")));
@@ -71,8 +71,8 @@ TEST(OutputGroup, AGroupGivenUpLeavesTheEarlierOutputsAsTheyWere) {
     dir.write("f.xdmf", "old xdmf\n");
     {
         OutputGroup g;
-        peptkit::write_text_file(g.stage(dir.file("f.h5")), "new fields\n");
-        peptkit::write_text_file(g.stage(dir.file("f.xdmf")), "new xdmf\n");
+        peptkit::core::write_text_file(g.stage(dir.file("f.h5")), "new fields\n");
+        peptkit::core::write_text_file(g.stage(dir.file("f.xdmf")), "new xdmf\n");
     }  // destroyed without commit: an error or a signal came first
     EXPECT_EQ(read(dir.file("f.h5")), "old fields\n");
     EXPECT_EQ(read(dir.file("f.xdmf")), "old xdmf\n");
@@ -84,12 +84,12 @@ TEST(OutputGroup, AFolderInTheWayIsFoundBeforeAnyFileMoves) {
     dir.write("f.h5", "old fields\n");
     fs::create_directory(dir.file("f.xdmf"));
     OutputGroup g;
-    peptkit::write_text_file(g.stage(dir.file("f.h5")), "new fields\n");
-    peptkit::write_text_file(g.stage(dir.file("f.xdmf")), "new xdmf\n");
+    peptkit::core::write_text_file(g.stage(dir.file("f.h5")), "new fields\n");
+    peptkit::core::write_text_file(g.stage(dir.file("f.xdmf")), "new xdmf\n");
     try {
         g.commit();
         FAIL() << "no error";
-    } catch (const peptkit::OutputError& e) {
+    } catch (const peptkit::core::OutputError& e) {
         EXPECT_NE(std::string(e.what()).find(dir.file("f.xdmf") + ": a folder of that name"),
                   std::string::npos)
             << e.what();
@@ -104,9 +104,10 @@ TEST(OutputGroup, MessagesNameTheFinalPaths) {
     OutputGroup g;
     const std::string staged = g.stage(dir.file("f.xdmf"));
     try {
-        g.write([&] { throw peptkit::OutputError(staged + ": cannot write (File too large)"); });
+        g.write(
+            [&] { throw peptkit::core::OutputError(staged + ": cannot write (File too large)"); });
         FAIL() << "no error";
-    } catch (const peptkit::OutputError& e) {
+    } catch (const peptkit::core::OutputError& e) {
         EXPECT_EQ(std::string(e.what()), dir.file("f.xdmf") + ": cannot write (File too large)");
     }
     // In the current folder too (a folder keeps the spelling it was first staged by), and
@@ -130,7 +131,7 @@ TEST(OutputGroup, AMissingFolderIsAnErrorNamingTheOutput) {
     try {
         g.stage(dir.file("nothere/f.h5"));
         FAIL() << "no error";
-    } catch (const peptkit::OutputError& e) {
+    } catch (const peptkit::core::OutputError& e) {
         EXPECT_NE(std::string(e.what()).find(dir.file("nothere/f.h5") + ": cannot write into"),
                   std::string::npos)
             << e.what();
@@ -144,19 +145,19 @@ TEST(OutputGroup, FoldersMadeForTheOutputsGoWhenTheyAreNotCommitted) {
         OutputGroup g;
         g.make_folder(dir.file("a/b"));
         g.make_folder(dir.file("kept"));
-        peptkit::write_text_file(g.stage_folder(dir.file("a/b")) + "/x.png", "png\n");
+        peptkit::core::write_text_file(g.stage_folder(dir.file("a/b")) + "/x.png", "png\n");
     }
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"kept"}));
     {
         OutputGroup g;
         g.make_folder(dir.file("a/b"));
-        peptkit::write_text_file(g.stage_folder(dir.file("a/b")) + "/x.png", "png\n");
+        peptkit::core::write_text_file(g.stage_folder(dir.file("a/b")) + "/x.png", "png\n");
         g.commit();
     }
     EXPECT_EQ(read(dir.file("a/b/x.png")), "png\n");
     dir.write("file", "");
     OutputGroup g;
-    EXPECT_THROW(g.make_folder(dir.file("file")), peptkit::OutputError);
+    EXPECT_THROW(g.make_folder(dir.file("file")), peptkit::core::OutputError);
 }
 
 TEST(OutputGroup, OnlyUnlockedStagingFoldersAreRemoved) {
@@ -197,7 +198,7 @@ TEST(OutputGroup, AnEarlierRunsOwnedFilesNotWrittenAgainAreRemoved) {
     OutputGroup g;
     for (const char* f : {"phi_small_xy.png", "occupancy_xy.png", "velocity_xy.png"})
         g.own(dir.file(f));
-    peptkit::write_text_file(g.stage(dir.file("occupancy_xy.png")), "this run's\n");
+    peptkit::core::write_text_file(g.stage(dir.file("occupancy_xy.png")), "this run's\n");
     EXPECT_EQ(read(dir.file("phi_small_xy.png")), "an earlier run's, of two species");
     g.commit();
     EXPECT_EQ(dir.entries(),
@@ -209,12 +210,12 @@ TEST(OutputGroup, AFifoInTheWayIsFoundBeforeAnyFileMoves) {
     TempDir dir;
     ASSERT_EQ(::mkfifo(dir.file("b.png").c_str(), 0600), 0);
     OutputGroup g;
-    peptkit::write_text_file(g.stage(dir.file("a.png")), "a\n");
-    peptkit::write_text_file(g.stage(dir.file("c.png")), "c\n");
+    peptkit::core::write_text_file(g.stage(dir.file("a.png")), "a\n");
+    peptkit::core::write_text_file(g.stage(dir.file("c.png")), "c\n");
     // b.png staged as a regular file, then the FIFO there is found at the commit.
     const std::string staged_b = g.stage(dir.file("b.png"));
     std::ofstream(staged_b) << "b\n";
-    EXPECT_THROW(g.commit(), peptkit::OutputError);
+    EXPECT_THROW(g.commit(), peptkit::core::OutputError);
     EXPECT_FALSE(fs::exists(dir.file("a.png")));
     EXPECT_TRUE(fs::is_fifo(fs::symlink_status(dir.file("b.png"))));
 }

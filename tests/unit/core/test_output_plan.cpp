@@ -16,7 +16,7 @@
 
 namespace {
 
-using peptkit::OutputPlan;
+using peptkit::core::OutputPlan;
 using peptkit::testing::TempDir;
 namespace fs = std::filesystem;
 
@@ -139,9 +139,10 @@ TEST(OutputPlan, HdfInputsReachingOtherFilesAreRefused) {
         << m;
     EXPECT_EQ(m.find("secret-bytes"), std::string::npos);
     // Every reader opens HDF5 inputs through h5::File::open, which refuses them the same way.
-    EXPECT_THROW((void)peptkit::h5::File::open(dir.file("stored.h5")), peptkit::InputError);
+    EXPECT_THROW((void)peptkit::core::h5::File::open(dir.file("stored.h5")),
+                 peptkit::core::InputError);
     EXPECT_NE(peptkit::testing::error_of([&] {
-                  (void)peptkit::h5::File::open(dir.file("stored.h5"));
+                  (void)peptkit::core::h5::File::open(dir.file("stored.h5"));
               }).find("external files"),
               std::string::npos);
 }

@@ -10,16 +10,16 @@
 namespace {
 
 TEST(PrintfText, FormatsAsPrintfDoes) {
-    EXPECT_EQ(peptkit::printf_text("%.3f", 2.71828), "2.718");
-    EXPECT_EQ(peptkit::printf_text("%g m/s, %s", 0.1, "x"), "0.1 m/s, x");
-    EXPECT_EQ(peptkit::printf_text("%zu LORs, %d %%", std::size_t{250}, 5), "250 LORs, 5 %");
-    EXPECT_EQ(peptkit::printf_text("%s", ""), "");
+    EXPECT_EQ(peptkit::core::printf_text("%.3f", 2.71828), "2.718");
+    EXPECT_EQ(peptkit::core::printf_text("%g m/s, %s", 0.1, "x"), "0.1 m/s, x");
+    EXPECT_EQ(peptkit::core::printf_text("%zu LORs, %d %%", std::size_t{250}, 5), "250 LORs, 5 %");
+    EXPECT_EQ(peptkit::core::printf_text("%s", ""), "");
 }
 
 TEST(PrintfText, LongTextIsNotCut) {
     // Longer than any fixed buffer the callers used to have (200-256 characters).
     const std::string word(1000, 'a');
-    const std::string t = peptkit::printf_text("[%s] %d", word.c_str(), 42);
+    const std::string t = peptkit::core::printf_text("[%s] %d", word.c_str(), 42);
     EXPECT_EQ(t.size(), 1005u);
     EXPECT_EQ(t.substr(0, 2), "[a");
     EXPECT_EQ(t.substr(t.size() - 4), "] 42");
@@ -32,7 +32,7 @@ namespace {
 std::string through_varargs(const char* format, ...) {
     std::va_list args;
     va_start(args, format);
-    std::string text = peptkit::vprintf_text(format, args);
+    std::string text = peptkit::core::vprintf_text(format, args);
     va_end(args);
     return text;
 }

@@ -13,7 +13,7 @@
 
 #include "peptkit/core/progress.hpp"
 
-using peptkit::Progress;
+using peptkit::core::Progress;
 
 TEST(Progress, NothingIsShownWhenNotWantedOrNotOnATerminal) {
     EXPECT_FALSE(Progress("x", false).enabled());

@@ -7,7 +7,7 @@
 
 #include "peptkit/core/quoted_text.hpp"
 
-using peptkit::quoted_text;
+using peptkit::core::quoted_text;
 
 TEST(QuotedText, PrintableAsciiIsShownAsItIs) {
     const std::string all = [] {

@@ -12,8 +12,8 @@
 
 namespace {
 
-using peptkit::fast_log;
-using peptkit::Rng;
+using peptkit::core::fast_log;
+using peptkit::core::Rng;
 using peptkit::forward::Stream;
 
 TEST(ForwardRandom, SameSeedSameStreamOtherwiseDifferent) {
@@ -255,8 +255,8 @@ namespace {
 // heights at x[i] and x[i+1]), the top one closing at the density's peak, and the base layer
 // (rectangle plus tail) has it too: the tables are those of the normal density.
 TEST(ForwardRandom, ZigguratLayersHaveEqualAreas) {
-    using peptkit::ziggurat_tables;
-    using peptkit::ZigguratTables;
+    using peptkit::core::ziggurat_tables;
+    using peptkit::core::ZigguratTables;
     const auto& z = ziggurat_tables;
     constexpr double V = ZigguratTables::layer_area, R = ZigguratTables::tail_start;
     for (int i = 1; i < ZigguratTables::layers; ++i) {

@@ -24,7 +24,8 @@
 
 namespace {
 
-using namespace peptkit;
+using namespace peptkit::core;
+namespace sim = peptkit::sim;
 using peptkit::testing::error_of;
 using peptkit::testing::TempDir;
 

@@ -10,7 +10,7 @@
 #include "peptkit/core/same_file.hpp"
 #include "temp_dir.hpp"
 
-using namespace peptkit;
+using namespace peptkit::core;
 
 TEST(SameFile, SpellingsAndLinksAreTheSameFileACopyIsNot) {
     const peptkit::testing::TempDir dir;

@@ -10,8 +10,8 @@
 
 namespace {
 
-using peptkit::parse_number;
-using peptkit::split_items;
+using peptkit::core::parse_number;
+using peptkit::core::split_items;
 using Items = std::vector<std::string_view>;
 
 TEST(TextItems, SplitKeepsTheItemsAsWritten) {
@@ -30,16 +30,16 @@ TEST(TextItems, SplitKeepsTheItemsAsWritten) {
 }
 
 TEST(TextItems, NumbersAreTheWholeItem) {
-    EXPECT_EQ(parse_number("12.5"), 12.5);
-    EXPECT_EQ(parse_number(" +12.5\t"), 12.5);
-    EXPECT_EQ(parse_number("-3e2"), -300.0);
-    EXPECT_EQ(parse_number("0.1"), 0.1);  // correctly rounded
+    EXPECT_EQ(peptkit::core::parse_number("12.5"), 12.5);
+    EXPECT_EQ(peptkit::core::parse_number(" +12.5\t"), 12.5);
+    EXPECT_EQ(peptkit::core::parse_number("-3e2"), -300.0);
+    EXPECT_EQ(peptkit::core::parse_number("0.1"), 0.1);  // correctly rounded
     for (const char* bad : {"", " ", "+", "12 mm", "1,5", "x", "1e999", "0x10", "--1", "1e5e"}) {
-        EXPECT_FALSE(parse_number(bad).has_value()) << bad;
+        EXPECT_FALSE(peptkit::core::parse_number(bad).has_value()) << bad;
     }
     // Infinities and NaN are numbers: the caller says that it needs a finite one.
-    EXPECT_TRUE(std::isinf(*parse_number("inf")));
-    EXPECT_TRUE(std::isnan(*parse_number("nan")));
+    EXPECT_TRUE(std::isinf(*peptkit::core::parse_number("inf")));
+    EXPECT_TRUE(std::isnan(*peptkit::core::parse_number("nan")));
 }
 
 }  // namespace

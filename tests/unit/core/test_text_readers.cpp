@@ -10,15 +10,15 @@
 #include "peptkit/core/text_lines.hpp"
 #include "temp_dir.hpp"
 
-using peptkit::InputError;
-using peptkit::LorBlock;
-using peptkit::LorReaderOptions;
+using peptkit::core::InputError;
+using peptkit::core::LorBlock;
+using peptkit::core::LorReaderOptions;
 using peptkit::testing::TempDir;
 
 namespace {
 
 LorBlock read_csv_text(const std::string& text, std::size_t chunk = 3) {
-    auto r = peptkit::make_csv_lor_reader_from_memory("mem.csv", text);
+    auto r = peptkit::core::make_csv_lor_reader_from_memory("mem.csv", text);
     LorBlock all;
     while (r->read(all, chunk) > 0) {
     }
@@ -37,8 +37,8 @@ std::string csv_error(const std::string& text) {
 
 std::string screens_error(const std::string& text) {
     try {
-        auto r = peptkit::make_screens_lor_reader_from_memory("mem.txt", text);
-        peptkit::read_all_lors(*r);
+        auto r = peptkit::core::make_screens_lor_reader_from_memory("mem.txt", text);
+        peptkit::core::read_all_lors(*r);
     } catch (const InputError& e) {
         return e.what();
     }
@@ -52,22 +52,29 @@ const std::string kData = PEPTKIT_SHARED_DATA "/pept-example/";
 
 TEST(NumberFields, SplitsOnCommasAndWhiteSpace) {
     double v[4];
-    auto p = peptkit::parse_number_fields("  1.5, -2\t3e2 ,+4  ", v);
-    EXPECT_EQ(p.status, peptkit::FieldStatus::ok);
+    auto p = peptkit::core::parse_number_fields("  1.5, -2\t3e2 ,+4  ", v);
+    EXPECT_EQ(p.status, peptkit::core::FieldStatus::ok);
     EXPECT_EQ(p.count, 4u);
     EXPECT_EQ(v[0], 1.5);
     EXPECT_EQ(v[1], -2.0);
     EXPECT_EQ(v[2], 300.0);
     EXPECT_EQ(v[3], 4.0);
     // More fields than room: counted, not parsed.
-    EXPECT_EQ(peptkit::parse_number_fields("1 2 3 4 5 6", v).count, 6u);
-    EXPECT_EQ(peptkit::parse_number_fields("1,,2", v).status, peptkit::FieldStatus::empty_field);
-    EXPECT_EQ(peptkit::parse_number_fields("1,2,", v).status, peptkit::FieldStatus::empty_field);
-    EXPECT_EQ(peptkit::parse_number_fields("1,x", v).status, peptkit::FieldStatus::not_a_number);
-    EXPECT_EQ(peptkit::parse_number_fields("1,2..", v).status, peptkit::FieldStatus::not_a_number);
-    EXPECT_EQ(peptkit::parse_number_fields("nan 1", v).status, peptkit::FieldStatus::not_finite);
-    EXPECT_EQ(peptkit::parse_number_fields("1 -inf", v).status, peptkit::FieldStatus::not_finite);
-    EXPECT_EQ(peptkit::parse_number_fields("1e999", v).status, peptkit::FieldStatus::not_finite);
+    EXPECT_EQ(peptkit::core::parse_number_fields("1 2 3 4 5 6", v).count, 6u);
+    EXPECT_EQ(peptkit::core::parse_number_fields("1,,2", v).status,
+              peptkit::core::FieldStatus::empty_field);
+    EXPECT_EQ(peptkit::core::parse_number_fields("1,2,", v).status,
+              peptkit::core::FieldStatus::empty_field);
+    EXPECT_EQ(peptkit::core::parse_number_fields("1,x", v).status,
+              peptkit::core::FieldStatus::not_a_number);
+    EXPECT_EQ(peptkit::core::parse_number_fields("1,2..", v).status,
+              peptkit::core::FieldStatus::not_a_number);
+    EXPECT_EQ(peptkit::core::parse_number_fields("nan 1", v).status,
+              peptkit::core::FieldStatus::not_finite);
+    EXPECT_EQ(peptkit::core::parse_number_fields("1 -inf", v).status,
+              peptkit::core::FieldStatus::not_finite);
+    EXPECT_EQ(peptkit::core::parse_number_fields("1e999", v).status,
+              peptkit::core::FieldStatus::not_finite);
 }
 
 TEST(TextLines, SplitsLinesAcrossBlocksAndHandlesCrLf) {
@@ -76,7 +83,7 @@ TEST(TextLines, SplitsLinesAcrossBlocksAndHandlesCrLf) {
     for (int i = 0; i < 1000; ++i) text += "line " + std::to_string(i) + (i % 2 ? "\r\n" : "\n");
     text += "last without newline";
     auto path = dir.write("lines.txt", text);
-    peptkit::TextLines lines(path, 64);  // tiny blocks: lines straddle block edges
+    peptkit::core::TextLines lines(path, 64);  // tiny blocks: lines straddle block edges
     std::string_view l;
     int count = 0;
     while (lines.next(l)) {
@@ -94,7 +101,7 @@ TEST(TextLines, SplitsLinesAcrossBlocksAndHandlesCrLf) {
 TEST(TextLines, RefusesEndlessLinesInsteadOfGrowingWithoutBound) {
     TempDir dir;
     auto path = dir.write("binary.csv", "1,2,3,4,5,6,7\n" + std::string(5 << 20, 'x'));
-    peptkit::TextLines lines(path, 1 << 16);
+    peptkit::core::TextLines lines(path, 1 << 16);
     std::string_view l;
     ASSERT_TRUE(lines.next(l));
     try {
@@ -115,9 +122,9 @@ TEST(CsvReader, ReadsPeptColumnOrderWithHeaderCommentsAndSeparators) {
         "1.0 -1 -2 -3 -4 -5 -6\n"
         "1.0\t7, 8 ,9,10,11,12\r\n");
     ASSERT_EQ(b.size(), 3u);
-    EXPECT_EQ(b.row(0), (peptkit::LorRow{0.5, 1, 2, 3, 4, 5, 6}));
-    EXPECT_EQ(b.row(1), (peptkit::LorRow{1.0, -1, -2, -3, -4, -5, -6}));
-    EXPECT_EQ(b.row(2), (peptkit::LorRow{1.0, 7, 8, 9, 10, 11, 12}));
+    EXPECT_EQ(b.row(0), (peptkit::core::LorRow{0.5, 1, 2, 3, 4, 5, 6}));
+    EXPECT_EQ(b.row(1), (peptkit::core::LorRow{1.0, -1, -2, -3, -4, -5, -6}));
+    EXPECT_EQ(b.row(2), (peptkit::core::LorRow{1.0, 7, 8, 9, 10, 11, 12}));
     EXPECT_EQ(read_csv_text("1,2,3,4,5,6,7\n").size(), 1u);  // header is optional
 }
 
@@ -150,7 +157,7 @@ TEST(CsvReader, ColumnsByTheHeadersNames) {
     const LorBlock permuted = read_csv_text("T, z2, Y2, x2, z1, y1, x1\n1,7,6,5,4,3,2\n");
     ASSERT_EQ(permuted.size(), 1u);
     EXPECT_EQ(permuted.row(0), plain.row(0));
-    EXPECT_EQ(permuted.row(0), (peptkit::LorRow{1, 2, 3, 4, 5, 6, 7}));
+    EXPECT_EQ(permuted.row(0), (peptkit::core::LorRow{1, 2, 3, 4, 5, 6, 7}));
     EXPECT_EQ(read_csv_text("# no header\n1,2,3,4,5,6,7\n").row(0), plain.row(0));
     EXPECT_NE(csv_error("t,x1,y1,z1,x2,y2,zz\n1,2,3,4,5,6,7\n")
                   .find("mem.csv:1: the header line names the columns 't,x1,y1,z1,x2,y2,zz'"),
@@ -185,12 +192,12 @@ TEST(CsvReader, AScreensExportReadAsCsvIsNamed) {
     // After '#' comments and blank lines the header line is named by its own number.
     EXPECT_EQ(csv_error("# exported\n\n" + export_text).rfind("mem.csv:3: the header line", 0), 0u);
     // The format table recognises the same text.
-    EXPECT_TRUE(peptkit::looks_like_screens_export(export_text));
+    EXPECT_TRUE(peptkit::core::looks_like_screens_export(export_text));
     // Not a screens export: rows before any Separation=, or none at all.
     for (const std::string& other :
          {std::string("time,a,b,c,d,e,f\n1,2,3,4,5,6,7\nSeparation= 712\n"),
           std::string("Some export\nwith free text\n1 2 3 4 5\n"), std::string("t,x1,y1\n")}) {
-        EXPECT_FALSE(peptkit::looks_like_screens_export(other)) << other;
+        EXPECT_FALSE(peptkit::core::looks_like_screens_export(other)) << other;
         const std::string e = csv_error(other);
         EXPECT_NE(e.find("the header line names the columns"), std::string::npos) << e;
         EXPECT_EQ(e.find("parallel-screens"), std::string::npos) << e;
@@ -205,8 +212,8 @@ TEST(CsvReader, TheRealScreensExportReadAsCsvIsNamed) {
     opt.format = "csv";
     std::string m;
     try {
-        auto r = peptkit::open_lor_reader(path, opt);
-        peptkit::read_all_lors(*r);
+        auto r = peptkit::core::open_lor_reader(path, opt);
+        peptkit::core::read_all_lors(*r);
     } catch (const InputError& e) {
         m = e.what();
     }
@@ -225,15 +232,15 @@ TEST(CsvReader, CoordinatesBeyondTheBound) {
               std::string::npos);
     // A time has no such bound; a looser bound admits larger coordinates.
     EXPECT_EQ(read_csv_text("1e15,2,3,4,5,6,7\n").t[0], 1e15);
-    peptkit::LorReaderOptions loose;
+    peptkit::core::LorReaderOptions loose;
     loose.max_coordinate = 1e7;
-    auto r = peptkit::make_csv_lor_reader_from_memory("mem.csv", "1,2,3,4,5,6,5e6\n", loose);
-    EXPECT_EQ(peptkit::read_all_lors(*r).z2[0], 5e6);
+    auto r = peptkit::core::make_csv_lor_reader_from_memory("mem.csv", "1,2,3,4,5,6,5e6\n", loose);
+    EXPECT_EQ(peptkit::core::read_all_lors(*r).z2[0], 5e6);
 }
 
 TEST(CsvReader, ShortLastRowIsATrailerWithAWarning) {
-    auto r = peptkit::make_csv_lor_reader_from_memory("mem.csv", "1,2,3,4,5,6,7\n12\n\n");
-    EXPECT_EQ(peptkit::read_all_lors(*r).size(), 1u);
+    auto r = peptkit::core::make_csv_lor_reader_from_memory("mem.csv", "1,2,3,4,5,6,7\n12\n\n");
+    EXPECT_EQ(peptkit::core::read_all_lors(*r).size(), 1u);
     ASSERT_EQ(r->warnings().size(), 1u);
     EXPECT_NE(r->warnings()[0].find("mem.csv:2: last line is not a full row"), std::string::npos);
 }
@@ -246,14 +253,15 @@ TEST(ScreensReader, ReadsHeaderSeparationAndRows) {
         "\n"
         "  0.9\t279.7\t134.5\t198.2\t114.5\n"
         "  1.0\t155.2\t88.5\t129.8\t365.8\n";
-    auto r = peptkit::make_screens_lor_reader_from_memory("mem.txt", text);
-    LorBlock b = peptkit::read_all_lors(*r);
+    auto r = peptkit::core::make_screens_lor_reader_from_memory("mem.txt", text);
+    LorBlock b = peptkit::core::read_all_lors(*r);
     ASSERT_EQ(b.size(), 2u);
-    EXPECT_EQ(b.row(0), (peptkit::LorRow{0.9, 279.7, 134.5, 0.0, 198.2, 114.5, 712.0}));
-    EXPECT_EQ(b.row(1), (peptkit::LorRow{1.0, 155.2, 88.5, 0.0, 129.8, 365.8, 712.0}));
+    EXPECT_EQ(b.row(0), (peptkit::core::LorRow{0.9, 279.7, 134.5, 0.0, 198.2, 114.5, 712.0}));
+    EXPECT_EQ(b.row(1), (peptkit::core::LorRow{1.0, 155.2, 88.5, 0.0, 129.8, 365.8, 712.0}));
     // --separation overrides the header.
-    auto r2 = peptkit::make_screens_lor_reader_from_memory("mem.txt", text, {.separation = 600.0});
-    EXPECT_EQ(peptkit::read_all_lors(*r2).z2[0], 600.0);
+    auto r2 =
+        peptkit::core::make_screens_lor_reader_from_memory("mem.txt", text, {.separation = 600.0});
+    EXPECT_EQ(peptkit::core::read_all_lors(*r2).z2[0], 600.0);
 }
 
 TEST(ScreensReader, BadInput) {
@@ -276,12 +284,12 @@ TEST(ScreensReader, RealStaticRecording) {
     opt.format = "screens";
     const std::string path = kData + "sample_2p_static.csv";
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: test skipped";
-    auto r = peptkit::open_lor_reader(path, opt);
-    LorBlock b = peptkit::read_all_lors(*r);
+    auto r = peptkit::core::open_lor_reader(path, opt);
+    LorBlock b = peptkit::core::read_all_lors(*r);
     ASSERT_EQ(b.size(), 30026u);
     EXPECT_EQ(b.z2.front(), 712.0);
     EXPECT_EQ(b.z1.back(), 0.0);
-    EXPECT_EQ(b.row(0), (peptkit::LorRow{0.9, 279.7, 134.5, 0.0, 198.2, 114.5, 712.0}));
+    EXPECT_EQ(b.row(0), (peptkit::core::LorRow{0.9, 279.7, 134.5, 0.0, 198.2, 114.5, 712.0}));
     EXPECT_EQ(b.t.back(), 728.0);
     ASSERT_EQ(r->warnings().size(), 1u);  // the file ends with a lone "7"
     // Every hit lies on the screens' area.
@@ -297,7 +305,7 @@ TEST(ScreensReader, RealRotatingRecordingInChunks) {
     opt.format = "screens";
     const std::string path = kData + "sample_2p_42rpm.csv";
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: test skipped";
-    auto r = peptkit::open_lor_reader(path, opt);
+    auto r = peptkit::core::open_lor_reader(path, opt);
     LorBlock all;
     std::size_t calls = 0;
     while (r->read(all, 7777) > 0) ++calls;
@@ -310,12 +318,12 @@ TEST(ScreensReader, RealRotatingRecordingInChunks) {
 TEST(LorFiles, MissingAndUnreadableFiles) {
     TempDir dir;
     try {
-        peptkit::open_lor_reader(dir.file("absent.csv"));
+        peptkit::core::open_lor_reader(dir.file("absent.csv"));
         FAIL() << "no error";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("absent.csv: cannot open"), std::string::npos);
     }
-    EXPECT_THROW(peptkit::open_lor_reader(dir.file("")), InputError);  // a directory
+    EXPECT_THROW(peptkit::core::open_lor_reader(dir.file("")), InputError);  // a directory
 }
 
 // The joining rules of lor_formats.hpp: absolute times must follow each other; exports whose
@@ -327,13 +335,13 @@ TEST(LorFiles, SeveralFilesJoinInTime) {
     auto b = dir.write("b.csv", "2,0,0,0,1,1,1\n4,0,0,0,1,1,1\n");  // continues (ties allowed)
     auto c = dir.write("c.csv", "0,0,0,0,1,1,1\n1,0,0,0,1,1,1\n");  // starts before b ends
     {
-        auto r = peptkit::open_lor_readers({a, b});
-        EXPECT_EQ(peptkit::read_all_lors(*r).t, (std::vector<double>{1, 2, 2, 4}));
+        auto r = peptkit::core::open_lor_readers({a, b});
+        EXPECT_EQ(peptkit::core::read_all_lors(*r).t, (std::vector<double>{1, 2, 2, 4}));
         EXPECT_TRUE(r->warnings().empty());
     }
     try {
-        auto r = peptkit::open_lor_readers({a, b, c});
-        peptkit::read_all_lors(*r);
+        auto r = peptkit::core::open_lor_readers({a, b, c});
+        peptkit::core::read_all_lors(*r);
         ADD_FAILURE() << "no error";
     } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()),
@@ -348,8 +356,8 @@ TEST(LorFiles, SeveralFilesJoinInTime) {
     auto s3 = dir.write("s3.txt", "Separation= 700\n9 0 0 1 1\n");
     LorReaderOptions screens;
     screens.format = "screens";
-    auto r = peptkit::open_lor_readers({s1, s2, s3}, screens);
-    EXPECT_EQ(peptkit::read_all_lors(*r).t, (std::vector<double>{1, 3, 3, 5, 9}));
+    auto r = peptkit::core::open_lor_readers({s1, s2, s3}, screens);
+    EXPECT_EQ(peptkit::core::read_all_lors(*r).t, (std::vector<double>{1, 3, 3, 5, 9}));
     ASSERT_EQ(r->warnings().size(), 1u);
     EXPECT_EQ(r->warnings()[0], s2 + ": joined after " + s1 +
                                     ": its times continue from 3 ms (its clock starts "
@@ -358,9 +366,9 @@ TEST(LorFiles, SeveralFilesJoinInTime) {
     std::filesystem::create_symlink(a, dir.file("link.csv"));
     for (const auto& again : {a, dir.file("link.csv")}) {
         try {
-            peptkit::open_lor_readers({a, b, again});
+            peptkit::core::open_lor_readers({a, b, again});
             ADD_FAILURE() << "no error";
-        } catch (const peptkit::ParameterError& e) {
+        } catch (const peptkit::core::ParameterError& e) {
             EXPECT_NE(std::string(e.what()).find("is given twice (it is the same file as " + a),
                       std::string::npos)
                 << e.what();

@@ -8,7 +8,7 @@
 
 #include "peptkit/core/time_order.hpp"
 
-using peptkit::TimeOrder;
+using peptkit::core::TimeOrder;
 
 TEST(TimeOrder, NonDecreasingFiniteTimesAreAccepted) {
     TimeOrder order;

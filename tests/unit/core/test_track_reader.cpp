@@ -13,7 +13,7 @@
 
 namespace {
 
-using namespace peptkit;
+using namespace peptkit::core;
 using peptkit::studies::track_error;
 using peptkit::studies::TrackError;
 
@@ -159,7 +159,7 @@ TEST(ForwardTrack, InterpolationAndErrorAgainstATrack) {
     track_position_at(s, 0, 25.0, hint, x, y, z);
     EXPECT_DOUBLE_EQ(y, 20.0);
 
-    peptkit::LocationBlock locs;
+    peptkit::core::LocationBlock locs;
     for (double t : {2.0, 12.0, 18.0}) {
         hint = 0;
         track_position_at(s, 0, t, hint, x, y, z);
@@ -179,7 +179,7 @@ TEST(ForwardTrack, TrackErrorPerAxisSeparatesScatterFromBias) {
     TrackSamples s;
     s.push_back(0.0, 0.0, 0.0, 0.0);
     s.push_back(10.0, 10.0, 0.0, 0.0);
-    peptkit::LocationBlock locs;
+    peptkit::core::LocationBlock locs;
     // x errs by +1, -1, +1, -1 (no bias, RMS 1), y by 0.5 each time (bias = RMS = 0.5), z by
     // +3, -1, +3, -1 (bias 1, RMS sqrt(5)).
     const double dx[] = {1.0, -1.0, 1.0, -1.0}, dz[] = {3.0, -1.0, 3.0, -1.0};

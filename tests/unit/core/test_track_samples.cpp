@@ -8,7 +8,7 @@
 
 #include "peptkit/core/track.hpp"
 
-using namespace peptkit;
+using namespace peptkit::core;
 
 namespace {
 

@@ -24,7 +24,7 @@ TEST(WriteTextFile, WritesTheBytesGiven) {
     std::string text = "| a |\n|---|\n";
     text += std::string(3u << 20, 'x');  // larger than TextOutput's buffer
     text += std::string("\0end", 4);
-    peptkit::write_text_file(path, text);
+    peptkit::core::write_text_file(path, text);
     EXPECT_EQ(read(path), text);
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"t.md"});  // no temporary file left
 }
@@ -32,9 +32,9 @@ TEST(WriteTextFile, WritesTheBytesGiven) {
 TEST(WriteTextFile, ReplacesAnExistingFileWhole) {
     peptkit::testing::TempDir dir;
     const std::string path = dir.write("t.md", "a much longer old content\n");
-    peptkit::write_text_file(path, "new\n");
+    peptkit::core::write_text_file(path, "new\n");
     EXPECT_EQ(read(path), "new\n");
-    peptkit::write_text_file(path, "");
+    peptkit::core::write_text_file(path, "");
     EXPECT_EQ(read(path), "");
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"t.md"});
 }
@@ -43,9 +43,9 @@ TEST(WriteTextFile, AFailureThrowsAndLeavesNothing) {
     peptkit::testing::TempDir dir;
     const std::string path = dir.file("no/such/folder/t.md");
     try {
-        peptkit::write_text_file(path, "x");
+        peptkit::core::write_text_file(path, "x");
         FAIL() << "no error";
-    } catch (const peptkit::OutputError& e) {
+    } catch (const peptkit::core::OutputError& e) {
         EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     }
     EXPECT_TRUE(dir.entries().empty());

@@ -19,7 +19,7 @@
 #include "peptkit/fields/derive_fields.hpp"
 #include "peptkit/fields/traversal.hpp"
 
-using peptkit::ParameterError;
+using peptkit::core::ParameterError;
 using namespace peptkit::fields;
 using ::testing::HasSubstr;
 

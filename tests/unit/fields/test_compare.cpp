@@ -24,7 +24,7 @@ using peptkit::testing::grid_of;
 const double missing = peptkit::testing::nan;
 using peptkit::testing::random_set;
 using peptkit::testing::TempDir;
-namespace h5 = peptkit::h5;
+namespace h5 = peptkit::core::h5;
 
 namespace {
 
@@ -408,7 +408,7 @@ TEST(FieldsCompare, GridsThatDoNotOverlapAreAnError) {
     try {
         compare_fields(a, b, "a.h5", "b.h5");
         ADD_FAILURE() << "compared grids that do not overlap";
-    } catch (const peptkit::InputError& e) {
+    } catch (const peptkit::core::InputError& e) {
         EXPECT_EQ(std::string(e.what()),
                   "b.h5: its grid does not overlap the grid of a.h5: nothing to compare");
     }
@@ -424,7 +424,7 @@ TEST(FieldsCompare, EqualGridsWithNoCommonValueSaySoNotThatTheyDoNotOverlap) {
     try {
         compare_fields(a, b, "a.h5", "b.h5");
         ADD_FAILURE() << "compared a file with no value";
-    } catch (const peptkit::InputError& e) {
+    } catch (const peptkit::core::InputError& e) {
         const std::string m = e.what();
         EXPECT_NE(m.find("b.h5: no cell has a value in both it and a.h5 (their grids are equal"),
                   std::string::npos)
@@ -440,5 +440,6 @@ TEST(FieldsCompare, FilesAreReadAndComparedByName) {
     const Comparison c = compare_files(dir.file("a.h5"), dir.file("a.h5"));
     EXPECT_EQ(c.a_name, dir.file("a.h5"));
     EXPECT_EQ(row(c, "fields/occupancy").l2, 0.0);
-    EXPECT_THROW(compare_files(dir.file("a.h5"), dir.file("missing.h5")), peptkit::InputError);
+    EXPECT_THROW(compare_files(dir.file("a.h5"), dir.file("missing.h5")),
+                 peptkit::core::InputError);
 }

@@ -126,7 +126,7 @@ TEST(FieldsDerive, SolidVolumeAndNoVelocities) {
     for (double v : f.speed) EXPECT_TRUE(std::isnan(v));
     for (double v : f.velocity) EXPECT_TRUE(std::isnan(v));
     s.species[0].weight_total = s.species[1].weight_total = 0.0;
-    EXPECT_THROW(derive_fields(s), peptkit::ParameterError);
+    EXPECT_THROW(derive_fields(s), peptkit::core::ParameterError);
 }
 
 }  // namespace

@@ -15,14 +15,14 @@
 #include "temp_dir.hpp"
 
 using namespace peptkit::fields;
-using peptkit::InputError;
-using peptkit::ParameterError;
+using peptkit::core::InputError;
+using peptkit::core::ParameterError;
 using peptkit::testing::collapsed;
 using peptkit::testing::expect_same_set;
 using peptkit::testing::grid_of;
 using peptkit::testing::random_set;
 using peptkit::testing::TempDir;
-namespace h5 = peptkit::h5;
+namespace h5 = peptkit::core::h5;
 
 namespace {
 
@@ -117,7 +117,7 @@ TEST(FieldsFile, OnlyOccupancyRoundTripsWithTheOtherFieldsAbsent) {
     EXPECT_TRUE(r.fields.velocity.empty() && r.fields.speed.empty() && r.fields.phi_small.empty());
     EXPECT_TRUE(r.projections.empty() && r.profiles.empty());
     EXPECT_FALSE(r.indices.lacey.has_value());
-    EXPECT_FALSE(h5::File::open(dir.file("one.h5")).has("/indices"));
+    EXPECT_FALSE(peptkit::core::h5::File::open(dir.file("one.h5")).has("/indices"));
 }
 
 TEST(FieldsFile, DatasetsAreLaidOutAsTheFormatSays) {

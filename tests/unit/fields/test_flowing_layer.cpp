@@ -16,6 +16,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::fields;
 
 // A 40 x 40 x-y map: cells within 3 mm of the line y = -tan(30 deg) x (a surface descending

@@ -12,7 +12,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/fields/cell_sums.hpp"
 
-using peptkit::ParameterError;
+using peptkit::core::ParameterError;
 using namespace peptkit::fields;
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -160,7 +160,7 @@ TEST(FieldsCellSums, ZeroedAndAdded) {
 
 TEST(FieldsGrid, AnExtentIsTheBoxOfItsPointsAtLeastACellWide) {
     Extent e;
-    EXPECT_THROW(e.bounds(1.0, "tracks"), peptkit::InputError);
+    EXPECT_THROW(e.bounds(1.0, "tracks"), peptkit::core::InputError);
     e.add(1.0, -2.0, 5.0);
     e.add(4.0, 3.0, 5.0, 0.5);  // grown by half a millimetre
     const Bounds b = e.bounds(2.0, "tracks");
@@ -174,7 +174,7 @@ TEST(FieldsGrid, AnExtentIsTheBoxOfItsPointsAtLeastACellWide) {
     try {
         Extent().bounds(1.0, "--snapshots run.h5");
         ADD_FAILURE() << "an empty extent gave bounds";
-    } catch (const peptkit::InputError& err) {
+    } catch (const peptkit::core::InputError& err) {
         EXPECT_STREQ(err.what(), "--snapshots run.h5: no position to take the grid's extent from");
     }
 }

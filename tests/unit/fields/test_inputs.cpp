@@ -22,6 +22,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::fields;
 namespace sim = peptkit::sim;
 

@@ -105,7 +105,7 @@ TEST(FieldsMixing, WithoutParticlesPerSampleOrTwoSpecies) {
     EXPECT_NEAR(m.intensity, 1.0, 1e-14);
     for (double n : {1.0, 0.5, -2.0, std::nan(""), HUGE_VAL}) {
         EXPECT_THAT([&] { mixing_indices(s, {.particles_per_sample = n}); },
-                    ::testing::ThrowsMessage<peptkit::ParameterError>(::testing::HasSubstr(
+                    ::testing::ThrowsMessage<peptkit::core::ParameterError>(::testing::HasSubstr(
                         "particles per sample of the Lacey index must be more than 1")));
     }
     CellSums one(cube(3), WeightKind::solid_volume, {"all"}, {});

@@ -18,6 +18,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::fields;
 
 LocationBlock block_of(const std::vector<double>& t, const std::vector<double>& error) {

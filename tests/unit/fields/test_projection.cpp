@@ -137,7 +137,7 @@ TEST(FieldsProjection, AxialProfileOfPhi) {
     const FieldSet f = derive_fields(pz);
     ASSERT_EQ(f.phi_small.size(), 6u);
     EXPECT_GT(f.phi_small[5], f.phi_small[0]);
-    EXPECT_THROW(profile(s, 3), peptkit::ParameterError);
+    EXPECT_THROW(profile(s, 3), peptkit::core::ParameterError);
 }
 
 }  // namespace

@@ -247,7 +247,7 @@ TEST(FieldsSnapshot, BadFramesAreRefused) {
     auto refused = [&](const ParticleFrame& bad) {
         try {
             add_snapshot(s, bad);
-        } catch (const peptkit::ParameterError& e) {
+        } catch (const peptkit::core::ParameterError& e) {
             EXPECT_EQ(s.species[0].weight_total, 0.0);
             return std::string(e.what());
         }
@@ -268,12 +268,12 @@ TEST(FieldsSnapshot, BadFramesAreRefused) {
     b = f;
     b.diameter.pop_back();
     EXPECT_THAT(refused(b), HasSubstr("8 x but 8 y, 8 z, 7 diameters"));
-    EXPECT_THROW(add_snapshot(s, f, {.quadrature_nodes = 0}), peptkit::ParameterError);
-    EXPECT_THROW(add_snapshot(s, f, {.quadrature_nodes = 17}), peptkit::ParameterError);
+    EXPECT_THROW(add_snapshot(s, f, {.quadrature_nodes = 0}), peptkit::core::ParameterError);
+    EXPECT_THROW(add_snapshot(s, f, {.quadrature_nodes = 17}), peptkit::core::ParameterError);
     CellSums tracer(g, WeightKind::tracer_time, {"a", "b"}, {});
-    EXPECT_THROW(add_snapshot(tracer, f), peptkit::ParameterError);
-    EXPECT_THROW(solid_fraction(tracer, 1), peptkit::ParameterError);
-    EXPECT_THROW(solid_fraction(s, 0), peptkit::ParameterError);
+    EXPECT_THROW(add_snapshot(tracer, f), peptkit::core::ParameterError);
+    EXPECT_THROW(solid_fraction(tracer, 1), peptkit::core::ParameterError);
+    EXPECT_THROW(solid_fraction(s, 0), peptkit::core::ParameterError);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::fields;
 namespace sim = peptkit::sim;
 

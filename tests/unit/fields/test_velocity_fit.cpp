@@ -14,6 +14,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::fields;
 
 // Times 0, ~1, ~2, ... ms with a random jitter (PEPT locations are not equally spaced).

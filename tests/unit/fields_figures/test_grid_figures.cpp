@@ -13,7 +13,7 @@
 namespace {
 
 using namespace peptkit::fields_figures;
-using peptkit::ParameterError;
+using peptkit::core::ParameterError;
 using peptkit::fields::Grid;
 using peptkit::plot::HeatMap;
 

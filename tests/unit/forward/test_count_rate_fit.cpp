@@ -20,6 +20,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::forward;
 
 const std::string kCurve = PEPTKIT_SHARED_DATA "/forte-gate-countrate/countrate_525mm.csv";

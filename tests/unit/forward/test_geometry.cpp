@@ -21,6 +21,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::forward;
 
 TrackSamples static_track(const Eigen::Vector3d& p, double duration_ms) {

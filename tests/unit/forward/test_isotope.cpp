@@ -17,7 +17,7 @@
 namespace {
 
 using namespace peptkit::forward;
-using peptkit::Rng;
+using peptkit::core::Rng;
 
 // The allowed positron spectrum written apart from the library, in kinetic energy T (MeV):
 // p W (W0 - W)^2 F with F = 2 pi eta / (exp(2 pi eta) - 1), eta = alpha Z W / p.
@@ -77,7 +77,7 @@ TEST(ForwardIsotope, LookupIgnoresCaseAndHyphensAndNamesTheKnownOnes) {
         try {
             (void)find_isotope(bad);
             ADD_FAILURE() << bad;
-        } catch (const peptkit::ParameterError& e) {
+        } catch (const peptkit::core::ParameterError& e) {
             EXPECT_EQ(std::string(e.what()),
                       std::string("unknown isotope '") + bad + "' (known: F-18, Ga-68, Cu-64)");
         }
@@ -91,9 +91,9 @@ TEST(ForwardIsotope, PhysicsCarriesTheIsotopeAndItsSpectrum) {
     EXPECT_EQ(p.positron_range.daughter_z, p.isotope.daughter_z);
     Physics q;
     q.isotope.positron_fraction = 0.0;
-    EXPECT_THROW(q.validate(), peptkit::ParameterError);
+    EXPECT_THROW(q.validate(), peptkit::core::ParameterError);
     q.isotope.positron_fraction = 1.5;
-    EXPECT_THROW(q.validate(), peptkit::ParameterError);
+    EXPECT_THROW(q.validate(), peptkit::core::ParameterError);
     // set_isotope sets the isotope and its spectrum together.
     Physics g;
     g.set_isotope(find_isotope("Ga-68"));

@@ -17,6 +17,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::forward;
 using V = Eigen::Vector3d;
 

@@ -51,7 +51,7 @@ TEST(RotationItems, ErrorsNameTheItem) {
     auto message = [](const std::vector<std::string>& items) {
         try {
             from_items(items);
-        } catch (const peptkit::ParameterError& e) {
+        } catch (const peptkit::core::ParameterError& e) {
             return std::string(e.what());
         }
         return std::string("no error");

@@ -16,6 +16,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::forward;
 
 TrackSamples circle(double duration_ms, double step = 1.0) {
@@ -58,7 +59,7 @@ TEST(ForwardIo, CsvLorsAndTruthReadBack) {
     EXPECT_EQ(lors.y2, mem.y2);
 
     // The provenance beside them, with the truth's codes.
-    std::ifstream prov(peptkit::provenance_path_for(out));
+    std::ifstream prov(peptkit::core::provenance_path_for(out));
     std::string line, all;
     while (std::getline(prov, line)) all += line + "\n";
     EXPECT_EQ(all.rfind("line one\nline two\ntruth kind: 0 true, 1 scattered, 2 random", 0), 0u)

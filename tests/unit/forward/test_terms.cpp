@@ -16,7 +16,7 @@
 namespace {
 
 using namespace peptkit::forward;
-using peptkit::Rng;
+using peptkit::core::Rng;
 
 TEST(ForwardPositronRange, PalmerFitForF18InWater) {
     PositronRange r;
@@ -72,10 +72,10 @@ TEST(ForwardPositronRange, OffsetsHaveTheModelsSpread) {
 TEST(ForwardPositronRange, RejectsBadParameters) {
     PositronRange r;
     r.density = 0.0;
-    EXPECT_THROW(r.validate(), peptkit::ParameterError);
+    EXPECT_THROW(r.validate(), peptkit::core::ParameterError);
     r = PositronRange{};
     r.e_max_mev = -1;
-    EXPECT_THROW(r.validate(), peptkit::ParameterError);
+    EXPECT_THROW(r.validate(), peptkit::core::ParameterError);
 }
 
 TEST(ForwardEmission, IsotropicOverTheWholeSphere) {
@@ -212,7 +212,7 @@ TEST(ForwardDetection, InteractionProbabilityOfNaI) {
     EXPECT_EQ(nai.interaction_probability(INFINITY), 1.0);
     Crystal bad = nai;
     bad.recorded_depth = 20.0;
-    EXPECT_THROW(bad.validate(), peptkit::ParameterError);
+    EXPECT_THROW(bad.validate(), peptkit::core::ParameterError);
     DetectorBlur blur;
     EXPECT_NEAR(blur.sigma() * 2.0 * std::sqrt(2.0 * std::log(2.0)), 7.2, 1e-12);
 }
@@ -258,16 +258,16 @@ TEST(ForwardCountRates, SwitchesAndLimits) {
     EXPECT_EQ(off.random_per_s, 0.0);
     EXPECT_EQ(off.true_per_s, on.true_per_s);  // one term off leaves the others
     EXPECT_GT(on.random_per_s, 0.0);
-    EXPECT_THROW(point_source_rates(p, at, 0.0), peptkit::ParameterError);
-    EXPECT_THROW(point_source_rates(p, at, -1.0), peptkit::ParameterError);
-    EXPECT_THROW(point_source_rates(p, at, NAN), peptkit::ParameterError);
-    EXPECT_THROW(point_source_rates(p, at, 1000.5), peptkit::ParameterError);
+    EXPECT_THROW(point_source_rates(p, at, 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(point_source_rates(p, at, -1.0), peptkit::core::ParameterError);
+    EXPECT_THROW(point_source_rates(p, at, NAN), peptkit::core::ParameterError);
+    EXPECT_THROW(point_source_rates(p, at, 1000.5), peptkit::core::ParameterError);
     EXPECT_NO_THROW(point_source_rates(p, at, 100.0));  // saturated, not refused
     CountRateTable t;
     t.points = {{1.0, 8e3, 7e3}, {0.5, 9e3, 8e3}};
-    EXPECT_THROW(t.validate(), peptkit::ParameterError);
+    EXPECT_THROW(t.validate(), peptkit::core::ParameterError);
     t.points = {{1.0, 6e3, 7e3}};
-    EXPECT_THROW(t.validate(), peptkit::ParameterError);
+    EXPECT_THROW(t.validate(), peptkit::core::ParameterError);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::forward;
 
 const Scanner& forte() {

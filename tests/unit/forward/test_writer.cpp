@@ -20,6 +20,7 @@
 #include "temp_dir.hpp"
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::forward;
 
 namespace {

@@ -19,9 +19,9 @@
 #include "peptkit/core/number_format.hpp"
 #include "synthetic_lors.hpp"
 
-using peptkit::BirminghamOptions;
-using peptkit::Location;
-using peptkit::LorBlock;
+using peptkit::core::Location;
+using peptkit::core::LorBlock;
+using peptkit::locate::BirminghamOptions;
 using peptkit::testing::add_source_lors;
 
 namespace {
@@ -93,7 +93,7 @@ LorBlock slice(const LorBlock& all, std::size_t begin, std::size_t count) {
 const std::string kRecordings = PEPTKIT_SHARED_DATA "/pept-example/";
 
 LorBlock read_recording(const std::string& path) {
-    return peptkit::read_all_lors(path, {.format = "screens", .separation = {}});
+    return peptkit::core::read_all_lors(path, {.format = "screens", .separation = {}});
 }
 
 // Ours against the reference: the same number of LORs used, the same point and error to
@@ -106,7 +106,7 @@ LorBlock read_recording(const std::string& path) {
         return ::testing::AssertionSuccess();
     }
     auto text = [](const Location& l) {
-        auto g = [](double v) { return peptkit::format_g(v, 17); };
+        auto g = [](double v) { return peptkit::core::format_g(v, 17); };
         return "t " + g(l.t) + ", (" + g(l.x) + ", " + g(l.y) + ", " + g(l.z) + "), error " +
                g(l.error) + ", used " + std::to_string(l.used);
     };
@@ -121,7 +121,7 @@ TEST(Birmingham, LinesThroughOnePointGiveThatPoint) {
     const Eigen::Vector3d source(12.5, -7.25, 3.125);
     add_source_lors(lors, source, 300, 0.0, 0.0, rng);
     for (double fopt : {1.0, 0.5, 0.05}) {
-        Location l = peptkit::birmingham_locate(lors.view(), fopt);
+        Location l = peptkit::locate::birmingham_locate(lors.view(), fopt);
         EXPECT_NEAR(l.x, source.x(), 1e-9) << "fopt " << fopt;
         EXPECT_NEAR(l.y, source.y(), 1e-9);
         EXPECT_NEAR(l.z, source.z(), 1e-9);
@@ -135,7 +135,7 @@ TEST(Birmingham, TwoCrossingLinesMeetAtTheirIntersection) {
     lors.push_back(0.0, -100, 5, 0, 100, 5, 0);  // along x through (., 5, 0)
     lors.push_back(1.0, 3, -100, 0, 3, 100, 0);  // along y through (3, ., 0)
     lors.push_back(2.0, 3, 5, -100, 3, 5, 100);  // along z through (3, 5, .)
-    Location l = peptkit::birmingham_locate(lors.view(), 1.0);
+    Location l = peptkit::locate::birmingham_locate(lors.view(), 1.0);
     EXPECT_NEAR(l.x, 3.0, 1e-12);
     EXPECT_NEAR(l.y, 5.0, 1e-12);
     EXPECT_NEAR(l.z, 0.0, 1e-12);
@@ -155,7 +155,7 @@ TEST(Birmingham, FindsABlurredSourceAmongRandoms) {
     for (int k = 0; k < samples; ++k) {
         LorBlock lors;
         add_source_lors(lors, source, 250, 4.0, 0.3, rng);
-        Location l = peptkit::birmingham_locate(lors.view(), 0.1);
+        Location l = peptkit::locate::birmingham_locate(lors.view(), 0.1);
         Eigen::Vector3d d = Eigen::Vector3d(l.x, l.y, l.z) - source;
         sum2 += d.squaredNorm();
         worst = std::max(worst, d.norm());
@@ -176,7 +176,7 @@ TEST(Birmingham, RandomsWithoutTrimmingAreMuchWorse) {
     for (int k = 0; k < 100; ++k) {
         LorBlock lors;
         add_source_lors(lors, source, 250, 4.0, 0.3, rng);
-        Location l = peptkit::birmingham_locate(lors.view(), 1.0);
+        Location l = peptkit::locate::birmingham_locate(lors.view(), 1.0);
         sum2 += (Eigen::Vector3d(l.x, l.y, l.z) - source).squaredNorm();
     }
     EXPECT_GT(std::sqrt(sum2 / 100), 5.0);
@@ -195,8 +195,8 @@ TEST(Birmingham, EqualsThePlainReferenceOnThousandsOfSamples) {
         std::size_t n = static_cast<std::size_t>(size(rng));
         add_source_lors(lors, {pos(rng), pos(rng), 0.3 * pos(rng)}, n, blur(rng), rnd(rng), rng);
         double fopt = fopts[k % 6];
-        if (peptkit::birmingham_nfin(n, fopt) < 2) continue;
-        Location fast = peptkit::birmingham_locate(lors.view(), fopt);
+        if (peptkit::locate::birmingham_nfin(n, fopt) < 2) continue;
+        Location fast = peptkit::locate::birmingham_locate(lors.view(), fopt);
         Location ref = reference_locate(lors, fopt);
         ASSERT_EQ(fast.used, ref.used) << "sample " << k;
         ASSERT_NEAR(fast.x, ref.x, 1e-7) << "sample " << k << " fopt " << fopt;
@@ -220,7 +220,7 @@ TEST(Birmingham, EqualsThePlainReferenceOnTheRealRecording) {
     for (auto [size, fopt] : {std::pair{250u, 0.05}, {250u, 0.5}, {100u, 0.1}, {1000u, 0.05}}) {
         for (std::size_t begin = 0; begin + size <= all.size(); begin += 7 * size) {
             LorBlock s = slice(all, begin, size);
-            Location fast = peptkit::birmingham_locate(s.view(), fopt);
+            Location fast = peptkit::locate::birmingham_locate(s.view(), fopt);
             Location ref = reference_locate(s, fopt);
             ASSERT_EQ(fast.used, ref.used) << begin;
             ASSERT_NEAR(fast.x, ref.x, 1e-7) << begin << " fopt " << fopt;
@@ -248,7 +248,7 @@ TEST(Birmingham, ExactTiesAreBrokenAsTheReferenceDoes) {
             s.push_back(r);
         }
         for (double fopt : {0.5, 0.1, 0.05}) {
-            Location fast = peptkit::birmingham_locate(s.view(), fopt);
+            Location fast = peptkit::locate::birmingham_locate(s.view(), fopt);
             Location ref = reference_locate(s, fopt);
             ASSERT_EQ(fast.used, ref.used);
             if (std::isnan(fast.x)) continue;  // 2 twins left: one line, no unique point
@@ -263,11 +263,11 @@ TEST(Birmingham, SamplesAreConsecutiveWindowsWithOverlap) {
     LorBlock lors;
     add_source_lors(lors, {1, 2, 3}, 1000, 2.0, 0.2, rng);
     BirminghamOptions opt{.sample_size = 100, .overlap = 40, .fopt = 0.3};
-    peptkit::LocationBlock found;
-    EXPECT_EQ(peptkit::birmingham_locate_samples(lors.view(), opt, found), 0u);
+    peptkit::core::LocationBlock found;
+    EXPECT_EQ(peptkit::locate::birmingham_locate_samples(lors.view(), opt, found), 0u);
     // Windows start 60 apart; the last complete one starts at 900: (1000 - 100) / 60 + 1 = 16.
     ASSERT_EQ(found.size(), 16u);
-    ASSERT_EQ(peptkit::birmingham_sample_count(1000, opt), 16u);
+    ASSERT_EQ(peptkit::locate::birmingham_sample_count(1000, opt), 16u);
     for (std::size_t k = 0; k < found.size(); ++k) {
         LorBlock s = slice(lors, k * 60, 100);
         Location ref = reference_locate(s, 0.3);
@@ -282,11 +282,11 @@ TEST(Birmingham, OneThreadEqualsTwo) {
     for (int k = 0; k < 50; ++k)
         add_source_lors(lors, {k * 2.0, 0, 0}, 250, 3.0, 0.25, rng, k * 5.0);
     BirminghamOptions opt{.sample_size = 250, .overlap = 0, .fopt = 0.05};
-    peptkit::LocationBlock one, two;
+    peptkit::core::LocationBlock one, two;
     omp_set_num_threads(1);
-    peptkit::birmingham_locate_samples(lors.view(), opt, one);
+    peptkit::locate::birmingham_locate_samples(lors.view(), opt, one);
     omp_set_num_threads(2);
-    peptkit::birmingham_locate_samples(lors.view(), opt, two);
+    peptkit::locate::birmingham_locate_samples(lors.view(), opt, two);
     ASSERT_EQ(one.size(), 50u);
     ASSERT_EQ(two.size(), one.size());
     for (std::size_t k = 0; k < one.size(); ++k) {
@@ -300,15 +300,15 @@ TEST(Birmingham, AReusedWorkspaceGivesWhatAFreshOneGives) {
     // One workspace for samples that grow and shrink (its columns only grow, and are laid out
     // again for each size), then moved: every answer bit for bit that of a fresh workspace.
     std::mt19937_64 rng(11);
-    peptkit::BirminghamWorkspace ws;
+    peptkit::locate::BirminghamWorkspace ws;
     int compared = 0;
     for (std::size_t n : {300u, 20u, 1000u, 7u, 999u, 250u, 1001u, 64u}) {
         for (double fopt : {1.0, 0.5, 0.05}) {
-            if (peptkit::birmingham_nfin(n, fopt) < 2) continue;
+            if (peptkit::locate::birmingham_nfin(n, fopt) < 2) continue;
             LorBlock lors;
             add_source_lors(lors, {10, -20, 30}, n, 3.0, 0.3, rng);
             const Location reused = ws.locate(lors.view(), fopt);
-            const Location fresh = peptkit::birmingham_locate(lors.view(), fopt);
+            const Location fresh = peptkit::locate::birmingham_locate(lors.view(), fopt);
             EXPECT_EQ(reused.x, fresh.x) << n << " " << fopt;
             EXPECT_EQ(reused.y, fresh.y);
             EXPECT_EQ(reused.z, fresh.z);
@@ -317,7 +317,7 @@ TEST(Birmingham, AReusedWorkspaceGivesWhatAFreshOneGives) {
             EXPECT_EQ(reused.used, fresh.used);
             ++compared;
         }
-        peptkit::BirminghamWorkspace moved = std::move(ws);
+        peptkit::locate::BirminghamWorkspace moved = std::move(ws);
         ws = std::move(moved);
     }
     EXPECT_EQ(compared, 22);
@@ -326,17 +326,17 @@ TEST(Birmingham, AReusedWorkspaceGivesWhatAFreshOneGives) {
 TEST(Birmingham, ParallelLinesHaveNoPointAndAreSkipped) {
     LorBlock lors;
     for (int i = 0; i < 10; ++i) lors.push_back(i, i, 0, -300, i, 0, 300);
-    Location l = peptkit::birmingham_locate(lors.view(), 0.5);
+    Location l = peptkit::locate::birmingham_locate(lors.view(), 0.5);
     EXPECT_TRUE(std::isnan(l.x));
-    peptkit::LocationBlock found;
+    peptkit::core::LocationBlock found;
     BirminghamOptions opt{.sample_size = 10, .overlap = 0, .fopt = 0.5};
-    EXPECT_EQ(peptkit::birmingham_locate_samples(lors.view(), opt, found), 1u);
+    EXPECT_EQ(peptkit::locate::birmingham_locate_samples(lors.view(), opt, found), 1u);
     EXPECT_TRUE(found.empty());
 }
 
 TEST(Birmingham, OptionsAreValidated) {
     auto bad = [](BirminghamOptions o) {
-        EXPECT_THROW(o.validate(), peptkit::ParameterError)
+        EXPECT_THROW(o.validate(), peptkit::core::ParameterError)
             << o.sample_size << " " << o.overlap << " " << o.fopt;
     };
     bad({.sample_size = 1, .overlap = 0, .fopt = 1.0});
@@ -349,7 +349,7 @@ TEST(Birmingham, OptionsAreValidated) {
     EXPECT_NO_THROW(
         (BirminghamOptions{.sample_size = 250, .overlap = 249, .fopt = 0.05}.validate()));
     EXPECT_NO_THROW((BirminghamOptions{.sample_size = 2, .overlap = 0, .fopt = 1.0}.validate()));
-    EXPECT_EQ(peptkit::birmingham_nfin(250, 0.05), 12u);
+    EXPECT_EQ(peptkit::locate::birmingham_nfin(250, 0.05), 12u);
 }
 
 TEST(Birmingham, OptionErrorsNameTheParametersAsTheDocumentationDoes) {
@@ -358,7 +358,7 @@ TEST(Birmingham, OptionErrorsNameTheParametersAsTheDocumentationDoes) {
     auto message = [](BirminghamOptions o) -> std::string {
         try {
             o.validate();
-        } catch (const peptkit::ParameterError& e) {
+        } catch (const peptkit::core::ParameterError& e) {
             return e.what();
         }
         return "no error";
@@ -396,17 +396,17 @@ TEST(SlowBirmingham, EqualsThePlainReferenceOnBothRecordingsOverManySettings) {
         if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: test skipped";
         const LorBlock all = read_recording(path);
         ASSERT_GT(all.size(), 30000u);
-        peptkit::BirminghamWorkspace ws;  // one for all sizes: it grows and shrinks
+        peptkit::locate::BirminghamWorkspace ws;  // one for all sizes: it grows and shrinks
         for (std::size_t n : sizes) {
             for (double fopt : fopts) {
-                if (peptkit::birmingham_nfin(n, fopt) < 2) continue;
+                if (peptkit::locate::birmingham_nfin(n, fopt) < 2) continue;
                 // Overlaps in turn: none, a quarter, a half, all but one LOR.
                 const std::size_t overlaps[] = {0, n / 4, n / 2, n - 1};
                 BirminghamOptions opt{
                     .sample_size = n, .overlap = overlaps[settings % 4], .fopt = fopt};
                 ASSERT_NO_THROW(opt.validate());
                 ++settings;
-                const std::size_t count = peptkit::birmingham_sample_count(all.size(), opt);
+                const std::size_t count = peptkit::locate::birmingham_sample_count(all.size(), opt);
                 ASSERT_GT(count, 0u);
                 ASSERT_LE((count - 1) * opt.step() + n, all.size());
                 // The windows compared: about 5e7 LORs times the passes, evenly spread.
@@ -441,26 +441,26 @@ TEST(Birmingham, HugeCoordinatesEndWithoutAnAnswer) {
         // 1e155 mm made the passes loop forever: it ends now (with a meaningless point).
         LorBlock s = lors;
         s.x1[5] = 1e155;
-        (void)peptkit::birmingham_locate(s.view(), 0.5);
+        (void)peptkit::locate::birmingham_locate(s.view(), 0.5);
     }
     for (double big : {1e300, 1e200}) {
         LorBlock s = lors;
         s.x1[5] = big;
-        const Location l = peptkit::birmingham_locate(s.view(), 0.5);
+        const Location l = peptkit::locate::birmingham_locate(s.view(), 0.5);
         EXPECT_TRUE(std::isnan(l.x)) << big;
-        peptkit::LocationBlock found;
-        EXPECT_EQ(peptkit::birmingham_locate_samples(
+        peptkit::core::LocationBlock found;
+        EXPECT_EQ(peptkit::locate::birmingham_locate_samples(
                       s.view(), {.sample_size = 200, .overlap = 0, .fopt = 0.5}, found),
                   1u);
         EXPECT_TRUE(found.empty());
     }
     LorBlock all_big = lors;
     for (double& x : all_big.x1) x = 1e300;
-    (void)peptkit::birmingham_locate(all_big.view(), 0.05);  // ends
+    (void)peptkit::locate::birmingham_locate(all_big.view(), 0.05);  // ends
     LorBlock far = lors;
     far.x1[5] = 1e20;
-    const Location l = peptkit::birmingham_locate(far.view(), 0.5);
-    const Location ref = peptkit::birmingham_locate(lors.view(), 0.5);
+    const Location l = peptkit::locate::birmingham_locate(far.view(), 0.5);
+    const Location ref = peptkit::locate::birmingham_locate(lors.view(), 0.5);
     EXPECT_TRUE(std::isfinite(l.x));
     EXPECT_NEAR(l.x, 1.0, 1.0);
     EXPECT_NEAR(ref.x, 1.0, 1.0);

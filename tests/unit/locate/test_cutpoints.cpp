@@ -22,14 +22,14 @@
 
 #include "peptkit/core/error.hpp"
 
-using peptkit::CutoffBox;
-using peptkit::CutpointBlock;
-using peptkit::CutpointOptions;
-using peptkit::CutpointSearch;
-using peptkit::CutpointWorkspace;
-using peptkit::find_cutpoints;
-using peptkit::LorBlock;
-using peptkit::ParameterError;
+using peptkit::core::LorBlock;
+using peptkit::core::ParameterError;
+using peptkit::locate::CutoffBox;
+using peptkit::locate::CutpointBlock;
+using peptkit::locate::CutpointOptions;
+using peptkit::locate::CutpointSearch;
+using peptkit::locate::CutpointWorkspace;
+using peptkit::locate::find_cutpoints;
 
 namespace {
 
@@ -270,10 +270,10 @@ TEST(Cutpoints, LorExtentIsTheBoxOfTheEndpoints) {
     LorBlock lors;
     lors.push_back(0.0, 1, -2, 3, -4, 5, 6);
     lors.push_back(1.0, 7, 0, -8, 2, 9, 1);
-    const CutoffBox box = peptkit::lor_extent(lors.view());
+    const CutoffBox box = peptkit::locate::lor_extent(lors.view());
     EXPECT_EQ(box.min, (std::array<double, 3>{-4, -2, -8}));
     EXPECT_EQ(box.max, (std::array<double, 3>{7, 9, 6}));
-    const CutoffBox none = peptkit::lor_extent(LorBlock().view());
+    const CutoffBox none = peptkit::locate::lor_extent(LorBlock().view());
     EXPECT_FALSE(none.contains(0, 0, 0));
     EXPECT_EQ(none.min[0], kInf);
     EXPECT_EQ(none.max[2], -kInf);

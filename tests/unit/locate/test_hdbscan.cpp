@@ -29,8 +29,8 @@
 
 #include "peptkit/core/error.hpp"
 
-using peptkit::HdbscanOptions;
-using peptkit::HdbscanResult;
+using peptkit::locate::HdbscanOptions;
+using peptkit::locate::HdbscanResult;
 
 namespace {
 
@@ -47,7 +47,7 @@ struct Cloud {
 };
 
 HdbscanResult run(const Cloud& c, const HdbscanOptions& o) {
-    return peptkit::hdbscan(c.x, c.y, c.z, o);
+    return peptkit::locate::hdbscan(c.x, c.y, c.z, o);
 }
 
 HdbscanOptions options(std::size_t min_cluster_size, std::size_t min_samples = 0,
@@ -358,7 +358,7 @@ TEST(Hdbscan, MatchesTheBruteForceReferenceOnRandomMixtures) {
     const std::size_t sizes[] = {2, 3, 4, 5, 7, 10};
     const std::size_t samples[] = {0, 1, 2, 3, 5};
     std::size_t cases = 0, split = 0, single = 0, with_noise = 0, many_way = 0;
-    peptkit::HdbscanWorkspace workspace;  // reused across sizes, as in a pipeline
+    peptkit::locate::HdbscanWorkspace workspace;  // reused across sizes, as in a pipeline
     for (int rep = 0; rep < 150; ++rep) {
         const Cloud c = random_mixture(rng);
         for (std::size_t mcs : sizes) {
@@ -437,7 +437,7 @@ TEST(Hdbscan, LatticeTiesMatchTheReference) {
 // calls, with a fresh or a reused workspace, give identical results.
 TEST(Hdbscan, LatticeTiesAreDeterministicAndIndependentOfPointOrder) {
     std::mt19937_64 rng(99);
-    peptkit::HdbscanWorkspace workspace;
+    peptkit::locate::HdbscanWorkspace workspace;
     std::size_t clustered = 0;
     for (int rep = 0; rep < 30; ++rep) {
         const Cloud c = lattice_case(rng);
@@ -824,7 +824,7 @@ TEST(Hdbscan, DuplicatePoints) {
 // workspace still works.
 TEST(Hdbscan, WorkspaceReuse) {
     std::mt19937_64 rng(8);
-    peptkit::HdbscanWorkspace ws;
+    peptkit::locate::HdbscanWorkspace ws;
     for (int rep = 0; rep < 10; ++rep) {
         const Cloud c = rep % 3 == 0 ? blobs({{0, 0, 0}, {8, 0, 0}}, 40 + rep, 1.0, 10, 20.0, rng)
                                      : random_mixture(rng);
@@ -836,7 +836,7 @@ TEST(Hdbscan, WorkspaceReuse) {
         EXPECT_EQ(a.probabilities, b.probabilities);
         EXPECT_EQ(a.stability, b.stability);
     }
-    peptkit::HdbscanWorkspace moved = std::move(ws);
+    peptkit::locate::HdbscanWorkspace moved = std::move(ws);
     Cloud cube;
     add_cube(cube, 0, 0, 0);
     HdbscanResult r;
@@ -852,7 +852,7 @@ TEST(Hdbscan, ValidateRejectsTooSmallClusters) {
         try {
             options(bad).validate();
             ADD_FAILURE() << "min_cluster_size " << bad << " accepted";
-        } catch (const peptkit::ParameterError& e) {
+        } catch (const peptkit::core::ParameterError& e) {
             EXPECT_NE(std::string(e.what()).find("min_cluster_size must be at least 2 (got " +
                                                  std::to_string(bad) + ")"),
                       std::string::npos)
@@ -863,7 +863,7 @@ TEST(Hdbscan, ValidateRejectsTooSmallClusters) {
     EXPECT_NO_THROW(options(2, 1000).validate());
     Cloud cube;
     add_cube(cube, 0, 0, 0);
-    EXPECT_THROW(run(cube, options(1)), peptkit::ParameterError);
+    EXPECT_THROW(run(cube, options(1)), peptkit::core::ParameterError);
 }
 
 TEST(Hdbscan, RejectsUnequalArraysAndNonFiniteCoordinates) {
@@ -871,14 +871,14 @@ TEST(Hdbscan, RejectsUnequalArraysAndNonFiniteCoordinates) {
     add_cube(c, 0, 0, 0);
     Cloud shorter = c;
     shorter.z.pop_back();
-    EXPECT_THROW(run(shorter, options(2)), peptkit::ParameterError);
+    EXPECT_THROW(run(shorter, options(2)), peptkit::core::ParameterError);
     for (double bad : {std::nan(""), kInf, -kInf}) {
         Cloud b = c;
         b.y[5] = bad;
         try {
             run(b, options(2));
             ADD_FAILURE() << "accepted " << bad;
-        } catch (const peptkit::ParameterError& e) {
+        } catch (const peptkit::core::ParameterError& e) {
             EXPECT_NE(std::string(e.what()).find("point 5"), std::string::npos) << e.what();
         }
     }

@@ -11,7 +11,7 @@
 #include "peptkit/core/error.hpp"
 #include "synthetic_lors.hpp"
 
-using peptkit::LorBlock;
+using peptkit::core::LorBlock;
 
 namespace {
 
@@ -37,16 +37,17 @@ TEST(LocateStream, ChunkedEqualsWholeBlockForAnyChunkAndOverlap) {
     LorBlock lors = moving_source(60, 250);
     lors.erase_front(37);  // an odd total
     for (std::size_t overlap : {0u, 100u, 249u}) {
-        peptkit::BirminghamOptions opt{.sample_size = 250, .overlap = overlap, .fopt = 0.1};
-        peptkit::LocationBlock whole;
-        peptkit::birmingham_locate_samples(lors.view(), opt, whole);
-        ASSERT_EQ(whole.size(), peptkit::birmingham_sample_count(lors.size(), opt));
+        peptkit::locate::BirminghamOptions opt{.sample_size = 250, .overlap = overlap, .fopt = 0.1};
+        peptkit::core::LocationBlock whole;
+        peptkit::locate::birmingham_locate_samples(lors.view(), opt, whole);
+        ASSERT_EQ(whole.size(), peptkit::locate::birmingham_sample_count(lors.size(), opt));
         for (std::size_t chunk : {0u, 250u, 251u, 777u, 4096u, 1u << 20}) {  // 0: automatic
             for (bool ahead : {false, true}) {
                 if (ahead && chunk != 251 && chunk != 4096) continue;  // (a few suffice)
                 BlockReader reader(lors, 1000);
                 MemoryWriter writer;
-                auto sum = peptkit::locate_stream(reader, opt, writer, {}, nullptr, chunk, ahead);
+                auto sum =
+                    peptkit::locate::locate_stream(reader, opt, writer, {}, nullptr, chunk, ahead);
                 EXPECT_EQ(sum.lors_read, lors.size());
                 EXPECT_EQ(sum.samples, whole.size());
                 ASSERT_EQ(writer.all.size(), whole.size())
@@ -65,8 +66,8 @@ TEST(LocateStream, TracksAMovingSourceInTimeOrder) {
     LorBlock lors = moving_source(80, 250);
     BlockReader reader(lors, 3000);
     MemoryWriter writer;
-    peptkit::BirminghamOptions opt{.sample_size = 250, .overlap = 0, .fopt = 0.2};
-    peptkit::locate_stream(reader, opt, writer, {}, nullptr, 1000);
+    peptkit::locate::BirminghamOptions opt{.sample_size = 250, .overlap = 0, .fopt = 0.2};
+    peptkit::locate::locate_stream(reader, opt, writer, {}, nullptr, 1000);
     ASSERT_EQ(writer.all.size(), 80u);
     for (std::size_t k = 0; k < 80; ++k) {
         double a = 0.05 * static_cast<double>(k);
@@ -82,8 +83,8 @@ TEST(LocateStream, FewerLorsThanOneSampleGiveNoLocations) {
     LorBlock lors = moving_source(1, 100);
     BlockReader reader(lors, 1000);
     MemoryWriter writer;
-    auto sum =
-        peptkit::locate_stream(reader, {.sample_size = 250, .overlap = 0, .fopt = 0.5}, writer);
+    auto sum = peptkit::locate::locate_stream(
+        reader, {.sample_size = 250, .overlap = 0, .fopt = 0.5}, writer);
     EXPECT_EQ(sum.lors_read, 100u);
     EXPECT_EQ(sum.samples, 0u);
     EXPECT_TRUE(writer.all.empty());
@@ -91,13 +92,14 @@ TEST(LocateStream, FewerLorsThanOneSampleGiveNoLocations) {
 
 TEST(LocateStream, StopFlagInterruptsBeforeTheNextChunk) {
     LorBlock lors = moving_source(10, 250);
-    peptkit::BirminghamOptions opt{.sample_size = 250, .overlap = 0, .fopt = 0.2};
+    peptkit::locate::BirminghamOptions opt{.sample_size = 250, .overlap = 0, .fopt = 0.2};
     {
         // Set before the start: nothing is located.
         BlockReader reader(lors, 1000);
         MemoryWriter writer;
         std::atomic<bool> stop{true};
-        EXPECT_THROW(peptkit::locate_stream(reader, opt, writer, {}, &stop), peptkit::Interrupted);
+        EXPECT_THROW(peptkit::locate::locate_stream(reader, opt, writer, {}, &stop),
+                     peptkit::core::Interrupted);
         EXPECT_TRUE(writer.all.empty());
     }
     // Set after the first chunk of 1000 LORs: its 4 locations are written, then it stops.
@@ -105,22 +107,22 @@ TEST(LocateStream, StopFlagInterruptsBeforeTheNextChunk) {
         BlockReader reader(lors, 1000);
         MemoryWriter writer;
         std::atomic<bool> stop{false};
-        EXPECT_THROW(
-            peptkit::locate_stream(
-                reader, opt, writer, [&](const peptkit::LocateProgress&) { stop.store(true); },
-                &stop, 1000, ahead),
-            peptkit::Interrupted);
+        EXPECT_THROW(peptkit::locate::locate_stream(
+                         reader, opt, writer,
+                         [&](const peptkit::locate::LocateProgress&) { stop.store(true); }, &stop,
+                         1000, ahead),
+                     peptkit::core::Interrupted);
         EXPECT_EQ(writer.all.size(), 4u) << ahead;
     }
 }
 
 // A reader that fails on its n-th call, as a file cut off or corrupt mid-way does.
-class FailingReader final : public peptkit::LorReader {
+class FailingReader final : public peptkit::core::LorReader {
   public:
     FailingReader(const LorBlock& b, int fail_at) : inner_(b, 500), fail_at_(fail_at) {}
     std::size_t read(LorBlock& out, std::size_t max_lors) override {
         if (++calls_ == fail_at_)
-            throw peptkit::InputError("lors.csv:1234: column 3: 'x' is not a number");
+            throw peptkit::core::InputError("lors.csv:1234: column 3: 'x' is not a number");
         return inner_.read(out, max_lors);
     }
     std::uint64_t bytes_done() const override { return inner_.bytes_done(); }
@@ -140,14 +142,15 @@ TEST(LocateStream, ReaderErrorsReachTheCallerFromTheReadAheadThread) {
     for (bool ahead : {false, true}) {
         FailingReader reader(lors, 9);  // the 9th read: in the third chunk of 2000
         MemoryWriter writer;
-        std::vector<peptkit::LocateProgress> seen;
-        peptkit::BirminghamOptions opt{.sample_size = 250, .overlap = 0, .fopt = 0.2};
+        std::vector<peptkit::locate::LocateProgress> seen;
+        peptkit::locate::BirminghamOptions opt{.sample_size = 250, .overlap = 0, .fopt = 0.2};
         try {
-            peptkit::locate_stream(
-                reader, opt, writer, [&](const peptkit::LocateProgress& p) { seen.push_back(p); },
-                nullptr, 2000, ahead);
+            peptkit::locate::locate_stream(
+                reader, opt, writer,
+                [&](const peptkit::locate::LocateProgress& p) { seen.push_back(p); }, nullptr, 2000,
+                ahead);
             ADD_FAILURE() << "no error";
-        } catch (const peptkit::InputError& e) {
+        } catch (const peptkit::core::InputError& e) {
             EXPECT_STREQ(e.what(), "lors.csv:1234: column 3: 'x' is not a number");
         }
         // The two chunks read before the failure were located (8 samples each) with their

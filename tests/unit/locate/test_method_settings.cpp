@@ -12,6 +12,8 @@
 #include "peptkit/locate/method_settings.hpp"
 
 using namespace peptkit;
+using namespace peptkit::core;
+using namespace peptkit::locate;
 
 namespace {
 

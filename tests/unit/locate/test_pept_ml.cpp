@@ -18,8 +18,8 @@
 #include "synthetic_tracers.hpp"
 
 using Eigen::Vector3d;
-using peptkit::LocationBlock;
-using peptkit::LorBlock;
+using peptkit::core::LocationBlock;
+using peptkit::core::LorBlock;
 using peptkit::testing::moving;
 using peptkit::testing::still;
 using peptkit::testing::TracerMotion;
@@ -29,11 +29,11 @@ namespace {
 using peptkit::testing::BlockReader;
 using peptkit::testing::MemoryWriter;
 
-LocationBlock run(const LorBlock& lors, const peptkit::PeptMlOptions& o, std::size_t chunk = 0,
-                  peptkit::PeptMlSummary* summary = nullptr) {
+LocationBlock run(const LorBlock& lors, const peptkit::locate::PeptMlOptions& o,
+                  std::size_t chunk = 0, peptkit::locate::PeptMlSummary* summary = nullptr) {
     BlockReader reader(lors, 5000);
     MemoryWriter w;
-    auto s = peptkit::pept_ml_stream(reader, o, w, {}, {}, nullptr, chunk);
+    auto s = peptkit::locate::pept_ml_stream(reader, o, w, {}, {}, nullptr, chunk);
     if (summary != nullptr) *summary = s;
     return w.all;
 }
@@ -89,8 +89,8 @@ Score score(const LocationBlock& l, const std::vector<TracerMotion>& tracers) {
     return s;
 }
 
-peptkit::PeptMlOptions options_for(std::size_t tracers) {
-    peptkit::PeptMlOptions o;
+peptkit::locate::PeptMlOptions options_for(std::size_t tracers) {
+    peptkit::locate::PeptMlOptions o;
     o.max_tracers = tracers;
     return o;
 }
@@ -118,7 +118,7 @@ TEST(PeptMl, OneStillTracerIsOneTrack) {
 TEST(PeptMl, TwoStillTracersAreTwoTracksWithNothingBetween) {
     const std::vector<TracerMotion> tr{still({280, 250, 356}), still({320, 250, 356})};
     const auto rec = peptkit::testing::record_tracers(tr, 12000, 0.02, 1.0, 0.2, 2);
-    peptkit::PeptMlSummary sum;
+    peptkit::locate::PeptMlSummary sum;
     const auto l = run(rec.lors, options_for(2), 0, &sum);
     EXPECT_EQ(sum.tracks.tracks, 2u);
     expect_separated(score(l, tr), 2, 50, 1.0);
@@ -134,8 +134,8 @@ TEST(HeavyPeptMl, ThreeMovingTracersPassingCloseAreThreeTracks) {
     expect_separated(s, 3, 40, 1.5);
     // pept's Segregate, by distance alone, gives the same tracks when its cut is
     // below 12 mm.
-    peptkit::PeptMlOptions o = options_for(3);
-    o.separation = peptkit::Separation::segregate;
+    peptkit::locate::PeptMlOptions o = options_for(3);
+    o.separation = peptkit::locate::Separation::segregate;
     o.segregate.cut_distance = 8.0;
     expect_separated(score(run(rec.lors, o), tr), 3, 40, 1.5);
 }
@@ -162,8 +162,8 @@ TEST(HeavyPeptMl, TracersThatCrossKeepTheirLabels) {
     EXPECT_GT(m[0][0] + m[0][1], 100u);
     EXPECT_GT(m[1][0] + m[1][1], 100u);
     // Segregate joins them.
-    peptkit::PeptMlOptions o = options_for(2);
-    o.separation = peptkit::Separation::segregate;
+    peptkit::locate::PeptMlOptions o = options_for(2);
+    o.separation = peptkit::locate::Separation::segregate;
     EXPECT_EQ(score(run(rec.lors, o), tr).labels, 1u);
 }
 
@@ -197,7 +197,7 @@ TEST(HeavyPeptMl, TheStreamGivesTheSameLocationsWhateverItsChunks) {
 }
 
 TEST(PeptMl, OptionsAreChecked) {
-    peptkit::PeptMlOptions o;
+    peptkit::locate::PeptMlOptions o;
     EXPECT_NO_THROW(o.resolved().validate());
     EXPECT_EQ(o.resolved().sample_size, 200u);
     EXPECT_EQ(o.resolved().overlap, 150u);
@@ -208,24 +208,24 @@ TEST(PeptMl, OptionsAreChecked) {
     EXPECT_EQ(o.resolved().segregate.window, 60u);
     o.sample_size = 100;
     o.overlap = 100;
-    EXPECT_THROW(o.resolved().validate(), peptkit::ParameterError);
+    EXPECT_THROW(o.resolved().validate(), peptkit::core::ParameterError);
     // A sample is at most Birmingham's 1,000,000 LORs (2e6 was accepted).
     o = {};
     o.sample_size = 1'000'000;
     EXPECT_NO_THROW(o.resolved().validate());
     o.sample_size = 2'000'000;
-    EXPECT_THROW(o.resolved().validate(), peptkit::ParameterError);
+    EXPECT_THROW(o.resolved().validate(), peptkit::core::ParameterError);
     o = {};
     o.first.true_fraction = 0.0;
-    EXPECT_THROW(o.resolved().validate(), peptkit::ParameterError);
+    EXPECT_THROW(o.resolved().validate(), peptkit::core::ParameterError);
     o = {};
     o.cutpoints.max_distance = -1.0;
-    EXPECT_THROW(o.resolved().validate(), peptkit::ParameterError);
+    EXPECT_THROW(o.resolved().validate(), peptkit::core::ParameterError);
     // The first pass's cluster sizes follow the true fraction per tracer.
-    const auto h = peptkit::ClusterPassOptions{}.for_points(1000, 2);
+    const auto h = peptkit::locate::ClusterPassOptions{}.for_points(1000, 2);
     EXPECT_EQ(h.min_cluster_size, 75u);
     EXPECT_EQ(h.min_samples, 75u);
-    EXPECT_EQ(peptkit::ClusterPassOptions{}.for_points(5, 2).min_cluster_size, 2u);
+    EXPECT_EQ(peptkit::locate::ClusterPassOptions{}.for_points(5, 2).min_cluster_size, 2u);
 }
 
 // The stop flag is heard inside a sample, in its cutpoints and its clustering (a sample of a
@@ -233,16 +233,19 @@ TEST(PeptMl, OptionsAreChecked) {
 TEST(PeptMl, ASampleStopsWhenAsked) {
     const std::vector<TracerMotion> tr{still({300, 250, 356})};
     const auto rec = peptkit::testing::record_tracers(tr, 2000, 0.02, 1.0, 0.2, 1);
-    peptkit::PeptMlOptions o = options_for(1).resolved();
+    peptkit::locate::PeptMlOptions o = options_for(1).resolved();
     std::atomic<bool> stop{true};
     o.stop = &stop;
-    peptkit::PeptMlWorkspace ws;
+    peptkit::locate::PeptMlWorkspace ws;
     LocationBlock out;
-    EXPECT_THROW(ws.locate(rec.lors.view().sub(0, o.sample_size), o, out), peptkit::Interrupted);
-    EXPECT_THROW(peptkit::pept_ml_first_pass(rec.lors.view(), o, out), peptkit::Interrupted);
-    peptkit::CutpointOptions c;
+    EXPECT_THROW(ws.locate(rec.lors.view().sub(0, o.sample_size), o, out),
+                 peptkit::core::Interrupted);
+    EXPECT_THROW(peptkit::locate::pept_ml_first_pass(rec.lors.view(), o, out),
+                 peptkit::core::Interrupted);
+    peptkit::locate::CutpointOptions c;
     c.stop = &stop;
-    EXPECT_THROW(peptkit::find_cutpoints(rec.lors.view().sub(0, 500), c), peptkit::Interrupted);
+    EXPECT_THROW(peptkit::locate::find_cutpoints(rec.lors.view().sub(0, 500), c),
+                 peptkit::core::Interrupted);
     stop = false;
     EXPECT_GT(ws.locate(rec.lors.view().sub(0, o.sample_size), o, out), 0u);
 }

@@ -16,9 +16,9 @@
 #include "peptkit/locate/sample_stage.hpp"
 #include "synthetic_tracers.hpp"
 
-using peptkit::LocationBlock;
-using peptkit::LorBlock;
-using peptkit::SampleSplit;
+using peptkit::core::LocationBlock;
+using peptkit::core::LorBlock;
+using peptkit::locate::SampleSplit;
 
 namespace {
 
@@ -63,7 +63,7 @@ LocationBlock expect_driver_equals_serial(const S& stage, const typename S::Inpu
         omp_set_num_threads(threads);
         LocationBlock got;
         got.push_back(-1.0, 0, 0, 0, 0);  // the driver appends
-        const std::size_t got_skipped = peptkit::run_samples(stage, input, got);
+        const std::size_t got_skipped = peptkit::locate::run_samples(stage, input, got);
         omp_set_num_threads(threads_before);
         EXPECT_EQ(got.t[0], -1.0);
         LocationBlock appended;
@@ -93,37 +93,38 @@ LorBlock lors_with_a_parallel_stretch() {
 }  // namespace
 
 // The library's stages are stages, and the two over LORs are what locate_stream takes.
-static_assert(peptkit::SampleStage<peptkit::BirminghamStage>);
-static_assert(peptkit::SampleStage<peptkit::PeptMlFirstPass>);
-static_assert(peptkit::SampleStage<peptkit::PeptMlSecondPass>);
-static_assert(!peptkit::SampleStage<int>);
+static_assert(peptkit::locate::SampleStage<peptkit::locate::BirminghamStage>);
+static_assert(peptkit::locate::SampleStage<peptkit::locate::PeptMlFirstPass>);
+static_assert(peptkit::locate::SampleStage<peptkit::locate::PeptMlSecondPass>);
+static_assert(!peptkit::locate::SampleStage<int>);
 
 TEST(SampleDriver, CountsTheCompleteSamples) {
-    EXPECT_EQ(peptkit::sample_count(0, {100, 60}), 0u);
-    EXPECT_EQ(peptkit::sample_count(99, {100, 60}), 0u);
-    EXPECT_EQ(peptkit::sample_count(100, {100, 60}), 1u);
-    EXPECT_EQ(peptkit::sample_count(159, {100, 60}), 1u);
-    EXPECT_EQ(peptkit::sample_count(160, {100, 60}), 2u);
-    EXPECT_EQ(peptkit::sample_count(1000, {100, 60}), 16u);  // the last starts at 900
-    EXPECT_EQ(peptkit::sample_count(1000, {100, 100}), 10u);
-    EXPECT_EQ(peptkit::sample_count(5, {2, 1}), 4u);
+    EXPECT_EQ(peptkit::locate::sample_count(0, {100, 60}), 0u);
+    EXPECT_EQ(peptkit::locate::sample_count(99, {100, 60}), 0u);
+    EXPECT_EQ(peptkit::locate::sample_count(100, {100, 60}), 1u);
+    EXPECT_EQ(peptkit::locate::sample_count(159, {100, 60}), 1u);
+    EXPECT_EQ(peptkit::locate::sample_count(160, {100, 60}), 2u);
+    EXPECT_EQ(peptkit::locate::sample_count(1000, {100, 60}), 16u);  // the last starts at 900
+    EXPECT_EQ(peptkit::locate::sample_count(1000, {100, 100}), 10u);
+    EXPECT_EQ(peptkit::locate::sample_count(5, {2, 1}), 4u);
 }
 
 TEST(SampleDriver, BirminghamEqualsASerialLoopAtAnyThreadCount) {
     const LorBlock lors = lors_with_a_parallel_stretch();
-    for (const peptkit::BirminghamOptions opt :
-         {peptkit::BirminghamOptions{.sample_size = 200, .overlap = 0, .fopt = 0.5},
-          peptkit::BirminghamOptions{.sample_size = 150, .overlap = 90, .fopt = 0.3},
-          peptkit::BirminghamOptions{.sample_size = 7, .overlap = 3, .fopt = 0.6}}) {
-        const peptkit::BirminghamStage stage{opt};
-        const std::size_t count = peptkit::sample_count(lors.size(), stage.split());
+    for (const peptkit::locate::BirminghamOptions opt :
+         {peptkit::locate::BirminghamOptions{.sample_size = 200, .overlap = 0, .fopt = 0.5},
+          peptkit::locate::BirminghamOptions{.sample_size = 150, .overlap = 90, .fopt = 0.3},
+          peptkit::locate::BirminghamOptions{.sample_size = 7, .overlap = 3, .fopt = 0.6}}) {
+        const peptkit::locate::BirminghamStage stage{opt};
+        const std::size_t count = peptkit::locate::sample_count(lors.size(), stage.split());
         const LocationBlock want = expect_driver_equals_serial(stage, lors.view(), count);
         // The samples inside the parallel stretch have no point and are skipped.
         EXPECT_LT(want.size(), count) << opt.sample_size;
         EXPECT_GT(want.size(), count / 2) << opt.sample_size;
         // birmingham_locate_samples is the driver over the stage.
         LocationBlock through;
-        const std::size_t skipped = peptkit::birmingham_locate_samples(lors.view(), opt, through);
+        const std::size_t skipped =
+            peptkit::locate::birmingham_locate_samples(lors.view(), opt, through);
         EXPECT_EQ(skipped, count - want.size());
         expect_same(through, want, "birmingham_locate_samples");
     }
@@ -135,46 +136,47 @@ TEST(HeavySampleDriver, PeptMlPassesEqualASerialLoopAtAnyThreadCount) {
         peptkit::testing::moving({320, 250, 356}, {0, 0.02, 0})};
     const auto rec = peptkit::testing::record_tracers(tr, 5000, 0.02, 1.0, 0.2, 12);
     const int threads_before = omp_get_max_threads();
-    peptkit::PeptMlOptions options;
+    peptkit::locate::PeptMlOptions options;
     options.max_tracers = 2;
     options.second.window = 20;  // windows 3 first-pass locations apart
     options.second.overlap = 17;
-    const peptkit::PeptMlOptions o = options.resolved();
+    const peptkit::locate::PeptMlOptions o = options.resolved();
     // The first pass: up to two locations a sample, so only the skipped samples are counted.
-    const peptkit::PeptMlFirstPass first_stage{&o};
+    const peptkit::locate::PeptMlFirstPass first_stage{&o};
     std::size_t first_skipped = 0;
     const LocationBlock first = serial(first_stage, rec.lors.view(), first_skipped);
     ASSERT_GT(first.size(), 40u);
     for (int threads : {1, 2, 3, 4}) {
         omp_set_num_threads(threads);
         LocationBlock got;
-        EXPECT_EQ(peptkit::run_samples(first_stage, rec.lors.view(), got), first_skipped);
+        EXPECT_EQ(peptkit::locate::run_samples(first_stage, rec.lors.view(), got), first_skipped);
         expect_same(got, first, "first pass, " + std::to_string(threads) + " threads");
     }
     // The second pass over windows of the first pass's locations.
-    const peptkit::PeptMlSecondPass second_stage{&o};
+    const peptkit::locate::PeptMlSecondPass second_stage{&o};
     std::size_t second_skipped = 0;
-    const auto window = peptkit::LocationWindow::of(first);
+    const auto window = peptkit::locate::LocationWindow::of(first);
     const LocationBlock second = serial(second_stage, window, second_skipped);
     ASSERT_GT(second.size(), 30u);
     for (int threads : {1, 2, 3, 4}) {
         omp_set_num_threads(threads);
         LocationBlock got;
-        EXPECT_EQ(peptkit::run_samples(second_stage, window, got), second_skipped);
+        EXPECT_EQ(peptkit::locate::run_samples(second_stage, window, got), second_skipped);
         expect_same(got, second, "second pass, " + std::to_string(threads) + " threads");
-        expect_same(peptkit::pept_ml_second_pass(first, o), second, "pept_ml_second_pass");
+        expect_same(peptkit::locate::pept_ml_second_pass(first, o), second, "pept_ml_second_pass");
     }
     // The stream (the second pass a chunk of first-pass locations at a time) gives the two
     // passes over the whole recording, separated into tracks.
     LocationBlock tracks = second;
-    peptkit::separate_tracks(tracks, o);
+    peptkit::locate::separate_tracks(tracks, o);
     const std::size_t chunks[] = {400, 1234, std::size_t{1} << 20, 777};
     for (int threads : {1, 2, 3, 4}) {
         omp_set_num_threads(threads);
         const std::size_t chunk = chunks[threads - 1];
         peptkit::testing::BlockReader reader(rec.lors, 5000);
         peptkit::testing::MemoryWriter w;
-        const auto sum = peptkit::pept_ml_stream(reader, options, w, {}, {}, nullptr, chunk);
+        const auto sum =
+            peptkit::locate::pept_ml_stream(reader, options, w, {}, {}, nullptr, chunk);
         const std::string what =
             "stream, chunk " + std::to_string(chunk) + ", " + std::to_string(threads) + " threads";
         EXPECT_EQ(sum.first_pass, first.size()) << what;

@@ -12,8 +12,8 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/locate/segregate.hpp"
 
-using peptkit::LocationBlock;
-using peptkit::SegregateOptions;
+using peptkit::core::LocationBlock;
+using peptkit::locate::SegregateOptions;
 
 namespace {
 
@@ -76,7 +76,7 @@ LocationBlock two_tracks(std::size_t per_track, double gap_mm) {
 
 TEST(Segregate, TwoParallelTracksGetTwoLabelsInOrderOfAppearance) {
     LocationBlock l = two_tracks(50, 40.0);
-    const auto sum = peptkit::segregate(l, {});
+    const auto sum = peptkit::locate::segregate(l, {});
     EXPECT_EQ(sum.tracks, 2u);
     EXPECT_EQ(sum.unlabelled, 0u);
     for (std::size_t i = 0; i < l.size(); ++i) {
@@ -86,12 +86,12 @@ TEST(Segregate, TwoParallelTracksGetTwoLabelsInOrderOfAppearance) {
 
 TEST(Segregate, CloseTracksJoinAndShortOnesAreUnlabelled) {
     LocationBlock l = two_tracks(50, 5.0);  // closer than the cut distance: one track
-    auto sum = peptkit::segregate(l, {});
+    auto sum = peptkit::locate::segregate(l, {});
     EXPECT_EQ(sum.tracks, 1u);
     // Four stray points far away from each other: each a track of one, below the minimum.
     LocationBlock s = two_tracks(20, 40.0);
     for (int k = 0; k < 4; ++k) s.push_back(100.0 + k, 500.0 + 100.0 * k, 0.0, 0.0, 0.1);
-    sum = peptkit::segregate(s, {});
+    sum = peptkit::locate::segregate(s, {});
     EXPECT_EQ(sum.tracks, 2u);
     EXPECT_EQ(sum.unlabelled, 4u);
     for (std::size_t i = 40; i < 44; ++i) EXPECT_EQ(s.label[i], -1);
@@ -103,9 +103,9 @@ TEST(Segregate, TimeGapsAndTheWindowSplitTracks) {
     for (int i = 0; i < 10; ++i) l.push_back(i, 1.0, 2.0, 3.0, 0.1);
     for (int i = 0; i < 10; ++i) l.push_back(110 + i, 1.0, 2.0, 3.0, 0.1);
     SegregateOptions o;
-    EXPECT_EQ(peptkit::segregate(l, o).tracks, 1u);  // as pept: space alone joins them
+    EXPECT_EQ(peptkit::locate::segregate(l, o).tracks, 1u);  // as pept: space alone joins them
     o.max_time_interval = 50.0;
-    EXPECT_EQ(peptkit::segregate(l, o).tracks, 2u);
+    EXPECT_EQ(peptkit::locate::segregate(l, o).tracks, 2u);
     EXPECT_EQ(l.label[9], 0);
     EXPECT_EQ(l.label[10], 1);
 }
@@ -134,7 +134,7 @@ TEST(Segregate, SamePartitionAsTheCutMinimumSpanningTree) {
         o.min_trajectory_size = 1;
         if (trial % 4 == 0) o.max_time_interval = 2.5;
         const auto want = reference_partition(l, o);
-        peptkit::segregate(l, o);
+        peptkit::locate::segregate(l, o);
         // The same partition: two locations share a label exactly when they share a piece.
         for (std::size_t i = 0; i < l.size(); ++i) {
             for (std::size_t j = i + 1; j < l.size(); ++j) {
@@ -149,14 +149,14 @@ TEST(Segregate, RefusesLocationsOutOfTimeOrderAndBadOptions) {
     LocationBlock l;
     l.push_back(2.0, 0, 0, 0, 0);
     l.push_back(1.0, 0, 0, 0, 0);
-    EXPECT_THROW(peptkit::segregate(l, {}), peptkit::InputError);
-    peptkit::sort_by_time(l);
+    EXPECT_THROW(peptkit::locate::segregate(l, {}), peptkit::core::InputError);
+    peptkit::locate::sort_by_time(l);
     EXPECT_EQ(l.t[0], 1.0);
-    EXPECT_NO_THROW(peptkit::segregate(l, {}));
+    EXPECT_NO_THROW(peptkit::locate::segregate(l, {}));
     SegregateOptions o;
     o.window = 0;
-    EXPECT_THROW(o.validate(), peptkit::ParameterError);
+    EXPECT_THROW(o.validate(), peptkit::core::ParameterError);
     o = {};
     o.cut_distance = 0.0;
-    EXPECT_THROW(o.validate(), peptkit::ParameterError);
+    EXPECT_THROW(o.validate(), peptkit::core::ParameterError);
 }

@@ -9,7 +9,7 @@
 #include "peptkit/locate/segregate.hpp"
 #include "peptkit/locate/track_linking.hpp"
 
-using peptkit::LocationBlock;
+using peptkit::core::LocationBlock;
 
 namespace {
 
@@ -42,7 +42,7 @@ std::vector<std::size_t> pairs(std::size_t n) {
 TEST(TrackLinking, CrossingTracersKeepTheirLabels) {
     for (double angle : {M_PI / 2, M_PI / 4, M_PI / 8}) {
         LocationBlock l = crossing(angle, 1.0, 0.3, 3);
-        const auto sum = peptkit::link_tracks(l, pairs(l.size()), {});
+        const auto sum = peptkit::locate::link_tracks(l, pairs(l.size()), {});
         EXPECT_EQ(sum.tracks, 2u) << angle;
         // Every location of tracer 0 (even rows) has one label, tracer 1 the other, except
         // where the two are too close to tell apart (within 5 noise widths of each other).
@@ -54,7 +54,7 @@ TEST(TrackLinking, CrossingTracersKeepTheirLabels) {
         }
         // Segregate, by distance alone, makes one track of the two.
         LocationBlock s = crossing(angle, 1.0, 0.3, 3);
-        EXPECT_EQ(peptkit::segregate(s, {}).tracks, 1u);
+        EXPECT_EQ(peptkit::locate::segregate(s, {}).tracks, 1u);
     }
 }
 
@@ -68,21 +68,21 @@ TEST(TrackLinking, StillTracersGapsAndShortTracks) {
     for (int i = 0; i < 10; ++i) l.push_back(200 + i, 0, 0, 0, 0.1, 0, 0);  // tracer 0 again
     std::vector<std::size_t> frames = pairs(80);
     for (std::size_t i = 80; i < l.size(); ++i) frames.push_back(i);
-    peptkit::TrackLinkingOptions o;
-    auto sum = peptkit::link_tracks(l, frames, o);
+    peptkit::locate::TrackLinkingOptions o;
+    auto sum = peptkit::locate::link_tracks(l, frames, o);
     EXPECT_EQ(sum.tracks, 2u);
     EXPECT_EQ(sum.unlabelled, 1u);
     EXPECT_EQ(l.label[80], -1);
     EXPECT_EQ(l.label[81], 0);  // after the gap: still tracer 0, without a time limit
     o.max_time_interval = 50.0;
-    sum = peptkit::link_tracks(l, frames, o);
+    sum = peptkit::locate::link_tracks(l, frames, o);
     EXPECT_EQ(sum.tracks, 3u);
     EXPECT_EQ(l.label[81], 2);
     for (int i = 0; i < 80; ++i) EXPECT_EQ(l.label[i], i % 2);
     // One location per frame instead: the second tracer's first location, 6 mm from the first
     // track and no other track open, joins it (why frames matter).
     LocationBlock single = l;
-    peptkit::link_tracks(single, {}, {});
+    peptkit::locate::link_tracks(single, {}, {});
     EXPECT_EQ(single.label[1], single.label[0]);
 }
 
@@ -90,11 +90,11 @@ TEST(TrackLinking, RefusesLocationsOutOfTimeOrderAndBadOptions) {
     LocationBlock l;
     l.push_back(2.0, 0, 0, 0, 0);
     l.push_back(1.0, 0, 0, 0, 0);
-    EXPECT_THROW(peptkit::link_tracks(l, {}, {}), peptkit::InputError);
-    peptkit::TrackLinkingOptions o;
+    EXPECT_THROW(peptkit::locate::link_tracks(l, {}, {}), peptkit::core::InputError);
+    peptkit::locate::TrackLinkingOptions o;
     o.fit_time = 0.0;
-    EXPECT_THROW(o.validate(), peptkit::ParameterError);
+    EXPECT_THROW(o.validate(), peptkit::core::ParameterError);
     o = {};
     o.cut_distance = -1;
-    EXPECT_THROW(o.validate(), peptkit::ParameterError);
+    EXPECT_THROW(o.validate(), peptkit::core::ParameterError);
 }

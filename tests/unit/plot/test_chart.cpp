@@ -51,13 +51,13 @@ TEST(Plot, SeriesColoursAreOkabeItoInTurn) {
 
 TEST(Plot, RejectsWhatCannotBeDrawn) {
     Chart c;
-    EXPECT_THROW(c.write_png("/tmp/never.png"), peptkit::ParameterError);
+    EXPECT_THROW(c.write_png("/tmp/never.png"), peptkit::core::ParameterError);
     c.add({"bad", {1, 2}, {1}});
-    EXPECT_THROW(c.write_png("/tmp/never.png"), peptkit::ParameterError);
+    EXPECT_THROW(c.write_png("/tmp/never.png"), peptkit::core::ParameterError);
     Chart l;
     l.x.log = true;
     l.add({"neg", {-1, 2}, {1, 2}});
-    EXPECT_THROW(l.write_png("/tmp/never.png"), peptkit::ParameterError);
+    EXPECT_THROW(l.write_png("/tmp/never.png"), peptkit::core::ParameterError);
 }
 
 #ifdef PEPTKIT_HAVE_CAIRO

@@ -23,7 +23,7 @@
 namespace {
 
 using namespace peptkit::plot;
-using peptkit::ParameterError;
+using peptkit::core::ParameterError;
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -429,7 +429,7 @@ TEST(HeatMap, DivergingRangeIsSymmetric) {
 TEST(HeatMap, WriteFailureLeavesNothing) {
     peptkit::testing::TempDir dir;
     EXPECT_THROW(small_map().write_png(dir.file("missing/sub/map.png"), "program: test\n"),
-                 peptkit::OutputError);
+                 peptkit::core::OutputError);
     EXPECT_TRUE(dir.entries().empty());
 }
 

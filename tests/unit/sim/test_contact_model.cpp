@@ -391,7 +391,7 @@ TEST(ContactModel, EachPairReboundsWithItsOwnRestitutionInOneEngine) {
     unknown.position.col(0) = Vec3(0, 0.05, 0);
     EXPECT_THROW((Dem<BoxWalls, LinearModel>(BoxWalls(Vec3(-0.2, 0, -0.2), Vec3(0.2, 0.2, 0.2)),
                                              unknown, model, settings(dt))),
-                 peptkit::ParameterError);
+                 peptkit::core::ParameterError);
 }
 
 TEST(ContactModel, StateRoundTripsThroughItsNumbers) {
@@ -409,7 +409,7 @@ TEST(ContactModel, OutOfRangeValuesAreRefusedNamingThePair) {
     const auto message = [](auto make) {
         try {
             make();
-        } catch (const peptkit::ParameterError& e) {
+        } catch (const peptkit::core::ParameterError& e) {
             return std::string(e.what());
         }
         return std::string("no error");
@@ -434,5 +434,5 @@ TEST(ContactModel, OutOfRangeValuesAreRefusedNamingThePair) {
     EXPECT_EQ(message([&] { HertzMindlinModel(spec, {"glass"}, 1e-6); }),
               "contact between \"glass\" and \"wall\": the wall's Poisson's ratio must lie in "
               "(-1, 0.5], not 0.7");
-    EXPECT_THROW(LinearModel(linear(5e-4, 0.8, 0.5), {"a"}, 0.0), peptkit::ParameterError);
+    EXPECT_THROW(LinearModel(linear(5e-4, 0.8, 0.5), {"a"}, 0.0), peptkit::core::ParameterError);
 }

@@ -213,7 +213,7 @@ TEST(DemDeterminism, SameResultOnOneAndTwoThreadsInATurningCompositeDrum) {
         const int n = 900;
         Particles p;
         p.resize(n);
-        peptkit::Rng rng(5);
+        peptkit::core::Rng rng(5);
         for (int i = 0; i < n; ++i) {
             p.set_sphere(static_cast<std::size_t>(i), i % 4 ? 0.00125 : 0.0015, density);
             p.position.col(i) = Vec3(0.0034 * (i % 15) - 0.0238, 0.0034 * (i / 45) - 0.038,
@@ -249,7 +249,7 @@ TEST(DemDeterminism, SameResultOnOneAndTwoThreads) {
         const int n = 400;
         Particles p;
         p.resize(n);
-        peptkit::Rng rng(3);
+        peptkit::core::Rng rng(3);
         for (int i = 0; i < n; ++i) {
             p.set_sphere(static_cast<std::size_t>(i), i % 3 ? 0.00125 : 0.002, density);
             p.position.col(i) = Vec3(0.0045 * (i % 8) + 0.0025, 0.0045 * (i / 64) + 0.0025,
@@ -301,7 +301,7 @@ TEST(DemChecks, AParticleOutsideTheDrumOrNotFiniteStopsTheRun) {
     try {
         Dem<BoxWalls> dem(box, validation_sphere(Vec3(0.05, 0.2, 0.05), Vec3::Zero(), 0.002), c);
         FAIL() << "a particle outside was accepted";
-    } catch (const peptkit::ParameterError& err) {
+    } catch (const peptkit::core::ParameterError& err) {
         const std::string what = err.what();
         EXPECT_NE(what.find("particle 0 left the drum at t = 0 s"), std::string::npos) << what;
         EXPECT_NE(what.find("(50, 200, 50) mm"), std::string::npos) << what;
@@ -311,7 +311,7 @@ TEST(DemChecks, AParticleOutsideTheDrumOrNotFiniteStopsTheRun) {
     try {
         dem.run(200);
         FAIL() << "a NaN velocity went unnoticed";
-    } catch (const peptkit::ParameterError& err) {
+    } catch (const peptkit::core::ParameterError& err) {
         EXPECT_NE(std::string(err.what()).find("particle 0 at t = "), std::string::npos);
         EXPECT_NE(std::string(err.what()).find("non-finite"), std::string::npos);
     }

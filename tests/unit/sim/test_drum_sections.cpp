@@ -227,7 +227,7 @@ TEST(SimDrumSections, AMeshDrumsSectionsAreSlabsOfTheMesh) {
     try {
         sim::make_drum(spec, 0.002, "mesh.toml");
         FAIL() << "accepted";
-    } catch (const peptkit::ParameterError& e) {
+    } catch (const peptkit::core::ParameterError& e) {
         const std::string what = e.what();
         EXPECT_EQ(what.rfind("mesh.toml: drum.section: the mesh sections' widths add up to ", 0),
                   0u)
@@ -265,5 +265,5 @@ TEST(SimDrumSections, MeshSectionPlanes) {
     EXPECT_NEAR(z[2], -0.07, 1e-15);
     EXPECT_EQ(z[3], vertices[3]);
     spec.sections[2].width = 0.005 + 2e-6;
-    EXPECT_THROW(sim::mesh_section_planes(spec, mesh, "m"), peptkit::ParameterError);
+    EXPECT_THROW(sim::mesh_section_planes(spec, mesh, "m"), peptkit::core::ParameterError);
 }

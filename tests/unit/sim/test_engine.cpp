@@ -44,7 +44,7 @@ Vec3 turn(double a, const Vec3& v) {
 std::string message_of(auto&& run) {
     try {
         run();
-    } catch (const peptkit::ParameterError& e) {
+    } catch (const peptkit::core::ParameterError& e) {
         return e.what();
     }
     return "no error";
@@ -334,8 +334,8 @@ TEST(DemChecks, ARestoredStateOfAnUnknownSpeciesIsRefused) {
               std::string::npos)
         << what;
     bad.species[0] = 1 << 30;
-    EXPECT_THROW(dem.restore(bad, dem.state()), peptkit::ParameterError);
+    EXPECT_THROW(dem.restore(bad, dem.state()), peptkit::core::ParameterError);
     DemState<LinearModel::State> wrong = dem.state();
     wrong.pair_state.resize(5);
-    EXPECT_THROW(dem.restore(dem.particles(), wrong), peptkit::ParameterError);
+    EXPECT_THROW(dem.restore(dem.particles(), wrong), peptkit::core::ParameterError);
 }

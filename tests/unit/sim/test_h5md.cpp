@@ -13,8 +13,8 @@
 
 namespace {
 
-using peptkit::h5::Dataset;
-using peptkit::h5::File;
+using peptkit::core::h5::Dataset;
+using peptkit::core::h5::File;
 namespace sim = peptkit::sim;
 
 // Two tracers on circles of radius 0.03 m and 0.05 m at 10 revolutions per second, recorded every
@@ -51,16 +51,16 @@ TEST(SimH5md, TracersReadBackAsATrackInMillimetresAndMilliseconds) {
     peptkit::testing::TempDir dir;
     const std::string path = write_tracers(dir);
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"sim.h5"}));
-    const peptkit::TrackSamples all = peptkit::read_all_track(path);
+    const peptkit::core::TrackSamples all = peptkit::core::read_all_track(path);
     ASSERT_EQ(all.tracers, 2u);
     ASSERT_EQ(all.size(), 101u);
     EXPECT_DOUBLE_EQ(all.t[50], 50.0);             // ms
     EXPECT_NEAR(all.x[50 * 2 + 1], -50.0, 1e-12);  // tracer 1 at half a turn: (-50, 0) mm
     EXPECT_NEAR(all.y[25 * 2 + 0], 30.0, 1e-12);   // tracer 0 at a quarter turn
     EXPECT_DOUBLE_EQ(all.z[7], 10.0);
-    peptkit::TrackReaderOptions one;
+    peptkit::core::TrackReaderOptions one;
     one.tracers = {1};
-    const peptkit::TrackSamples t1 = peptkit::read_all_track(path, one);
+    const peptkit::core::TrackSamples t1 = peptkit::core::read_all_track(path, one);
     EXPECT_NEAR(t1.x[0], 50.0, 1e-12);
 }
 
@@ -102,11 +102,12 @@ TEST(SimH5md, UncommittedLeavesNothingAndBadRecordsAreRefused) {
         sim::H5mdFile out(dir.file("x.h5"), "test");
         auto& s = out.add_series("/observables/kinetic_energy", {}, "J", 1.0);
         s.append(0, 0.0, std::vector<double>{1.0});
-        EXPECT_THROW(s.append(1, 0.001, std::vector<double>{1.0, 2.0}), peptkit::ParameterError);
+        EXPECT_THROW(s.append(1, 0.001, std::vector<double>{1.0, 2.0}),
+                     peptkit::core::ParameterError);
         sim::H5mdParticles bad;
         bad.species = {0, 1};
         bad.diameter_m = {0.004};
-        EXPECT_THROW(out.add_particles("all", bad), peptkit::ParameterError);
+        EXPECT_THROW(out.add_particles("all", bad), peptkit::core::ParameterError);
     }
     EXPECT_TRUE(dir.entries().empty());
 }

@@ -15,8 +15,8 @@
 #include "peptkit/sim/h5md_series.hpp"
 #include "temp_dir.hpp"
 
-using peptkit::h5::Dataset;
-using peptkit::h5::File;
+using peptkit::core::h5::Dataset;
+using peptkit::core::h5::File;
 using peptkit::sim::H5mdSeries;
 
 namespace {
@@ -108,12 +108,12 @@ TEST(H5mdSeries, RecordsOfTheWrongSizeAreRefused) {
     File f = File::create(dir.file("bad.h5"));
     f.create_group("/obs");
     H5mdSeries s(f, "/obs/position", {3}, "mm", 1e3);
-    EXPECT_THROW(s.append(0, 0.0, std::vector<double>{1.0, 2.0}), peptkit::ParameterError);
+    EXPECT_THROW(s.append(0, 0.0, std::vector<double>{1.0, 2.0}), peptkit::core::ParameterError);
     H5mdSeries::Records other;
     other.values = {1.0, 2.0};  // not a whole record of 3
     other.times_ms = {0.0};
     other.steps = {0};
-    EXPECT_THROW(s.append_stored(other), peptkit::ParameterError);
+    EXPECT_THROW(s.append_stored(other), peptkit::core::ParameterError);
     EXPECT_EQ(s.records(), 0u);
     s.close();
     f.close();

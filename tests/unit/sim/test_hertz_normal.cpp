@@ -117,11 +117,17 @@ TEST(HertzNormal, DampedCollisionUnclippedReboundsAtEWhateverTheSpeed) {
 }
 
 TEST(HertzNormal, OutOfRangeMaterialsAndRestitutionAreRefused) {
-    EXPECT_THROW(HertzNormal::make(materials(0.0, 0.25, 1e7, 0.25, 0.8)), peptkit::ParameterError);
-    EXPECT_THROW(HertzNormal::make(materials(1e7, 0.25, -1e7, 0.25, 0.8)), peptkit::ParameterError);
-    EXPECT_THROW(HertzNormal::make(materials(1e7, 0.6, 1e7, 0.25, 0.8)), peptkit::ParameterError);
-    EXPECT_THROW(HertzNormal::make(materials(1e7, -1.0, 1e7, 0.25, 0.8)), peptkit::ParameterError);
-    EXPECT_THROW(HertzNormal::make(materials(1e7, 0.25, 1e7, 0.25, 0.0)), peptkit::ParameterError);
-    EXPECT_THROW(HertzNormal::make(materials(1e7, 0.25, 1e7, 0.25, 1.2)), peptkit::ParameterError);
+    EXPECT_THROW(HertzNormal::make(materials(0.0, 0.25, 1e7, 0.25, 0.8)),
+                 peptkit::core::ParameterError);
+    EXPECT_THROW(HertzNormal::make(materials(1e7, 0.25, -1e7, 0.25, 0.8)),
+                 peptkit::core::ParameterError);
+    EXPECT_THROW(HertzNormal::make(materials(1e7, 0.6, 1e7, 0.25, 0.8)),
+                 peptkit::core::ParameterError);
+    EXPECT_THROW(HertzNormal::make(materials(1e7, -1.0, 1e7, 0.25, 0.8)),
+                 peptkit::core::ParameterError);
+    EXPECT_THROW(HertzNormal::make(materials(1e7, 0.25, 1e7, 0.25, 0.0)),
+                 peptkit::core::ParameterError);
+    EXPECT_THROW(HertzNormal::make(materials(1e7, 0.25, 1e7, 0.25, 1.2)),
+                 peptkit::core::ParameterError);
     EXPECT_NO_THROW(HertzNormal::make(materials(1e7, 0.5, 1e7, -0.9, 1.0)));
 }

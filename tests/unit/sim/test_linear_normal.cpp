@@ -99,12 +99,15 @@ TEST(LinearNormal, ReportsTcAsDurationAndBoundsTheLargestOverlap) {
 }
 
 TEST(LinearNormal, OutOfRangeContactTimeOrRestitutionIsRefused) {
-    EXPECT_THROW(pair_of(0.0, 0.8), peptkit::ParameterError);
-    EXPECT_THROW(pair_of(-1e-4, 0.8), peptkit::ParameterError);
-    EXPECT_THROW(pair_of(std::numeric_limits<double>::infinity(), 0.8), peptkit::ParameterError);
-    EXPECT_THROW(pair_of(std::numeric_limits<double>::quiet_NaN(), 0.8), peptkit::ParameterError);
-    EXPECT_THROW(pair_of(1e-4, 0.0), peptkit::ParameterError);
-    EXPECT_THROW(pair_of(1e-4, 1.0001), peptkit::ParameterError);
-    EXPECT_THROW(pair_of(1e-4, std::numeric_limits<double>::quiet_NaN()), peptkit::ParameterError);
+    EXPECT_THROW(pair_of(0.0, 0.8), peptkit::core::ParameterError);
+    EXPECT_THROW(pair_of(-1e-4, 0.8), peptkit::core::ParameterError);
+    EXPECT_THROW(pair_of(std::numeric_limits<double>::infinity(), 0.8),
+                 peptkit::core::ParameterError);
+    EXPECT_THROW(pair_of(std::numeric_limits<double>::quiet_NaN(), 0.8),
+                 peptkit::core::ParameterError);
+    EXPECT_THROW(pair_of(1e-4, 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(pair_of(1e-4, 1.0001), peptkit::core::ParameterError);
+    EXPECT_THROW(pair_of(1e-4, std::numeric_limits<double>::quiet_NaN()),
+                 peptkit::core::ParameterError);
     EXPECT_NO_THROW(pair_of(1e-4, 1.0));
 }

@@ -98,10 +98,10 @@ TEST(LinearTangential, TwoSeventhsGiveASpheresContactPointTheNormalFrequency) {
 }
 
 TEST(LinearTangential, RatioThatIsNotPositiveIsRefused) {
-    EXPECT_THROW(parts(1e-4, 0.8, 0.0), peptkit::ParameterError);
-    EXPECT_THROW(parts(1e-4, 0.8, -0.5), peptkit::ParameterError);
+    EXPECT_THROW(parts(1e-4, 0.8, 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(parts(1e-4, 0.8, -0.5), peptkit::core::ParameterError);
     EXPECT_THROW(parts(1e-4, 0.8, std::numeric_limits<double>::infinity()),
-                 peptkit::ParameterError);
+                 peptkit::core::ParameterError);
     EXPECT_THROW(parts(1e-4, 0.8, std::numeric_limits<double>::quiet_NaN()),
-                 peptkit::ParameterError);
+                 peptkit::core::ParameterError);
 }

@@ -170,7 +170,7 @@ template <class F>
 std::string error_of(F&& f) {
     try {
         f();
-    } catch (const peptkit::InputError& e) {
+    } catch (const peptkit::core::InputError& e) {
         return e.what();
     }
     return "(no error)";
@@ -224,7 +224,7 @@ TEST(SimTriangleMesh, BadTrianglesAndOpenSurfacesAreNamed) {
                   sim::TriangleMesh::from_corners(c, "flip.stl").check_closed();
               }).find("same direction"),
               std::string::npos);
-    EXPECT_THROW(sim::MeshWalls(open, max_r), peptkit::InputError);
+    EXPECT_THROW(sim::MeshWalls(open, max_r), peptkit::core::InputError);
 }
 
 // ---- STL files ------------------------------------------------------------------------------
@@ -430,14 +430,14 @@ TEST(SimDrumMesh, SectionPlanesAndBadSpecs) {
     EXPECT_EQ(walls.section_of(Vec3(0, 0, 1.5 * W)), 1);
     EXPECT_EQ(walls.section_of(Vec3(0, 0, 9 * W)), 1);
     EXPECT_EQ(walls.periodic_length(), 0.0);
-    EXPECT_THROW(walls.set_section_planes({1.0, 0.5}), peptkit::ParameterError);
+    EXPECT_THROW(walls.set_section_planes({1.0, 0.5}), peptkit::core::ParameterError);
 
     auto periodic = spec;
     periodic.axial = sim::AxialBoundary::periodic;
-    EXPECT_THROW(sim::drum_mesh(periodic), peptkit::ParameterError);
-    EXPECT_THROW(sim::drum_mesh(drum({star(5, 3, R, W)})), peptkit::ParameterError);
-    EXPECT_THROW(sim::drum_mesh(drum({polygon(5, R, 0.0)})), peptkit::ParameterError);
-    EXPECT_THROW(sim::drum_mesh(drum({})), peptkit::ParameterError);
+    EXPECT_THROW(sim::drum_mesh(periodic), peptkit::core::ParameterError);
+    EXPECT_THROW(sim::drum_mesh(drum({star(5, 3, R, W)})), peptkit::core::ParameterError);
+    EXPECT_THROW(sim::drum_mesh(drum({polygon(5, R, 0.0)})), peptkit::core::ParameterError);
+    EXPECT_THROW(sim::drum_mesh(drum({})), peptkit::core::ParameterError);
 }
 
 // ---- Contacts -------------------------------------------------------------------------------

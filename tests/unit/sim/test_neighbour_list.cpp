@@ -356,31 +356,31 @@ TEST(NeighbourList, RestoreRejectsWhatIsNotAList) {
     using Rows = std::vector<std::uint32_t>;
     EXPECT_NO_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 2, 2}, ref, 0.0, 1));
     EXPECT_THROW(list.restore(Rows{0, 2, 3}, Rows{1, 2, 2}, ref, 0.0, 1),
-                 peptkit::ParameterError);  // N + 1 offsets
+                 peptkit::core::ParameterError);  // N + 1 offsets
     EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{2, 1, 2}, ref, 0.0, 1),
-                 peptkit::ParameterError);  // unsorted row
+                 peptkit::core::ParameterError);  // unsorted row
     EXPECT_THROW(list.restore(Rows{0, 1, 3, 3}, Rows{1, 0, 2}, ref, 0.0, 1),
-                 peptkit::ParameterError);  // partner j < i
+                 peptkit::core::ParameterError);  // partner j < i
     EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 3, 2}, ref, 0.0, 1),
-                 peptkit::ParameterError);  // partner out of range
+                 peptkit::core::ParameterError);  // partner out of range
     EXPECT_THROW(list.restore(Rows{0, 2, 1, 3}, Rows{1, 2, 2}, ref, 0.0, 1),
-                 peptkit::ParameterError);  // decreasing offsets
+                 peptkit::core::ParameterError);  // decreasing offsets
     EXPECT_THROW(list.restore(Rows{0, 2, 3, 3}, Rows{1, 2, 2}, ref, -1.0, 1),
-                 peptkit::ParameterError);  // negative period
+                 peptkit::core::ParameterError);  // negative period
 }
 
 TEST(NeighbourList, RejectsBadArguments) {
-    EXPECT_THROW(NeighbourList(0.0), peptkit::ParameterError);
-    EXPECT_THROW(NeighbourList(-1e-3), peptkit::ParameterError);
-    EXPECT_THROW(NeighbourList(std::nan("")), peptkit::ParameterError);
+    EXPECT_THROW(NeighbourList(0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(NeighbourList(-1e-3), peptkit::core::ParameterError);
+    EXPECT_THROW(NeighbourList(std::nan("")), peptkit::core::ParameterError);
     NeighbourList list(skin);
     Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, 4);
     const Eigen::VectorXd r = Eigen::VectorXd::Constant(4, 1e-3);
-    EXPECT_THROW(list.build(x, r.head(3), 0.0), peptkit::ParameterError);
-    EXPECT_THROW(list.build(x, r, -1.0), peptkit::ParameterError);
-    EXPECT_THROW(list.build(x, -r, 0.0), peptkit::ParameterError);
+    EXPECT_THROW(list.build(x, r.head(3), 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(list.build(x, r, -1.0), peptkit::core::ParameterError);
+    EXPECT_THROW(list.build(x, -r, 0.0), peptkit::core::ParameterError);
     x(1, 2) = std::nan("");
-    EXPECT_THROW(list.build(x, r, 0.0), peptkit::ParameterError);
+    EXPECT_THROW(list.build(x, r, 0.0), peptkit::core::ParameterError);
     EXPECT_EQ(list.builds(), 0u);  // nothing half built
 }
 

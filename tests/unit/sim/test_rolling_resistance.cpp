@@ -80,8 +80,8 @@ TEST(ConstantTorqueRolling, TorqueIsLinearInTheNormalForceAndTheRadius) {
 }
 
 TEST(ConstantTorqueRolling, NegativeOrNonFiniteCoefficientIsRefused) {
-    EXPECT_THROW(pair_of(-1e-3), peptkit::ParameterError);
-    EXPECT_THROW(pair_of(std::numeric_limits<double>::quiet_NaN()), peptkit::ParameterError);
-    EXPECT_THROW(pair_of(std::numeric_limits<double>::infinity()), peptkit::ParameterError);
+    EXPECT_THROW(pair_of(-1e-3), peptkit::core::ParameterError);
+    EXPECT_THROW(pair_of(std::numeric_limits<double>::quiet_NaN()), peptkit::core::ParameterError);
+    EXPECT_THROW(pair_of(std::numeric_limits<double>::infinity()), peptkit::core::ParameterError);
     EXPECT_NO_THROW(pair_of(0.0));
 }

@@ -27,6 +27,7 @@
 #include "peptkit/sim/stl_file.hpp"
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::sim;
 
 namespace {

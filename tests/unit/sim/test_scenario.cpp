@@ -24,8 +24,8 @@
 namespace {
 
 namespace sim = peptkit::sim;
-using peptkit::InputError;
-using peptkit::ParameterError;
+using peptkit::core::InputError;
+using peptkit::core::ParameterError;
 
 // A scenario with every section of the format (its keys: docs/scenarios.md), comments and all.
 const char* const kFormatsExample = R"(

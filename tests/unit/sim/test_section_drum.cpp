@@ -220,23 +220,23 @@ TEST(CrossSection, AreaMatchesAGridCountAndContainsMatchesCrossingNumber) {
 }
 
 TEST(CrossSection, ImpossibleShapesAreParameterErrors) {
-    EXPECT_THROW(CrossSection::polygon(2, R, 0.0), peptkit::ParameterError);
-    EXPECT_THROW(CrossSection::polygon(5, 0.0, 0.0), peptkit::ParameterError);
-    EXPECT_THROW(CrossSection::polygon(5, -1.0, 0.0), peptkit::ParameterError);
-    EXPECT_THROW(CrossSection::polygon(5, R, std::nan("")), peptkit::ParameterError);
-    EXPECT_THROW(CrossSection::star(5, 1, R, 0.0), peptkit::ParameterError);
-    EXPECT_THROW(CrossSection::star(6, 3, R, 0.0), peptkit::ParameterError);  // m = n/2
-    EXPECT_THROW(CrossSection::star(5, 3, R, 0.0), peptkit::ParameterError);
-    EXPECT_THROW(CrossSection::star(4, 2, R, 0.0), peptkit::ParameterError);
-    EXPECT_THROW(CrossSection::circle(0.0), peptkit::ParameterError);
-    EXPECT_THROW(CrossSection::circle(std::nan("")), peptkit::ParameterError);
+    EXPECT_THROW(CrossSection::polygon(2, R, 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(CrossSection::polygon(5, 0.0, 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(CrossSection::polygon(5, -1.0, 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(CrossSection::polygon(5, R, std::nan("")), peptkit::core::ParameterError);
+    EXPECT_THROW(CrossSection::star(5, 1, R, 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(CrossSection::star(6, 3, R, 0.0), peptkit::core::ParameterError);  // m = n/2
+    EXPECT_THROW(CrossSection::star(5, 3, R, 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(CrossSection::star(4, 2, R, 0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(CrossSection::circle(0.0), peptkit::core::ParameterError);
+    EXPECT_THROW(CrossSection::circle(std::nan("")), peptkit::core::ParameterError);
     sim::SectionSpec mesh;
     mesh.shape = sim::SectionShape::mesh;
-    EXPECT_THROW(CrossSection::from_spec(mesh), peptkit::ParameterError);
+    EXPECT_THROW(CrossSection::from_spec(mesh), peptkit::core::ParameterError);
     try {
         CrossSection::from_spec(star_spec(5, 3, R, W), "drum.section[1]");
         FAIL();
-    } catch (const peptkit::ParameterError& e) {
+    } catch (const peptkit::core::ParameterError& e) {
         EXPECT_NE(std::string(e.what()).find("drum.section[1]"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("m = 3"), std::string::npos) << e.what();
     }
@@ -650,14 +650,15 @@ TEST(SectionDrum, VolumeBoundsContainsAndBadSpecs) {
                 inside += drum.contains(lo + cell.cwiseProduct(Vec3(i + 0.5, j + 0.5, k + 0.5)));
     EXPECT_NEAR(inside * cell.prod() / drum.volume(), 1.0, 1e-2);
 
-    EXPECT_THROW((void)SectionDrum(drum_spec({})), peptkit::ParameterError);
-    EXPECT_THROW((void)SectionDrum(drum_spec({polygon_spec(5, R, 0.0)})), peptkit::ParameterError);
+    EXPECT_THROW((void)SectionDrum(drum_spec({})), peptkit::core::ParameterError);
+    EXPECT_THROW((void)SectionDrum(drum_spec({polygon_spec(5, R, 0.0)})),
+                 peptkit::core::ParameterError);
     EXPECT_THROW((void)SectionDrum(drum_spec({polygon_spec(5, R, W), star_spec(5, 3, R, W)})),
-                 peptkit::ParameterError);
+                 peptkit::core::ParameterError);
     sim::SectionSpec mesh;
     mesh.shape = sim::SectionShape::mesh;
     mesh.width = W;
-    EXPECT_THROW((void)SectionDrum(drum_spec({mesh})), peptkit::ParameterError);
+    EXPECT_THROW((void)SectionDrum(drum_spec({mesh})), peptkit::core::ParameterError);
 }
 
 // ---------------------------------------------------------------------------------------------

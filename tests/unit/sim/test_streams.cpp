@@ -20,7 +20,7 @@ constexpr Stream streams[] = {Stream::sites, Stream::species, Stream::diameter, 
                               Stream::tracers};
 
 std::vector<double> draws(std::uint64_t seed, Stream s, std::uint64_t chunk, int n) {
-    peptkit::Rng rng(seed, s, chunk);
+    peptkit::core::Rng rng(seed, s, chunk);
     std::vector<double> out(static_cast<std::size_t>(n));
     for (double& x : out) x = rng.uniform();
     return out;

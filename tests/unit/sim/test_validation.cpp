@@ -23,6 +23,7 @@
 #include "temp_dir.hpp"
 
 using namespace peptkit::sim;
+using namespace peptkit::sim_figures;
 
 namespace {
 
@@ -136,7 +137,7 @@ TEST(DemValidationCharts, SevenFiguresEachDrawnToAPngOfTheAskedSize) {
         c.chart.write_png(path, 640, 480);
         EXPECT_EQ(png_size(path), (std::pair<std::uint32_t, std::uint32_t>{640, 480})) << c.file;
 #else
-        EXPECT_THROW(c.chart.write_png(path, 640, 480), peptkit::OutputError);
+        EXPECT_THROW(c.chart.write_png(path, 640, 480), peptkit::core::OutputError);
 #endif
     }
 }

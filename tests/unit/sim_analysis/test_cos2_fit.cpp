@@ -136,9 +136,9 @@ TEST(SimAnalysisCos2Fit, Theta0AtTheEdgeOrBeyondComesBackReduced) {
 
 TEST(SimAnalysisCos2Fit, OrdersBelowThreeAndShortRecordsAreRefused) {
     const Record r = model_record(pi / 2, 5, 1.0, 0.0, 1.0, 0.01, 0.0, 1);
-    EXPECT_THROW(fit_cos2(r.t, r.e, pi / 2, 2, "test"), peptkit::ParameterError);
-    EXPECT_THROW(fit_cos2(r.t, r.e, pi / 2, 0, "test"), peptkit::ParameterError);
-    EXPECT_THROW(fit_cos2(r.t, r.e, 0.0, 5, "test"), peptkit::ParameterError);
+    EXPECT_THROW(fit_cos2(r.t, r.e, pi / 2, 2, "test"), peptkit::core::ParameterError);
+    EXPECT_THROW(fit_cos2(r.t, r.e, pi / 2, 0, "test"), peptkit::core::ParameterError);
+    EXPECT_THROW(fit_cos2(r.t, r.e, 0.0, 5, "test"), peptkit::core::ParameterError);
     const std::vector<double> t(r.t.begin(), r.t.begin() + 7), e(r.e.begin(), r.e.begin() + 7);
-    EXPECT_THROW(fit_cos2(t, e, pi / 2, 5, "test"), peptkit::InputError);
+    EXPECT_THROW(fit_cos2(t, e, pi / 2, 5, "test"), peptkit::core::InputError);
 }

@@ -27,8 +27,8 @@
 namespace {
 
 using namespace peptkit::sim_analysis;
-using peptkit::h5::Dataset;
-using peptkit::h5::File;
+using peptkit::core::h5::Dataset;
+using peptkit::core::h5::File;
 using peptkit::testing::CompositeTruth;
 
 double attribute(const File& f, const std::string& group, const std::string& name) {
@@ -39,9 +39,9 @@ double attribute(const File& f, const std::string& group, const std::string& nam
 std::string error_of(const std::string& path, const AnalysisOptions& o = {}) {
     try {
         analyse_run(path, o);
-    } catch (const peptkit::InputError& e) {
+    } catch (const peptkit::core::InputError& e) {
         return e.what();
-    } catch (const peptkit::ParameterError& e) {
+    } catch (const peptkit::core::ParameterError& e) {
         return std::string("parameter: ") + e.what();
     }
     return "no error";

@@ -22,6 +22,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::sim_analysis;
 
 const char* small_pentagon = R"(

@@ -72,7 +72,7 @@ TEST(SimAnalysisSegregation, SectionsAreTheSimulationsDrums) {
     try {
         t.index_of("pentagon");
         FAIL();
-    } catch (const peptkit::ParameterError& e) {
+    } catch (const peptkit::core::ParameterError& e) {
         EXPECT_NE(std::string(e.what()).find("the drum's sections: a, b"), std::string::npos)
             << e.what();
     }

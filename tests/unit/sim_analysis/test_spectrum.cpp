@@ -125,7 +125,7 @@ TEST(SimAnalysisSpectrum, BadRecordsAreRefusedWithTheirReason) {
     try {
         power_spectrum(r.t, r.x, {}, "sim.h5: /observables/kinetic_energy");
         FAIL() << "15 samples accepted";
-    } catch (const peptkit::InputError& e) {
+    } catch (const peptkit::core::InputError& e) {
         EXPECT_NE(std::string(e.what()).find("sim.h5: /observables/kinetic_energy: 15 samples"),
                   std::string::npos)
             << e.what();
@@ -133,17 +133,17 @@ TEST(SimAnalysisSpectrum, BadRecordsAreRefusedWithTheirReason) {
     }
     Record uneven = sampled(40, 0.01, [](double t) { return std::sin(t); });
     uneven.t[20] += 0.003;
-    EXPECT_THROW(power_spectrum(uneven.t, uneven.x, {}, "test"), peptkit::InputError);
+    EXPECT_THROW(power_spectrum(uneven.t, uneven.x, {}, "test"), peptkit::core::InputError);
     Record bad = sampled(40, 0.01, [](double t) { return std::sin(t); });
     bad.x[3] = std::nan("");
-    EXPECT_THROW(power_spectrum(bad.t, bad.x, {}, "test"), peptkit::InputError);
+    EXPECT_THROW(power_spectrum(bad.t, bad.x, {}, "test"), peptkit::core::InputError);
     SpectrumOptions high;
     high.search_floor = 50.0;  // the Nyquist frequency of 10 ms samples
     const Record ok = sampled(40, 0.01, [](double t) { return std::sin(t); });
-    EXPECT_THROW(power_spectrum(ok.t, ok.x, high, "test"), peptkit::ParameterError);
+    EXPECT_THROW(power_spectrum(ok.t, ok.x, high, "test"), peptkit::core::ParameterError);
     SpectrumOptions none;
     none.padding = 0;
-    EXPECT_THROW(power_spectrum(ok.t, ok.x, none, "test"), peptkit::ParameterError);
+    EXPECT_THROW(power_spectrum(ok.t, ok.x, none, "test"), peptkit::core::ParameterError);
 }
 
 TEST(SimAnalysisAmplitude, MaxOverMinAndRelativeSpreadPerRevolution) {

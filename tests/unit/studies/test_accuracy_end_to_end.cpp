@@ -11,9 +11,10 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
+using namespace peptkit::locate;
 using namespace peptkit::forward;
-using peptkit::studies::track_error;
-using peptkit::studies::TrackError;
+using namespace peptkit::studies;
 
 // Radius 40 mm, one revolution per second, in the plane through the FOV centre parallel to the
 // heads; 10 MBq; pept-locate's defaults (200 LORs per sample, fopt 0.5).
@@ -27,7 +28,7 @@ TrackError circle_error(const Physics& physics, std::uint64_t seed) {
     LorBlock lors;
     TruthBlock truth;
     simulate_track(forte, track, o, lors, truth);
-    peptkit::LocationBlock locations;
+    peptkit::core::LocationBlock locations;
     birmingham_locate_samples(lors.view(), BirminghamOptions{}, locations);
     TrackSamples placed = track;
     o.placement.apply(placed.x.data(), placed.y.data(), placed.z.data(), placed.size(),

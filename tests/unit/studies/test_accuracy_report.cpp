@@ -13,6 +13,7 @@
 namespace {
 
 using namespace peptkit::forward;
+using namespace peptkit::studies;
 
 AccuracyResult result(double activity, double speed, double rate, double sample_ms,
                       std::size_t compared, double rms, double median, double p95) {
@@ -119,8 +120,8 @@ TEST(AccuracyStudy, CasesInTheReportsOrderEachAsRunAlone) {
     EXPECT_NE(table.find("\n| 20 | 1 | "), std::string::npos);
     EXPECT_LT(table.find("\n| 5 | 1 | "), table.find("\n| 20 | 0.5 | "));
 
-    EXPECT_THROW(run_accuracy_study(forte, {}, speeds, opt), peptkit::ParameterError);
-    EXPECT_THROW(run_accuracy_study(forte, activities, {}, opt), peptkit::ParameterError);
+    EXPECT_THROW(run_accuracy_study(forte, {}, speeds, opt), peptkit::core::ParameterError);
+    EXPECT_THROW(run_accuracy_study(forte, activities, {}, opt), peptkit::core::ParameterError);
 }
 
 }  // namespace

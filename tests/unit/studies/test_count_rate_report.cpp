@@ -11,6 +11,7 @@
 #include "peptkit/studies/count_rate_report.hpp"
 
 using namespace peptkit::forward;
+using namespace peptkit::studies;
 
 namespace {
 

@@ -17,6 +17,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 using namespace peptkit::studies;
 
 constexpr double kSpan = 400.0;  // ms

@@ -21,6 +21,7 @@
 namespace {
 
 using namespace peptkit;
+using namespace peptkit::core;
 namespace studies = peptkit::studies;
 
 // A tracer on a circle of radius r (mm) about the z axis at height z, a turn per `period` ms,

@@ -7,7 +7,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/resource_limits.hpp"
 
-namespace peptkit::h5 {
+namespace peptkit::core::h5 {
 
 namespace {
 
@@ -268,4 +268,4 @@ void Dataset::read_raw(hsize_t first, hsize_t count, void* out, hid_t mem_type) 
     }
 }
 
-}  // namespace peptkit::h5
+}  // namespace peptkit::core::h5

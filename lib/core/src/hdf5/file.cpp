@@ -3,7 +3,7 @@
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/quoted_text.hpp"
 
-namespace peptkit::h5 {
+namespace peptkit::core::h5 {
 
 namespace {
 
@@ -128,4 +128,4 @@ void File::close() {
     }
 }
 
-}  // namespace peptkit::h5
+}  // namespace peptkit::core::h5

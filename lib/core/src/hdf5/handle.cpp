@@ -1,6 +1,6 @@
 #include "peptkit/core/hdf5/handle.hpp"
 
-namespace peptkit::h5 {
+namespace peptkit::core::h5 {
 
 namespace {
 
@@ -88,4 +88,4 @@ std::string error_cause() {
     return m.empty() ? std::string() : " (" + m + ")";
 }
 
-}  // namespace peptkit::h5
+}  // namespace peptkit::core::h5

@@ -2,7 +2,7 @@
 
 #include "peptkit/core/error.hpp"
 
-namespace peptkit::h5 {
+namespace peptkit::core::h5 {
 
 void Object::fail(const std::string& what) const {
     std::string where = file_ + ": ";
@@ -100,4 +100,4 @@ void Object::read_numeric(const std::string& name, void* out, hid_t mem_type) co
     }
 }
 
-}  // namespace peptkit::h5
+}  // namespace peptkit::core::h5

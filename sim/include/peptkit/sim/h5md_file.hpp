@@ -48,11 +48,13 @@ class H5mdFile {
                         const std::string& scenario_text = {}, const std::string& provenance = {});
     // /parameters/NAME of `shape`: `values` (SI) times `scale`, with the attribute unit =
     // `unit` unless it is empty; integers; strings. Returns the dataset (for more attributes).
-    h5::Dataset add_parameter(const std::string& name, const std::vector<hsize_t>& shape,
-                              const std::vector<double>& values, const std::string& unit = {},
-                              double scale = 1.0);
-    h5::Dataset add_parameter(const std::string& name, const std::vector<std::int64_t>& values);
-    h5::Dataset add_parameter(const std::string& name, const std::vector<std::string>& values);
+    core::h5::Dataset add_parameter(const std::string& name, const std::vector<hsize_t>& shape,
+                                    const std::vector<double>& values, const std::string& unit = {},
+                                    double scale = 1.0);
+    core::h5::Dataset add_parameter(const std::string& name,
+                                    const std::vector<std::int64_t>& values);
+    core::h5::Dataset add_parameter(const std::string& name,
+                                    const std::vector<std::string>& values);
     // A time series in the group `path` ("/particles/tracers/position", "/observables/...").
     H5mdSeries& add_series(const std::string& path, const std::vector<hsize_t>& row_shape,
                            const std::string& unit, double scale, hsize_t chunk_rows = 256);
@@ -60,7 +62,7 @@ class H5mdFile {
     void commit();
 
   private:
-    Hdf5Output out_;
+    core::Hdf5Output out_;
     std::vector<std::unique_ptr<H5mdSeries>> series_;
 };
 

@@ -18,8 +18,9 @@ namespace peptkit::sim {
 
 class H5mdSeries {
   public:
-    H5mdSeries(h5::File& file, const std::string& group, const std::vector<hsize_t>& row_shape,
-               const std::string& unit, double scale, hsize_t chunk_rows = 256);
+    H5mdSeries(core::h5::File& file, const std::string& group,
+               const std::vector<hsize_t>& row_shape, const std::string& unit, double scale,
+               hsize_t chunk_rows = 256);
     // One record: `values` in SI, row_size() of them; time in s.
     void append(std::int64_t step, double time_s, std::span<const double> values);
     std::size_t row_size() const { return row_size_; }
@@ -37,7 +38,7 @@ class H5mdSeries {
     void close();
 
   private:
-    h5::Dataset value_, time_, step_;
+    core::h5::Dataset value_, time_, step_;
     double scale_;
     std::size_t row_size_;
     std::vector<double> scaled_;

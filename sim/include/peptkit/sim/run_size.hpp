@@ -49,10 +49,11 @@ RunSize run_size(const Scenario& s);
 
 // Throws ParameterError naming the scenario, what gives the beads and the estimate when the
 // run is above max_beads or the budget (unless `force`), or above hard_max_beads.
-void check_run_size(const Scenario& s, const RunSize& size, bool force, const MemoryBudget& budget);
+void check_run_size(const Scenario& s, const RunSize& size, bool force,
+                    const core::MemoryBudget& budget);
 
 // "96 beads, about 32.1 MB of memory (limits: 10000000 beads and the 23 GB of available
 // memory (MemAvailable of /proc/meminfo))", for --print.
-std::string describe_run_size(const RunSize& size, const MemoryBudget& budget);
+std::string describe_run_size(const RunSize& size, const core::MemoryBudget& budget);
 
 }  // namespace peptkit::sim

@@ -21,7 +21,7 @@ CLI::Validator parsed_by(Parse parse, std::string type, std::string flag = {}) {
          prefix = flag.empty() ? flag : flag + ": "](std::string& item) -> std::string {
             try {
                 (void)parse(item);
-            } catch (const ParameterError& e) {
+            } catch (const core::ParameterError& e) {
                 const std::string m = e.what();
                 return !prefix.empty() && m.starts_with(prefix) ? m.substr(prefix.size()) : m;
             }

@@ -43,7 +43,7 @@ class RunReport {
   private:
     std::string label_;
     bool quiet_;
-    Progress progress_;
+    core::Progress progress_;
     std::chrono::steady_clock::time_point start_;
 };
 

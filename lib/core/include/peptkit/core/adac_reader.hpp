@@ -26,7 +26,7 @@
 
 #include "peptkit/core/lor_reader.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 // Words read from the file at a time (each pass keeps one such buffer).
 inline constexpr std::size_t adac_default_buffer_words = std::size_t{1} << 16;
@@ -39,4 +39,4 @@ std::unique_ptr<LorReader> make_adac_lor_reader_from_memory(
     std::string name, std::span<const std::uint8_t> bytes,
     std::size_t buffer_words = adac_default_buffer_words);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

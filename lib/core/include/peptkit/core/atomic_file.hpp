@@ -18,7 +18,7 @@
 
 #include "peptkit/core/staging_lock.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 class AtomicFile {
   public:
@@ -44,4 +44,4 @@ class AtomicFile {
     bool done_ = false;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

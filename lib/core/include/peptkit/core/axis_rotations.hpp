@@ -23,7 +23,7 @@
 #include <string_view>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 struct AxisRotation {
     int axis = 2;  // 0 x, 1 y, 2 z
@@ -41,4 +41,4 @@ std::vector<AxisRotation> parse_axis_rotations(std::span<const std::string> item
 // degrees are taken as 0 and +-1, so that axes go onto axes without rounding.
 std::array<double, 9> rotation_matrix(std::span<const AxisRotation> rotations);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -29,7 +29,7 @@
 
 #include "peptkit/core/track_reader.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 class CombinedTrackReader final : public TrackReader {
   public:
@@ -77,4 +77,4 @@ class CombinedTrackReader final : public TrackReader {
 std::unique_ptr<CombinedTrackReader> open_combined_track_reader(
     const std::vector<std::string>& paths);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

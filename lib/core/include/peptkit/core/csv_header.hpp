@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 class CsvHeader {
   public:
@@ -26,4 +26,4 @@ class CsvHeader {
     std::string shown_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -15,7 +15,7 @@
 #include "peptkit/core/provenance.hpp"
 #include "peptkit/core/text_output.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 // One column of a table: a pointer to its values (doubles or any integer type), which must
 // outlive the write_rows call it is given to.
@@ -63,4 +63,4 @@ class CsvTableOutput {
     ProvenanceFile provenance_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // Something wrong with an input file: its content, its format or its readability.
 class InputError : public std::runtime_error {
@@ -37,4 +37,4 @@ class OutputError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

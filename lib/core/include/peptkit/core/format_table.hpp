@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // The extension of `path` in lower case, with its dot ("" if none).
 std::string lower_extension(const std::string& path);
@@ -59,4 +59,4 @@ const Entry* format_by_path(std::span<const Entry> table, const std::string& pat
     return nullptr;
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -13,7 +13,7 @@
 
 #include "peptkit/core/hdf5/dataset.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 struct H5mdSeriesShape {
     h5::Dataset value, time;
@@ -27,4 +27,4 @@ H5mdSeriesShape open_h5md_series(const h5::File& file, const std::string& group,
 // A dataset's `unit` attribute, when present, must be `want` (InputError otherwise).
 void check_h5md_unit(const h5::Dataset& dataset, const std::string& want);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -9,7 +9,7 @@
 #include "peptkit/core/atomic_file.hpp"
 #include "peptkit/core/hdf5/file.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 class Hdf5Output {
   public:
@@ -25,4 +25,4 @@ class Hdf5Output {
     h5::File file_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <string>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // Up to `max_bytes` from the start of `path` (fewer if it is shorter; empty if it cannot be
 // read: the reader says why). Asked again for the same path, the same bytes.
@@ -23,4 +23,4 @@ std::string input_head(const std::string& path, std::size_t max_bytes = std::siz
 // stream input_head() kept for a pipe (given out once). nullptr with errno set if it cannot.
 std::FILE* open_input(const std::string& path);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -6,11 +6,11 @@
 
 #include <stdexcept>
 
-namespace peptkit {
+namespace peptkit::core {
 
 class Interrupted : public std::runtime_error {
   public:
     Interrupted() : std::runtime_error("interrupted") {}
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -49,7 +49,7 @@
 #include <string_view>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 class TextLines;
 
@@ -131,4 +131,4 @@ class LiggghtsDumpReader {
 // "ITEM: TIMESTEP". False for unreadable files; pipes are not looked into.
 bool is_liggghts_dump(const std::string& path);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // One location: what locating one sample gives.
 struct Location {
@@ -55,4 +55,4 @@ class LocationBlock {
     std::array<const std::vector<double>*, columns_count> columns() const;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -10,7 +10,7 @@
 #include "peptkit/core/location_reader.hpp"
 #include "peptkit/core/location_writer.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 struct LocationFormat {
     std::string_view name;
@@ -33,4 +33,4 @@ std::unique_ptr<LocationWriter> open_hdf5_location_writer(const std::string& pat
                                                           const std::string& provenance,
                                                           const LocationColumns& columns);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

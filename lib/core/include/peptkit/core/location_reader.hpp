@@ -20,7 +20,7 @@
 
 #include "peptkit/core/location_block.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 class LocationReader {
   public:
@@ -48,4 +48,4 @@ std::unique_ptr<LocationReader> make_csv_location_reader_from_memory(std::string
 LocationBlock read_all_locations(const std::string& path);
 LocationBlock read_all_locations(LocationReader& reader);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

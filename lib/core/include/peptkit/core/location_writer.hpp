@@ -8,7 +8,7 @@
 
 #include "peptkit/core/location_block.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 // The optional columns a file carries after t,x,y,z,error.
 struct LocationColumns {
@@ -36,4 +36,4 @@ std::unique_ptr<LocationWriter> open_location_writer(const std::string& path,
 // file (OUT.provenance.txt), for the check of outputs against inputs (output_plan.hpp).
 std::vector<std::string> location_output_paths(const std::string& path);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // One LOR as a row: t, x1, y1, z1, x2, y2, z2.
 using LorRow = std::array<double, 7>;
@@ -96,4 +96,4 @@ class LorBuffer {
     std::unique_ptr<double[]> data_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

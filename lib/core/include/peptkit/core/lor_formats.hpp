@@ -11,7 +11,7 @@
 #include "peptkit/core/lor_reader.hpp"
 #include "peptkit/core/lor_writer.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 // How the times of several files of one format join into one stream (open_lor_readers).
 enum class TimeJoin {
@@ -57,4 +57,4 @@ std::string lor_format_choices();
 // when a header is not a CSV one.
 bool looks_like_screens_export(std::string_view head);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

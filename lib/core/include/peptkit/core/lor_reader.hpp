@@ -16,7 +16,7 @@
 
 #include "peptkit/core/lor_block.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 // No coordinate of a real camera or rig lies a kilometre from its origin: a larger one is a
 // corrupt value or a unit mistake, and is refused.
@@ -114,4 +114,4 @@ class LorStreamCheck {
     bool any_ = false;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

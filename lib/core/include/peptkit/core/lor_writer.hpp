@@ -8,7 +8,7 @@
 #include "peptkit/core/hdf5/dataset.hpp"
 #include "peptkit/core/lor_block.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 class LorWriter {
   public:
@@ -42,4 +42,4 @@ class Hdf5LorTable {
     std::vector<double> rows_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 class MarkdownTable {
   public:
@@ -32,4 +32,4 @@ class MarkdownTable {
     std::vector<std::vector<std::string>> rows_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

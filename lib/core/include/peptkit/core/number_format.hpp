@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // Appends `v` to `out` in the shortest round-trip form (std::to_chars).
 inline void append_number(std::string& out, double v) {
@@ -31,4 +31,4 @@ inline std::string counted(std::uint64_t n, const std::string& singular,
            (n == 1 ? singular : (plural.empty() ? singular + "s" : plural));
 }
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -28,7 +28,7 @@
 
 #include "peptkit/core/staging_lock.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 class OutputGroup {
   public:
@@ -90,4 +90,4 @@ class OutputGroup {
     bool done_ = false;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

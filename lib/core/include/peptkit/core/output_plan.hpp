@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 class OutputPlan {
   public:
@@ -54,4 +54,4 @@ class OutputPlan {
 // the way of the output". Nothing there, or a regular file, passes.
 void refuse_special_output(const std::string& path);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -6,11 +6,11 @@
 #include <cstdarg>
 #include <string>
 
-namespace peptkit {
+namespace peptkit::core {
 
 [[gnu::format(printf, 1, 2)]] std::string printf_text(const char* format, ...);
 // The same for the arguments of a variadic function of printf's kind (`args` is left as
 // va_start gave it: the caller ends it).
 [[gnu::format(printf, 1, 0)]] std::string vprintf_text(const char* format, std::va_list args);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-namespace peptkit {
+namespace peptkit::core {
 
 class Progress {
   public:
@@ -24,4 +24,4 @@ class Progress {
     std::chrono::steady_clock::time_point last_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -14,7 +14,7 @@
 
 #include "peptkit/core/text_output.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 // "program: pept-locate (peptkit 0.1.0)\ninput: a.csv\nsample size: 250\n...", one line each.
 std::string provenance_text(const std::string& program, const std::vector<std::string>& inputs,
@@ -37,4 +37,4 @@ class ProvenanceFile {
     bool committed_ = false;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -5,8 +5,8 @@
 #include <string>
 #include <string_view>
 
-namespace peptkit {
+namespace peptkit::core {
 
 std::string quoted_text(std::string_view text, std::size_t max_bytes = 40);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

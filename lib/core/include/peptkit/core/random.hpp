@@ -32,7 +32,7 @@
 #include <cstdint>
 #include <type_traits>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // ln(x) for a finite normal x > 0, to within 2e-16 relative: x = m 2^e with m in
 // [sqrt(1/2), sqrt(2)), ln x = e ln 2 + 2 atanh(s), s = (m - 1) / (m + 1) (|s| <= 0.172), by
@@ -200,4 +200,4 @@ class Rng {
     bool has_spare_ = false;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

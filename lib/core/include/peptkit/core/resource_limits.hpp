@@ -19,7 +19,7 @@
 #include <limits>
 #include <string>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // The memory this process may still take, and where that bound comes from.
 struct MemoryBudget {
@@ -74,4 +74,4 @@ std::string read_file_within(const std::string& path, std::uint64_t max_bytes,
 // path that cannot be examined.
 std::uint64_t regular_file_size(const std::string& path);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

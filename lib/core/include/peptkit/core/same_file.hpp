@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // True if both paths exist and are one file.
 bool same_file(const std::string& a, const std::string& b);
@@ -19,4 +19,4 @@ void refuse_outputs_over_inputs(const std::vector<std::string>& inputs,
 // Throws ParameterError if a file is given twice among `inputs` (as the same file).
 void refuse_repeated_inputs(const std::vector<std::string>& inputs);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -13,7 +13,7 @@
 
 #include <string>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // 16 random hex digits (from the kernel's random source).
 std::string unique_token();
@@ -51,4 +51,4 @@ class StagingLock {
 void remove_unlocked(const std::string& dir, const std::string& prefix,
                      const std::string& suffix = {});
 
-}  // namespace peptkit
+}  // namespace peptkit::core

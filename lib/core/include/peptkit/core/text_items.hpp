@@ -15,10 +15,10 @@
 #include <string_view>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 std::vector<std::string_view> split_items(std::string_view text, char separator = ',');
 
 std::optional<double> parse_number(std::string_view text);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

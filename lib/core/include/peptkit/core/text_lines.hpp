@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 class TextLines {
   public:
@@ -75,4 +75,4 @@ std::string_view trim(std::string_view line);
 // A message for a failed FieldParse, e.g. "column 3: 'abc' is not a number".
 std::string describe_field_problem(const FieldParse& p);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

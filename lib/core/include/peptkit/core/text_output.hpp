@@ -7,7 +7,7 @@
 #include "peptkit/core/atomic_file.hpp"
 #include "peptkit/core/number_format.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 class TextOutput {
   public:
@@ -33,4 +33,4 @@ class TextOutput {
     std::string buf_;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

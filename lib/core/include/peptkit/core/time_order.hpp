@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-namespace peptkit {
+namespace peptkit::core {
 
 class TimeOrder {
   public:
@@ -23,4 +23,4 @@ class TimeOrder {
     bool any_ = false;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::core

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // Samples of a track, structure of arrays: tracer k at sample i is (x, y, z)[i * tracers + k].
 struct TrackSamples {
@@ -31,4 +31,4 @@ struct TrackSamples {
 void track_position_at(const TrackSamples& track, std::size_t k, double t, std::size_t& hint,
                        double& x, double& y, double& z);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

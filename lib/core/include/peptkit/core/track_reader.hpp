@@ -23,7 +23,7 @@
 
 #include "peptkit/core/track.hpp"
 
-namespace peptkit {
+namespace peptkit::core {
 
 class TrackReader {
   public:
@@ -74,4 +74,4 @@ std::unique_ptr<TrackReader> open_liggghts_track_reader(const std::string& path,
 std::unique_ptr<TrackReader> make_liggghts_track_reader_from_memory(
     std::string name, std::string_view contents, const TrackReaderOptions& options);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

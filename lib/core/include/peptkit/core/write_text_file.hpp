@@ -6,9 +6,9 @@
 #include <string>
 #include <string_view>
 
-namespace peptkit {
+namespace peptkit::core {
 
 // Writes `text` to `path`; throws OutputError if it cannot (nothing is left behind then).
 void write_text_file(const std::string& path, std::string_view text);
 
-}  // namespace peptkit
+}  // namespace peptkit::core

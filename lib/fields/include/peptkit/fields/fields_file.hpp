@@ -85,13 +85,13 @@ const char* weight_kind_name(WeightKind kind);
 void write_fields_file(const std::string& path, const FieldsFile& content);
 
 // The same into an open file (for files that add to the layout, such as compare's DIFF.h5).
-void write_fields(h5::File& file, const FieldsFile& content);
+void write_fields(core::h5::File& file, const FieldsFile& content);
 
 // Reads a fields file. /grid, /fields and /fields/occupancy are required; the other fields,
 // the projections, profiles and indices are read when present (an absent field is an empty
 // vector). Throws InputError naming the file and the dataset for a missing or malformed part
 // (a dataset of the wrong shape or type, a grid attribute missing or out of range).
 FieldsFile read_fields_file(const std::string& path);
-FieldsFile read_fields(const h5::File& file);
+FieldsFile read_fields(const core::h5::File& file);
 
 }  // namespace peptkit::fields

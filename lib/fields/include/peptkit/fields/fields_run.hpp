@@ -73,7 +73,7 @@ struct FieldsRunSummary {
 // written (naming its final path). `progress` gets a line per stage (may be empty); `stop`,
 // when set, ends the run with Interrupted (core's interrupt.hpp) between stages and frames. On any
 // throw the group holds no complete set: discarding it (its destructor) leaves nothing.
-FieldsRunSummary run_fields(const FieldsRunOptions& options, OutputGroup& outputs,
+FieldsRunSummary run_fields(const FieldsRunOptions& options, core::OutputGroup& outputs,
                             const std::function<void(const std::string&)>& progress = {},
                             const std::atomic<bool>* stop = nullptr);
 

@@ -45,7 +45,7 @@ class PathSplitter {
     PathSplitter(const PathFilterOptions& options, std::size_t species);
     // Takes the locations of `block` (times not before the previous block's); appends the paths
     // that are complete to `out`.
-    void add(const LocationBlock& block, std::vector<TracerPath>& out);
+    void add(const core::LocationBlock& block, std::vector<TracerPath>& out);
     // Ends the last path (appended to `out` if long enough).
     void finish(std::vector<TracerPath>& out);
     const PathFilterReport& report() const { return report_; }
@@ -60,7 +60,7 @@ class PathSplitter {
 };
 
 // All of `locations` at once.
-std::vector<TracerPath> split_into_paths(const LocationBlock& locations, std::size_t species,
+std::vector<TracerPath> split_into_paths(const core::LocationBlock& locations, std::size_t species,
                                          const PathFilterOptions& options,
                                          PathFilterReport* report = nullptr);
 

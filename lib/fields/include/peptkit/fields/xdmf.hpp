@@ -28,7 +28,7 @@ std::string xdmf_path_for(const std::string& h5_path);
 
 // Writes the x-fastest copies of the 3D fields the .xdmf reads, /xdmf/FIELD (write_fields()
 // does this for every fields file).
-void write_xdmf_arrays(h5::File& file, const FieldSet& fields);
+void write_xdmf_arrays(core::h5::File& file, const FieldSet& fields);
 
 // The XML describing `fields`, stored in the HDF5 file `h5_reference` (the name the .xdmf
 // gives it, relative to the .xdmf's folder).

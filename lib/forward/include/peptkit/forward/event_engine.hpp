@@ -51,7 +51,7 @@ struct ChunkCounts {
 };
 
 struct ChunkResult {
-    LorBlock lors;
+    core::LorBlock lors;
     TruthBlock truth;
     ChunkCounts counts;
     void clear() {

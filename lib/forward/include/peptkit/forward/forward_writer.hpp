@@ -28,7 +28,7 @@ class ForwardWriter {
   public:
     virtual ~ForwardWriter() = default;
     // `truth` has one row per LOR of `lors`.
-    virtual void write(const LorView& lors, const TruthBlock& truth) = 0;
+    virtual void write(const core::LorView& lors, const TruthBlock& truth) = 0;
     virtual void commit() = 0;
 };
 
@@ -57,9 +57,9 @@ std::string truth_path_for(const std::string& lor_path);
 // Keeps everything in memory (tests and in-process studies).
 class MemoryForwardWriter final : public ForwardWriter {
   public:
-    LorBlock lors;
+    core::LorBlock lors;
     TruthBlock truth;
-    void write(const LorView& l, const TruthBlock& t) override;
+    void write(const core::LorView& l, const TruthBlock& t) override;
     void commit() override {}
 };
 

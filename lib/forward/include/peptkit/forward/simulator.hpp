@@ -87,13 +87,13 @@ struct SimulationSummary {
 // set (the writer is then not committed). Throws InputError for a bad track (or one with fewer
 // than two samples), ParameterError for bad options. Does not commit the writer.
 SimulationSummary simulate_stream(
-    const Scanner& scanner, TrackReader& track, const SimulationOptions& options,
+    const Scanner& scanner, core::TrackReader& track, const SimulationOptions& options,
     ForwardWriter& out, const std::function<void(const SimulationProgress&)>& progress = {},
     const std::atomic<bool>* stop = nullptr);
 
 // In memory: `track` in the track frame (the placement is applied), LORs and truth returned.
-SimulationSummary simulate_track(const Scanner& scanner, const TrackSamples& track,
-                                 const SimulationOptions& options, LorBlock& lors,
+SimulationSummary simulate_track(const Scanner& scanner, const core::TrackSamples& track,
+                                 const SimulationOptions& options, core::LorBlock& lors,
                                  TruthBlock& truth);
 
 // Text recorded beside the output: program, track, seed, activity, placement, scanner terms.

@@ -39,7 +39,7 @@
 #include "peptkit/core/lor_block.hpp"
 #include "peptkit/locate/sample_stage.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 struct BirminghamOptions {
     std::size_t sample_size = 200;  // LORs per sample
@@ -71,39 +71,39 @@ class BirminghamWorkspace {
     // one whose coordinates are so large that its sums overflow (beyond about 1e150 mm) has no
     // answer: the result then has NaN coordinates (callers drop it). Every finite input ends,
     // in at most as many passes as the sample has LORs.
-    Location locate(const LorView& sample, double fopt);
+    core::Location locate(const core::LorView& sample, double fopt);
 
   private:
     std::unique_ptr<BirminghamColumns> columns_;
 };
 
 // Locates one sample with a fresh workspace (convenience for tests and small jobs).
-Location birmingham_locate(const LorView& sample, double fopt);
+core::Location birmingham_locate(const core::LorView& sample, double fopt);
 
 // The Birmingham method as a stage over samples of LORs (sample_stage.hpp): one location per
 // sample, none for a sample without a unique point (NaN coordinates).
 struct BirminghamStage {
-    using Input = LorView;
+    using Input = core::LorView;
     using Workspace = BirminghamWorkspace;
-    using Output = Location;
+    using Output = core::Location;
     static constexpr std::size_t max_grain = 64;
 
     BirminghamOptions options;
 
     SampleSplit split() const { return {options.sample_size, options.step()}; }
-    void run(Workspace& workspace, const LorView& sample, Location& found) const {
+    void run(Workspace& workspace, const core::LorView& sample, core::Location& found) const {
         found = workspace.locate(sample, options.fopt);
     }
-    std::size_t append(const Location& found, LocationBlock& out) const;
+    std::size_t append(const core::Location& found, core::LocationBlock& out) const;
 };
 
 // Locates every complete sample of `lors` (sample k covers [k*step, k*step + sample_size)),
 // in parallel with OpenMP (run_samples, sample_driver.hpp), and appends the locations in sample
 // order. Samples without a unique point are skipped; their number is returned.
-std::size_t birmingham_locate_samples(const LorView& lors, const BirminghamOptions& options,
-                                      LocationBlock& out);
+std::size_t birmingham_locate_samples(const core::LorView& lors, const BirminghamOptions& options,
+                                      core::LocationBlock& out);
 
 // Number of complete samples in n LORs (sample_count, sample_driver.hpp).
 std::size_t birmingham_sample_count(std::size_t n, const BirminghamOptions& options);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -35,7 +35,7 @@
 
 #include "peptkit/core/lor_block.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 // A box [x_min, x_max] x [y_min, y_max] x [z_min, z_max] (mm).
 struct CutoffBox {
@@ -80,7 +80,7 @@ struct CutpointBlock {
 
 // The box of a sample's LOR endpoints (the default cutoffs). An empty sample gives an empty box
 // (min +inf, max -inf), which holds no point.
-CutoffBox lor_extent(const LorView& sample);
+CutoffBox lor_extent(const core::LorView& sample);
 
 // Scratch memory for one thread, reused from sample to sample. Movable, not copyable.
 class CutpointWorkspace {
@@ -91,7 +91,7 @@ class CutpointWorkspace {
     CutpointWorkspace& operator=(CutpointWorkspace&&) noexcept;
 
     // Replaces `out` with the cutpoints of `sample`, in the order described above.
-    void find(const LorView& sample, const CutpointOptions& options, CutpointBlock& out);
+    void find(const core::LorView& sample, const CutpointOptions& options, CutpointBlock& out);
 
   private:
     struct Scratch;
@@ -99,6 +99,6 @@ class CutpointWorkspace {
 };
 
 // The same with a fresh workspace (tests and small jobs).
-CutpointBlock find_cutpoints(const LorView& sample, const CutpointOptions& options);
+CutpointBlock find_cutpoints(const core::LorView& sample, const CutpointOptions& options);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

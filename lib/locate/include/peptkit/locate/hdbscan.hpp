@@ -42,7 +42,7 @@
 #include <span>
 #include <vector>
 
-namespace peptkit {
+namespace peptkit::locate {
 
 struct HdbscanOptions {
     std::size_t min_cluster_size = 5;
@@ -84,4 +84,4 @@ class HdbscanWorkspace {
 HdbscanResult hdbscan(std::span<const double> x, std::span<const double> y,
                       std::span<const double> z, const HdbscanOptions& options);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -16,7 +16,7 @@
 #include "peptkit/locate/birmingham.hpp"
 #include "peptkit/locate/sample_stage.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 struct LocateSummary {
     std::uint64_t lors_read = 0;
@@ -31,13 +31,13 @@ struct LocateProgress {
 
 // A stage over samples of LORs (sample_stage.hpp): what locate_stream streams.
 template <class S>
-concept LorStage = SampleStage<S> && std::same_as<typename S::Input, LorView>;
+concept LorStage = SampleStage<S> && std::same_as<typename S::Input, core::LorView>;
 
 // Runs a stage over the samples of the whole stream (as the Birmingham overload below): sample
 // k covers the stream's LORs [k step, k step + size), whatever the chunks. Defined in
 // src/locate_pipeline.cpp for the library's stages over LORs (a new stage adds its line there).
 template <LorStage S>
-LocateSummary locate_stream(LorReader& reader, const S& stage, LocationWriter& writer,
+LocateSummary locate_stream(core::LorReader& reader, const S& stage, core::LocationWriter& writer,
                             const std::function<void(const LocateProgress&)>& progress = {},
                             const std::atomic<bool>* stop = nullptr, std::size_t chunk_lors = 0,
                             bool read_ahead = false);
@@ -50,8 +50,8 @@ LocateSummary locate_stream(LorReader& reader, const S& stage, LocationWriter& w
 // throws Interrupted (the writer is then not committed, so no partial output is left). What the
 // reader throws is rethrown here. The locations do not depend on the chunk size or on
 // read_ahead.
-LocateSummary locate_stream(LorReader& reader, const BirminghamOptions& options,
-                            LocationWriter& writer,
+LocateSummary locate_stream(core::LorReader& reader, const BirminghamOptions& options,
+                            core::LocationWriter& writer,
                             const std::function<void(const LocateProgress&)>& progress = {},
                             const std::atomic<bool>* stop = nullptr, std::size_t chunk_lors = 0,
                             bool read_ahead = false);
@@ -66,4 +66,4 @@ std::size_t auto_chunk_lors();
 // the HDF5 library, which allows that only when it is built thread-safe (Debian's is).
 bool read_ahead_is_safe();
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

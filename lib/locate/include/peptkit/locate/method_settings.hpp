@@ -14,7 +14,7 @@
 #include "peptkit/locate/birmingham.hpp"
 #include "peptkit/locate/pept_ml.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 using Settings = std::vector<std::pair<std::string, std::string>>;
 
@@ -36,4 +36,4 @@ struct SeparationLimits {
 };
 void set_separation_limits(PeptMlOptions& o, const SeparationLimits& limits);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

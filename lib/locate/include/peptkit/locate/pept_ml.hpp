@@ -40,7 +40,7 @@
 #include "peptkit/locate/segregate.hpp"
 #include "peptkit/locate/track_linking.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 enum class SingleCluster { never, always, when_none };
 
@@ -105,7 +105,8 @@ class PeptMlWorkspace {
 
     // The first pass over one sample: appends its centroids (label = the cluster's number in
     // the sample), in the order of their times. Returns the number of cutpoints.
-    std::size_t locate(const LorView& sample, const PeptMlOptions& resolved, LocationBlock& out);
+    std::size_t locate(const core::LorView& sample, const PeptMlOptions& resolved,
+                       core::LocationBlock& out);
 
   private:
     struct Scratch;
@@ -115,18 +116,18 @@ class PeptMlWorkspace {
 // The first pass as a stage over samples of LORs (sample_stage.hpp): a sample's centroids
 // (PeptMlWorkspace::locate); a sample in which no tracer is found is counted as skipped.
 struct PeptMlFirstPass {
-    using Input = LorView;
+    using Input = core::LorView;
     using Workspace = PeptMlWorkspace;
-    using Output = LocationBlock;
+    using Output = core::LocationBlock;
     static constexpr std::size_t max_grain = 4;
 
     const PeptMlOptions* resolved = nullptr;  // not owned
 
     SampleSplit split() const { return {resolved->sample_size, resolved->step()}; }
-    void run(Workspace& workspace, const LorView& sample, LocationBlock& found) const {
+    void run(Workspace& workspace, const core::LorView& sample, core::LocationBlock& found) const {
         workspace.locate(sample, *resolved, found);
     }
-    std::size_t append(const LocationBlock& found, LocationBlock& out) const {
+    std::size_t append(const core::LocationBlock& found, core::LocationBlock& out) const {
         out.append(found);
         return found.size();
     }
@@ -138,7 +139,7 @@ struct LocationWindow {
     const double *t = nullptr, *x = nullptr, *y = nullptr, *z = nullptr, *error = nullptr;
     std::size_t size = 0;
 
-    static LocationWindow of(const LocationBlock& l) {
+    static LocationWindow of(const core::LocationBlock& l) {
         return {l.t.data(), l.x.data(), l.y.data(), l.z.data(), l.error.data(), l.size()};
     }
     LocationWindow sub(std::size_t first, std::size_t count) const {
@@ -154,7 +155,7 @@ struct PeptMlSecondPass {
         HdbscanWorkspace clustering;
         HdbscanResult result;
     };
-    using Output = std::vector<Location>;
+    using Output = std::vector<core::Location>;
     static constexpr std::size_t max_grain = 16;
 
     const PeptMlOptions* resolved = nullptr;  // not owned
@@ -163,9 +164,9 @@ struct PeptMlSecondPass {
         return {resolved->second.window, resolved->second.window - resolved->second.overlap};
     }
     void run(Workspace& workspace, const LocationWindow& window,
-             std::vector<Location>& found) const;
-    std::size_t append(const std::vector<Location>& found, LocationBlock& out) const {
-        for (const Location& l : found) out.push_back(l);
+             std::vector<core::Location>& found) const;
+    std::size_t append(const std::vector<core::Location>& found, core::LocationBlock& out) const {
+        for (const core::Location& l : found) out.push_back(l);
         return found.size();
     }
 };
@@ -173,17 +174,18 @@ struct PeptMlSecondPass {
 // The first pass over every complete sample of `lors` (sample k covers [k step, k step +
 // sample_size)), in parallel with OpenMP (run_samples), appended in sample order. Returns the
 // number of samples in which no tracer was found.
-std::size_t pept_ml_first_pass(const LorView& lors, const PeptMlOptions& resolved,
-                               LocationBlock& out);
+std::size_t pept_ml_first_pass(const core::LorView& lors, const PeptMlOptions& resolved,
+                               core::LocationBlock& out);
 
 // The second pass over first-pass locations (in sample order): one location per cluster per
 // window, in window order.
-LocationBlock pept_ml_second_pass(const LocationBlock& first, const PeptMlOptions& resolved);
+core::LocationBlock pept_ml_second_pass(const core::LocationBlock& first,
+                                        const PeptMlOptions& resolved);
 
 // Where the frames of a pass's output start: at each location numbered 0.
-std::vector<std::size_t> frame_starts(const LocationBlock& pass_output);
+std::vector<std::size_t> frame_starts(const core::LocationBlock& pass_output);
 
 // The separation chosen, in place; then the locations are sorted by time.
-SegregateSummary separate_tracks(LocationBlock& pass_output, const PeptMlOptions& resolved);
+SegregateSummary separate_tracks(core::LocationBlock& pass_output, const PeptMlOptions& resolved);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -16,7 +16,7 @@
 #include "peptkit/locate/locate_pipeline.hpp"
 #include "peptkit/locate/pept_ml.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 struct PeptMlSummary {
     LocateSummary stream;             // LORs read, samples, first-pass locations
@@ -36,10 +36,10 @@ struct LabelSelection {
 // `options` unresolved (0 defaults are filled in here). The writer gets the locations in time
 // order, labelled (by the separation; without it, by the cluster's number in its sample or
 // window). Interrupts as locate_stream does.
-PeptMlSummary pept_ml_stream(LorReader& reader, const PeptMlOptions& options,
-                             LocationWriter& writer, const LabelSelection& selection = {},
+PeptMlSummary pept_ml_stream(core::LorReader& reader, const PeptMlOptions& options,
+                             core::LocationWriter& writer, const LabelSelection& selection = {},
                              const std::function<void(const LocateProgress&)>& progress = {},
                              const std::atomic<bool>* stop = nullptr, std::size_t chunk_lors = 0,
                              bool read_ahead = false);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

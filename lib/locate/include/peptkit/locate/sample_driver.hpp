@@ -12,7 +12,7 @@
 #include "peptkit/core/location_block.hpp"
 #include "peptkit/locate/sample_stage.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 // Complete samples in n items: sample k covers [k step, k step + size).
 constexpr std::size_t sample_count(std::size_t n, const SampleSplit& split) {
@@ -24,6 +24,6 @@ constexpr std::size_t sample_count(std::size_t n, const SampleSplit& split) {
 // What a sample's run throws is rethrown here once the parallel region has ended (the samples
 // not yet started are then skipped); `out` is then unchanged.
 template <SampleStage S>
-std::size_t run_samples(const S& stage, const typename S::Input& input, LocationBlock& out);
+std::size_t run_samples(const S& stage, const typename S::Input& input, core::LocationBlock& out);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -25,7 +25,7 @@
 
 #include "peptkit/core/location_block.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 // How an input is cut into samples: sample k covers the items [k step, k step + size), so
 // consecutive samples share size - step items.
@@ -38,7 +38,7 @@ template <class S>
 concept SampleStage = std::default_initializable<typename S::Workspace> &&
     std::default_initializable<typename S::Output> &&
     requires(const S& stage, typename S::Workspace& workspace, const typename S::Input& input,
-             typename S::Output& output, LocationBlock& locations) {
+             typename S::Output& output, core::LocationBlock& locations) {
     { S::max_grain } -> std::convertible_to<std::size_t>;
     { stage.split() } -> std::same_as<SampleSplit>;
     { input.size } -> std::convertible_to<std::size_t>;
@@ -47,4 +47,4 @@ concept SampleStage = std::default_initializable<typename S::Workspace> &&
     { stage.append(std::as_const(output), locations) } -> std::same_as<std::size_t>;
 };
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

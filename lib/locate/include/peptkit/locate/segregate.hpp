@@ -21,7 +21,7 @@
 
 #include "peptkit/core/location_block.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 struct SegregateOptions {
     std::size_t window = 20;     // each location is joined to this many after it
@@ -39,9 +39,9 @@ struct SegregateSummary {
 };
 
 // Sets locations.label (the locations must be in time order: InputError otherwise).
-SegregateSummary segregate(LocationBlock& locations, const SegregateOptions& options);
+SegregateSummary segregate(core::LocationBlock& locations, const SegregateOptions& options);
 
 // Sorts the locations by time, stably (the order segregate() needs).
-void sort_by_time(LocationBlock& locations);
+void sort_by_time(core::LocationBlock& locations);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

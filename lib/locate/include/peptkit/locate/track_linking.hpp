@@ -27,7 +27,7 @@
 #include "peptkit/core/location_block.hpp"
 #include "peptkit/locate/segregate.hpp"
 
-namespace peptkit {
+namespace peptkit::locate {
 
 struct TrackLinkingOptions {
     double cut_distance = 10.0;  // mm: the farthest a location may lie from a prediction
@@ -43,7 +43,8 @@ struct TrackLinkingOptions {
 // (the last up to the end); the frames in time order (a location's own time may lie a little
 // before the previous frame's: predictions use it as it is). Empty frame_starts: each location
 // a frame of its own (the locations must then be in time order: InputError otherwise).
-SegregateSummary link_tracks(LocationBlock& locations, std::span<const std::size_t> frame_starts,
+SegregateSummary link_tracks(core::LocationBlock& locations,
+                             std::span<const std::size_t> frame_starts,
                              const TrackLinkingOptions& options);
 
-}  // namespace peptkit
+}  // namespace peptkit::locate

@@ -22,7 +22,7 @@
 #include "peptkit/locate/birmingham.hpp"
 #include "peptkit/studies/track_error.hpp"
 
-namespace peptkit::forward {
+namespace peptkit::studies {
 
 struct AccuracyCase {
     double activity_mbq = 10.0;
@@ -31,10 +31,10 @@ struct AccuracyCase {
 
 struct AccuracyOptions {
     double radius_mm = 40.0;
-    double plane_offset_mm = 0.0;     // the circle's plane from the mid-plane (scanner z, mm)
-    std::size_t locations = 300;      // aim for about this many locations per case
-    double min_duration_ms = 1000.0;  // and simulate at least this long
-    BirminghamOptions locate;         // pept-locate's defaults: 200 LORs per sample, fopt 0.5
+    double plane_offset_mm = 0.0;      // the circle's plane from the mid-plane (scanner z, mm)
+    std::size_t locations = 300;       // aim for about this many locations per case
+    double min_duration_ms = 1000.0;   // and simulate at least this long
+    locate::BirminghamOptions locate;  // pept-locate's defaults: 200 LORs per sample, fopt 0.5
     std::uint64_t seed = 1;
 };
 
@@ -48,24 +48,25 @@ struct AccuracyResult {
 
 // A circle of radius r (mm) about the origin in the x-y plane, `speed` mm/ms, sampled every
 // `step_ms` ms over [0, duration_ms].
-TrackSamples circle_track(double radius_mm, double speed_mm_per_ms, double duration_ms,
-                          double step_ms = 0.1);
+core::TrackSamples circle_track(double radius_mm, double speed_mm_per_ms, double duration_ms,
+                                double step_ms = 0.1);
 
 // Runs one case (the scanner's default placement: the circle's centre at the FOV centre).
-AccuracyResult run_accuracy_case(const Scanner& scanner, const AccuracyCase& c,
+AccuracyResult run_accuracy_case(const forward::Scanner& scanner, const AccuracyCase& c,
                                  const AccuracyOptions& options);
 
 // Runs every case of the study: each speed, and for each speed every activity, in the order
 // given (the order of the report's rows, accuracy_report.hpp). Throws ParameterError if
 // either list is empty.
 // The provenance of a study's table and figure: the scanner, the cases and the settings.
-std::string accuracy_provenance(const Scanner& scanner, std::span<const double> activities_mbq,
+std::string accuracy_provenance(const forward::Scanner& scanner,
+                                std::span<const double> activities_mbq,
                                 std::span<const double> speeds_m_per_s,
                                 const AccuracyOptions& options);
 
-std::vector<AccuracyResult> run_accuracy_study(const Scanner& scanner,
+std::vector<AccuracyResult> run_accuracy_study(const forward::Scanner& scanner,
                                                std::span<const double> activities_mbq,
                                                std::span<const double> speeds_m_per_s,
                                                const AccuracyOptions& options);
 
-}  // namespace peptkit::forward
+}  // namespace peptkit::studies

@@ -18,7 +18,7 @@
 #include "peptkit/plot/chart.hpp"
 #include "peptkit/studies/accuracy.hpp"
 
-namespace peptkit::forward {
+namespace peptkit::studies {
 
 // The Markdown table of the cases, in the order given.
 std::string accuracy_table(const std::vector<AccuracyResult>& results);
@@ -29,4 +29,4 @@ std::string accuracy_table(const std::vector<AccuracyResult>& results);
 plot::Chart accuracy_chart(const std::vector<AccuracyResult>& results,
                            const AccuracyOptions& options, const std::string& scanner_name);
 
-}  // namespace peptkit::forward
+}  // namespace peptkit::studies

@@ -16,17 +16,17 @@
 #include "peptkit/forward/count_rate_fit.hpp"
 #include "peptkit/plot/chart.hpp"
 
-namespace peptkit::forward {
+namespace peptkit::studies {
 
 // "efficiency 0.7484 +- 0.0012, dead time 0.2966 +- 0.0021 us, window 13.39 +- 0.11 ns,
 // object scatter 0.1800 +- 0.0020 per true; RMS residual 1.23 %, largest 3.40 % (total and
 // scattered + random, 50 rows)".
-std::string count_rate_fit_summary(const CountRateFit& fit);
+std::string count_rate_fit_summary(const forward::CountRateFit& fit);
 
 // The Markdown table of every row.
-std::string count_rate_fit_table(const CountRateFit& fit);
+std::string count_rate_fit_table(const forward::CountRateFit& fit);
 
 // The figure; `title` heads it.
-plot::Chart count_rate_fit_chart(const CountRateFit& fit, const std::string& title);
+plot::Chart count_rate_fit_chart(const forward::CountRateFit& fit, const std::string& title);
 
-}  // namespace peptkit::forward
+}  // namespace peptkit::studies

@@ -67,7 +67,8 @@ struct MultiTrackScore {
 };
 
 // Throws ParameterError for bad options or a track without tracers.
-MultiTrackScore multi_track_score(const LocationBlock& locations, const TrackSamples& track,
+MultiTrackScore multi_track_score(const core::LocationBlock& locations,
+                                  const core::TrackSamples& track,
                                   const MultiTrackScoreOptions& options = {});
 
 }  // namespace peptkit::studies

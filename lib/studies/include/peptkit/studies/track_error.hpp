@@ -21,7 +21,7 @@ struct TrackError {
 };
 
 // Compares each location with the track's position of tracer k at the location's time.
-TrackError track_error(const LocationBlock& locations, const TrackSamples& track,
+TrackError track_error(const core::LocationBlock& locations, const core::TrackSamples& track,
                        std::size_t k = 0);
 
 }  // namespace peptkit::studies

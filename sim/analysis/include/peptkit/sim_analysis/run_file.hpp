@@ -85,8 +85,8 @@ class RunFile {
     void read_snapshots();
 
     std::string path_;
-    h5::File file_;
-    h5::Dataset position_;  // after the file: closed before it
+    core::h5::File file_;
+    core::h5::Dataset position_;  // after the file: closed before it
     sim::Scenario scenario_;
     std::vector<std::string> species_names_;
     std::vector<double> species_diameter_;

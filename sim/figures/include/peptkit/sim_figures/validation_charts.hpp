@@ -9,7 +9,7 @@
 #include "peptkit/plot/chart.hpp"
 #include "peptkit/sim/validation.hpp"
 
-namespace peptkit::sim {
+namespace peptkit::sim_figures {
 
 // A figure with the file name it is written under (dem-bounce-overlap.png, ...).
 struct NamedChart {
@@ -18,6 +18,6 @@ struct NamedChart {
 };
 
 // The seven figures of docs/dem.md, "Validation".
-std::vector<NamedChart> validation_charts(const DemValidation& v);
+std::vector<NamedChart> validation_charts(const sim::DemValidation& v);
 
-}  // namespace peptkit::sim
+}  // namespace peptkit::sim_figures

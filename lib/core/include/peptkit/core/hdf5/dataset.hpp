@@ -16,7 +16,7 @@
 
 #include "peptkit/core/hdf5/file.hpp"
 
-namespace peptkit::h5 {
+namespace peptkit::core::h5 {
 
 class Dataset : public Object {
   public:
@@ -113,4 +113,4 @@ class Dataset : public Object {
     std::vector<hsize_t> shape_;
 };
 
-}  // namespace peptkit::h5
+}  // namespace peptkit::core::h5

@@ -11,7 +11,7 @@
 
 #include "peptkit/core/hdf5/object.hpp"
 
-namespace peptkit::h5 {
+namespace peptkit::core::h5 {
 
 class File : public Object {
   public:
@@ -37,4 +37,4 @@ class File : public Object {
     using Object::Object;
 };
 
-}  // namespace peptkit::h5
+}  // namespace peptkit::core::h5

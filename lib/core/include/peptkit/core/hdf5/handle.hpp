@@ -12,7 +12,7 @@
 
 #include <string>
 
-namespace peptkit::h5 {
+namespace peptkit::core::h5 {
 
 // Owns one HDF5 identifier and closes it with the matching H5?close.
 class Handle {
@@ -56,4 +56,4 @@ std::string error_stack_message();
 // " (CAUSE)" when HDF5 knows the cause of the last failure, else empty: for the end of a message.
 std::string error_cause();
 
-}  // namespace peptkit::h5
+}  // namespace peptkit::core::h5

@@ -14,7 +14,7 @@
 #include "peptkit/core/hdf5/handle.hpp"
 #include "peptkit/core/hdf5/types.hpp"
 
-namespace peptkit::h5 {
+namespace peptkit::core::h5 {
 
 class Object {
   public:
@@ -87,4 +87,4 @@ class Group : public Object {
     using Object::Object;
 };
 
-}  // namespace peptkit::h5
+}  // namespace peptkit::core::h5

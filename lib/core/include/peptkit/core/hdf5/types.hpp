@@ -7,7 +7,7 @@
 #include <concepts>
 #include <cstdint>
 
-namespace peptkit::h5 {
+namespace peptkit::core::h5 {
 
 template <class T>
 struct TypeOf;
@@ -50,4 +50,4 @@ concept Element = requires {
     { TypeOf<T>::memory() } -> std::same_as<hid_t>;
 };
 
-}  // namespace peptkit::h5
+}  // namespace peptkit::core::h5
