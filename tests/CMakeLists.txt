@@ -89,7 +89,7 @@ foreach(script IN LISTS cli_tests)
 endforeach()
 # The longest tests start first, so that both cores stay busy to the end: ctest runs tests in
 # order of COST, which a fresh build has no timings for (seconds under the sanitizers).
-foreach(name_and_cost IN ITEMS write_faults:175 sim_tracer_run:140 pept_fields:35
+foreach(name_and_cost IN ITEMS write_faults:175 sim_tracer_run:140 naming:120 pept_fields:35
                                sim_tracer_lors:31 pept_ml:16 multi_tracer:10)
     string(REPLACE ":" ";" pair ${name_and_cost})
     list(GET pair 0 name)
@@ -98,10 +98,10 @@ foreach(name_and_cost IN ITEMS write_faults:175 sim_tracer_run:140 pept_fields:3
         set_tests_properties(cli.${name} PROPERTIES COST ${cost})
     endif()
 endforeach()
-# Checks of the build itself (the layers' includes and links, the installed package, a test for
-# every public header): the same in every build, so scripts/test.sh runs them in its first
-# build only (label build).
-foreach(name IN ITEMS layering find_package public_headers)
+# Checks of the build itself (the layers' includes, links, namespaces and symbols, the installed
+# package, a test for every public header, the naming): the same in every build, so
+# scripts/test.sh runs them in its first build only (label build).
+foreach(name IN ITEMS layering find_package public_headers naming)
     if(TEST cli.${name})
         set_tests_properties(cli.${name} PROPERTIES LABELS "cli;build")
     endif()

@@ -1,6 +1,6 @@
 // `sim-tracer lors`: a track in, the LOR file a scanner would record (with its truth) out,
 // through peptkit::forward::simulate_stream. Several track files are several tracers recorded
-// at once (peptkit::CombinedTrackReader: tracers in file order, on the union of the files'
+// at once (peptkit::core::CombinedTrackReader: tracers in file order, on the union of the files'
 // sample times, over their common span).
 #pragma once
 

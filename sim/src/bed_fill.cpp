@@ -9,8 +9,8 @@ namespace peptkit::sim {
 
 namespace {
 
-constexpr double kCoreMargin = 1.5;  // R_c in largest diameters
-constexpr int kGridPerMargin = 32;   // grid cells per R_c
+constexpr double core_margin = 1.5;  // R_c in largest diameters
+constexpr int grid_per_margin = 32;  // grid cells per R_c
 
 double sphere_volume(double r) {
     return 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -42,7 +42,7 @@ BedFill measure_bed_fill(const DrumSections& sections, const Eigen::Matrix3Xd& p
     BedFill out;
     out.section_fill.assign(nc, std::numeric_limits<double>::quiet_NaN());
     const double d_max = radius.size() > 0 ? 2.0 * radius.maxCoeff() : 0.0;
-    const double margin = kCoreMargin * d_max;
+    const double margin = core_margin * d_max;
     std::vector<std::vector<Eigen::Index>> beads(nc);
     for (Eigen::Index i = 0; i < radius.size(); ++i) {
         const auto j = static_cast<std::size_t>(section[static_cast<std::size_t>(i)]);
@@ -72,7 +72,7 @@ BedFill measure_bed_fill(const DrumSections& sections, const Eigen::Matrix3Xd& p
             y_lo = std::min(y_lo, position(1, i));
         }
         if (!(top > y_lo)) continue;
-        const double h = margin / kGridPerMargin;
+        const double h = margin / grid_per_margin;
         const auto nx = static_cast<std::int64_t>(std::ceil((x_hi - x_lo) / h));
         const auto ny = static_cast<std::int64_t>(std::ceil((top - y_lo) / h));
         std::int64_t cells = 0;

@@ -12,7 +12,7 @@ namespace peptkit::sim {
 
 namespace {
 
-constexpr double kMeshLengthTolerance = 1e-6;  // m
+constexpr double mesh_length_tolerance = 1e-6;  // m
 
 }  // namespace
 
@@ -46,7 +46,7 @@ std::vector<double> mesh_section_planes(const DrumSpec& spec, const TriangleMesh
     for (const SectionSpec& s : spec.sections) z.push_back(z.back() + s.width);
     // Interior planes onto the nearest height of the mesh's vertices within the tolerance.
     for (std::size_t j = 1; j + 1 < z.size(); ++j) {
-        double best = kMeshLengthTolerance;
+        double best = mesh_length_tolerance;
         double at = z[j];
         for (const Vec3& v : mesh.vertices()) {
             if (std::abs(v.z() - z[j]) < best) {
@@ -56,7 +56,7 @@ std::vector<double> mesh_section_planes(const DrumSpec& spec, const TriangleMesh
         }
         z[j] = at;
     }
-    if (!(std::abs(z.back() - z_hi) <= kMeshLengthTolerance)) {
+    if (!(std::abs(z.back() - z_hi) <= mesh_length_tolerance)) {
         throw core::ParameterError(where + ": drum.section: the mesh sections' widths add up to " +
                                    core::format_g(z.back() - z_lo) + " m, the mesh is " +
                                    core::format_g(z_hi - z_lo) + " m long along z (from " +

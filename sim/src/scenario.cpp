@@ -54,11 +54,11 @@ namespace peptkit::sim {
 namespace detail {
 namespace {
 
-constexpr double kVolumeFractionTolerance = 1e-9;
+constexpr double volume_fraction_tolerance = 1e-9;
 // The shortest periodic drum, in largest diameters: 2 (2 r_max + r_max / 5) = 2.2 d_max.
-constexpr double kShortestPeriod = 2.2;
+constexpr double shortest_period = 2.2;
 // The most vertices of a polygon or star.
-constexpr int kMostVertices = 10000;
+constexpr int most_vertices = 10000;
 
 std::string where_of(const std::string& path) {
     return path.empty() ? "scenario" : path;
@@ -254,9 +254,9 @@ void check_section(const Checker& c, const Scenario& sc, std::size_t i) {
     // Every vertex is a wall feature a bead is tested against; a polygon of 10,000 sides is a
     // circle to 5e-8 of its radius.
     if ((s.shape == SectionShape::polygon || s.shape == SectionShape::star) &&
-        s.n > kMostVertices) {
+        s.n > most_vertices) {
         c.fail(key + ".n", std::to_string(s.n) +
-                               " is out of range (allowed: n <= " + std::to_string(kMostVertices) +
+                               " is out of range (allowed: n <= " + std::to_string(most_vertices) +
                                "; a polygon of that many sides is a circle to 5e-8 of its "
                                "radius: shape = \"circle\")");
     }
@@ -310,7 +310,7 @@ void check_particles(const Checker& c, const ParticlesSpec& p) {
             any_fraction = true;
         }
     }
-    if (any_fraction && std::abs(fraction_sum - 1.0) > kVolumeFractionTolerance) {
+    if (any_fraction && std::abs(fraction_sum - 1.0) > volume_fraction_tolerance) {
         c.fail("particles.species",
                "the volume fractions sum to " + core::format_g(fraction_sum, 12) +
                    " (allowed: a sum of 1 within 1e-9, over the species without count)");
@@ -347,11 +347,11 @@ void check_bead_fits(const Checker& c, const Scenario& sc) {
                        " / 2) (allowed: an inradius " + formula + " > r_max: the bead fits)");
         }
     }
-    if (sc.drum.axial == AxialBoundary::periodic && length < kShortestPeriod * d_max) {
+    if (sc.drum.axial == AxialBoundary::periodic && length < shortest_period * d_max) {
         c.fail("drum.axial",
                "\"periodic\" with a drum " + core::format_g(length) +
                    " m long (its sections' widths), below 2.2 d_max = " +
-                   core::format_g(kShortestPeriod * d_max) + " m, d_max = " +
+                   core::format_g(shortest_period * d_max) + " m, d_max = " +
                    core::format_g(d_max) + " m the largest bead's diameter (" + bead.origin() +
                    ") (allowed: a length >= 2.2 d_max: the neighbour list's minimum image needs "
                    "a period of at least 2 (2 r_max + skin), its skin r_max / 5)");
@@ -440,15 +440,15 @@ ShortestContact shortest_contact(const Scenario& sc) {
 // The most steps a run counts: 2^53, below which steps and their times t = k dt are exact in a
 // double (and far from the 2^63 where llround stops being defined: a duration of 1e14 s at
 // dt = 1e-5 s once rounded to 0 steps and wrote an empty file).
-constexpr double kMostSteps = 9007199254740992.0;
+constexpr double most_steps = 9007199254740992.0;
 
 void check_step_count(const Checker& c, const char* key, double seconds, double dt) {
     if (!(dt > 0.0)) return;  // refused by its own check
     const double steps = seconds / dt;
-    if (!(steps <= kMostSteps)) {
+    if (!(steps <= most_steps)) {
         c.fail(key, core::format_g(seconds) + " s is " + core::format_g(steps, 3) +
                         " steps of dt = " + core::format_g(dt) +
-                        " s (allowed: at most 2^53 = " + core::format_g(kMostSteps, 3) +
+                        " s (allowed: at most 2^53 = " + core::format_g(most_steps, 3) +
                         " steps, the most a run counts exactly; a duration in ms?)");
     }
 }

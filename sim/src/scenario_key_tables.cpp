@@ -39,18 +39,18 @@ namespace {
 constexpr unsigned shape_bit(SectionShape s) {
     return 1u << static_cast<unsigned>(s);
 }
-constexpr unsigned kCircle = shape_bit(SectionShape::circle);
-constexpr unsigned kPolygon = shape_bit(SectionShape::polygon);
-constexpr unsigned kStar = shape_bit(SectionShape::star);
-constexpr unsigned kMesh = shape_bit(SectionShape::mesh);
-constexpr unsigned kAnalytic = kCircle | kPolygon | kStar;
-constexpr unsigned kLinear = 1u << static_cast<unsigned>(ContactModelKind::linear);
-constexpr unsigned kHertz = 1u << static_cast<unsigned>(ContactModelKind::hertz);
+constexpr unsigned circle_shape = shape_bit(SectionShape::circle);
+constexpr unsigned polygon_shape = shape_bit(SectionShape::polygon);
+constexpr unsigned star_shape = shape_bit(SectionShape::star);
+constexpr unsigned mesh_shape = shape_bit(SectionShape::mesh);
+constexpr unsigned analytic_shapes = circle_shape | polygon_shape | star_shape;
+constexpr unsigned linear_model = 1u << static_cast<unsigned>(ContactModelKind::linear);
+constexpr unsigned hertz_model = 1u << static_cast<unsigned>(ContactModelKind::hertz);
 
-constexpr Range kFraction = interval(0.0, false, 1.0, true);
-constexpr Range kRestitution = interval(0.0, false, 1.0, true);
+constexpr Range fraction_range = interval(0.0, false, 1.0, true);
+constexpr Range restitution_range = interval(0.0, false, 1.0, true);
 // Poisson's ratio of an isotropic elastic solid: -1 < nu <= 0.5 (0.5 incompressible).
-constexpr Range kPoisson = interval(-1.0, false, 0.5, true);
+constexpr Range poisson_range = interval(-1.0, false, 0.5, true);
 
 // [[contact.pair]] between = ["large", "small"]: two names into first and second.
 Access<PairContactSpec> between_names() {
@@ -130,14 +130,14 @@ const Schema<SectionSpec>& section_schema() {
         {.name = "n",
          .access = field<&S::n>(),
          .rule = "polygon: n >= 3; star: n >= 5",
-         .users = kPolygon | kStar,
+         .users = polygon_shape | star_shape,
          .required = true,
          .missing = "the number of vertices of a polygon, of points of a star",
          .comment = "vertices (points)"},
         {.name = "m",
          .access = field<&S::m>(),
          .rule = "2 <= m < n/2",
-         .users = kStar,
+         .users = star_shape,
          .required = true,
          .missing = "a star {n/m} connects every m-th of its n points",
          .comment = "connect every m-th point: {n/m}, {5/2} the pentagram"},
@@ -146,7 +146,7 @@ const Schema<SectionSpec>& section_schema() {
          .unit = "m",
          .range = above(0.0),
          .rule = "a bead fits: inradius > r_max",
-         .users = kAnalytic,
+         .users = analytic_shapes,
          .required = true,
          .missing = "m, from the centre to a vertex",
          .comment = "centre to vertex (a star's tip; a circle's radius)"},
@@ -154,7 +154,7 @@ const Schema<SectionSpec>& section_schema() {
          .access = field<&S::angle>(),
          .unit = "rad",
          .range = any_finite(),
-         .users = kPolygon | kStar,
+         .users = polygon_shape | star_shape,
          .comment = "first vertex from +y, counter-clockwise about +z"},
         // Required for the analytic shapes (read_drum says so when it is missing): a mesh
         // section alone may leave it out (the mesh's own extent along z).
@@ -168,7 +168,7 @@ const Schema<SectionSpec>& section_schema() {
         {.name = "file",
          .access = field<&S::file>(),
          .rule = "an existing file; every section a mesh section of this file",
-         .users = kMesh,
+         .users = mesh_shape,
          .required = true,
          .missing = "a mesh section needs the STL file, in metres",
          .comment = "triangle mesh (STL) in metres, relative to the scenario's folder"},
@@ -228,7 +228,7 @@ const Schema<SpeciesSpec>& species_schema() {
          .comment = "diameters uniform in d (1 +- spread)"},
         {.name = "volume_fraction",
          .access = field<&S::volume_fraction>(),
-         .range = kFraction.noted("a share of the solid volume"),
+         .range = fraction_range.noted("a share of the solid volume"),
          .rule = "not with `count`; the species without `count` sum to 1 (within 1e-9)",
          .comment = "share of the solid volume"},
         {.name = "tracers",
@@ -258,11 +258,11 @@ const Schema<ContactSpec>& contact_schema() {
          .access = field<&C::contact_time>(),
          .unit = "s",
          .range = above(0.0),
-         .users = kLinear,
+         .users = linear_model,
          .comment = "duration of a bead-bead collision"},
         {.name = "restitution",
          .access = field<&C::restitution>(),
-         .range = kRestitution,
+         .range = restitution_range,
          .comment = "normal coefficient of restitution, bead-bead"},
         {.name = "friction",
          .access = field<&C::friction>(),
@@ -275,32 +275,32 @@ const Schema<ContactSpec>& contact_schema() {
         {.name = "tangential_stiffness_ratio",
          .access = field<&C::tangential_stiffness_ratio>(),
          .range = above(0.0),
-         .users = kLinear,
+         .users = linear_model,
          .default_text = "2/7",
          .comment = "k_t / k_n (and gamma_t / gamma_n)"},
         {.name = "youngs_modulus",
          .access = field<&C::youngs_modulus>(),
          .unit = "Pa",
          .range = above(0.0),
-         .users = kHertz,
+         .users = hertz_model,
          .required = true,
          .missing = "Pa, the beads' Young's modulus, which model = \"hertz\" needs",
          .comment = "the beads' Young's modulus"},
         {.name = "poisson_ratio",
          .access = field<&C::poisson_ratio>(),
-         .range = kPoisson,
-         .users = kHertz,
+         .range = poisson_range,
+         .users = hertz_model,
          .comment = "the beads' Poisson's ratio"},
         {.name = "wall_contact_time",
          .access = field<&C::wall_contact_time>(),
          .unit = "s",
          .range = above(0.0),
-         .users = kLinear,
+         .users = linear_model,
          .default_text = "contact_time applies",
          .comment = "duration of a bead-wall collision"},
         {.name = "wall_restitution",
          .access = field<&C::wall_restitution>(),
-         .range = kRestitution,
+         .range = restitution_range,
          .default_text = "restitution applies",
          .comment = "normal coefficient of restitution, bead-wall"},
         {.name = "wall_friction",
@@ -316,13 +316,13 @@ const Schema<ContactSpec>& contact_schema() {
          .access = field<&C::wall_youngs_modulus>(),
          .unit = "Pa",
          .range = above(0.0),
-         .users = kHertz,
+         .users = hertz_model,
          .default_text = "youngs_modulus applies",
          .comment = "the walls' Young's modulus"},
         {.name = "wall_poisson_ratio",
          .access = field<&C::wall_poisson_ratio>(),
-         .range = kPoisson,
-         .users = kHertz,
+         .range = poisson_range,
+         .users = hertz_model,
          .default_text = "poisson_ratio applies",
          .comment = "the walls' Poisson's ratio"},
         {.name = "clip_normal_force",
@@ -351,12 +351,12 @@ const Schema<PairContactSpec>& pair_schema() {
          .access = field<&P::contact_time>(),
          .unit = "s",
          .range = above(0.0),
-         .users = kLinear,
+         .users = linear_model,
          .default_text = "[contact]'s value applies",
          .comment = "duration of a collision of the pair"},
         {.name = "restitution",
          .access = field<&P::restitution>(),
-         .range = kRestitution,
+         .range = restitution_range,
          .default_text = "[contact]'s value applies",
          .comment = "normal coefficient of restitution of the pair"},
         {.name = "friction",

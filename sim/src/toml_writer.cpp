@@ -49,7 +49,7 @@ std::string toml_string(std::string_view text) {
 void TomlText::entry(const std::string& key, const std::string& value, const std::string& comment) {
     std::string line = key + " = " + value;
     if (!comment.empty()) {
-        if (line.size() < kCommentColumn) line.resize(kCommentColumn, ' ');
+        if (line.size() < comment_column) line.resize(comment_column, ' ');
         line += (line.back() == ' ' ? "# " : " # ") + comment;
     }
     out_ += line + "\n";

@@ -21,7 +21,7 @@ class TomlText {
     const std::string& str() const { return out_; }
 
   private:
-    static constexpr std::size_t kCommentColumn = 29;
+    static constexpr std::size_t comment_column = 29;
     std::string out_;
 };
 

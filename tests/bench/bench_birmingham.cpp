@@ -1,4 +1,4 @@
-// Throughput of the Birmingham method (peptkit::birmingham_locate_samples), in LORs per second,
+// Throughput of the Birmingham method (peptkit::locate::birmingham_locate_samples), in LORs per second,
 // against a plain transcription of the reference implementation on the same data.
 //
 // Data sets:

@@ -1,4 +1,4 @@
-// Throughput of the PEPT-ML cutpoints (peptkit::CutpointWorkspace::find), in LORs per second,
+// Throughput of the PEPT-ML cutpoints (peptkit::locate::CutpointWorkspace::find), in LORs per second,
 // pair by pair ("pairs": the plain double loop over i < j, vectorised) against the cell grid
 // ("grid"), and the automatic choice ("auto"), on samples of 100 to 8000 LORs with
 // max_distance 0.2 mm and the default box (each sample's LOR extent). All find the same
@@ -38,7 +38,7 @@ using peptkit::locate::CutpointOptions;
 using peptkit::locate::CutpointSearch;
 using peptkit::locate::CutpointWorkspace;
 
-constexpr std::size_t kLors = 20000;
+constexpr std::size_t lor_count = 20000;
 
 LorBlock make_synthetic(std::size_t n, std::uint64_t seed, double random_share) {
     constexpr double separation = 712.0, width_x = 600.0, width_y = 500.0, blur = 2.0;
@@ -111,16 +111,16 @@ void register_set(const std::string& name, const LorBlock* lors) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    static const LorBlock synthetic = make_synthetic(kLors, 20241216, 0.3);
+    static const LorBlock synthetic = make_synthetic(lor_count, 20241216, 0.3);
     register_set("synthetic", &synthetic);
-    static const LorBlock background = make_synthetic(kLors, 20241217, 1.0);
+    static const LorBlock background = make_synthetic(lor_count, 20241217, 1.0);
     register_set("background", &background);
 
     static LorBlock real;
     const std::string path = std::string(PEPTKIT_SHARED_DATA) + "/pept-example/sample_2p_42rpm.csv";
     if (std::filesystem::exists(path)) {
         real = peptkit::core::read_all_lors(path, {.format = "screens", .separation = {}});
-        if (real.size() > kLors) real.resize(kLors);
+        if (real.size() > lor_count) real.resize(lor_count);
         register_set("real", &real);
     } else {
         std::fprintf(stderr, "note: %s not found; the real-data benchmarks are left out\n",

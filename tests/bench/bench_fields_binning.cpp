@@ -39,25 +39,25 @@ namespace {
 
 using namespace peptkit::fields;
 
-constexpr double kPi = std::numbers::pi;
-constexpr std::size_t kPaths = 4;
-constexpr std::size_t kPerPath = 500000;
+constexpr double pi = std::numbers::pi;
+constexpr std::size_t path_count = 4;
+constexpr std::size_t per_path = 500000;
 
 std::vector<TracerPath> drum_track(bool velocities) {
     std::mt19937_64 rng(2024);
     std::normal_distribution<double> noise(0.0, 0.2), wander(0.0, 0.02);
     std::uniform_real_distribution<double> radius(8.0, 57.0), fast(1.0, 2.0);
-    const double omega = 0.5 * kPi * 1e-3;  // rad/ms
-    const double tilt = kPi / 6.0;          // the free surface's angle to the horizontal
+    const double omega = 0.5 * pi * 1e-3;  // rad/ms
+    const double tilt = pi / 6.0;          // the free surface's angle to the horizontal
     // The surface: the line through the axis along (cos tilt, -sin tilt)... the bed below it.
     const double ux = std::cos(tilt), uy = std::sin(tilt);
-    std::vector<TracerPath> out(kPaths);
-    double theta = -kPi / 2.0, r = 40.0, z = 12.0;
+    std::vector<TracerPath> out(path_count);
+    double theta = -pi / 2.0, r = 40.0, z = 12.0;
     bool flowing = false;
     double fx = 0.0, fy = 0.0, fvx = 0.0, fvy = 0.0;
-    for (std::size_t k = 0; k < kPaths; ++k) {
+    for (std::size_t k = 0; k < path_count; ++k) {
         TracerPath& p = out[k];
-        for (std::size_t i = 0; i < kPerPath; ++i) {
+        for (std::size_t i = 0; i < per_path; ++i) {
             double x, y, vx, vy;
             if (!flowing) {
                 theta += omega;
@@ -80,7 +80,7 @@ std::vector<TracerPath> drum_track(bool velocities) {
                 }
             }
             z = std::clamp(z + wander(rng), 1.0, 23.0);
-            p.t.push_back(static_cast<double>(k * kPerPath + i));
+            p.t.push_back(static_cast<double>(k * per_path + i));
             p.x.push_back(x + noise(rng));
             p.y.push_back(y + noise(rng));
             p.z.push_back(z + noise(rng));
@@ -127,8 +127,8 @@ void BM_BinPaths(benchmark::State& state) {
         cpu += process_cpu_s() - c0;
     }
     const double n =
-        static_cast<double>(state.iterations()) * static_cast<double>(kPaths * kPerPath);
-    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPaths * kPerPath));
+        static_cast<double>(state.iterations()) * static_cast<double>(path_count * per_path);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(path_count * per_path));
     state.counters["locations_per_cpu_s"] = n / cpu;
 }
 BENCHMARK(BM_BinPaths)
@@ -153,7 +153,7 @@ void BM_Traversal(benchmark::State& state) {
         }
         benchmark::DoNotOptimize(sum);
     }
-    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPaths * kPerPath));
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(path_count * per_path));
 }
 BENCHMARK(BM_Traversal)->UseRealTime()->Unit(benchmark::kMillisecond);
 

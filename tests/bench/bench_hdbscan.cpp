@@ -1,4 +1,4 @@
-// Time of HDBSCAN (peptkit::HdbscanWorkspace::cluster) on one thread, by number of points.
+// Time of HDBSCAN (peptkit::locate::HdbscanWorkspace::cluster) on one thread, by number of points.
 //
 // Data: two Gaussian blobs (sigma 1 mm per axis, centres 20 mm apart), 40 % of the points each,
 // and 20 % noise uniform in a 100 mm box around them; fixed seed. min_cluster_size = n / 10,

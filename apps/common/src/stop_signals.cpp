@@ -18,16 +18,16 @@ std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
 bool g_installed = false;
 
-constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
-struct sigaction g_previous[std::size(kStopSignals)];
+constexpr int handled_signals[] = {SIGINT, SIGTERM, SIGHUP};
+struct sigaction g_previous[std::size(handled_signals)];
 
-// When the first signal came (CLOCK_MONOTONIC, ns). A signal that follows it within kEcho is
+// When the first signal came (CLOCK_MONOTONIC, ns). A signal that follows it within echo_ns is
 // the same request delivered twice: GNU timeout signals the process and then its process group,
 // a shell's kill may reach the group too. Taken as the user's second signal it skipped the
 // checkpoint and left a .part file.
 std::atomic<long long> g_first_ns{0};
 static_assert(std::atomic<long long>::is_always_lock_free);
-constexpr long long kEchoNs = 1'000'000'000;
+constexpr long long echo_ns = 1'000'000'000;
 
 long long now_ns() {
     timespec t{};
@@ -42,7 +42,7 @@ extern "C" void on_stop_signal(int sig) {
         g_stop.store(true);
         return;
     }
-    if (now_ns() - g_first_ns.load() < kEchoNs) return;  // the first one's echo
+    if (now_ns() - g_first_ns.load() < echo_ns) return;  // the first one's echo
     // A second signal: the default action now (async-signal-safe calls only).
     std::signal(sig, SIG_DFL);
     std::raise(sig);
@@ -58,15 +58,15 @@ StopSignals::StopSignals() {
     action.sa_handler = on_stop_signal;
     sigemptyset(&action.sa_mask);
     action.sa_flags = SA_RESTART;  // reads in progress go on; the flag is polled between chunks
-    for (std::size_t i = 0; i < std::size(kStopSignals); ++i) {
-        sigaction(kStopSignals[i], &action, &g_previous[i]);
+    for (std::size_t i = 0; i < std::size(handled_signals); ++i) {
+        sigaction(handled_signals[i], &action, &g_previous[i]);
     }
     g_installed = true;
 }
 
 StopSignals::~StopSignals() {
-    for (std::size_t i = 0; i < std::size(kStopSignals); ++i) {
-        sigaction(kStopSignals[i], &g_previous[i], nullptr);
+    for (std::size_t i = 0; i < std::size(handled_signals); ++i) {
+        sigaction(handled_signals[i], &g_previous[i], nullptr);
     }
     g_installed = false;
 }

@@ -12,13 +12,13 @@ namespace peptkit::app {
 
 namespace {
 
-constexpr int kThreadsPerCore = 64;
-constexpr int kMostThreads = 1024;
+constexpr int threads_per_core = 64;
+constexpr int most_threads = 1024;
 
 }  // namespace
 
 int max_threads(int cores) {
-    return std::min(kThreadsPerCore * std::max(cores, 1), kMostThreads);
+    return std::min(threads_per_core * std::max(cores, 1), most_threads);
 }
 
 std::string threads_problem(const std::string& text, int cores) {
@@ -28,9 +28,9 @@ std::string threads_problem(const std::string& text, int cores) {
     const int most = max_threads(cores);
     if (*v > most) {
         return text + " is too many: at most " + std::to_string(most) + " on this machine (" +
-               std::to_string(kThreadsPerCore) + " per core, " +
+               std::to_string(threads_per_core) + " per core, " +
                std::to_string(std::max(cores, 1)) + " cores; never more than " +
-               std::to_string(kMostThreads) +
+               std::to_string(most_threads) +
                "): more cannot run faster and may exhaust the system's threads; 0 uses all "
                "cores";
     }

@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kPrefix = ".peptkit-stage-";
+constexpr const char* prefix = ".peptkit-stage-";
 
 std::string joined(const std::string& dir, const std::string& name) {
     return dir.empty() ? name : (fs::path(dir) / name).string();
@@ -23,7 +23,7 @@ std::string joined(const std::string& dir, const std::string& name) {
 
 }  // namespace
 
-OutputGroup::OutputGroup() : name_(kPrefix + unique_token()) {}
+OutputGroup::OutputGroup() : name_(prefix + unique_token()) {}
 
 OutputGroup::~OutputGroup() {
     discard();
@@ -42,7 +42,7 @@ const OutputGroup::Folder& OutputGroup::folder_for(const std::string& final_dir,
         if (f.canonical == canonical.string()) return f;
     }
     // The staging folders of runs that were killed: no lock on them (staging_lock.hpp).
-    remove_unlocked(canonical.string(), kPrefix);
+    remove_unlocked(canonical.string(), prefix);
     Folder f{canonical.string(), final_dir, joined(final_dir, name_), {}};
     f.lock = StagingLock::create_folder(f.staging, for_what);
     folders_.push_back(std::move(f));

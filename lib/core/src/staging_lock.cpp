@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::size_t kTokenDigits = 16;
+constexpr std::size_t token_digits = 16;
 
 // Whether the open `fd` is still the file or folder at `path` (not removed or replaced since it
 // was opened).
@@ -33,7 +33,7 @@ bool still_at(int fd, const std::string& path) {
 }  // namespace
 
 std::string unique_token() {
-    unsigned char bytes[kTokenDigits / 2];
+    unsigned char bytes[token_digits / 2];
     std::size_t got = 0;
     while (got < sizeof bytes) {
         const ssize_t n = ::getrandom(bytes + got, sizeof bytes - got, 0);
@@ -56,7 +56,7 @@ std::string unique_token() {
 }
 
 bool is_unique_token(const std::string& text) {
-    return text.size() == kTokenDigits &&
+    return text.size() == token_digits &&
            text.find_first_not_of("0123456789abcdef") == std::string::npos;
 }
 
@@ -127,10 +127,10 @@ void remove_unlocked(const std::string& dir, const std::string& prefix, const st
     for (fs::directory_iterator it(dir.empty() ? "." : dir, ec), end; !ec && it != end;
          it.increment(ec)) {
         const std::string name = it->path().filename().string();
-        if (name.size() != prefix.size() + kTokenDigits + suffix.size() ||
+        if (name.size() != prefix.size() + token_digits + suffix.size() ||
             name.compare(0, prefix.size(), prefix) != 0 ||
             name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0 ||
-            !is_unique_token(name.substr(prefix.size(), kTokenDigits))) {
+            !is_unique_token(name.substr(prefix.size(), token_digits))) {
             continue;
         }
         const std::string path = it->path().string();

@@ -51,12 +51,12 @@ bool TextLines::refill() {
     if (end_ == buffer_.size()) {
         // One line fills the whole buffer: grow it, but not without bound (a binary file read
         // as text could otherwise take memory as large as the file).
-        if (buffer_.size() >= kMaxLineBytes) {
+        if (buffer_.size() >= max_line_bytes) {
             throw InputError::at_line(name_, line_number_ + 1,
-                                      "line longer than " + std::to_string(kMaxLineBytes >> 20) +
+                                      "line longer than " + std::to_string(max_line_bytes >> 20) +
                                           " MiB: not a text file of this format?");
         }
-        buffer_.resize(std::min(buffer_.size() * 2, kMaxLineBytes));
+        buffer_.resize(std::min(buffer_.size() * 2, max_line_bytes));
     }
     std::size_t got = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_);
     if (got == 0) {

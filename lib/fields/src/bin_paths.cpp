@@ -19,10 +19,10 @@ namespace peptkit::fields {
 namespace {
 
 // Segments per block of the scalar pass (the checks, weight_total, weight_outside).
-constexpr std::size_t kBlock = 4096;
+constexpr std::size_t block_size = 4096;
 // About this many segment start points choose the threads' cell ranges.
-constexpr std::size_t kPartitionSamples = 1 << 16;
-constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+constexpr std::size_t partition_samples = 1 << 16;
+constexpr std::size_t no_index = std::numeric_limits<std::size_t>::max();
 
 // Segments [begin, end) of one path; segment i joins samples i and i + 1.
 struct Block {
@@ -30,9 +30,9 @@ struct Block {
 };
 
 struct BlockResult {
-    double total = 0.0;       // ms of tracer time
-    double outside = 0.0;     // ms of it outside the grid
-    std::size_t bad = kNone;  // the first sample that fails the checks
+    double total = 0.0;          // ms of tracer time
+    double outside = 0.0;        // ms of it outside the grid
+    std::size_t bad = no_index;  // the first sample that fails the checks
     const char* why = nullptr;
 };
 
@@ -54,7 +54,7 @@ void check_samples(const TracerPath& p, std::size_t first, std::size_t last, Blo
                    !(std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) && std::isfinite(p.vz[i]))) {
             r.bad = i, r.why = "a velocity that is not finite";
         }
-        if (r.bad != kNone) return;
+        if (r.bad != no_index) return;
     }
 }
 
@@ -107,7 +107,7 @@ Partition partition(const GridTraversal& walk, const std::vector<TracerPath>& pa
     part.cell[0] = 0;
     if (threads == 1) return part;
     part.slabs = g.shape[0] >= 2 * nt;
-    const std::size_t every = std::max<std::size_t>(1, segments / kPartitionSamples);
+    const std::size_t every = std::max<std::size_t>(1, segments / partition_samples);
     std::vector<std::size_t> keys;
     keys.reserve(segments / every + paths.size() + 1);
     for (const TracerPath& p : paths) {
@@ -127,17 +127,17 @@ Partition partition(const GridTraversal& walk, const std::vector<TracerPath>& pa
         part.cell[t] = std::max(part.cell[t - 1], key);
     }
     if (part.slabs) {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
+        constexpr double infinity = std::numeric_limits<double>::infinity();
         const double pad = 1e-6 * g.spacing[0];
         part.x_lo.resize(nt);
         part.x_hi.resize(nt);
         for (std::size_t t = 0; t < nt; ++t) {
             part.x_lo[t] =
                 t == 0
-                    ? -kInf
+                    ? -infinity
                     : g.origin[0] + static_cast<double>(part.cell[t] / slab) * g.spacing[0] - pad;
             part.x_hi[t] =
-                t + 1 == nt ? kInf
+                t + 1 == nt ? infinity
                             : g.origin[0] +
                                   static_cast<double>(part.cell[t + 1] / slab) * g.spacing[0] + pad;
         }
@@ -156,8 +156,8 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
     for (std::size_t k = 0; k < paths.size(); ++k) {
         const std::size_t n = paths[k].size();
         if (n == 1) blocks.push_back({k, 0, 0});  // no segment, but its sample is checked
-        for (std::size_t b = 0; b + 1 < n; b += kBlock) {
-            blocks.push_back({k, b, std::min(b + kBlock, n - 1)});
+        for (std::size_t b = 0; b + 1 < n; b += block_size) {
+            blocks.push_back({k, b, std::min(b + block_size, n - 1)});
         }
         if (n > 1) segments += n - 1;
     }
@@ -171,7 +171,7 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
         const TracerPath& p = paths[blk.path];
         BlockResult& r = results[b];
         check_samples(p, blk.begin, blk.end, r);
-        if (r.bad != kNone) continue;
+        if (r.bad != no_index) continue;
         for (std::size_t i = blk.begin; i < blk.end; ++i) {
             const double dt = p.t[i + 1] - p.t[i];
             if (!(dt > 0.0)) continue;
@@ -181,7 +181,7 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
         }
     }
     for (std::size_t b = 0; b < blocks.size(); ++b) {
-        if (results[b].bad != kNone) {
+        if (results[b].bad != no_index) {
             throw core::ParameterError("tracer path " + std::to_string(blocks[b].path) +
                                        ", sample " + std::to_string(results[b].bad) + ": " +
                                        results[b].why);

@@ -8,7 +8,7 @@
 namespace peptkit::fields {
 
 FieldSet derive_fields(const CellSums& sums, const DeriveOptions& options) {
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    constexpr double quiet_nan = std::numeric_limits<double>::quiet_NaN();
     const std::size_t n = sums.grid.cells();
     const std::size_t ns = sums.species.size();
     double total = 0.0, outside = 0.0;
@@ -28,8 +28,8 @@ FieldSet derive_fields(const CellSums& sums, const DeriveOptions& options) {
     f.species_names = sums.species_names;
     f.outside_fraction = outside / total;
     f.occupancy.assign(n, 0.0);
-    f.velocity.assign(3 * n, kNaN);
-    f.speed.assign(n, kNaN);
+    f.velocity.assign(3 * n, quiet_nan);
+    f.speed.assign(n, quiet_nan);
     f.species_occupancy.assign(ns, std::vector<double>(n, 0.0));
     for (std::size_t s = 0; s < ns; ++s) {
         const SpeciesSums& ss = sums.species[s];
@@ -58,7 +58,7 @@ FieldSet derive_fields(const CellSums& sums, const DeriveOptions& options) {
         }
     }
     if (ns == 2) {
-        f.phi_small.assign(n, kNaN);
+        f.phi_small.assign(n, quiet_nan);
         const bool tracer = sums.kind == WeightKind::tracer_time;
         const double a_s = tracer ? sums.volume_share[0] : 1.0;
         const double a_l = tracer ? sums.volume_share[1] : 1.0;

@@ -20,7 +20,7 @@ namespace peptkit::fields {
 
 namespace {
 
-constexpr const char* kAxes = "xyz";
+constexpr const char* axes = "xyz";
 
 // The memory of the sums of one species over `cells` cells (cell_sums.hpp: weight, 3 velocity
 // components, speed, samples), as text.
@@ -47,11 +47,11 @@ Bounds parse_bounds(const std::string& text, const std::string& what) {
         const std::optional<double> hi = core::parse_number(range.substr(colon + 1));
         if (!lo || !hi) throw core::ParameterError(expected);
         if (!std::isfinite(*lo) || !std::isfinite(*hi)) {
-            throw core::ParameterError(what + ": the " + kAxes[a] + " range is not finite (got \"" +
+            throw core::ParameterError(what + ": the " + axes[a] + " range is not finite (got \"" +
                                        std::string(range) + "\")");
         }
         if (!(*lo < *hi)) {
-            throw core::ParameterError(what + ": the " + std::string(1, kAxes[a]) +
+            throw core::ParameterError(what + ": the " + std::string(1, axes[a]) +
                                        " range is inverted or empty (" + core::format_g(*lo) + ":" +
                                        core::format_g(*hi) +
                                        "; the lower end must be below the upper end)");
@@ -82,12 +82,12 @@ Grid make_grid(const Bounds& bounds, double cell, std::size_t max_cells) {
     for (int a = 0; a < 3; ++a) {
         const double lo = bounds.lo[a], hi = bounds.hi[a];
         if (!(std::isfinite(lo) && std::isfinite(hi))) {
-            throw core::ParameterError(std::string("the grid's ") + kAxes[a] +
+            throw core::ParameterError(std::string("the grid's ") + axes[a] +
                                        " bounds are not finite (" + core::format_g(lo) + ":" +
                                        core::format_g(hi) + ")");
         }
         if (!(lo < hi)) {
-            throw core::ParameterError(std::string("the grid's ") + kAxes[a] +
+            throw core::ParameterError(std::string("the grid's ") + axes[a] +
                                        " bounds are inverted or empty (" + core::format_g(lo) +
                                        ":" + core::format_g(hi) +
                                        "; the lower end must be below the upper end)");

@@ -10,7 +10,7 @@
 namespace peptkit::fields {
 
 MixingIndices mixing_indices(const CellSums& sums, const MixingOptions& options) {
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    constexpr double quiet_nan = std::numeric_limits<double>::quiet_NaN();
     const double n = options.particles_per_sample;
     if (!(n == 0.0 || (n > 1.0 && std::isfinite(n)))) {
         throw core::ParameterError(
@@ -19,7 +19,7 @@ MixingIndices mixing_indices(const CellSums& sums, const MixingOptions& options)
     }
     const Grid& g = sums.grid;
     MixingIndices m;
-    m.lacey = m.intensity = m.small_fraction = m.variance = m.random_variance = kNaN;
+    m.lacey = m.intensity = m.small_fraction = m.variance = m.random_variance = quiet_nan;
 
     // Axial centres of mass, every species.
     for (const SpeciesSums& s : sums.species) {
@@ -33,7 +33,7 @@ MixingIndices mixing_indices(const CellSums& sums, const MixingOptions& options)
                 }
             }
         }
-        m.axial_centre.push_back(w > 0.0 ? wz / w : kNaN);
+        m.axial_centre.push_back(w > 0.0 ? wz / w : quiet_nan);
     }
     if (sums.species.size() != 2) return m;
 

@@ -16,10 +16,10 @@ namespace peptkit::fields {
 
 namespace {
 
-constexpr int kMaxNodes = 16;
-constexpr double kPi = std::numbers::pi;
+constexpr int max_nodes = 16;
+constexpr double pi = std::numbers::pi;
 
-// Gauss-Legendre nodes and weights on [-1, 1] for n = 1..kMaxNodes points: the roots of P_n
+// Gauss-Legendre nodes and weights on [-1, 1] for n = 1..max_nodes points: the roots of P_n
 // by Newton's method from Tricomi's first guess, w = 2 / ((1 - x^2) P_n'(x)^2).
 struct GaussRule {
     std::vector<double> x, w;
@@ -27,10 +27,10 @@ struct GaussRule {
 
 const GaussRule& gauss_rule(int n) {
     static const std::vector<GaussRule> rules = [] {
-        std::vector<GaussRule> r(kMaxNodes + 1);
-        for (int m = 1; m <= kMaxNodes; ++m) {
+        std::vector<GaussRule> r(max_nodes + 1);
+        for (int m = 1; m <= max_nodes; ++m) {
             for (int i = 0; i < m; ++i) {
-                double x = std::cos(kPi * (i + 0.75) / (m + 0.5));
+                double x = std::cos(pi * (i + 0.75) / (m + 0.5));
                 double dp = 1.0;
                 for (int it = 0; it < 100; ++it) {
                     double p0 = 1.0, p1 = x;  // P_0, P_1
@@ -57,7 +57,7 @@ const GaussRule& gauss_rule(int n) {
 double segment_integral(double r, double y) {
     const double s = std::sqrt(std::max(0.0, r * r - y * y));
     const double q = std::clamp(y / r, -1.0, 1.0);
-    return 0.5 * (y * s + r * r * std::asin(q)) + 0.25 * kPi * r * r;
+    return 0.5 * (y * s + r * r * std::asin(q)) + 0.25 * pi * r * r;
 }
 
 // Q(u, v): the area of the disk of radius r centred at the origin with y < u and z < v.
@@ -86,7 +86,7 @@ struct Scratch {
 
 double sphere_volumes(const Grid& g, const std::array<double, 3>& p, double radius, int nodes,
                       Scratch& sc, std::vector<std::pair<std::size_t, double>>& out) {
-    const double total = 4.0 / 3.0 * kPi * radius * radius * radius;
+    const double total = 4.0 / 3.0 * pi * radius * radius * radius;
     const Bounds box = g.bounds();
     // The sphere's box clipped to the grid, and its cells.
     std::array<double, 3> lo, hi;
@@ -205,9 +205,9 @@ double sphere_volumes(const Grid& g, const std::array<double, 3>& p, double radi
 }
 
 void check_nodes(int nodes) {
-    if (nodes < 1 || nodes > kMaxNodes) {
+    if (nodes < 1 || nodes > max_nodes) {
         throw core::ParameterError("the quadrature nodes per piece must be 1 to " +
-                                   std::to_string(kMaxNodes) + " (got " + std::to_string(nodes) +
+                                   std::to_string(max_nodes) + " (got " + std::to_string(nodes) +
                                    ")");
     }
 }
@@ -284,11 +284,11 @@ void add_snapshot(CellSums& sums, const ParticleFrame& frame, const SnapshotOpti
     const bool vel = frame.has_velocity();
     if (!vel && n > 0) sums.has_velocity = false;
     const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-    constexpr std::size_t kBatch = 2048;
-    std::vector<std::vector<std::pair<std::size_t, double>>> cells(std::min(n, kBatch));
+    constexpr std::size_t batch = 2048;
+    std::vector<std::vector<std::pair<std::size_t, double>>> cells(std::min(n, batch));
     std::vector<double> outside(cells.size());
-    for (std::size_t first = 0; first < n; first += kBatch) {
-        const std::size_t count = std::min(kBatch, n - first);
+    for (std::size_t first = 0; first < n; first += batch) {
+        const std::size_t count = std::min(batch, n - first);
 #pragma omp parallel num_threads(threads)
         {
             Scratch sc;
@@ -305,7 +305,7 @@ void add_snapshot(CellSums& sums, const ParticleFrame& frame, const SnapshotOpti
             const std::size_t i = first + q;
             SpeciesSums& s = sums.species[frame.species[i]];
             const double r = 0.5 * frame.diameter[i];
-            s.weight_total += 4.0 / 3.0 * kPi * r * r * r;
+            s.weight_total += 4.0 / 3.0 * pi * r * r * r;
             s.weight_outside += outside[q];
             double v[3] = {0.0, 0.0, 0.0}, speed = 0.0;
             if (vel) {

@@ -16,9 +16,9 @@ namespace peptkit::fields_figures {
 using fields::Comparison;
 using fields::FieldSet;
 using fields::FieldsFile;
-using fields::kPlanes;
 using fields::Plane;
 using fields::plane_name;
+using fields::planes;
 using fields::profile_axes;
 using fields::projection_axes;
 using fields::WeightKind;
@@ -185,7 +185,7 @@ std::vector<std::string> with_provenance(const std::vector<std::string>& figures
 
 std::vector<std::string> field_figure_files() {
     std::vector<std::string> figures;
-    for (Plane p : kPlanes) {
+    for (Plane p : planes) {
         for (const char* field : {"occupancy_", "velocity_", "phi_small_"})
             figures.push_back(field + plane_name(p) + ".png");
     }
@@ -198,7 +198,7 @@ std::vector<std::string> field_figure_files() {
 
 std::vector<std::string> difference_figure_files() {
     std::vector<std::string> figures;
-    for (Plane p : kPlanes) {
+    for (Plane p : planes) {
         for (const char* field : {"diff_occupancy_", "diff_speed_", "diff_phi_small_"})
             figures.push_back(field + plane_name(p) + ".png");
     }

@@ -10,7 +10,7 @@ using fields::Grid;
 
 namespace {
 
-const char* const kAxisNames[3] = {"x", "y", "z"};
+const char* const axis_names[3] = {"x", "y", "z"};
 
 void check_axes(int horizontal, int vertical, const char* what) {
     if (horizontal < 0 || horizontal > 2 || vertical < 0 || vertical > 2 ||
@@ -37,7 +37,7 @@ void check_plane(const Grid& grid, int horizontal, int vertical, const char* wha
     if (grid.shape[third] != 1) {
         throw core::ParameterError(std::string(what) + ": the grid has " +
                                    std::to_string(grid.shape[third]) + " cells along " +
-                                   kAxisNames[third] +
+                                   axis_names[third] +
                                    "; a map needs a projection along it (one cell) first");
     }
 }
@@ -53,8 +53,8 @@ plot::HeatMap heat_map_of(const Grid& grid, const std::vector<double>& values, i
                                    " cells");
     }
     plot::HeatMap m;
-    m.x_label = std::string(kAxisNames[horizontal]) + " (mm)";
-    m.y_label = std::string(kAxisNames[vertical]) + " (mm)";
+    m.x_label = std::string(axis_names[horizontal]) + " (mm)";
+    m.y_label = std::string(axis_names[vertical]) + " (mm)";
     m.x0 = grid.origin[horizontal];
     m.y0 = grid.origin[vertical];
     m.dx = grid.spacing[horizontal];

@@ -18,7 +18,7 @@ namespace peptkit::locate {
 // 200 bytes a LOR per thread, and the reader's two buffers hold two samples each: 200 MB a
 // thread and 220 MB. A larger one (1e11, 2^64 - 1) would fail to allocate, or take the
 // machine's memory, instead of being refused with a reason.
-constexpr std::size_t kMaxSampleSize = 1'000'000;
+constexpr std::size_t max_sample_size = 1'000'000;
 
 // The parameters are named as the documentation names them; counts are written exactly,
 // fopt by format_g.
@@ -27,9 +27,10 @@ void BirminghamOptions::validate() const {
         throw core::ParameterError("sample size must be at least 2 (got " +
                                    std::to_string(sample_size) + ")");
     }
-    if (sample_size > kMaxSampleSize) {
-        throw core::ParameterError("sample size must be at most " + std::to_string(kMaxSampleSize) +
-                                   " LORs (got " + std::to_string(sample_size) +
+    if (sample_size > max_sample_size) {
+        throw core::ParameterError("sample size must be at most " +
+                                   std::to_string(max_sample_size) + " LORs (got " +
+                                   std::to_string(sample_size) +
                                    "): a sample's scratch takes about 200 bytes a LOR per thread");
     }
     if (!(fopt > 0.0 && fopt <= 1.0)) {
@@ -55,14 +56,14 @@ std::size_t birmingham_nfin(std::size_t n, double fopt) {
 namespace {
 
 // The method's threshold: LORs within 1.5 error are kept.
-constexpr double kCut = 1.5;
-// Working set: after a pass, the LORs farther than kReach * threshold + kDrift * (the last
-// move of the point) are dropped from it, once that leaves at most kShrink of it.
-constexpr double kReach = 1.15;
-constexpr double kDrift = 4.0;
-constexpr double kShrink = 0.6;
+constexpr double cut_factor = 1.5;
+// Working set: after a pass, the LORs farther than reach_factor * threshold + drift_factor * (the
+// last move of the point) are dropped from it, once that leaves at most shrink of it.
+constexpr double reach_factor = 1.15;
+constexpr double drift_factor = 4.0;
+constexpr double shrink = 0.6;
 // Up to this many LORs dropped in one pass are found in one scan; beyond, by a selection.
-constexpr std::size_t kTopMax = 4;
+constexpr std::size_t top_max = 4;
 
 // The loops run every pass, over the working set. With GCC on x86-64 they are also built for
 // AVX2 (4 doubles a vector instead of SSE2's 2) and the variant the CPU supports is chosen at
@@ -346,13 +347,13 @@ BirminghamLocator::Step BirminghamLocator::pass(const Point& p, double tmean, Pl
     if (nused_ == nfin_) return Step::done;
 
     // The LORs within 1.5 error, clamped to the [nfin, nprev - 1] closest.
-    const double limit = kCut * error;
+    const double limit = cut_factor * error;
     const double lim2 = limit * limit;
     if (!(limit < reach)) {
         restore_all();
         return Step::redo;
     }
-    const double rk = std::min(kReach * limit + kDrift * step_, reach);
+    const double rk = std::min(reach_factor * limit + drift_factor * step_, reach);
     // next = within and in use, for now (see below).
     Threshold th;
     threshold(d2, m_, lim2, c_.use(), c_.next(), th);
@@ -445,7 +446,7 @@ void BirminghamLocator::drop_farthest(Threshold th, std::size_t k, double lim2, 
         while (!(d2[i] == vmax && next[i] != 0.0)) ++i;
         dropped[0] = i;
         plan.ndropped = 1;
-    } else if (r <= kTopMax) {
+    } else if (r <= top_max) {
         drop_by_scan(r, lim2, plan);
     } else {
         drop_by_selection(r, k, lim2, plan);
@@ -598,8 +599,7 @@ core::Location BirminghamLocator::run() {
         update_sums(plan);
         c_.swap_flags();
         // Narrow W to the LORs within the keep radius when that drops enough of it.
-        if (plan.may_narrow &&
-            static_cast<double>(plan.want) <= kShrink * static_cast<double>(m_)) {
+        if (plan.may_narrow && static_cast<double>(plan.want) <= shrink * static_cast<double>(m_)) {
             narrow(plan.keep_r2, p);
         }
         double dx = p.x - q_.x, dy = p.y - q_.y, dz = p.z - q_.z;

@@ -72,11 +72,12 @@ class BirminghamColumns {
 
     // Room for n LORs in every column (contents undefined); flags_a is the column in use.
     void resize(std::size_t n) {
-        const std::size_t rows = (n + kRowAlign - 1) / kRowAlign * kRowAlign;
-        if (doubles_.size() < rows * kDoubles) doubles_.resize(rows * kDoubles);
-        if (indices_.size() < rows * kIndices) indices_.resize(rows * kIndices);
-        for (std::size_t k = 0; k < kDoubles; ++k) doubles_at_[k] = doubles_.data() + k * rows;
-        for (std::size_t k = 0; k < kIndices; ++k) indices_at_[k] = indices_.data() + k * rows;
+        const std::size_t rows = (n + row_align - 1) / row_align * row_align;
+        if (doubles_.size() < rows * double_columns) doubles_.resize(rows * double_columns);
+        if (indices_.size() < rows * index_columns) indices_.resize(rows * index_columns);
+        for (std::size_t k = 0; k < double_columns; ++k)
+            doubles_at_[k] = doubles_.data() + k * rows;
+        for (std::size_t k = 0; k < index_columns; ++k) indices_at_[k] = indices_.data() + k * rows;
         use_ = (*this)[Col::flags_a];
         next_ = (*this)[Col::flags_b];
         const auto& c = *this;
@@ -137,17 +138,17 @@ class BirminghamColumns {
     }
 
   private:
-    static constexpr std::size_t kDoubles = static_cast<std::size_t>(Col::count);
-    static constexpr std::size_t kIndices = static_cast<std::size_t>(Idx::count);
+    static constexpr std::size_t double_columns = static_cast<std::size_t>(Col::count);
+    static constexpr std::size_t index_columns = static_cast<std::size_t>(Idx::count);
     // Rows per column are rounded up to a multiple of this (a 64-byte cache line of doubles),
     // so that every column starts alike relative to a cache line.
-    static constexpr std::size_t kRowAlign = 8;
+    static constexpr std::size_t row_align = 8;
 
     std::vector<double> doubles_;
     std::vector<std::size_t> indices_;
     // Where each column starts, and which flag column is which (set by resize()).
-    std::array<double*, kDoubles> doubles_at_{};
-    std::array<std::size_t*, kIndices> indices_at_{};
+    std::array<double*, double_columns> doubles_at_{};
+    std::array<std::size_t*, index_columns> indices_at_{};
     double* use_ = nullptr;
     double* next_ = nullptr;
     Lines lines_{};

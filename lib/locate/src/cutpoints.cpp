@@ -57,31 +57,31 @@ CutoffBox lor_extent(const core::LorView& sample) {
 
 namespace {
 
-// The automatic search: pair by pair below kGridFrom LORs. From there it lays the grid and
+// The automatic search: pair by pair below grid_from LORs. From there it lays the grid and
 // counts the pairs of lines listed together in a cell (summed over the cells); it keeps the grid
-// when kCellPairCost times that is below the sample's n (n - 1) / 2 pairs, and tests the pairs
+// when cell_pair_cost times that is below the sample's n (n - 1) / 2 pairs, and tests the pairs
 // one by one otherwise. LORs through a tracer meet each other near it in many cells, so
 // samples dominated by tracers (PEPT data) stay with the plain loop; samples where lines are
 // spread out (random coincidences, moving tracers, large samples) take the grid. Measured with
 // bench_cutpoints: below 4000 LORs the plain loop (vectorised) was faster on every data set,
 // and from there the grid paid when its pair count was below about a third of the plain
 // loop's.
-constexpr std::size_t kGridFrom = 4000;
-constexpr double kCellPairCost = 3.0;
-// Cell side = kCellScale * sqrt(box volume / total length of the lines in the box), the side at
-// which a cell meets about kCellScale^2 lines; at least 2 reach, and at most kCellsPerLine
-// cells per line (plus kCellsMin).
-constexpr double kCellScale = 4.0;
-constexpr double kCellsPerLine = 64.0;
-constexpr double kCellsMin = 4096.0;
+constexpr std::size_t grid_from = 4000;
+constexpr double cell_pair_cost = 3.0;
+// Cell side = cell_scale * sqrt(box volume / total length of the lines in the box), the side at
+// which a cell meets about cell_scale^2 lines; at least 2 reach, and at most cells_per_line
+// cells per line (plus cells_min).
+constexpr double cell_scale = 4.0;
+constexpr double cells_per_line = 64.0;
+constexpr double cells_min = 4096.0;
 // Cells of at most this many lines are tested pair by pair directly, larger ones through
 // close_lines (whose set-up costs more than a few pairs).
-constexpr std::size_t kSmallCell = 16;
+constexpr std::size_t small_cell = 16;
 // The tube radius is widened by this share of max_distance / 2 and of the largest coordinate,
 // far above the rounding of the cutpoint and of the cell bounds.
-constexpr double kMargin = 1e-9;
+constexpr double margin = 1e-9;
 // Beyond this coordinate (mm) the pairs are tested one by one (the grid's bounds stay finite).
-constexpr double kMaxScale = 1e150;
+constexpr double max_scale = 1e150;
 
 struct Found {
     double t, x, y, z;
@@ -187,17 +187,17 @@ bool CutpointWorkspace::Scratch::search_grid(double max_distance, const CutoffBo
         length += length_inside(lines, i, box);
     }
     if (used.size() < 2) return true;  // no pair can give a cutpoint
-    if (!(scale < kMaxScale)) return false;
+    if (!(scale < max_scale)) return false;
 
-    const double reach = max_distance / 2 * (1 + kMargin) + kMargin * scale;
+    const double reach = max_distance / 2 * (1 + margin) + margin * scale;
     double extent = 0.0, volume = 1.0;
     for (int a = 0; a < 3; ++a) {
         extent = std::max(extent, box.max[a] - box.min[a]);
         volume *= box.max[a] - box.min[a];
     }
-    double side = length > 0.0 ? kCellScale * std::sqrt(volume / length) : extent;
+    double side = length > 0.0 ? cell_scale * std::sqrt(volume / length) : extent;
     side = std::max(std::min(side, extent), 2 * reach);
-    const double max_cells = kCellsPerLine * static_cast<double>(used.size()) + kCellsMin;
+    const double max_cells = cells_per_line * static_cast<double>(used.size()) + cells_min;
     for (;;) {
         const auto c = LineCellGrid::counts(box, side);
         const double cells =
@@ -207,7 +207,7 @@ bool CutpointWorkspace::Scratch::search_grid(double max_distance, const CutoffBo
     }
     const double cell_pairs = grid.count(lines, used, box, reach, side);
     const auto nd = static_cast<double>(n);
-    if (!forced && cell_pairs * kCellPairCost > nd * (nd - 1) / 2) return false;
+    if (!forced && cell_pairs * cell_pair_cost > nd * (nd - 1) / 2) return false;
     grid.fill(lines, used);
 
     // The lines of each cell side by side in `local`, screened pair by pair as in
@@ -219,7 +219,7 @@ bool CutpointWorkspace::Scratch::search_grid(double max_distance, const CutoffBo
         const auto in = grid.lines_in(c);
         const std::size_t k = in.size();
         if (k < 2) continue;
-        if (k <= kSmallCell) {
+        if (k <= small_cell) {
             for (std::size_t p = 0; p + 1 < k; ++p) {
                 for (std::size_t q = p + 1; q < k; ++q) {
                     if (line_pair_cutpoint(lines, in[p], in[q], max_distance2, box, cut) &&
@@ -284,7 +284,7 @@ void CutpointWorkspace::find(const core::LorView& sample, const CutpointOptions&
     }
     s.lines.assign(sample);
     const bool grid = options.search == CutpointSearch::grid ||
-                      (options.search == CutpointSearch::automatic && sample.size >= kGridFrom);
+                      (options.search == CutpointSearch::automatic && sample.size >= grid_from);
     const bool forced = options.search == CutpointSearch::grid;
     if (!(grid && finite(box) && s.search_grid(options.max_distance, box, forced))) {
         s.search_pairs(options.max_distance * options.max_distance, box);

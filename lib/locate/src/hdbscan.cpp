@@ -70,9 +70,9 @@ using hdbscan_detail::CondensedTree;
 using hdbscan_detail::MstEdge;
 using hdbscan_detail::SingleLinkage;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double infinity = std::numeric_limits<double>::infinity();
 // Core distances: the bounds come from this many points done just before in Z order.
-constexpr std::size_t kBoundWindow = 32;
+constexpr std::size_t bound_window = 32;
 
 // (PEPTKIT_KERNEL: vector_kernel.hpp.)
 
@@ -106,11 +106,11 @@ PEPTKIT_KERNEL std::size_t distances_split(const double* x, const double* y, con
                                            std::size_t n, double px, double py, double pz,
                                            double lower2, double upper2, double* row, double* band,
                                            std::size_t& in_band) {
-    constexpr std::size_t kBlock = 16;
+    constexpr std::size_t block_size = 16;
     double below = 0.0;
     std::size_t count = 0, j = 0;
-    for (; j < n; j += kBlock) {
-        const std::size_t len = std::min(kBlock, n - j);
+    for (; j < n; j += block_size) {
+        const std::size_t len = std::min(block_size, n - j);
         double* r = row + j;
         double under = 0.0, within = 0.0;
 #pragma omp simd reduction(+ : under, within)
@@ -158,8 +158,8 @@ PEPTKIT_KERNEL void count_below(const double* v, std::size_t m, const double* p,
 // comparisons as the counts); then std::nth_element. Faster than std::nth_element alone on the
 // few hundred values of a band, which it spends most of its time mispredicting.
 double select_rank(double* v, std::size_t m, std::size_t r, double lo, double hi) {
-    constexpr std::size_t kSmall = 32;
-    while (m > kSmall && hi > lo) {
+    constexpr std::size_t small = 32;
+    while (m > small && hi > lo) {
         double p[9], below[9];
         p[0] = lo;
         for (int t = 1; t < 8; ++t) p[t] = lo + (hi - lo) * (t / 8.0);
@@ -209,7 +209,7 @@ std::uint64_t z_order(double x, double y, double z, const double lo[3], const do
 PEPTKIT_KERNEL double relax(const double* x, const double* y, const double* z, const double* core2,
                             double* best, double* from, std::size_t m, double px, double py,
                             double pz, double c2, double ip) {
-    double smallest = kInf;
+    double smallest = infinity;
 #pragma omp simd reduction(min : smallest)
     for (std::size_t j = 0; j < m; ++j) {
         double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
@@ -228,10 +228,10 @@ PEPTKIT_KERNEL double relax(const double* x, const double* y, const double* z, c
 // The smallest index among the points whose weight is `w`.
 PEPTKIT_KERNEL double first_index_at(const double* best, const double* index, std::size_t m,
                                      double w) {
-    double first = kInf;
+    double first = infinity;
 #pragma omp simd reduction(min : first)
     for (std::size_t j = 0; j < m; ++j) {
-        double v = best[j] == w ? index[j] : kInf;
+        double v = best[j] == w ? index[j] : infinity;
         first = v < first ? v : first;
     }
     return first;
@@ -300,8 +300,8 @@ void HdbscanWorkspace::Scratch::core_distances(std::span<const double> x, std::s
         poll(i);
         // Bounds from the last points done before this one in Z order (nearby, mostly), with a
         // margin that keeps exact ties (lattices) inside.
-        double lower2 = 0.0, upper2 = kInf;
-        const std::size_t w0 = i > kBoundWindow ? i - kBoundWindow : 0;
+        double lower2 = 0.0, upper2 = infinity;
+        const std::size_t w0 = i > bound_window ? i - bound_window : 0;
         narrow_bounds(sx.data() + w0, sy.data() + w0, sz.data() + w0, score2.data() + w0, i - w0,
                       sx[i], sy[i], sz[i], lower2, upper2);
         lower2 *= 1.0 - 1e-9;
@@ -342,7 +342,7 @@ void HdbscanWorkspace::Scratch::spanning_tree(std::span<const double> x, std::sp
     py.assign(y.begin() + 1, y.end());
     pz.assign(z.begin() + 1, z.end());
     pcore2.assign(core2.begin() + 1, core2.end());
-    best.assign(m, kInf);
+    best.assign(m, infinity);
     from.assign(m, 0.0);
     index.resize(m);
     place.resize(n);
@@ -394,7 +394,7 @@ void HdbscanWorkspace::Scratch::label(bool allow_single_cluster, HdbscanResult& 
             cluster_label[c] = next++;
             out.stability.push_back(t.stability(c));
         } else {
-            owner[c] = c == 0 ? CondensedTree::kNone : owner[t.parent(c)];
+            owner[c] = c == 0 ? CondensedTree::no_index : owner[t.parent(c)];
         }
     }
     out.clusters = static_cast<std::size_t>(next);
@@ -402,7 +402,7 @@ void HdbscanWorkspace::Scratch::label(bool allow_single_cluster, HdbscanResult& 
     for (std::size_t p = 0; p < n; ++p) {
         const std::uint32_t c = owner[t.point_cluster(p)];
         const double lp = t.point_lambda(p);
-        if (c == CondensedTree::kNone || (root_kept && !(lp >= t.death(0)))) {
+        if (c == CondensedTree::no_index || (root_kept && !(lp >= t.death(0)))) {
             out.labels[p] = -1;
             out.probabilities[p] = 0.0;
             continue;

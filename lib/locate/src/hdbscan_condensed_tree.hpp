@@ -53,19 +53,19 @@ inline double lambda_of(double w2) {
 
 class CondensedTree {
   public:
-    static constexpr std::uint32_t kNone = 0xffffffffu;
+    static constexpr std::uint32_t no_index = 0xffffffffu;
 
     void build(const SingleLinkage& tree, std::size_t min_cluster_size) {
         const std::size_t n = tree.points();
         const std::uint32_t m = static_cast<std::uint32_t>(
             std::min<std::size_t>(min_cluster_size, std::numeric_limits<std::uint32_t>::max()));
-        parent_.assign(1, kNone);
+        parent_.assign(1, no_index);
         birth_.assign(1, 0.0);
         death_.assign(1, 0.0);
         stability_.assign(1, 0.0);
-        first_child_.assign(1, kNone);
+        first_child_.assign(1, no_index);
         child_count_.assign(1, 0);
-        point_cluster_.assign(n, kNone);
+        point_cluster_.assign(n, no_index);
         point_lambda_.assign(n, 0.0);
         queue_.clear();
         queue_.push_back({tree.root(), 0});
@@ -88,7 +88,7 @@ class CondensedTree {
                         birth_.push_back(lambda);
                         death_.push_back(lambda);
                         stability_.push_back(0.0);
-                        first_child_.push_back(kNone);
+                        first_child_.push_back(no_index);
                         child_count_.push_back(0);
                         queue_.push_back({c, id});
                     } else {

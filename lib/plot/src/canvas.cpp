@@ -13,9 +13,9 @@ namespace peptkit::plot::detail {
 
 namespace {
 
-constexpr double kScriptSize = 0.7;     // of the font size
-constexpr double kSubscriptDrop = 0.2;  // of the font size, below the baseline
-constexpr double kSuperscriptRise = 0.38;
+constexpr double script_size = 0.7;     // of the font size
+constexpr double subscript_drop = 0.2;  // of the font size, below the baseline
+constexpr double superscript_rise = 0.38;
 
 }  // namespace
 
@@ -79,7 +79,7 @@ void Canvas::set_font_size(double size) {
 double Canvas::text_width(const std::string& s) const {
     double w = 0.0;
     for (const TextRun& run : parse_rich_text(s)) {
-        cairo_set_font_size(cr_, run.level == 0 ? font_size_ : kScriptSize * font_size_);
+        cairo_set_font_size(cr_, run.level == 0 ? font_size_ : script_size * font_size_);
         cairo_text_extents_t e;
         cairo_text_extents(cr_, run.text.c_str(), &e);
         w += e.x_advance;
@@ -106,9 +106,9 @@ void Canvas::text(const std::string& s, double x, double y, double ax, double ay
     const double baseline = -ay * (f.ascent + f.descent) + f.ascent;
     for (const TextRun& run : parse_rich_text(s)) {
         const bool script = run.level != 0;
-        cairo_set_font_size(cr_, script ? kScriptSize * font_size_ : font_size_);
-        const double shift = run.level < 0   ? kSubscriptDrop * font_size_
-                             : run.level > 0 ? -kSuperscriptRise * font_size_
+        cairo_set_font_size(cr_, script ? script_size * font_size_ : font_size_);
+        const double shift = run.level < 0   ? subscript_drop * font_size_
+                             : run.level > 0 ? -superscript_rise * font_size_
                                              : 0.0;
         cairo_move_to(cr_, pen, baseline + shift);
         cairo_show_text(cr_, run.text.c_str());

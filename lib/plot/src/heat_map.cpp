@@ -108,8 +108,8 @@ namespace {
 
 using detail::Canvas;
 
-constexpr Rgb kInk{0.0, 0.0, 0.0};
-constexpr Rgb kPaper{1.0, 1.0, 1.0};
+constexpr Rgb ink{0.0, 0.0, 0.0};
+constexpr Rgb paper{1.0, 1.0, 1.0};
 
 struct Fonts {
     double tick, label, title;
@@ -321,7 +321,7 @@ void draw_arrows(Canvas& c, const HeatMap& m, const HeatMapLayout& L, double u) 
         // Image y grows downwards, the map's vertical axis upwards.
         const double hx = 0.5 * per_unit * a.u, hy = -0.5 * per_unit * a.v;
         if (2.0 * std::hypot(hx, hy) < 1.5 * u) continue;  // too short to show a direction
-        c.set_colour(a.light ? kPaper : kInk);
+        c.set_colour(a.light ? paper : ink);
         draw_arrow(cr, a.cx - hx, a.cy - hy, a.cx + hx, a.cy + hy, u);
     }
     cairo_restore(cr);
@@ -346,7 +346,7 @@ void draw_axes(Canvas& c, const HeatMap& m, const Plan& p) {
     const double u = p.u, lw = std::round(std::max(1.0, u));
     const double tick_len = 4.0 * u, gap = 3.0 * u;
     cairo_t* cr = c.cr();
-    c.set_colour(kInk);
+    c.set_colour(ink);
     frame_outside(cr, L.plot_left, L.plot_top, L.plot_right, L.plot_bottom, lw);
     c.set_font_size(p.fonts.tick);
     cairo_set_line_width(cr, lw);
@@ -387,7 +387,7 @@ void draw_colour_bar(Canvas& c, const HeatMap& m, const Plan& p) {
         fill_rect(cr, L.bar_left, L.bar_bottom - 1 - r, L.bar_right, L.bar_bottom - r);
     }
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
-    c.set_colour(kInk);
+    c.set_colour(ink);
     frame_outside(cr, L.bar_left, L.bar_top, L.bar_right, L.bar_bottom, lw);
     c.set_font_size(p.fonts.tick);
     cairo_set_line_width(cr, lw);
@@ -407,7 +407,7 @@ void draw_colour_bar(Canvas& c, const HeatMap& m, const Plan& p) {
         c.set_colour(nan_colour(m.scale));
         cairo_rectangle(cr, x0, y0, s, s);
         cairo_fill_preserve(cr);
-        c.set_colour(kInk);
+        c.set_colour(ink);
         cairo_set_line_width(cr, 0.5 * lw);
         cairo_stroke(cr);
         c.set_font_size(p.fonts.tick);

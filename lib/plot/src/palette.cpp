@@ -10,7 +10,7 @@ namespace peptkit::plot {
 namespace {
 
 // viridis sampled at t = k / 17 (see the header), sRGB.
-constexpr std::array<Rgb, 18> kViridisSamples{{{0.2670, 0.0049, 0.3294},
+constexpr std::array<Rgb, 18> viridis_samples{{{0.2670, 0.0049, 0.3294},
                                                {0.2819, 0.0897, 0.4124},
                                                {0.2803, 0.1657, 0.4765},
                                                {0.2637, 0.2376, 0.5188},
@@ -30,16 +30,16 @@ constexpr std::array<Rgb, 18> kViridisSamples{{{0.2670, 0.0049, 0.3294},
                                                {0.9932, 0.9062, 0.1439}}};
 
 // The diverging map's three anchors in CIELAB: low end, middle, high end.
-constexpr Lab kBlue{40.0, 14.0, -55.0};
-constexpr Lab kNeutral{96.0, 0.0, 1.5};
-constexpr Lab kRed{40.0, 50.0, 30.0};
+constexpr Lab blue{40.0, 14.0, -55.0};
+constexpr Lab neutral{96.0, 0.0, 1.5};
+constexpr Lab red{40.0, 50.0, 30.0};
 
 Lab mix(const Lab& p, const Lab& q, double u) {
     return {p.l + u * (q.l - p.l), p.a + u * (q.a - p.a), p.b + u * (q.b - p.b)};
 }
 
 // The series' colours (Okabe & Ito 2008).
-constexpr std::array<Rgb, 8> kSeriesColours{{{0.0, 0.447, 0.698},
+constexpr std::array<Rgb, 8> series_colours{{{0.0, 0.447, 0.698},
                                              {0.835, 0.369, 0.0},
                                              {0.0, 0.620, 0.451},
                                              {0.800, 0.475, 0.655},
@@ -52,8 +52,8 @@ constexpr std::array<Rgb, 8> kSeriesColours{{{0.0, 0.447, 0.698},
 class LabRamp {
   public:
     LabRamp() {
-        for (std::size_t k = 0; k < kViridisSamples.size(); ++k) {
-            knots_[k] = to_cielab(kViridisSamples[k]);
+        for (std::size_t k = 0; k < viridis_samples.size(); ++k) {
+            knots_[k] = to_cielab(viridis_samples[k]);
         }
     }
     Rgb at(double t) const {
@@ -63,7 +63,7 @@ class LabRamp {
     }
 
   private:
-    std::array<Lab, kViridisSamples.size()> knots_{};
+    std::array<Lab, viridis_samples.size()> knots_{};
 };
 
 }  // namespace
@@ -77,8 +77,7 @@ Rgb viridis(double t) {
 Rgb diverging(double t) {
     if (std::isnan(t)) return nan_colour(ColourScale::diverging);
     t = std::clamp(t, 0.0, 1.0);
-    return from_cielab(t < 0.5 ? mix(kBlue, kNeutral, 2.0 * t)
-                               : mix(kNeutral, kRed, 2.0 * t - 1.0));
+    return from_cielab(t < 0.5 ? mix(blue, neutral, 2.0 * t) : mix(neutral, red, 2.0 * t - 1.0));
 }
 
 Rgb colour_at(ColourScale scale, double t) {
@@ -90,7 +89,7 @@ Rgb nan_colour(ColourScale scale) {
 }
 
 Rgb series_colour(std::size_t k) {
-    return kSeriesColours[k % kSeriesColours.size()];
+    return series_colours[k % series_colours.size()];
 }
 
 }  // namespace peptkit::plot

@@ -46,7 +46,7 @@ std::string screens_error(const std::string& text) {
 }
 
 // The shared real recordings: the tests on them are skipped, saying so, when they are absent.
-const std::string kData = PEPTKIT_SHARED_DATA "/pept-example/";
+const std::string data = PEPTKIT_SHARED_DATA "/pept-example/";
 
 }  // namespace
 
@@ -206,7 +206,7 @@ TEST(CsvReader, AScreensExportReadAsCsvIsNamed) {
 
 // The real export, read with the CSV format named: refused, with the hint.
 TEST(CsvReader, TheRealScreensExportReadAsCsvIsNamed) {
-    const std::string path = kData + "sample_2p_static.csv";
+    const std::string path = data + "sample_2p_static.csv";
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: test skipped";
     LorReaderOptions opt;
     opt.format = "csv";
@@ -282,7 +282,7 @@ TEST(ScreensReader, BadInput) {
 TEST(ScreensReader, RealStaticRecording) {
     LorReaderOptions opt;
     opt.format = "screens";
-    const std::string path = kData + "sample_2p_static.csv";
+    const std::string path = data + "sample_2p_static.csv";
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: test skipped";
     auto r = peptkit::core::open_lor_reader(path, opt);
     LorBlock b = peptkit::core::read_all_lors(*r);
@@ -303,7 +303,7 @@ TEST(ScreensReader, RealStaticRecording) {
 TEST(ScreensReader, RealRotatingRecordingInChunks) {
     LorReaderOptions opt;
     opt.format = "screens";
-    const std::string path = kData + "sample_2p_42rpm.csv";
+    const std::string path = data + "sample_2p_42rpm.csv";
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: test skipped";
     auto r = peptkit::core::open_lor_reader(path, opt);
     LorBlock all;

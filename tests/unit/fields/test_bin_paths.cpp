@@ -25,14 +25,14 @@ using ::testing::HasSubstr;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+constexpr double pi = std::numbers::pi;
 
 // A tracer going once round the circle of radius r about (cx, cy) at height z in n steps of
 // dt ms, with its exact velocity when `with_velocity`.
 TracerPath circle(double cx, double cy, double z, double r, std::size_t n, double dt,
                   bool with_velocity) {
     TracerPath p;
-    const double omega = 2.0 * kPi / (static_cast<double>(n) * dt);
+    const double omega = 2.0 * pi / (static_cast<double>(n) * dt);
     for (std::size_t i = 0; i <= n; ++i) {
         const double t = static_cast<double>(i) * dt;
         const double a = omega * t;
@@ -61,7 +61,7 @@ std::map<std::size_t, ArcCell> arc_cells(const Grid& g, double cx, double cy, do
     std::map<std::size_t, ArcCell> out;
     const GridTraversal walk(g);
     for (int s = 0; s < m; ++s) {
-        const double a = 2.0 * kPi * (s + 0.5) / m;
+        const double a = 2.0 * pi * (s + 0.5) / m;
         const std::size_t c =
             g.index(walk.cell_along(0, cx + r * std::cos(a)),
                     walk.cell_along(1, cy + r * std::sin(a)), walk.cell_along(2, z));
@@ -84,7 +84,7 @@ void check_circle(bool with_velocity) {
     g.shape = {40, 40, 1};
     const double cx = 0.3, cy = -0.2, z = 1.0, r = 30.0, dt = 1.0;
     const std::size_t n = 10000;
-    const double speed = 2.0 * kPi * r / (static_cast<double>(n) * dt);
+    const double speed = 2.0 * pi * r / (static_cast<double>(n) * dt);
     const CellSums sums =
         bin_paths(g, {"tracer"}, {}, {circle(cx, cy, z, r, n, dt, with_velocity)});
     EXPECT_NEAR(sums.species[0].weight_total, static_cast<double>(n) * dt, 1e-9);

@@ -192,7 +192,9 @@ TEST(FieldsFrameTransform, BadTextIsAParameterErrorNamingTheItem) {
         {"q:90", "q:90"},     {"x90", "x90"},         {"x:abc", "x:abc"},
         {"axis=w", "axis=w"}, {"x:nan", "x:nan"},     {"y:90, x:", "x:"},
         {"x:90,", ""},        {"x:1e999", "x:1e999"}, {"z : 1, Q:2", "Q:2"}};
-    for (const auto& [text, item] : bad) {
+    for (const auto& entry : bad) {
+        const std::string& text = entry.first;
+        const std::string& item = entry.second;
         EXPECT_EQ(
             parameter_error([&] { parse_rotation(text); }).rfind("rotation '" + item + "': ", 0),
             0u)

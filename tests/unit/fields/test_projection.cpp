@@ -86,7 +86,7 @@ TEST(FieldsProjection, FieldsFromTheTotals) {
     const CellSums s = random_sums();
     const FieldSet f3 = derive_fields(s);
     const Grid& g = s.grid;
-    for (Plane plane : kPlanes) {
+    for (Plane plane : planes) {
         const int axis = summed_axis(plane);
         const CellSums ps = project(s, plane);
         const FieldSet f2 = derive_fields(ps);

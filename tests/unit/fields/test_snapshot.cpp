@@ -21,16 +21,16 @@ using ::testing::HasSubstr;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+constexpr double pi = std::numbers::pi;
 
 double ball(double r) {
-    return 4.0 / 3.0 * kPi * r * r * r;
+    return 4.0 / 3.0 * pi * r * r * r;
 }
 
 // The volume of the cap of a ball of radius r beyond a plane at distance a from its centre.
 double cap(double r, double a) {
     const double h = r - a;
-    return kPi * h * h * (3.0 * r - h) / 3.0;
+    return pi * h * h * (3.0 * r - h) / 3.0;
 }
 
 std::map<std::size_t, double> volumes(const Grid& g, std::array<double, 3> p, double r,

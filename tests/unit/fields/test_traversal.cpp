@@ -75,7 +75,7 @@ TEST(FieldsTraversal, MatchesFineSamplingOfRandomSegments) {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> ux(-14.0, 14.0), uy(-9.0, 9.0), uz(-2.0, 14.0);
     std::uniform_real_distribution<double> len(0.0, 1.0);
-    constexpr int kSamples = 200000;
+    constexpr int walk_samples = 200000;
     for (int n = 0; n < 300; ++n) {
         const Point a{ux(rng), uy(rng), uz(rng)};
         Point b;
@@ -83,20 +83,20 @@ TEST(FieldsTraversal, MatchesFineSamplingOfRandomSegments) {
         const double s = n % 3 == 0 ? 20.0 : 3.0 * len(rng);
         for (int k = 0; k < 3; ++k) b[k] = a[k] + s * (2.0 * len(rng) - 1.0);
         const Walked w = walk(g, a, b);
-        const Walked ref = sample(g, a, b, kSamples);
+        const Walked ref = sample(g, a, b, walk_samples);
         double sum = w.outside;
         for (const auto& [c, f] : w.pieces) sum += f;
         EXPECT_NEAR(sum, 1.0, 1e-13) << n;
-        EXPECT_NEAR(w.outside, ref.outside, 4.0 / kSamples) << n;
+        EXPECT_NEAR(w.outside, ref.outside, 4.0 / walk_samples) << n;
         // Every cell of the sampling is found, with its share, and no other cell
         // (a cell the samples miss holds less than two samples' length).
         for (const auto& [c, f] : ref.pieces) {
             ASSERT_EQ(w.pieces.count(c), 1u) << n << " cell " << c;
-            EXPECT_NEAR(w.pieces.at(c), f, 4.0 / kSamples) << n << " cell " << c;
+            EXPECT_NEAR(w.pieces.at(c), f, 4.0 / walk_samples) << n << " cell " << c;
         }
         for (const auto& [c, f] : w.pieces) {
             if (ref.pieces.count(c) == 0) {
-                EXPECT_LT(f, 2.0 / kSamples) << n << " cell " << c;
+                EXPECT_LT(f, 2.0 / walk_samples) << n << " cell " << c;
             }
         }
     }

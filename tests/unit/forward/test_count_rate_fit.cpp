@@ -23,7 +23,7 @@ using namespace peptkit;
 using namespace peptkit::core;
 using namespace peptkit::forward;
 
-const std::string kCurve = PEPTKIT_SHARED_DATA "/forte-gate-countrate/countrate_525mm.csv";
+const std::string curve_path = PEPTKIT_SHARED_DATA "/forte-gate-countrate/countrate_525mm.csv";
 
 ReferencePoint made_up_point() {
     ReferencePoint p;
@@ -120,10 +120,10 @@ TEST(ForwardCountRateFit, ReadsReferenceCurvesAndNamesTheirErrors) {
 // within 4 % at every row, saturation included (the residuals are at most 3.6 %:
 // docs/scanner-model.md, "The fit", has the table).
 TEST(ForwardCountRateFit, TheFortesParametersReproduceTheReferenceCurve) {
-    if (!std::filesystem::exists(kCurve)) {
-        GTEST_SKIP() << "no reference curve at " << kCurve;
+    if (!std::filesystem::exists(curve_path)) {
+        GTEST_SKIP() << "no reference curve at " << curve_path;
     }
-    const CountRateTable curve = read_count_rate_curve(kCurve);
+    const CountRateTable curve = read_count_rate_curve(curve_path);
     ASSERT_EQ(curve.points.size(), 50u);
     Physics ph;
     const Eigen::Vector3d centre = ParallelPlates(Scanner::adac_forte_params(525.0)).fov_centre();

@@ -214,7 +214,7 @@ double brute_force_efficiency(const Eigen::Vector3d& p, const Physics& ph, doubl
     std::normal_distribution<double> N(0.0, 1.0);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     std::exponential_distribution<double> Exp(0.034);
-    std::exponential_distribution<double> Free(1.0);
+    std::exponential_distribution<double> free_path(1.0);
     const double T = 16.0, S = separation;
     const double sb = ph.blur.sigma(), sa = ph.acollinearity.sigma_rad();
     const double kmin = ph.scatter.energy_threshold_kev / 511.0;
@@ -254,7 +254,7 @@ double brute_force_efficiency(const Eigen::Vector3d& p, const Physics& ph, doubl
             out = std::min(out, ((d.y() > 0 ? 0.5 : -0.5) * m.length - yq) / d.y());
         }
         out = std::min(out, face(a, d));
-        const double s = Free(g) / (mc + mr);
+        const double s = free_path(g) / (mc + mr);
         return s < out ? s : inf;
     };
     for (int i = 0; i < n; ++i) {

@@ -90,7 +90,7 @@ LorBlock slice(const LorBlock& all, std::size_t begin, std::size_t count) {
 }
 
 // The shared real recordings (parallel-screens exports of two tracers).
-const std::string kRecordings = PEPTKIT_SHARED_DATA "/pept-example/";
+const std::string recordings_dir = PEPTKIT_SHARED_DATA "/pept-example/";
 
 LorBlock read_recording(const std::string& path) {
     return peptkit::core::read_all_lors(path, {.format = "screens", .separation = {}});
@@ -212,7 +212,7 @@ TEST(Birmingham, EqualsThePlainReferenceOnThousandsOfSamples) {
 TEST(Birmingham, EqualsThePlainReferenceOnTheRealRecording) {
     // Every 7th window of the rotating-tracer recording (two tracers, real randoms and
     // scatter).
-    const std::string path = kRecordings + "sample_2p_42rpm.csv";
+    const std::string path = recordings_dir + "sample_2p_42rpm.csv";
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: test skipped";
     LorBlock all = read_recording(path);
     ASSERT_EQ(all.size(), 80000u);
@@ -392,7 +392,7 @@ TEST(SlowBirmingham, EqualsThePlainReferenceOnBothRecordingsOverManySettings) {
                             0.2, 0.15, 0.1,  0.07, 0.05, 0.03, 0.02};
     std::size_t settings = 0, compared = 0;
     for (const char* name : {"sample_2p_static.csv", "sample_2p_42rpm.csv"}) {
-        const std::string path = kRecordings + name;
+        const std::string path = recordings_dir + name;
         if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: test skipped";
         const LorBlock all = read_recording(path);
         ASSERT_GT(all.size(), 30000u);

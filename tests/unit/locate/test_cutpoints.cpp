@@ -33,7 +33,7 @@ using peptkit::locate::find_cutpoints;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double infinity = std::numeric_limits<double>::infinity();
 
 // ---------------------------------------------------------------------------------------------
 // The plain reference: every pair i < j, the formulas of the definition in their written order,
@@ -245,12 +245,12 @@ TEST(Cutpoints, BoxIsOpen) {
             CutoffBox box = big;
             box.max[a] = at;  // on the face: out
             EXPECT_EQ(find_cutpoints(lors.view(), options(0.2, box, search)).size(), 0u);
-            box.max[a] = std::nextafter(at, kInf);  // just inside
+            box.max[a] = std::nextafter(at, infinity);  // just inside
             EXPECT_EQ(find_cutpoints(lors.view(), options(0.2, box, search)).size(), 1u);
             box = big;
             box.min[a] = at;
             EXPECT_EQ(find_cutpoints(lors.view(), options(0.2, box, search)).size(), 0u);
-            box.min[a] = std::nextafter(at, -kInf);
+            box.min[a] = std::nextafter(at, -infinity);
             EXPECT_EQ(find_cutpoints(lors.view(), options(0.2, box, search)).size(), 1u);
         }
     }
@@ -260,7 +260,7 @@ TEST(Cutpoints, BoxIsOpen) {
     outside.push_back(2.0, 1, 3, 4, 1, 4, 5);
     EXPECT_EQ(find_cutpoints(outside.view(), options(0.2)).size(), 0u);
     // An infinite bound is allowed (no limit on that axis; the grid then gives way to pairs).
-    const CutoffBox open{{-kInf, -kInf, -kInf}, {kInf, kInf, kInf}};
+    const CutoffBox open{{-infinity, -infinity, -infinity}, {infinity, infinity, infinity}};
     for (CutpointSearch search : {CutpointSearch::pairs, CutpointSearch::grid}) {
         EXPECT_EQ(find_cutpoints(outside.view(), options(0.2, open, search)).size(), 1u);
     }
@@ -275,8 +275,8 @@ TEST(Cutpoints, LorExtentIsTheBoxOfTheEndpoints) {
     EXPECT_EQ(box.max, (std::array<double, 3>{7, 9, 6}));
     const CutoffBox none = peptkit::locate::lor_extent(LorBlock().view());
     EXPECT_FALSE(none.contains(0, 0, 0));
-    EXPECT_EQ(none.min[0], kInf);
-    EXPECT_EQ(none.max[2], -kInf);
+    EXPECT_EQ(none.min[0], infinity);
+    EXPECT_EQ(none.max[2], -infinity);
 }
 
 TEST(Cutpoints, TimeIsTheMeanAndRowsAreSortedStably) {
@@ -352,7 +352,7 @@ TEST(Cutpoints, ValidateNamesTheValue) {
     EXPECT_NE(message(options(0.0)).find("max_distance"), std::string::npos);
     EXPECT_NE(message(options(0.0)).find("got 0"), std::string::npos);
     EXPECT_NE(message(options(-0.5)).find("got -0.5"), std::string::npos);
-    EXPECT_NE(message(options(kInf)).find("got inf"), std::string::npos);
+    EXPECT_NE(message(options(infinity)).find("got inf"), std::string::npos);
     EXPECT_NE(message(options(std::nan(""))).find("got nan"), std::string::npos);
     const std::string z = message(options(0.2, CutoffBox{{0, 0, 5}, {1, 1, 5}}));
     EXPECT_NE(z.find("z_min < z_max"), std::string::npos) << z;
@@ -469,7 +469,7 @@ std::size_t check_all(const LorBlock& lors, double max_distance,
     return total;
 }
 
-const std::vector<std::size_t> kSizes = {2, 3, 17, 120, 400, 1100};
+const std::vector<std::size_t> sizes_to_try = {2, 3, 17, 120, 400, 1100};
 
 TEST(CutpointsAgainstReference, ScreensTwoSourcesWithBackground) {
     const std::vector<Point> sources = {{200, 150, 300}, {420, 330, 380}};
@@ -477,7 +477,7 @@ TEST(CutpointsAgainstReference, ScreensTwoSourcesWithBackground) {
         std::nullopt, CutoffBox{{150, 100, 250}, {450, 400, 450}},  // inside the screens
         CutoffBox{{-100, -100, -50}, {700, 600, 800}}};             // larger than them
     std::size_t total = 0;
-    for (std::size_t n : kSizes) {
+    for (std::size_t n : sizes_to_try) {
         for (double md : {0.05, 0.2, 1.0, 5.0}) {
             SCOPED_TRACE("n " + std::to_string(n) + ", max_distance " + std::to_string(md));
             total += check_all(screens_sample(n, sources, 2.0, 0.3, 1000 + n), md, boxes);
@@ -521,7 +521,7 @@ TEST(CutpointsAgainstReference, IsotropicDirections) {
         std::nullopt, CutoffBox{{-30, -20, -40}, {25, 30, 10}},
         CutoffBox{{-0.5, -0.5, -0.5}, {20, 0.5, 0.5}}};
     std::size_t total = 0;
-    for (std::size_t n : kSizes) {
+    for (std::size_t n : sizes_to_try) {
         for (double md : {0.05, 0.2, 1.0, 5.0}) {
             SCOPED_TRACE("n " + std::to_string(n) + ", max_distance " + std::to_string(md));
             total += check_all(isotropic_sample(n, 31 * n + 1), md, boxes);
@@ -552,9 +552,9 @@ TEST(CutpointsAgainstReference, NonFiniteLorsGiveNoCutpoints) {
     LorBlock lors = isotropic_sample(400, 4242);
     const double nan = std::nan("");
     lors.x1[3] = nan;
-    lors.z2[10] = kInf;
-    lors.y1[11] = -kInf;
-    lors.x2[12] = lors.x1[12] = kInf;
+    lors.z2[10] = infinity;
+    lors.y1[11] = -infinity;
+    lors.x2[12] = lors.x1[12] = infinity;
     lors.y2[13] = nan;
     const std::vector<std::optional<CutoffBox>> box = {CutoffBox{{-60, -60, -60}, {60, 60, 60}}};
     for (double md : {0.2, 2.0}) {

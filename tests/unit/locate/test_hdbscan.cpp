@@ -34,7 +34,7 @@ using peptkit::locate::HdbscanResult;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double infinity = std::numeric_limits<double>::infinity();
 
 struct Cloud {
     std::vector<double> x, y, z;
@@ -69,7 +69,7 @@ struct Reference {
 };
 
 double lambda_of(double w2) {
-    return w2 > 0.0 ? 1.0 / std::sqrt(w2) : kInf;
+    return w2 > 0.0 ? 1.0 / std::sqrt(w2) : infinity;
 }
 
 Reference reference_hdbscan(const Cloud& c, const HdbscanOptions& o) {
@@ -770,7 +770,7 @@ TEST(Hdbscan, DuplicatePoints) {
     ASSERT_EQ(r.clusters, 1u);
     EXPECT_EQ(r.labels, std::vector<std::int32_t>(6, 0));
     EXPECT_EQ(r.probabilities, std::vector<double>(6, 1.0));
-    EXPECT_EQ(r.stability[0], kInf);
+    EXPECT_EQ(r.stability[0], infinity);
 
     // Two stacks of 10 copies: two clusters of infinite stability, also with a single cluster
     // allowed (the children's inf beats the root's finite stability).
@@ -783,7 +783,7 @@ TEST(Hdbscan, DuplicatePoints) {
         std::vector<std::int32_t> want(10, 0);
         want.resize(20, 1);
         EXPECT_EQ(r.labels, want);
-        EXPECT_EQ(r.stability, (std::vector<double>{kInf, kInf}));
+        EXPECT_EQ(r.stability, (std::vector<double>{infinity, infinity}));
         EXPECT_EQ(r.probabilities, std::vector<double>(20, 1.0));
     }
 
@@ -802,7 +802,7 @@ TEST(Hdbscan, DuplicatePoints) {
         ASSERT_EQ(r.clusters, 2u);
         for (double p : r.probabilities) EXPECT_FALSE(std::isnan(p));
         EXPECT_TRUE(std::isfinite(r.stability[r.labels[0]]));
-        EXPECT_EQ(r.stability[r.labels[30]], kInf);
+        EXPECT_EQ(r.stability[r.labels[30]], infinity);
         for (std::size_t i = mix.size() - 6; i < mix.size(); ++i) {
             EXPECT_EQ(r.labels[i], r.labels[30]);
             EXPECT_EQ(r.probabilities[i], 1.0);
@@ -817,7 +817,7 @@ TEST(Hdbscan, DuplicatePoints) {
     EXPECT_EQ(run(pair, options(2)).clusters, 0u);
     r = run(pair, options(2, 0, true));
     EXPECT_EQ(r.labels, (std::vector<std::int32_t>{0, 0}));
-    EXPECT_EQ(r.stability, std::vector<double>{kInf});
+    EXPECT_EQ(r.stability, std::vector<double>{infinity});
 }
 
 // A workspace reused across calls of different sizes gives what a fresh one gives; a moved
@@ -872,7 +872,7 @@ TEST(Hdbscan, RejectsUnequalArraysAndNonFiniteCoordinates) {
     Cloud shorter = c;
     shorter.z.pop_back();
     EXPECT_THROW(run(shorter, options(2)), peptkit::core::ParameterError);
-    for (double bad : {std::nan(""), kInf, -kInf}) {
+    for (double bad : {std::nan(""), infinity, -infinity}) {
         Cloud b = c;
         b.y[5] = bad;
         try {

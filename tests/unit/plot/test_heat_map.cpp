@@ -25,7 +25,7 @@ namespace {
 using namespace peptkit::plot;
 using peptkit::core::ParameterError;
 
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double quiet_nan = std::numeric_limits<double>::quiet_NaN();
 
 double delta_e(const Rgb& p, const Rgb& q) {
     const Lab a = to_cielab(p), b = to_cielab(q);
@@ -88,7 +88,7 @@ TEST(ColourMap, ViridisEndsAndUniformLightness) {
 TEST(ColourMap, NanColourIsUnlikeEveryColourOfTheMap) {
     for (ColourScale s : {ColourScale::viridis, ColourScale::diverging}) {
         const Rgb nan = nan_colour(s);
-        EXPECT_LT(delta_e(colour_at(s, kNaN), nan), 1e-12);
+        EXPECT_LT(delta_e(colour_at(s, quiet_nan), nan), 1e-12);
         const Lab g = to_cielab(nan);
         EXPECT_LT(std::hypot(g.a, g.b), 0.5);  // neutral
         for (int k = 0; k <= 256; ++k) {
@@ -118,7 +118,7 @@ HeatMap small_map() {
     m.dx = m.dy = 5.0;
     m.nx = 4;
     m.ny = 3;
-    m.values = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, kNaN, 8.0, 9.0, 10.0, 11.0};
+    m.values = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, quiet_nan, 8.0, 9.0, 10.0, 11.0};
     return m;
 }
 
@@ -129,7 +129,7 @@ TEST(HeatMap, RefusesBadInput) {
     m.values.pop_back();
     EXPECT_THROW(m.write_png(path), ParameterError);  // size mismatch
     m = small_map();
-    for (double& v : m.values) v = kNaN;
+    for (double& v : m.values) v = quiet_nan;
     EXPECT_THROW(m.write_png(path), ParameterError);  // all NaN
     m = HeatMap{};
     EXPECT_THROW(m.write_png(path), ParameterError);  // empty
@@ -322,7 +322,7 @@ HeatMapLayout arrow_map(const std::string& path, double value, double u, double 
     m.max = 1.0;
     m.arrow_u.assign(25, u);
     m.arrow_v.assign(25, v);
-    m.arrow_u[0] = kNaN;  // cell (0, 0): skipped
+    m.arrow_u[0] = quiet_nan;  // cell (0, 0): skipped
     m.arrow_every = 1;
     return m.write_png(path);
 }

@@ -28,7 +28,7 @@ using peptkit::core::InputError;
 using peptkit::core::ParameterError;
 
 // A scenario with every section of the format (its keys: docs/scenarios.md), comments and all.
-const char* const kFormatsExample = R"(
+const char* const formats_example = R"(
 [drum]
 omega = 1.5707963            # rotation rate, rad/s (0: no rotation)
 gravity = 9.81               # m/s^2
@@ -86,7 +86,7 @@ observable_interval = 0.005  # s between observable records
 
 // A small valid scenario that the error cases below alter one line at a time: the Letter's
 // composite drum (pentagon then pentagram, 1-based lines 3-7 and 8-13) with two species.
-const char* const kBase = R"([drum]
+const char* const base_scenario = R"([drum]
 omega = 0
 [[drum.section]]
 shape = "polygon"
@@ -118,7 +118,7 @@ dt = 0.0
 tracer_interval = 0.001
 )";
 
-const char* const kMesh = R"([drum]
+const char* const mesh_scenario = R"([drum]
 [[drum.section]]
 shape = "mesh"
 file = "drum.stl"
@@ -137,9 +137,9 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 TEST(SimScenario, TheFormatExampleParsesToItsValues) {
-    const sim::Scenario s = sim::parse_scenario(kFormatsExample, "paper.toml");
+    const sim::Scenario s = sim::parse_scenario(formats_example, "paper.toml");
     EXPECT_EQ(s.source_path, "paper.toml");
-    EXPECT_EQ(s.source_text, kFormatsExample);
+    EXPECT_EQ(s.source_text, formats_example);
     EXPECT_DOUBLE_EQ(s.drum.omega, 1.5707963);
     EXPECT_DOUBLE_EQ(s.drum.gravity, 9.81);
     EXPECT_EQ(s.drum.rotation, sim::RotationMode::gravity);
@@ -242,7 +242,8 @@ diameter = 0.003
 
 TEST(SimScenario, IntegersAreAcceptedWhereNumbersAreExpected) {
     const sim::Scenario s = sim::parse_scenario(
-        replaced(replaced(kBase, "omega = 0", "omega = 2\ngravity = 10"), "fill = 0.5", "fill = 1"),
+        replaced(replaced(base_scenario, "omega = 0", "omega = 2\ngravity = 10"), "fill = 0.5",
+                 "fill = 1"),
         "int.toml");
     EXPECT_EQ(s.drum.omega, 2.0);
     EXPECT_EQ(s.drum.gravity, 10.0);
@@ -373,19 +374,20 @@ TEST(SimScenario, ImpossibleInputsAreRefusedNamingTheFileAndTheKey) {
         {"tracer_interval = 0.001", "tracer_interval = 0.001\nsnapshot_interval = 1e-6",
          "output.snapshot_interval", "is below the time step"},
     };
-    for (const BadCase& c : cases) expect_refused(replaced(kBase, c.from, c.to), "bad.toml", c);
-    expect_refused(replaced(replaced(kBase, "[contact]\ncontact_time = 1e-4\n", ""), "[drum]\n",
-                            "contact = 3\n[drum]\n"),
+    for (const BadCase& c : cases)
+        expect_refused(replaced(base_scenario, c.from, c.to), "bad.toml", c);
+    expect_refused(replaced(replaced(base_scenario, "[contact]\ncontact_time = 1e-4\n", ""),
+                            "[drum]\n", "contact = 3\n[drum]\n"),
                    "bad.toml", {"", "", "contact", "expected a table, got an integer"});
     // The base itself is valid, and so is a snapshot interval of 0 (no snapshots).
-    EXPECT_NO_THROW(sim::parse_scenario(kBase, "bad.toml"));
+    EXPECT_NO_THROW(sim::parse_scenario(base_scenario, "bad.toml"));
     EXPECT_NO_THROW(sim::parse_scenario(
-        replaced(kBase, "tracer_interval = 0.001", "snapshot_interval = 0"), "bad.toml"));
+        replaced(base_scenario, "tracer_interval = 0.001", "snapshot_interval = 0"), "bad.toml"));
 }
 
 TEST(SimScenario, UnknownKeysAreNamedWithTheirLine) {
     try {
-        sim::parse_scenario(replaced(kBase, "m = 2", "m = 2\nshapee = \"star\""), "f.toml");
+        sim::parse_scenario(replaced(base_scenario, "m = 2", "m = 2\nshapee = \"star\""), "f.toml");
         FAIL() << "accepted";
     } catch (const ParameterError& e) {
         EXPECT_EQ(std::string(e.what()).rfind("f.toml:12: drum.section[1].shapee: unknown key", 0),
@@ -395,16 +397,17 @@ TEST(SimScenario, UnknownKeysAreNamedWithTheirLine) {
 }
 
 TEST(SimScenario, EverySpeciesWithACountNeedsNoVolumeFractions) {
-    const std::string text =
-        replaced(replaced(kBase, "volume_fraction = 0.5\ntracers = 1", "count = 3\ntracers = 3"),
-                 "volume_fraction = 0.5", "count = 7");
+    const std::string text = replaced(
+        replaced(base_scenario, "volume_fraction = 0.5\ntracers = 1", "count = 3\ntracers = 3"),
+        "volume_fraction = 0.5", "count = 7");
     const sim::Scenario s = sim::parse_scenario(text, "counts.toml");
     EXPECT_EQ(s.particles.species[0].count, 3);
     EXPECT_EQ(s.particles.species[1].count, 7);
     // One species with a count, the others share the fill: their fractions sum to 1.
     const sim::Scenario mixed = sim::parse_scenario(
-        replaced(replaced(kBase, "volume_fraction = 0.5\ntracers = 1", "count = 3\ntracers = 1"),
-                 "volume_fraction = 0.5", "volume_fraction = 1.0"),
+        replaced(
+            replaced(base_scenario, "volume_fraction = 0.5\ntracers = 1", "count = 3\ntracers = 1"),
+            "volume_fraction = 0.5", "volume_fraction = 1.0"),
         "mixed.toml");
     EXPECT_EQ(mixed.particles.species[0].count, 3);
     EXPECT_FALSE(mixed.particles.species[1].count.has_value());
@@ -416,7 +419,7 @@ TEST(SimScenario, MeshSections) {
     dir.write("scenarios/meshes/drum.stl", "solid drum\nendsolid drum\n");
     dir.write("scenarios/other.stl", "solid drum\nendsolid drum\n");
     const std::string path = dir.file("scenarios/mesh.toml");
-    const std::string text = replaced(kMesh, "\"drum.stl\"", "\"meshes/drum.stl\"");
+    const std::string text = replaced(mesh_scenario, "\"drum.stl\"", "\"meshes/drum.stl\"");
     // Resolved against the scenario's folder, whatever the working directory.
     const sim::Scenario s = sim::parse_scenario(text, path);
     ASSERT_EQ(s.drum.sections.size(), 1u);
@@ -465,11 +468,11 @@ TEST(SimScenario, SyntaxErrorsGiveTheLineAndColumn) {
 
 TEST(SimScenario, ReadScenarioReadsTheFileAndNamesItInErrors) {
     peptkit::testing::TempDir dir;
-    const std::string path = dir.write("paper.toml", kFormatsExample);
+    const std::string path = dir.write("paper.toml", formats_example);
     const sim::Scenario s = sim::read_scenario(path);
     EXPECT_EQ(s.source_path, path);
-    EXPECT_EQ(s.source_text, kFormatsExample);
-    EXPECT_EQ(s, sim::parse_scenario(kFormatsExample, "elsewhere.toml"));
+    EXPECT_EQ(s.source_text, formats_example);
+    EXPECT_EQ(s, sim::parse_scenario(formats_example, "elsewhere.toml"));
     try {
         sim::read_scenario(dir.file("absent.toml"));
         FAIL() << "accepted";
@@ -478,7 +481,8 @@ TEST(SimScenario, ReadScenarioReadsTheFileAndNamesItInErrors) {
             << e.what();
     }
     EXPECT_THROW(sim::read_scenario(dir.file("")), InputError);  // a folder
-    const std::string bad = dir.write("bad.toml", replaced(kBase, "fill = 0.5", "fill = 2"));
+    const std::string bad =
+        dir.write("bad.toml", replaced(base_scenario, "fill = 0.5", "fill = 2"));
     try {
         sim::read_scenario(bad);
         FAIL() << "accepted";
@@ -489,7 +493,7 @@ TEST(SimScenario, ReadScenarioReadsTheFileAndNamesItInErrors) {
 }
 
 TEST(SimScenario, ToTomlReadsBackToTheSameScenario) {
-    for (const char* text : {kFormatsExample, kBase}) {
+    for (const char* text : {formats_example, base_scenario}) {
         const sim::Scenario s = sim::parse_scenario(text, "a.toml");
         const std::string printed = sim::to_toml(s);
         const sim::Scenario back = sim::parse_scenario(printed, "a.toml");
@@ -497,7 +501,7 @@ TEST(SimScenario, ToTomlReadsBackToTheSameScenario) {
         EXPECT_EQ(sim::to_toml(back), printed);
     }
     // Every key printed, with its unit.
-    const std::string printed = sim::to_toml(sim::parse_scenario(kBase, "a.toml"));
+    const std::string printed = sim::to_toml(sim::parse_scenario(base_scenario, "a.toml"));
     for (const char* key :
          {"omega = 0.0", "gravity = 9.81", "rotation = \"gravity\"", "axial = \"walls\"",
           "angle = 0.0", "spread = 0.0", "packing = 0.6", "density = 2500.0", "restitution = 0.8",
@@ -556,7 +560,7 @@ TEST(SimScenario, ToTomlReadsBackToTheSameScenario) {
 // (a default one included) and not empty; --print writes them and reads back; drum.z_start is
 // read, written and 0 unless given.
 TEST(SimScenarioSections, NamesDefaultByIndexAndAreUnique) {
-    const sim::Scenario base = sim::parse_scenario(kBase, "names.toml");
+    const sim::Scenario base = sim::parse_scenario(base_scenario, "names.toml");
     ASSERT_EQ(base.drum.sections.size(), 2u);
     EXPECT_EQ(base.drum.sections[0].name, "section0");
     EXPECT_EQ(base.drum.sections[1].name, "section1");
@@ -564,7 +568,7 @@ TEST(SimScenarioSections, NamesDefaultByIndexAndAreUnique) {
     EXPECT_NE(sim::to_toml(base).find("name = \"section1\""), std::string::npos);
 
     const std::string named =
-        replaced(replaced(replaced(kBase, "omega = 0", "omega = 0\nz_start = -0.02"),
+        replaced(replaced(replaced(base_scenario, "omega = 0", "omega = 0\nz_start = -0.02"),
                           "[[drum.section]]\nshape = \"polygon\"",
                           "[[drum.section]]\nname = \"pentagon\"\nshape = \"polygon\""),
                  "[[drum.section]]\nshape = \"star\"",
@@ -576,7 +580,7 @@ TEST(SimScenarioSections, NamesDefaultByIndexAndAreUnique) {
     EXPECT_EQ(sim::parse_scenario(sim::to_toml(s), "names.toml"), s);
     // One named, the other by default.
     const sim::Scenario one =
-        sim::parse_scenario(replaced(kBase, "[[drum.section]]\nshape = \"star\"",
+        sim::parse_scenario(replaced(base_scenario, "[[drum.section]]\nshape = \"star\"",
                                      "[[drum.section]]\nname = \"legs\"\nshape = \"star\""),
                             "names.toml");
     EXPECT_EQ(one.drum.sections[0].name, "section0");
@@ -584,7 +588,7 @@ TEST(SimScenarioSections, NamesDefaultByIndexAndAreUnique) {
 
     // The first section named "pentagon", the second refused with it.
     expect_refused(
-        replaced(replaced(kBase, "[[drum.section]]\nshape = \"polygon\"",
+        replaced(replaced(base_scenario, "[[drum.section]]\nshape = \"polygon\"",
                           "[[drum.section]]\nname = \"pentagon\"\nshape = \"polygon\""),
                  "[[drum.section]]\nshape = \"star\"",
                  "[[drum.section]]\nname = \"pentagon\"\nshape = \"star\""),
@@ -604,13 +608,14 @@ TEST(SimScenarioSections, NamesDefaultByIndexAndAreUnique) {
         {"m = 2\ncircumradius = 0.05\nwidth = 0.02\n", "m = 2\ncircumradius = 0.05\n",
          "drum.section[1].width", "missing (m, the axial length of the section)"},
     };
-    for (const BadCase& c : cases) expect_refused(replaced(kBase, c.from, c.to), "names.toml", c);
+    for (const BadCase& c : cases)
+        expect_refused(replaced(base_scenario, c.from, c.to), "names.toml", c);
 }
 
 // A drum built in code without names gets the defaults in validate() and --print, and its names
 // refused the same way.
 TEST(SimScenarioSections, NamesOfADrumBuiltInCode) {
-    sim::Scenario s = sim::parse_scenario(kBase, "a.toml");
+    sim::Scenario s = sim::parse_scenario(base_scenario, "a.toml");
     for (sim::SectionSpec& sec : s.drum.sections) sec.name.clear();
     EXPECT_EQ(sim::section_name(s.drum, 0), "section0");
     EXPECT_EQ(sim::section_name(s.drum, 1), "section1");
@@ -631,11 +636,11 @@ TEST(SimScenarioSections, NamesOfADrumBuiltInCode) {
 }
 
 TEST(SimScenario, ValidateChecksScenariosBuiltInCode) {
-    sim::Scenario s = sim::parse_scenario(kBase, "a.toml");
+    sim::Scenario s = sim::parse_scenario(base_scenario, "a.toml");
     EXPECT_NO_THROW(sim::validate(s, "code"));
     s.drum.sections[0].m = 2;  // a polygon has no m
     EXPECT_THROW(sim::validate(s, "code"), ParameterError);
-    s = sim::parse_scenario(kBase, "a.toml");
+    s = sim::parse_scenario(base_scenario, "a.toml");
     s.drum.sections.clear();
     try {
         sim::validate(s, "code");
@@ -643,10 +648,10 @@ TEST(SimScenario, ValidateChecksScenariosBuiltInCode) {
     } catch (const ParameterError& e) {
         EXPECT_EQ(std::string(e.what()).rfind("code: drum.section: no section", 0), 0u) << e.what();
     }
-    s = sim::parse_scenario(kBase, "a.toml");
+    s = sim::parse_scenario(base_scenario, "a.toml");
     s.run.seed = ~std::uint64_t{0};  // not a TOML integer
     EXPECT_THROW(sim::validate(s, "code"), ParameterError);
-    s = sim::parse_scenario(kBase, "a.toml");
+    s = sim::parse_scenario(base_scenario, "a.toml");
     s.particles.species.clear();
     EXPECT_THROW(sim::validate(s, "code"), ParameterError);
 }
@@ -655,7 +660,7 @@ TEST(SimScenario, ValidateChecksScenariosBuiltInCode) {
 // drum whose half-solid volume F V p / 2 is exactly that of 610 beads of 4 mm gives those
 // numbers: 610 (4 / 2.5)^3 = 2498.56, rounded to 2499.
 TEST(SimScenario, CountsOfTheLettersCompositeDrum) {
-    sim::Scenario s = sim::parse_scenario(kBase, "letter.toml");
+    sim::Scenario s = sim::parse_scenario(base_scenario, "letter.toml");
     s.particles.fill = 0.5;
     s.particles.packing = 0.6;
     const double bead_m3 = std::numbers::pi / 6.0 * 0.004 * 0.004 * 0.004;  // 3.3510e-8
@@ -694,14 +699,14 @@ TEST(SimScenario, MeanSphereVolumeOfASpread) {
     EXPECT_NEAR(sim::mean_sphere_volume(d, spread) / sim::mean_sphere_volume(d, 0.0),
                 1.0073469387755, 1e-12);
     // The paper's mono beads: a 1 litre drum, F = 0.5, p = 0.6: 3e-4 / 2.26142e-8 = 13265.98.
-    sim::Scenario s = sim::parse_scenario(kBase, "mono.toml");
+    sim::Scenario s = sim::parse_scenario(base_scenario, "mono.toml");
     s.particles.species.resize(1);
     s.particles.species[0] = {"mono", d, spread, 1.0, 1, std::nullopt};
     EXPECT_EQ(sim::species_counts(s, 1e-3), (std::vector<std::int64_t>{13266}));
 }
 
 TEST(SimScenario, CountsThatCannotBeAreRefused) {
-    sim::Scenario s = sim::parse_scenario(kBase, "c.toml");
+    sim::Scenario s = sim::parse_scenario(base_scenario, "c.toml");
     // Too small a drum for one bead of 4 mm at half the solid volume.
     try {
         sim::species_counts(s, 1e-7);
@@ -722,7 +727,7 @@ TEST(SimScenario, CountsThatCannotBeAreRefused) {
             << e.what();
     }
     // Counts whose solid volume exceeds 0.74 of the drum.
-    s = sim::parse_scenario(kBase, "c.toml");
+    s = sim::parse_scenario(base_scenario, "c.toml");
     s.particles.species[0].count = 1000;
     s.particles.species[0].volume_fraction = 1.0;
     s.particles.species[1].volume_fraction = 1.0;
@@ -735,14 +740,15 @@ TEST(SimScenario, CountsThatCannotBeAreRefused) {
 
 // ---- [contact]: the models, the new keys and the pairs ----
 
-// kBase with the Hertz model: a Young's modulus and a time step of its own.
+// base_scenario with the Hertz model: a Young's modulus and a time step of its own.
 std::string hertz_base() {
-    return replaced(kBase, "[contact]\ncontact_time = 1e-4\n[run]\ndt = 0.0",
+    return replaced(base_scenario, "[contact]\ncontact_time = 1e-4\n[run]\ndt = 0.0",
                     "[contact]\nmodel = \"hertz\"\nyoungs_modulus = 6.3e10\n[run]\ndt = 1e-6");
 }
 
-// kBase with two [[contact.pair]]: the species in the reverse order, and a species and the walls.
-const char* const kPairs = R"([[contact.pair]]
+// base_scenario with two [[contact.pair]]: the species in the reverse order, and a species and the
+// walls.
+const char* const pair_tables = R"([[contact.pair]]
 between = ["small", "large"]
 restitution = 0.6
 friction = 0.3
@@ -753,14 +759,14 @@ rolling_friction = 0.05
 )";
 
 std::string pairs_base() {
-    return replaced(kBase, "[run]", std::string(kPairs) + "[run]");
+    return replaced(base_scenario, "[run]", std::string(pair_tables) + "[run]");
 }
 
 // Today's keys give today's contact, whatever the new keys' defaults: the defaults of the spec
 // (2/7, 0.25, clipped, unset wall values) stated here as numbers.
 TEST(SimScenarioContact, TodaysKeysGiveTodaysContact) {
     const sim::Scenario s = sim::parse_scenario(
-        replaced(kBase, "contact_time = 1e-4",
+        replaced(base_scenario, "contact_time = 1e-4",
                  "contact_time = 2e-4\nrestitution = 0.7\nfriction = 0.4\nrolling_friction = "
                  "0.01\nwall_friction = 0.3"),
         "old.toml");
@@ -779,8 +785,8 @@ TEST(SimScenarioContact, TodaysKeysGiveTodaysContact) {
     EXPECT_TRUE(c.clip_normal_force);
     EXPECT_TRUE(c.pairs.empty());
     // No [contact] at all: the old defaults.
-    const sim::Scenario none =
-        sim::parse_scenario(replaced(kBase, "[contact]\ncontact_time = 1e-4\n", ""), "none.toml");
+    const sim::Scenario none = sim::parse_scenario(
+        replaced(base_scenario, "[contact]\ncontact_time = 1e-4\n", ""), "none.toml");
     EXPECT_EQ(none.contact.contact_time, 1e-4);
     EXPECT_EQ(none.contact.restitution, 0.8);
     EXPECT_EQ(none.contact.friction, 0.5);
@@ -791,7 +797,7 @@ TEST(SimScenarioContact, TodaysKeysGiveTodaysContact) {
 
 TEST(SimScenarioContact, EveryNewKeyIsRead) {
     const sim::Scenario lin = sim::parse_scenario(
-        replaced(kBase, "contact_time = 1e-4",
+        replaced(base_scenario, "contact_time = 1e-4",
                  "model = \"linear\"\ncontact_time = 1e-4\ntangential_stiffness_ratio = 0.4\n"
                  "wall_contact_time = 2e-4\nwall_restitution = 0.6\nwall_rolling_friction = 0.02\n"
                  "clip_normal_force = false"),
@@ -864,7 +870,7 @@ TEST(SimScenarioContact, NewKeysAreRefusedOutOfRangeAndWithTheWrongModel) {
          "expected a number, got a string"},
     };
     for (const auto& l : lines) {
-        expect_refused(replaced(kBase, at, l[0]), "bad.toml",
+        expect_refused(replaced(base_scenario, at, l[0]), "bad.toml",
                        {at, l[0].c_str(), l[1].c_str(), l[2].c_str()});
     }
 
@@ -958,7 +964,7 @@ TEST(SimScenarioContact, PairsThatCannotBeAreRefused) {
     };
     for (const BadCase& c : cases) expect_refused(replaced(text, c.from, c.to), "bad.toml", c);
     // With the Hertz model, a pair's contact_time is not used.
-    const std::string hertz = replaced(hertz_base(), "[run]", std::string(kPairs) + "[run]");
+    const std::string hertz = replaced(hertz_base(), "[run]", std::string(pair_tables) + "[run]");
     expect_refused(
         hertz, "bad.toml",
         {"", "", "contact.pair[1].contact_time", "not used by the hertz model (used by: linear)"});
@@ -967,14 +973,14 @@ TEST(SimScenarioContact, PairsThatCannotBeAreRefused) {
                    {"", "", "contact.pair[1]",
                     "no value (allowed: one or more of restitution, friction, rolling_friction)"});
     // "wall" is the walls' name in a pair, and no species'.
-    expect_refused(replaced(kBase, "name = \"small\"", "name = \"wall\""), "bad.toml",
+    expect_refused(replaced(base_scenario, "name = \"small\"", "name = \"wall\""), "bad.toml",
                    {"", "", "particles.species[1].name", "\"wall\" names the walls"});
 }
 
 // The linear model's dt limits against the shortest contact of every pair: beads, the walls'
 // own contact_time, a named pair's.
 TEST(SimScenarioContact, TheTimeStepIsCheckedAgainstTheShortestContactOfEveryPair) {
-    const std::string base = replaced(kBase, "dt = 0.0", "dt = 5e-6");  // t_c / 10 = 1e-5
+    const std::string base = replaced(base_scenario, "dt = 0.0", "dt = 5e-6");  // t_c / 10 = 1e-5
     EXPECT_NO_THROW(sim::parse_scenario(base, "dt.toml"));
     const BadCase cases[] = {
         {"contact_time = 1e-4", "contact_time = 1e-4\nwall_contact_time = 4e-5", "run.dt",
@@ -990,12 +996,13 @@ TEST(SimScenarioContact, TheTimeStepIsCheckedAgainstTheShortestContactOfEveryPai
         replaced(base, "contact_time = 1e-4", "contact_time = 1e-4\nwall_contact_time = 6e-5"),
         "dt.toml"));
     // dt = 0 chooses the shortest contact time / 50.
-    const sim::Scenario s = sim::parse_scenario(
-        replaced(kBase, "contact_time = 1e-4", "contact_time = 1e-4\nwall_contact_time = 5e-5"),
-        "dt.toml");
+    const sim::Scenario s =
+        sim::parse_scenario(replaced(base_scenario, "contact_time = 1e-4",
+                                     "contact_time = 1e-4\nwall_contact_time = 5e-5"),
+                            "dt.toml");
     EXPECT_DOUBLE_EQ(s.effective_dt(), 1e-6);
     const sim::Scenario p = sim::parse_scenario(
-        replaced(kBase, "[run]",
+        replaced(base_scenario, "[run]",
                  "[[contact.pair]]\nbetween = [\"small\", \"small\"]\ncontact_time = 4e-5\n[run]"),
         "dt.toml");
     EXPECT_DOUBLE_EQ(p.effective_dt(), 8e-7);
@@ -1006,9 +1013,9 @@ TEST(SimScenarioWarnings, ATimeStepAboveAShortestContactOver20IsWarnedOf) {
         return sim::scenario_warnings(sim::parse_scenario(text, "w.toml"));
     };
     // t_c = 1e-4 s: t_c / 20 = 5e-6 s.
-    EXPECT_TRUE(warnings(kBase).empty());  // dt = 0: t_c / 50
-    EXPECT_TRUE(warnings(replaced(kBase, "dt = 0.0", "dt = 5e-6")).empty());
-    const std::vector<std::string> w = warnings(replaced(kBase, "dt = 0.0", "dt = 6e-6"));
+    EXPECT_TRUE(warnings(base_scenario).empty());  // dt = 0: t_c / 50
+    EXPECT_TRUE(warnings(replaced(base_scenario, "dt = 0.0", "dt = 5e-6")).empty());
+    const std::vector<std::string> w = warnings(replaced(base_scenario, "dt = 0.0", "dt = 6e-6"));
     ASSERT_EQ(w.size(), 1u);
     EXPECT_EQ(w[0],
               "w.toml: run.dt: run.dt = 6e-06 s is above contact_time/20 = 5e-06 s of the pair "
@@ -1016,7 +1023,7 @@ TEST(SimScenarioWarnings, ATimeStepAboveAShortestContactOver20IsWarnedOf) {
               "the usual choice");
     // A pair's shorter contact: 3e-5 / 20 = 1.5e-6 s < dt = 2e-6 s < 3e-5 / 10.
     const std::vector<std::string> p = warnings(
-        replaced(replaced(kBase, "dt = 0.0", "dt = 2e-6"), "[run]",
+        replaced(replaced(base_scenario, "dt = 0.0", "dt = 2e-6"), "[run]",
                  "[[contact.pair]]\nbetween = [\"small\", \"wall\"]\ncontact_time = 3e-5\n[run]"));
     ASSERT_EQ(p.size(), 1u);
     EXPECT_NE(p[0].find("contact_time/20 = 1.5e-06 s of the pair [\"small\", \"wall\"]"),
@@ -1030,20 +1037,21 @@ TEST(SimScenarioWarnings, ATimeStepAboveAShortestContactOver20IsWarnedOf) {
 
 TEST(SimScenarioFits, SectionsNarrowerThanTheLargestBeadAreRefused) {
     // d_max = 4 mm (the large beads, no spread).
-    expect_refused(replaced(kBase, "width = 0.02", "width = 0.0039"), "fit.toml",
+    expect_refused(replaced(base_scenario, "width = 0.02", "width = 0.0039"), "fit.toml",
                    {"", "", "drum.section[0].width",
                     "0.0039 m is below d_max = 0.004 m, the largest bead's diameter (species "
                     "\"large\": diameter (1 + spread)) (allowed: width >= d_max)"});
-    EXPECT_NO_THROW(sim::parse_scenario(replaced(kBase, "width = 0.02", "width = 0.004"), "f"));
+    EXPECT_NO_THROW(
+        sim::parse_scenario(replaced(base_scenario, "width = 0.02", "width = 0.004"), "f"));
     // With a spread: d (1 + spread) = 5 mm.
     const std::string spread =
-        replaced(kBase, "diameter = 0.004", "diameter = 0.004\nspread = 0.25");
+        replaced(base_scenario, "diameter = 0.004", "diameter = 0.004\nspread = 0.25");
     expect_refused(replaced(spread, "width = 0.02", "width = 0.0045"), "fit.toml",
                    {"", "", "drum.section[0].width", "below d_max = 0.005 m"});
     // The second section, and the largest bead from the species of smaller mean diameter:
     // 2.5 mm (1 + 0.8) = 4.5 mm.
     const std::string small =
-        replaced(kBase, "diameter = 0.0025", "diameter = 0.0025\nspread = 0.8");
+        replaced(base_scenario, "diameter = 0.0025", "diameter = 0.0025\nspread = 0.8");
     expect_refused(
         replaced(replaced(small, "width = 0.02", "width = 0.03"), "width = 0.02", "width = 0.0042"),
         "fit.toml",
@@ -1054,7 +1062,8 @@ TEST(SimScenarioFits, SectionsNarrowerThanTheLargestBeadAreRefused) {
 
 TEST(SimScenarioFits, APeriodicDrumShorterThanTheNeighbourListsMinimumImageIsRefused) {
     // 2.2 d_max = 8.8 mm; two sections of 4.3 mm, each wider than a bead.
-    const std::string periodic = replaced(kBase, "omega = 0", "omega = 0\naxial = \"periodic\"");
+    const std::string periodic =
+        replaced(base_scenario, "omega = 0", "omega = 0\naxial = \"periodic\"");
     const auto widths = [](const std::string& text, const char* w) {
         return replaced(replaced(text, "width = 0.02", w), "width = 0.02", w);
     };
@@ -1064,7 +1073,8 @@ TEST(SimScenarioFits, APeriodicDrumShorterThanTheNeighbourListsMinimumImageIsRef
                     "d_max = 0.0088 m, d_max = 0.004 m the largest bead's diameter (species "
                     "\"large\""});
     EXPECT_NO_THROW(sim::parse_scenario(widths(periodic, "width = 0.0045"), "fit.toml"));
-    EXPECT_NO_THROW(sim::parse_scenario(widths(kBase, "width = 0.0043"), "fit.toml"));  // walls
+    EXPECT_NO_THROW(
+        sim::parse_scenario(widths(base_scenario, "width = 0.0043"), "fit.toml"));  // walls
 }
 
 // A bead of radius r_max fits a cross-section when its inradius is above r_max: R for a circle,
@@ -1106,7 +1116,7 @@ TEST(SimScenarioFits, TheLargestBeadFitsEveryCrossSection) {
 // ---- The round trip of the new keys ----
 
 TEST(SimScenarioContact, ToTomlReadsBackHertzPairsAndEveryOptional) {
-    sim::Scenario hz = sim::parse_scenario(kBase, "a.toml");
+    sim::Scenario hz = sim::parse_scenario(base_scenario, "a.toml");
     hz.contact.model = sim::ContactModelKind::hertz;
     hz.contact.contact_time = sim::ContactSpec{}.contact_time;  // not used by Hertz
     hz.contact.restitution = 0.1 + 0.2;
@@ -1123,7 +1133,7 @@ TEST(SimScenarioContact, ToTomlReadsBackHertzPairsAndEveryOptional) {
     hz.run.dt = 1e-6;
     sim::validate(hz, "code");
 
-    sim::Scenario lin = sim::parse_scenario(kBase, "a.toml");
+    sim::Scenario lin = sim::parse_scenario(base_scenario, "a.toml");
     lin.contact.tangential_stiffness_ratio = 0.4;
     lin.contact.wall_contact_time = 7e-5 / 3.0;
     lin.contact.wall_restitution = 0.45;
@@ -1151,7 +1161,7 @@ TEST(SimScenarioContact, ToTomlReadsBackHertzPairsAndEveryOptional) {
     EXPECT_EQ(text.find("contact_time ="), std::string::npos) << text;
     EXPECT_EQ(text.find("tangential_stiffness_ratio"), std::string::npos) << text;
     // Unset optionals read back unset.
-    const sim::Scenario plain = sim::parse_scenario(kBase, "a.toml");
+    const sim::Scenario plain = sim::parse_scenario(base_scenario, "a.toml");
     const std::string plain_text = sim::to_toml(plain);
     EXPECT_NE(plain_text.find("# wall_contact_time: unset"), std::string::npos) << plain_text;
     const sim::Scenario plain_back = sim::parse_scenario(plain_text, "a.toml");
@@ -1167,7 +1177,7 @@ TEST(SimScenarioContact, ToTomlReadsBackHertzPairsAndEveryOptional) {
 }
 
 TEST(SimScenarioContact, ValidateChecksContactsBuiltInCode) {
-    const sim::Scenario base = sim::parse_scenario(kBase, "a.toml");
+    const sim::Scenario base = sim::parse_scenario(base_scenario, "a.toml");
     const auto message = [](const sim::Scenario& s) {
         try {
             sim::validate(s, "code");
@@ -1235,8 +1245,8 @@ TEST(SimScenarioReference, TheDocsTablesAreTheGeneratedOnes) {
     EXPECT_NE(all.find("| `youngs_modulus` | number | Pa | required |"), std::string::npos) << all;
 }
 
-// The [contact] examples of docs/scenarios.md, each put into kBase's drum, read to what the page
-// says of them.
+// The [contact] examples of docs/scenarios.md, each put into base_scenario's drum, read to what the
+// page says of them.
 TEST(SimScenarioReference, TheDocsContactExamplesRead) {
     std::ifstream in(std::string(PEPTKIT_SOURCE_DIR) + "/docs/scenarios.md");
     ASSERT_TRUE(in) << "docs/scenarios.md";
@@ -1249,10 +1259,10 @@ TEST(SimScenarioReference, TheDocsContactExamplesRead) {
         const auto begin = at + 8;
         const auto end = text.find("```\n", begin);
         ASSERT_NE(end, std::string::npos);
-        read.push_back(
-            sim::parse_scenario(replaced(kBase, "[contact]\ncontact_time = 1e-4\n[run]\ndt = 0.0\n",
-                                         text.substr(begin, end - begin)),
-                                "example.toml"));
+        read.push_back(sim::parse_scenario(
+            replaced(base_scenario, "[contact]\ncontact_time = 1e-4\n[run]\ndt = 0.0\n",
+                     text.substr(begin, end - begin)),
+            "example.toml"));
     }
     ASSERT_EQ(read.size(), 2u);
     const sim::ContactSpec& hz = read[0].contact;
@@ -1278,14 +1288,15 @@ TEST(SimScenarioReference, TheDocsContactExamplesRead) {
 }  // namespace
 
 TEST(SimScenarioDrum, FictitiousForcesAreReadAndRefusedWithTurningWalls) {
-    const sim::Scenario plain = sim::parse_scenario(kBase, "base.toml");
+    const sim::Scenario plain = sim::parse_scenario(base_scenario, "base.toml");
     EXPECT_FALSE(plain.drum.fictitious_forces);
-    const std::string with = replaced(kBase, "omega = 0", "omega = 0\nfictitious_forces = true");
+    const std::string with =
+        replaced(base_scenario, "omega = 0", "omega = 0\nfictitious_forces = true");
     const sim::Scenario s = sim::parse_scenario(with, "f.toml");
     EXPECT_TRUE(s.drum.fictitious_forces);
     EXPECT_EQ(sim::parse_scenario(sim::to_toml(s), "back.toml"), s);
     expect_refused(replaced(with, "omega = 0", "omega = 0\nrotation = \"walls\""), "f.toml",
                    {"", "", "drum.fictitious_forces", "true with rotation = \"walls\""});
-    expect_refused(replaced(kBase, "omega = 0", "omega = 0\nfictitious_forces = 1"), "f.toml",
-                   {"", "", "drum.fictitious_forces", "expected a boolean"});
+    expect_refused(replaced(base_scenario, "omega = 0", "omega = 0\nfictitious_forces = 1"),
+                   "f.toml", {"", "", "drum.fictitious_forces", "expected a boolean"});
 }

@@ -20,14 +20,14 @@ using namespace peptkit;
 using namespace peptkit::core;
 using namespace peptkit::studies;
 
-constexpr double kSpan = 400.0;  // ms
+constexpr double span_ms = 400.0;  // ms
 
 // Tracer 0 on a circle of 40 mm in z = 0, tracer 1 on one of 80 mm in z = 10 turning the other
 // way: never closer than 40 mm.
 TrackSamples two_circles() {
     TrackSamples s;
     s.tracers = 2;
-    for (double t = 0.0; t <= kSpan; t += 0.5) {
+    for (double t = 0.0; t <= span_ms; t += 0.5) {
         s.t.push_back(t);
         const double a = 2 * M_PI * t / 300.0, b = -2 * M_PI * t / 200.0;
         s.x.insert(s.x.end(), {40 * std::cos(a), 80 * std::cos(b)});
@@ -50,7 +50,7 @@ LocationBlock follow(const TrackSamples& s,
                      const std::function<std::int32_t(int, double)>& label_of,
                      const std::function<std::array<double, 3>(int)>& offset = {}) {
     LocationBlock b;
-    for (double t = 0.0; t <= kSpan; t += 1.0) {
+    for (double t = 0.0; t <= span_ms; t += 1.0) {
         for (int k = 0; k < 2; ++k) {
             auto p = at(s, static_cast<std::size_t>(k), t);
             if (offset) {
@@ -162,7 +162,7 @@ TEST(MultiTrackScore, SwappedLabelsGiveSwitchesCoverageAndError) {
 TEST(MultiTrackScore, SplitLabelsAndAnUnfollowedTracer) {
     const TrackSamples s = two_circles();
     LocationBlock locs;
-    for (double t = 0.0; t <= kSpan; t += 1.0) {
+    for (double t = 0.0; t <= span_ms; t += 1.0) {
         const auto p = at(s, 0, t);
         locs.push_back(t, p[0], p[1], p[2], 0.0, t < 100.0 ? 4 : 9);
     }
@@ -185,7 +185,7 @@ TEST(MultiTrackScore, NoiseBetweenTracersAndSkippedLocations) {
     const std::size_t followed = locs.size();
     LocationBlock all;
     std::size_t j = 0;
-    for (double t = 0.0; t <= kSpan; t += 1.0) {
+    for (double t = 0.0; t <= span_ms; t += 1.0) {
         all.push_back(locs.at(j++));
         all.push_back(locs.at(j++));
         if (static_cast<int>(t) % 4 != 0) continue;
@@ -195,7 +195,7 @@ TEST(MultiTrackScore, NoiseBetweenTracersAndSkippedLocations) {
         all.push_back(t, 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]), 0.0, l);
     }
     // Outside the span, and not finite: skipped.
-    all.push_back(kSpan + 1.0, 0, 0, 0, 0, 0);
+    all.push_back(span_ms + 1.0, 0, 0, 0, 0, 0);
     LocationBlock with_nan;
     with_nan.push_back(0.0, NAN, 0, 0, 0, 0);
     with_nan.append(all);

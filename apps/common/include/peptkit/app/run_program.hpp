@@ -7,7 +7,7 @@
 //
 //   --help, --version             the text on stdout, exit 0
 //   CLI11 parse error, UsageError "PROGRAM: error: WHAT" (+ where to find the options), exit 2
-//   peptkit::Interrupted          "PROGRAM: interrupted by SIGTERM; no output written",
+//   peptkit::core::Interrupted          "PROGRAM: interrupted by SIGTERM; no output written",
 //                                 exit 128 + the signal (stop_signals.hpp; 130 if none came)
 //   any other std::exception      "PROGRAM: error: WHAT", exit 1
 #pragma once

@@ -2,7 +2,7 @@
 //
 // While a StopSignals object lives, the first of these signals sets its flag, which the
 // libraries poll between pieces of work (locate_stream, simulate_stream): they then throw
-// peptkit::Interrupted, no output is committed, and run_program exits with 128 + the signal
+// peptkit::core::Interrupted, no output is committed, and run_program exits with 128 + the signal
 // number (130 SIGINT, 143 SIGTERM, 129 SIGHUP). A second signal, while the first is being
 // honoured, ends the program at once with the signal's default action (for a user who does
 // not want to wait), unless it comes within a second of the first: that is the same request
@@ -28,7 +28,7 @@ class StopSignals {
 
     // The flag to hand to the libraries.
     const std::atomic<bool>* flag() const;
-    // Throws peptkit::Interrupted if a signal came: called before committing an output, so
+    // Throws peptkit::core::Interrupted if a signal came: called before committing an output, so
     // that a signal arriving after the last poll still leaves nothing behind.
     void throw_if_stopped() const;
     // The first signal received since the last StopSignals was created (0: none).

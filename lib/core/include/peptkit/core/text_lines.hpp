@@ -17,7 +17,7 @@ namespace peptkit::core {
 class TextLines {
   public:
     // Longest line accepted from a file (memory stays bounded whatever the input).
-    static constexpr std::size_t kMaxLineBytes = std::size_t{4} << 20;
+    static constexpr std::size_t max_line_bytes = std::size_t{4} << 20;
 
     // Opens `path` for reading; throws InputError if it cannot be opened.
     explicit TextLines(const std::string& path, std::size_t block_bytes = 1 << 20);

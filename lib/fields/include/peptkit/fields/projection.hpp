@@ -24,7 +24,7 @@ namespace peptkit::fields {
 
 enum class Plane { xy, zy, xz };
 
-inline constexpr std::array<Plane, 3> kPlanes{Plane::xy, Plane::zy, Plane::xz};
+inline constexpr std::array<Plane, 3> planes{Plane::xy, Plane::zy, Plane::xz};
 
 // "xy", "zy", "xz".
 std::string plane_name(Plane plane);

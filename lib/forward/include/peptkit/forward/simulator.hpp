@@ -83,7 +83,7 @@ struct SimulationSummary {
     }
 };
 
-// Simulates the whole track. `stop`, polled between batches, throws peptkit::Interrupted when
+// Simulates the whole track. `stop`, polled between batches, throws peptkit::core::Interrupted when
 // set (the writer is then not committed). Throws InputError for a bad track (or one with fewer
 // than two samples), ParameterError for bad options. Does not commit the writer.
 SimulationSummary simulate_stream(
