@@ -13,6 +13,7 @@
 #include "peptkit/core/output_plan.hpp"
 #include "peptkit/core/track_reader.hpp"
 #include "peptkit/forward/simulator.hpp"
+#include "peptkit/studies/record_tracks.hpp"
 
 namespace peptkit::sim_tracer {
 
@@ -140,22 +141,15 @@ void run_lors(const LorsCommand& c) {
                               (tracers == 1 ? " tracer" : " tracers") +
                               ": give one value for all, or one per tracer");
     }
-    (void)forward::emission_rates(scanner, so, tracers);  // the total within the bound
-    auto writer = forward::open_forward_writer(
-        c.output,
-        (c.tracks.size() == 1 ? forward::provenance(scanner, so, c.tracks.front(), tracers)
-                              : forward::provenance(scanner, so, c.tracks, tracers)));
-
     app::RunReport report("sim-tracer lors", c.quiet);
-    const forward::SimulationSummary sum = forward::simulate_stream(
-        scanner, *reader, so, *writer,
+    const studies::RecordedTracks recorded = studies::record_tracks(
+        scanner, *reader, c.tracks, so, c.output,
         [&](const forward::SimulationProgress& p) {
             report.progress(p.done, p.total, "t = %.1f s, %.2f M LORs", p.t_ms * 1e-3,
                             static_cast<double>(p.lors) * 1e-6);
         },
         stop.flag());
-    stop.throw_if_stopped();
-    writer->commit();
+    const forward::SimulationSummary& sum = recorded.simulation;
     const double secs = report.seconds();
     if (sum.samples_outside > 0) {
         report.warning(
@@ -164,12 +158,11 @@ void run_lors(const LorsCommand& c) {
             static_cast<unsigned long long>(sum.samples_outside),
             static_cast<unsigned long long>(sum.samples * sum.tracers));
     }
-    if (const auto* combined = dynamic_cast<const core::CombinedTrackReader*>(reader.get());
-        combined != nullptr && combined->trimmed()) {
+    if (recorded.trimmed) {
         report.warning(
             "the track files share t = %g .. %g ms: the samples of the longer ones outside "
             "that span were not simulated",
-            combined->begin_ms(), combined->end_ms());
+            recorded.shared_begin_ms, recorded.shared_end_ms);
     }
     if (sum.lors == 0) report.warning("no LORs were recorded");
     const double n = std::max<double>(1.0, static_cast<double>(sum.lors));

@@ -1,5 +1,5 @@
 // `sim-tracer lors`: a track in, the LOR file a scanner would record (with its truth) out,
-// through peptkit::forward::simulate_stream. Several track files are several tracers recorded
+// through peptkit::studies::record_tracks. Several track files are several tracers recorded
 // at once (peptkit::core::CombinedTrackReader: tracers in file order, on the union of the files'
 // sample times, over their common span).
 #pragma once

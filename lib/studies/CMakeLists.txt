@@ -7,5 +7,6 @@ peptkit_library(studies
         src/count_rate_report.cpp
         src/multi_track_score.cpp
         src/record_time.cpp
+        src/record_tracks.cpp
         src/track_error.cpp
     PUBLIC peptkit::locate peptkit::forward peptkit::fields peptkit::plot)

@@ -141,7 +141,7 @@ Gathered gather_snapshots(const FieldsRunOptions& o, FieldsRunSummary& summary,
     so.transform = o.tracer.transform;
     so.dump_timestep_s = o.tracer.dump_timestep_s;
     so.type_names = o.type_names;
-    SnapshotFrame frame;
+    ParticleFrame frame;
     Grid grid;
     if (o.bounds) {
         grid = make_grid(*o.bounds, o.cell);
@@ -162,24 +162,9 @@ Gathered gather_snapshots(const FieldsRunOptions& o, FieldsRunSummary& summary,
         CellSums(grid, WeightKind::solid_volume, names, std::vector<double>(names.size(), 1.0));
     std::vector<double> diameter_sum(names.size(), 0.0), count(names.size(), 0.0);
     double particle_volume_sum = 0.0, particles = 0.0;
-    ParticleFrame pf;
     const SnapshotOptions add{8, o.threads};
     while (source->next(frame)) {
-        pf.x = frame.x;
-        pf.y = frame.y;
-        pf.z = frame.z;
-        pf.diameter = frame.diameter;
-        pf.species = frame.species;
-        if (frame.has_velocity()) {
-            pf.vx = frame.vx;
-            pf.vy = frame.vy;
-            pf.vz = frame.vz;
-        } else {
-            pf.vx.clear();
-            pf.vy.clear();
-            pf.vz.clear();
-        }
-        add_snapshot(g.sums, pf, add);
+        add_snapshot(g.sums, frame, add);
         for (std::size_t i = 0; i < frame.size(); ++i) {
             const double r = 0.5 * frame.diameter[i];
             diameter_sum[frame.species[i]] += frame.diameter[i];

@@ -15,18 +15,6 @@
 
 namespace peptkit::fields {
 
-void SnapshotFrame::clear() {
-    t = 0.0;
-    x.clear();
-    y.clear();
-    z.clear();
-    diameter.clear();
-    species.clear();
-    vx.clear();
-    vy.clear();
-    vz.clear();
-}
-
 namespace {
 
 class H5mdSnapshots final : public SnapshotSource {
@@ -75,7 +63,7 @@ class H5mdSnapshots final : public SnapshotSource {
         }
     }
 
-    bool next(SnapshotFrame& f) override {
+    bool next(ParticleFrame& f) override {
         f.clear();
         if (frame_ >= series_.frames) return false;
         const std::size_t n = series_.particles;
@@ -184,7 +172,7 @@ class DumpSnapshots final : public SnapshotSource {
         }
     }
 
-    bool next(SnapshotFrame& f) override {
+    bool next(ParticleFrame& f) override {
         f.clear();
         core::DumpFrame d;
         if (!held_.empty()) {
@@ -232,7 +220,7 @@ class DumpSnapshots final : public SnapshotSource {
         }
     }
 
-    void convert(core::DumpFrame& d, SnapshotFrame& f) const {
+    void convert(core::DumpFrame& d, ParticleFrame& f) const {
         f.t = d.t;
         f.x = std::move(d.x);
         f.y = std::move(d.y);

@@ -355,7 +355,7 @@ TEST(FieldsSnapshots, H5mdAllParticlesFrameByFrame) {
     auto src = open_snapshot_source({path}, o);
     EXPECT_EQ(src->species_names(), (std::vector<std::string>{"large", "small"}));
     EXPECT_EQ(src->frames_total(), 3u);
-    SnapshotFrame f;
+    ParticleFrame f;
     std::size_t n = 0;
     while (src->next(f)) {
         ASSERT_EQ(f.size(), 4u);
@@ -380,7 +380,7 @@ TEST(FieldsSnapshots, LiggghtsDumpsTypesAsSpeciesAcrossFilesInStepOrder) {
     o.dump_timestep_s = 1e-5;
     auto src = open_snapshot_source({dump}, o);
     EXPECT_EQ(src->species_names(), (std::vector<std::string>{"type 1", "type 2"}));
-    SnapshotFrame f;
+    ParticleFrame f;
     std::size_t n = 0;
     while (src->next(f)) {
         ASSERT_EQ(f.size(), 4u);

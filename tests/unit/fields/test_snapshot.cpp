@@ -2,6 +2,7 @@
 // faces against closed forms (octants, caps), the quadrature's convergence and a brute-force
 // point count, lattices of spheres with known volume fractions and phi_S, velocities, thread
 // counts and bad frames.
+#include "peptkit/fields/particle_frame.hpp"
 #include "peptkit/fields/snapshot_sums.hpp"
 
 #include <gmock/gmock.h>
@@ -274,6 +275,30 @@ TEST(FieldsSnapshot, BadFramesAreRefused) {
     EXPECT_THROW(add_snapshot(tracer, f), peptkit::core::ParameterError);
     EXPECT_THROW(solid_fraction(tracer, 1), peptkit::core::ParameterError);
     EXPECT_THROW(solid_fraction(s, 0), peptkit::core::ParameterError);
+}
+
+}  // namespace
+
+namespace {
+
+// A source's frame is reused from frame to frame: clear() leaves nothing of the last one, and
+// a frame has velocities exactly when its velocity columns are filled.
+TEST(ParticleFrame, ClearEmptiesEveryColumnAndTheTime) {
+    ParticleFrame f;
+    f.t = 12.5;
+    f.x = f.y = f.z = {1.0, 2.0};
+    f.diameter = {3.0, 3.0};
+    f.species = {0, 1};
+    EXPECT_FALSE(f.has_velocity());
+    f.vx = f.vy = f.vz = {0.5, 0.5};
+    EXPECT_TRUE(f.has_velocity());
+    EXPECT_EQ(f.size(), 2u);
+    f.clear();
+    EXPECT_EQ(f.t, 0.0);
+    EXPECT_EQ(f.size(), 0u);
+    EXPECT_TRUE(f.y.empty() && f.z.empty() && f.diameter.empty() && f.species.empty());
+    EXPECT_FALSE(f.has_velocity());
+    EXPECT_TRUE(f.vy.empty() && f.vz.empty());
 }
 
 }  // namespace

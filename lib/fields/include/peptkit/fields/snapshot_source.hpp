@@ -21,20 +21,9 @@
 #include <vector>
 
 #include "peptkit/fields/frame_transform.hpp"
+#include "peptkit/fields/particle_frame.hpp"
 
 namespace peptkit::fields {
-
-struct SnapshotFrame {
-    double t = 0.0;                    // ms
-    std::vector<double> x, y, z;       // mm
-    std::vector<double> diameter;      // mm
-    std::vector<std::size_t> species;  // index into the source's species_names()
-    std::vector<double> vx, vy, vz;    // mm/ms; empty when the source has none
-
-    std::size_t size() const { return x.size(); }
-    bool has_velocity() const { return !vx.empty() && vx.size() == x.size(); }
-    void clear();
-};
 
 struct SnapshotSourceOptions {
     FrameTransform transform;
@@ -46,7 +35,7 @@ class SnapshotSource {
   public:
     virtual ~SnapshotSource() = default;
     // The next frame into `frame`; false after the last one.
-    virtual bool next(SnapshotFrame& frame) = 0;
+    virtual bool next(ParticleFrame& frame) = 0;
     virtual const std::vector<std::string>& species_names() const = 0;
     // Frames read so far, and in all (0 when unknown before the end: dumps).
     virtual std::size_t frames_read() const = 0;

@@ -37,19 +37,9 @@
 
 #include "peptkit/fields/cell_sums.hpp"
 #include "peptkit/fields/grid.hpp"
+#include "peptkit/fields/particle_frame.hpp"
 
 namespace peptkit::fields {
-
-// One frame of all the particles, mm and mm/ms.
-struct ParticleFrame {
-    std::vector<double> x, y, z;
-    std::vector<double> diameter;
-    std::vector<std::size_t> species;  // index into the sums' species
-    std::vector<double> vx, vy, vz;    // empty when the frame has no velocities
-
-    std::size_t size() const { return x.size(); }
-    bool has_velocity() const { return !vx.empty(); }
-};
 
 struct SnapshotOptions {
     int quadrature_nodes = 8;  // Gauss-Legendre nodes per piece, 1..16
