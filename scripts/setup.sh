@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make pkg-config clang libclang-rt-14-dev clang-tidy
+packages=(cmake g++ make pkg-config clang libclang-rt-14-dev clang-tidy libomp-14-dev
           libeigen3-dev libhdf5-dev hdf5-tools libfftw3-dev libgsl-dev libcli11-dev
           libtomlplusplus-dev libcairo2-dev libgtest-dev libgmock-dev libbenchmark-dev
           python3 python3-numpy python3-h5py time

@@ -35,7 +35,12 @@ long long now_ns() {
     return static_cast<long long>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
 }
 
-extern "C" void on_stop_signal(int sig) {
+// The handler: C linkage, as sigaction expects, and internal, as everything of this file's.
+extern "C" {
+static void on_stop_signal(int sig);
+}
+
+void on_stop_signal(int sig) {
     int none = 0;
     if (g_signal.compare_exchange_strong(none, sig)) {
         g_first_ns.store(now_ns());

@@ -55,6 +55,10 @@ TEST(RecordTracks, TheFileHoldsWhatTheModelGivesInMemory) {
     EXPECT_EQ(r.simulation.lors, mem.size());
     EXPECT_EQ(lors.t, mem.t);
     EXPECT_EQ(lors.x1, mem.x1);
+    EXPECT_EQ(lors.y1, mem.y1);
+    EXPECT_EQ(lors.z1, mem.z1);
+    EXPECT_EQ(lors.x2, mem.x2);
+    EXPECT_EQ(lors.y2, mem.y2);
     EXPECT_EQ(lors.z2, mem.z2);
 }
 
@@ -77,12 +81,49 @@ TEST(RecordTracks, ActivitiesThatDoNotFitTheTracersWriteNothing) {
 
 TEST(RecordTracks, AStoppedRunLeavesNoOutput) {
     peptkit::testing::TempDir dir;
-    std::atomic<bool> stop{true};
-    auto reader = make_memory_track_reader(circle(0.0, 100.0), "circle");
-    EXPECT_THROW(record_tracks(forte(), *reader, {"circle"}, SimulationOptions{},
-                               dir.file("rec.csv"), {}, &stop),
-                 Interrupted);
+    {
+        std::atomic<bool> stop{true};  // before the first batch
+        auto reader = make_memory_track_reader(circle(0.0, 100.0), "circle");
+        EXPECT_THROW(record_tracks(forte(), *reader, {"circle"}, SimulationOptions{},
+                                   dir.file("rec.csv"), {}, &stop),
+                     Interrupted);
+    }
+    {
+        std::atomic<bool> stop{false};  // while it runs, at its first progress report
+        auto reader = make_memory_track_reader(circle(0.0, 400.0), "circle");
+        EXPECT_THROW(record_tracks(
+                         forte(), *reader, {"circle"}, SimulationOptions{}, dir.file("rec.h5"),
+                         [&](const SimulationProgress&) { stop = true; }, &stop),
+                     Interrupted);
+    }
     EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(RecordTracks, TheActivitiesAreCheckedBeforeTheOutputIsOpened) {
+    peptkit::testing::TempDir dir;
+    SimulationOptions o;
+    o.tracer_activity_mbq = {5.0, 5.0};  // two values, one tracer
+    auto reader = make_memory_track_reader(circle(0.0, 50.0), "circle");
+    // The output's folder does not exist: opening it first would be an OutputError.
+    EXPECT_THROW(record_tracks(forte(), *reader, {"circle"}, o, dir.file("missing/rec.csv")),
+                 ParameterError);
+    o.tracer_activity_mbq.clear();
+    EXPECT_THROW(record_tracks(forte(), *reader, {"circle"}, o, dir.file("missing/rec.csv")),
+                 OutputError);
+}
+
+TEST(RecordTracks, TheProvenanceNamesTheTrackAndTheSeed) {
+    peptkit::testing::TempDir dir;
+    SimulationOptions o;
+    o.seed = 11;
+    auto reader = make_memory_track_reader(circle(0.0, 50.0), "circle");
+    record_tracks(forte(), *reader, {"the-drum.h5"}, o, dir.file("rec.csv"));
+    std::ifstream in(dir.file("rec.provenance.txt"));
+    std::string all, line;
+    while (std::getline(in, line)) all += line + "\n";
+    EXPECT_NE(all.find("input: the-drum.h5\n"), std::string::npos) << all;
+    EXPECT_NE(all.find("seed: 11;"), std::string::npos) << all;
+    EXPECT_NE(all.find("tracers: 1\n"), std::string::npos) << all;
 }
 
 TEST(RecordTracks, SeveralFilesAreRecordedOverTheSpanTheyShare) {
