@@ -33,6 +33,8 @@
 #   segregation_F30 ... _F70    Fig. 6 right (F = 50 % is the seed 1 run above)
 #   control_*                   the convex controls
 #   *_tc0.1ms, *_e0.88          the sensitivity to the contact parameters
+#   segregation_F{40,60,70}_seed{2,3}  Fig. 6 right's other seeds (one seed's R scatters by
+#                               0.08 at 50 %: three seeds a filling to place the maximum)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -74,6 +76,12 @@ cases=(
     "et_pentagram_F50_e0.88 et_pentagram_F50_e0.88 1"
     "et_pentagon_F50_tc0.1ms et_pentagon_F50_tc0.1ms 1"
     "et_pentagon_F50_e0.88 et_pentagon_F50_e0.88 1"
+    "segregation_F40_seed2 segregation_F40 2 --section pentagon"
+    "segregation_F60_seed2 segregation_F60 2 --section pentagon"
+    "segregation_F70_seed2 segregation_F70 2 --section pentagon"
+    "segregation_F40_seed3 segregation_F40 3 --section pentagon"
+    "segregation_F60_seed3 segregation_F60 3 --section pentagon"
+    "segregation_F70_seed3 segregation_F70 3 --section pentagon"
 )
 
 if [ "$pattern" = --list ]; then
