@@ -5,8 +5,9 @@
 //               [--format auto|csv|screens|hdf5|adac] [--separation MM] [--threads N] [--quiet]
 //   pept-locate INPUT... -o OUT --method pept-ml [--max-tracers N] [--max-distance MM] ...
 //
-// A thin front end: options -> peptkit::locate::locate_stream or peptkit::locate::pept_ml_stream; peptkit::app
-// runs it and gives the exit codes (exit_codes.hpp). See docs/formats.md and docs/algorithms.md.
+// A thin front end: options -> peptkit::locate::locate_stream or peptkit::locate::pept_ml_stream;
+// peptkit::app runs it and gives the exit codes (exit_codes.hpp). See docs/formats.md and
+// docs/algorithms.md.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdlib>

@@ -1,5 +1,5 @@
-// Throughput of the Birmingham method (peptkit::locate::birmingham_locate_samples), in LORs per second,
-// against a plain transcription of the reference implementation on the same data.
+// Throughput of the Birmingham method (peptkit::locate::birmingham_locate_samples), in LORs per
+// second, against a plain transcription of the reference implementation on the same data.
 //
 // Data sets:
 //   synthetic - a tracer that dwells at a few locations between two parallel plates 600 mm

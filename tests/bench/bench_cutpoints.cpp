@@ -1,5 +1,6 @@
-// Throughput of the PEPT-ML cutpoints (peptkit::locate::CutpointWorkspace::find), in LORs per second,
-// pair by pair ("pairs": the plain double loop over i < j, vectorised) against the cell grid
+// Throughput of the PEPT-ML cutpoints (peptkit::locate::CutpointWorkspace::find), in LORs per
+// second, pair by pair ("pairs": the plain double loop over i < j, vectorised) against the cell
+// grid
 // ("grid"), and the automatic choice ("auto"), on samples of 100 to 8000 LORs with
 // max_distance 0.2 mm and the default box (each sample's LOR extent). All find the same
 // cutpoints (tests/unit/locate/test_cutpoints.cpp); the counter cutpoints_per_sample shows it here

@@ -1,8 +1,8 @@
 // What a program tells its user on stderr while and after it works, each line starting with
 // its label ("pept-locate: ..."):
 //   progress  one line, redrawn a few times a second, only when stderr is a terminal and not
-//             --quiet (peptkit::core::Progress); cleared before anything else is printed, and by the
-//             destructor (an error or an interrupt leaves no half line behind)
+//             --quiet (peptkit::core::Progress); cleared before anything else is printed, and by
+//             the destructor (an error or an interrupt leaves no half line behind)
 //   warning   "LABEL: warning: ...", always
 //   summary   "LABEL: ...", unless --quiet; seconds() is the time since the report was
 //             created, for the summary's "in 1.23 s"
