@@ -38,27 +38,27 @@ entries = json.load(open(sys.argv[1]))
 work, src, tests, build = sys.argv[2], sys.argv[3], sys.argv[4] == "1", sys.argv[5]
 test_roots = (os.path.join(src, "tests") + os.sep, os.path.join(build, "tests") + os.sep)
 out = []
-for i, e in enumerate(entries):
+copies = {}  # each precompiled header once, whatever the number of units that use it
+for e in entries:
     path = os.path.normpath(os.path.join(e.get("directory", ""), e["file"]))
     if not tests and path.startswith(test_roots):
         continue
     args = e.get("arguments") or shlex.split(e["command"])
     fixed = []
-    it = iter(range(len(args)))
-    skip = False
-    for k, a in enumerate(args):
-        if skip:
-            skip = False
-            continue
+    k = 0
+    while k < len(args):
+        a = args[k]
         if a in ("-include", "--include") and k + 1 < len(args) and args[k + 1].endswith("cmake_pch.hxx"):
-            copy = os.path.join(work, "pch%d.hxx" % i)
-            shutil.copyfile(args[k + 1], copy)
-            fixed += ["-include", copy]
-            skip = True
+            header = args[k + 1]
+            if header not in copies:
+                copies[header] = os.path.join(work, "pch%d.hxx" % len(copies))
+                shutil.copyfile(header, copies[header])
+            fixed += ["-include", copies[header]]
+            k += 2
             continue
-        if a == "-Winvalid-pch":
-            continue
-        fixed.append(a)
+        if a != "-Winvalid-pch":
+            fixed.append(a)
+        k += 1
     e = dict(e)
     e.pop("command", None)
     e["arguments"] = fixed
