@@ -13,8 +13,11 @@ set(PEPTKIT_TEST_LIBS peptkit::core peptkit::locate peptkit::forward peptkit::fi
 
 # What every test program is compiled with: include folders (white-box tests may also include
 # a target's private headers, its src/ folder), libraries, definitions. Under the sanitizers
-# the tests' own code is compiled at -O1 (the libraries they call keep the build's -O2): it is
-# not where the time goes, and compiling it costs most of that build.
+# the tests' own code is compiled at -O1 (the libraries they call keep the build's -O2) and
+# with AddressSanitizer alone: the code under test (libraries, programs) carries the
+# UndefinedBehaviorSanitizer's checks as well, the tests' own helpers and assertions do not.
+# Those checks cost 40 % of a test file's compile (11.5 s of CPU against 7.1 s for
+# tests/unit/sim/test_run.cpp), and the test files are most of that build.
 function(peptkit_test_settings target)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
                                                  ${PROJECT_SOURCE_DIR}/lib/forward/src
@@ -24,7 +27,7 @@ function(peptkit_test_settings target)
         PEPTKIT_SHARED_DATA="${PEPTKIT_SHARED_DATA}"
         PEPTKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     if(PEPTKIT_SANITIZE)
-        target_compile_options(${target} PRIVATE -O1)
+        target_compile_options(${target} PRIVATE -O1 -fno-sanitize=undefined)
     endif()
 endfunction()
 
@@ -34,22 +37,31 @@ add_library(peptkit_test_pch OBJECT support/precompiled.cpp)
 peptkit_test_settings(peptkit_test_pch)
 target_precompile_headers(peptkit_test_pch PRIVATE support/precompiled.hpp)
 
-# tests/unit/TARGET/test_CONCEPT.cpp, one folder per library target (core, locate, ...): the
-# program test_TARGET_CONCEPT.
+# tests/unit/TARGET/test_CONCEPT.cpp, one folder per library target (core, locate, ...): one
+# program per folder, test_TARGET, of all its files (a program per file linked 120 times in each
+# of CI's two builds, the links and the test listings after them a third of the sanitizer
+# build). ctest runs each test alone (--gtest_filter), so a test that crashes fails by itself.
 file(GLOB_RECURSE unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+set(unit_folders "")
 foreach(src IN LISTS unit_tests)
-    get_filename_component(stem ${src} NAME_WE)
     get_filename_component(folder ${src} DIRECTORY)
     get_filename_component(folder ${folder} NAME)
     if(folder STREQUAL "unit")
         message(FATAL_ERROR "${src}: a unit test goes in tests/unit/TARGET/ (its library target's folder)")
     endif()
-    string(REGEX REPLACE "^test_" "" concept ${stem})
-    set(name test_${folder}_${concept})
-    add_executable(${name} ${src})
+    list(APPEND unit_folders ${folder})
+    list(APPEND unit_sources_${folder} ${src})
+endforeach()
+list(REMOVE_DUPLICATES unit_folders)
+foreach(folder IN LISTS unit_folders)
+    set(name test_${folder})
+    add_executable(${name} ${unit_sources_${folder}})
     peptkit_test_settings(${name})
     target_precompile_headers(${name} REUSE_FROM peptkit_test_pch)
-    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    # Each file compiled by itself (no unity batches): the files' helpers in their anonymous
+    # namespaces share names, and two cores keep busy on 120 files.
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests
+                                             UNITY_BUILD OFF)
     # Tests run two at a time on two cores: threads waiting at a barrier sleep instead of
     # spinning, or they would take the cores from the threads with work (tests time nothing).
     # One variable only: gtest_discover_tests splits a list value into separate property
@@ -60,18 +72,26 @@ foreach(src IN LISTS unit_tests)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "Slow*"
         PROPERTIES LABELS slow ENVIRONMENT "OMP_WAIT_POLICY=passive")
     # Suites named Heavy* are long computations over code the other tests also run: the label
-    # heavy, which the sanitizer pass leaves out (scripts/test.sh). Only files that have one.
-    file(STRINGS ${src} heavy REGEX "^TEST(_F)?\\(Heavy")
+    # heavy, which the sanitizer pass leaves out (scripts/test.sh). Only programs that have one.
+    set(heavy "")
+    foreach(src IN LISTS unit_sources_${folder})
+        file(STRINGS ${src} heavy_here REGEX "^TEST(_F)?\\(Heavy")
+        list(APPEND heavy ${heavy_here})
+    endforeach()
     if(heavy)
         gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "Heavy*"
             PROPERTIES LABELS heavy ENVIRONMENT "OMP_WAIT_POLICY=passive")
     endif()
 endforeach()
 # The validation study's figures come from sim_figures, a layer above the test libraries.
-if(TARGET test_sim_validation)
-    target_link_libraries(test_sim_validation PRIVATE peptkit::sim_figures)
+if(TARGET test_sim)
+    target_link_libraries(test_sim PRIVATE peptkit::sim_figures)
 endif()
-foreach(figure_test IN ITEMS test_plot_chart test_plot_heat_map test_sim_validation)
+foreach(figure_test IN ITEMS test_plot test_sim test_sim_analysis)
+    if(TARGET ${figure_test})
+        # Their figures' text: LeakSanitizer's suppression of fontconfig (support/).
+        target_sources(${figure_test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/fontconfig_leak.cpp)
+    endif()
     if(CAIRO_FOUND AND TARGET ${figure_test})
         # The figure tests read the PNG back with Cairo.
         target_link_libraries(${figure_test} PRIVATE PkgConfig::CAIRO)

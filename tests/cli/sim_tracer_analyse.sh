@@ -31,7 +31,7 @@ else
     fail "table: $(cat "$w/table")"
 fi
 # A run's file has the translational energy and the section names: no fallback said on stderr
-# (the fallbacks for older files are tested on synthetic files, test_sim_analysis_end_to_end).
+# (the fallbacks for older files are tested on synthetic files, tests/unit/sim_analysis/test_end_to_end.cpp).
 if ! grep -q "predates" "$w/err" && ! grep -q "no /parameters/section_name" "$w/err"; then
     pass "no fallback for a current run's file"
 else

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <fstream>
 
-#include "fontconfig_leak.hpp"  // the figures' text
 #include "peptkit/core/error.hpp"
 #include "peptkit/plot/chart.hpp"
 #include "peptkit/plot/palette.hpp"

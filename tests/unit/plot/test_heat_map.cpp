@@ -9,7 +9,6 @@
 #include <limits>
 #include <random>
 
-#include "fontconfig_leak.hpp"  // the figures' text
 #include "peptkit/core/error.hpp"
 #include "peptkit/plot/colour.hpp"
 #include "peptkit/plot/heat_map.hpp"

@@ -15,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "fontconfig_leak.hpp"  // the figures' text
 #include "peptkit/core/error.hpp"
 #include "peptkit/sim/validation.hpp"
 #include "peptkit/sim/validation_cases.hpp"
