@@ -18,6 +18,7 @@ set(PEPTKIT_TEST_LIBS peptkit::core peptkit::locate peptkit::forward peptkit::fi
 function(peptkit_test_settings target)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
                                                  ${PROJECT_SOURCE_DIR}/lib/forward/src
+                                                 ${PROJECT_SOURCE_DIR}/lib/locate/src
                                                  ${PROJECT_SOURCE_DIR}/sim/src)
     target_link_libraries(${target} PRIVATE ${PEPTKIT_TEST_LIBS} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${target} PRIVATE

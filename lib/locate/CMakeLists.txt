@@ -8,6 +8,9 @@ peptkit_library(locate
         src/cluster_centroids.cpp
         src/cutpoints.cpp
         src/hdbscan.cpp
+        src/hdbscan_core_distances.cpp
+        src/hdbscan_kd_tree.cpp
+        src/hdbscan_spanning_tree.cpp
         src/line_cell_grid.cpp
         src/line_pair_cutpoint.cpp
         src/locate_pipeline.cpp
@@ -21,8 +24,14 @@ peptkit_library(locate
     PRIVATE OpenMP::OpenMP_CXX)
 # The cutpoints' pair screen and pair formula must round alike in every search: no fused
 # multiply-add, whatever the target (e.g. with PEPTKIT_NATIVE).
-set_source_files_properties(src/cutpoints.cpp src/line_pair_cutpoint.cpp
+# HDBSCAN's distances likewise, so that every search computes them with the same bits.
+set_source_files_properties(src/cutpoints.cpp src/line_pair_cutpoint.cpp src/hdbscan.cpp
+                            src/hdbscan_kd_tree.cpp src/hdbscan_spanning_tree.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The core distances' bounds take square roots in a vectorised loop: without errno (the values
+# are never negative; the roots are correctly rounded either way).
+set_source_files_properties(src/hdbscan_core_distances.cpp
+                            PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 # The Birmingham method's kernel keeps a translation unit of its own in unity builds (its
 # file-local types in a class of the peptkit namespace are only local to a main file).
 set_source_files_properties(src/birmingham.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

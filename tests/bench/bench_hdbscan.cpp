@@ -1,9 +1,12 @@
 // Time of HDBSCAN (peptkit::locate::HdbscanWorkspace::cluster) on one thread, by number of points.
 //
 // Data: two Gaussian blobs (sigma 1 mm per axis, centres 20 mm apart), 40 % of the points each,
-// and 20 % noise uniform in a 100 mm box around them; fixed seed. min_cluster_size = n / 10,
-// min_samples = 0 (the same), allow_single_cluster off. The workspace is reused from call to
-// call, as in a pipeline.
+// and 20 % noise uniform in a 100 mm box around them; fixed seed. allow_single_cluster off. The
+// workspace is reused from call to call, as in a pipeline.
+//   BM_Hdbscan: min_cluster_size = n / 10, min_samples = 0 (the same): k a fixed share of n, as
+//     PEPT-ML sets it (the brute force; O(n^2));
+//   BM_HdbscanFewNeighbours: min_cluster_size = n / 10, min_samples = 10: few neighbours, the
+//     k-d tree's case from 1000 points (hdbscan_kd_tree.hpp, kd_tree_pays).
 //
 // Counters: clusters (found; 2 expected) and noise_share (points labelled -1; about 0.2), a check
 // that the clustering did what it should; items_per_second = points per second.
@@ -44,11 +47,12 @@ Points two_blobs(std::size_t n, std::uint64_t seed) {
     return p;
 }
 
-void BM_Hdbscan(benchmark::State& state) {
+void run(benchmark::State& state, std::size_t min_samples) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const Points p = two_blobs(n, 20260214);
     peptkit::locate::HdbscanOptions options;
     options.min_cluster_size = n / 10;
+    options.min_samples = min_samples;
     peptkit::locate::HdbscanWorkspace workspace;
     peptkit::locate::HdbscanResult result;
     for (auto _ : state) {
@@ -61,12 +65,27 @@ void BM_Hdbscan(benchmark::State& state) {
     state.counters["noise_share"] = static_cast<double>(noise) / static_cast<double>(n);
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
 }
+
+void BM_Hdbscan(benchmark::State& state) {
+    run(state, 0);
+}
+void BM_HdbscanFewNeighbours(benchmark::State& state) {
+    run(state, 10);
+}
+
 BENCHMARK(BM_Hdbscan)
     ->Arg(200)
     ->Arg(500)
     ->Arg(1000)
     ->Arg(2000)
     ->Arg(5000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HdbscanFewNeighbours)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(5000)
+    ->Arg(20000)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

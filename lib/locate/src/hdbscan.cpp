@@ -3,7 +3,9 @@
 // is not in Debian 12), so it is written here from the published definition and the behaviour
 // of the `hdbscan` package.
 //
-// This file: core distances, the minimum spanning tree, and the labels. The single-linkage tree
+// This file: core distances and the minimum spanning tree by brute force, the choice between
+// them and the k-d tree's (hdbscan_kd_tree.hpp, hdbscan_core_distances.hpp,
+// hdbscan_spanning_tree.hpp), and the labels. The single-linkage tree
 // is in hdbscan_linkage.hpp, the condensed tree, stabilities and the selection in
 // hdbscan_condensed_tree.hpp.
 //
@@ -11,6 +13,13 @@
 // bit for bit), and only lambda takes a square root; so every comparison is exact and the
 // same in every loop. The loops are built for AVX2 as well as the portable default when GCC
 // targets x86-64 (chosen at load time), without FMA: both variants give the same bits.
+//
+// Two paths, exact both, giving the same clustering bit for bit (a core distance is the k-th
+// smallest value of a row however it is found; any minimum spanning tree gives the same
+// condensed tree, hdbscan_condensed_tree.hpp): the k-d tree's when few neighbours are asked of
+// many points (kd_tree_pays: its work grows as n k), else the brute force below, whose
+// vectorised O(n^2) loops are faster when k is a fixed share of n as in PEPT-ML (7.5 % of the
+// cutpoints for two tracers: then any exact k-nearest-neighbour search is O(n^2) as well).
 //
 // Core distances (step 1), by brute force but selecting among few values. The points are taken
 // in Z (Morton) order over their bounding box, so that points done just before are close by.
@@ -50,7 +59,10 @@
 #include <utility>
 
 #include "hdbscan_condensed_tree.hpp"
+#include "hdbscan_core_distances.hpp"
+#include "hdbscan_kd_tree.hpp"
 #include "hdbscan_linkage.hpp"
+#include "hdbscan_spanning_tree.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/interrupt.hpp"
 #include "vector_kernel.hpp"
@@ -67,8 +79,11 @@ void HdbscanOptions::validate() const {
 namespace {
 
 using hdbscan_detail::CondensedTree;
+using hdbscan_detail::CoreDistances;
+using hdbscan_detail::KdTree;
 using hdbscan_detail::MstEdge;
 using hdbscan_detail::SingleLinkage;
+using hdbscan_detail::SpanningTree;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 // Core distances: the bounds come from this many points done just before in Z order.
@@ -240,6 +255,11 @@ PEPTKIT_KERNEL double first_index_at(const double* best, const double* index, st
 }  // namespace
 
 struct HdbscanWorkspace::Scratch {
+    // The k-d tree's path.
+    KdTree tree;
+    CoreDistances cores;
+    SpanningTree mst;
+    // The brute force's path.
     std::vector<double> core2, row, band;
     // Core distances: the points in Z order.
     std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
@@ -448,8 +468,14 @@ void HdbscanWorkspace::cluster(std::span<const double> x, std::span<const double
 
     Scratch& s = *scratch_;
     s.stop = options.stop;
-    s.core_distances(x, y, z, k);
-    s.spanning_tree(x, y, z);
+    if (hdbscan_detail::kd_tree_pays(n, k)) {
+        s.tree.build(x, y, z);
+        s.cores.compute(s.tree, k, options.stop, s.core2);
+        s.mst.build(s.tree, s.cores.tree_order(), options.stop, s.edges);
+    } else {
+        s.core_distances(x, y, z, k);
+        s.spanning_tree(x, y, z);
+    }
     s.linkage.build(n, s.edges);
     s.condensed.build(s.linkage, options.min_cluster_size);
     s.condensed.select(options.allow_single_cluster);

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "hdbscan_kd_tree.hpp"
 #include "peptkit/core/error.hpp"
 
 using peptkit::locate::HdbscanOptions;
@@ -620,6 +621,25 @@ TEST(Hdbscan, LargerCasesMatchTheReference) {
                         "lattice mcs " + std::to_string(mcs) + (one ? " single" : ""));
         }
     }
+}
+
+// Few neighbours among many points: the k-d tree's path (hdbscan_kd_tree.hpp, kd_tree_pays),
+// against the same reference: lattice blocks (ties), Gaussian blobs, repeated points, noise.
+TEST(Hdbscan, KdTreePathMatchesTheReference) {
+    std::mt19937_64 rng(1225);
+    Cloud c = blobs({{-10, 30, 0}, {10, 30, 0}}, 400, 1.0, 100, 50.0, rng);
+    for (std::size_t i = 0; i < 50; ++i) c.add(c.x[i], c.y[i], c.z[i]);  // repeated points
+    for (int b = 0; b < 5; ++b) {
+        for (int i = 0; i < 216; ++i) c.add(15 * b + i % 6, (i / 6) % 6, i / 36);
+    }
+    std::uniform_int_distribution<int> cell(-20, 20);
+    while (c.size() < 2000) c.add(2 * cell(rng), 2 * cell(rng), 2 * cell(rng));
+    const HdbscanOptions o = options(100, 20);
+    ASSERT_TRUE(peptkit::locate::hdbscan_detail::kd_tree_pays(c.size(), o.min_samples));
+    const HdbscanResult got = run(c, o);
+    EXPECT_GE(got.clusters, 2u);
+    EXPECT_GT(count(got.labels, -1), 0u);
+    expect_same(got, reference_hdbscan(c, o).result, "kd-tree path");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -6,8 +6,9 @@
 // With k = min_samples:
 // 1. core(p): the distance from p to its k-th nearest neighbour, p itself not counted;
 // 2. mutual reachability mr(p, q) = max(core(p), core(q), |p - q|);
-// 3. the minimum spanning tree of the complete mr graph (exact: Prim's algorithm; edges of equal
-//    weight ordered by their (smaller, larger) point index);
+// 3. a minimum spanning tree of the complete mr graph (exact: Prim's algorithm, or Boruvka's on a
+//    k-d tree for few neighbours among many points; which one is found when weights tie does
+//    not change the result, see "Ties" below);
 // 4. the single-linkage tree from the tree's edges in increasing weight;
 // 5. the condensed tree for min_cluster_size m: walking down from the root, a split whose two
 //    sides both hold >= m points makes two new clusters; a side with fewer than m points falls
@@ -30,8 +31,11 @@
 // Throws ParameterError for invalid options, coordinate arrays of unequal lengths or a
 // coordinate that is not finite.
 //
-// Cost: O(n^2) time and O(n) memory for n points (Prim's algorithm on distances computed on the
-// fly); fine for the few thousand cutpoints of a PEPT-ML sample.
+// Cost, O(n) memory for n points: O(n^2) time by brute force (vectorised; Prim's algorithm on
+// distances computed on the fly), the choice when k is a sizeable share of n, as in PEPT-ML; on
+// a k-d tree, work growing about as n k instead (core distances by counting in a band,
+// Boruvka's spanning tree after McInnes & Healy, "Accelerated hierarchical density based
+// clustering", ICDMW 2017), the choice when few neighbours are asked of many points.
 #pragma once
 
 #include <atomic>

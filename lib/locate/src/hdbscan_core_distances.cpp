@@ -1,0 +1,244 @@
+// HDBSCAN's core distances on the k-d tree (the method and why it is exact:
+// hdbscan_core_distances.hpp).
+#include "hdbscan_core_distances.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "peptkit/core/interrupt.hpp"
+#include "vector_kernel.hpp"
+
+namespace peptkit::locate::hdbscan_detail {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+// The bounds come from this many points done just before in tree order.
+constexpr std::size_t bound_window = 16;
+// Below this many neighbours, an upper bound from as many points around p in tree order.
+constexpr std::size_t probe_size = CoreDistances::probe_size;
+
+// (PEPTKIT_KERNEL: vector_kernel.hpp.)
+
+// Narrows [lo, hi] (distances, not squared) to c_q - d <= c <= c_q + d over the m points q done
+// (coordinates x, y, z, core distances c, not squared) at distances d from p.
+PEPTKIT_KERNEL void narrow_band(const double* x, const double* y, const double* z, const double* c,
+                                std::size_t m, double px, double py, double pz, double& lo,
+                                double& hi) {
+    double l = lo, h = hi;
+#pragma omp simd reduction(max : l) reduction(min : h)
+    for (std::size_t j = 0; j < m; ++j) {
+        double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
+        double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        double up = c[j] + d, down = c[j] - d;
+        h = up < h ? up : h;
+        l = down > l ? down : l;
+    }
+    lo = l;
+    hi = h;
+}
+
+// The squared distances from p to the m points from x, y, z: returns the number below lower2
+// and appends those within [lower2, upper2] to band (at `count`, which it advances). Blocks of
+// 16 with nothing within are not copied from (a vectorised test).
+PEPTKIT_KERNEL std::size_t split_range(const double* x, const double* y, const double* z,
+                                       std::size_t m, double px, double py, double pz,
+                                       double lower2, double upper2, double* band,
+                                       std::size_t& count) {
+    constexpr std::size_t block_size = 16;
+    double d[block_size];
+    double below = 0.0;
+    std::size_t c = count;
+    for (std::size_t j = 0; j < m; j += block_size) {
+        const std::size_t len = std::min(block_size, m - j);
+        double under = 0.0, within = 0.0;
+#pragma omp simd reduction(+ : under, within)
+        for (std::size_t t = 0; t < len; ++t) {
+            double dx = px - x[j + t], dy = py - y[j + t], dz = pz - z[j + t];
+            double dd = dx * dx + dy * dy + dz * dz;
+            d[t] = dd;
+            under += dd < lower2 ? 1.0 : 0.0;
+            within += (dd >= lower2) & (dd <= upper2) ? 1.0 : 0.0;
+        }
+        below += under;
+        if (within > 0.0) {
+            for (std::size_t t = 0; t < len; ++t) {
+                band[c] = d[t];
+                c += (d[t] >= lower2) & (d[t] <= upper2);
+            }
+        }
+    }
+    count = c;
+    return static_cast<std::size_t>(below);
+}
+
+// The squared distances from p to the n points into row.
+PEPTKIT_KERNEL void distance_row(const double* x, const double* y, const double* z, std::size_t n,
+                                 double px, double py, double pz, double* row) {
+#pragma omp simd
+    for (std::size_t j = 0; j < n; ++j) {
+        double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
+        row[j] = dx * dx + dy * dy + dz * dz;
+    }
+}
+
+// Counts, for the pivots p[0..7), the values of v[0..m) below each.
+PEPTKIT_KERNEL void count_below(const double* v, std::size_t m, const double* p, double* below) {
+    double c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0, c6 = 0;
+    const double p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3], p4 = p[4], p5 = p[5], p6 = p[6];
+#pragma omp simd reduction(+ : c0, c1, c2, c3, c4, c5, c6)
+    for (std::size_t j = 0; j < m; ++j) {
+        const double a = v[j];
+        c0 += a < p0 ? 1.0 : 0.0;
+        c1 += a < p1 ? 1.0 : 0.0;
+        c2 += a < p2 ? 1.0 : 0.0;
+        c3 += a < p3 ? 1.0 : 0.0;
+        c4 += a < p4 ? 1.0 : 0.0;
+        c5 += a < p5 ? 1.0 : 0.0;
+        c6 += a < p6 ? 1.0 : 0.0;
+    }
+    below[0] = c0, below[1] = c1, below[2] = c2, below[3] = c3;
+    below[4] = c4, below[5] = c5, below[6] = c6;
+}
+
+// The r-th smallest (from 0) of the m <= 16 values v, without branching on them: the value
+// with fewer than r + 1 values below it and more than r at or below it.
+double rank_among_few(const double* v, std::size_t m, std::size_t r) {
+    const double rank = static_cast<double>(r);
+    double found = v[0];
+    for (std::size_t i = 0; i < m; ++i) {
+        const double a = v[i];
+        double less = 0.0, up_to = 0.0;
+        for (std::size_t j = 0; j < m; ++j) {
+            less += v[j] < a ? 1.0 : 0.0;
+            up_to += v[j] <= a ? 1.0 : 0.0;
+        }
+        found = less <= rank && rank < up_to ? a : found;
+    }
+    return found;
+}
+
+// The r-th smallest (from 0) of v[0..m), all in [lo, hi]; v is reordered. While many values are
+// left, seven pivots cut [lo, hi] into eight equal parts, one vectorised pass counts the values
+// below each, and only the part holding rank r is kept (exact: the parts are defined by the same
+// comparisons as the counts); then std::nth_element. Faster than std::nth_element alone on the
+// few hundred values of a band, which it spends most of its time mispredicting.
+double select_rank(double* v, std::size_t m, std::size_t r, double lo, double hi) {
+    constexpr std::size_t small = 16;
+    while (m > small && hi > lo) {
+        double p[9], below[9];
+        p[0] = lo;
+        for (int t = 1; t < 8; ++t) p[t] = lo + (hi - lo) * (t / 8.0);
+        count_below(v, m, p + 1, below + 1);
+        below[0] = 0.0;
+        below[8] = static_cast<double>(m);
+        p[8] = hi;
+        // The part [p[t], p[t + 1]) (the last one closed) holding rank r.
+        int t = 7;
+        while (static_cast<double>(r) < below[t]) --t;
+        const double from = p[t], to = p[t + 1];
+        const bool last = t == 7;
+        std::size_t kept = 0;
+        for (std::size_t j = 0; j < m; ++j) {
+            const double a = v[j];
+            v[kept] = a;
+            kept += (a >= from) & (last ? a <= to : a < to);
+        }
+        if (kept == m) break;  // no progress: equal values, or the range too fine to cut
+        r -= static_cast<std::size_t>(below[t]);
+        m = kept;
+        lo = from;
+        hi = to;
+    }
+    if (m <= small) return rank_among_few(v, m, r);
+    std::nth_element(v, v + r, v + m);
+    return v[r];
+}
+
+}  // namespace
+
+void CoreDistances::compute(const KdTree& tree, std::size_t k, const std::atomic<bool>* stop,
+                            std::vector<double>& core2) {
+    const std::size_t n = tree.size();
+    const double *x = tree.x(), *y = tree.y(), *z = tree.z();
+    const std::vector<KdTree::Node>& nodes = tree.nodes();
+    core2_.resize(n);
+    core_.resize(n);
+    band_.resize(n);
+    row_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if ((i & 63) == 0 && stop != nullptr && stop->load(std::memory_order_relaxed)) {
+            throw core::Interrupted();
+        }
+        const double px = x[i], py = y[i], pz = z[i];
+        double lo = 0.0, hi = infinity;
+        const std::size_t j0 = i > bound_window ? i - bound_window : 0;
+        narrow_band(x + j0, y + j0, z + j0, core_.data() + j0, i - j0, px, py, pz, lo, hi);
+        const double lower2 = lo * lo * (1.0 - 1e-9);
+        double upper2 = hi * hi * (1.0 + 1e-9);
+        // For few neighbours, a tighter upper bound: the k-th smallest squared distance to the
+        // probe_size points around p in tree order (the k-th of a subset is no smaller than the
+        // k-th of all).
+        if (k < probe_size && n > probe_size) {
+            const std::size_t j0 =
+                std::min(i > probe_size / 2 ? i - probe_size / 2 : 0, n - probe_size - 1);
+            distance_row(x + j0, y + j0, z + j0, probe_size + 1, px, py, pz, probe_);
+            probe_[i - j0] = probe_[probe_size];  // p itself out
+            std::nth_element(probe_, probe_ + (k - 1), probe_ + probe_size);
+            upper2 = std::min(upper2, probe_[k - 1]);
+        }
+        // One walk down the tree: skip what is beyond the band, count what is within its
+        // inner radius, look at the rest point by point.
+        std::size_t below = 0, in_band = 0;
+        stack_.clear();
+        stack_.push_back(0);
+        while (!stack_.empty()) {
+            const std::uint32_t id = stack_.back();
+            stack_.pop_back();
+            const KdTree::Node& node = nodes[id];
+            if (KdTree::box_min2(node, px, py, pz) > upper2) continue;
+            if (KdTree::box_max2(node, px, py, pz) < lower2) {
+                below += node.end - node.begin;
+            } else if (node.right == 0) {
+                below += split_range(x + node.begin, y + node.begin, z + node.begin,
+                                     node.end - node.begin, px, py, pz, lower2, upper2,
+                                     band_.data(), in_band);
+            } else {
+                stack_.push_back(node.right);
+                stack_.push_back(id + 1);
+            }
+        }
+        // p itself, at 0: below the band, or in it.
+        if (0.0 < lower2) {
+            --below;
+        } else {
+            auto end = band_.begin() + static_cast<std::ptrdiff_t>(in_band);
+            *std::find(band_.begin(), end, 0.0) = band_[in_band - 1];
+            --in_band;
+        }
+        double c2;
+        if (below < k && k <= below + in_band) {
+            c2 = select_rank(band_.data(), in_band, k - 1 - below, lower2, upper2);
+        } else {
+            c2 = by_row(tree, i, k);
+        }
+        core2_[i] = c2;
+        core_[i] = std::sqrt(c2);
+    }
+    core2.resize(n);
+    const std::uint32_t* index = tree.index();
+    for (std::size_t r = 0; r < n; ++r) core2[index[r]] = core2_[r];
+}
+
+double CoreDistances::by_row(const KdTree& tree, std::size_t i, std::size_t k) {
+    const std::size_t n = tree.size();
+    distance_row(tree.x(), tree.y(), tree.z(), n, tree.x()[i], tree.y()[i], tree.z()[i],
+                 row_.data());
+    row_[i] = row_[n - 1];  // p itself out
+    auto at = row_.begin() + static_cast<std::ptrdiff_t>(k - 1);
+    std::nth_element(row_.begin(), at, row_.begin() + static_cast<std::ptrdiff_t>(n - 1));
+    return *at;
+}
+
+}  // namespace peptkit::locate::hdbscan_detail
