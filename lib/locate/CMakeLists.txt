@@ -8,6 +8,7 @@ peptkit_library(locate
         src/cluster_centroids.cpp
         src/cutpoints.cpp
         src/hdbscan.cpp
+        src/hdbscan_band_select.cpp
         src/hdbscan_core_distances.cpp
         src/hdbscan_kd_tree.cpp
         src/hdbscan_spanning_tree.cpp

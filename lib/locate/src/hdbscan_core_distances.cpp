@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "hdbscan_band_select.hpp"
 #include "peptkit/core/interrupt.hpp"
 #include "vector_kernel.hpp"
 
@@ -81,79 +82,6 @@ PEPTKIT_KERNEL void distance_row(const double* x, const double* y, const double*
         double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
         row[j] = dx * dx + dy * dy + dz * dz;
     }
-}
-
-// Counts, for the pivots p[0..7), the values of v[0..m) below each.
-PEPTKIT_KERNEL void count_below(const double* v, std::size_t m, const double* p, double* below) {
-    double c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0, c6 = 0;
-    const double p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3], p4 = p[4], p5 = p[5], p6 = p[6];
-#pragma omp simd reduction(+ : c0, c1, c2, c3, c4, c5, c6)
-    for (std::size_t j = 0; j < m; ++j) {
-        const double a = v[j];
-        c0 += a < p0 ? 1.0 : 0.0;
-        c1 += a < p1 ? 1.0 : 0.0;
-        c2 += a < p2 ? 1.0 : 0.0;
-        c3 += a < p3 ? 1.0 : 0.0;
-        c4 += a < p4 ? 1.0 : 0.0;
-        c5 += a < p5 ? 1.0 : 0.0;
-        c6 += a < p6 ? 1.0 : 0.0;
-    }
-    below[0] = c0, below[1] = c1, below[2] = c2, below[3] = c3;
-    below[4] = c4, below[5] = c5, below[6] = c6;
-}
-
-// The r-th smallest (from 0) of the m <= 16 values v, without branching on them: the value
-// with fewer than r + 1 values below it and more than r at or below it.
-double rank_among_few(const double* v, std::size_t m, std::size_t r) {
-    const double rank = static_cast<double>(r);
-    double found = v[0];
-    for (std::size_t i = 0; i < m; ++i) {
-        const double a = v[i];
-        double less = 0.0, up_to = 0.0;
-        for (std::size_t j = 0; j < m; ++j) {
-            less += v[j] < a ? 1.0 : 0.0;
-            up_to += v[j] <= a ? 1.0 : 0.0;
-        }
-        found = less <= rank && rank < up_to ? a : found;
-    }
-    return found;
-}
-
-// The r-th smallest (from 0) of v[0..m), all in [lo, hi]; v is reordered. While many values are
-// left, seven pivots cut [lo, hi] into eight equal parts, one vectorised pass counts the values
-// below each, and only the part holding rank r is kept (exact: the parts are defined by the same
-// comparisons as the counts); then std::nth_element. Faster than std::nth_element alone on the
-// few hundred values of a band, which it spends most of its time mispredicting.
-double select_rank(double* v, std::size_t m, std::size_t r, double lo, double hi) {
-    constexpr std::size_t small = 16;
-    while (m > small && hi > lo) {
-        double p[9], below[9];
-        p[0] = lo;
-        for (int t = 1; t < 8; ++t) p[t] = lo + (hi - lo) * (t / 8.0);
-        count_below(v, m, p + 1, below + 1);
-        below[0] = 0.0;
-        below[8] = static_cast<double>(m);
-        p[8] = hi;
-        // The part [p[t], p[t + 1]) (the last one closed) holding rank r.
-        int t = 7;
-        while (static_cast<double>(r) < below[t]) --t;
-        const double from = p[t], to = p[t + 1];
-        const bool last = t == 7;
-        std::size_t kept = 0;
-        for (std::size_t j = 0; j < m; ++j) {
-            const double a = v[j];
-            v[kept] = a;
-            kept += (a >= from) & (last ? a <= to : a < to);
-        }
-        if (kept == m) break;  // no progress: equal values, or the range too fine to cut
-        r -= static_cast<std::size_t>(below[t]);
-        m = kept;
-        lo = from;
-        hi = to;
-    }
-    if (m <= small) return rank_among_few(v, m, r);
-    std::nth_element(v, v + r, v + m);
-    return v[r];
 }
 
 }  // namespace

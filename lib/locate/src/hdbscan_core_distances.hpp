@@ -19,10 +19,9 @@
 // points q with d2(p, q) < lower2 and the band exactly those within [lower2, upper2]. The k-th
 // smallest is the (k - below)-th of the band whenever below < k <= below + |band| (p itself,
 // at 0, taken out), which is checked: the bounds only guide, and rounding in them cannot change
-// the result. When the check fails (rare: the first point, or rounding at a bound) the point's
-// whole row is computed and std::nth_element selects in it. In the band, seven pivots cut
-// [lower2, upper2] into eight parts counted in one vectorised pass, and only the part holding
-// the rank is kept, until few values are left (then std::nth_element).
+// the result. When the check fails (rare: rounding at a bound) the point's
+// whole row is computed and std::nth_element selects in it. In the band: select_rank
+// (hdbscan_band_select.hpp).
 //
 // Cost: per point a walk of the tree and the points within the band's outer radius, instead of
 // all n. With k a fixed share of n (PEPT-ML takes 7.5 % of the cutpoints for two tracers) that
