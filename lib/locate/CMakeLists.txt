@@ -27,11 +27,12 @@ peptkit_library(locate
 # multiply-add, whatever the target (e.g. with PEPTKIT_NATIVE).
 # HDBSCAN's distances likewise, so that every search computes them with the same bits.
 set_source_files_properties(src/cutpoints.cpp src/line_pair_cutpoint.cpp src/hdbscan.cpp
-                            src/hdbscan_kd_tree.cpp src/hdbscan_spanning_tree.cpp
+                            src/hdbscan_core_distances.cpp src/hdbscan_kd_tree.cpp
+                            src/hdbscan_spanning_tree.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # The core distances' bounds take square roots in a vectorised loop: without errno (the values
 # are never negative; the roots are correctly rounded either way).
-set_source_files_properties(src/hdbscan_core_distances.cpp
+set_source_files_properties(src/hdbscan_band_select.cpp
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 # The Birmingham method's kernel keeps a translation unit of its own in unity builds (its
 # file-local types in a class of the peptkit namespace are only local to a main file).

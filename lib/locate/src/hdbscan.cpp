@@ -26,14 +26,15 @@
 // For any point q done, the triangle inequality bounds the core distance c of p:
 // c_q - |p - q| <= c <= |p - q| + c_q (the k neighbours of q and q itself are k + 1 points
 // within |p - q| + c_q of p, at least k of them not p; and the other way round). The bounds from
-// the last 32 points done give a band [lo, hi] of squared distances; one vectorised pass
+// the last 32 points done (narrow_band, with square roots: hdbscan_band_select.hpp), widened by
+// a relative 1e-9, give a band [lo, hi] of squared distances; one vectorised pass
 // computes the row (the point itself included, at 0, and taken out after), counts the values
 // below lo and copies those within the band (blocks of 16 without any are skipped). The k-th
 // smallest of the row is the (k - below)-th of the band whenever below < k <= below + |band|,
 // which is checked, so the bounds only guide and rounding in them cannot change the result (when
-// the check fails: std::nth_element on the whole row). The band, about 2k values, goes to
-// select_rank (hdbscan_band_select.hpp). The order of the
-// points plays no part in the result: a core distance is the k-th smallest value of a row.
+// the check fails: std::nth_element on the whole row). The band, about 1.5 k values, goes to
+// select_rank (hdbscan_band_select.hpp). The order of the points plays no part in the result: a
+// core distance is the k-th smallest value of a row.
 //
 // Minimum spanning tree (step 3): Prim's algorithm on the complete mutual reachability graph,
 // mr2(p, q) = max(core2(p), core2(q), d2(p, q)), computed on the fly: O(n^2) time, O(n) memory.
@@ -83,6 +84,7 @@ using hdbscan_detail::CondensedTree;
 using hdbscan_detail::CoreDistances;
 using hdbscan_detail::KdTree;
 using hdbscan_detail::MstEdge;
+using hdbscan_detail::narrow_band;
 using hdbscan_detail::select_rank;
 using hdbscan_detail::SingleLinkage;
 using hdbscan_detail::SpanningTree;
@@ -92,28 +94,6 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr std::size_t bound_window = 32;
 
 // (PEPTKIT_KERNEL: vector_kernel.hpp.)
-
-// Bounds on the core distance c of p from points q whose squared core distances c2 = core2[q] are
-// known: c <= d + c_q and c >= c_q - d (d = |p - q|; the k neighbours of q and q itself are
-// k + 1 points within d + c_q of p, at least k of them not p; and the other way round). Squared
-// without a root, by 2 d c_q <= t c_q^2 + d^2 / t for any t > 0: (d + c_q)^2 <= (1 + t) d^2 +
-// (1 + 1/t) c_q^2 (t = 1, 4, 16; exact at t = c_q / d) and (c_q - d)_+^2 >= (1 - t) c_q^2 +
-// (1 - 1/t) d^2 (t = 1/4, 1/16). Narrows [lower2, upper2] to the largest lower and smallest upper
-// bound over the m points. The bounds only choose which values the selection looks at; its
-// result is checked by counting (core_distances), so rounding in them cannot change it.
-void narrow_bounds(const double* x, const double* y, const double* z, const double* core2,
-                   std::size_t m, double px, double py, double pz, double& lower2, double& upper2) {
-    double lo = lower2, up = upper2;
-    for (std::size_t j = 0; j < m; ++j) {
-        double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
-        double dd = dx * dx + dy * dy + dz * dz;
-        double c2 = core2[j];
-        up = std::min({up, 2.0 * dd + 2.0 * c2, 5.0 * dd + 1.25 * c2, 17.0 * dd + 1.0625 * c2});
-        lo = std::max({lo, 0.75 * c2 - 3.0 * dd, 0.9375 * c2 - 15.0 * dd});
-    }
-    lower2 = lo;
-    upper2 = up;
-}
 
 // The squared distances from p to the n points into row, split at [lower2, upper2]: returns the
 // number below lower2 and copies those within into band (in_band of them). Blocks of 16 with
@@ -210,7 +190,7 @@ struct HdbscanWorkspace::Scratch {
     std::vector<double> core2, row, band;
     // Core distances: the points in Z order.
     std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
-    std::vector<double> sx, sy, sz, score2;
+    std::vector<double> sx, sy, sz, score2, score;  // score: sqrt(score2), for the bounds
     // Prim's points not yet in the tree, packed.
     std::vector<double> px, py, pz, pcore2, best, from, index;
     std::vector<std::uint32_t> place;  // point index -> its place in the packed arrays
@@ -261,18 +241,19 @@ void HdbscanWorkspace::Scratch::core_distances(std::span<const double> x, std::s
         sz[r] = z[order[r].second];
     }
     score2.resize(n);
+    score.resize(n);
     row.resize(n);
     band.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         poll(i);
         // Bounds from the last points done before this one in Z order (nearby, mostly), with a
         // margin that keeps exact ties (lattices) inside.
-        double lower2 = 0.0, upper2 = infinity;
+        double lo = 0.0, hi = infinity;
         const std::size_t w0 = i > bound_window ? i - bound_window : 0;
-        narrow_bounds(sx.data() + w0, sy.data() + w0, sz.data() + w0, score2.data() + w0, i - w0,
-                      sx[i], sy[i], sz[i], lower2, upper2);
-        lower2 *= 1.0 - 1e-9;
-        upper2 *= 1.0 + 1e-9;
+        narrow_band(sx.data() + w0, sy.data() + w0, sz.data() + w0, score.data() + w0, i - w0,
+                    sx[i], sy[i], sz[i], lo, hi);
+        const double lower2 = lo * lo * (1.0 - 1e-9);
+        const double upper2 = hi * hi * (1.0 + 1e-9);
         // The whole row, the point itself (at distance 0) included, then taken out again.
         std::size_t in_band = 0;
         std::size_t below = distances_split(sx.data(), sy.data(), sz.data(), n, sx[i], sy[i], sz[i],
@@ -295,6 +276,7 @@ void HdbscanWorkspace::Scratch::core_distances(std::span<const double> x, std::s
             std::nth_element(row.begin(), at, row.begin() + static_cast<std::ptrdiff_t>(n - 1));
             score2[i] = *at;
         }
+        score[i] = std::sqrt(score2[i]);
     }
     core2.resize(n);
     for (std::size_t r = 0; r < n; ++r) core2[order[r].second] = score2[r];

@@ -1,7 +1,8 @@
-// Selection of the r-th smallest value in a band (hdbscan_band_select.hpp).
+// The band of a core distance: its bounds and the selection in it (hdbscan_band_select.hpp).
 #include "hdbscan_band_select.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "vector_kernel.hpp"
 
@@ -31,6 +32,22 @@ PEPTKIT_KERNEL void count_below(const double* v, std::size_t m, const double* p,
 }
 
 }  // namespace
+
+PEPTKIT_KERNEL void narrow_band(const double* x, const double* y, const double* z, const double* c,
+                                std::size_t m, double px, double py, double pz, double& lo,
+                                double& hi) {
+    double l = lo, h = hi;
+#pragma omp simd reduction(max : l) reduction(min : h)
+    for (std::size_t j = 0; j < m; ++j) {
+        double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
+        double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        double up = c[j] + d, down = c[j] - d;
+        h = up < h ? up : h;
+        l = down > l ? down : l;
+    }
+    lo = l;
+    hi = h;
+}
 
 double select_rank(double* v, std::size_t m, std::size_t r, double lo, double hi) {
     constexpr std::size_t small = 32;

@@ -1,7 +1,15 @@
-// The r-th smallest of m values known to lie in [lo, hi]: the selection step of HDBSCAN's core
-// distances (hdbscan.cpp's brute force and hdbscan_core_distances.hpp), on the few dozen to few
-// hundred values of a band of squared distances.
+// The band of a core distance, shared by HDBSCAN's two core-distance paths (hdbscan.cpp's
+// brute force and hdbscan_core_distances.hpp): its bounds, and the selection of the k-th value
+// among the few dozen to few hundred squared distances within it.
 //
+// Bounds. For a point q whose core distance c_q is known, at distance d from p, the triangle
+// inequality bounds the core distance c of p: c_q - d <= c <= c_q + d (the k neighbours of q and
+// q itself are k + 1 points within d + c_q of p, at least k of them not p; and the other way
+// round). narrow_band takes the tightest over a few points q (square roots in a vectorised loop,
+// without errno: the file is built with -fno-math-errno). The callers widen the band by a
+// relative 1e-9 and check their result by counting, so rounding in the bounds cannot change it.
+//
+// Selection.
 // While many values are left, seven pivots cut [lo, hi] into eight equal parts, one vectorised
 // pass counts the values below each, and only the part holding rank r is kept (exact: the parts
 // are defined by the same comparisons as the counts, so rounding in the pivots moves values
@@ -12,6 +20,11 @@
 #include <cstddef>
 
 namespace peptkit::locate::hdbscan_detail {
+
+// Narrows [lo, hi] (distances, not squared) to c_q - d <= c <= c_q + d over the m points q
+// (coordinates x, y, z, core distances c, not squared) at distances d from p = (px, py, pz).
+void narrow_band(const double* x, const double* y, const double* z, const double* c, std::size_t m,
+                 double px, double py, double pz, double& lo, double& hi);
 
 // The r-th smallest (from 0, r < m) of v[0..m), all in [lo, hi] (hi may be +infinity); v is
 // reordered.

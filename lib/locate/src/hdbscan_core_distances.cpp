@@ -22,24 +22,6 @@ constexpr std::size_t probe_size = CoreDistances::probe_size;
 
 // (PEPTKIT_KERNEL: vector_kernel.hpp.)
 
-// Narrows [lo, hi] (distances, not squared) to c_q - d <= c <= c_q + d over the m points q done
-// (coordinates x, y, z, core distances c, not squared) at distances d from p.
-PEPTKIT_KERNEL void narrow_band(const double* x, const double* y, const double* z, const double* c,
-                                std::size_t m, double px, double py, double pz, double& lo,
-                                double& hi) {
-    double l = lo, h = hi;
-#pragma omp simd reduction(max : l) reduction(min : h)
-    for (std::size_t j = 0; j < m; ++j) {
-        double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
-        double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-        double up = c[j] + d, down = c[j] - d;
-        h = up < h ? up : h;
-        l = down > l ? down : l;
-    }
-    lo = l;
-    hi = h;
-}
-
 // The squared distances from p to the m points from x, y, z: returns the number below lower2
 // and appends those within [lower2, upper2] to band (at `count`, which it advances). Blocks of
 // 16 with nothing within are not copied from (a vectorised test).
