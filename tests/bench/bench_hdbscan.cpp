@@ -5,8 +5,10 @@
 // workspace is reused from call to call, as in a pipeline.
 //   BM_Hdbscan: min_cluster_size = n / 10, min_samples = 0 (the same): k a fixed share of n, as
 //     PEPT-ML sets it (the brute force; O(n^2));
-//   BM_HdbscanFewNeighbours: min_cluster_size = n / 10, min_samples = 10: few neighbours, the
-//     k-d tree's case from 1000 points (hdbscan_kd_tree.hpp, kd_tree_pays).
+//   BM_HdbscanFewNeighbours: min_cluster_size = n / 10, min_samples = 10: few neighbours (the
+//     automatic choice takes the k-d tree from 3640 points: hdbscan_kd_tree.hpp, kd_tree_pays);
+//   BM_HdbscanFewNeighboursBruteForce, BM_HdbscanFewNeighboursKdTree: the same, each search
+//     forced (HdbscanSearch), for the crossover.
 //
 // Counters: clusters (found; 2 expected) and noise_share (points labelled -1; about 0.2), a check
 // that the clustering did what it should; items_per_second = points per second.
@@ -47,12 +49,14 @@ Points two_blobs(std::size_t n, std::uint64_t seed) {
     return p;
 }
 
-void run(benchmark::State& state, std::size_t min_samples) {
+void run(benchmark::State& state, std::size_t min_samples,
+         peptkit::locate::HdbscanSearch search = peptkit::locate::HdbscanSearch::automatic) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const Points p = two_blobs(n, 20260214);
     peptkit::locate::HdbscanOptions options;
     options.min_cluster_size = n / 10;
     options.min_samples = min_samples;
+    options.search = search;
     peptkit::locate::HdbscanWorkspace workspace;
     peptkit::locate::HdbscanResult result;
     for (auto _ : state) {
@@ -72,6 +76,12 @@ void BM_Hdbscan(benchmark::State& state) {
 void BM_HdbscanFewNeighbours(benchmark::State& state) {
     run(state, 10);
 }
+void BM_HdbscanFewNeighboursBruteForce(benchmark::State& state) {
+    run(state, 10, peptkit::locate::HdbscanSearch::brute_force);
+}
+void BM_HdbscanFewNeighboursKdTree(benchmark::State& state) {
+    run(state, 10, peptkit::locate::HdbscanSearch::kd_tree);
+}
 
 BENCHMARK(BM_Hdbscan)
     ->Arg(200)
@@ -87,6 +97,8 @@ BENCHMARK(BM_HdbscanFewNeighbours)
     ->Arg(5000)
     ->Arg(20000)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HdbscanFewNeighboursBruteForce)->Arg(2000)->Arg(5000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HdbscanFewNeighboursKdTree)->Arg(2000)->Arg(5000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

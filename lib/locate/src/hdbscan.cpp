@@ -397,7 +397,10 @@ void HdbscanWorkspace::cluster(std::span<const double> x, std::span<const double
 
     Scratch& s = *scratch_;
     s.stop = options.stop;
-    if (hdbscan_detail::kd_tree_pays(n, k)) {
+    const bool kd_tree =
+        options.search == HdbscanSearch::kd_tree ||
+        (options.search == HdbscanSearch::automatic && hdbscan_detail::kd_tree_pays(n, k));
+    if (kd_tree) {
         s.tree.build(x, y, z);
         s.cores.compute(s.tree, k, options.stop, s.core2);
         s.mst.build(s.tree, s.cores.tree_order(), options.stop, s.edges);

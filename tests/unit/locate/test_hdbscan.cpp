@@ -27,11 +27,11 @@
 #include <string>
 #include <vector>
 
-#include "hdbscan_kd_tree.hpp"
 #include "peptkit/core/error.hpp"
 
 using peptkit::locate::HdbscanOptions;
 using peptkit::locate::HdbscanResult;
+using peptkit::locate::HdbscanSearch;
 
 namespace {
 
@@ -623,8 +623,8 @@ TEST(Hdbscan, LargerCasesMatchTheReference) {
     }
 }
 
-// Few neighbours among many points: the k-d tree's path (hdbscan_kd_tree.hpp, kd_tree_pays),
-// against the same reference: lattice blocks (ties), Gaussian blobs, repeated points, noise.
+// The k-d tree's path (HdbscanSearch::kd_tree) against the same reference: lattice blocks
+// (ties), Gaussian blobs, repeated points, noise.
 TEST(Hdbscan, KdTreePathMatchesTheReference) {
     std::mt19937_64 rng(1225);
     Cloud c = blobs({{-10, 30, 0}, {10, 30, 0}}, 400, 1.0, 100, 50.0, rng);
@@ -634,12 +634,54 @@ TEST(Hdbscan, KdTreePathMatchesTheReference) {
     }
     std::uniform_int_distribution<int> cell(-20, 20);
     while (c.size() < 2000) c.add(2 * cell(rng), 2 * cell(rng), 2 * cell(rng));
-    const HdbscanOptions o = options(100, 20);
-    ASSERT_TRUE(peptkit::locate::hdbscan_detail::kd_tree_pays(c.size(), o.min_samples));
+    HdbscanOptions o = options(100, 20);
+    o.search = HdbscanSearch::kd_tree;
     const HdbscanResult got = run(c, o);
     EXPECT_GE(got.clusters, 2u);
     EXPECT_GT(count(got.labels, -1), 0u);
     expect_same(got, reference_hdbscan(c, o).result, "kd-tree path");
+}
+
+// The brute force and the k-d tree give the same result bit for bit (labels, probabilities,
+// stabilities), though their spanning trees differ where weights tie: random mixtures, lattices,
+// blobs in noise with repeated points, n from 2 to 3000 and min_samples from 1 to n - 1.
+TEST(Hdbscan, BothSearchesGiveTheSameResult) {
+    std::mt19937_64 rng(2512);
+    std::vector<Cloud> clouds;
+    for (int rep = 0; rep < 20; ++rep) {
+        clouds.push_back(random_mixture(rng));
+        clouds.push_back(lattice_case(rng));
+    }
+    for (std::size_t n : {2, 3, 60, 600, 3000}) {
+        const std::size_t per = n * 2 / 5;
+        Cloud c = blobs({{-10, 0, 0}, {10, 0, 0}}, per, 1.0, n - 2 * per, 50.0, rng);
+        for (std::size_t i = 0; i < n / 20; ++i) c.add(c.x[i], c.y[i], c.z[i]);
+        clouds.push_back(c);
+    }
+    std::size_t split = 0;
+    peptkit::locate::HdbscanWorkspace brute, tree;  // each reused, as in a pipeline
+    for (const Cloud& c : clouds) {
+        const std::size_t n = c.size();
+        for (std::size_t ms : {std::size_t{1}, std::size_t{4}, n / 13, n}) {
+            for (bool one : {false, true}) {
+                HdbscanOptions o = options(std::max<std::size_t>(2, n / 10), ms, one);
+                HdbscanResult a, b;
+                o.search = HdbscanSearch::brute_force;
+                brute.cluster(c.x, c.y, c.z, o, a);
+                o.search = HdbscanSearch::kd_tree;
+                tree.cluster(c.x, c.y, c.z, o, b);
+                const std::string what =
+                    "n " + std::to_string(n) + " ms " + std::to_string(ms) + (one ? " single" : "");
+                EXPECT_EQ(a.labels, b.labels) << what;
+                EXPECT_EQ(a.probabilities, b.probabilities) << what;
+                EXPECT_EQ(a.stability, b.stability) << what;
+                EXPECT_EQ(a.clusters, b.clusters) << what;
+                split += a.clusters >= 2;
+            }
+        }
+        if (HasFailure()) break;
+    }
+    EXPECT_GT(split, 20u);
 }
 
 // ---------------------------------------------------------------------------------------------

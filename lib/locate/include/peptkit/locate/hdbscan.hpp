@@ -48,10 +48,16 @@
 
 namespace peptkit::locate {
 
+// How the core distances and the spanning tree are found: both ways are exact and give the same
+// result bit for bit; only the time differs. automatic: the k-d tree when few neighbours are
+// asked of many points (hdbscan.cpp), else the brute force.
+enum class HdbscanSearch { automatic, brute_force, kd_tree };
+
 struct HdbscanOptions {
     std::size_t min_cluster_size = 5;
     std::size_t min_samples = 0;  // 0: min_cluster_size; capped at n - 1 for n points
     bool allow_single_cluster = false;
+    HdbscanSearch search = HdbscanSearch::automatic;
     // Polled every few dozen points of the core distances and the spanning tree (each O(n)):
     // when set, cluster() throws Interrupted. Not owned; none: not polled.
     const std::atomic<bool>* stop = nullptr;
