@@ -32,9 +32,9 @@
 // coordinate that is not finite.
 //
 // Cost, O(n) memory for n points: O(n^2) time by brute force (vectorised; Prim's algorithm on
-// distances computed on the fly), the choice when k is a sizeable share of n, as in PEPT-ML; on
-// a k-d tree, work growing about as n k instead (core distances by counting in a band,
-// Boruvka's spanning tree after McInnes & Healy, "Accelerated hierarchical density based
+// distances computed on the fly), the choice when k is a sizeable share of n (PEPT-ML with
+// one or two tracers); on a k-d tree, work growing about as n k instead (core distances by counting
+// in a band, Boruvka's spanning tree after McInnes & Healy, "Accelerated hierarchical density based
 // clustering", ICDMW 2017), the choice when few neighbours are asked of many points.
 #pragma once
 
@@ -50,7 +50,7 @@ namespace peptkit::locate {
 
 // How the core distances and the spanning tree are found: both ways are exact and give the same
 // result bit for bit; only the time differs. automatic: the k-d tree when few neighbours are
-// asked of many points (hdbscan.cpp), else the brute force.
+// asked of many points (n >= 3500 + 14 k, from measured costs), else the brute force.
 enum class HdbscanSearch { automatic, brute_force, kd_tree };
 
 struct HdbscanOptions {
