@@ -32,7 +32,7 @@ namespace peptkit::locate::hdbscan_detail {
 
 class KdTree {
   public:
-    static constexpr std::uint32_t leaf_size = 16;
+    static constexpr std::uint32_t leaf_size = 32;
 
     struct Node {
         double lo[3], hi[3];       // bounding box of the node's points
