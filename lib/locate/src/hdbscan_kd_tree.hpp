@@ -84,12 +84,12 @@ class KdTree {
 // the choice (HdbscanSearch::automatic): both are exact and give the same clustering bit for
 // bit. The tree's time per point grows about as a + b k (a walk of the tree, then the points
 // near the core distance), the brute force's as c n in faster loops. Measured with
-// tests/bench/bench_hdbscan.cpp (two blobs in noise, one thread, AVX2): at n = 5000, 3.6 us per
-// point at k = 10, 4.9 at k = 50, 9.8 at k = 500 on the tree, 5.4 by brute force (17.7 at
-// n = 20,000): so a of about 3.5 us and b of 13.5 ns against c of about 1 ns, and the tree pays
-// when n > 3500 + 13.5 k. PEPT-ML's first pass for two tracers (k = 7.5 % of some 600
-// cutpoints) stays with the brute force; for eight tracers (k = 1.9 % of several thousand) it
-// takes the tree.
+// tests/bench/bench_hdbscan.cpp (two blobs in noise, one thread, AVX2, leaves of 16; those of
+// 32 are some 8 % faster): at n = 5000, 3.6 us per point at k = 10, 4.9 at k = 50, 9.8 at
+// k = 500 on the tree, 5.4 by brute force (17.7 at n = 20,000): so a of about 3.5 us and b of
+// 13.5 ns against c of about 1 ns, and the tree pays when n > 3500 + 13.5 k. PEPT-ML's first pass
+// for two tracers (k = 7.5 % of some 600 cutpoints) stays with the brute force; for eight tracers
+// (k = 1.9 % of several thousand) it takes the tree.
 inline bool kd_tree_pays(std::size_t n, std::size_t k) {
     return n >= 3500 + 14 * k;
 }
