@@ -3,7 +3,9 @@
 // is not in Debian 12), so it is written here from the published definition and the behaviour
 // of the `hdbscan` package.
 //
-// This file: core distances, the minimum spanning tree, and the labels. The single-linkage tree
+// This file: core distances and the minimum spanning tree by brute force, the choice between
+// them and the k-d tree's (hdbscan_kd_tree.hpp, hdbscan_core_distances.hpp,
+// hdbscan_spanning_tree.hpp), and the labels. The single-linkage tree
 // is in hdbscan_linkage.hpp, the condensed tree, stabilities and the selection in
 // hdbscan_condensed_tree.hpp.
 //
@@ -12,19 +14,27 @@
 // same in every loop. The loops are built for AVX2 as well as the portable default when GCC
 // targets x86-64 (chosen at load time), without FMA: both variants give the same bits.
 //
+// Two paths, exact both, giving the same clustering bit for bit (a core distance is the k-th
+// smallest value of a row however it is found; any minimum spanning tree gives the same
+// condensed tree, hdbscan_condensed_tree.hpp): the k-d tree's when few neighbours are asked of
+// many points (kd_tree_pays: its work grows as n k), else the brute force below, whose
+// vectorised O(n^2) loops are faster when k is a fixed share of n as in PEPT-ML (7.5 % of the
+// cutpoints for two tracers: then any exact k-nearest-neighbour search is O(n^2) as well).
+//
 // Core distances (step 1), by brute force but selecting among few values. The points are taken
 // in Z (Morton) order over their bounding box, so that points done just before are close by.
 // For any point q done, the triangle inequality bounds the core distance c of p:
 // c_q - |p - q| <= c <= |p - q| + c_q (the k neighbours of q and q itself are k + 1 points
 // within |p - q| + c_q of p, at least k of them not p; and the other way round). The bounds from
-// the last 32 points done give a band [lo, hi] of squared distances; one vectorised pass
+// the last 32 points done (narrow_band, with square roots: hdbscan_band_select.hpp), widened by
+// a relative 1e-9, give a band [lo, hi] of squared distances; one vectorised pass
 // computes the row (the point itself included, at 0, and taken out after), counts the values
 // below lo and copies those within the band (blocks of 16 without any are skipped). The k-th
 // smallest of the row is the (k - below)-th of the band whenever below < k <= below + |band|,
 // which is checked, so the bounds only guide and rounding in them cannot change the result (when
-// the check fails: std::nth_element on the whole row). The band, about 2k values, is narrowed by
-// vectorised counts against 7 pivots, then std::nth_element on the last few. The order of the
-// points plays no part in the result: a core distance is the k-th smallest value of a row.
+// the check fails: std::nth_element on the whole row). The band, about 1.5 k values, goes to
+// select_rank (hdbscan_band_select.hpp). The order of the points plays no part in the result: a
+// core distance is the k-th smallest value of a row.
 //
 // Minimum spanning tree (step 3): Prim's algorithm on the complete mutual reachability graph,
 // mr2(p, q) = max(core2(p), core2(q), d2(p, q)), computed on the fly: O(n^2) time, O(n) memory.
@@ -49,8 +59,12 @@
 #include <string>
 #include <utility>
 
+#include "hdbscan_band_select.hpp"
 #include "hdbscan_condensed_tree.hpp"
+#include "hdbscan_core_distances.hpp"
+#include "hdbscan_kd_tree.hpp"
 #include "hdbscan_linkage.hpp"
+#include "hdbscan_spanning_tree.hpp"
 #include "peptkit/core/error.hpp"
 #include "peptkit/core/interrupt.hpp"
 #include "vector_kernel.hpp"
@@ -67,36 +81,19 @@ void HdbscanOptions::validate() const {
 namespace {
 
 using hdbscan_detail::CondensedTree;
+using hdbscan_detail::CoreDistances;
+using hdbscan_detail::KdTree;
 using hdbscan_detail::MstEdge;
+using hdbscan_detail::narrow_band;
+using hdbscan_detail::select_rank;
 using hdbscan_detail::SingleLinkage;
+using hdbscan_detail::SpanningTree;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 // Core distances: the bounds come from this many points done just before in Z order.
 constexpr std::size_t bound_window = 32;
 
 // (PEPTKIT_KERNEL: vector_kernel.hpp.)
-
-// Bounds on the core distance c of p from points q whose squared core distances c2 = core2[q] are
-// known: c <= d + c_q and c >= c_q - d (d = |p - q|; the k neighbours of q and q itself are
-// k + 1 points within d + c_q of p, at least k of them not p; and the other way round). Squared
-// without a root, by 2 d c_q <= t c_q^2 + d^2 / t for any t > 0: (d + c_q)^2 <= (1 + t) d^2 +
-// (1 + 1/t) c_q^2 (t = 1, 4, 16; exact at t = c_q / d) and (c_q - d)_+^2 >= (1 - t) c_q^2 +
-// (1 - 1/t) d^2 (t = 1/4, 1/16). Narrows [lower2, upper2] to the largest lower and smallest upper
-// bound over the m points. The bounds only choose which values the selection looks at; its
-// result is checked by counting (core_distances), so rounding in them cannot change it.
-void narrow_bounds(const double* x, const double* y, const double* z, const double* core2,
-                   std::size_t m, double px, double py, double pz, double& lower2, double& upper2) {
-    double lo = lower2, up = upper2;
-    for (std::size_t j = 0; j < m; ++j) {
-        double dx = px - x[j], dy = py - y[j], dz = pz - z[j];
-        double dd = dx * dx + dy * dy + dz * dz;
-        double c2 = core2[j];
-        up = std::min({up, 2.0 * dd + 2.0 * c2, 5.0 * dd + 1.25 * c2, 17.0 * dd + 1.0625 * c2});
-        lo = std::max({lo, 0.75 * c2 - 3.0 * dd, 0.9375 * c2 - 15.0 * dd});
-    }
-    lower2 = lo;
-    upper2 = up;
-}
 
 // The squared distances from p to the n points into row, split at [lower2, upper2]: returns the
 // number below lower2 and copies those within into band (in_band of them). Blocks of 16 with
@@ -131,61 +128,6 @@ PEPTKIT_KERNEL std::size_t distances_split(const double* x, const double* y, con
     }
     in_band = count;
     return static_cast<std::size_t>(below);
-}
-
-// Counts, for the pivots p[0..7), the values of v[0..m) below each.
-PEPTKIT_KERNEL void count_below(const double* v, std::size_t m, const double* p, double* below) {
-    double c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0, c6 = 0;
-    const double p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3], p4 = p[4], p5 = p[5], p6 = p[6];
-#pragma omp simd reduction(+ : c0, c1, c2, c3, c4, c5, c6)
-    for (std::size_t j = 0; j < m; ++j) {
-        const double a = v[j];
-        c0 += a < p0 ? 1.0 : 0.0;
-        c1 += a < p1 ? 1.0 : 0.0;
-        c2 += a < p2 ? 1.0 : 0.0;
-        c3 += a < p3 ? 1.0 : 0.0;
-        c4 += a < p4 ? 1.0 : 0.0;
-        c5 += a < p5 ? 1.0 : 0.0;
-        c6 += a < p6 ? 1.0 : 0.0;
-    }
-    below[0] = c0, below[1] = c1, below[2] = c2, below[3] = c3;
-    below[4] = c4, below[5] = c5, below[6] = c6;
-}
-
-// The r-th smallest (from 0) of v[0..m), all in [lo, hi]; v is reordered. While many values are
-// left, seven pivots cut [lo, hi] into eight equal parts, one vectorised pass counts the values
-// below each, and only the part holding rank r is kept (exact: the parts are defined by the same
-// comparisons as the counts); then std::nth_element. Faster than std::nth_element alone on the
-// few hundred values of a band, which it spends most of its time mispredicting.
-double select_rank(double* v, std::size_t m, std::size_t r, double lo, double hi) {
-    constexpr std::size_t small = 32;
-    while (m > small && hi > lo) {
-        double p[9], below[9];
-        p[0] = lo;
-        for (int t = 1; t < 8; ++t) p[t] = lo + (hi - lo) * (t / 8.0);
-        count_below(v, m, p + 1, below + 1);
-        below[0] = 0.0;
-        below[8] = static_cast<double>(m);
-        p[8] = hi;
-        // The part [p[t], p[t + 1]) (the last one closed) holding rank r.
-        int t = 7;
-        while (static_cast<double>(r) < below[t]) --t;
-        const double from = p[t], to = p[t + 1];
-        const bool last = t == 7;
-        std::size_t kept = 0;
-        for (std::size_t j = 0; j < m; ++j) {
-            const double a = v[j];
-            v[kept] = a;
-            kept += (a >= from) & (last ? a <= to : a < to);
-        }
-        if (kept == m) break;  // no progress: equal values, or the range too fine to cut
-        r -= static_cast<std::size_t>(below[t]);
-        m = kept;
-        lo = from;
-        hi = to;
-    }
-    std::nth_element(v, v + r, v + m);
-    return v[r];
 }
 
 // The position of (x, y, z) along a Z-order (Morton) curve over the points' bounding box (from
@@ -240,10 +182,15 @@ PEPTKIT_KERNEL double first_index_at(const double* best, const double* index, st
 }  // namespace
 
 struct HdbscanWorkspace::Scratch {
+    // The k-d tree's path.
+    KdTree tree;
+    CoreDistances cores;
+    SpanningTree mst;
+    // The brute force's path.
     std::vector<double> core2, row, band;
     // Core distances: the points in Z order.
     std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
-    std::vector<double> sx, sy, sz, score2;
+    std::vector<double> sx, sy, sz, score2, score;  // score: sqrt(score2), for the bounds
     // Prim's points not yet in the tree, packed.
     std::vector<double> px, py, pz, pcore2, best, from, index;
     std::vector<std::uint32_t> place;  // point index -> its place in the packed arrays
@@ -294,18 +241,19 @@ void HdbscanWorkspace::Scratch::core_distances(std::span<const double> x, std::s
         sz[r] = z[order[r].second];
     }
     score2.resize(n);
+    score.resize(n);
     row.resize(n);
     band.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         poll(i);
         // Bounds from the last points done before this one in Z order (nearby, mostly), with a
         // margin that keeps exact ties (lattices) inside.
-        double lower2 = 0.0, upper2 = infinity;
+        double lo = 0.0, hi = infinity;
         const std::size_t w0 = i > bound_window ? i - bound_window : 0;
-        narrow_bounds(sx.data() + w0, sy.data() + w0, sz.data() + w0, score2.data() + w0, i - w0,
-                      sx[i], sy[i], sz[i], lower2, upper2);
-        lower2 *= 1.0 - 1e-9;
-        upper2 *= 1.0 + 1e-9;
+        narrow_band(sx.data() + w0, sy.data() + w0, sz.data() + w0, score.data() + w0, i - w0,
+                    sx[i], sy[i], sz[i], lo, hi);
+        const double lower2 = lo * lo * (1.0 - 1e-9);
+        const double upper2 = hi * hi * (1.0 + 1e-9);
         // The whole row, the point itself (at distance 0) included, then taken out again.
         std::size_t in_band = 0;
         std::size_t below = distances_split(sx.data(), sy.data(), sz.data(), n, sx[i], sy[i], sz[i],
@@ -328,6 +276,7 @@ void HdbscanWorkspace::Scratch::core_distances(std::span<const double> x, std::s
             std::nth_element(row.begin(), at, row.begin() + static_cast<std::ptrdiff_t>(n - 1));
             score2[i] = *at;
         }
+        score[i] = std::sqrt(score2[i]);
     }
     core2.resize(n);
     for (std::size_t r = 0; r < n; ++r) core2[order[r].second] = score2[r];
@@ -448,8 +397,17 @@ void HdbscanWorkspace::cluster(std::span<const double> x, std::span<const double
 
     Scratch& s = *scratch_;
     s.stop = options.stop;
-    s.core_distances(x, y, z, k);
-    s.spanning_tree(x, y, z);
+    const bool kd_tree =
+        options.search == HdbscanSearch::kd_tree ||
+        (options.search == HdbscanSearch::automatic && hdbscan_detail::kd_tree_pays(n, k));
+    if (kd_tree) {
+        s.tree.build(x, y, z);
+        s.cores.compute(s.tree, k, options.stop, s.core2);
+        s.mst.build(s.tree, s.cores.tree_order(), options.stop, s.edges);
+    } else {
+        s.core_distances(x, y, z, k);
+        s.spanning_tree(x, y, z);
+    }
     s.linkage.build(n, s.edges);
     s.condensed.build(s.linkage, options.min_cluster_size);
     s.condensed.select(options.allow_single_cluster);
