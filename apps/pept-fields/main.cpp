@@ -518,11 +518,18 @@ int main(int argc, char** argv) {
                 labelled = ", " + std::to_string(in.tracers) + " tracks (" +
                            std::to_string(in.unlabelled) + " locations in none, left out)";
             }
+            // The velocity fit's special windows, when there were any (velocity_fit.hpp).
+            std::string fit;
+            if (in.fit.degenerate > 0)
+                fit += ", " + std::to_string(in.fit.degenerate) +
+                       " velocity windows of one time (velocity 0)";
+            if (in.fit.fallback > 0)
+                fit += ", " + std::to_string(in.fit.fallback) + " velocity windows fitted by QR";
             report.summary(
-                "%s (%s): %zu locations, %zu dropped (error), %zu paths, %zu gaps split%s%s",
+                "%s (%s): %zu locations, %zu dropped (error), %zu paths, %zu gaps split%s%s%s",
                 in.file.c_str(), std::string(in.format->description).c_str(), in.paths.locations,
                 in.paths.dropped_error, in.paths.paths, in.paths.splits, labelled.c_str(),
-                in.velocities_from_file ? ", velocities from the file" : "");
+                in.velocities_from_file ? ", velocities from the file" : "", fit.c_str());
         }
         if (s.frames > 0) report.summary("%zu frames of %zu particles", s.frames, s.particles);
         const auto& g = s.result.fields.grid;

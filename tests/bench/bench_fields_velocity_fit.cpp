@@ -1,7 +1,9 @@
 // Throughput of the velocity fit (peptkit::fields::fit_velocities), in locations per second:
 // one tracer path of 1,000,000 locations (a noisy circle, jittered times about 1 ms apart), the
-// window and degree of the grid below, on 1 and 2 OpenMP threads. For the whole-process figure
-// of pept-fields (a 10-million-location file), this is the part that fits velocities.
+// window and degree of the grid below, on 1 and 2 OpenMP threads, by the normal equations (the
+// default, method 0) and by GSL's QR for every window (the reference, method 1). For the
+// whole-process figure of pept-fields (a 10-million-location file), this is the part that fits
+// velocities.
 //
 // Run: build/bench/bench_fields_velocity_fit --benchmark_repetitions=3
 //      --benchmark_report_aggregates_only=true
@@ -41,6 +43,7 @@ void BM_FitVelocities(benchmark::State& state) {
     o.window = static_cast<std::size_t>(state.range(0));
     o.degree = static_cast<std::size_t>(state.range(1));
     const int threads = static_cast<int>(state.range(2));
+    o.method = state.range(3) == 0 ? VelocityFitMethod::normal_equations : VelocityFitMethod::qr;
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     std::vector<TracerPath> paths{circle_path()};
@@ -52,11 +55,15 @@ void BM_FitVelocities(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(paths[0].size()));
 }
 BENCHMARK(BM_FitVelocities)
-    ->ArgNames({"window", "degree", "threads"})
-    ->Args({7, 2, 1})
-    ->Args({7, 2, 2})
-    ->Args({15, 3, 1})
-    ->Args({15, 3, 2})
+    ->ArgNames({"window", "degree", "threads", "method"})
+    ->Args({7, 2, 1, 0})
+    ->Args({7, 2, 2, 0})
+    ->Args({15, 3, 1, 0})
+    ->Args({15, 3, 2, 0})
+    ->Args({7, 2, 1, 1})
+    ->Args({7, 2, 2, 1})
+    ->Args({15, 3, 1, 1})
+    ->Args({15, 3, 2, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -1,4 +1,5 @@
-// Sliding-window local polynomial velocities with GSL's QR least squares (velocity_fit.hpp).
+// Sliding-window local polynomial velocities: the normal equations in plain double, GSL's QR
+// least squares as the reference and the fallback (velocity_fit.hpp).
 #include "peptkit/fields/velocity_fit.hpp"
 
 #include <gsl/gsl_errno.h>
@@ -19,20 +20,79 @@ namespace peptkit::fields {
 
 namespace {
 
+// The largest number of coefficients (degree + 1) the normal equations take; above it every
+// window goes to QR.
+constexpr std::size_t max_coefficients = 8;
+// A pivot d_j of L D L^T below this fraction of G_jj sends the window to QR (velocity_fit.hpp).
+constexpr double min_pivot_ratio = 1e-4;
+
 // GSL's default error handler aborts the process: its status codes are checked instead.
 void gsl_errors_as_codes() {
     static std::once_flag once;
     std::call_once(once, [] { gsl_set_error_handler_off(); });
 }
 
-// The GSL objects of a fit of n points by p coefficients, reused from window to window.
-class LocalFit {
-  public:
-    LocalFit() = default;
-    LocalFit(const LocalFit&) = delete;
-    LocalFit& operator=(const LocalFit&) = delete;
-    ~LocalFit() { release(); }
+// The n locations of a window, its columns from the first one, and the location c of the
+// window whose velocity is fitted.
+struct Window {
+    const double *t, *x, *y, *z;
+    std::size_t n, c;
+};
 
+Window window_of(const TracerPath& path, std::size_t first, std::size_t n, std::size_t i) {
+    return {path.t.data() + first,
+            path.x.data() + first,
+            path.y.data() + first,
+            path.z.data() + first,
+            n,
+            i - first};
+}
+
+// s = max_r |t_r - t_c| (ms), the scale of u.
+double time_scale(const Window& w) {
+    const double tc = w.t[w.c];
+    double s = 0.0;
+    for (std::size_t r = 0; r < w.n; ++r) s = std::max(s, std::abs(w.t[r] - tc));
+    return s;
+}
+
+// The GSL objects of a QR fit of n points by p coefficients, reused from window to window.
+class QrFit {
+  public:
+    QrFit() = default;
+    QrFit(const QrFit&) = delete;
+    QrFit& operator=(const QrFit&) = delete;
+    ~QrFit() { release(); }
+
+    // The velocity (3 components) at t_c from the window, fitted by p coefficients (degree
+    // p - 1). Returns false for a window of a single distinct time.
+    bool velocity(const Window& w, std::size_t p, double v[3]) {
+        resize(w.n, p);
+        const double tc = w.t[w.c];
+        const double s = time_scale(w);
+        if (!(s > 0.0)) {
+            v[0] = v[1] = v[2] = 0.0;
+            return false;
+        }
+        for (std::size_t r = 0; r < n_; ++r) {
+            const double u = (w.t[r] - tc) / s;
+            double power = 1.0;
+            for (std::size_t k = 0; k < p_; ++k) {
+                gsl_matrix_set(X_, r, k, power);
+                power *= u;
+            }
+        }
+        check(gsl_linalg_QR_decomp(X_, tau_), "gsl_linalg_QR_decomp");
+        const double* columns[3] = {w.x, w.y, w.z};
+        for (int a = 0; a < 3; ++a) {
+            for (std::size_t r = 0; r < n_; ++r) gsl_vector_set(y_, r, columns[a][r]);
+            check(gsl_linalg_QR_lssolve(X_, tau_, y_, c_, residual_), "gsl_linalg_QR_lssolve");
+            v[a] = gsl_vector_get(c_, 1) / s;
+        }
+        return true;
+    }
+
+  private:
     void resize(std::size_t n, std::size_t p) {
         if (n == n_ && p == p_) return;
         release();
@@ -49,36 +109,6 @@ class LocalFit {
             throw std::bad_alloc();
         }
     }
-
-    // The velocity (3 components) at t[i] from the n points of the window starting at `first`,
-    // fitted at degree p - 1. Returns false for a window of a single distinct time.
-    bool velocity_at(const TracerPath& path, std::size_t first, std::size_t i, double v[3]) {
-        const double ti = path.t[i];
-        double s = 0.0;
-        for (std::size_t j = first; j < first + n_; ++j) s = std::max(s, std::abs(path.t[j] - ti));
-        if (!(s > 0.0)) {
-            v[0] = v[1] = v[2] = 0.0;
-            return false;
-        }
-        for (std::size_t r = 0; r < n_; ++r) {
-            const double u = (path.t[first + r] - ti) / s;
-            double power = 1.0;
-            for (std::size_t k = 0; k < p_; ++k) {
-                gsl_matrix_set(X_, r, k, power);
-                power *= u;
-            }
-        }
-        check(gsl_linalg_QR_decomp(X_, tau_), "gsl_linalg_QR_decomp");
-        const std::vector<double>* columns[3] = {&path.x, &path.y, &path.z};
-        for (int a = 0; a < 3; ++a) {
-            for (std::size_t r = 0; r < n_; ++r) gsl_vector_set(y_, r, (*columns[a])[first + r]);
-            check(gsl_linalg_QR_lssolve(X_, tau_, y_, c_, residual_), "gsl_linalg_QR_lssolve");
-            v[a] = gsl_vector_get(c_, 1) / s;
-        }
-        return true;
-    }
-
-  private:
     static void check(int status, const char* what) {
         if (status != GSL_SUCCESS) {
             throw std::runtime_error(std::string("velocity fit: ") + what + ": " +
@@ -101,6 +131,89 @@ class LocalFit {
     gsl_vector *y_ = nullptr, *c_ = nullptr, *tau_ = nullptr, *residual_ = nullptr;
 };
 
+enum class Outcome { fitted, degenerate, ill_conditioned };
+
+// The velocity at t_c by the normal equations with p coefficients (P of them when P > 0, known
+// at compile time so that the small loops unroll; otherwise `p_runtime`, <= max_coefficients).
+// `u` holds n doubles of scratch. ill_conditioned: a pivot failed the test, `v` is not set.
+template <std::size_t P>
+Outcome normal_equations_velocity(const Window& w, std::size_t p_runtime, double* u, double v[3]) {
+    const std::size_t p = P > 0 ? P : p_runtime;
+    const std::size_t n = w.n;
+    const double s = time_scale(w);
+    if (!(s > 0.0)) {
+        v[0] = v[1] = v[2] = 0.0;
+        return Outcome::degenerate;
+    }
+    const double tc = w.t[w.c];
+    const double inv_s = 1.0 / s;
+    // The power sums S_m = sum_r u_r^m, m = 0 .. 2p - 2: G_jk = S_{j+k}.
+    double S[2 * max_coefficients - 1] = {};
+    for (std::size_t r = 0; r < n; ++r) {
+        const double ur = (w.t[r] - tc) * inv_s;
+        u[r] = ur;
+        double power = 1.0;
+        for (std::size_t m = 0; m + 1 < 2 * p; ++m) {
+            S[m] += power;
+            power *= ur;
+        }
+    }
+    // G = L D L^T, L unit lower triangular (Golub and Van Loan, ch. 4), with the pivot test.
+    double L[max_coefficients][max_coefficients], d[max_coefficients];
+    for (std::size_t j = 0; j < p; ++j) {
+        double dj = S[2 * j];
+        for (std::size_t k = 0; k < j; ++k) dj -= L[j][k] * L[j][k] * d[k];
+        if (!(dj >= min_pivot_ratio * S[2 * j])) return Outcome::ill_conditioned;
+        d[j] = dj;
+        for (std::size_t i = j + 1; i < p; ++i) {
+            double g = S[i + j];
+            for (std::size_t k = 0; k < j; ++k) g -= L[i][k] * L[j][k] * d[k];
+            L[i][j] = g / dj;
+        }
+    }
+    // a = G^-1 e_1: L z = e_1 (z_0 = 0, z_1 = 1), then L^T a = D^-1 z.
+    double a[max_coefficients];
+    a[0] = 0.0;
+    a[1] = 1.0;
+    for (std::size_t k = 2; k < p; ++k) {
+        double zk = 0.0;
+        for (std::size_t j = 1; j < k; ++j) zk -= L[k][j] * a[j];
+        a[k] = zk;
+    }
+    for (std::size_t k = p; k-- > 0;) {
+        double ak = a[k] / d[k];
+        for (std::size_t j = k + 1; j < p; ++j) ak -= L[j][k] * a[j];
+        a[k] = ak;
+    }
+    // The weights w_r = sum_k a_k u_r^k (Horner), applied to the positions less x_c.
+    const double xc = w.x[w.c], yc = w.y[w.c], zc = w.z[w.c];
+    double vx = 0.0, vy = 0.0, vz = 0.0;
+    for (std::size_t r = 0; r < n; ++r) {
+        double wr = a[p - 1];
+        for (std::size_t k = p - 1; k-- > 0;) wr = wr * u[r] + a[k];
+        vx += wr * (w.x[r] - xc);
+        vy += wr * (w.y[r] - yc);
+        vz += wr * (w.z[r] - zc);
+    }
+    v[0] = vx * inv_s;
+    v[1] = vy * inv_s;
+    v[2] = vz * inv_s;
+    return Outcome::fitted;
+}
+
+Outcome normal_equations_velocity(const Window& w, std::size_t p, double* u, double v[3]) {
+    switch (p) {
+        case 2:
+            return normal_equations_velocity<2>(w, p, u, v);
+        case 3:
+            return normal_equations_velocity<3>(w, p, u, v);
+        case 4:
+            return normal_equations_velocity<4>(w, p, u, v);
+        default:
+            return normal_equations_velocity<0>(w, p, u, v);
+    }
+}
+
 // Distinct values among t[first, first + n) (sorted times: count the steps).
 std::size_t distinct_times(const std::vector<double>& t, std::size_t first, std::size_t n) {
     std::size_t d = 1;
@@ -108,36 +221,50 @@ std::size_t distinct_times(const std::vector<double>& t, std::size_t first, std:
     return d;
 }
 
-// Velocities at points [begin, end) of `path` (whose vx, vy, vz are sized); returns the
-// degenerate windows.
-std::size_t fit_range(TracerPath& path, const VelocityFitOptions& o, std::size_t begin,
-                      std::size_t end, LocalFit& fit, LocalFit& lower) {
+// What a thread keeps from window to window.
+struct Workspace {
+    QrFit full, lower;  // QR at the full degree, and at a lower one
+    std::vector<double> u;
+};
+
+struct RangeCounts {
+    std::size_t degenerate = 0, fallback = 0;
+};
+
+// Velocities at points [begin, end) of `path` (whose vx, vy, vz are sized).
+RangeCounts fit_range(TracerPath& path, const VelocityFitOptions& o, std::size_t begin,
+                      std::size_t end, Workspace& work) {
     const std::size_t n = path.size();
     const std::size_t w = std::min(o.window, n);
     const std::size_t p = std::min(o.degree, w - 1) + 1;
     const std::size_t h = (o.window - 1) / 2;
-    std::size_t degenerate = 0;
-    fit.resize(w, p);
+    const bool normal = o.method == VelocityFitMethod::normal_equations;
+    work.u.resize(w);
+    RangeCounts counts;
     for (std::size_t i = begin; i < end; ++i) {
         const std::size_t first = std::min(i > h ? i - h : 0, n - w);
-        double v[3];
+        double v[3] = {0.0, 0.0, 0.0};
         const std::size_t d = distinct_times(path.t, first, w);
-        bool ok = true;
-        if (d >= p) {
-            ok = fit.velocity_at(path, first, i, v);
-        } else if (d >= 2) {
-            lower.resize(w, d);
-            ok = lower.velocity_at(path, first, i, v);
-        } else {
-            v[0] = v[1] = v[2] = 0.0;
-            ok = false;
+        bool ok = false;
+        if (d >= 2) {
+            const std::size_t q = std::min(d, p);  // coefficients the times allow
+            const Window win = window_of(path, first, w, i);
+            Outcome outcome = Outcome::ill_conditioned;
+            if (normal && q <= max_coefficients)
+                outcome = normal_equations_velocity(win, q, work.u.data(), v);
+            if (outcome == Outcome::ill_conditioned) {
+                counts.fallback += normal ? 1 : 0;
+                ok = (q == p ? work.full : work.lower).velocity(win, q, v);
+            } else {
+                ok = outcome == Outcome::fitted;
+            }
         }
-        degenerate += ok ? 0 : 1;
+        counts.degenerate += ok ? 0 : 1;
         path.vx[i] = v[0];
         path.vy[i] = v[1];
         path.vz[i] = v[2];
     }
-    return degenerate;
+    return counts;
 }
 
 void size_velocities(TracerPath& path) {
@@ -196,17 +323,19 @@ VelocityFitReport fit_velocities(std::vector<TracerPath>& paths,
         if (n < 2) continue;  // a single location has no velocity: left at 0
         for (std::size_t b = 0; b < n; b += chunk) pieces.push_back({k, b, std::min(n, b + chunk)});
     }
-    std::size_t degenerate = 0;
+    std::size_t degenerate = 0, fallback = 0;
     std::exception_ptr failure;
     std::mutex failure_mutex;
-#pragma omp parallel reduction(+ : degenerate)
+#pragma omp parallel reduction(+ : degenerate, fallback)
     {
-        LocalFit fit, lower;
+        Workspace work;
 #pragma omp for schedule(dynamic, 1)
         for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(pieces.size()); ++j) {
             const Piece& q = pieces[static_cast<std::size_t>(j)];
             try {
-                degenerate += fit_range(paths[q.path], options, q.begin, q.end, fit, lower);
+                const RangeCounts c = fit_range(paths[q.path], options, q.begin, q.end, work);
+                degenerate += c.degenerate;
+                fallback += c.fallback;
             } catch (...) {
                 const std::lock_guard<std::mutex> lock(failure_mutex);
                 if (!failure) failure = std::current_exception();
@@ -215,6 +344,7 @@ VelocityFitReport fit_velocities(std::vector<TracerPath>& paths,
     }
     if (failure) std::rethrow_exception(failure);
     report.degenerate = degenerate;
+    report.fallback = fallback;
     return report;
 }
 

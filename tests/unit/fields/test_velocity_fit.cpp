@@ -1,8 +1,12 @@
 // The sliding-window velocity fit: exact for motions of the fit's degree (also at the ends,
-// where the window is shifted), close for a circle, degenerate windows, options, threads.
+// where the window is shifted), close for a circle, degenerate windows, options, threads; the
+// normal equations against GSL's QR (the reference) on random, uneven, nearly singular and
+// repeated time spacings, and the QR fallback and its count.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -202,6 +206,222 @@ TEST(FieldsVelocityFit, ResultsIndependentOfTheThreadCount) {
     for (double v : one[0].vy) mean += v;
     mean /= static_cast<double>(one[0].size());
     EXPECT_NEAR(mean, 0.1, 0.02);
+}
+
+// Times of `n` locations with gaps drawn by `gap` (ms), from t0.
+template <class Gap>
+std::vector<double> times_with_gaps(std::size_t n, double t0, Gap gap) {
+    std::vector<double> t(n);
+    double now = t0;
+    for (std::size_t i = 0; i < n; ++i) {
+        t[i] = now;
+        now += gap(i);
+    }
+    return t;
+}
+
+// A tracer drifting along a wavy line with 0.3 mm of noise from t[0]: velocities of order
+// 0.1-1 mm/ms, positions within some 400 mm of the origin.
+TracerPath noisy_path(const std::vector<double>& t, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0.0, 0.3);
+    return path_of(t, [&, t0 = t.front()](double s) {
+        const double e = s - t0;
+        return std::array<double, 3>{40.0 * std::cos(e / 30.0) + noise(rng),
+                                     -25.0 + 0.2 * e + noise(rng), 10.0 + noise(rng)};
+    });
+}
+
+struct Agreement {
+    double worst = 0.0;  // the largest |v - v_qr| / tolerance scale seen
+    VelocityFitReport normal, qr;
+};
+
+// Fits `p` by both methods and compares every component: |v - v_qr| against the larger of the
+// fitted speed |v_qr| and the window's own velocity scale, the largest position change in it
+// over its time scale (a velocity near 0 is only as accurate as the data it comes from, for
+// QR as for any least squares).
+Agreement compare_methods(const TracerPath& p, std::size_t window, std::size_t degree) {
+    VelocityFitOptions o;
+    o.window = window;
+    o.degree = degree;
+    TracerPath a = p, b = p;
+    Agreement result;
+    result.normal = fit_velocities(a, o);
+    o.method = VelocityFitMethod::qr;
+    result.qr = fit_velocities(b, o);
+    const std::size_t n = p.size(), w = std::min(window, n), h = (window - 1) / 2;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t first = std::min(i > h ? i - h : 0, n - w);
+        double s = 0.0, spread = 0.0;
+        for (std::size_t r = first; r < first + w; ++r) {
+            s = std::max(s, std::abs(p.t[r] - p.t[i]));
+            spread = std::max({spread, std::abs(p.x[r] - p.x[i]), std::abs(p.y[r] - p.y[i]),
+                               std::abs(p.z[r] - p.z[i])});
+        }
+        const double speed = std::hypot(b.vx[i], b.vy[i], b.vz[i]);
+        const double scale = std::max(speed, s > 0.0 ? spread / s : 0.0);
+        const double ours[3] = {a.vx[i], a.vy[i], a.vz[i]};
+        const double theirs[3] = {b.vx[i], b.vy[i], b.vz[i]};
+        for (int k = 0; k < 3; ++k) {
+            if (!std::isfinite(theirs[k])) {
+                // QR itself failed (a window too nearly singular even for it): the fallback
+                // gives the same.
+                EXPECT_TRUE(std::isnan(theirs[k]) ? std::isnan(ours[k]) : ours[k] == theirs[k])
+                    << i;
+            } else if (scale > 0.0) {
+                result.worst = std::max(result.worst, std::abs(ours[k] - theirs[k]) / scale);
+            } else {
+                EXPECT_EQ(ours[k], theirs[k]) << i;
+            }
+        }
+    }
+    return result;
+}
+
+TEST(FieldsVelocityFit, NormalEquationsEqualQrOnRandomAndUnevenSpacings) {
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> jitter(0.2, 1.8);
+    std::exponential_distribution<double> poisson(1.0);
+    std::uniform_real_distribution<double> burst(0.0, 1.0);
+    const std::vector<std::pair<const char*, std::vector<double>>> spacings = {
+        {"jittered", times_with_gaps(600, 3.6e6, [&](std::size_t) { return jitter(rng); })},
+        {"poisson", times_with_gaps(600, 0.0, [&](std::size_t) { return poisson(rng); })},
+        // Bursts of close locations between long gaps: uneven by four orders of magnitude.
+        {"bursts", times_with_gaps(600, 1e3, [&](std::size_t) {
+             return burst(rng) < 0.2 ? 5.0 + 20.0 * burst(rng) : 1e-3 + 0.01 * burst(rng);
+         })}};
+    double worst = 0.0;
+    for (const auto& [name, t] : spacings) {
+        const TracerPath p = noisy_path(t, 5);
+        for (std::size_t window : {3u, 5u, 7u, 9u, 15u}) {
+            for (std::size_t degree = 1; degree < std::min<std::size_t>(window, 5); ++degree) {
+                const Agreement a = compare_methods(p, window, degree);
+                EXPECT_LE(a.worst, 1e-9) << name << " window " << window << " degree " << degree;
+                EXPECT_EQ(a.normal.points, a.qr.points);
+                EXPECT_EQ(a.normal.degenerate, a.qr.degenerate);
+                EXPECT_EQ(a.qr.fallback, 0u);
+                // Jittered times at degree 2: no window needs QR.
+                if (std::string(name) == "jittered" && degree <= 2) {
+                    EXPECT_EQ(a.normal.fallback, 0u) << window << " " << degree;
+                }
+                worst = std::max(worst, a.worst);
+            }
+        }
+    }
+    std::printf("normal equations against QR: worst difference %.2e of the velocity scale\n",
+                worst);
+}
+
+TEST(FieldsVelocityFit, NormalEquationsEqualQrOnNearlySingularSpacingsWithTheFallback) {
+    // Clusters of 6 locations delta apart, 1 ms between clusters: a window of 7 holds one
+    // cluster and one far location, or parts of two. From delta = 1 (even) down to 1e-12 the
+    // powers of u grow nearly dependent; the smallest deltas must fall back to QR.
+    std::size_t fallback_small = 0;
+    for (int k = 0; k <= 12; ++k) {
+        const double delta = std::pow(10.0, -k);
+        std::vector<double> t;
+        for (int c = 0; t.size() < 420; ++c)
+            for (int j = 0; j < 6; ++j) t.push_back(c * (1.0 + 5.0 * delta) + j * delta);
+        const TracerPath p = noisy_path(t, static_cast<unsigned>(k));
+        for (std::size_t degree : {1u, 2u, 3u}) {
+            const Agreement a = compare_methods(p, 7, degree);
+            EXPECT_LE(a.worst, 1e-9) << "delta " << delta << " degree " << degree;
+            EXPECT_EQ(a.normal.degenerate, 0u);
+            EXPECT_LE(a.normal.fallback, p.size());
+            if (k == 0) {
+                EXPECT_EQ(a.normal.fallback, 0u) << degree;
+            }
+            if (k >= 8) fallback_small += a.normal.fallback;
+        }
+    }
+    std::printf("delta <= 1e-8: %zu windows fitted by QR\n", fallback_small);
+    EXPECT_GT(fallback_small, 0u);
+}
+
+TEST(FieldsVelocityFit, NormalEquationsEqualQrWithRepeatedTimes) {
+    // Each time repeated 1 to 4 times: windows of fewer distinct times than degree + 1 are
+    // fitted at a lower degree, by both methods alike; a window of one time is degenerate.
+    std::mt19937 rng(9);
+    std::uniform_int_distribution<int> repeats(1, 4);
+    std::vector<double> t;
+    for (int i = 0; t.size() < 500; ++i)
+        for (int r = repeats(rng); r > 0; --r) t.push_back(0.7 * i);
+    const TracerPath p = noisy_path(t, 3);
+    for (std::size_t window : {3u, 5u, 7u}) {
+        for (std::size_t degree = 1; degree < window; ++degree) {
+            const Agreement a = compare_methods(p, window, degree);
+            EXPECT_LE(a.worst, 1e-9) << window << " " << degree;
+            EXPECT_EQ(a.normal.degenerate, a.qr.degenerate) << window << " " << degree;
+        }
+    }
+    EXPECT_GT(compare_methods(p, 3, 2).normal.degenerate, 0u);  // some windows of one time
+}
+
+TEST(FieldsVelocityFit, NormalEquationsReproduceCubicAndQuarticMotion) {
+    // Uneven times an hour into a recording; the ends (shifted windows) included. A cubic at
+    // degree 3 needs no QR; a quartic at degree 4 is exact whichever way each window goes (its
+    // ends are near the fallback's threshold).
+    const auto t = times_with_gaps(80, 3.6e6, [](std::size_t i) {
+        return 0.5 + 0.45 * std::sin(static_cast<double>(i) * 1.7);
+    });
+    auto cubic = [](double s) {
+        const double u = (s - 3.6e6) / 10.0;
+        return std::array<double, 3>{2.0 + u - 0.3 * u * u + 0.02 * u * u * u, -u,
+                                     5.0 + 0.5 * u * u * u};
+    };
+    auto quartic = [](double s) {
+        const double u = (s - 3.6e6) / 10.0;
+        return std::array<double, 3>{0.01 * u * u * u * u - u, 3.0, -0.2 * u * u * u * u};
+    };
+    for (std::size_t window : {7u, 9u, 15u}) {
+        TracerPath p = path_of(t, cubic);
+        VelocityFitOptions o;
+        o.window = window;
+        o.degree = 3;
+        const VelocityFitReport r = fit_velocities(p, o);
+        EXPECT_EQ(r.fallback, 0u) << window;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const double u = (t[i] - 3.6e6) / 10.0;  // dx/dt = dx/du / 10
+            EXPECT_NEAR(p.vx[i], (1.0 - 0.6 * u + 0.06 * u * u) / 10.0, 1e-9) << i;
+            EXPECT_NEAR(p.vy[i], -0.1, 1e-9) << i;
+            EXPECT_NEAR(p.vz[i], 1.5 * u * u / 10.0, 1e-9) << i;
+        }
+        TracerPath q = path_of(t, quartic);
+        o.degree = 4;
+        fit_velocities(q, o);
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const double u = (t[i] - 3.6e6) / 10.0;
+            EXPECT_NEAR(q.vx[i], (0.04 * u * u * u - 1.0) / 10.0, 1e-9) << i;
+            EXPECT_NEAR(q.vy[i], 0.0, 1e-9) << i;
+            EXPECT_NEAR(q.vz[i], -0.08 * u * u * u, 1e-9) << i;
+        }
+    }
+}
+
+TEST(FieldsVelocityFit, HighDegreesAlwaysFallBackToQrAndAreCounted) {
+    // Degree 8 (9 coefficients): more than the normal equations take; every window is QR's,
+    // counted, and the velocities are QR's to the bit.
+    const TracerPath p = noisy_path(jittered_times(300, 4), 8);
+    TracerPath a = p, b = p;
+    VelocityFitOptions o;
+    o.window = 13;
+    o.degree = 8;
+    const VelocityFitReport normal = fit_velocities(a, o);
+    o.method = VelocityFitMethod::qr;
+    const VelocityFitReport qr = fit_velocities(b, o);
+    EXPECT_EQ(normal.fallback, p.size());
+    EXPECT_EQ(qr.fallback, 0u);
+    EXPECT_EQ(a.vx, b.vx);
+    EXPECT_EQ(a.vy, b.vy);
+    EXPECT_EQ(a.vz, b.vz);
+    // A path of one time: degenerate, not a fallback.
+    TracerPath still;
+    still.t = {2.0, 2.0, 2.0, 2.0};
+    still.x = still.y = still.z = {1.0, 2.0, 3.0, 4.0};
+    const VelocityFitReport r = fit_velocities(still, VelocityFitOptions{});
+    EXPECT_EQ(r.degenerate, 4u);
+    EXPECT_EQ(r.fallback, 0u);
 }
 
 }  // namespace
