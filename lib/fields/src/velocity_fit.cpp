@@ -49,7 +49,7 @@ Window window_of(const TracerPath& path, std::size_t first, std::size_t n, std::
 }
 
 // s = max_r |t_r - t_c| (ms), the scale of u.
-double time_scale(const Window& w) {
+inline double time_scale(const Window& w) {
     const double tc = w.t[w.c];
     double s = 0.0;
     for (std::size_t r = 0; r < w.n; ++r) s = std::max(s, std::abs(w.t[r] - tc));
@@ -65,15 +65,11 @@ class QrFit {
     ~QrFit() { release(); }
 
     // The velocity (3 components) at t_c from the window, fitted by p coefficients (degree
-    // p - 1). Returns false for a window of a single distinct time.
-    bool velocity(const Window& w, std::size_t p, double v[3]) {
+    // p - 1).
+    // s > 0 is the window's time_scale.
+    void velocity(const Window& w, double s, std::size_t p, double v[3]) {
         resize(w.n, p);
         const double tc = w.t[w.c];
-        const double s = time_scale(w);
-        if (!(s > 0.0)) {
-            v[0] = v[1] = v[2] = 0.0;
-            return false;
-        }
         for (std::size_t r = 0; r < n_; ++r) {
             const double u = (w.t[r] - tc) / s;
             double power = 1.0;
@@ -89,7 +85,6 @@ class QrFit {
             check(gsl_linalg_QR_lssolve(X_, tau_, y_, c_, residual_), "gsl_linalg_QR_lssolve");
             v[a] = gsl_vector_get(c_, 1) / s;
         }
-        return true;
     }
 
   private:
@@ -131,44 +126,45 @@ class QrFit {
     gsl_vector *y_ = nullptr, *c_ = nullptr, *tau_ = nullptr, *residual_ = nullptr;
 };
 
-enum class Outcome { fitted, degenerate, ill_conditioned };
+enum class Outcome { fitted, ill_conditioned };
 
 // The velocity at t_c by the normal equations with p coefficients (P of them when P > 0, known
-// at compile time so that the small loops unroll; otherwise `p_runtime`, <= max_coefficients).
-// `u` holds n doubles of scratch. ill_conditioned: a pivot failed the test, `v` is not set.
+// at compile time so that the small loops unroll; otherwise `p_runtime`, <= max_coefficients);
+// s > 0 is the window's time_scale. `u` holds n doubles of scratch. ill_conditioned: a pivot
+// failed the test, `v` is not set. The divisions, whose latency chains the steps, are one per
+// pivot (its reciprocal) and one for 1 / s.
 template <std::size_t P>
-Outcome normal_equations_velocity(const Window& w, std::size_t p_runtime, double* u, double v[3]) {
+Outcome normal_equations_velocity(const Window& w, double s, std::size_t p_runtime, double* u,
+                                  double v[3]) {
     const std::size_t p = P > 0 ? P : p_runtime;
     const std::size_t n = w.n;
-    const double s = time_scale(w);
-    if (!(s > 0.0)) {
-        v[0] = v[1] = v[2] = 0.0;
-        return Outcome::degenerate;
-    }
     const double tc = w.t[w.c];
     const double inv_s = 1.0 / s;
     // The power sums S_m = sum_r u_r^m, m = 0 .. 2p - 2: G_jk = S_{j+k}.
     double S[2 * max_coefficients - 1] = {};
+    S[0] = static_cast<double>(n);
     for (std::size_t r = 0; r < n; ++r) {
         const double ur = (w.t[r] - tc) * inv_s;
         u[r] = ur;
-        double power = 1.0;
-        for (std::size_t m = 0; m + 1 < 2 * p; ++m) {
+        double power = ur;
+        for (std::size_t m = 1; m + 1 < 2 * p; ++m) {
             S[m] += power;
             power *= ur;
         }
     }
-    // G = L D L^T, L unit lower triangular (Golub and Van Loan, ch. 4), with the pivot test.
-    double L[max_coefficients][max_coefficients], d[max_coefficients];
+    // G = L D L^T, L unit lower triangular (Golub and Van Loan, ch. 4), with the pivot test;
+    // inv_d holds the reciprocals of the pivots.
+    double L[max_coefficients][max_coefficients], inv_d[max_coefficients], d[max_coefficients];
     for (std::size_t j = 0; j < p; ++j) {
         double dj = S[2 * j];
         for (std::size_t k = 0; k < j; ++k) dj -= L[j][k] * L[j][k] * d[k];
         if (!(dj >= min_pivot_ratio * S[2 * j])) return Outcome::ill_conditioned;
         d[j] = dj;
+        inv_d[j] = 1.0 / dj;
         for (std::size_t i = j + 1; i < p; ++i) {
             double g = S[i + j];
             for (std::size_t k = 0; k < j; ++k) g -= L[i][k] * L[j][k] * d[k];
-            L[i][j] = g / dj;
+            L[i][j] = g * inv_d[j];
         }
     }
     // a = G^-1 e_1: L z = e_1 (z_0 = 0, z_1 = 1), then L^T a = D^-1 z.
@@ -181,7 +177,7 @@ Outcome normal_equations_velocity(const Window& w, std::size_t p_runtime, double
         a[k] = zk;
     }
     for (std::size_t k = p; k-- > 0;) {
-        double ak = a[k] / d[k];
+        double ak = a[k] * inv_d[k];
         for (std::size_t j = k + 1; j < p; ++j) ak -= L[j][k] * a[j];
         a[k] = ak;
     }
@@ -201,16 +197,17 @@ Outcome normal_equations_velocity(const Window& w, std::size_t p_runtime, double
     return Outcome::fitted;
 }
 
-Outcome normal_equations_velocity(const Window& w, std::size_t p, double* u, double v[3]) {
+Outcome normal_equations_velocity(const Window& w, double s, std::size_t p, double* u,
+                                  double v[3]) {
     switch (p) {
         case 2:
-            return normal_equations_velocity<2>(w, p, u, v);
+            return normal_equations_velocity<2>(w, s, p, u, v);
         case 3:
-            return normal_equations_velocity<3>(w, p, u, v);
+            return normal_equations_velocity<3>(w, s, p, u, v);
         case 4:
-            return normal_equations_velocity<4>(w, p, u, v);
+            return normal_equations_velocity<4>(w, s, p, u, v);
         default:
-            return normal_equations_velocity<0>(w, p, u, v);
+            return normal_equations_velocity<0>(w, s, p, u, v);
     }
 }
 
@@ -245,21 +242,20 @@ RangeCounts fit_range(TracerPath& path, const VelocityFitOptions& o, std::size_t
         const std::size_t first = std::min(i > h ? i - h : 0, n - w);
         double v[3] = {0.0, 0.0, 0.0};
         const std::size_t d = distinct_times(path.t, first, w);
-        bool ok = false;
-        if (d >= 2) {
+        const Window win = window_of(path, first, w, i);
+        const double s = d >= 2 ? time_scale(win) : 0.0;
+        if (s > 0.0) {
             const std::size_t q = std::min(d, p);  // coefficients the times allow
-            const Window win = window_of(path, first, w, i);
             Outcome outcome = Outcome::ill_conditioned;
             if (normal && q <= max_coefficients)
-                outcome = normal_equations_velocity(win, q, work.u.data(), v);
+                outcome = normal_equations_velocity(win, s, q, work.u.data(), v);
             if (outcome == Outcome::ill_conditioned) {
                 counts.fallback += normal ? 1 : 0;
-                ok = (q == p ? work.full : work.lower).velocity(win, q, v);
-            } else {
-                ok = outcome == Outcome::fitted;
+                (q == p ? work.full : work.lower).velocity(win, s, q, v);
             }
+        } else {
+            ++counts.degenerate;  // a single distinct time
         }
-        counts.degenerate += ok ? 0 : 1;
         path.vx[i] = v[0];
         path.vy[i] = v[1];
         path.vz[i] = v[2];
