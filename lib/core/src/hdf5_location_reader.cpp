@@ -35,6 +35,10 @@ class Hdf5LocationReader final : public LocationReader {
         if (n == 0) return 0;
         buffer_.resize(n * width_);
         table_.read_rows(next_, n, buffer_.data());
+        // The block's columns sized once and filled by index (a push_back per column and row
+        // cost more than the file's read); cut back to what was there on an error.
+        const std::size_t base = out.size();
+        out.resize(base + static_cast<std::size_t>(n));
         for (hsize_t i = 0; i < n; ++i) {
             const double* r = &buffer_[i * width_];
             const double t = r[column_[0]], x = r[column_[1]], y = r[column_[2]], z = r[column_[3]];
@@ -52,10 +56,18 @@ class Hdf5LocationReader final : public LocationReader {
                 problem = read_integer_value("cluster_size", r[column_[6]], 0, size);
             }
             if (!problem.empty()) {
+                out.resize(base);
                 throw InputError::in_file(
                     name_, "/locations row " + std::to_string(next_ + i) + ": " + problem);
             }
-            out.push_back(t, x, y, z, e, label, size);
+            const std::size_t k = base + static_cast<std::size_t>(i);
+            out.t[k] = t;
+            out.x[k] = x;
+            out.y[k] = y;
+            out.z[k] = z;
+            out.error[k] = e;
+            out.label[k] = label;
+            out.cluster_size[k] = size;
         }
         next_ += n;
         return static_cast<std::size_t>(n);
@@ -64,6 +76,7 @@ class Hdf5LocationReader final : public LocationReader {
     std::uint64_t total() const override { return table_.rows(); }
     const std::string& name() const override { return name_; }
     bool has_labels() const override { return column_[5] >= 0; }
+    std::uint64_t locations_left() const override { return table_.rows() - next_; }
 
   private:
     // t, x, y, z[, error] by the `columns` attribute when it names them (label and

@@ -41,6 +41,9 @@ void read_location_tracers(const std::string& path, std::optional<std::size_t> s
             auto it = splitters.find(0);
             if (it == splitters.end()) {
                 it = splitters.try_emplace(0, o.filter, default_species(species, names)).first;
+                // One tracer: its paths take the rest of the file (a hint, when it tells).
+                it->second.expect(block.size() +
+                                  static_cast<std::size_t>(reader->locations_left()));
             }
             it->second.add(block, out);
             continue;

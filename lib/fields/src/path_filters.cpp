@@ -67,6 +67,10 @@ void PathSplitter::close_path(std::vector<TracerPath>& out) {
     } else {
         report_.kept += n;
         ++report_.paths;
+        // Room reserved for far more than the path holds (expect()) is given back.
+        if (current_.t.capacity() > 2 * n) {
+            for (auto* c : {&current_.t, &current_.x, &current_.y, &current_.z}) c->shrink_to_fit();
+        }
         out.push_back(std::move(current_));
     }
     current_ = TracerPath{};
@@ -74,22 +78,46 @@ void PathSplitter::close_path(std::vector<TracerPath>& out) {
 }
 
 void PathSplitter::add(const core::LocationBlock& block, std::vector<TracerPath>& out) {
-    for (std::size_t i = 0; i < block.size(); ++i) {
-        ++report_.locations;
-        if (options_.max_error && block.error[i] > *options_.max_error) {
-            ++report_.dropped_error;
-            continue;
+    // The kept locations between two events (a location dropped, a split) are appended as
+    // ranges of the block's columns.
+    const std::size_t n = block.size();
+    const std::size_t expected = expected_;  // from the start of this block
+    expected_ = expected > n ? expected - n : 0;
+    report_.locations += n;
+    std::size_t run = 0;  // the first location of the run not yet appended
+    auto append = [&](std::size_t end) {
+        if (end <= run) return;
+        if (current_.empty() && expected > run) {
+            for (auto* c : {&current_.t, &current_.x, &current_.y, &current_.z})
+                c->reserve(expected - run);
         }
-        if (options_.max_gap && !current_.empty() &&
-            block.t[i] - current_.t.back() > *options_.max_gap) {
-            ++report_.splits;
-            close_path(out);
+        const auto from = static_cast<std::ptrdiff_t>(run), to = static_cast<std::ptrdiff_t>(end);
+        current_.t.insert(current_.t.end(), block.t.begin() + from, block.t.begin() + to);
+        current_.x.insert(current_.x.end(), block.x.begin() + from, block.x.begin() + to);
+        current_.y.insert(current_.y.end(), block.y.begin() + from, block.y.begin() + to);
+        current_.z.insert(current_.z.end(), block.z.begin() + from, block.z.begin() + to);
+    };
+    if (options_.max_error || options_.max_gap) {
+        bool any = !current_.empty();  // a location kept before i in the current path
+        double last = any ? current_.t.back() : 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (options_.max_error && block.error[i] > *options_.max_error) {
+                append(i);
+                run = i + 1;
+                ++report_.dropped_error;
+                continue;
+            }
+            if (options_.max_gap && any && block.t[i] - last > *options_.max_gap) {
+                append(i);
+                run = i;
+                ++report_.splits;
+                close_path(out);
+            }
+            last = block.t[i];
+            any = true;
         }
-        current_.t.push_back(block.t[i]);
-        current_.x.push_back(block.x[i]);
-        current_.y.push_back(block.y[i]);
-        current_.z.push_back(block.z[i]);
     }
+    append(n);
 }
 
 void PathSplitter::finish(std::vector<TracerPath>& out) {

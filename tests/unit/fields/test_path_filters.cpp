@@ -1,7 +1,9 @@
-// Locations to tracer paths: error filter, splits at gaps, short paths, blocks, counts; and the
-// rigid transform from the camera frame to the drum frame.
+// Locations to tracer paths: error filter, splits at gaps, short paths, blocks (of any size,
+// with or without the length hint, against the filters applied one location at a time),
+// counts; and the rigid transform from the camera frame to the drum frame.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -106,6 +108,102 @@ TEST(FieldsPathFilters, ADroppedLocationLeavesAGapAndBlocksJoin) {
     EXPECT_EQ(s.report().splits, whole_report.splits);
     EXPECT_GT(whole_report.splits, 10u);
     EXPECT_GT(whole_report.dropped_error, 100u);
+}
+
+// The filters one location at a time, as path_filters.hpp states them: the reference.
+std::vector<TracerPath> plain_split(const LocationBlock& b, const PathFilterOptions& o,
+                                    PathFilterReport& r) {
+    std::vector<TracerPath> out;
+    TracerPath current;
+    auto close = [&] {
+        if (current.size() >= o.min_points) {
+            r.kept += current.size();
+            ++r.paths;
+            out.push_back(current);
+        } else if (!current.empty()) {
+            r.dropped_short += current.size();
+            ++r.short_paths;
+        }
+        current = TracerPath{};
+    };
+    for (std::size_t i = 0; i < b.size(); ++i) {
+        ++r.locations;
+        if (o.max_error && b.error[i] > *o.max_error) {
+            ++r.dropped_error;
+            continue;
+        }
+        if (o.max_gap && !current.empty() && b.t[i] - current.t.back() > *o.max_gap) {
+            ++r.splits;
+            close();
+        }
+        current.t.push_back(b.t[i]);
+        current.x.push_back(b.x[i]);
+        current.y.push_back(b.y[i]);
+        current.z.push_back(b.z[i]);
+    }
+    close();
+    return out;
+}
+
+TEST(FieldsPathFilters, BlocksOfAnySizeAndTheLengthHintGiveThePlainFiltersPaths) {
+    std::mt19937 rng(12);
+    std::vector<double> t, e;
+    double now = 0.0;
+    for (int i = 0; i < 3000; ++i) {
+        now += std::exponential_distribution<double>(1.0)(rng);
+        t.push_back(now);
+        e.push_back(std::uniform_real_distribution<double>(0, 2)(rng));
+    }
+    const LocationBlock all = block_of(t, e);
+    std::vector<PathFilterOptions> options(5);
+    options[1].max_error = 1.5;
+    options[2].max_gap = 2.5;
+    options[3].max_error = 1.0;
+    options[3].max_gap = 1.5;
+    options[4] = options[3];
+    options[4].min_points = 4;
+    for (std::size_t k = 0; k < options.size(); ++k) {
+        PathFilterReport want_report;
+        const auto want = plain_split(all, options[k], want_report);
+        // No hint, the right one, one too small and one far too large.
+        for (std::size_t hint : {std::size_t{0}, all.size(), all.size() / 3, 100 * all.size()}) {
+            PathSplitter s(options[k], 2);
+            s.expect(hint);
+            std::vector<TracerPath> got;
+            std::uniform_int_distribution<std::size_t> size(1, 700);
+            for (std::size_t i = 0; i < all.size();) {
+                const std::size_t n = std::min(size(rng), all.size() - i);
+                LocationBlock part;
+                for (std::size_t j = i; j < i + n; ++j) part.push_back(all.at(j));
+                s.add(part, got);
+                i += n;
+            }
+            s.finish(got);
+            ASSERT_EQ(got.size(), want.size()) << k << " " << hint;
+            for (std::size_t q = 0; q < want.size(); ++q) {
+                EXPECT_EQ(got[q].t, want[q].t) << k << " " << hint << " " << q;
+                EXPECT_EQ(got[q].x, want[q].x);
+                EXPECT_EQ(got[q].y, want[q].y);
+                EXPECT_EQ(got[q].z, want[q].z);
+                EXPECT_EQ(got[q].species, 2u);
+                // A path keeps no more than twice the room it needs (a large hint is given
+                // back when the path closes).
+                EXPECT_LE(got[q].t.capacity(), std::max<std::size_t>(2 * got[q].size(), 1));
+            }
+            const PathFilterReport& r = s.report();
+            EXPECT_EQ(r.locations, want_report.locations);
+            EXPECT_EQ(r.dropped_error, want_report.dropped_error);
+            EXPECT_EQ(r.splits, want_report.splits);
+            EXPECT_EQ(r.dropped_short, want_report.dropped_short);
+            EXPECT_EQ(r.short_paths, want_report.short_paths);
+            EXPECT_EQ(r.paths, want_report.paths);
+            EXPECT_EQ(r.kept, want_report.kept);
+        }
+        if (k == 3) {
+            EXPECT_GT(want_report.splits, 100u);
+            EXPECT_GT(want_report.dropped_error, 1000u);
+        }
+    }
 }
 
 TEST(FieldsPathFilters, SplitAtGapsKeepsVelocitiesAndOptionsAreChecked) {

@@ -35,6 +35,9 @@ class LocationReader {
     // Whether the file has a label column (known once the header is read: after open for
     // HDF5, after the first read() for CSV).
     virtual bool has_labels() const = 0;
+    // The locations still to read when the file states their number (HDF5: the rows left),
+    // else 0 (CSV): a hint for reserving memory, not a promise.
+    virtual std::uint64_t locations_left() const { return 0; }
 };
 
 // By the file's extension (location_formats.hpp). Throws InputError for other names and

@@ -48,6 +48,10 @@ class PathSplitter {
     void add(const core::LocationBlock& block, std::vector<TracerPath>& out);
     // Ends the last path (appended to `out` if long enough).
     void finish(std::vector<TracerPath>& out);
+    // A hint: about `locations` more will be added (a reader that knows its length). A path
+    // started then reserves room for all of them, so that one long path is not copied as its
+    // columns grow; a path that used much less of it gives the rest back when it closes.
+    void expect(std::size_t locations) { expected_ = locations; }
     const PathFilterReport& report() const { return report_; }
 
   private:
@@ -57,6 +61,7 @@ class PathSplitter {
     std::size_t species_;
     TracerPath current_;
     PathFilterReport report_;
+    std::size_t expected_ = 0;  // locations still to come (the hint), 0 when unknown
 };
 
 // All of `locations` at once.
