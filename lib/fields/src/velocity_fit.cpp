@@ -48,12 +48,11 @@ Window window_of(const TracerPath& path, std::size_t first, std::size_t n, std::
             i - first};
 }
 
-// s = max_r |t_r - t_c| (ms), the scale of u.
+// s = max_r |t_r - t_c| (ms), the scale of u: at an end of the window, the times being sorted
+// (tracer_path.hpp).
 inline double time_scale(const Window& w) {
     const double tc = w.t[w.c];
-    double s = 0.0;
-    for (std::size_t r = 0; r < w.n; ++r) s = std::max(s, std::abs(w.t[r] - tc));
-    return s;
+    return std::max(tc - w.t[0], w.t[w.n - 1] - tc);
 }
 
 // The GSL objects of a QR fit of n points by p coefficients, reused from window to window.
@@ -197,13 +196,58 @@ Outcome normal_equations_velocity(const Window& w, double s, std::size_t p_runti
     return Outcome::fitted;
 }
 
+// p = 3 (degree 2, the default) written out: the same L D L^T, arranged so that one division
+// serves it. With d_0 = n, L_10 = S_1 / n, L_20 = S_2 / n,
+//   d_1 = S_2 - L_10 S_1,   g = S_3 - L_10 S_2 (= L_21 d_1),   h = S_4 - L_20 S_2,
+//   d_2 = h - g^2 / d_1,    e = d_1 d_2 = d_1 h - g^2,
+// and G a = e_1 gives a_2 = -g / e, a_1 = h / e, a_0 = -(L_10 a_1 + L_20 a_2); the pivot test
+// d_2 >= tau S_4 reads e >= tau S_4 d_1. The u are recomputed for the weights rather than
+// stored.
+Outcome normal_equations_velocity_3(const Window& w, double s, double v[3]) {
+    const std::size_t n = w.n;
+    const double tc = w.t[w.c];
+    const double inv_s = 1.0 / s;
+    double S1 = 0.0, S2 = 0.0, S3 = 0.0, S4 = 0.0;
+    for (std::size_t r = 0; r < n; ++r) {
+        const double u = (w.t[r] - tc) * inv_s, u2 = u * u;
+        S1 += u;
+        S2 += u2;
+        S3 += u2 * u;
+        S4 += u2 * u2;
+    }
+    const double inv_n = 1.0 / static_cast<double>(n);
+    const double L10 = S1 * inv_n, L20 = S2 * inv_n;
+    const double d1 = S2 - L10 * S1;
+    const double g = S3 - L10 * S2;
+    const double h = S4 - L20 * S2;
+    const double e = d1 * h - g * g;
+    if (!(d1 >= min_pivot_ratio * S2 && e >= min_pivot_ratio * S4 * d1))
+        return Outcome::ill_conditioned;
+    const double inv_e = 1.0 / e;
+    const double a2 = -g * inv_e, a1 = h * inv_e;
+    const double a0 = -(L10 * a1 + L20 * a2);
+    const double xc = w.x[w.c], yc = w.y[w.c], zc = w.z[w.c];
+    double vx = 0.0, vy = 0.0, vz = 0.0;
+    for (std::size_t r = 0; r < n; ++r) {
+        const double u = (w.t[r] - tc) * inv_s;
+        const double wr = (a2 * u + a1) * u + a0;
+        vx += wr * (w.x[r] - xc);
+        vy += wr * (w.y[r] - yc);
+        vz += wr * (w.z[r] - zc);
+    }
+    v[0] = vx * inv_s;
+    v[1] = vy * inv_s;
+    v[2] = vz * inv_s;
+    return Outcome::fitted;
+}
+
 Outcome normal_equations_velocity(const Window& w, double s, std::size_t p, double* u,
                                   double v[3]) {
     switch (p) {
         case 2:
             return normal_equations_velocity<2>(w, s, p, u, v);
         case 3:
-            return normal_equations_velocity<3>(w, s, p, u, v);
+            return normal_equations_velocity_3(w, s, v);
         case 4:
             return normal_equations_velocity<4>(w, s, p, u, v);
         default:

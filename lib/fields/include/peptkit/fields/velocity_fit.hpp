@@ -25,8 +25,10 @@
 // found once per window and serves the three coordinates, whose velocities are then one dot
 // product each with the weights w (the uneven-spacing Savitzky-Golay derivative weights;
 // subtracting x_i, which leaves c_1 unchanged as sum_r w_r = 0, keeps the positions' magnitude
-// out of the rounding). G is factored as L D L^T (Cholesky without square roots). About 150
-// flops a location where QR costs several times that and GSL's calls more again.
+// out of the rounding). G is factored as L D L^T (Cholesky without square roots), with one
+// reciprocal per pivot; for degree 2 (the default) the same factorisation is written out so
+// that a single division serves it (velocity_fit.cpp). On one core this is some 20 times
+// faster than GSL's QR (bench_fields_velocity_fit).
 //
 // The fallback: the normal equations square the condition number of the least-squares problem
 // (G. H. Golub and C. F. Van Loan, Matrix Computations, 4th ed., 2013, sec. 5.3; N. J. Higham,
