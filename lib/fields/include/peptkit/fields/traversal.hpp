@@ -47,6 +47,7 @@ class GridTraversal {
             hi_[a] = grid.origin[a] + static_cast<double>(grid.shape[a]) * grid.spacing[a];
             inv_h_[a] = 1.0 / grid.spacing[a];
             last_[a] = static_cast<double>(grid.shape[a] - 1);
+            end_[a] = static_cast<double>(grid.shape[a]);
         }
         stride_[0] = grid.shape[1] * grid.shape[2];
         stride_[1] = grid.shape[2];
@@ -81,19 +82,26 @@ class GridTraversal {
     template <class Visit>
     double operator()(const Point& a, const Point& b, Visit&& visit) const {
         // Most segments between PEPT locations stay in one cell: both ends in the same cell
-        // inside the box (NaN fails the comparisons and takes the general way).
+        // inside the box (NaN fails the comparisons and takes the general way). With the
+        // scaled coordinate q in [0, shape) (floor(q) <= last), floor(q) is its truncation to
+        // an integer, which is cheaper than std::floor without SSE4.1.
         {
-            const double ux = std::floor((a[0] - lo_[0]) * inv_h_[0]);
-            const double uy = std::floor((a[1] - lo_[1]) * inv_h_[1]);
-            const double uz = std::floor((a[2] - lo_[2]) * inv_h_[2]);
-            if (ux >= 0.0 && ux <= last_[0] && uy >= 0.0 && uy <= last_[1] && uz >= 0.0 &&
-                uz <= last_[2] && ux == std::floor((b[0] - lo_[0]) * inv_h_[0]) &&
-                uy == std::floor((b[1] - lo_[1]) * inv_h_[1]) &&
-                uz == std::floor((b[2] - lo_[2]) * inv_h_[2])) {
-                visit(static_cast<std::size_t>(ux) * stride_[0] +
-                          static_cast<std::size_t>(uy) * stride_[1] + static_cast<std::size_t>(uz),
-                      1.0);
-                return 0.0;
+            const double qa[3] = {(a[0] - lo_[0]) * inv_h_[0], (a[1] - lo_[1]) * inv_h_[1],
+                                  (a[2] - lo_[2]) * inv_h_[2]};
+            const double qb[3] = {(b[0] - lo_[0]) * inv_h_[0], (b[1] - lo_[1]) * inv_h_[1],
+                                  (b[2] - lo_[2]) * inv_h_[2]};
+            if (qa[0] >= 0.0 && qa[0] < end_[0] && qa[1] >= 0.0 && qa[1] < end_[1] &&
+                qa[2] >= 0.0 && qa[2] < end_[2] && qb[0] >= 0.0 && qb[0] < end_[0] &&
+                qb[1] >= 0.0 && qb[1] < end_[1] && qb[2] >= 0.0 && qb[2] < end_[2]) {
+                const std::size_t ia[3] = {static_cast<std::size_t>(qa[0]),
+                                           static_cast<std::size_t>(qa[1]),
+                                           static_cast<std::size_t>(qa[2])};
+                if (ia[0] == static_cast<std::size_t>(qb[0]) &&
+                    ia[1] == static_cast<std::size_t>(qb[1]) &&
+                    ia[2] == static_cast<std::size_t>(qb[2])) {
+                    visit(ia[0] * stride_[0] + ia[1] * stride_[1] + ia[2], 1.0);
+                    return 0.0;
+                }
             }
         }
         double d[3], inv_d[3], t0 = 0.0, t1 = 1.0;
@@ -173,7 +181,7 @@ class GridTraversal {
     }
 
     Grid grid_;
-    double lo_[3], hi_[3], inv_h_[3], last_[3];
+    double lo_[3], hi_[3], inv_h_[3], last_[3], end_[3];
     std::size_t stride_[3];
 };
 
