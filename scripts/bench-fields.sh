@@ -7,10 +7,16 @@
 # build has it).
 #
 #   scripts/bench-fields.sh [BUILD_DIR] [N]
+#   REF=OTHER/pept-fields [PAIRS=3] [THREADS=2] scripts/bench-fields.sh [BUILD_DIR] [N]
 #
 # Prints a Markdown table: threads, wall time, M locations per second of the whole process, peak
-# memory. Work files go to out/bench-fields/ (removed at the end). Needs python3 with numpy and
-# h5py to write the input.
+# memory. With REF (another build's pept-fields, e.g. a copy kept before a change) it runs REF
+# and this build alternately, PAIRS times on THREADS threads (on a machine whose load drifts the
+# pairs are what can be compared), with the CPU time (user + system) and the load beside the
+# wall time, and then compares the two outputs: counts and occupancies exactly, every other
+# field to 1e-9 relative (a mean velocity relative to its cell's mean speed, as its parts may
+# cancel). Work files go to out/bench-fields/ (removed at the end). Needs python3 with numpy
+# and h5py to write the input.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -35,13 +41,66 @@ with h5py.File(path, "w") as f:
     d.attrs["columns"] = "t,x,y,z,error"
 P
 echo "input: $n locations ($(du -h "$work/track.h5" | cut -f1)), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+run() {  # BINARY THREADS OUTPUT: one timed run, its figures in $work/time
+    /usr/bin/time -f "%e %M %U %S" -o "$work/time" env OMP_WAIT_POLICY=passive "$1" \
+        "$work/track.h5" -o "$3" --cell 2 --velocity-window 7 --velocity-degree 2 --threads "$2" -q
+}
+if [ -n "${REF:-}" ]; then
+    threads=${THREADS:-2}
+    echo
+    echo "| pair | binary | wall (s) | CPU (s) | M locations/s | peak memory (MB) | load |"
+    echo "|---|---|---|---|---|---|---|"
+    for pair in $(seq "${PAIRS:-3}"); do
+        for side in ref this; do
+            bin=$build/bin/pept-fields
+            [ "$side" = ref ] && bin=$REF
+            run "$bin" "$threads" "$work/fields-$side.h5"
+            read -r wall kb user sys <"$work/time"
+            awk -v p="$pair" -v s="$side" -v w="$wall" -v kb="$kb" -v u="$user" -v y="$sys" \
+                -v n="$n" -v l="$(cut -d' ' -f1 /proc/loadavg)" 'BEGIN {
+                    printf "| %d | %s | %.2f | %.2f | %.2f | %.0f | %s |\n",
+                           p, s, w, u + y, n / w / 1e6, kb / 1024, l }'
+        done
+    done
+    echo
+    /usr/bin/python3 - "$work/fields-ref.h5" "$work/fields-this.h5" <<'P'
+import sys, numpy as np, h5py
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+names = []
+a.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+worst, problems = 0.0, 0
+for n in names:
+    x, y = a[n][()], b[n][()]
+    if x.shape != y.shape or x.dtype.kind != y.dtype.kind:
+        print("differs in shape or type:", n); problems += 1; continue
+    if x.dtype.kind != "f" or "occupancy" in n:
+        if not np.array_equal(x, y, equal_nan=x.dtype.kind == "f"):
+            print("not equal:", n); problems += 1
+        continue
+    if np.any(np.isnan(x) != np.isnan(y)):
+        print("NaN where the other has none:", n); problems += 1; continue
+    scale = np.maximum(np.abs(x), np.abs(y))
+    speed = n[: -len("velocity")] + "speed"
+    if n.endswith("velocity") and speed in a:
+        scale = np.maximum(scale, a[speed][()][..., None])
+    ok = ~np.isnan(x)
+    rel = np.abs(x - y)[ok] / np.where(scale[ok] > 0, scale[ok], 1.0)
+    if rel.size: worst = max(worst, float(rel.max()))
+    if rel.size and rel.max() > 1e-9:
+        print("differs by %.2e: %s" % (rel.max(), n)); problems += 1
+print("outputs: %d datasets, occupancies and counts %s, others within %.1e relative%s" %
+      (len(names), "equal" if problems == 0 else "NOT all equal", worst,
+       "" if problems == 0 else "; %d problems" % problems))
+sys.exit(1 if problems else 0)
+P
+    exit
+fi
 echo
 echo "| threads | wall (s) | M locations/s | peak memory (MB) |"
 echo "|---|---|---|---|"
 for threads in 1 2; do
-    /usr/bin/time -f "%e %M" -o "$work/time" env OMP_WAIT_POLICY=passive "$build/bin/pept-fields" \
-        "$work/track.h5" -o "$work/fields.h5" --cell 2 --threads "$threads" -q
-    read -r wall kb <"$work/time"
+    run "$build/bin/pept-fields" "$threads" "$work/fields.h5"
+    read -r wall kb _ _ <"$work/time"
     awk -v t="$threads" -v w="$wall" -v kb="$kb" -v n="$n" \
         'BEGIN { printf "| %d | %.2f | %.2f | %.0f |\n", t, w, n / w / 1e6, kb / 1024 }'
 done
