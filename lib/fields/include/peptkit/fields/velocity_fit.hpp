@@ -7,8 +7,9 @@
 //
 //   x(t) ~ sum_{k=0..degree} c_k u^k,   u = (t - t_i) / s,   s = max_j |t_j - t_i| over the window,
 //
-// and the velocity at t_i is dx/dt = c_1 / s (mm/ms). Centring the time on t_i and scaling it to
-// [-1, 1] keeps the small least-squares problem well conditioned whatever the times' magnitude.
+// (the times being sorted, s is taken at an end of the window) and the velocity at t_i is
+// dx/dt = c_1 / s (mm/ms). Centring the time on t_i and scaling it to [-1, 1] keeps the small
+// least-squares problem well conditioned whatever the times' magnitude.
 // Times need not be equally spaced (PEPT locations are not); for equally spaced times this is the
 // Savitzky-Golay derivative filter (A. Savitzky and M. J. E. Golay, Anal. Chem. 36 (1964)
 // 1627-1639; P. A. Gorry, Anal. Chem. 62 (1990) 570-573 for the ends), the smoothing
@@ -44,7 +45,8 @@
 // to 1e-9 (checked against exact rational arithmetic on random windows of 2 to 8 coefficients,
 // and against QR in tests/unit/fields/test_velocity_fit.cpp). For evenly spaced times the
 // smallest ratio is 0.03 at degree 2 and 0.003 at degree 3 (at the ends of a path, where u runs
-// over [0, 1]; 0.4 and 0.14 in the middle), so jittered PEPT times never fall back there; at
+// over [0, 1]; 0.4 and 0.14 in the middle), so PEPT times rarely fall back there (none of 2
+// million locations with exponentially distributed spacings did, nor evenly jittered ones); at
 // degree 4 the ends are near the threshold (2e-4), from degree 5 they fall back, and the middle
 // from degree 7 or 8. Degrees over 7 always use QR. Each QR fit of this method is counted
 // (VelocityFitReport::fallback). Method qr fits every window by QR (the reference, for the
