@@ -88,47 +88,13 @@ using hdbscan_detail::narrow_band;
 using hdbscan_detail::select_rank;
 using hdbscan_detail::SingleLinkage;
 using hdbscan_detail::SpanningTree;
+using hdbscan_detail::split_at_band;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 // Core distances: the bounds come from this many points done just before in Z order.
 constexpr std::size_t bound_window = 32;
 
 // (PEPTKIT_KERNEL: vector_kernel.hpp.)
-
-// The squared distances from p to the n points into row, split at [lower2, upper2]: returns the
-// number below lower2 and copies those within into band (in_band of them). Blocks of 16 with
-// nothing within are not copied from (a vectorised test); with the points in Z order, the values
-// within come in runs.
-PEPTKIT_KERNEL std::size_t distances_split(const double* x, const double* y, const double* z,
-                                           std::size_t n, double px, double py, double pz,
-                                           double lower2, double upper2, double* row, double* band,
-                                           std::size_t& in_band) {
-    constexpr std::size_t block_size = 16;
-    double below = 0.0;
-    std::size_t count = 0, j = 0;
-    for (; j < n; j += block_size) {
-        const std::size_t len = std::min(block_size, n - j);
-        double* r = row + j;
-        double under = 0.0, within = 0.0;
-#pragma omp simd reduction(+ : under, within)
-        for (std::size_t t = 0; t < len; ++t) {
-            double dx = px - x[j + t], dy = py - y[j + t], dz = pz - z[j + t];
-            double dd = dx * dx + dy * dy + dz * dz;
-            r[t] = dd;
-            under += dd < lower2 ? 1.0 : 0.0;
-            within += (dd >= lower2) & (dd <= upper2) ? 1.0 : 0.0;
-        }
-        below += under;
-        if (within > 0.0) {
-            for (std::size_t t = 0; t < len; ++t) {
-                band[count] = r[t];
-                count += (r[t] >= lower2) & (r[t] <= upper2);
-            }
-        }
-    }
-    in_band = count;
-    return static_cast<std::size_t>(below);
-}
 
 // The position of (x, y, z) along a Z-order (Morton) curve over the points' bounding box (from
 // lo, scale cells per mm, 2^21 cells a side): the bits of the three cell numbers interleaved.
@@ -256,8 +222,8 @@ void HdbscanWorkspace::Scratch::core_distances(std::span<const double> x, std::s
         const double upper2 = hi * hi * (1.0 + 1e-9);
         // The whole row, the point itself (at distance 0) included, then taken out again.
         std::size_t in_band = 0;
-        std::size_t below = distances_split(sx.data(), sy.data(), sz.data(), n, sx[i], sy[i], sz[i],
-                                            lower2, upper2, row.data(), band.data(), in_band);
+        std::size_t below = split_at_band(sx.data(), sy.data(), sz.data(), n, sx[i], sy[i], sz[i],
+                                          lower2, upper2, row.data(), band.data(), in_band);
         if (0.0 < lower2) {
             --below;
         } else {

@@ -49,6 +49,37 @@ PEPTKIT_KERNEL void narrow_band(const double* x, const double* y, const double* 
     hi = h;
 }
 
+PEPTKIT_KERNEL std::size_t split_at_band(const double* x, const double* y, const double* z,
+                                         std::size_t m, double px, double py, double pz,
+                                         double lower2, double upper2, double* row, double* band,
+                                         std::size_t& count) {
+    constexpr std::size_t block_size = 16;
+    double below = 0.0;
+    std::size_t c = count;
+    for (std::size_t j = 0; j < m; j += block_size) {
+        const std::size_t len = std::min(block_size, m - j);
+        double* r = row + j;
+        double under = 0.0, within = 0.0;
+#pragma omp simd reduction(+ : under, within)
+        for (std::size_t t = 0; t < len; ++t) {
+            double dx = px - x[j + t], dy = py - y[j + t], dz = pz - z[j + t];
+            double dd = dx * dx + dy * dy + dz * dz;
+            r[t] = dd;
+            under += dd < lower2 ? 1.0 : 0.0;
+            within += (dd >= lower2) & (dd <= upper2) ? 1.0 : 0.0;
+        }
+        below += under;
+        if (within > 0.0) {
+            for (std::size_t t = 0; t < len; ++t) {
+                band[c] = r[t];
+                c += (r[t] >= lower2) & (r[t] <= upper2);
+            }
+        }
+    }
+    count = c;
+    return static_cast<std::size_t>(below);
+}
+
 double select_rank(double* v, std::size_t m, std::size_t r, double lo, double hi) {
     constexpr std::size_t small = 32;
     while (m > small && hi > lo) {

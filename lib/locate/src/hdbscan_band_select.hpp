@@ -1,5 +1,6 @@
 // The band of a core distance, shared by HDBSCAN's two core-distance paths (hdbscan.cpp's
-// brute force and hdbscan_core_distances.hpp): its bounds, and the selection of the k-th value
+// brute force and hdbscan_core_distances.hpp): its bounds, the distances split at it, and the
+// selection of the k-th value
 // among the few dozen to few hundred squared distances within it.
 //
 // Bounds. For a point q whose core distance c_q is known, at distance d from p, the triangle
@@ -25,6 +26,15 @@ namespace peptkit::locate::hdbscan_detail {
 // (coordinates x, y, z, core distances c, not squared) at distances d from p = (px, py, pz).
 void narrow_band(const double* x, const double* y, const double* z, const double* c, std::size_t m,
                  double px, double py, double pz, double& lo, double& hi);
+
+// The squared distances d2 = dx*dx + dy*dy + dz*dz (summed in that order, as every distance of
+// HDBSCAN) from p = (px, py, pz) to the m points x, y, z, into row[0..m): returns how many are
+// below lower2 and appends those within [lower2, upper2] to band at `count`, which it advances.
+// Blocks of 16 with none within are not copied from (a vectorised test); with the points in
+// Z order or tree order, the values within come in runs.
+std::size_t split_at_band(const double* x, const double* y, const double* z, std::size_t m,
+                          double px, double py, double pz, double lower2, double upper2,
+                          double* row, double* band, std::size_t& count);
 
 // The r-th smallest (from 0, r < m) of v[0..m), all in [lo, hi] (hi may be +infinity); v is
 // reordered.

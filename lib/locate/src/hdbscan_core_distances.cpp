@@ -22,40 +22,6 @@ constexpr std::size_t probe_size = CoreDistances::probe_size;
 
 // (PEPTKIT_KERNEL: vector_kernel.hpp.)
 
-// The squared distances from p to the m points from x, y, z: returns the number below lower2
-// and appends those within [lower2, upper2] to band (at `count`, which it advances). Blocks of
-// 16 with nothing within are not copied from (a vectorised test).
-PEPTKIT_KERNEL std::size_t split_range(const double* x, const double* y, const double* z,
-                                       std::size_t m, double px, double py, double pz,
-                                       double lower2, double upper2, double* band,
-                                       std::size_t& count) {
-    constexpr std::size_t block_size = 16;
-    double d[block_size];
-    double below = 0.0;
-    std::size_t c = count;
-    for (std::size_t j = 0; j < m; j += block_size) {
-        const std::size_t len = std::min(block_size, m - j);
-        double under = 0.0, within = 0.0;
-#pragma omp simd reduction(+ : under, within)
-        for (std::size_t t = 0; t < len; ++t) {
-            double dx = px - x[j + t], dy = py - y[j + t], dz = pz - z[j + t];
-            double dd = dx * dx + dy * dy + dz * dz;
-            d[t] = dd;
-            under += dd < lower2 ? 1.0 : 0.0;
-            within += (dd >= lower2) & (dd <= upper2) ? 1.0 : 0.0;
-        }
-        below += under;
-        if (within > 0.0) {
-            for (std::size_t t = 0; t < len; ++t) {
-                band[c] = d[t];
-                c += (d[t] >= lower2) & (d[t] <= upper2);
-            }
-        }
-    }
-    count = c;
-    return static_cast<std::size_t>(below);
-}
-
 // The squared distances from p to the n points into row.
 PEPTKIT_KERNEL void distance_row(const double* x, const double* y, const double* z, std::size_t n,
                                  double px, double py, double pz, double* row) {
@@ -111,9 +77,10 @@ void CoreDistances::compute(const KdTree& tree, std::size_t k, const std::atomic
             if (KdTree::box_max2(node, px, py, pz) < lower2) {
                 below += node.end - node.begin;
             } else if (node.right == 0) {
-                below += split_range(x + node.begin, y + node.begin, z + node.begin,
-                                     node.end - node.begin, px, py, pz, lower2, upper2,
-                                     band_.data(), in_band);
+                // row_ is scratch here (by_row fills it whole when it is used).
+                below += split_at_band(x + node.begin, y + node.begin, z + node.begin,
+                                       node.end - node.begin, px, py, pz, lower2, upper2,
+                                       row_.data() + node.begin, band_.data(), in_band);
             } else {
                 stack_.push_back(node.right);
                 stack_.push_back(id + 1);
