@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
         ->transform(app::positive());
     cli.add_option("--bounds", bounds,
                    "x0:x1,y0:y1,z0:z1 (mm, drum frame): the grid's box (default: the data's "
-                   "extent)");
+                   "extent, for which tracer inputs are read twice)");
     cli.add_option("--max-error", max_error, "drop locations whose error (mm) is larger")
         ->transform(app::positive());
     cli.add_option("--max-gap", max_gap,

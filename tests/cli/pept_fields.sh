@@ -4,7 +4,8 @@
 # speed on the ring is the tracer's; the .xdmf and the figures come beside the file. A tiny
 # simulation's tracers and snapshots go through the same program; compare gives zero against
 # itself. Bad inputs (cell 0, inverted bounds, a grid too large, an unknown file, an empty
-# track, tracers and snapshots at once) give a clear error and no output. The typed options
+# track, tracers and snapshots at once) give a clear error and no output. A recording four
+# times as long takes no more memory (the paths binned as they are read). The typed options
 # (--origin X,Y,Z, --rotate items, --type-names) are checked and act; a signal while the
 # figures are drawn ends the run with 128 + its number and leaves none of the outputs.
 #   tests/cli/pept_fields.sh BIN_DIR SOURCE_DIR SHARED_DATA_DIR
@@ -151,6 +152,32 @@ grep -q "origin: 0,0,0" "$w/prov" && grep -q "rotate: x:90" "$w/prov" &&
     h5ls -r "$w/lig.h5" >"$w/ls" && grep -q "^/fields/species/large " "$w/ls" &&
     grep -q "^/fields/species/small " "$w/ls" &&
     pass "--type-names large,small: the LIGGGHTS types named" || fail "--type-names: $(cat "$w/log")"
+
+# Memory bounded whatever the recording's length: locations files of 0.5 and 2 million
+# locations (a tracer circling 60 mm drums at 1 kHz) are binned as they are read, so the
+# larger one's peak resident memory is within 25 MB of the smaller one's, where holding the
+# paths whole would add some 85 MB (56 bytes a location). The sanitizers' quarantine of freed
+# memory is kept small for the comparison.
+if [ $have_h5py -eq 1 ] && [ -x /usr/bin/time ]; then
+    for n in 500000 2000000; do
+        $py - "$w/long$n.h5" "$n" <<'P'
+import sys, h5py, numpy as np
+n = int(sys.argv[2]); t = np.arange(n, dtype=np.float64); a = 2 * np.pi * t / 4000.0
+r = 40 + 15 * np.sin(t / 7000.0)
+with h5py.File(sys.argv[1], "w") as f:
+    d = f.create_dataset("locations", data=np.stack(
+        [t, r * np.cos(a), r * np.sin(a), 10 + 5 * np.sin(t / 3000.0), np.full(n, 0.5)], axis=1))
+    d.attrs["columns"] = "t,x,y,z,error"
+P
+        ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=1" /usr/bin/time -f "%M" \
+            -o "$w/long$n.kb" "$bin" "$w/long$n.h5" -o "$w/long$n.fields.h5" --cell 4 \
+            --threads 1 -q 2>"$w/long$n.log" || fail "long recording $n: $(head -c 300 "$w/long$n.log")"
+    done
+    small=$(tail -1 "$w/long500000.kb") large=$(tail -1 "$w/long2000000.kb")
+    [ $((large - small)) -lt 25600 ] &&
+        pass "memory bounded: peak $((small / 1024)) MB for 0.5 M locations, $((large / 1024)) MB for 2 M" ||
+        fail "memory grows with the recording: peak $((small / 1024)) MB for 0.5 M locations, $((large / 1024)) MB for 2 M"
+fi
 
 # --- a signal while the figures are drawn: exit 128 + N, none of the outputs -------------------
 # The signal goes once the first figure is complete; the others take far longer to draw than the

@@ -18,15 +18,13 @@ namespace peptkit::fields {
 
 namespace {
 
-// Segments per block of the scalar pass (the checks, weight_total, weight_outside).
-constexpr std::size_t block_size = 4096;
 // About this many segment start points choose the threads' cell ranges.
 constexpr std::size_t partition_samples = 1 << 16;
 constexpr std::size_t no_index = std::numeric_limits<std::size_t>::max();
 
-// Segments [begin, end) of one path; segment i joins samples i and i + 1.
+// Segments [begin, end) of one part; segment i joins samples i and i + 1.
 struct Block {
-    std::size_t path = 0, begin = 0, end = 0;
+    std::size_t part = 0, begin = 0, end = 0;
 };
 
 struct BlockResult {
@@ -58,14 +56,11 @@ void check_samples(const TracerPath& p, std::size_t first, std::size_t last, Blo
     }
 }
 
-void check_columns(const CellSums& sums, const std::vector<TracerPath>& paths) {
-    if (sums.kind != WeightKind::tracer_time) {
-        throw core::ParameterError("bin_paths: the cell sums are not of tracer time");
-    }
-    for (std::size_t k = 0; k < paths.size(); ++k) {
-        const TracerPath& p = paths[k];
+void check_columns(const CellSums& sums, std::span<const PathSegments> parts) {
+    for (const PathSegments& part : parts) {
+        const TracerPath& p = *part.path;
         const std::size_t n = p.size();
-        const std::string name = "tracer path " + std::to_string(k);
+        const std::string name = "tracer path " + std::to_string(part.number);
         if (p.x.size() != n || p.y.size() != n || p.z.size() != n) {
             throw core::ParameterError(name + ": " + std::to_string(n) + " times but " +
                                        std::to_string(p.x.size()) + ", " +
@@ -84,34 +79,37 @@ void check_columns(const CellSums& sums, const std::vector<TracerPath>& paths) {
                                        ", but there are only " +
                                        core::counted(sums.species.size(), "species", "species"));
         }
+        if (n > 0 && (part.begin > part.end || part.end > n - 1)) {
+            throw core::ParameterError(name + ": segments [" + std::to_string(part.begin) + ", " +
+                                       std::to_string(part.end) + ") of a path of " +
+                                       std::to_string(n) + " samples");
+        }
     }
 }
 
-// The cells of the threads: thread t owns the flat indices [cell[t], cell[t + 1]). When the
-// grid has enough cells along x these are whole slabs of x (i in [i_t, i_{t+1})), and a
-// segment can reach them only if its x range meets [x_lo[t], x_hi[t]) (padded against
-// rounding); otherwise any ranges of the flat index. The bounds come from the cells of a
-// regular subsample of the segments' start points, so that each thread gets about as many.
-struct Partition {
-    std::vector<std::size_t> cell;
-    std::vector<double> x_lo, x_hi;
-    bool slabs = false;
-};
+// The cells of the threads (PathBinner::Partition): when the grid has enough cells along x these
+// are whole slabs of x (i in [i_t, i_{t+1})), and a segment can reach them only if its x range
+// meets [x_lo[t], x_hi[t]) (padded against rounding); otherwise any ranges of the flat index. The
+// bounds come from the cells of a regular subsample of the segments' start points, so that each
+// thread gets about as many.
+using Partition = PathBinner::Partition;
 
-Partition partition(const GridTraversal& walk, const std::vector<TracerPath>& paths,
+Partition partition(const GridTraversal& walk, std::span<const PathSegments> parts,
                     std::size_t segments, int threads) {
     const Grid& g = walk.grid();
     const std::size_t nt = static_cast<std::size_t>(threads);
     Partition part;
+    part.basis = segments;
     part.cell.assign(nt + 1, g.cells());
     part.cell[0] = 0;
     if (threads == 1) return part;
     part.slabs = g.shape[0] >= 2 * nt;
     const std::size_t every = std::max<std::size_t>(1, segments / partition_samples);
     std::vector<std::size_t> keys;
-    keys.reserve(segments / every + paths.size() + 1);
-    for (const TracerPath& p : paths) {
-        for (std::size_t i = 0; i + 1 < p.size(); i += every) {
+    keys.reserve(segments / every + parts.size() + 1);
+    for (const PathSegments& ps : parts) {
+        const TracerPath& p = *ps.path;
+        for (std::size_t i = ps.begin; i < ps.end; i += every) {
             const std::size_t ix = walk.cell_along(0, p.x[i]);
             keys.push_back(
                 part.slabs ? ix
@@ -147,28 +145,41 @@ Partition partition(const GridTraversal& walk, const std::vector<TracerPath>& pa
 
 }  // namespace
 
-void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOptions& options) {
-    check_columns(sums, paths);
+PathBinner::PathBinner(CellSums& sums, const BinOptions& options) : sums_(sums), options_(options) {
+    if (sums.kind != WeightKind::tracer_time) {
+        throw core::ParameterError("bin_paths: the cell sums are not of tracer time");
+    }
+    if (options.block_segments == 0) {
+        throw core::ParameterError("bin_paths: the block size must be at least one segment");
+    }
+}
+
+void PathBinner::add(std::span<const PathSegments> parts) {
+    CellSums& sums = sums_;
+    check_columns(sums, parts);
     const GridTraversal walk(sums.grid);
+    const std::size_t block_size = options_.block_segments;
 
     std::vector<Block> blocks;
     std::size_t segments = 0;
-    for (std::size_t k = 0; k < paths.size(); ++k) {
-        const std::size_t n = paths[k].size();
-        if (n == 1) blocks.push_back({k, 0, 0});  // no segment, but its sample is checked
-        for (std::size_t b = 0; b + 1 < n; b += block_size) {
-            blocks.push_back({k, b, std::min(b + block_size, n - 1)});
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        const PathSegments& ps = parts[k];
+        if (ps.path->empty()) continue;
+        // A part without segments (a path of one sample) still has its sample checked.
+        if (ps.begin == ps.end) blocks.push_back({k, ps.begin, ps.begin});
+        for (std::size_t b = ps.begin; b < ps.end; b += block_size) {
+            blocks.push_back({k, b, std::min(b + block_size, ps.end)});
         }
-        if (n > 1) segments += n - 1;
+        segments += ps.end - ps.begin;
     }
-    const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
 
     // Pass 1: the checks and the scalars, per block.
     std::vector<BlockResult> results(blocks.size());
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
     for (std::size_t b = 0; b < blocks.size(); ++b) {
         const Block& blk = blocks[b];
-        const TracerPath& p = paths[blk.path];
+        const TracerPath& p = *parts[blk.part].path;
         BlockResult& r = results[b];
         check_samples(p, blk.begin, blk.end, r);
         if (r.bad != no_index) continue;
@@ -182,8 +193,9 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
     }
     for (std::size_t b = 0; b < blocks.size(); ++b) {
         if (results[b].bad != no_index) {
-            throw core::ParameterError("tracer path " + std::to_string(blocks[b].path) +
-                                       ", sample " + std::to_string(results[b].bad) + ": " +
+            const PathSegments& ps = parts[blocks[b].part];
+            throw core::ParameterError("tracer path " + std::to_string(ps.number) + ", sample " +
+                                       std::to_string(ps.first_sample + results[b].bad) + ": " +
                                        results[b].why);
         }
     }
@@ -193,18 +205,27 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
     {
         const int nt = omp_get_num_threads();
         const int me = omp_get_thread_num();
-        // Every thread computes the same ranges (cheap: a subsample of the segments).
-        const Partition part = partition(walk, paths, segments, nt);
+        // The ranges of the first parts are kept while later calls bring no more than twice
+        // their segments (cheap to choose: a subsample of the segments).
+#pragma omp single
+        {
+            if (partition_.cell.size() != static_cast<std::size_t>(nt) + 1 ||
+                segments > 2 * partition_.basis) {
+                partition_ = partition(walk, parts, segments, nt);
+            }
+        }
+        const Partition& part = partition_;
         const std::size_t c0 = part.cell[static_cast<std::size_t>(me)];
         const std::size_t span = part.cell[static_cast<std::size_t>(me) + 1] - c0;
         const double x_lo = part.slabs ? part.x_lo[static_cast<std::size_t>(me)] : 0.0;
         const double x_hi = part.slabs ? part.x_hi[static_cast<std::size_t>(me)] : 0.0;
         const Grid& g = sums.grid;
         if (span > 0) {
-            for (const TracerPath& p : paths) {
+            for (const PathSegments& ps : parts) {
+                const TracerPath& p = *ps.path;
                 SpeciesSums& s = sums.species[p.species];
                 const bool vel = p.has_velocity();
-                for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+                for (std::size_t i = ps.begin; i < ps.end; ++i) {
                     const double dt = p.t[i + 1] - p.t[i];
                     if (!(dt > 0.0)) continue;
                     const Point a = position(p, i), b = position(p, i + 1);
@@ -256,10 +277,19 @@ void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOp
     }
 
     for (std::size_t b = 0; b < blocks.size(); ++b) {
-        SpeciesSums& s = sums.species[paths[blocks[b].path].species];
+        SpeciesSums& s = sums.species[parts[blocks[b].part].path->species];
         s.weight_total += results[b].total;
         s.weight_outside += results[b].outside;
     }
+}
+
+void bin_paths(CellSums& sums, const std::vector<TracerPath>& paths, const BinOptions& options) {
+    std::vector<PathSegments> parts(paths.size());
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+        const std::size_t n = paths[k].size();
+        parts[k] = {&paths[k], 0, n > 0 ? n - 1 : 0, k, 0};
+    }
+    PathBinner(sums, options).add(parts);
 }
 
 CellSums bin_paths(const Grid& grid, const std::vector<std::string>& species_names,

@@ -37,14 +37,27 @@ CellSums::CellSums(Grid grid_, WeightKind kind_, std::vector<std::string> names,
                 "cell sums: the grid has no cells or a spacing <= 0 on an axis");
         }
     }
-    const std::size_t n = grid.cells();
     species.resize(species_names.size());
-    for (SpeciesSums& s : species) {
-        s.weight.assign(n, 0.0);
-        s.velocity_sum.assign(3 * n, 0.0);
-        s.speed_sum.assign(n, 0.0);
-        s.samples.assign(n, 0);
+    for (SpeciesSums& s : species) zero(s);
+}
+
+void CellSums::zero(SpeciesSums& s) const {
+    const std::size_t n = grid.cells();
+    s.weight.assign(n, 0.0);
+    s.velocity_sum.assign(3 * n, 0.0);
+    s.speed_sum.assign(n, 0.0);
+    s.samples.assign(n, 0);
+}
+
+void CellSums::add_species(std::string name, double share) {
+    if (!(share > 0.0 && share <= 1e300)) {
+        throw core::ParameterError("the volume share of species \"" + name +
+                                   "\" must be a positive number (got " + core::format_g(share) +
+                                   ")");
     }
+    species_names.push_back(std::move(name));
+    volume_share.push_back(share);
+    zero(species.emplace_back());
 }
 
 void CellSums::add(const CellSums& other) {

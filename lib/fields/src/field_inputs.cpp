@@ -14,20 +14,67 @@ namespace peptkit::fields {
 
 namespace {
 
-// Velocities (fitted unless the paths have them and may keep them), then the transform.
-void finish_paths(std::vector<TracerPath>& new_paths, const TracerInputOptions& o,
-                  TracerInputReport& report) {
-    bool from_file = !new_paths.empty();
-    for (TracerPath& p : new_paths) {
-        if (o.refit_velocity || !p.has_velocity()) from_file = false;
+// Pieces to the sink after their velocities (fitted unless they have them and may keep them)
+// and the transform. Pieces are gathered until they hold about a piece's samples (all of them
+// when the sink takes whole paths), so that many short paths are fitted in parallel as one long
+// one is; handed on in the order they came.
+class FitAndTransform final : public PathSink {
+  public:
+    FitAndTransform(PathSink& sink, const TracerInputOptions& o, TracerInputReport& report,
+                    bool velocities)
+        : sink_(sink), o_(o), report_(report), velocities_(velocities) {
+        const PieceSize size = sink.pieces();
+        if (size.segments > 0 && size.context + 1 < o.fit.window) {
+            throw core::ParameterError(
+                "pieces of paths need a context of at least the velocity window less one (" +
+                std::to_string(o.fit.window - 1) + " samples), got " +
+                std::to_string(size.context));
+        }
+        batch_ = size.segments > 0 ? size.segments : std::size_t(-1);
     }
-    if (!from_file) report.fit = fit_velocities(new_paths, o.fit);
-    report.velocities_from_file = from_file;
-    for (TracerPath& p : new_paths) o.transform.apply(p);
-}
+    PieceSize pieces() const override { return sink_.pieces(); }
+    void take(PathPiece&& piece) override {
+        held_ += piece.path.size();
+        pending_.push_back(std::move(piece));
+        if (held_ >= batch_) flush();
+    }
+    // Hands on what is held.
+    void flush() {
+        std::vector<FitRange> ranges;
+        for (PathPiece& p : pending_) {
+            const bool keep = !o_.refit_velocity && p.path.has_velocity();
+            if (!keep) from_file_ = false;
+            if (keep || !velocities_ || p.path.empty()) continue;
+            const std::size_t own_end = std::min(p.end + 1, p.path.size());  // its last sample's
+            ranges.push_back({&p.path, p.begin, own_end, p.path_end ? own_end : p.end});
+        }
+        if (!ranges.empty()) {
+            const VelocityFitReport r = fit_velocities(ranges, o_.fit);
+            report_.fit.points += r.points;
+            report_.fit.degenerate += r.degenerate;
+            report_.fit.fallback += r.fallback;
+        }
+        for (PathPiece& p : pending_) {
+            o_.transform.apply(p.path);
+            sink_.take(std::move(p));
+        }
+        pending_.clear();
+        held_ = 0;
+    }
+    // Whether every piece kept the file's velocities.
+    bool velocities_from_file() const { return from_file_; }
 
-void require_paths(const std::vector<TracerPath>& p, const TracerInputReport& r) {
-    if (!p.empty()) return;
+  private:
+    PathSink& sink_;
+    const TracerInputOptions& o_;
+    TracerInputReport& report_;
+    bool velocities_;
+    std::size_t batch_ = 0, held_ = 0;
+    std::vector<PathPiece> pending_;
+    bool from_file_ = true;
+};
+
+[[noreturn]] void require_paths(const TracerInputReport& r) {
     const PathFilterReport& f = r.paths;
     std::string why = std::to_string(f.locations) + " locations read";
     if (f.dropped_error > 0) {
@@ -109,10 +156,10 @@ std::size_t species_index(std::vector<std::string>& names, const std::string& na
     return names.size() - 1;
 }
 
-TracerInputReport read_tracer_paths(const std::string& path, std::optional<std::size_t> species,
-                                    std::vector<std::string>& species_names,
-                                    const TracerInputOptions& options,
-                                    std::vector<TracerPath>& paths) {
+TracerInputReport stream_tracer_paths(const std::string& path, std::optional<std::size_t> species,
+                                      std::vector<std::string>& species_names,
+                                      const TracerInputOptions& options, PathSink& sink,
+                                      bool velocities) {
     options.filter.validate();
     options.fit.validate();
     if (species && *species >= species_names.size()) {
@@ -123,10 +170,22 @@ TracerInputReport read_tracer_paths(const std::string& path, std::optional<std::
     TracerInputReport report;
     report.file = path;
     report.format = &tracer_input_format_for(path);
+    FitAndTransform fit(sink, options, report, velocities);
+    report.format->read(path, species, species_names, options, report, fit);
+    if (report.paths.paths == 0) require_paths(report);
+    fit.flush();
+    report.velocities_from_file = fit.velocities_from_file();
+    return report;
+}
+
+TracerInputReport read_tracer_paths(const std::string& path, std::optional<std::size_t> species,
+                                    std::vector<std::string>& species_names,
+                                    const TracerInputOptions& options,
+                                    std::vector<TracerPath>& paths) {
     std::vector<TracerPath> mine;
-    report.format->read(path, species, species_names, options, report, mine);
-    require_paths(mine, report);
-    finish_paths(mine, options, report);
+    CollectPaths sink(mine);
+    TracerInputReport report =
+        stream_tracer_paths(path, species, species_names, options, sink, true);
     for (TracerPath& p : mine) paths.push_back(std::move(p));
     return report;
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include "h5md_species.hpp"
@@ -87,13 +88,92 @@ struct Gathered {
     double particles_per_cell = 0.0;          // snapshots: the estimate of n
 };
 
-Gathered gather_tracers(const FieldsRunOptions& o, FieldsRunSummary& summary,
+// The extent of the pieces' own samples.
+class ExtentOf final : public PathSink {
+  public:
+    explicit ExtentOf(PieceSize size) : size_(size) {}
+    PieceSize pieces() const override { return size_; }
+    void take(PathPiece&& piece) override {
+        const TracerPath& p = piece.path;
+        for (std::size_t i = piece.begin; i <= piece.end && i < p.size(); ++i)
+            extent.add(p.x[i], p.y[i], p.z[i]);
+    }
+    Extent extent;
+
+  private:
+    PieceSize size_;
+};
+
+// Pieces binned into sums over `grid`, which gain species as the readers name them; pieces are
+// gathered until they hold about a piece's segments (everything, for whole paths), then binned
+// together in the order they came.
+class BinPieces final : public PathSink {
+  public:
+    BinPieces(const Grid& grid, const std::vector<std::string>& names, PieceSize size,
+              const BinOptions& bin)
+        : grid_(grid), names_(names), size_(size), bin_(bin) {}
+    PieceSize pieces() const override { return size_; }
+    void take(PathPiece&& piece) override {
+        if (piece.path_start) ++paths_;
+        numbers_.push_back(paths_ - 1);
+        held_ += piece.end - piece.begin;
+        locations_ += piece.end - piece.begin + (piece.path_end ? 1 : 0);
+        pending_.push_back(std::move(piece));
+        if (size_.segments > 0 && held_ >= size_.segments) flush();
+    }
+    void flush() {
+        if (pending_.empty()) return;
+        species_up_to(names_.size());
+        std::vector<PathSegments> parts;
+        parts.reserve(pending_.size());
+        for (std::size_t k = 0; k < pending_.size(); ++k) {
+            const PathPiece& p = pending_[k];
+            parts.push_back({&p.path, p.begin, p.end, numbers_[k], p.first_sample});
+        }
+        binner_->add(parts);
+        pending_.clear();
+        numbers_.clear();
+        held_ = 0;
+    }
+    // The sums, with every species named (shares 1 until the caller sets them).
+    CellSums take_sums() {
+        flush();
+        species_up_to(names_.size());
+        return std::move(*sums_);
+    }
+    std::size_t paths() const { return paths_; }
+    std::size_t locations() const { return locations_; }
+
+  private:
+    void species_up_to(std::size_t n) {
+        if (!sums_) {
+            sums_.emplace(grid_, WeightKind::tracer_time,
+                          std::vector<std::string>(names_.begin(), names_.begin() + n),
+                          std::vector<double>(n, 1.0));
+            binner_.emplace(*sums_, bin_);
+        }
+        while (sums_->species.size() < n) sums_->add_species(names_[sums_->species.size()], 1.0);
+    }
+
+    Grid grid_;
+    const std::vector<std::string>& names_;
+    PieceSize size_;
+    BinOptions bin_;
+    std::optional<CellSums> sums_;
+    std::optional<PathBinner> binner_;
+    std::vector<PathPiece> pending_;
+    std::vector<std::size_t> numbers_;  // the path number of each pending piece
+    std::size_t held_ = 0, paths_ = 0, locations_ = 0;
+};
+
+// Reads every tracer input into `sink` (names and the volume shares of --species first, then
+// the bare inputs); `reports` and `diameters` get what the readers say when given.
+void read_tracer_inputs(const FieldsRunOptions& o, std::vector<std::string>& names,
+                        std::vector<double>& shares, PathSink& sink, bool velocities,
+                        std::vector<TracerInputReport>* reports,
+                        std::map<std::string, double>* diameters, const std::string& doing,
                         const std::function<void(const std::string&)>& progress,
                         const std::atomic<bool>* stop) {
-    Gathered g;
-    std::vector<std::string> names;
-    std::vector<double> shares;
-    std::vector<TracerPath> paths;
     auto share_of = [&](std::size_t s, std::optional<double> share) {
         if (shares.size() < names.size()) shares.resize(names.size(), 1.0);
         if (share) shares[s] = *share;
@@ -102,34 +182,76 @@ Gathered gather_tracers(const FieldsRunOptions& o, FieldsRunSummary& summary,
         const SpeciesOption sp = parse_species_option(text);
         const std::size_t s = species_index(names, sp.name);
         share_of(s, sp.volume_share);
-        say(progress, "reading " + sp.file + " (species " + sp.name + ")");
-        summary.inputs.push_back(read_tracer_paths(sp.file, s, names, o.tracer, paths));
+        say(progress, doing + " " + sp.file + " (species " + sp.name + ")");
+        TracerInputReport r = stream_tracer_paths(sp.file, s, names, o.tracer, sink, velocities);
+        if (reports) reports->push_back(std::move(r));
         check_stop(stop);
     }
     for (const std::string& file : o.inputs) {
-        say(progress, "reading " + file);
-        summary.inputs.push_back(read_tracer_paths(file, std::nullopt, names, o.tracer, paths));
-        if (summary.inputs.back().format->name == "h5md")
-            for (const auto& [n, d] : h5md_species_diameters(file)) g.diameters.emplace(n, d);
+        say(progress, doing + " " + file);
+        TracerInputReport r =
+            stream_tracer_paths(file, std::nullopt, names, o.tracer, sink, velocities);
+        if (diameters && r.format->name == "h5md")
+            for (const auto& [n, d] : h5md_species_diameters(file)) diameters->emplace(n, d);
+        if (reports) reports->push_back(std::move(r));
         check_stop(stop);
     }
     share_of(0, std::nullopt);
-    if (paths.empty()) throw core::InputError("no tracer path to bin (every input was empty)");
+}
+
+// Tracer inputs binned as they are read, in pieces of o.stream_segments segments (so memory is
+// bounded by about a piece whatever the recordings' length). Without bounds the grid's extent
+// comes from a first pass over the inputs (positions only, no velocity fit).
+Gathered gather_tracers(const FieldsRunOptions& o, FieldsRunSummary& summary,
+                        const std::function<void(const std::string&)>& progress,
+                        const std::atomic<bool>* stop) {
+    Gathered g;
+    const PieceSize size{o.stream_segments, o.stream_segments > 0 ? o.tracer.fit.window : 0};
+    if (size.segments > 0 && size.segments % bin_block_segments != 0) {
+        throw core::ParameterError("stream segments: " + std::to_string(size.segments) +
+                                   " is not a multiple of " + std::to_string(bin_block_segments));
+    }
+    const BinOptions bin{o.threads, bin_block_segments};
+    std::vector<std::string> names;
+    std::vector<double> shares;
     Grid grid;
-    if (o.bounds) {
-        grid = make_grid(*o.bounds, o.cell);
-    } else {
+    if (!o.bounds && size.segments == 0) {
+        // Whole paths, held: the grid from their extent, then all binned at once.
+        std::vector<TracerPath> paths;
+        CollectPaths hold(paths);
+        read_tracer_inputs(o, names, shares, hold, true, &summary.inputs, &g.diameters, "reading",
+                           progress, stop);
         Extent e;
         for (const TracerPath& p : paths)
             for (std::size_t i = 0; i < p.size(); ++i) e.add(p.x[i], p.y[i], p.z[i]);
         grid = make_grid(e.bounds(o.cell, "the tracer inputs"), o.cell);
+        BinPieces binned(grid, names, size, bin);
+        for (TracerPath& p : paths) binned.take(whole_piece(std::move(p)));
+        say(progress, "binning " + std::to_string(binned.locations()) + " locations in " +
+                          std::to_string(binned.paths()) + " paths on " +
+                          std::to_string(grid.cells()) + " cells");
+        g.sums = binned.take_sums();
+    } else {
+        if (o.bounds) {
+            grid = make_grid(*o.bounds, o.cell);
+        } else {
+            ExtentOf extent(size);
+            std::vector<std::string> first_names;
+            std::vector<double> first_shares;
+            read_tracer_inputs(o, first_names, first_shares, extent, false, nullptr, nullptr,
+                               "reading for the grid's extent", progress, stop);
+            grid = make_grid(extent.extent.bounds(o.cell, "the tracer inputs"), o.cell);
+        }
+        say(progress,
+            "binning on " + std::to_string(grid.cells()) + " cells as the inputs are read");
+        BinPieces binned(grid, names, size, bin);
+        read_tracer_inputs(o, names, shares, binned, true, &summary.inputs, &g.diameters,
+                           "reading and binning", progress, stop);
+        g.sums = binned.take_sums();
+        say(progress, "binned " + std::to_string(binned.locations()) + " locations in " +
+                          std::to_string(binned.paths()) + " paths");
     }
-    std::size_t locations = 0;
-    for (const TracerPath& p : paths) locations += p.size();
-    say(progress, "binning " + std::to_string(locations) + " locations in " +
-                      std::to_string(paths.size()) + " paths on " + std::to_string(grid.cells()) +
-                      " cells");
-    g.sums = bin_paths(grid, names, shares, paths, BinOptions{o.threads});
+    g.sums.volume_share = shares;
     return g;
 }
 

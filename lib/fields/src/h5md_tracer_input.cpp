@@ -24,7 +24,7 @@ constexpr const char* tracer_velocity = "/particles/tracers/velocity";
 
 void read_h5md_tracers(const std::string& path, std::optional<std::size_t> species,
                        std::vector<std::string>& names, const TracerInputOptions& o,
-                       TracerInputReport& report, std::vector<TracerPath>& out) {
+                       TracerInputReport& report, PathSink& sink) {
     const core::h5::File file = core::h5::File::open(path);
     const core::H5mdSeriesShape pos = core::open_h5md_series(file, tracer_position, "mm");
     const std::size_t rows = pos.frames, particles = pos.particles;
@@ -114,7 +114,7 @@ void read_h5md_tracers(const std::string& path, std::optional<std::size_t> speci
     report.tracers = chosen.size();
     for (TracerPath& w : whole) {
         for (TracerPath& piece : split_at_gaps(w, o.filter, &report.paths))
-            out.push_back(std::move(piece));
+            sink.take(whole_piece(std::move(piece)));
         w = TracerPath{};
     }
 }

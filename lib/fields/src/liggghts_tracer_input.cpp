@@ -10,7 +10,7 @@ namespace peptkit::fields {
 
 void read_liggghts_tracer(const std::string& path, std::optional<std::size_t> species,
                           std::vector<std::string>& names, const TracerInputOptions& o,
-                          TracerInputReport& report, std::vector<TracerPath>& out) {
+                          TracerInputReport& report, PathSink& sink) {
     if (!o.particle_id) {
         throw core::InputError::in_file(
             path,
@@ -58,7 +58,7 @@ void read_liggghts_tracer(const std::string& path, std::optional<std::size_t> sp
     }
     report.tracers = 1;
     for (TracerPath& piece : split_at_gaps(w, o.filter, &report.paths))
-        out.push_back(std::move(piece));
+        sink.take(whole_piece(std::move(piece)));
 }
 
 }  // namespace peptkit::fields

@@ -1,7 +1,8 @@
 // A pept-locate locations file (CSV or HDF5, location_reader.hpp) as tracer paths
 // (tracer_input_formats.hpp): streamed in blocks through the path splitter (path_filters.hpp),
 // which drops locations over the max error, splits at gaps over the max gap and drops paths
-// shorter than the minimum; one tracer, or for a labelled file (PEPT-ML) one per label, its
+// shorter than the minimum, and hands the paths to the sink whole or, as they grow, in its
+// pieces (path_piece.hpp); one tracer, or for a labelled file (PEPT-ML) one per label, its
 // locations labelled -1 (in no track) left out and counted.
 #include <algorithm>
 #include <map>
@@ -29,7 +30,7 @@ std::size_t label_species(std::int32_t label, std::optional<std::size_t> file_sp
 // Streamed in blocks through the path splitter, one per label when labelled.
 void read_location_tracers(const std::string& path, std::optional<std::size_t> species,
                            std::vector<std::string>& names, const TracerInputOptions& o,
-                           TracerInputReport& report, std::vector<TracerPath>& out) {
+                           TracerInputReport& report, PathSink& out) {
     auto reader = core::open_location_reader(path);
     std::map<std::int32_t, PathSplitter> splitters;
     std::map<std::int32_t, core::LocationBlock> parts;

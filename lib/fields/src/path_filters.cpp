@@ -58,26 +58,85 @@ PathSplitter::PathSplitter(const PathFilterOptions& options, std::size_t species
     current_.species = species_;
 }
 
-void PathSplitter::close_path(std::vector<TracerPath>& out) {
-    const std::size_t n = current_.size();
+void PathSplitter::close_path(PathSink& sink) {
+    const std::size_t n = base_ + current_.size();
     if (n == 0) return;
-    if (n < options_.min_points) {
+    if (n < options_.min_points) {  // never cut: pieces start at min_points
         report_.dropped_short += n;
         ++report_.short_paths;
     } else {
         report_.kept += n;
         ++report_.paths;
-        // Room reserved for far more than the path holds (expect()) is given back.
-        if (current_.t.capacity() > 2 * n) {
-            for (auto* c : {&current_.t, &current_.x, &current_.y, &current_.z}) c->shrink_to_fit();
+        PathPiece piece;
+        if (next_ == 0) {
+            // Room reserved for far more than the path holds (expect()) is given back.
+            if (current_.t.capacity() > 2 * n) {
+                for (auto* c : {&current_.t, &current_.x, &current_.y, &current_.z})
+                    c->shrink_to_fit();
+            }
+            piece = whole_piece(std::move(current_));
+        } else {
+            piece.first_sample = base_;
+            piece.begin = next_ - base_;
+            piece.end = n - 1 - base_;
+            piece.path_start = false;
+            piece.path = std::move(current_);
         }
-        out.push_back(std::move(current_));
+        sink.take(std::move(piece));
     }
     current_ = TracerPath{};
     current_.species = species_;
+    base_ = next_ = 0;
+}
+
+// Hands on the pieces the path holds whole (with their context after them), once it is long
+// enough to be kept, and keeps from the rest the samples the next piece needs.
+void PathSplitter::cut_pieces(PathSink& sink) {
+    const PieceSize size = sink.pieces();
+    if (size.segments == 0) return;
+    const std::size_t ctx = size.context;
+    const std::size_t total = base_ + current_.size();
+    if (total < options_.min_points) return;
+    while (total >= next_ + size.segments + ctx + 1) {
+        const std::size_t s0 = next_, s1 = s0 + size.segments;
+        const std::size_t a = s0 >= ctx ? s0 - ctx : 0, b = s1 + ctx + 1;
+        PathPiece piece;
+        piece.path.species = species_;
+        const auto from = static_cast<std::ptrdiff_t>(a - base_);
+        const auto to = static_cast<std::ptrdiff_t>(b - base_);
+        TracerPath& p = piece.path;
+        p.t.assign(current_.t.begin() + from, current_.t.begin() + to);
+        p.x.assign(current_.x.begin() + from, current_.x.begin() + to);
+        p.y.assign(current_.y.begin() + from, current_.y.begin() + to);
+        p.z.assign(current_.z.begin() + from, current_.z.begin() + to);
+        piece.first_sample = a;
+        piece.begin = s0 - a;
+        piece.end = s1 - a;
+        piece.path_start = s0 == 0;
+        piece.path_end = false;
+        sink.take(std::move(piece));
+        next_ = s1;
+    }
+    const std::size_t keep = next_ >= ctx ? next_ - ctx : 0;
+    if (keep > base_) {
+        const auto drop = static_cast<std::ptrdiff_t>(keep - base_);
+        for (auto* c : {&current_.t, &current_.x, &current_.y, &current_.z})
+            c->erase(c->begin(), c->begin() + drop);
+        base_ = keep;
+    }
 }
 
 void PathSplitter::add(const core::LocationBlock& block, std::vector<TracerPath>& out) {
+    CollectPaths sink(out);
+    add(block, sink);
+}
+
+void PathSplitter::finish(std::vector<TracerPath>& out) {
+    CollectPaths sink(out);
+    finish(sink);
+}
+
+void PathSplitter::add(const core::LocationBlock& block, PathSink& sink) {
     // The kept locations between two events (a location dropped, a split) are appended as
     // ranges of the block's columns.
     const std::size_t n = block.size();
@@ -87,7 +146,7 @@ void PathSplitter::add(const core::LocationBlock& block, std::vector<TracerPath>
     std::size_t run = 0;  // the first location of the run not yet appended
     auto append = [&](std::size_t end) {
         if (end <= run) return;
-        if (current_.empty() && expected > run) {
+        if (current_.empty() && expected > run && sink.pieces().segments == 0) {
             for (auto* c : {&current_.t, &current_.x, &current_.y, &current_.z})
                 c->reserve(expected - run);
         }
@@ -96,6 +155,7 @@ void PathSplitter::add(const core::LocationBlock& block, std::vector<TracerPath>
         current_.x.insert(current_.x.end(), block.x.begin() + from, block.x.begin() + to);
         current_.y.insert(current_.y.end(), block.y.begin() + from, block.y.begin() + to);
         current_.z.insert(current_.z.end(), block.z.begin() + from, block.z.begin() + to);
+        cut_pieces(sink);
     };
     if (options_.max_error || options_.max_gap) {
         bool any = !current_.empty();  // a location kept before i in the current path
@@ -111,7 +171,7 @@ void PathSplitter::add(const core::LocationBlock& block, std::vector<TracerPath>
                 append(i);
                 run = i;
                 ++report_.splits;
-                close_path(out);
+                close_path(sink);
             }
             last = block.t[i];
             any = true;
@@ -120,8 +180,8 @@ void PathSplitter::add(const core::LocationBlock& block, std::vector<TracerPath>
     append(n);
 }
 
-void PathSplitter::finish(std::vector<TracerPath>& out) {
-    close_path(out);
+void PathSplitter::finish(PathSink& sink) {
+    close_path(sink);
 }
 
 std::vector<TracerPath> split_into_paths(const core::LocationBlock& locations, std::size_t species,

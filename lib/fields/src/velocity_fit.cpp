@@ -345,23 +345,41 @@ VelocityFitReport fit_velocities(TracerPath& path, const VelocityFitOptions& opt
 
 VelocityFitReport fit_velocities(std::vector<TracerPath>& paths,
                                  const VelocityFitOptions& options) {
+    std::vector<FitRange> ranges;
+    ranges.reserve(paths.size());
+    for (TracerPath& p : paths) ranges.push_back({&p, 0, p.size(), p.size()});
+    return fit_velocities(ranges, options);
+}
+
+VelocityFitReport fit_velocities(std::span<const FitRange> ranges,
+                                 const VelocityFitOptions& options) {
     options.validate();
     gsl_errors_as_codes();
     // Work in chunks of at most `chunk` points of one path, so that one long path and many
     // short ones both spread over the threads; each point's fit depends only on the path.
     constexpr std::size_t chunk = 4096;
     struct Piece {
-        std::size_t path, begin, end;
+        TracerPath* path;
+        std::size_t begin, end, counted_end;
     };
     std::vector<Piece> pieces;
     VelocityFitReport report;
-    for (std::size_t k = 0; k < paths.size(); ++k) {
-        TracerPath& p = paths[k];
+    for (const FitRange& r : ranges) {
+        TracerPath& p = *r.path;
         const std::size_t n = p.size();
+        if (r.begin > r.end || r.end > n || r.counted_end < r.begin || r.counted_end > r.end) {
+            throw core::ParameterError("velocity fit: samples [" + std::to_string(r.begin) + ", " +
+                                       std::to_string(r.end) + ") counted to " +
+                                       std::to_string(r.counted_end) + " of a path of " +
+                                       std::to_string(n));
+        }
         size_velocities(p);
-        report.points += n;
+        report.points += r.counted_end - r.begin;
         if (n < 2) continue;  // a single location has no velocity: left at 0
-        for (std::size_t b = 0; b < n; b += chunk) pieces.push_back({k, b, std::min(n, b + chunk)});
+        for (std::size_t b = r.begin; b < r.end; b += chunk) {
+            const std::size_t e = std::min(r.end, b + chunk);
+            pieces.push_back({&p, b, e, std::clamp(r.counted_end, b, e)});
+        }
     }
     std::size_t degenerate = 0, fallback = 0;
     std::exception_ptr failure;
@@ -373,9 +391,13 @@ VelocityFitReport fit_velocities(std::vector<TracerPath>& paths,
         for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(pieces.size()); ++j) {
             const Piece& q = pieces[static_cast<std::size_t>(j)];
             try {
-                const RangeCounts c = fit_range(paths[q.path], options, q.begin, q.end, work);
-                degenerate += c.degenerate;
-                fallback += c.fallback;
+                // The uncounted samples are fitted after the counted ones, in their own range.
+                if (q.counted_end > q.begin) {
+                    const RangeCounts c = fit_range(*q.path, options, q.begin, q.counted_end, work);
+                    degenerate += c.degenerate;
+                    fallback += c.fallback;
+                }
+                if (q.end > q.counted_end) fit_range(*q.path, options, q.counted_end, q.end, work);
             } catch (...) {
                 const std::lock_guard<std::mutex> lock(failure_mutex);
                 if (!failure) failure = std::current_exception();

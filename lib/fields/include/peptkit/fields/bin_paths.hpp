@@ -26,8 +26,16 @@
 // bit for bit the same for any number of threads, and no per-thread copy of the grid is made.
 // The scalars weight_total and weight_outside are summed over fixed blocks of segments, then
 // over the blocks in order: also the same for any number of threads.
+//
+// Pieces (path_piece.hpp): a PathBinner adds the segments of paths given in parts, call after
+// call, to the same sums. Parts of one path given in order, each starting at a multiple of the
+// block size in its path, give the sums its whole path gives, bit for bit (each cell's terms and
+// the blocks' scalars arrive in the same order). The threads' cell ranges are chosen from the
+// first parts and kept (they decide only which thread adds to a cell, not the sums).
 #pragma once
 
+#include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,6 +47,40 @@ namespace peptkit::fields {
 
 struct BinOptions {
     int threads = 0;  // OpenMP threads; 0: the OpenMP default
+    // Segments per block of the scalar sums (a path's parts start at multiples of it); > 0.
+    std::size_t block_segments = 4096;
+};
+
+// Segments [begin, end) of a path (segment i joins samples i and i + 1; end <= size() - 1, or 0
+// for a path of one sample, whose sample is checked); messages name the path `number` and its
+// samples counted from `first_sample`.
+struct PathSegments {
+    const TracerPath* path = nullptr;
+    std::size_t begin = 0, end = 0;
+    std::size_t number = 0, first_sample = 0;
+};
+
+class PathBinner {
+  public:
+    // Adds to `sums` (kind tracer_time; ParameterError otherwise), which must outlive it.
+    explicit PathBinner(CellSums& sums, const BinOptions& options = {});
+    // Adds the parts' segments, throwing ParameterError as bin_paths does (naming the part's
+    // path and sample); the sums are then unchanged by this call.
+    void add(std::span<const PathSegments> parts);
+
+    // The threads' cell ranges: thread t owns the flat indices [cell[t], cell[t + 1]) (slabs of
+    // x between x_lo[t] and x_hi[t] when `slabs`), chosen from `basis` segments.
+    struct Partition {
+        std::vector<std::size_t> cell;
+        std::vector<double> x_lo, x_hi;
+        bool slabs = false;
+        std::size_t basis = 0;
+    };
+
+  private:
+    CellSums& sums_;
+    BinOptions options_;
+    Partition partition_;
 };
 
 // Adds the paths to `sums` (kind tracer_time). Throws ParameterError, naming the path and the

@@ -44,12 +44,18 @@ struct CellSums {
     CellSums(Grid grid_, WeightKind kind_, std::vector<std::string> names,
              std::vector<double> shares);
     CellSums() = default;
+    // Appends a species with zeroed sums (a reader that meets species as it goes); `share` as
+    // the constructor checks it.
+    void add_species(std::string name, double share);
     // Adds another set of sums over the same grid and species (ParameterError otherwise).
     void add(const CellSums& other);
 
     // Whether the velocity sums hold data: false for snapshot frames without velocities, in
     // which case derive_fields.hpp gives NaN velocity and speed everywhere.
     bool has_velocity = true;
+
+  private:
+    void zero(SpeciesSums& s) const;  // sized to the grid, all 0
 };
 
 }  // namespace peptkit::fields

@@ -32,6 +32,7 @@
 
 #include "peptkit/fields/frame_transform.hpp"
 #include "peptkit/fields/path_filters.hpp"
+#include "peptkit/fields/path_piece.hpp"
 #include "peptkit/fields/tracer_path.hpp"
 #include "peptkit/fields/velocity_fit.hpp"
 
@@ -93,5 +94,19 @@ TracerInputReport read_tracer_paths(const std::string& path, std::optional<std::
                                     std::vector<std::string>& species_names,
                                     const TracerInputOptions& options,
                                     std::vector<TracerPath>& paths);
+
+// The same, handing the paths to `sink` as they are made: whole, or in the sink's pieces (a
+// locations file is cut as it is read, so that memory stays bounded whatever its length; other
+// inputs are read whole and handed on whole), each piece with velocities at its own samples
+// (the whole path's, bit for bit) and in the drum frame. With `velocities` false no velocity is
+// fitted (a pass that needs the positions only, such as the grid's extent; the file's
+// velocities, if any, are still transformed). The sink gets pieces in path order, several paths
+// possibly interleaved (a labelled file's tracers). The pieces need context (PieceSize) of at
+// least the velocity window less one: ParameterError otherwise. Errors as read_tracer_paths'
+// (a file yielding no path throws after the sink has taken nothing).
+TracerInputReport stream_tracer_paths(const std::string& path, std::optional<std::size_t> species,
+                                      std::vector<std::string>& species_names,
+                                      const TracerInputOptions& options, PathSink& sink,
+                                      bool velocities = true);
 
 }  // namespace peptkit::fields

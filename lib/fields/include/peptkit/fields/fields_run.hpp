@@ -26,6 +26,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -38,6 +39,9 @@
 #include "peptkit/fields/grid.hpp"
 
 namespace peptkit::fields {
+
+// The binning's block of segments in a run (BinOptions::block_segments).
+inline constexpr std::size_t bin_block_segments = 4096;
 
 struct FieldsRunOptions {
     std::vector<std::string> inputs;      // bare tracer inputs
@@ -52,6 +56,12 @@ struct FieldsRunOptions {
     std::uint64_t min_samples = 1;        // below: velocity and speed NaN
     double lacey_particles = 0.0;         // n; 0: estimated for snapshots, else not computed
     int threads = 0;
+    // Tracer inputs are binned as they are read, in pieces of this many segments (a multiple of
+    // bin_block_segments), so that memory stays bounded whatever the recordings' length; without
+    // bounds the inputs are then read twice (the first time for the grid's extent). 0: every
+    // path held whole and the inputs read once. The sums are the same either way (bit for bit
+    // for unlabelled inputs; a labelled file's tracers, interleaved, to rounding).
+    std::size_t stream_segments = std::size_t{1} << 18;
     std::string provenance;  // the program's provenance text (core's provenance.hpp)
 };
 

@@ -9,6 +9,9 @@
 //    their locations counted.
 // Without max_error / max_gap nothing is dropped or split for that reason. Locations arrive in
 // blocks (the streaming reader's chunks); a path continues from one block into the next.
+// Given to a sink that asks for pieces (path_piece.hpp), a path is handed on in pieces as it
+// grows, once it holds min_points locations, so that only about one piece of it is held; the
+// pieces are those of the whole path (the same samples, path by path in the same order).
 #pragma once
 
 #include <cstddef>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "peptkit/core/location_block.hpp"
+#include "peptkit/fields/path_piece.hpp"
 #include "peptkit/fields/tracer_path.hpp"
 
 namespace peptkit::fields {
@@ -48,6 +52,10 @@ class PathSplitter {
     void add(const core::LocationBlock& block, std::vector<TracerPath>& out);
     // Ends the last path (appended to `out` if long enough).
     void finish(std::vector<TracerPath>& out);
+    // The same, handing paths to `sink`: whole, or in its pieces (cut as the path grows). One
+    // splitter feeds one sink.
+    void add(const core::LocationBlock& block, PathSink& sink);
+    void finish(PathSink& sink);
     // A hint: about `locations` more will be added (a reader that knows its length). A path
     // started then reserves room for all of them, so that one long path is not copied as its
     // columns grow; a path that used much less of it gives the rest back when it closes.
@@ -55,11 +63,14 @@ class PathSplitter {
     const PathFilterReport& report() const { return report_; }
 
   private:
-    void close_path(std::vector<TracerPath>& out);
+    void close_path(PathSink& sink);
+    void cut_pieces(PathSink& sink);
 
     PathFilterOptions options_;
     std::size_t species_;
-    TracerPath current_;
+    TracerPath current_;    // the path's samples from `base_` on
+    std::size_t base_ = 0;  // the path's index of current_'s sample 0
+    std::size_t next_ = 0;  // the first segment of the next piece (0: none cut yet)
     PathFilterReport report_;
     std::size_t expected_ = 0;  // locations still to come (the hint), 0 when unknown
 };

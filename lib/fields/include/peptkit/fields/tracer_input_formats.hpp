@@ -17,17 +17,19 @@
 #include <vector>
 
 #include "peptkit/fields/field_inputs.hpp"
+#include "peptkit/fields/path_piece.hpp"
 #include "peptkit/fields/tracer_path.hpp"
 
 namespace peptkit::fields {
 
-// Reads the tracer paths of one file into `paths`, before the velocities and the transform
-// (read_tracer_paths does those): `species` and `species_names` as read_tracer_paths takes them;
-// counts what it read into `report`.
+// Reads the tracer paths of one file into `sink` (whole, or in the sink's pieces where the
+// reader streams), before the velocities and the transform (read_tracer_paths does those):
+// `species` and `species_names` as read_tracer_paths takes them; counts what it read into
+// `report`.
 using ReadTracerInput = void (*)(const std::string& path, std::optional<std::size_t> species,
                                  std::vector<std::string>& species_names,
                                  const TracerInputOptions& options, TracerInputReport& report,
-                                 std::vector<TracerPath>& paths);
+                                 PathSink& sink);
 
 struct TracerInputFormat {
     std::string_view name;         // "h5md", "locations", "liggghts"
@@ -58,19 +60,19 @@ const TracerInputFormat* tracer_input_format_named(std::string_view name);
 std::string tracer_input_choices();
 
 // The readers of the table.
-// sim-tracer's H5MD tracers (h5md_tracer_input.cpp).
+// sim-tracer's H5MD tracers, whole paths (h5md_tracer_input.cpp).
 void read_h5md_tracers(const std::string& path, std::optional<std::size_t> species,
                        std::vector<std::string>& species_names, const TracerInputOptions& options,
-                       TracerInputReport& report, std::vector<TracerPath>& paths);
-// pept-locate's locations, one tracer or one per label (location_tracer_input.cpp).
+                       TracerInputReport& report, PathSink& sink);
+// pept-locate's locations, one tracer or one per label, streamed (location_tracer_input.cpp).
 void read_location_tracers(const std::string& path, std::optional<std::size_t> species,
                            std::vector<std::string>& species_names,
                            const TracerInputOptions& options, TracerInputReport& report,
-                           std::vector<TracerPath>& paths);
-// One particle of a LIGGGHTS dump (liggghts_tracer_input.cpp).
+                           PathSink& sink);
+// One particle of a LIGGGHTS dump, whole paths (liggghts_tracer_input.cpp).
 void read_liggghts_tracer(const std::string& path, std::optional<std::size_t> species,
                           std::vector<std::string>& species_names,
                           const TracerInputOptions& options, TracerInputReport& report,
-                          std::vector<TracerPath>& paths);
+                          PathSink& sink);
 
 }  // namespace peptkit::fields

@@ -60,6 +60,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "peptkit/fields/tracer_path.hpp"
@@ -89,5 +90,17 @@ struct VelocityFitReport {
 VelocityFitReport fit_velocities(TracerPath& path, const VelocityFitOptions& options);
 // Every path; in parallel (OpenMP), the result independent of the thread count.
 VelocityFitReport fit_velocities(std::vector<TracerPath>& paths, const VelocityFitOptions& options);
+
+// Samples [begin, end) of a path, whose windows are those of the whole path (so a piece of a
+// path with enough context, path_piece.hpp, gets the whole path's velocities there); the report
+// counts those before `counted_end` (<= end; a sample two pieces share is counted once).
+struct FitRange {
+    TracerPath* path = nullptr;
+    std::size_t begin = 0, end = 0, counted_end = 0;
+};
+// Sets vx, vy, vz of each range's path (sized to the path, 0 outside the ranges; a path must
+// not appear twice) at the samples of its range; in parallel as above.
+VelocityFitReport fit_velocities(std::span<const FitRange> ranges,
+                                 const VelocityFitOptions& options);
 
 }  // namespace peptkit::fields
