@@ -15,8 +15,9 @@
 # pairs are what can be compared), with the CPU time (user + system) and the load beside the
 # wall time, and then compares the two outputs: counts and occupancies exactly, every other
 # field to 1e-9 relative (a mean velocity relative to its cell's mean speed, as its parts may
-# cancel). Work files go to out/bench-fields/ (removed at the end). Needs python3 with numpy
-# and h5py to write the input.
+# cancel). BOUNDS=x0:x1,y0:y1,z0:z1 gives every run that --bounds (pept-fields then reads its
+# input once; without it, twice: the first time for the grid's extent). Work files go to
+# out/bench-fields/ (removed at the end). Needs python3 with numpy and h5py to write the input.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -40,10 +41,13 @@ with h5py.File(path, "w") as f:
     d = f.create_dataset("locations", data=np.stack([t, x, y, z, err], axis=1))
     d.attrs["columns"] = "t,x,y,z,error"
 P
-echo "input: $n locations ($(du -h "$work/track.h5" | cut -f1)), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "input: $n locations ($(du -h "$work/track.h5" | cut -f1)), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)${BOUNDS:+, --bounds $BOUNDS}"
+bounds=()
+[ -z "${BOUNDS:-}" ] || bounds=("--bounds=$BOUNDS")
 run() {  # BINARY THREADS OUTPUT: one timed run, its figures in $work/time
     /usr/bin/time -f "%e %M %U %S" -o "$work/time" env OMP_WAIT_POLICY=passive "$1" \
-        "$work/track.h5" -o "$3" --cell 2 --velocity-window 7 --velocity-degree 2 --threads "$2" -q
+        "$work/track.h5" -o "$3" --cell 2 --velocity-window 7 --velocity-degree 2 --threads "$2" \
+        "${bounds[@]}" -q
 }
 if [ -n "${REF:-}" ]; then
     threads=${THREADS:-2}
