@@ -16,7 +16,9 @@
 # wall time, and then compares the two outputs: counts and occupancies exactly, every other
 # field to 1e-9 relative (a mean velocity relative to its cell's mean speed, as its parts may
 # cancel). BOUNDS=x0:x1,y0:y1,z0:z1 gives every run that --bounds (pept-fields then reads its
-# input once; without it, twice: the first time for the grid's extent). Work files go to
+# input once; without it, inputs larger than --hold-mb are read twice: the first time for the
+# grid's extent). THIS_ARGS: options added to this build's runs only (e.g. "--hold-mb 0" to
+# stream an input that would be held whole). Work files go to
 # out/bench-fields/ (removed at the end). Needs python3 with numpy and h5py to write the input.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,13 +43,16 @@ with h5py.File(path, "w") as f:
     d = f.create_dataset("locations", data=np.stack([t, x, y, z, err], axis=1))
     d.attrs["columns"] = "t,x,y,z,error"
 P
-echo "input: $n locations ($(du -h "$work/track.h5" | cut -f1)), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)${BOUNDS:+, --bounds $BOUNDS}"
+echo "input: $n locations ($(du -h "$work/track.h5" | cut -f1)), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)${BOUNDS:+, --bounds $BOUNDS}${THIS_ARGS:+, this build: $THIS_ARGS}"
 bounds=()
 [ -z "${BOUNDS:-}" ] || bounds=("--bounds=$BOUNDS")
-run() {  # BINARY THREADS OUTPUT: one timed run, its figures in $work/time
+this_args=()
+[ -z "${THIS_ARGS:-}" ] || read -r -a this_args <<< "$THIS_ARGS"
+run() {  # BINARY THREADS OUTPUT [ARGS...]: one timed run, its figures in $work/time
+    local extra=("${@:4}")
     /usr/bin/time -f "%e %M %U %S" -o "$work/time" env OMP_WAIT_POLICY=passive "$1" \
         "$work/track.h5" -o "$3" --cell 2 --velocity-window 7 --velocity-degree 2 --threads "$2" \
-        "${bounds[@]}" -q
+        "${bounds[@]}" "${extra[@]}" -q
 }
 if [ -n "${REF:-}" ]; then
     threads=${THREADS:-2}
@@ -56,9 +61,11 @@ if [ -n "${REF:-}" ]; then
     echo "|---|---|---|---|---|---|---|"
     for pair in $(seq "${PAIRS:-3}"); do
         for side in ref this; do
-            bin=$build/bin/pept-fields
-            [ "$side" = ref ] && bin=$REF
-            run "$bin" "$threads" "$work/fields-$side.h5"
+            if [ "$side" = ref ]; then
+                run "$REF" "$threads" "$work/fields-$side.h5"
+            else
+                run "$build/bin/pept-fields" "$threads" "$work/fields-$side.h5" "${this_args[@]}"
+            fi
             read -r wall kb user sys <"$work/time"
             awk -v p="$pair" -v s="$side" -v w="$wall" -v kb="$kb" -v u="$user" -v y="$sys" \
                 -v n="$n" -v l="$(cut -d' ' -f1 /proc/loadavg)" 'BEGIN {
@@ -103,7 +110,7 @@ echo
 echo "| threads | wall (s) | M locations/s | peak memory (MB) |"
 echo "|---|---|---|---|"
 for threads in 1 2; do
-    run "$build/bin/pept-fields" "$threads" "$work/fields.h5"
+    run "$build/bin/pept-fields" "$threads" "$work/fields.h5" "${this_args[@]}"
     read -r wall kb _ _ <"$work/time"
     awk -v t="$threads" -v w="$wall" -v kb="$kb" -v n="$n" \
         'BEGIN { printf "| %d | %.2f | %.2f | %.0f |\n", t, w, n / w / 1e6, kb / 1024 }'

@@ -14,6 +14,7 @@
 // peptkit::studies::record_time; peptkit::app runs it
 // and gives the exit codes. See docs/fields.md and docs/formats.md.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -129,7 +130,14 @@ int main(int argc, char** argv) {
         ->transform(app::positive());
     cli.add_option("--bounds", bounds,
                    "x0:x1,y0:y1,z0:z1 (mm, drum frame): the grid's box (default: the data's "
-                   "extent, for which tracer inputs are read twice)");
+                   "extent, for which tracer inputs larger than --hold-mb are read twice)");
+    double hold_mb = static_cast<double>(o.hold_bytes >> 20);
+    cli.add_option("--hold-mb", hold_mb,
+                   "without --bounds, tracer inputs of at most this many MB in all are read "
+                   "once and held whole; larger ones are read twice (first for the grid's "
+                   "extent) and binned as they are read, in bounded memory (0: always so)")
+        ->capture_default_str()
+        ->transform(app::non_negative());
     cli.add_option("--max-error", max_error, "drop locations whose error (mm) is larger")
         ->transform(app::positive());
     cli.add_option("--max-gap", max_gap,
@@ -264,6 +272,7 @@ int main(int argc, char** argv) {
     auto set_tracer_options = [&] {
         o.tracer.filter.max_error = max_error;
         o.tracer.filter.max_gap = max_gap;
+        o.hold_bytes = static_cast<std::uintmax_t>(std::min(hold_mb, 1e12) * 1048576.0);
         o.tracer.filter.validate();
         o.tracer.fit.validate();
         if (!origin.empty()) o.tracer.transform.origin = {origin[0], origin[1], origin[2]};

@@ -171,7 +171,7 @@ with h5py.File(sys.argv[1], "w") as f:
 P
         ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=1" /usr/bin/time -f "%M" \
             -o "$w/long$n.kb" "$bin" "$w/long$n.h5" -o "$w/long$n.fields.h5" --cell 4 \
-            --threads 1 -q 2>"$w/long$n.log" || fail "long recording $n: $(head -c 300 "$w/long$n.log")"
+            --threads 1 --hold-mb 0 -q 2>"$w/long$n.log" || fail "long recording $n: $(head -c 300 "$w/long$n.log")"
     done
     small=$(tail -1 "$w/long500000.kb") large=$(tail -1 "$w/long2000000.kb")
     [ $((large - small)) -lt 25600 ] &&

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -199,18 +200,35 @@ void read_tracer_inputs(const FieldsRunOptions& o, std::vector<std::string>& nam
     share_of(0, std::nullopt);
 }
 
+// The bytes of the tracer inputs' files (a file that cannot be sized counts as none: its reader
+// reports it).
+std::uintmax_t tracer_input_bytes(const FieldsRunOptions& o) {
+    std::uintmax_t total = 0;
+    auto add = [&](const std::string& file) {
+        std::error_code error;
+        const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+        if (!error) total += bytes;
+    };
+    for (const std::string& text : o.species) add(parse_species_option(text).file);
+    for (const std::string& file : o.inputs) add(file);
+    return total;
+}
+
 // Tracer inputs binned as they are read, in pieces of o.stream_segments segments (so memory is
 // bounded by about a piece whatever the recordings' length). Without bounds the grid's extent
-// comes from a first pass over the inputs (positions only, no velocity fit).
+// comes from a first pass over the inputs (positions only, no velocity fit), unless the inputs
+// are small enough (o.hold_bytes) to be read once and held whole.
 Gathered gather_tracers(const FieldsRunOptions& o, FieldsRunSummary& summary,
                         const std::function<void(const std::string&)>& progress,
                         const std::atomic<bool>* stop) {
     Gathered g;
-    const PieceSize size{o.stream_segments, o.stream_segments > 0 ? o.tracer.fit.window : 0};
-    if (size.segments > 0 && size.segments % bin_block_segments != 0) {
-        throw core::ParameterError("stream segments: " + std::to_string(size.segments) +
+    if (o.stream_segments % bin_block_segments != 0) {
+        throw core::ParameterError("stream segments: " + std::to_string(o.stream_segments) +
                                    " is not a multiple of " + std::to_string(bin_block_segments));
     }
+    const bool hold = !o.bounds && o.hold_bytes > 0 && tracer_input_bytes(o) <= o.hold_bytes;
+    const std::size_t segments = hold ? 0 : o.stream_segments;
+    const PieceSize size{segments, segments > 0 ? o.tracer.fit.window : 0};
     const BinOptions bin{o.threads, bin_block_segments};
     std::vector<std::string> names;
     std::vector<double> shares;

@@ -4,8 +4,10 @@
 // against the same run holding every path whole (bit for bit; a labelled file to rounding).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <numbers>
 #include <random>
 #include <string>
@@ -241,9 +243,11 @@ TEST(FieldsPathPieces, BinningPiecesGivesTheWholePathsSumsBitForBit) {
     EXPECT_EQ(sums.species[0].weight_total, 0.0);
 }
 
-// run_fields on `file` with pieces of `segments` (0: whole paths), with or without bounds.
+// run_fields on `file` with pieces of `segments` (0: whole paths), with or without bounds,
+// inputs held whole (without bounds) up to `hold` bytes; its progress lines into `said`.
 FieldsFile fields_of(const peptkit::testing::TempDir& dir, const std::string& file,
-                     std::size_t segments, bool bounds, int threads, bool per_label = false) {
+                     std::size_t segments, bool bounds, int threads, bool per_label = false,
+                     std::uintmax_t hold = 0, std::vector<std::string>* said = nullptr) {
     FieldsRunOptions o;
     o.inputs = {file};
     o.output = dir.file("fields.h5");
@@ -255,8 +259,13 @@ FieldsFile fields_of(const peptkit::testing::TempDir& dir, const std::string& fi
     o.tracer.species_per_label = per_label;
     o.threads = threads;
     o.stream_segments = segments;
+    o.hold_bytes = hold;
     OutputGroup outputs;  // never committed
-    return run_fields(o, outputs).result;
+    return run_fields(o, outputs,
+                      [&](const std::string& line) {
+                          if (said) said->push_back(line);
+                      })
+        .result;
 }
 
 void expect_same(const FieldSet& a, const FieldSet& b, double tolerance, const std::string& what) {
@@ -317,6 +326,33 @@ TEST(FieldsPathPieces, RunFieldsStreamingALocationsFileGivesTheWholePathsFields)
     const FieldsFile one = fields_of(dir, labelled, 0, false, 2);
     EXPECT_EQ(one.fields.species_names, (std::vector<std::string>{"tracer"}));
     expect_same(fields_of(dir, labelled, 4096, false, 2).fields, one.fields, 1e-12, "one");
+}
+
+TEST(FieldsPathPieces, InputsUnderTheHoldSizeAreReadOnceAndHeldWhole) {
+    peptkit::testing::TempDir dir;
+    const std::string file = dir.file("plain.h5");
+    auto w = open_location_writer(file);
+    w->write(wandering(24000, 11));
+    w->commit();
+    const auto bytes = std::filesystem::file_size(file);
+    auto read_for_extent = [](const std::vector<std::string>& said) {
+        return std::count_if(said.begin(), said.end(), [](const std::string& s) {
+            return s.find("for the grid's extent") != std::string::npos;
+        });
+    };
+    std::vector<std::string> streamed, held, bounded;
+    const FieldsFile want = fields_of(dir, file, 4096, false, 2, false, bytes - 1, &streamed);
+    EXPECT_EQ(read_for_extent(streamed), 1);  // one byte too many: read twice
+    const FieldsFile got = fields_of(dir, file, 4096, false, 2, false, bytes, &held);
+    EXPECT_EQ(read_for_extent(held), 0);  // at the limit: read once, held whole
+    expect_same(got.fields, want.fields, 0.0, "held");
+    expect_same(got.projections.at("xy"), want.projections.at("xy"), 0.0, "held");
+    // With bounds the grid needs no first pass: streamed whatever the size.
+    fields_of(dir, file, 4096, true, 2, false, bytes, &bounded);
+    EXPECT_EQ(read_for_extent(bounded), 0);
+    EXPECT_TRUE(std::any_of(bounded.begin(), bounded.end(), [](const std::string& s) {
+        return s.find("as the inputs are read") != std::string::npos;
+    }));
 }
 
 TEST(FieldsPathPieces, PieceSizesThatWouldChangeTheResultAreRefused) {

@@ -62,6 +62,11 @@ struct FieldsRunOptions {
     // path held whole and the inputs read once. The sums are the same either way (bit for bit
     // for unlabelled inputs; a labelled file's tracers, interleaved, to rounding).
     std::size_t stream_segments = std::size_t{1} << 18;
+    // Without bounds, tracer inputs whose files hold at most this many bytes in all are read
+    // once and their paths held whole (as stream_segments = 0: about 55 bytes a location, some
+    // 1.4 times an HDF5 locations file's size, so up to about 750 MB by default) rather than
+    // read twice; larger ones are streamed. 0: always streamed.
+    std::uintmax_t hold_bytes = std::uintmax_t{512} << 20;
     std::string provenance;  // the program's provenance text (core's provenance.hpp)
 };
 
