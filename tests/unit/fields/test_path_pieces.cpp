@@ -243,6 +243,14 @@ TEST(FieldsPathPieces, BinningPiecesGivesTheWholePathsSumsBitForBit) {
     EXPECT_EQ(sums.species[0].weight_total, 0.0);
 }
 
+// A locations file of wandering(n, seed, labelled), labelled with its tracers' labels.
+void write_wandering(const std::string& file, std::size_t n, unsigned seed, bool labelled = false) {
+    auto w = labelled ? open_location_writer(file, {}, LocationColumns{true, true})
+                      : open_location_writer(file);
+    w->write(wandering(n, seed, labelled));
+    w->commit();
+}
+
 // run_fields on `file` with pieces of `segments` (0: whole paths), with or without bounds,
 // inputs held whole (without bounds) up to `hold` bytes; its progress lines into `said`.
 FieldsFile fields_of(const peptkit::testing::TempDir& dir, const std::string& file,
@@ -298,12 +306,8 @@ TEST(FieldsPathPieces, RunFieldsStreamingALocationsFileGivesTheWholePathsFields)
     peptkit::testing::TempDir dir;
     const std::string plain = dir.file("plain.h5"), labelled = dir.file("labelled.csv");
     {
-        auto w = open_location_writer(plain);
-        w->write(wandering(24000, 11));
-        w->commit();
-        auto l = open_location_writer(labelled, {}, LocationColumns{true, true});
-        l->write(wandering(24000, 12, true));
-        l->commit();
+        write_wandering(plain, 24000, 11);
+        write_wandering(labelled, 24000, 12, true);
     }
     for (const bool bounds : {false, true}) {
         const FieldsFile want = fields_of(dir, plain, 0, bounds, 1);
@@ -331,9 +335,7 @@ TEST(FieldsPathPieces, RunFieldsStreamingALocationsFileGivesTheWholePathsFields)
 TEST(FieldsPathPieces, InputsUnderTheHoldSizeAreReadOnceAndHeldWhole) {
     peptkit::testing::TempDir dir;
     const std::string file = dir.file("plain.h5");
-    auto w = open_location_writer(file);
-    w->write(wandering(24000, 11));
-    w->commit();
+    write_wandering(file, 12000, 11);
     const auto bytes = std::filesystem::file_size(file);
     auto read_for_extent = [](const std::vector<std::string>& said) {
         return std::count_if(said.begin(), said.end(), [](const std::string& s) {
@@ -358,9 +360,7 @@ TEST(FieldsPathPieces, InputsUnderTheHoldSizeAreReadOnceAndHeldWhole) {
 TEST(FieldsPathPieces, PieceSizesThatWouldChangeTheResultAreRefused) {
     peptkit::testing::TempDir dir;
     const std::string file = dir.file("few.csv");
-    auto w = open_location_writer(file);
-    w->write(wandering(500, 2));
-    w->commit();
+    write_wandering(file, 500, 2);
     EXPECT_EQ(error_of([&] { fields_of(dir, file, 1000, true, 1); }),
               "stream segments: 1000 is not a multiple of 4096");
     // Pieces whose context is shorter than the velocity window less one.
