@@ -236,9 +236,9 @@ Gathered gather_tracers(const FieldsRunOptions& o, FieldsRunSummary& summary,
     if (!o.bounds && size.segments == 0) {
         // Whole paths, held: the grid from their extent, then all binned at once.
         std::vector<TracerPath> paths;
-        CollectPaths hold(paths);
-        read_tracer_inputs(o, names, shares, hold, true, &summary.inputs, &g.diameters, "reading",
-                           progress, stop);
+        CollectPaths collect(paths);
+        read_tracer_inputs(o, names, shares, collect, true, &summary.inputs, &g.diameters,
+                           "reading", progress, stop);
         Extent e;
         for (const TracerPath& p : paths)
             for (std::size_t i = 0; i < p.size(); ++i) e.add(p.x[i], p.y[i], p.z[i]);
